@@ -8,7 +8,6 @@
   <license file="LICENSE">LGPL-2.1-or-later</license>
   <url type="repository" branch="main">https://github.com/euler-fillet/freecad-euler-fillet</url>
   <url type="bugtracker">https://github.com/euler-fillet/freecad-euler-fillet/issues</url>
-  <url type="readme">https://github.com/euler-fillet/freecad-euler-fillet/blob/main/README.md</url>
   <icon>icons/EulerFillet.svg</icon>
   <freecadmin>0.20</freecadmin>
   <depend type="python">numpy</depend>
