@@ -1,0 +1,63 @@
+"""Pure-numpy core of Euler Fillet: Euler polygons, Euler Bézier / B-spline fillets.
+
+No FreeCAD import anywhere below this package.  Equation numbers refer to the method
+(docs: method.md): Definition 1.1 (Euler polygon), eqs. 2-6 (Bézier half), 7-16
+(B-spline half), 17-18 (middle plane of space blends).
+"""
+from .bezier import bernstein_basis, bezier_derivative, bezier_derivatives, bezier_points
+from .bspline import (
+    bspline_basis,
+    bspline_derivative,
+    bspline_derivatives,
+    bspline_points,
+    clamp_uniform,
+    insert_knot,
+    uniform_knots,
+)
+from .corner import (
+    MAX_N,
+    REVERSAL_TOLERANCE,
+    STRAIGHT_TOLERANCE,
+    CornerFillet,
+    corner_fillet,
+    max_curvature_unit,
+)
+from .curvature import curvature, integrate
+from .errors import EulerFilletError
+from .monotone import critical_angle, curvature_is_monotone, half_is_monotone
+from .polygon import BEZIER, BSPLINE, euler_polygon, half_polygon
+from .polyline import FilletResult, fillet_polyline
+from .segments import Segment
+
+__all__ = [
+    "BEZIER",
+    "BSPLINE",
+    "MAX_N",
+    "REVERSAL_TOLERANCE",
+    "STRAIGHT_TOLERANCE",
+    "CornerFillet",
+    "EulerFilletError",
+    "FilletResult",
+    "Segment",
+    "bernstein_basis",
+    "bezier_derivative",
+    "bezier_derivatives",
+    "bezier_points",
+    "bspline_basis",
+    "bspline_derivative",
+    "bspline_derivatives",
+    "bspline_points",
+    "clamp_uniform",
+    "corner_fillet",
+    "critical_angle",
+    "curvature",
+    "curvature_is_monotone",
+    "euler_polygon",
+    "fillet_polyline",
+    "half_is_monotone",
+    "half_polygon",
+    "insert_knot",
+    "integrate",
+    "max_curvature_unit",
+    "uniform_knots",
+]

@@ -1,0 +1,121 @@
+"""The exact curvature-monotonicity test (the check of Algorithm 1).
+
+For a planar polynomial curve P(t) the signed curvature is k = (P' x P'') / |P'|^3, so
+
+    dk/dt = N(t) / |P'|^5,   N = (P' x P''')(P' . P') - 3 (P' x P'')(P' . P''),
+
+and N is a polynomial of degree 4n - 6 for a Bézier curve of degree n.  k is monotone
+non-decreasing on [0, 1] iff N >= 0 there.  The test builds N exactly in Bernstein form
+and proves N >= 0 by de Casteljau subdivision (the Bernstein coefficients bound the
+polynomial on each piece).  It only ever answers True with a proof; a piece it cannot
+settle within the depth limit counts as a failure.
+
+The half-fillet shape depends only on |alpha| and n, so the critical turning angle of each
+(method, n), the largest |alpha| the test accepts, is found once by bisection on the test
+itself and cached.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .bezier import bernstein_product, bezier_derivative, split_bezier
+from .bspline import uniform_bezier_spans
+from .polygon import BEZIER, METHODS, half_polygon
+
+#: Subdivision depth after which an undecided piece counts as "not monotone".
+MAX_DEPTH = 30
+#: Coarse scan step (rad) before bisection for the critical angle.
+SCAN_STEP = np.radians(0.25)
+#: Width (rad) to which the critical angle is bisected; the table keeps the accepted end.
+ANGLE_RESOLUTION = 1e-12
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return bernstein_product(a[..., 0], b[..., 1]) - bernstein_product(a[..., 1], b[..., 0])
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return bernstein_product(a[..., 0], b[..., 0]) + bernstein_product(a[..., 1], b[..., 1])
+
+
+def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:
+    """Bernstein coefficients of N(t) = (P' x P''')|P'|^2 - 3 (P' x P'')(P' . P'').
+
+    poles: (..., n + 1, 2); the result has shape (..., 4n - 5).
+    """
+    d1 = bezier_derivative(poles, 1)
+    d2 = bezier_derivative(poles, 2)
+    d3 = bezier_derivative(poles, 3)
+    first = bernstein_product(_cross(d1, d3), _dot(d1, d1))
+    return first - 3.0 * bernstein_product(_cross(d1, d2), _dot(d1, d2))
+
+
+def proves_nonnegative(coefs: np.ndarray, depth: int = 0) -> bool:
+    """True only if the Bernstein polynomial with these coefficients is >= 0 on [0, 1]."""
+    if coefs.min() >= 0.0:
+        return True
+    if coefs[0] < 0.0 or coefs[-1] < 0.0 or depth >= MAX_DEPTH:
+        return False
+    left, right = split_bezier(coefs)
+    return proves_nonnegative(left, depth + 1) and proves_nonnegative(right, depth + 1)
+
+
+def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
+    """Exact test: the planar Bézier curves' signed curvature is non-decreasing on [0, 1].
+
+    poles: (..., n + 1, 2); returns a bool array over the leading axes.  Curves whose
+    coefficients are all >= 0 pass at once; the others go through subdivision.
+    """
+    coefs = curvature_derivative_numerator(np.asarray(poles, dtype=float))
+    scale = np.abs(coefs).max(axis=-1, keepdims=True)
+    coefs = coefs / np.where(scale > 0.0, scale, 1.0)
+    passed = np.array(coefs.min(axis=-1) >= 0.0)
+    flat_pass = passed.reshape(-1)
+    flat_coefs = coefs.reshape(-1, coefs.shape[-1])
+    for k in np.flatnonzero(~flat_pass):
+        flat_pass[k] = proves_nonnegative(flat_coefs[k])
+    return flat_pass.reshape(passed.shape)
+
+
+def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
+    """Does the half fillet of turning |alpha| with an n-polygon have monotone curvature?
+
+    Bézier: the degree-n curve on the polygon.  B-spline: every cubic span of the uniform
+    B-spline on [3, n + 1], each converted exactly to Bézier form (C2 joins keep the
+    curvature continuous, so span-wise monotone is monotone).  Vectorised over alpha.
+    """
+    polygon = half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method)
+    if method == BEZIER:
+        return curvature_is_monotone(polygon)
+    return curvature_is_monotone(uniform_bezier_spans(polygon, 3)).all(axis=-1)
+
+
+@lru_cache(maxsize=None)
+def critical_angle(n: int, method: str) -> float:
+    """Largest turning angle |alpha| < pi (to ANGLE_RESOLUTION) whose n-half passes the test.
+
+    A scan from 0 in SCAN_STEP steps finds the first rejected angle, then bisection narrows
+    the boundary; the accepted end is returned.  Returns 0.0 if no angle passes.
+    """
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}")
+    if n < 3:
+        return 0.0
+    grid = np.arange(SCAN_STEP, np.pi, SCAN_STEP)
+    failed = np.flatnonzero(~half_is_monotone(grid, n, method))
+    if failed.size == 0:
+        accepted, rejected = float(grid[-1]), np.pi
+    elif failed[0] == 0:
+        accepted, rejected = 0.0, float(grid[0])
+    else:
+        accepted, rejected = float(grid[failed[0] - 1]), float(grid[failed[0]])
+    while rejected - accepted > ANGLE_RESOLUTION:
+        mid = 0.5 * (accepted + rejected)
+        if half_is_monotone(mid, n, method):
+            accepted = mid
+        else:
+            rejected = mid
+    return accepted

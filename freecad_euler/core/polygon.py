@@ -1,0 +1,82 @@
+"""Euler polygons (Definition 1.1) and the two half-fillet polygons of §2.
+
+An Euler polygon P_0 ... P_n has equal edges l and signed turning angles
+theta_i = theta_1 + (i - 1) dtheta, i = 1 ... n - 1.  Edge i points along R(phi_i) T with
+phi_0 = 0 and phi_i = theta_1 + ... + theta_i = i theta_1 + i (i - 1) / 2 dtheta.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+FloatArray = NDArray[np.float64]
+
+BEZIER = "bezier"
+BSPLINE = "bspline"
+METHODS = (BEZIER, BSPLINE)
+
+
+def edge_directions(n: int, theta1: ArrayLike, dtheta: ArrayLike) -> FloatArray:
+    """phi_i = i theta_1 + i (i - 1) / 2 dtheta for i = 0 ... n - 1, broadcast over inputs."""
+    i = np.arange(n, dtype=float)
+    theta1 = np.asarray(theta1, dtype=float)[..., None]
+    dtheta = np.asarray(dtheta, dtype=float)[..., None]
+    return i * theta1 + 0.5 * i * (i - 1.0) * dtheta
+
+
+def polygon_from_directions(phi: ArrayLike) -> FloatArray:
+    """Unit-edge polygon from the origin along +x with edge directions phi: (..., n + 1, 2)."""
+    phi = np.asarray(phi, dtype=float)
+    steps = np.stack([np.cos(phi), np.sin(phi)], axis=-1)
+    zero = np.zeros(phi.shape[:-1] + (1, 2))
+    return np.concatenate([zero, np.cumsum(steps, axis=-2)], axis=-2)
+
+
+def euler_polygon(
+    n: int,
+    dtheta: float,
+    *,
+    theta1: float = 0.0,
+    edge: float = 1.0,
+    start: ArrayLike = (0.0, 0.0),
+    direction: ArrayLike = (1.0, 0.0),
+) -> FloatArray:
+    """The planar Euler polygon P_0 ... P_n of Definition 1.1 (eq. 4).
+
+    P_0 = start, P_(k+1) = P_k + edge R(phi_k) T with T = direction / |direction|.
+    """
+    if n < 1:
+        raise ValueError("an Euler polygon needs n >= 1 edges")
+    t = np.asarray(direction, dtype=float)
+    t = t / np.hypot(*t)
+    local = edge * polygon_from_directions(edge_directions(n, theta1, dtheta))
+    frame = np.array([t, [-t[1], t[0]]])
+    return np.asarray(start, dtype=float) + local @ frame
+
+
+def half_dtheta(alpha: ArrayLike, n: int, method: str) -> FloatArray:
+    """Turning-angle step of a half fillet turning by alpha / 2.
+
+    Bézier (eq. 3): dtheta = alpha / ((n - 1)(n - 2)).  B-spline (eq. 12): alpha / (n - 2)^2.
+    """
+    alpha = np.asarray(alpha, dtype=float)
+    if method == BEZIER:
+        return alpha / ((n - 1) * (n - 2))
+    return alpha / (n - 2) ** 2
+
+
+def half_polygon(alpha: ArrayLike, n: int, method: str) -> FloatArray:
+    """Unit-edge half-fillet polygon P_0 ... P_n (theta_1 = 0), from the origin along +x."""
+    return polygon_from_directions(edge_directions(n, 0.0, half_dtheta(alpha, n, method)))
+
+
+def half_end_points(polygon: FloatArray, method: str) -> tuple[FloatArray, FloatArray]:
+    """The curve's end points P_S, P_E on a half-fillet polygon.
+
+    Bézier: P_S = P_0, P_E = P_n.  B-spline (eqs. 9, 14): P_S = P_1,
+    P_E = (P_(n-2) + 4 P_(n-1) + P_n) / 6.
+    """
+    if method == BEZIER:
+        return polygon[..., 0, :], polygon[..., -1, :]
+    end = (polygon[..., -3, :] + 4.0 * polygon[..., -2, :] + polygon[..., -1, :]) / 6.0
+    return polygon[..., 1, :], end
