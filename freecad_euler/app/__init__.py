@@ -1,0 +1,1 @@
+"""FreeCAD document objects and the scripting API (needs FreeCAD)."""

@@ -1,0 +1,50 @@
+"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``."""
+
+from freecad_euler.app.comb_feature import DEFAULT_SAMPLES, CurvatureComb, comb_shape, source_edges
+from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
+from freecad_euler.app.polyline_source import split_base
+from freecad_euler.app.sketch_fillet import fillet_sketch
+
+__all__ = ["make_fillet", "make_comb", "fillet_sketch"]
+
+
+def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,
+                degree=0, max_degree=20, comb=True, name="EulerFillet"):
+    """Add a parametric G2 fillet of a polyline; returns the ``Part::FeaturePython``.
+
+    ``base`` is a sketch, a Draft Wire, a Part feature with a polyline shape
+    or ``(object, ["Vertex3", "Edge5", ...])``.  Bad input raises a
+    ``ValueError`` (``EulerFilletError``) before anything is added.
+    """
+    obj, subs = split_base(base)
+    options = dict(method=method, size_mode=size_mode, size=size, corners=list(corners or []),
+                   degree=degree, max_degree=max_degree)
+    build_fillet((obj, subs), **options)
+    doc = obj.Document
+    fillet = doc.addObject("Part::FeaturePython", name)
+    EulerFillet(fillet)
+    fillet.Base = (obj, subs)
+    fillet.Method = method
+    fillet.SizeMode = size_mode
+    fillet.Size = float(size)
+    fillet.Corners = options["corners"]
+    fillet.Degree = int(degree)
+    fillet.MaxDegree = int(max_degree)
+    fillet.recompute()
+    if comb:
+        make_comb(fillet)
+    return fillet
+
+
+def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, name="CurvatureComb"):
+    """Add a parametric curvature comb of an object's (or some of its) edges."""
+    obj, subs = split_base(source)
+    comb_shape(source_edges((obj, subs)), samples=samples, scale=scale, reverse=reverse)
+    comb = obj.Document.addObject("Part::FeaturePython", name)
+    CurvatureComb(comb)
+    comb.Source = (obj, subs)
+    comb.Samples = int(samples)
+    comb.Scale = float(scale)
+    comb.Reverse = bool(reverse)
+    comb.recompute()
+    return comb

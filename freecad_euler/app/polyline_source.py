@@ -1,0 +1,132 @@
+"""Read a base object (sketch, Draft Wire, Part feature, selection) as a polyline.
+
+The vertices are returned in the base's own (local) coordinates together
+with its placement, so that the fillet can be built in the sketch plane and
+placed where the base is.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+import FreeCAD
+import Part
+
+from freecad_euler.core.errors import EulerFilletError
+
+JOIN_TOLERANCE = 1e-7
+
+
+@dataclass
+class Polyline:
+    """Ordered polyline vertices of a base object."""
+
+    points: np.ndarray          # (m, 2) if planar in the local XY plane, else (m, 3)
+    closed: bool
+    placement: FreeCAD.Placement
+    corners: list               # vertex indices picked by sub-element names ([] = none)
+
+
+def split_base(base):
+    """``obj`` or ``(obj, ["Vertex3", ...])`` -> (obj, list of sub-element names)."""
+    if isinstance(base, (tuple, list)):
+        if len(base) != 2:
+            raise EulerFilletError(f"base must be an object or (object, sub-names), got {base!r}")
+        obj, subs = base
+        subs = [subs] if isinstance(subs, str) else list(subs or [])
+        return obj, [s for s in subs if s]
+    return base, []
+
+
+def object_label(obj):
+    return getattr(obj, "Label", None) or getattr(obj, "Name", None) or repr(obj)
+
+
+def _is_line(edge):
+    return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
+
+
+def _single_wire(shape, label):
+    """The one wire made of all the shape's edges, or a clear error."""
+    edges = shape.Edges
+    wires = shape.Wires
+    if len(wires) == 1 and len(wires[0].Edges) == len(edges):
+        return wires[0]
+    pieces = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
+    if len(pieces) != 1:
+        raise EulerFilletError(
+            f"{label}: the edges form {len(pieces)} disconnected pieces; one polyline is needed")
+    return pieces[0]
+
+
+def _check_simple_chain(wire, label):
+    """No vertex may join more than two edges (no branches, no figure eight)."""
+    degree = {}
+    for edge in wire.Edges:
+        for vertex in edge.Vertexes:
+            key = vertex.hashCode()
+            degree[key] = degree.get(key, 0) + 1
+            if degree[key] > 2:
+                raise EulerFilletError(
+                    f"{label}: the vertex at {tuple(vertex.Point)} joins more than two edges; "
+                    "one unbranched polyline is needed")
+
+
+def _empty_shape_message(obj, label):
+    geometry = getattr(obj, "Geometry", None)
+    if geometry:
+        return f"{label}: the sketch has only construction geometry, no edges to fillet"
+    if geometry is not None:
+        return f"{label}: the sketch is empty"
+    return f"{label}: the base shape has no edges"
+
+
+def _sub_corners(shape, subs, points, label):
+    """Sub-element names (VertexN, EdgeN) -> sorted polyline vertex indices."""
+    picked = set()
+    for name in subs:
+        if name.startswith("Vertex"):
+            targets = [shape.getElement(name).Point]
+        elif name.startswith("Edge"):
+            targets = [v.Point for v in shape.getElement(name).Vertexes]
+        else:
+            raise EulerFilletError(f"{label}: {name} is neither a vertex nor an edge")
+        for target in targets:
+            gaps = np.linalg.norm(points - np.array(tuple(target))[: points.shape[1]], axis=1)
+            picked.add(int(np.argmin(gaps)))
+    return sorted(picked)
+
+
+def polyline_from_shape(shape, label, subs=(), empty_message=None):
+    """Shape -> ``Polyline`` in its local frame; ``EulerFilletError`` if not a polyline."""
+    if shape.isNull() or not shape.Edges:
+        raise EulerFilletError(empty_message or f"{label}: the base shape has no edges")
+    local = shape.copy()
+    local.Placement = FreeCAD.Placement()
+    for index, edge in enumerate(local.Edges, start=1):
+        if not _is_line(edge):
+            raise EulerFilletError(
+                f"{label}: Edge{index} is a {type(edge.Curve).__name__}, not a straight line; "
+                "the base must be a polyline")
+    wire = _single_wire(local, label)
+    _check_simple_chain(wire, label)
+    closed = wire.isClosed()
+    points = np.array([tuple(v.Point) for v in wire.OrderedVertexes], dtype=float)
+    if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
+        points = points[:-1]
+    if len(points) < 3:
+        raise EulerFilletError(f"{label}: a polyline with at least two edges is needed")
+    span = float(np.ptp(points, axis=0).max())
+    if np.all(np.abs(points[:, 2]) <= 1e-12 * max(span, 1.0)):
+        points = points[:, :2]
+    return Polyline(points, closed, shape.Placement, _sub_corners(local, subs, points, label))
+
+
+def read_polyline(base):
+    """Base (object or selection) -> ``Polyline``; ``EulerFilletError`` if not a polyline."""
+    obj, subs = split_base(base)
+    label = object_label(obj)
+    shape = getattr(obj, "Shape", None)
+    if shape is None:
+        raise EulerFilletError(f"{label}: has no shape to fillet")
+    return polyline_from_shape(shape, label, subs, _empty_shape_message(obj, label))

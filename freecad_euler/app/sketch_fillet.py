@@ -1,0 +1,328 @@
+"""``fillet_sketch``: write G2 Euler fillets into a sketch, like the Sketcher's own fillet.
+
+The lines are trimmed in place (their geometry indices are kept), the
+fillets are added as B-spline geometry and joined to the lines and to each
+other by endpoint tangency (coincidence when the solver does not take it).
+
+The sketch's other constraints stay valid:
+
+* the coincidence of the two lines at a rounded corner is replaced by the
+  fillet's joints;
+* a constraint that needs a line's original extent (one on a trimmed end
+  point, or a length / Equal on a trimmed line) is moved to a construction
+  copy of the original line, which is tied collinear to the trimmed line and
+  keeps the corner on the neighbouring line;
+* a line that the two fillets at its ends consume completely becomes
+  construction geometry, unchanged.
+
+Everything is computed before the sketch is touched; the change is one
+undoable transaction, and on any error the sketch is restored exactly.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+import FreeCAD
+import Part
+import Sketcher
+
+from freecad_euler.app.fillet_options import fillet_points, per_corner
+from freecad_euler.app.part_curves import segment_curve
+from freecad_euler.app.polyline_source import object_label, polyline_from_shape
+from freecad_euler.core.errors import EulerFilletError
+
+UNDEF = -2000           # Sketcher's GeoUndef
+START, END = 1, 2        # Sketcher point positions
+LENGTH_TYPES = ("Distance", "DistanceX", "DistanceY")
+TRANSACTION = "Euler fillet"
+
+
+@dataclass
+class SketchFillet:
+    """What ``fillet_sketch`` wrote: the core result and the new geometry indices."""
+
+    result: object
+    degrees: list
+    fillet_geometry: list = field(default_factory=list)
+    construction_geometry: list = field(default_factory=list)
+
+
+@dataclass
+class _Corner:
+    vertex: int
+    line_in: int
+    pos_in: int
+    line_out: int
+    pos_out: int
+    segments: list
+
+
+def _snapshot(sketch):
+    return list(sketch.Geometry), list(sketch.Constraints)
+
+
+def _restore(sketch, snapshot):
+    geometry, constraints = snapshot
+    sketch.Constraints = []
+    sketch.Geometry = geometry
+    sketch.Constraints = constraints
+
+
+def state_of(geometry, constraints):
+    """Comparable text of geometry (with its construction flags) and constraints."""
+    return [g.Content for g in geometry], [c.Content for c in constraints]
+
+
+def sketch_state(sketch):
+    """Comparable text of a sketch's geometry and constraints."""
+    return state_of(sketch.Geometry, sketch.Constraints)
+
+
+def _polyline_lines(sketch):
+    """Sketch -> (polyline, owner line per edge, True where the line starts at the edge start)."""
+    label = object_label(sketch)
+    geometry = sketch.Geometry
+    if not geometry:
+        raise EulerFilletError(f"{label}: the sketch is empty")
+    lines = []
+    for index, geo in enumerate(geometry):
+        if sketch.getConstruction(index) or isinstance(geo, Part.Point):
+            continue
+        if not isinstance(geo, Part.LineSegment):
+            raise EulerFilletError(
+                f"{label}: geometry {index} is a {type(geo).__name__}, not a line segment; "
+                "the sketch must be a polyline")
+        lines.append(index)
+    if not lines:
+        raise EulerFilletError(f"{label}: the sketch has only construction geometry, no edges to fillet")
+    shape = Part.Compound([geometry[i].toShape() for i in lines])
+    polyline = polyline_from_shape(shape, label)
+    pts = polyline.points[:, :2]
+    starts = np.array([tuple(geometry[i].StartPoint)[:2] for i in lines])
+    ends = np.array([tuple(geometry[i].EndPoint)[:2] for i in lines])
+    edge_ends = np.roll(pts, -1, axis=0)[: len(lines)]
+    mids = 0.5 * (pts[: len(lines)] + edge_ends)
+    gaps = np.linalg.norm(mids[:, None, :] - 0.5 * (starts + ends)[None, :, :], axis=2)
+    owner_local = np.argmin(gaps, axis=1)
+    forward = (np.linalg.norm(starts[owner_local] - pts[: len(lines)], axis=1)
+               <= np.linalg.norm(ends[owner_local] - pts[: len(lines)], axis=1))
+    owners = [lines[i] for i in owner_local.tolist()]
+    return polyline, owners, forward.tolist()
+
+
+def _corners(result, polyline, owners, forward):
+    m = len(polyline.points)
+    by_corner = {}
+    for segment in result.segments:
+        if segment.corner is not None:
+            by_corner.setdefault(segment.corner, []).append(segment)
+    corners = []
+    for vertex in sorted(by_corner):
+        k_in, k_out = (vertex - 1) % m, vertex
+        corners.append(_Corner(vertex, owners[k_in], END if forward[k_in] else START,
+                               owners[k_out], START if forward[k_out] else END,
+                               by_corner[vertex]))
+    return corners
+
+
+def _vector(point):
+    return FreeCAD.Vector(float(point[0]), float(point[1]), 0.0)
+
+
+class _Plan:
+    """The complete change to a sketch, computed without touching it."""
+
+    def __init__(self, sketch, corners):
+        self.geometry = list(sketch.Geometry)
+        self.originals = list(sketch.Geometry)
+        self.constraints = list(sketch.Constraints)
+        self.corners = corners
+        self.moved = {}            # (line, pos) -> new end point
+        self.corner_of = {}        # (line, pos) -> corner
+        for corner in corners:
+            self.moved[(corner.line_in, corner.pos_in)] = corner.segments[0].poles[0]
+            self.moved[(corner.line_out, corner.pos_out)] = corner.segments[-1].poles[-1]
+            self.corner_of[(corner.line_in, corner.pos_in)] = corner
+            self.corner_of[(corner.line_out, corner.pos_out)] = corner
+        self.consumed = self._consumed_lines()
+        self.trimmed = {line for line, _ in self.moved} - self.consumed
+        self._check_blocks(sketch)
+
+    def _end_point(self, line, pos):
+        if (line, pos) in self.moved:
+            return np.asarray(self.moved[(line, pos)], dtype=float)[:2]
+        geo = self.geometry[line]
+        return np.array(tuple(geo.StartPoint if pos == START else geo.EndPoint)[:2])
+
+    def _consumed_lines(self):
+        consumed = set()
+        for line, _ in self.moved:
+            geo = self.geometry[line]
+            length = geo.length()
+            if np.linalg.norm(self._end_point(line, START) - self._end_point(line, END)) <= 1e-9 * length:
+                consumed.add(line)
+        return consumed
+
+    def _check_blocks(self, sketch):
+        for constraint in self.constraints:
+            if constraint.Type == "Block" and constraint.First in self.trimmed | self.consumed:
+                raise EulerFilletError(
+                    f"{object_label(sketch)}: line {constraint.First} is blocked and cannot be trimmed")
+
+    def _is_corner_joint(self, c):
+        if c.Type != "Coincident":
+            return False
+        a, b = (c.First, c.FirstPos), (c.Second, c.SecondPos)
+        return a in self.corner_of and self.corner_of.get(b) is self.corner_of[a]
+
+    def _needs_extent(self, c):
+        """Lines of ``c`` whose original extent it refers to."""
+        refs = [(c.First, c.FirstPos), (c.Second, c.SecondPos), (c.Third, c.ThirdPos)]
+        lines = {geo for geo, pos in refs if (geo, pos) in self.moved and geo in self.trimmed}
+        if c.Type in LENGTH_TYPES and c.First in self.trimmed and c.FirstPos == 0 and c.Second == UNDEF:
+            lines.add(c.First)
+        if c.Type == "Equal":
+            lines |= {geo for geo in (c.First, c.Second) if geo in self.trimmed}
+        return lines
+
+    def build(self, tangency):
+        """-> (geometry list, constraint list, fillet indices, construction indices)."""
+        geometry = self.geometry
+        for (line, pos), point in self.moved.items():
+            if line in self.trimmed:
+                if pos == START:
+                    geometry[line].StartPoint = _vector(point)
+                else:
+                    geometry[line].EndPoint = _vector(point)
+        kept, dependent, extent_lines = [], [], set()
+        for c in self.constraints:
+            if self._is_corner_joint(c):
+                continue
+            lines = self._needs_extent(c)
+            if lines:
+                dependent.append(c)
+                extent_lines |= lines
+            else:
+                kept.append(c)
+        first_new = len(geometry)
+        fillets, fillet_index = [], {}
+        for corner in self.corners:
+            fillet_index[corner.vertex] = []
+            for segment in corner.segments:
+                fillet_index[corner.vertex].append(first_new + len(fillets))
+                fillets.append(segment_curve(segment))
+        extents = {}
+        for line in sorted(extent_lines):
+            extents[line] = first_new + len(fillets) + len(extents)
+        extent_geometry = [self.originals[line] for line in sorted(extent_lines)]
+        constraints = kept
+        for c in dependent:
+            for slot in ("First", "Second", "Third"):
+                if getattr(c, slot) in extents:
+                    setattr(c, slot, extents[getattr(c, slot)])
+            constraints.append(c)
+        constraints += self._extent_ties(extents)
+        constraints += self._corner_relations(extents)
+        constraints += self._fillet_joints(fillet_index, tangency)
+        construction = sorted(self.consumed) + list(extents.values())
+        return geometry, fillets, extent_geometry, constraints, fillet_index, construction
+
+    def _extent_ties(self, extents):
+        ties = []
+        for line, extent in extents.items():
+            for pos in (START, END):
+                if (line, pos) in self.moved:
+                    ties.append(Sketcher.Constraint("PointOnObject", line, pos, extent))
+                else:
+                    ties.append(Sketcher.Constraint("Coincident", extent, pos, line, pos))
+        return ties
+
+    def _corner_relations(self, extents):
+        """Keep each corner point of an extent copy or consumed line on the other line."""
+        relations = []
+        for corner in self.corners:
+            def stand_in(line):
+                if line in extents:
+                    return extents[line]
+                return line if line in self.consumed else None
+            a, b = stand_in(corner.line_in), stand_in(corner.line_out)
+            if a is not None and b is not None:
+                relations.append(Sketcher.Constraint("Coincident", a, corner.pos_in, b, corner.pos_out))
+            elif a is not None:
+                relations.append(Sketcher.Constraint("PointOnObject", a, corner.pos_in, corner.line_out))
+            elif b is not None:
+                relations.append(Sketcher.Constraint("PointOnObject", b, corner.pos_out, corner.line_in))
+        return relations
+
+    def _fillet_joints(self, fillet_index, tangency):
+        joint = "Tangent" if tangency else "Coincident"
+        joints = []
+        ends_on_line = {}
+        for corner in self.corners:
+            ids = fillet_index[corner.vertex]
+            for left, right in zip(ids, ids[1:]):
+                joints.append(Sketcher.Constraint(joint, left, END, right, START))
+            for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, ids[0], START),
+                                            (corner.line_out, corner.pos_out, ids[-1], END)):
+                if line in self.consumed:
+                    ends_on_line.setdefault(line, []).append((geo, geo_pos))
+                else:
+                    pair = (line, pos, geo, geo_pos) if geo_pos == START else (geo, geo_pos, line, pos)
+                    joints.append(Sketcher.Constraint(joint, *pair))
+        for line, ((g1, p1), (g2, p2)) in ((k, v) for k, v in ends_on_line.items() if len(v) == 2):
+            if p1 == START:
+                (g1, p1), (g2, p2) = (g2, p2), (g1, p1)
+            joints.append(Sketcher.Constraint(joint, g1, p1, g2, p2))
+            joints.append(Sketcher.Constraint("PointOnObject", g1, p1, line))
+        return joints
+
+
+def _apply(sketch, plan, tangency):
+    geometry, fillets, extents, constraints, fillet_index, construction = plan.build(tangency)
+    sketch.Constraints = []
+    sketch.Geometry = geometry + fillets + extents
+    for index in construction:
+        if not sketch.getConstruction(index):
+            sketch.toggleConstruction(index)
+    sketch.Constraints = constraints
+    return fillet_index, construction
+
+
+def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None,
+                  degree=0, max_degree=20):
+    """Round the corners of a polyline sketch in place with G2 Euler fillets.
+
+    Returns a ``SketchFillet``.  Raises ``EulerFilletError`` (a ``ValueError``)
+    for a sketch that is not one polyline or sizes that do not fit; the
+    sketch is then left exactly as it was.
+    """
+    polyline, owners, forward = _polyline_lines(sketch)
+    result = fillet_points(polyline.points, polyline.closed, method=method, size_mode=size_mode,
+                           size=size, corners=corners, degree=degree, max_degree=max_degree)
+    corner_list = _corners(result, polyline, owners, forward)
+    if not corner_list:
+        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight)")
+    doc = sketch.Document
+    snapshot = _snapshot(sketch)
+    doc.openTransaction(TRANSACTION)
+    try:
+        for tangency in (True, False):
+            plan = _Plan(sketch, corner_list)
+            fillet_index, construction = _apply(sketch, plan, tangency)
+            if sketch.solve() == 0:
+                break
+            _restore(sketch, snapshot)
+        else:
+            raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
+        sketch.recompute()
+    except Exception:
+        doc.abortTransaction()
+        if sketch_state(sketch) != state_of(*snapshot):
+            _restore(sketch, snapshot)
+        raise
+    doc.commitTransaction()
+    ids = [i for vertex in sorted(fillet_index) for i in fillet_index[vertex]]
+    degrees = [int(d) for d in per_corner(result.degrees)]
+    return SketchFillet(result, degrees, ids, construction)
+
