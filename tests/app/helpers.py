@@ -1,0 +1,127 @@
+"""Shared builders and measurements for the App-layer tests.
+
+Everything is measured on the FreeCAD edges themselves (``Curve.value``,
+``Curve.tangent``, ``Curve.curvature``), never on the core's numbers.
+"""
+import math
+
+import pytest
+
+import FreeCAD
+import Part
+import Sketcher
+
+V = FreeCAD.Vector
+
+
+def regular_polygon(n, radius=10.0, phase=0.0):
+    return [V(radius * math.cos(phase + 2 * math.pi * i / n),
+              radius * math.sin(phase + 2 * math.pi * i / n), 0) for i in range(n)]
+
+
+def pentagram_outline(radius=10.0):
+    """The 10 vertices of a regular pentagram outline, vertex 0 a tip."""
+    inner = radius * math.sin(math.radians(18)) / math.sin(math.radians(54))
+    return [V((radius if i % 2 == 0 else inner) * math.cos(math.pi / 2 + i * math.pi / 5),
+              (radius if i % 2 == 0 else inner) * math.sin(math.pi / 2 + i * math.pi / 5), 0)
+            for i in range(10)]
+
+
+def star_polygon(n, outer=50.0, inner=35.0):
+    """A closed 2n-corner star (alternating radii): convex and reflex corners."""
+    return [V((outer if i % 2 == 0 else inner) * math.cos(math.pi * i / n),
+              (outer if i % 2 == 0 else inner) * math.sin(math.pi * i / n), 0)
+            for i in range(2 * n)]
+
+
+def polyline_sketch(doc, points, closed=True, extra_constraints=(), name="Sketch"):
+    """A sketch of line segments joined by coincident constraints."""
+    sketch = doc.addObject("Sketcher::SketchObject", name)
+    count = len(points) if closed else len(points) - 1
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % len(points)])
+                        for i in range(count)], False)
+    joints = [Sketcher.Constraint("Coincident", i, 2, (i + 1) % count, 1)
+              for i in range(count if closed else count - 1)]
+    sketch.addConstraint(joints + list(extra_constraints))
+    doc.recompute()
+    return sketch
+
+
+def is_line(edge):
+    return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
+
+
+def edge_ends(edge):
+    """(start point, unit tangent, curvature) and the same at the end, along the edge."""
+    curve = edge.Curve
+    u0, u1 = edge.FirstParameter, edge.LastParameter
+    if edge.Orientation == "Reversed":
+        u0, u1 = u1, u0
+    sign = -1.0 if edge.Orientation == "Reversed" else 1.0
+    def at(u):
+        tangent = curve.tangent(u)[0] * sign
+        return curve.value(u), tangent, curve.curvature(u)
+    return at(u0), at(u1)
+
+
+def joint_gaps(wire):
+    """Per joint of consecutive edges: (position gap, tangent gap, |delta kappa|)."""
+    edges = wire.OrderedEdges
+    pairs = list(zip(edges, edges[1:]))
+    if wire.isClosed():
+        pairs.append((edges[-1], edges[0]))
+    gaps = []
+    for left, right in pairs:
+        (_, _, _), (p1, t1, k1) = edge_ends(left)
+        (p2, t2, k2), _ = edge_ends(right)
+        gaps.append(((p1 - p2).Length, (t1 - t2).Length, abs(k1 - k2)))
+    return gaps
+
+
+def fillets_of(wire, edges_per_fillet):
+    """The wire's fillets: runs of curved edges cut into groups of ``edges_per_fillet``."""
+    fillets, run = [], []
+    for edge in wire.OrderedEdges + [None]:
+        if edge is not None and not is_line(edge):
+            run.append(edge)
+            continue
+        fillets += [run[i:i + edges_per_fillet] for i in range(0, len(run), edges_per_fillet)]
+        run = []
+    return fillets
+
+
+def curvature_samples(edges, count=201):
+    """Curvature along consecutive edges, in path order."""
+    values = []
+    for edge in edges:
+        u0, u1 = edge.FirstParameter, edge.LastParameter
+        if edge.Orientation == "Reversed":
+            u0, u1 = u1, u0
+        values += [edge.Curve.curvature(u0 + (u1 - u0) * i / (count - 1)) for i in range(count)]
+    return values
+
+
+def extremum_count(values, rel_tol=1e-9):
+    """Number of interior strict local maxima/minima of a sampled function."""
+    tol = rel_tol * max(abs(v) for v in values)
+    steps = [b - a for a, b in zip(values, values[1:]) if abs(b - a) > tol]
+    return sum(1 for a, b in zip(steps, steps[1:]) if (a > 0) != (b > 0))
+
+
+def vertex_points(shape):
+    return [tuple(v.Point) for v in shape.Vertexes]
+
+
+def max_vertex_gap(first, second):
+    assert len(first) == len(second)
+    return max((max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second)), default=0.0)
+
+
+@pytest.fixture
+def hexagon_sketch(doc):
+    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+
+
+@pytest.fixture
+def pentagram_sketch(doc):
+    return polyline_sketch(doc, pentagram_outline(), name="Pentagram")
