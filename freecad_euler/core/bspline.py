@@ -101,7 +101,7 @@ def insert_knot(poles: FloatArray, knots: FloatArray, degree: int, u: float) -> 
 
 
 @lru_cache(maxsize=None)
-def _clamping_map(n_poles: int, degree: int) -> tuple[FloatArray, FloatArray]:
+def clamping_map(n_poles: int, degree: int) -> tuple[FloatArray, FloatArray]:
     """Linear map from uniform to clamped poles, and the clamped knots (domain from 0)."""
     matrix = np.eye(n_poles)
     knots = uniform_knots(n_poles, degree)
@@ -124,14 +124,14 @@ def clamp_uniform(poles: ArrayLike, degree: int = 3) -> tuple[FloatArray, FloatA
     [0]*(p+1), 1, ..., m-p-1, [m-p]*(p+1): the same curve, reparametrised by t - p.
     """
     poles = np.asarray(poles, dtype=float)
-    matrix, knots = _clamping_map(poles.shape[-2], degree)
+    matrix, knots = clamping_map(poles.shape[-2], degree)
     return np.einsum("ij,...jd->...id", matrix, poles), knots
 
 
 @lru_cache(maxsize=None)
 def _uniform_span_map(degree: int) -> FloatArray:
     """Map from the p + 1 poles of one uniform span to its Bézier control points."""
-    return _clamping_map(degree + 1, degree)[0]
+    return clamping_map(degree + 1, degree)[0]
 
 
 def uniform_bezier_spans(poles: ArrayLike, degree: int = 3) -> FloatArray:

@@ -14,7 +14,7 @@ from typing import Optional, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bspline import clamp_uniform
+from .bspline import clamping_map
 from .errors import EulerFilletError
 from .monotone import critical_angle
 from .polygon import BEZIER, BSPLINE, METHODS, half_dtheta, half_end_points, half_polygon
@@ -33,21 +33,25 @@ STRAIGHT_TOLERANCE = 1e-9
 #: Corners turning more than pi minus this (rad) are near reversals: refused.
 REVERSAL_TOLERANCE = 1e-3
 
-SIZE_KINDS = ("setback", "deviation", "min_radius")
+
+
+def first_true(mask: NDArray[np.bool_]) -> Optional[int]:
+    """Index of the first True in a 1-D mask, or None."""
+    return int(np.argmax(mask)) if mask.any() else None
 
 
 @dataclass(slots=True)
 class HalfShape:
     """Canonical unit-edge half fillets for turning angles |alpha| (arrays over corners).
 
-    polygon: (K, n + 1, 2) from the origin along +x; start, apex: P_S and P_E;
+    polygon: complex (K, n + 1) from the origin along +x; start, apex: P_S and P_E;
     setback, deviation: L_S and L_E per unit edge (eq. 6); curvature: kappa_max per unit
     edge, at P_E.
     """
 
-    polygon: FloatArray
-    start: FloatArray
-    apex: FloatArray
+    polygon: NDArray[np.complex128]
+    start: NDArray[np.complex128]
+    apex: NDArray[np.complex128]
     setback: FloatArray
     deviation: FloatArray
     curvature: FloatArray
@@ -71,19 +75,15 @@ def half_shape(alpha: ArrayLike, n: int, method: str) -> HalfShape:
     """Solve the half-fillet triangle B, P_S, P_E (eqs. 5-6, 15) in the canonical frame.
 
     With P_S at the origin and B at (L_S, 0), P_E lies on the bisector, the line through B
-    normal to u = (cos alpha/2, sin alpha/2): (P_E - B) . u = 0, so
-    L_S = (P_E - P_S) . u / cos(alpha/2) per unit edge, and L_E = |P_E - B|.
+    normal to u = exp(i alpha/2): Re((P_E - P_S) conj(u)) = L_S cos(alpha/2), which gives
+    L_S per unit edge; L_E = |P_E - B|.
     """
     alpha = np.abs(np.atleast_1d(np.asarray(alpha, dtype=float)))
     polygon = half_polygon(alpha, n, method)
     start, apex = half_end_points(polygon, method)
-    half = 0.5 * alpha
-    chord = apex - start
-    cos_half = np.cos(half)
-    setback = (chord[:, 0] * cos_half + chord[:, 1] * np.sin(half)) / cos_half
-    corner = start.copy()
-    corner[:, 0] += setback
-    deviation = np.linalg.norm(apex - corner, axis=1)
+    u = np.exp(-0.5j * alpha)
+    setback = ((apex - start) * u).real / u.real
+    deviation = np.abs(apex - start - setback)
     return HalfShape(polygon, start, apex, setback, deviation, max_curvature_unit(alpha, n, method))
 
 
@@ -126,18 +126,16 @@ def choose_n(
     alpha = np.abs(np.asarray(alpha, dtype=float))
     if degree is None:
         n = smallest_passing_n(alpha, method, max_degree)
-        bad = np.flatnonzero(n == 0)
-        if bad.size:
-            k = bad[0]
+        k = first_true(n == 0)
+        if k is not None:
             raise EulerFilletError(
                 f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg needs a degree "
                 f"above the limit {max_degree} for monotone curvature ({method})"
             )
         return n
     n = np.full(alpha.shape, int(degree))
-    bad = np.flatnonzero(alpha > critical_angle(int(degree), method))
-    if bad.size:
-        k = bad[0]
+    k = first_true(alpha > critical_angle(int(degree), method))
+    if k is not None:
         raise EulerFilletError(
             f"corner {labels[k]}: degree {degree} fails the monotone-curvature test at turning "
             f"angle {np.degrees(alpha[k]):.6g} deg ({method}; it passes up to "
@@ -153,18 +151,19 @@ def corner_frames(a: FloatArray, b: FloatArray, c: FloatArray) -> tuple[FloatArr
     2D: e2 = sign(alpha) R(90) T_in exactly.  3D: the normalised rejection of T_out from T_in.
     """
     t_in = b - a
-    t_in /= np.linalg.norm(t_in, axis=-1, keepdims=True)
+    t_in /= np.sqrt(np.einsum("...i,...i->...", t_in, t_in))[..., None]
     t_out = c - b
-    t_out /= np.linalg.norm(t_out, axis=-1, keepdims=True)
+    t_out /= np.sqrt(np.einsum("...i,...i->...", t_out, t_out))[..., None]
     dot = np.einsum("...i,...i->...", t_in, t_out)
     if a.shape[-1] == 2:
         cross = t_in[..., 0] * t_out[..., 1] - t_in[..., 1] * t_out[..., 0]
         sign = np.where(cross < 0.0, -1.0, 1.0)
-        e2 = sign[..., None] * np.stack([-t_in[..., 1], t_in[..., 0]], axis=-1)
+        e2 = t_in[..., ::-1] * (sign[..., None] * np.array([-1.0, 1.0]))
         return t_in, t_out, np.arctan2(np.abs(cross), dot), sign, e2
-    cross = np.linalg.norm(np.cross(t_in, t_out), axis=-1)
+    normal = np.cross(t_in, t_out)
+    cross = np.sqrt(np.einsum("...i,...i->...", normal, normal))
     reject = t_out - dot[..., None] * t_in
-    norm = np.linalg.norm(reject, axis=-1, keepdims=True)
+    norm = np.sqrt(np.einsum("...i,...i->...", reject, reject))[..., None]
     e2 = reject / np.where(norm > 0.0, norm, 1.0)
     return t_in, t_out, np.arctan2(cross, dot), np.ones_like(dot), e2
 
@@ -216,34 +215,47 @@ def build_fillets(
     n: int,
     method: str,
 ) -> FilletPoles:
-    """Place the fillets of K corners sharing one n (eqs. 4, 9, 13)."""
+    """Place the fillets of K corners sharing one n (eqs. 4, 9, 13).
+
+    Work in the corner's local complex coordinate z (origin P_S, real axis T_in, imaginary
+    axis e2): the second half is the mirror image in the bisector, the line through
+    B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B).
+    """
     shape = half_shape(alpha, n, method)
     edge = setback / shape.setback
-    local = (shape.polygon - shape.start[:, None, :]) * edge[:, None, None]
+    unit = shape.polygon - shape.start[:, None]
+    b = shape.setback[:, None]
+    w2 = -np.exp(1j * alpha)[:, None]
+    if method == BEZIER:
+        unit = np.concatenate([unit, b + w2 * np.conj(unit[:, ::-1] - b)], axis=1)
+        apex = unit[:, n]
+    else:
+        half = unit[:, :n]
+        uniform = np.concatenate([half, b + w2 * np.conj(half[:, -2::-1] - b)], axis=1)
+        matrix, knots = clamping_map(2 * n - 1, 3)
+        unit = uniform @ matrix.T
+        apex = shape.apex - shape.start
     p_start = corner - setback[:, None] * t_in
-    p_end = corner + setback[:, None] * t_out
-    first = p_start[:, None, :] + local[..., 0:1] * t_in[:, None, :] + local[..., 1:2] * e2[:, None, :]
-    u = t_in + t_out
-    u /= np.linalg.norm(u, axis=-1, keepdims=True)
-
-    def mirror(points: FloatArray) -> FloatArray:
-        offset = np.einsum("kpd,kd->kp", points - corner[:, None, :], u)
-        return points - 2.0 * offset[..., None] * u[:, None, :]
-
+    if corner.shape[-1] == 2:
+        left = (e2[:, 1] * t_in[:, 0] - e2[:, 0] * t_in[:, 1]) > 0.0
+        scale = edge * (t_in[:, 0] + 1j * t_in[:, 1])
+        start_c = p_start[:, 0] + 1j * p_start[:, 1]
+        world_c = start_c[:, None] + np.where(left[:, None], unit, np.conj(unit)) * scale[:, None]
+        world = world_c.view(float).reshape(world_c.shape + (2,))
+        apex_c = start_c + np.where(left, apex, np.conj(apex)) * scale
+        apex_world = apex_c.view(float).reshape(-1, 2)
+    else:
+        local = unit * edge[:, None]
+        world = p_start[:, None, :] + local.real[..., None] * t_in[:, None, :] + local.imag[..., None] * e2[:, None, :]
+        apex = apex * edge
+        apex_world = p_start + apex.real[:, None] * t_in + apex.imag[:, None] * e2
+    world[:, 0] = p_start
+    world[:, -1] = corner + setback[:, None] * t_out
     kappa = shape.curvature / edge
     if method == BEZIER:
-        first[:, 0] = p_start
-        second = mirror(first[:, ::-1])
-        second[:, 0] = first[:, -1]
-        second[:, -1] = p_end
-        return FilletPoles(first, second, None, edge, first[:, -1].copy(), kappa)
-    half = first[:, :n]
-    uniform = np.concatenate([half, mirror(half[:, -2::-1])], axis=1)
-    poles, knots = clamp_uniform(uniform, 3)
-    poles[:, 0] = p_start
-    poles[:, -1] = p_end
-    apex = (half[:, -2] + 4.0 * half[:, -1] + mirror(half[:, -2:-1])[:, 0]) / 6.0
-    return FilletPoles(poles, None, knots, edge, apex, kappa)
+        world[:, n + 1] = world[:, n]
+        return FilletPoles(world[:, : n + 1], world[:, n + 1 :], None, edge, apex_world, kappa)
+    return FilletPoles(world, None, knots, edge, apex_world, kappa)
 
 
 def fillet_segments(poles: FilletPoles, k: int, corner_index: int, n: int) -> list[Segment]:
@@ -287,9 +299,9 @@ def as_points(points: ArrayLike, what: str) -> FloatArray:
         raise EulerFilletError(f"{what}: not an array of numbers ({exc})") from None
     if array.ndim != 2 or array.shape[1] not in (2, 3):
         raise EulerFilletError(f"{what}: expected points of 2 or 3 coordinates, got shape {array.shape}")
-    bad = np.flatnonzero(~np.isfinite(array).all(axis=1))
-    if bad.size:
-        raise EulerFilletError(f"{what}: point {bad[0]} is not finite (NaN or infinity)")
+    k = first_true(~np.isfinite(array).all(axis=1))
+    if k is not None:
+        raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
     return array
 
 
@@ -299,9 +311,8 @@ def positive_sizes(values: ArrayLike, labels: Sequence[int], what: str) -> Float
         sizes = np.array(values, dtype=float).reshape(-1)
     except (TypeError, ValueError):
         raise EulerFilletError(f"{what} must be a number or a sequence of numbers, got {values!r}") from None
-    bad = np.flatnonzero(~(np.isfinite(sizes) & (sizes > 0.0)))
-    if bad.size:
-        k = bad[0]
+    k = first_true(~(np.isfinite(sizes) & (sizes > 0.0)))
+    if k is not None:
         raise EulerFilletError(f"corner {labels[k]}: {what} must be a finite number > 0, got {sizes[k]!r}")
     return sizes
 
@@ -339,7 +350,7 @@ def corner_fillet(
     check_degree(degree, max_degree)
     size_kind, value = one_size({"setback": setback, "deviation": deviation, "min_radius": min_radius})
     pts = as_points([a, b, c], "corner")
-    if (np.linalg.norm(np.diff(pts, axis=0), axis=1) == 0.0).any():
+    if (pts[1:] == pts[:-1]).all(axis=1).any():
         raise EulerFilletError("corner: repeated points, the corner has a zero-length edge")
     size = positive_sizes(value, [1], size_kind)
     if size.size != 1:
@@ -367,12 +378,11 @@ def corner_fillet(
 
 def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
     """Refuse straight (below STRAIGHT_TOLERANCE) and near-reversal corners."""
-    flat = np.flatnonzero(alpha < STRAIGHT_TOLERANCE)
-    if flat.size:
-        raise EulerFilletError(f"corner {labels[flat[0]]}: the edges are collinear, there is no corner to round")
-    reverse = np.flatnonzero(alpha > np.pi - REVERSAL_TOLERANCE)
-    if reverse.size:
-        k = reverse[0]
+    k = first_true(alpha < STRAIGHT_TOLERANCE)
+    if k is not None:
+        raise EulerFilletError(f"corner {labels[k]}: the edges are collinear, there is no corner to round")
+    k = first_true(alpha > np.pi - REVERSAL_TOLERANCE)
+    if k is not None:
         raise EulerFilletError(
             f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg is too close to a "
             f"reversal (180 deg) to be rounded"

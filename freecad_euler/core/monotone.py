@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 
 from .bezier import bernstein_product, bezier_derivative, split_bezier
 from .bspline import uniform_bezier_spans
-from .polygon import BEZIER, METHODS, half_polygon
+from .polygon import BEZIER, METHODS, as_xy, half_polygon
 
 #: Subdivision depth after which an undecided piece counts as "not monotone".
 MAX_DEPTH = 30
@@ -87,7 +87,7 @@ def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
     B-spline on [3, n + 1], each converted exactly to Bézier form (C2 joins keep the
     curvature continuous, so span-wise monotone is monotone).  Vectorised over alpha.
     """
-    polygon = half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method)
+    polygon = as_xy(half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method))
     if method == BEZIER:
         return curvature_is_monotone(polygon)
     return curvature_is_monotone(uniform_bezier_spans(polygon, 3)).all(axis=-1)

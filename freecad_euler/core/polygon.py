@@ -24,12 +24,22 @@ def edge_directions(n: int, theta1: ArrayLike, dtheta: ArrayLike) -> FloatArray:
     return i * theta1 + 0.5 * i * (i - 1.0) * dtheta
 
 
-def polygon_from_directions(phi: ArrayLike) -> FloatArray:
-    """Unit-edge polygon from the origin along +x with edge directions phi: (..., n + 1, 2)."""
+def polygon_from_directions(phi: ArrayLike) -> NDArray[np.complex128]:
+    """Unit-edge polygon from the origin along +x with edge directions phi, as complex
+    points x + iy: (..., n + 1)."""
     phi = np.asarray(phi, dtype=float)
-    steps = np.stack([np.cos(phi), np.sin(phi)], axis=-1)
-    zero = np.zeros(phi.shape[:-1] + (1, 2))
-    return np.concatenate([zero, np.cumsum(steps, axis=-2)], axis=-2)
+    steps = np.empty(phi.shape, dtype=complex)
+    steps.real = np.cos(phi)
+    steps.imag = np.sin(phi)
+    points = np.zeros(phi.shape[:-1] + (phi.shape[-1] + 1,), dtype=complex)
+    np.cumsum(steps, axis=-1, out=points[..., 1:])
+    return points
+
+
+def as_xy(points: ArrayLike) -> FloatArray:
+    """Complex points as a (..., 2) real array."""
+    points = np.asarray(points)
+    return np.stack([points.real, points.imag], axis=-1)
 
 
 def euler_polygon(
@@ -41,17 +51,15 @@ def euler_polygon(
     start: ArrayLike = (0.0, 0.0),
     direction: ArrayLike = (1.0, 0.0),
 ) -> FloatArray:
-    """The planar Euler polygon P_0 ... P_n of Definition 1.1 (eq. 4).
+    """The planar Euler polygon P_0 ... P_n of Definition 1.1 (eq. 4), as (n + 1, 2).
 
     P_0 = start, P_(k+1) = P_k + edge R(phi_k) T with T = direction / |direction|.
     """
     if n < 1:
         raise ValueError("an Euler polygon needs n >= 1 edges")
     t = np.asarray(direction, dtype=float)
-    t = t / np.hypot(*t)
-    local = edge * polygon_from_directions(edge_directions(n, theta1, dtheta))
-    frame = np.array([t, [-t[1], t[0]]])
-    return np.asarray(start, dtype=float) + local @ frame
+    local = edge * polygon_from_directions(edge_directions(n, theta1, dtheta)) * complex(*t) / np.hypot(*t)
+    return np.asarray(start, dtype=float) + as_xy(local)
 
 
 def half_dtheta(alpha: ArrayLike, n: int, method: str) -> FloatArray:
@@ -65,18 +73,19 @@ def half_dtheta(alpha: ArrayLike, n: int, method: str) -> FloatArray:
     return alpha / (n - 2) ** 2
 
 
-def half_polygon(alpha: ArrayLike, n: int, method: str) -> FloatArray:
-    """Unit-edge half-fillet polygon P_0 ... P_n (theta_1 = 0), from the origin along +x."""
+def half_polygon(alpha: ArrayLike, n: int, method: str) -> NDArray[np.complex128]:
+    """Unit-edge half-fillet polygon P_0 ... P_n (theta_1 = 0) from the origin along +x,
+    as complex points (..., n + 1)."""
     return polygon_from_directions(edge_directions(n, 0.0, half_dtheta(alpha, n, method)))
 
 
-def half_end_points(polygon: FloatArray, method: str) -> tuple[FloatArray, FloatArray]:
+def half_end_points(polygon: NDArray[np.complex128], method: str) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
     """The curve's end points P_S, P_E on a half-fillet polygon.
 
     Bézier: P_S = P_0, P_E = P_n.  B-spline (eqs. 9, 14): P_S = P_1,
     P_E = (P_(n-2) + 4 P_(n-1) + P_n) / 6.
     """
     if method == BEZIER:
-        return polygon[..., 0, :], polygon[..., -1, :]
-    end = (polygon[..., -3, :] + 4.0 * polygon[..., -2, :] + polygon[..., -1, :]) / 6.0
-    return polygon[..., 1, :], end
+        return polygon[..., 0], polygon[..., -1]
+    end = (polygon[..., -3] + 4.0 * polygon[..., -2] + polygon[..., -1]) / 6.0
+    return polygon[..., 1], end

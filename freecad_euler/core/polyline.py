@@ -6,30 +6,31 @@ Euler polygon size n are solved together as one array computation.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Optional, Sequence, Union
+from typing import Iterator, Optional, Sequence, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .corner import (
-    FilletPoles,
-    REVERSAL_TOLERANCE,
     STRAIGHT_TOLERANCE,
     as_points,
     build_fillets,
     check_degree,
     check_method,
+    check_turning,
     choose_n,
     corner_frames,
     fillet_segments,
+    first_true,
     one_size,
     positive_sizes,
     setback_from,
 )
 from .errors import EulerFilletError
-from .polygon import BEZIER, BSPLINE
+from .polygon import BSPLINE
 from .segments import LINE, Segment
 
 FloatArray = NDArray[np.float64]
@@ -37,6 +38,64 @@ Sizes = Union[float, Sequence[float], NDArray[np.float64], None]
 
 #: Relative tolerance on an edge length within which two setbacks "meet exactly".
 MEET_TOLERANCE = 1e-12
+
+
+class SegmentList(SequenceABC):
+    """The path's Segment records in order, made from the solver's arrays as they are read.
+
+    Position j is piece r of vertex v: its fillet pieces first, then the straight piece of
+    the edge leaving v (if any is left).
+    """
+
+    def __init__(self, lines: FloatArray, keep: NDArray[np.bool_], groups: list, m: int, closed: bool):
+        self._lines = lines
+        self._keep = keep
+        self._groups = groups
+        self._m = m
+        self._closed = closed
+
+    @cached_property
+    def _index(self) -> tuple[list[int], list[int], list[int], NDArray[np.int_], NDArray[np.int_]]:
+        """Per position: vertex and piece; per vertex: fillet piece count, group, row."""
+        m = self._m
+        pieces = np.zeros(m, dtype=int)
+        group = np.full(m, -1)
+        row = np.zeros(m, dtype=int)
+        for g, (vertices, _, poles) in enumerate(self._groups):
+            pieces[vertices] = 1 if poles.second is None else 2
+            group[vertices] = g
+            row[vertices] = np.arange(len(vertices))
+        counts = pieces.copy()
+        counts[: len(self._keep)] += self._keep
+        order = np.arange(m if self._closed else m - 1)
+        counts = counts[order]
+        starts = np.repeat(np.cumsum(counts) - counts, counts)
+        vertex = np.repeat(order, counts)
+        return vertex.tolist(), (np.arange(len(starts)) - starts).tolist(), pieces.tolist(), group, row
+
+    def __len__(self) -> int:
+        return len(self._index[0])
+
+    def _make(self, j: int) -> Segment:
+        vertex, piece, pieces, group, row = self._index
+        v = vertex[j]
+        r = piece[j]
+        if r >= pieces[v]:
+            return Segment(LINE, 1, self._lines[v])
+        _, n, poles = self._groups[group[v]]
+        return fillet_segments(poles, int(row[v]), v, n)[r]
+
+    def __getitem__(self, j):
+        if isinstance(j, slice):
+            return [self._make(k) for k in range(*j.indices(len(self)))]
+        if j < 0:
+            j += len(self)
+        if not 0 <= j < len(self):
+            raise IndexError("segment index out of range")
+        return self._make(j)
+
+    def __iter__(self) -> Iterator[Segment]:
+        return (self._make(j) for j in range(len(self)))
 
 
 @dataclass(eq=False)
@@ -50,47 +109,44 @@ class FilletResult:
     """
 
     closed: bool
-    degrees: dict[int, int]
-    n: dict[int, int]
-    setbacks: dict[int, float]
-    max_curvature: dict[int, float]
+    method: str
     skipped: list[int]
-    _lines: FloatArray = field(repr=False)
-    _keep_line: NDArray[np.bool_] = field(repr=False)
-    _groups: list[tuple[NDArray[np.int_], int, FilletPoles]] = field(repr=False)
-    _m: int = field(repr=False)
+    vertices: NDArray[np.int_] = field(repr=False)
+    polygon_sizes: NDArray[np.int_] = field(repr=False)
+    setback_values: FloatArray = field(repr=False)
+    curvature_values: FloatArray = field(repr=False)
+    segments: SegmentList = field(repr=False)
+
+    def _by_vertex(self, values) -> dict:
+        return dict(zip(self.vertices.tolist(), np.asarray(values).tolist()))
 
     @cached_property
-    def segments(self) -> tuple[Segment, ...]:
-        """The Segment records of the path, built on first access."""
-        fillets: dict[int, list[Segment]] = {}
-        for vertices, n, poles in self._groups:
-            for k, vertex in enumerate(vertices.tolist()):
-                fillets[vertex] = fillet_segments(poles, k, vertex, n)
-        lines = self._lines
-        keep = self._keep_line.tolist()
-        path: list[Segment] = []
-        first = 0 if self.closed else 1
-        if not self.closed and keep[0]:
-            path.append(Segment(LINE, 1, lines[0]))
-        for i in range(first, len(keep) + (0 if self.closed else 1)):
-            path.extend(fillets.get(i, ()))
-            if i < len(keep) and keep[i]:
-                path.append(Segment(LINE, 1, lines[i]))
-        return tuple(path)
+    def degrees(self) -> dict[int, int]:
+        return self._by_vertex(np.full(len(self.vertices), 3) if self.method == BSPLINE else self.polygon_sizes)
+
+    @cached_property
+    def n(self) -> dict[int, int]:
+        return self._by_vertex(self.polygon_sizes)
+
+    @cached_property
+    def setbacks(self) -> dict[int, float]:
+        return self._by_vertex(self.setback_values)
+
+    @cached_property
+    def max_curvature(self) -> dict[int, float]:
+        return self._by_vertex(self.curvature_values)
 
 
 def _size_per_corner(value: object, corners: NDArray[np.int_], order: Sequence[int], m: int, what: str) -> FloatArray:
     """A scalar, one value per vertex (length m) or one per listed corner, for each corner."""
-    array = np.asarray(value, dtype=object)
-    if array.ndim == 0:
-        return positive_sizes(np.full(len(corners), value), corners, what)
+    if np.ndim(value) == 0:
+        return positive_sizes(np.full(len(corners), value, dtype=object), corners.tolist(), what)
     values = list(value)  # type: ignore[arg-type]
     if len(values) == m:
-        return positive_sizes([values[i] for i in corners], corners, what)
+        return positive_sizes([values[i] for i in corners], corners.tolist(), what)
     if len(values) == len(order):
         by_corner = dict(zip(order, values))
-        return positive_sizes([by_corner[i] for i in corners], corners, what)
+        return positive_sizes([by_corner[i] for i in corners], corners.tolist(), what)
     raise EulerFilletError(
         f"{what}: expected one value, one per vertex ({m}) or one per rounded corner ({len(order)}), got {len(values)}"
     )
@@ -98,19 +154,18 @@ def _size_per_corner(value: object, corners: NDArray[np.int_], order: Sequence[i
 
 def _corner_indices(corners: Optional[Sequence[int]], m: int, closed: bool) -> tuple[NDArray[np.int_], list[int]]:
     """Sorted unique corner vertex indices, and the order the caller gave them in."""
-    eligible = range(m) if closed else range(1, m - 1)
+    first, stop = (0, m) if closed else (1, m - 1)
     if corners is None:
-        order = list(eligible)
-    else:
-        order = []
-        for c in corners:
-            if isinstance(c, (bool, np.bool_)) or int(c) != c:
-                raise EulerFilletError(f"corner {c!r}: corner indices must be integers")
-            order.append(int(c))
-        for c in order:
-            if c not in eligible:
-                where = "an end point of the open polyline" if 0 <= c < m else f"out of range 0..{m - 1}"
-                raise EulerFilletError(f"corner {c}: cannot be rounded, it is {where}")
+        return np.arange(first, stop), list(range(first, stop))
+    order = []
+    for c in corners:
+        if isinstance(c, (bool, np.bool_)) or not isinstance(c, (int, np.integer)):
+            raise EulerFilletError(f"corner {c!r}: corner indices must be integers")
+        c = int(c)
+        if not first <= c < stop:
+            where = "an end point of the open polyline" if 0 <= c < m else f"out of range 0..{m - 1}"
+            raise EulerFilletError(f"corner {c}: cannot be rounded, it is {where}")
+        order.append(c)
     return np.unique(np.array(order, dtype=int)), order
 
 
@@ -118,7 +173,7 @@ def fillet_polyline(
     points: ArrayLike,
     *,
     closed: bool,
-    method: str = BEZIER,
+    method: str = "bezier",
     setback: Sizes = None,
     deviation: Sizes = None,
     fraction: Sizes = None,
@@ -149,89 +204,69 @@ def fillet_polyline(
         raise EulerFilletError(f"polyline: at least 3 points are needed, got {m}")
     ends = np.roll(pts, -1, axis=0) if closed else pts[1:]
     edges = ends - pts[: len(ends)]
-    lengths = np.linalg.norm(edges, axis=1)
-    zero = np.flatnonzero(~(lengths > 0.0))
-    if zero.size:
-        i = zero[0]
+    lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
+    i = first_true(~(lengths > 0.0))
+    if i is not None:
         raise EulerFilletError(f"corner {(i + 1) % m}: repeated point, the edge {i}-{(i + 1) % m} has zero length")
+    n_edges = len(lengths)
 
     wanted, order = _corner_indices(corners, m, closed)
     sizes = _size_per_corner(value, wanted, order, m, size_kind)
-    prev_idx = (wanted - 1) % m
-    _, _, alpha_all, _, _ = corner_frames(pts[prev_idx], pts[wanted], pts[(wanted + 1) % m])
-    straight = alpha_all < STRAIGHT_TOLERANCE
-    skipped = wanted[straight].tolist()
-    idx = wanted[~straight]
-    sizes = sizes[~straight]
-    a, b, c = pts[(idx - 1) % m], pts[idx], pts[(idx + 1) % m]
-    t_in, t_out, alpha, sign, e2 = corner_frames(a, b, c)
+    t_in, t_out, alpha, sign, e2 = corner_frames(pts[(wanted - 1) % m], pts[wanted], pts[(wanted + 1) % m])
+    turning = alpha >= STRAIGHT_TOLERANCE
+    skipped = wanted[~turning].tolist()
+    if not turning.all():
+        wanted, sizes, t_in, t_out, alpha, e2 = (x[turning] for x in (wanted, sizes, t_in, t_out, alpha, e2))
+    idx = wanted
     labels = idx.tolist()
-    reverse = np.flatnonzero(alpha > np.pi - REVERSAL_TOLERANCE)
-    if reverse.size:
-        k = reverse[0]
-        raise EulerFilletError(
-            f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg is too close to a "
-            f"reversal (180 deg) to be rounded"
-        )
+    check_turning(alpha, labels)
     n = choose_n(alpha, labels, method, degree, max_degree)
-    len_in = lengths[(idx - 1) % len(lengths)]
-    len_out = lengths[idx % len(lengths)]
     if size_kind == "fraction":
-        bad = np.flatnonzero(sizes > 0.5)
-        if bad.size:
-            raise EulerFilletError(f"corner {labels[bad[0]]}: fraction must be in (0, 0.5], got {sizes[bad[0]]:g}")
-        setbacks = sizes * np.minimum(len_in, len_out)
+        k = first_true(sizes > 0.5)
+        if k is not None:
+            raise EulerFilletError(f"corner {labels[k]}: fraction must be in (0, 0.5], got {sizes[k]:g}")
+        setbacks = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
     else:
         setbacks = setback_from(alpha, n, method, size_kind, sizes)
 
-    # setbacks on both ends of every edge, and the overlap check
     at_vertex = np.zeros(m)
     at_vertex[idx] = setbacks
-    used = at_vertex[: len(lengths)] + at_vertex[(np.arange(len(lengths)) + 1) % m]
-    over = np.flatnonzero(used > lengths * (1.0 + MEET_TOLERANCE))
-    if over.size:
-        i = over[0]
+    after = at_vertex[(np.arange(n_edges) + 1) % m]
+    used = at_vertex[:n_edges] + after
+    i = first_true(used > lengths * (1.0 + MEET_TOLERANCE))
+    if i is not None:
         j = (i + 1) % m
         raise EulerFilletError(
-            f"corner {i if at_vertex[i] else j}: setbacks {at_vertex[i]:.6g} + {at_vertex[j]:.6g} "
+            f"corner {i if at_vertex[i] else j}: setbacks {at_vertex[i]:.6g} + {after[i]:.6g} "
             f"overlap on the edge {i}-{j} of length {lengths[i]:.6g}"
         )
     keep_line = used < lengths * (1.0 - MEET_TOLERANCE)
 
-    # path points: where each edge's straight piece starts and ends
     unit = edges / lengths[:, None]
-    lines = np.empty((len(lengths), 2, pts.shape[1]))
-    lines[:, 0] = pts[: len(lengths)] + at_vertex[: len(lengths), None] * unit
-    lines[:, 1] = ends - at_vertex[(np.arange(len(lengths)) + 1) % m, None] * unit
+    lines = np.empty((n_edges, 2, pts.shape[1]))
+    lines[:, 0] = pts[:n_edges] + at_vertex[:n_edges, None] * unit
+    lines[:, 1] = ends - after[:, None] * unit
     lines[~keep_line, 1] = lines[~keep_line, 0]
 
     groups = []
+    kappa = np.empty(len(idx))
     for value_n in np.unique(n).tolist():
         sel = np.flatnonzero(n == value_n)
-        poles = build_fillets(b[sel], t_in[sel], t_out[sel], e2[sel], alpha[sel], setbacks[sel], value_n, method)
-        _snap_ends(poles, idx[sel], lines, m)
-        groups.append((idx[sel], value_n, poles))
+        vertices = idx[sel]
+        poles = build_fillets(pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], setbacks[sel], value_n, method)
+        last = poles.first if poles.second is None else poles.second
+        poles.first[:, 0] = lines[(vertices - 1) % m, 1]
+        last[:, -1] = lines[vertices, 0]
+        kappa[sel] = poles.kappa
+        groups.append((vertices, value_n, poles))
 
-    kappa = np.empty(len(idx))
-    for vertices, value_n, poles in groups:
-        kappa[np.searchsorted(idx, vertices)] = poles.kappa
-    degrees = [3] * len(labels) if method == BSPLINE else n.tolist()
     return FilletResult(
         closed=bool(closed),
-        degrees=dict(zip(labels, degrees)),
-        n=dict(zip(labels, n.tolist())),
-        setbacks=dict(zip(labels, setbacks.tolist())),
-        max_curvature=dict(zip(labels, kappa.tolist())),
+        method=method,
         skipped=skipped,
-        _lines=lines,
-        _keep_line=keep_line,
-        _groups=groups,
-        _m=m,
+        vertices=idx,
+        polygon_sizes=n,
+        setback_values=setbacks,
+        curvature_values=kappa,
+        segments=SegmentList(lines, keep_line, groups, m, bool(closed)),
     )
-
-
-def _snap_ends(poles: FilletPoles, vertices: NDArray[np.int_], lines: FloatArray, m: int) -> None:
-    """Make each fillet start where the straight piece before it ends, and end where the next begins."""
-    last = poles.first if poles.second is None else poles.second
-    poles.first[:, 0] = lines[(vertices - 1) % m, 1]
-    last[:, -1] = lines[vertices, 0]
