@@ -1,11 +1,11 @@
-"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``."""
+"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch`` (and ``make_blend``)."""
 
 from freecad_euler.app.comb_feature import DEFAULT_SAMPLES, CurvatureComb, comb_shape, source_edges
 from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 
-__all__ = ["make_fillet", "make_comb", "fillet_sketch"]
+__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,
@@ -48,3 +48,8 @@ def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, name
     comb.Reverse = bool(reverse)
     comb.recompute()
     return comb
+
+
+def make_blend(*args, **kwargs):
+    """G2 blend between two space curves (middle-plane method); needs the core's blend solver."""
+    raise NotImplementedError("make_blend: the core's space-blend solver is not available yet")

@@ -55,17 +55,18 @@ def segments_to_edges(segments):
     return [segment_curve(segment).toShape() for segment in segments]
 
 
-def edges_to_wire(edges):
-    """Ordered, end-to-end edges -> one ``Part.Wire`` (linear time).
+def edges_to_wire(edges, group=16):
+    """Ordered, end-to-end edges -> one ``Part.Wire``, in the same order.
 
-    ``Part.Wire(edges)`` is quadratic in the edge count; OpenCASCADE's
-    edge connection keeps the order and is linear, so it is tried first.
+    ``Part.Wire(edges)`` costs quadratic time in the edge count; joining
+    small wires of ``group`` edges, then wires of those, is several times
+    faster for long paths and keeps the order (so the vertex order is
+    reproducible).
     """
-    if len(edges) > 1:
-        wires = Part.Compound(edges).connectEdgesToWires(False, 1e-7).Wires
-        if len(wires) == 1 and len(wires[0].Edges) == len(edges):
-            return wires[0]
-    return Part.Wire(edges)
+    shapes = list(edges)
+    while len(shapes) > group:
+        shapes = [Part.Wire(shapes[i:i + group]) for i in range(0, len(shapes), group)]
+    return Part.Wire(shapes)
 
 
 def segments_to_wire(segments):
