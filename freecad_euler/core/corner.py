@@ -251,11 +251,23 @@ def build_fillets(
         apex_world = p_start + apex.real[:, None] * t_in + apex.imag[:, None] * e2
     world[:, 0] = p_start
     world[:, -1] = corner + setback[:, None] * t_out
-    kappa = shape.curvature / edge
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        kappa = shape.curvature / edge
     if method == BEZIER:
         world[:, n + 1] = world[:, n]
         return FilletPoles(world[:, : n + 1], world[:, n + 1 :], None, edge, apex_world, kappa)
     return FilletPoles(world, None, knots, edge, apex_world, kappa)
+
+
+def check_finite(poles: FilletPoles, labels: Sequence[int]) -> None:
+    """Refuse fillets whose size under- or overflows floating point."""
+    finite = np.isfinite(poles.kappa) & (poles.kappa > 0.0) & np.isfinite(poles.first).all(axis=(1, 2))
+    k = first_true(~finite)
+    if k is not None:
+        raise EulerFilletError(
+            f"corner {labels[k]}: the fillet is too small or too large for floating point "
+            f"(edge {poles.edge[k]:.3g})"
+        )
 
 
 def fillet_segments(poles: FilletPoles, k: int, corner_index: int, n: int) -> list[Segment]:
@@ -360,6 +372,7 @@ def corner_fillet(
     n = choose_n(alpha, [1], method, degree, max_degree)
     setbacks = setback_from(alpha, n, method, size_kind, size)
     poles = build_fillets(pts[None, 1], t_in, t_out, e2, alpha, setbacks, int(n[0]), method)
+    check_finite(poles, [1])
     segments = tuple(fillet_segments(poles, 0, 1, int(n[0])))
     return CornerFillet(
         degree=3 if method == BSPLINE else int(n[0]),

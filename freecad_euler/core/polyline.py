@@ -19,6 +19,7 @@ from .corner import (
     as_points,
     build_fillets,
     check_degree,
+    check_finite,
     check_method,
     check_turning,
     choose_n,
@@ -254,6 +255,7 @@ def fillet_polyline(
         sel = np.flatnonzero(n == value_n)
         vertices = idx[sel]
         poles = build_fillets(pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], setbacks[sel], value_n, method)
+        check_finite(poles, vertices.tolist())
         last = poles.first if poles.second is None else poles.second
         poles.first[:, 0] = lines[(vertices - 1) % m, 1]
         last[:, -1] = lines[vertices, 0]

@@ -39,20 +39,25 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
     size = setback
     first, last = pieces[0], pieces[-1]
     figures = {}
+    # float floor: coordinates of magnitude |B| carry an absolute rounding of eps |B|
+    eps_abs = 4.0 * np.finfo(float).eps * max(np.abs(b).max(), size)
+    edge = np.linalg.norm(first.poles[1] - first.poles[0])
+    angle_tol = 1e-12 + eps_abs / edge
+    length_tol = 1e-12 * size + eps_abs
 
     # ends on the edges, at the setback from the corner
     for point, direction in ((first.start, -t_in), (last.end, t_out)):
         along = (point - b) @ direction
         off = np.linalg.norm(point - b - along * direction)
-        assert off <= 1e-12 * size, f"end off its edge by {off / size:.3g} x size"
-        assert abs(along - setback) <= 1e-12 * size
+        assert off <= length_tol, f"end off its edge by {off / size:.3g} x size"
+        assert abs(along - setback) <= length_tol
     figures["end_offset"] = 0.0
 
     # tangent continuity with the edges
     _, d_start = first.derivatives([first.domain[0]], 1)
     _, d_end = last.derivatives([last.domain[1]], 1)
     tangent_err = max(angle_between(d_start[0], t_in), angle_between(d_end[0], t_out))
-    assert tangent_err <= 1e-12, f"tangent error {tangent_err:.3g} rad"
+    assert tangent_err <= angle_tol, f"tangent error {tangent_err:.3g} rad"
 
     # zero curvature where the fillet meets the lines
     k0 = abs(first.curvature([first.domain[0]])[0])
@@ -65,7 +70,7 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
         assert np.array_equal(left.end, right.start)
         dl = left.derivatives([left.domain[1]], 1)[1][0]
         dr = right.derivatives([right.domain[0]], 1)[1][0]
-        assert angle_between(dl, dr) <= 1e-12
+        assert angle_between(dl, dr) <= angle_tol
         jump = abs(left.curvature([left.domain[1]])[0] - right.curvature([right.domain[0]])[0])
         joint_jump = max(joint_jump, jump * size)
     assert joint_jump <= 1e-9, joint_jump
@@ -93,7 +98,7 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
         lo, hi = pieces[0].domain
         apex = pieces[0].points([0.5 * (lo + hi)])[0]
         middle = ((SAMPLES - 1) // 2,)
-    assert abs((apex - b) @ bisector_normal) <= 1e-12 * size, "apex off the bisector"
+    assert abs((apex - b) @ bisector_normal) <= length_tol, "apex off the bisector"
     assert top in middle or np.isclose(k[top], k[middle[0]], rtol=1e-12, atol=0.0), "extremum not on the bisector"
     figures["deviation"] = float(np.linalg.norm(apex - b))
 
@@ -104,7 +109,7 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
     else:
         mirrored = mirror(pieces[0].poles[::-1], b, bisector_normal)
         sym = np.abs(mirrored - pieces[0].poles).max()
-    assert sym <= 1e-12 * max(size, np.abs(b).max()), f"asymmetry {sym:.3g}"
+    assert sym <= 1e-12 * size + eps_abs, f"asymmetry {sym:.3g}"
     figures["symmetry"] = sym / size
     figures["tangent"] = tangent_err
     figures["kappa_max"] = scale
