@@ -2,7 +2,10 @@
 
 The lines are trimmed in place (their geometry indices are kept), the
 fillets are added as B-spline geometry and joined to the lines and to each
-other by endpoint tangency (coincidence when the solver does not take it).
+other by coincident constraints.  No tangency constraint is added: the
+FreeCAD 0.20 solver accepts endpoint tangency to a B-spline only while
+nothing moves, and reports it as conflicting as soon as a dimension is
+edited.
 
 The sketch's other constraints stay valid:
 
@@ -186,8 +189,9 @@ class _Plan:
             lines |= {geo for geo in (c.First, c.Second) if geo in self.trimmed}
         return lines
 
-    def build(self, tangency):
-        """-> (geometry list, constraint list, fillet indices, construction indices)."""
+    def build(self):
+        """-> (trimmed geometry, fillet curves, extent copies, constraints,
+        {corner: fillet geometry indices}, construction geometry indices)."""
         geometry = self.geometry
         for (line, pos), point in self.moved.items():
             if line in self.trimmed:
@@ -224,7 +228,7 @@ class _Plan:
             constraints.append(c)
         constraints += self._extent_ties(extents)
         constraints += self._corner_relations(extents)
-        constraints += self._fillet_joints(fillet_index, tangency)
+        constraints += self._fillet_joints(fillet_index)
         construction = sorted(self.consumed) + list(extents.values())
         return geometry, fillets, extent_geometry, constraints, fillet_index, construction
 
@@ -238,15 +242,18 @@ class _Plan:
                     ties.append(Sketcher.Constraint("Coincident", extent, pos, line, pos))
         return ties
 
+    def _stand_in(self, line, extents):
+        """The untrimmed geometry standing for a line's original extent, if any."""
+        if line in extents:
+            return extents[line]
+        return line if line in self.consumed else None
+
     def _corner_relations(self, extents):
         """Keep each corner point of an extent copy or consumed line on the other line."""
         relations = []
         for corner in self.corners:
-            def stand_in(line):
-                if line in extents:
-                    return extents[line]
-                return line if line in self.consumed else None
-            a, b = stand_in(corner.line_in), stand_in(corner.line_out)
+            a = self._stand_in(corner.line_in, extents)
+            b = self._stand_in(corner.line_out, extents)
             if a is not None and b is not None:
                 relations.append(Sketcher.Constraint("Coincident", a, corner.pos_in, b, corner.pos_out))
             elif a is not None:
@@ -255,31 +262,34 @@ class _Plan:
                 relations.append(Sketcher.Constraint("PointOnObject", b, corner.pos_out, corner.line_in))
         return relations
 
-    def _fillet_joints(self, fillet_index, tangency):
-        joint = "Tangent" if tangency else "Coincident"
+    def _fillet_joints(self, fillet_index):
         joints = []
         ends_on_line = {}
         for corner in self.corners:
             ids = fillet_index[corner.vertex]
             for left, right in zip(ids, ids[1:]):
-                joints.append(Sketcher.Constraint(joint, left, END, right, START))
+                joints.append(Sketcher.Constraint("Coincident", left, END, right, START))
             for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, ids[0], START),
                                             (corner.line_out, corner.pos_out, ids[-1], END)):
                 if line in self.consumed:
                     ends_on_line.setdefault(line, []).append((geo, geo_pos))
                 else:
                     pair = (line, pos, geo, geo_pos) if geo_pos == START else (geo, geo_pos, line, pos)
-                    joints.append(Sketcher.Constraint(joint, *pair))
-        for line, ((g1, p1), (g2, p2)) in ((k, v) for k, v in ends_on_line.items() if len(v) == 2):
-            if p1 == START:
-                (g1, p1), (g2, p2) = (g2, p2), (g1, p1)
-            joints.append(Sketcher.Constraint(joint, g1, p1, g2, p2))
+                    joints.append(Sketcher.Constraint("Coincident", *pair))
+        for line, ends in ends_on_line.items():
+            if len(ends) == 1:     # the end line of an open polyline: the fillet reaches its end
+                (geo, geo_pos), = ends
+                free = END if (line, START) in self.moved else START
+                joints.append(Sketcher.Constraint("Coincident", geo, geo_pos, line, free))
+                continue
+            (g1, p1), (g2, p2) = sorted(ends, key=lambda end: end[1] == START)
+            joints.append(Sketcher.Constraint("Coincident", g1, p1, g2, p2))
             joints.append(Sketcher.Constraint("PointOnObject", g1, p1, line))
         return joints
 
 
-def _apply(sketch, plan, tangency):
-    geometry, fillets, extents, constraints, fillet_index, construction = plan.build(tangency)
+def _apply(sketch, plan):
+    geometry, fillets, extents, constraints, fillet_index, construction = plan.build()
     sketch.Constraints = []
     sketch.Geometry = geometry + fillets + extents
     for index in construction:
@@ -307,13 +317,8 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     snapshot = _snapshot(sketch)
     doc.openTransaction(TRANSACTION)
     try:
-        for tangency in (True, False):
-            plan = _Plan(sketch, corner_list)
-            fillet_index, construction = _apply(sketch, plan, tangency)
-            if sketch.solve() == 0:
-                break
-            _restore(sketch, snapshot)
-        else:
+        fillet_index, construction = _apply(sketch, _Plan(sketch, corner_list))
+        if sketch.solve() != 0:
             raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
         sketch.recompute()
     except Exception:

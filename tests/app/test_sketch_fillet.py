@@ -1,0 +1,160 @@
+"""fillet_sketch: Euler fillets written into the sketch itself."""
+import os
+import sys
+
+import pytest
+
+import FreeCAD
+import Part
+import Sketcher
+
+import freecad_euler
+from freecad_euler.app.sketch_fillet import sketch_state
+from helpers import (V, curvature_samples, extremum_count, fillets_of, joint_gaps,  # noqa: F401
+                     hexagon_sketch, is_line, pentagram_sketch, polyline_sketch, regular_polygon,
+                     star_polygon)
+
+
+def bspline_poles(sketch):
+    return [tuple(p) for g in sketch.Geometry if isinstance(g, Part.BSplineCurve)
+            for p in g.getPoles()]
+
+
+def max_gap(first, second):
+    return max(max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second))
+
+
+def assert_sound_sketch(doc, sketch, edges_per_fillet):
+    assert sketch.solve() == 0
+    poles = bspline_poles(sketch)
+    sketch.touch()
+    doc.recompute()
+    assert "Invalid" not in sketch.State
+    assert max_gap(bspline_poles(sketch), poles) <= 1e-9
+    shape = sketch.Shape
+    assert len(shape.Wires) == 1 and shape.Wires[0].isClosed()
+    assert len(shape.Wires[0].Edges) == len(shape.Edges)
+    wire = shape.Wires[0]
+    size = max(e.Length for e in wire.Edges if not is_line(e))
+    gaps = joint_gaps(wire)
+    assert max(g[0] for g in gaps) <= 1e-9 * size
+    assert max(g[2] for g in gaps) * size <= 1e-7
+    for fillet in fillets_of(wire, edges_per_fillet):
+        assert extremum_count(curvature_samples(fillet)) == 1
+
+
+def assert_every_fillet_end_is_joined(sketch):
+    joined = {}
+    for c in sketch.Constraints:
+        if c.Type in ("Coincident", "Tangent"):
+            for geo, pos in ((c.First, c.FirstPos), (c.Second, c.SecondPos)):
+                joined.setdefault((geo, pos), 0)
+                joined[(geo, pos)] += 1
+    for index, geo in enumerate(sketch.Geometry):
+        if isinstance(geo, Part.BSplineCurve):
+            assert joined.get((index, 1)) and joined.get((index, 2))
+
+
+def test_hexagon_in_place(doc, hexagon_sketch):
+    done = freecad_euler.fillet_sketch(hexagon_sketch, method="Bezier",
+                                       size_mode="EdgeFraction", size=1 / 3)
+    assert done.degrees == [4] * 6
+    geometry = hexagon_sketch.Geometry
+    assert len(geometry) == 18 and len(done.fillet_geometry) == 12
+    assert sum(isinstance(g, Part.LineSegment) for g in geometry) == 6
+    for index in done.fillet_geometry:
+        assert isinstance(geometry[index], Part.BSplineCurve) and geometry[index].Degree == 4
+    for line in geometry[:6]:
+        assert line.length() == pytest.approx(10.0 / 3)   # trimmed to the middle third
+    assert_every_fillet_end_is_joined(hexagon_sketch)
+    assert_sound_sketch(doc, hexagon_sketch, 2)
+
+
+def test_pentagram_consumed_lines_become_construction(doc, pentagram_sketch):
+    done = freecad_euler.fillet_sketch(pentagram_sketch, size_mode="EdgeFraction", size=0.5)
+    assert done.degrees == [7, 4] * 5
+    assert all(pentagram_sketch.getConstruction(i) for i in range(10))
+    assert len(pentagram_sketch.Shape.Edges) == 20
+    assert_sound_sketch(doc, pentagram_sketch, 2)
+
+
+def test_bspline_method(doc, hexagon_sketch):
+    done = freecad_euler.fillet_sketch(hexagon_sketch, method="BSpline",
+                                       size_mode="Setback", size=2.0)
+    assert done.degrees == [3] * 6
+    assert all(hexagon_sketch.Geometry[i].Degree == 3 for i in done.fillet_geometry)
+    assert_sound_sketch(doc, hexagon_sketch, 1)
+
+
+def test_other_constraints_stay_valid(doc):
+    points = regular_polygon(6)
+    extra = [Sketcher.Constraint("Distance", 0, 10.0),
+             Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 10.0),
+             Sketcher.Constraint("Equal", 1, 2),
+             Sketcher.Constraint("Horizontal", 1)]
+    sketch = polyline_sketch(doc, points, extra_constraints=extra)
+    assert sketch.solve() == 0
+    originals = [(g.StartPoint, g.EndPoint) for g in sketch.Geometry]
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0)
+    assert_sound_sketch(doc, sketch, 2)
+    by_type = [c.Type for c in sketch.Constraints]
+    for kind in ("Distance", "DistanceX", "Equal", "Horizontal"):
+        assert kind in by_type
+    copies = [sketch.Geometry[i] for i in done.construction_geometry]
+    assert [(g.StartPoint, g.EndPoint) for g in copies] == [originals[0], originals[1], originals[2]]
+    for index, (start, end) in enumerate(originals):          # trimmed on the same lines
+        line = sketch.Geometry[index]
+        for point in (line.StartPoint, line.EndPoint):
+            assert Part.LineSegment(start, end).toShape().distToShape(Part.Vertex(point))[0] < 1e-9
+    distance = by_type.index("Distance")
+    sketch.setDatum(distance, FreeCAD.Units.Quantity("11 mm"))   # the dimension still drives
+    assert sketch.solve() == 0
+    doc.recompute()
+    assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
+
+
+def test_extrude_and_pad_give_valid_solids(doc, hexagon_sketch):
+    freecad_euler.fillet_sketch(hexagon_sketch, size_mode="EdgeFraction", size=1 / 3)
+    extrude = doc.addObject("Part::Extrusion", "Extrude")
+    extrude.Base = hexagon_sketch
+    extrude.Dir = V(0, 0, 3)
+    extrude.Solid = True
+    doc.recompute()
+    assert extrude.Shape.isValid() and len(extrude.Shape.Solids) == 1
+    assert extrude.Shape.Volume == pytest.approx(Part.Face(hexagon_sketch.Shape.Wires[0]).Area * 3)
+    mod = "/usr/share/freecad/Mod"
+    if os.path.isdir(mod) and mod not in sys.path:
+        sys.path.append(mod)
+    pytest.importorskip("PartDesign")
+    body = doc.addObject("PartDesign::Body", "Body")
+    sketch = polyline_sketch(doc, regular_polygon(6), name="BodySketch")
+    body.addObject(sketch)
+    freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=1 / 3)
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = sketch
+    pad.Length = 3.0
+    doc.recompute()
+    assert "Invalid" not in pad.State
+    assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
+    assert pad.Shape.Volume == pytest.approx(extrude.Shape.Volume, rel=1e-9)
+
+
+def test_undo_restores_the_sketch(doc, hexagon_sketch):
+    doc.UndoMode = 1
+    before = sketch_state(hexagon_sketch)
+    freecad_euler.fillet_sketch(hexagon_sketch, size_mode="EdgeFraction", size=1 / 3)
+    after = sketch_state(hexagon_sketch)
+    assert after != before
+    assert "Euler fillet" in doc.UndoNames
+    doc.undo()
+    assert sketch_state(hexagon_sketch) == before
+    doc.redo()
+    assert sketch_state(hexagon_sketch) == after
+
+
+def test_selected_corners_only(doc):
+    sketch = polyline_sketch(doc, star_polygon(5))
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=1.0, corners=[0, 3, 7])
+    assert sorted(done.result.degrees) == [0, 3, 7]
+    assert len(done.fillet_geometry) == 6
+    assert_sound_sketch(doc, sketch, 2)
