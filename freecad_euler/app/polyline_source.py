@@ -55,7 +55,8 @@ def _single_wire(shape, label):
     pieces = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
     if len(pieces) != 1:
         raise EulerFilletError(
-            f"{label}: the edges form {len(pieces)} disconnected pieces; one polyline is needed")
+            f"{label}: the edges form {len(pieces)} disconnected or branched pieces; "
+            "one unbranched polyline is needed")
     return pieces[0]
 
 
@@ -106,7 +107,7 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     for index, edge in enumerate(local.Edges, start=1):
         if not _is_line(edge):
             raise EulerFilletError(
-                f"{label}: Edge{index} is a {type(edge.Curve).__name__}, not a straight line; "
+                f"{label}: Edge{index} ({type(edge.Curve).__name__}) is not a straight line; "
                 "the base must be a polyline")
     wire = _single_wire(local, label)
     _check_simple_chain(wire, label)

@@ -94,7 +94,7 @@ def _polyline_lines(sketch):
             continue
         if not isinstance(geo, Part.LineSegment):
             raise EulerFilletError(
-                f"{label}: geometry {index} is a {type(geo).__name__}, not a line segment; "
+                f"{label}: geometry {index} ({type(geo).__name__}) is not a straight line; "
                 "the sketch must be a polyline")
         lines.append(index)
     if not lines:

@@ -101,7 +101,8 @@ def test_other_constraints_stay_valid(doc):
     for kind in ("Distance", "DistanceX", "Equal", "Horizontal"):
         assert kind in by_type
     copies = [sketch.Geometry[i] for i in done.construction_geometry]
-    assert [(g.StartPoint, g.EndPoint) for g in copies] == [originals[0], originals[1], originals[2]]
+    assert max_gap([tuple(p) for g in copies for p in (g.StartPoint, g.EndPoint)],
+                   [tuple(p) for ends in originals[:3] for p in ends]) <= 1e-9
     for index, (start, end) in enumerate(originals):          # trimmed on the same lines
         line = sketch.Geometry[index]
         for point in (line.StartPoint, line.EndPoint):

@@ -1,0 +1,164 @@
+"""Bad input: a ValueError with a readable message, and the base and document left as they were."""
+import pytest
+
+import FreeCAD
+import Part
+import Sketcher
+
+import freecad_euler
+import freecad_euler.app.sketch_fillet as sketch_fillet_module
+from freecad_euler.app.sketch_fillet import sketch_state
+from freecad_euler.core import EulerFilletError
+from helpers import V, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
+
+
+def sketch_with(doc, geometry, construction=False):
+    sketch = doc.addObject("Sketcher::SketchObject", "Bad")
+    if geometry:
+        sketch.addGeometry(geometry, construction)
+    doc.recompute()
+    return sketch
+
+
+def arc_corner(doc):
+    return sketch_with(doc, [
+        Part.LineSegment(V(0, 0, 0), V(10, 0, 0)),
+        Part.ArcOfCircle(Part.Circle(V(10, 5, 0), V(0, 0, 1), 5), -1.5707963267948966, 1.5707963267948966),
+        Part.LineSegment(V(10, 10, 0), V(0, 0, 0))])
+
+
+def bspline_corner(doc):
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([V(10, 0, 0), V(14, 5, 0), V(10, 10, 0)], [3, 3], [0, 1], False, 2)
+    return sketch_with(doc, [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), curve,
+                             Part.LineSegment(V(10, 10, 0), V(0, 0, 0))])
+
+
+def two_triangles(doc):
+    first = [V(0, 0, 0), V(5, 0, 0), V(0, 5, 0)]
+    second = [V(20, 0, 0), V(25, 0, 0), V(20, 5, 0)]
+    return sketch_with(doc, [Part.LineSegment(t[i], t[(i + 1) % 3]) for t in (first, second)
+                             for i in range(3)])
+
+
+def branched(doc):
+    return sketch_with(doc, [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)),
+                             Part.LineSegment(V(10, 0, 0), V(10, 10, 0)),
+                             Part.LineSegment(V(10, 0, 0), V(20, -5, 0))])
+
+
+def only_construction(doc):
+    points = regular_polygon(4)
+    return sketch_with(doc, [Part.LineSegment(points[i], points[(i + 1) % 4]) for i in range(4)],
+                       construction=True)
+
+
+def empty(doc):
+    return sketch_with(doc, [])
+
+
+def face_with_hole(doc):
+    outer = Part.makePolygon(regular_polygon(4, 10.0) + [regular_polygon(4, 10.0)[0]])
+    inner = Part.makePolygon(regular_polygon(4, 3.0) + [regular_polygon(4, 3.0)[0]])
+    base = doc.addObject("Part::Feature", "Holed")
+    base.Shape = Part.Face([outer, inner])
+    return base
+
+
+BAD_BASES = [
+    (arc_corner, "not a straight line"),
+    (bspline_corner, "not a straight line"),
+    (two_triangles, "disconnected"),
+    (face_with_hole, "disconnected"),
+    (branched, "branched|more than two edges"),
+    (only_construction, "only construction geometry"),
+    (empty, "empty"),
+]
+
+BAD_SIZES = [
+    (dict(size_mode="Setback", size=6.0), "overlap"),
+    (dict(size_mode="EdgeFraction", size=0.75), "fraction"),
+    (dict(size_mode="Setback", size=0.0), "> 0"),
+    (dict(size_mode="Deviation", size=-1.0), "> 0"),
+]
+
+
+def document_state(doc):
+    return [(o.Name, o.TypeId, getattr(o, "Content", None)) for o in doc.Objects]
+
+
+@pytest.mark.parametrize("make_base, message", BAD_BASES, ids=[b[0].__name__ for b in BAD_BASES])
+def test_make_fillet_rejects_bad_base(doc, make_base, message):
+    base = make_base(doc)
+    before = document_state(doc)
+    with pytest.raises(EulerFilletError, match=message) as caught:
+        freecad_euler.make_fillet(base, size_mode="Setback", size=1.0)
+    assert isinstance(caught.value, ValueError)
+    assert base.Label in str(caught.value)
+    assert document_state(doc) == before
+
+
+@pytest.mark.parametrize("make_base, message", [b for b in BAD_BASES if b[0] is not face_with_hole],
+                         ids=[b[0].__name__ for b in BAD_BASES if b[0] is not face_with_hole])
+def test_fillet_sketch_rejects_bad_sketch(doc, make_base, message):
+    doc.UndoMode = 1
+    sketch = make_base(doc)
+    before, undo_names = sketch_state(sketch), list(doc.UndoNames)
+    with pytest.raises(ValueError, match=message):
+        freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=1.0)
+    assert sketch_state(sketch) == before
+    assert list(doc.UndoNames) == undo_names
+
+
+@pytest.mark.parametrize("options, message", BAD_SIZES, ids=[str(o) for o, _ in BAD_SIZES])
+def test_bad_sizes(doc, hexagon_sketch, options, message):
+    doc.UndoMode = 1
+    before, objects = sketch_state(hexagon_sketch), document_state(doc)
+    with pytest.raises(EulerFilletError, match=message):
+        freecad_euler.make_fillet(hexagon_sketch, **options)
+    with pytest.raises(EulerFilletError, match=message):
+        freecad_euler.fillet_sketch(hexagon_sketch, **options)
+    assert sketch_state(hexagon_sketch) == before
+    assert document_state(doc) == objects
+    assert list(doc.UndoNames) == []
+
+
+def test_recompute_marks_the_feature_invalid(doc, hexagon_sketch):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
+    good = [tuple(v.Point) for v in fillet.Shape.Vertexes]
+    base_state = sketch_state(hexagon_sketch)
+    fillet.Size = 7.0
+    doc.recompute()
+    assert "Invalid" in fillet.State
+    assert "overlap" in fillet.getStatusString()
+    assert [tuple(v.Point) for v in fillet.Shape.Vertexes] == good
+    assert sketch_state(hexagon_sketch) == base_state
+    fillet.Size = 1.5
+    doc.recompute()
+    assert "Invalid" not in fillet.State
+
+
+def test_base_turning_bad_marks_the_feature_invalid(doc, hexagon_sketch):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0, comb=False)
+    hexagon_sketch.addGeometry(Part.Circle(V(0, 0, 0), V(0, 0, 1), 2.0), False)
+    doc.recompute()
+    assert "Invalid" in fillet.State
+    assert "disconnected" in fillet.getStatusString() or "Circle" in fillet.getStatusString()
+
+
+@pytest.mark.parametrize("undo_mode", [0, 1])
+def test_failure_while_writing_restores_the_sketch(doc, hexagon_sketch, monkeypatch, undo_mode):
+    doc.UndoMode = undo_mode
+    before = sketch_state(hexagon_sketch)
+    real_apply = sketch_fillet_module._apply
+
+    def apply_then_fail(sketch, plan):
+        real_apply(sketch, plan)
+        raise RuntimeError("simulated failure after writing")
+
+    monkeypatch.setattr(sketch_fillet_module, "_apply", apply_then_fail)
+    with pytest.raises(RuntimeError):
+        freecad_euler.fillet_sketch(hexagon_sketch, size_mode="Setback", size=1.0)
+    assert sketch_state(hexagon_sketch) == before
+    assert hexagon_sketch.solve() == 0
+    assert list(doc.UndoNames) == []
