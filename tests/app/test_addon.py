@@ -197,7 +197,8 @@ def probe():
             res["commands"] = [c for c in getattr(commands, "COMMANDS", []) if c != "Separator"]
         except ModuleNotFoundError:
             res["commands"] = []
-        res["toolbar_commands"] = wb.getToolbarItems().get("Euler Fillet", [])
+        res["toolbar_commands"] = [c for c in wb.getToolbarItems().get("Euler Fillet", [])
+                                   if c != "Separator"]
         mw = FreeCADGui.getMainWindow()
         report = mw.findChild(QtWidgets.QTextEdit, "Report view")
         res["report"] = report.toPlainText() if report is not None else None
