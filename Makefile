@@ -86,33 +86,45 @@ uninstall:
 	if [ -L "$$link" ]; then rm -f "$$link"; echo "uninstall: removed $$link"; \
 	else echo "uninstall: no link at $$link"; fi
 
-# pytest exits with 5 when it collects nothing; that is a failure here, as is
-# a missing test folder (exit 4).
-define run_pytest
-	@echo "== pytest $(1) =="
-	@cd "$(ROOT)" && rc=0 && $(PYTEST) $(1) || rc=$$?; \
-	if [ $$rc -eq 5 ]; then echo "FAILED: no tests were collected in $(1)" >&2; fi; \
-	exit $$rc
+# One pytest run per folder, so that an empty folder cannot hide behind the
+# others.  pytest exits with 5 when it collects nothing; that is a failure
+# here, as is a missing folder (exit 4).
+define pytest_sh
+( cd "$(ROOT)" && rc=0 && echo "== pytest $(1) ==" && $(PYTEST) $(1) || rc=$$?; \
+  if [ $$rc -eq 5 ]; then echo "FAILED: no tests were collected in $(1)" >&2; fi; \
+  exit $$rc )
 endef
 
+# All suites run even when an earlier one fails; the target fails if any did.
 test: setup install
-	$(call run_pytest,tests/core)
-	$(call run_pytest,tests/app)
-	@$(MAKE) --no-print-directory test-gui
+	@failed=(); \
+	$(call pytest_sh,tests/core) || failed+=(tests/core); \
+	$(call pytest_sh,tests/app) || failed+=(tests/app); \
+	$(gui_sh) || failed+=(tests/gui); \
+	if [ $${#failed[@]} -ne 0 ]; then echo "make test: FAILED: $${failed[*]}" >&2; exit 1; fi; \
+	echo "make test: all suites passed"
 
 test-core:
-	$(call run_pytest,tests/core)
+	@$(call pytest_sh,tests/core)
 
 test-app: setup install
-	$(call run_pytest,tests/app)
+	@$(call pytest_sh,tests/app)
+
+# The GUI runner is executed by the real FreeCAD GUI under Xvfb; it must end
+# the process itself with os._exit(status) (FreeCAD ignores the event loop's
+# exit code), and the timeout catches a runner that never does.
+define gui_sh
+( if [ ! -f "$(ROOT)/tests/gui/run_gui_tests.py" ]; then \
+    echo "test-gui: SKIPPED -- tests/gui/run_gui_tests.py does not exist yet"; \
+  else \
+    echo "== GUI tests (tests/gui/run_gui_tests.py under $(XVFB_RUN)) =="; \
+    cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
+      $(XVFB_RUN) $(FREECAD) "$(ROOT)/tests/gui/run_gui_tests.py"; \
+  fi )
+endef
 
 test-gui: setup install
-	@if [ ! -f "$(ROOT)/tests/gui/run_gui_tests.py" ]; then \
-	  echo "test-gui: SKIPPED -- tests/gui/run_gui_tests.py does not exist yet"; \
-	else \
-	  cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
-	    $(XVFB_RUN) $(FREECAD) "$(ROOT)/tests/gui/run_gui_tests.py"; \
-	fi
+	@$(gui_sh)
 
 define run_script
 	@if [ ! -f "$(ROOT)/$(1)" ]; then echo "$@: $(1) is missing" >&2; exit 1; fi
