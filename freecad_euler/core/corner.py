@@ -32,6 +32,8 @@ MAX_N = 60
 STRAIGHT_TOLERANCE = 1e-9
 #: Corners turning more than pi minus this (rad) are near reversals: refused.
 REVERSAL_TOLERANCE = 1e-3
+#: Coordinates beyond this magnitude are refused (their differences could overflow).
+MAX_COORDINATE = 1e100
 
 
 
@@ -90,17 +92,21 @@ def half_shape(alpha: ArrayLike, n: int, method: str) -> HalfShape:
 def smallest_passing_n(alpha: ArrayLike, method: str, max_degree: int) -> NDArray[np.int_]:
     """Algorithm 1's degree: the smallest n >= FIRST_N whose half passes the exact test.
 
-    Uses critical_angle(n), the test's own accepted boundary.  0 where no n <= max_degree
-    passes.
+    Uses critical_angle(n), the test's own accepted boundary, computed for the n that the
+    largest |alpha| needs; the first n whose running maximum of critical angles reaches
+    |alpha| is the first n that passes.  0 where no n <= max_degree passes.
     """
     alpha = np.abs(np.asarray(alpha, dtype=float))
-    chosen = np.zeros(alpha.shape, dtype=int)
+    needed = float(alpha.max(initial=0.0))
+    reach = []
+    best = -1.0
     for n in range(FIRST_N, max_degree + 1):
-        open_ = chosen == 0
-        if not open_.any():
+        best = max(best, critical_angle(n, method))
+        reach.append(best)
+        if best >= needed:
             break
-        chosen[open_ & (alpha <= critical_angle(n, method))] = n
-    return chosen
+    chosen = np.searchsorted(np.array(reach), alpha, side="left") + FIRST_N
+    return np.where(alpha <= best, chosen, 0)
 
 
 def check_method(method: str) -> str:
@@ -151,15 +157,18 @@ def corner_frames(a: FloatArray, b: FloatArray, c: FloatArray) -> tuple[FloatArr
     2D: e2 = sign(alpha) R(90) T_in exactly.  3D: the normalised rejection of T_out from T_in.
     """
     t_in = b - a
-    t_in /= np.sqrt(np.einsum("...i,...i->...", t_in, t_in))[..., None]
     t_out = c - b
-    t_out /= np.sqrt(np.einsum("...i,...i->...", t_out, t_out))[..., None]
-    dot = np.einsum("...i,...i->...", t_in, t_out)
     if a.shape[-1] == 2:
+        t_in /= np.hypot(t_in[..., 0], t_in[..., 1])[..., None]
+        t_out /= np.hypot(t_out[..., 0], t_out[..., 1])[..., None]
+        dot = t_in[..., 0] * t_out[..., 0] + t_in[..., 1] * t_out[..., 1]
         cross = t_in[..., 0] * t_out[..., 1] - t_in[..., 1] * t_out[..., 0]
         sign = np.where(cross < 0.0, -1.0, 1.0)
         e2 = t_in[..., ::-1] * (sign[..., None] * np.array([-1.0, 1.0]))
         return t_in, t_out, np.arctan2(np.abs(cross), dot), sign, e2
+    t_in /= np.sqrt(np.einsum("...i,...i->...", t_in, t_in))[..., None]
+    t_out /= np.sqrt(np.einsum("...i,...i->...", t_out, t_out))[..., None]
+    dot = np.einsum("...i,...i->...", t_in, t_out)
     normal = np.cross(t_in, t_out)
     cross = np.sqrt(np.einsum("...i,...i->...", normal, normal))
     reject = t_out - dot[..., None] * t_in
@@ -314,6 +323,9 @@ def as_points(points: ArrayLike, what: str) -> FloatArray:
     k = first_true(~np.isfinite(array).all(axis=1))
     if k is not None:
         raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
+    k = first_true((np.abs(array) > MAX_COORDINATE).any(axis=1))
+    if k is not None:
+        raise EulerFilletError(f"{what}: point {k} has a coordinate beyond +-{MAX_COORDINATE:g}")
     return array
 
 

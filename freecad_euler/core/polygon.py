@@ -6,6 +6,8 @@ phi_0 = 0 and phi_i = theta_1 + ... + theta_i = i theta_1 + i (i - 1) / 2 dtheta
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -16,12 +18,23 @@ BSPLINE = "bspline"
 METHODS = (BEZIER, BSPLINE)
 
 
+@lru_cache(maxsize=None)
+def _direction_coefficients(n: int) -> tuple[FloatArray, FloatArray]:
+    """i and i (i - 1) / 2 for i = 0 ... n - 1."""
+    i = np.arange(n, dtype=float)
+    tri = 0.5 * i * (i - 1.0)
+    i.setflags(write=False)
+    tri.setflags(write=False)
+    return i, tri
+
+
 def edge_directions(n: int, theta1: ArrayLike, dtheta: ArrayLike) -> FloatArray:
     """phi_i = i theta_1 + i (i - 1) / 2 dtheta for i = 0 ... n - 1, broadcast over inputs."""
-    i = np.arange(n, dtype=float)
-    theta1 = np.asarray(theta1, dtype=float)[..., None]
-    dtheta = np.asarray(dtheta, dtype=float)[..., None]
-    return i * theta1 + 0.5 * i * (i - 1.0) * dtheta
+    i, tri = _direction_coefficients(n)
+    phi = tri * np.asarray(dtheta, dtype=float)[..., None]
+    if np.any(theta1):
+        phi = phi + i * np.asarray(theta1, dtype=float)[..., None]
+    return phi
 
 
 def polygon_from_directions(phi: ArrayLike) -> NDArray[np.complex128]:

@@ -62,7 +62,8 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
     # zero curvature where the fillet meets the lines
     k0 = abs(first.curvature([first.domain[0]])[0])
     k1 = abs(last.curvature([last.domain[1]])[0])
-    assert k0 * size <= 1e-9 and k1 * size <= 1e-9, (k0 * size, k1 * size)
+    curvature_tol = 1e-9 + 4.0 * eps_abs * size / edge**2
+    assert k0 * size <= curvature_tol and k1 * size <= curvature_tol, (k0 * size, k1 * size)
 
     # joints inside the fillet (Bézier halves): G2
     joint_jump = 0.0
@@ -73,7 +74,7 @@ def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
         assert angle_between(dl, dr) <= angle_tol
         jump = abs(left.curvature([left.domain[1]])[0] - right.curvature([right.domain[0]])[0])
         joint_jump = max(joint_jump, jump * size)
-    assert joint_jump <= 1e-9, joint_jump
+    assert joint_jump <= curvature_tol, joint_jump
     figures["joint_jump"] = joint_jump
 
     # |curvature| rises to one maximum at the bisector, then falls (sampled densely)

@@ -1,0 +1,51 @@
+"""Run every benchmark and print one table: value, target and whether the target is met.
+
+Suites: bench/core_bench.py (numpy only), bench/app_bench.py (needs FreeCAD),
+bench/blend_bench.py (space curves).  A suite that cannot run prints why.
+"""
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+import traceback
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
+    if os.path.isfile(os.path.join(lib, "FreeCAD.so")):
+        sys.path.append(lib)
+        break
+
+SUITES = ("core_bench", "blend_bench", "app_bench")
+
+
+def fmt_target(row: dict) -> str:
+    target = row.get("target")
+    if target is None:
+        return "-"
+    return f"<= {target:g}" if isinstance(target, (int, float)) else str(target)
+
+
+def main() -> int:
+    rows = []
+    for name in SUITES:
+        if not os.path.exists(os.path.join(ROOT, "bench", name + ".py")):
+            continue
+        try:
+            rows.extend(importlib.import_module(name).rows())
+        except Exception:  # a suite that fails is reported, the others still run
+            traceback.print_exc()
+            rows.append({"benchmark": f"{name}: FAILED (see above)", "value": float("nan"), "unit": "", "target": None, "ok": False})
+    width = max(len(r["benchmark"]) for r in rows)
+    print(f"\n{'benchmark':<{width}}  {'value':>12}  {'unit':<5} {'target':>10}  met")
+    print("-" * (width + 40))
+    for r in rows:
+        met = {True: "yes", False: "NO", None: ""}[r.get("ok")]
+        print(f"{r['benchmark']:<{width}}  {r['value']:>12.4g}  {r['unit']:<5} {fmt_target(r):>10}  {met}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
