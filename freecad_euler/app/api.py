@@ -33,6 +33,7 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
     fillet.recompute()
     if comb:
         make_comb(fillet)
+    _gui_hook(fillet)
     return fillet
 
 
@@ -47,7 +48,18 @@ def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, name
     comb.Scale = float(scale)
     comb.Reverse = bool(reverse)
     comb.recompute()
+    _gui_hook(comb)
     return comb
+
+
+def _gui_hook(obj):
+    """With the GUI up, give a new object its view provider (see freecad_euler.gui.hooks)."""
+    import FreeCAD
+
+    if FreeCAD.GuiUp:
+        from freecad_euler.gui.hooks import on_new_object
+
+        on_new_object(obj)
 
 
 def make_blend(*args, **kwargs):

@@ -1,0 +1,102 @@
+"""Small Coin (pivy) builders shared by the view providers and the previews."""
+
+from pivy import coin
+
+import FreeCAD
+
+
+def polylines_node(polylines, color, width, *, overlay=False, name=""):
+    """A separator drawing ``polylines`` (lists of 3D points) in one colour.
+
+    ``overlay`` wraps it in an ``SoAnnotation`` so that it is drawn after,
+    and on top of, everything else in the scene (solids do not hide it).
+    """
+    root = coin.SoAnnotation() if overlay else coin.SoSeparator()
+    if name:
+        root.setName(name)
+    style = coin.SoDrawStyle()
+    style.lineWidth = float(width)
+    light = coin.SoLightModel()
+    light.model = coin.SoLightModel.BASE_COLOR
+    material = coin.SoBaseColor()
+    material.rgb = tuple(color[:3])
+    coords = coin.SoCoordinate3()
+    lines = coin.SoLineSet()
+    root.addChild(style)
+    root.addChild(light)
+    root.addChild(material)
+    root.addChild(coords)
+    root.addChild(lines)
+    set_polylines(coords, lines, polylines)
+    return root
+
+
+def set_polylines(coords, lines, polylines):
+    runs = [list(run) for run in polylines if len(run) >= 2]
+    points = [tuple(p)[:3] for run in runs for p in run]
+    coords.point.setNum(0)
+    lines.numVertices.setNum(0)
+    if points:
+        coords.point.setValues(0, len(points), points)
+        lines.numVertices.setValues(0, len(runs), [len(run) for run in runs])
+
+
+def points_node(points, color, size, *, overlay=False, name=""):
+    """A separator drawing ``points`` as dots of ``size`` pixels."""
+    root = coin.SoAnnotation() if overlay else coin.SoSeparator()
+    if name:
+        root.setName(name)
+    style = coin.SoDrawStyle()
+    style.pointSize = float(size)
+    light = coin.SoLightModel()
+    light.model = coin.SoLightModel.BASE_COLOR
+    material = coin.SoBaseColor()
+    material.rgb = tuple(color[:3])
+    coords = coin.SoCoordinate3()
+    dots = coin.SoPointSet()
+    root.addChild(style)
+    root.addChild(light)
+    root.addChild(material)
+    root.addChild(coords)
+    root.addChild(dots)
+    pts = [tuple(p)[:3] for p in points]
+    if pts:
+        coords.point.setValues(0, len(pts), pts)
+    dots.numPoints = len(pts)
+    return root
+
+
+def edge_polyline(edge, count=48):
+    """Points along an edge (straight edges: their two ends)."""
+    import Part
+
+    if isinstance(edge.Curve, (Part.Line, Part.LineSegment)):
+        return [edge.Vertexes[0].Point, edge.Vertexes[-1].Point]
+    return edge.discretize(Number=max(int(count), 2))
+
+
+def shape_polylines(shape, count=48):
+    """Every edge of a shape as a list of points."""
+    if shape is None or shape.isNull():
+        return []
+    return [edge_polyline(edge, count) for edge in shape.Edges]
+
+
+def comb_parts(comb_compound):
+    """A comb compound -> (teeth, envelopes), each a list of point lists."""
+    teeth, envelopes = [], []
+    if comb_compound is None or comb_compound.isNull():
+        return teeth, envelopes
+    for child in comb_compound.childShapes():
+        if child.ShapeType == "Edge":
+            teeth.append([v.Point for v in child.Vertexes])
+        elif child.ShapeType == "Wire":
+            envelopes.append([v.Point for v in child.OrderedVertexes])
+        else:
+            for edge in child.Edges:
+                teeth.append([v.Point for v in edge.Vertexes])
+    return teeth, envelopes
+
+
+def vector(p):
+    return FreeCAD.Vector(*tuple(p)[:3])

@@ -1,0 +1,25 @@
+"""Called by the scripting API for every new object when the GUI is up."""
+
+
+def on_new_object(obj):
+    """Give a new EulerFillet / CurvatureComb its view provider and default look.
+
+    A fillet hides the polyline it was made from (it is shown again when the
+    fillet is deleted).
+    """
+    vobj = getattr(obj, "ViewObject", None)
+    if vobj is None:
+        return
+    kind = getattr(getattr(obj, "Proxy", None), "Type", None)
+    if kind == "EulerFillet":
+        from freecad_euler.gui.view_fillet import ViewProviderEulerFillet, base_object, style_new
+
+        ViewProviderEulerFillet(vobj)
+        style_new(vobj)
+        base = base_object(obj)
+        if base is not None and getattr(base, "ViewObject", None) is not None:
+            base.ViewObject.Visibility = False
+    elif kind == "CurvatureComb":
+        from freecad_euler.gui.view_comb import ViewProviderCurvatureComb
+
+        ViewProviderCurvatureComb(vobj)

@@ -1,0 +1,56 @@
+"""Readable error messages for the user: the report view plus a non-modal dialog.
+
+Dialogs are never modal (nothing may block the event loop); the last one
+shown is kept in ``LAST_DIALOG`` so that it can be inspected and closed.
+"""
+
+import FreeCAD
+
+TITLE = "Euler Fillet"
+LAST_DIALOG = None
+
+
+def report_error(message):
+    """Write ``message`` to the report view as an error."""
+    FreeCAD.Console.PrintError(f"{TITLE}: {message}\n")
+
+
+def show_error(message, title=TITLE):
+    """Report ``message`` and show it in a non-modal warning dialog; returns the dialog."""
+    global LAST_DIALOG
+    report_error(message)
+    if not FreeCAD.GuiUp:
+        return None
+    import FreeCADGui
+    from PySide import QtCore, QtGui
+
+    box = QtGui.QMessageBox(QtGui.QMessageBox.Warning, title, str(message),
+                            QtGui.QMessageBox.Ok, FreeCADGui.getMainWindow())
+    box.setModal(False)
+    box.setWindowModality(QtCore.Qt.NonModal)
+    box.setAttribute(QtCore.Qt.WA_DeleteOnClose, True)
+    box.show()
+    LAST_DIALOG = box
+    return box
+
+
+def close_last_dialog():
+    """Close the last error dialog, if one is open; returns its text (or None)."""
+    global LAST_DIALOG
+    box, LAST_DIALOG = LAST_DIALOG, None
+    if box is None:
+        return None
+    try:
+        text = box.text()
+        box.close()
+    except RuntimeError:    # already deleted by Qt
+        return None
+    return text
+
+
+def error_text(exc):
+    """A one-line readable text of an exception (no traceback)."""
+    text = str(exc).strip() or type(exc).__name__
+    if not isinstance(exc, ValueError):
+        text = f"{type(exc).__name__}: {text}"
+    return text

@@ -1,0 +1,175 @@
+"""Reading the GUI selection: what a command works on.
+
+Corners are identified by their position: each selected vertex (or both
+ends of a selected edge) is matched to the nearest vertex of the polyline
+the command works on.  Shape sub-element names (``Vertex3`` of a sketch's
+shape, picked in the 3D view) and Sketcher names (``Vertex3`` = the
+sketch's own vertex list, picked while the sketch is in edit mode) are
+both understood.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+import FreeCAD
+import FreeCADGui
+
+MATCH_TOLERANCE = 1e-6     # relative to the polyline's size
+
+
+@dataclass
+class Target:
+    """An object a command works on, with the 3D-view sub-elements picked on it."""
+
+    obj: object
+    subs: list = field(default_factory=list)
+    in_edit: bool = False           # a sketch picked while in Sketcher edit mode
+
+
+def edited_object():
+    """The object in edit mode in the active GUI document, or None."""
+    gui_doc = FreeCADGui.ActiveDocument
+    if gui_doc is None:
+        return None
+    vobj = gui_doc.getInEdit()
+    return getattr(vobj, "Object", None) if vobj is not None else None
+
+
+def is_sketch(obj):
+    return getattr(obj, "TypeId", "") == "Sketcher::SketchObject"
+
+
+def has_edges(obj):
+    shape = getattr(obj, "Shape", None)
+    try:
+        return shape is not None and not shape.isNull() and len(shape.Edges) > 0
+    except Exception:      # a shape that cannot be read is no target
+        return False
+
+
+def is_euler_feature(obj, type_name):
+    proxy = getattr(obj, "Proxy", None)
+    return getattr(proxy, "Type", None) == type_name
+
+
+def selected_targets():
+    """[Target] of the current selection (the edited sketch if nothing is selected)."""
+    edited = edited_object()
+    targets = []
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        obj = sel.Object
+        targets.append(Target(obj, [s for s in sel.SubElementNames if s],
+                              in_edit=edited is obj and is_sketch(obj)))
+    if not targets and edited is not None and is_sketch(edited):
+        targets.append(Target(edited, [], in_edit=True))
+    return targets
+
+
+def polyline_target():
+    """The single selected polyline object (sketch, wire, Part feature), or None."""
+    targets = [t for t in selected_targets() if has_edges(t.obj)
+               and not is_euler_feature(t.obj, "CurvatureComb")]
+    objects = {t.obj.Name for t in targets}
+    if len(objects) != 1:
+        return None
+    subs = [s for t in targets for s in t.subs]
+    return Target(targets[0].obj, subs, in_edit=any(t.in_edit for t in targets))
+
+
+def sketch_target():
+    """The selected sketch or the sketch in edit mode, or None."""
+    target = polyline_target()
+    if target is not None and is_sketch(target.obj):
+        return target
+    edited = edited_object()
+    if edited is not None and is_sketch(edited):
+        return Target(edited, [], in_edit=True)
+    return None
+
+
+def comb_targets():
+    """[(object, [edge names])] of every selected object with edges (no names = all edges)."""
+    found = {}
+    for target in selected_targets():
+        if not has_edges(target.obj) or is_euler_feature(target.obj, "CurvatureComb"):
+            continue
+        if target.in_edit:
+            edges = []      # Sketcher edge names are not shape edge names: comb the whole sketch
+        else:
+            edges = [s for s in target.subs if s.startswith("Edge")]
+        names = found.setdefault(target.obj.Name, (target.obj, []))[1]
+        names.extend(e for e in edges if e not in names)
+    return list(found.values())
+
+
+def sub_points(target):
+    """Local (object-frame) points of the vertices picked on ``target``."""
+    obj = target.obj
+    points = []
+    for name in target.subs:
+        if target.in_edit:
+            points += _sketcher_points(obj, name)
+        else:
+            points += _shape_points(obj, name)
+    return points
+
+
+def _sketcher_points(sketch, name):
+    if name.startswith("Vertex"):
+        geo, pos = sketch.getGeoVertexIndex(int(name[6:]) - 1)
+        return [sketch.getPoint(geo, pos)] if geo >= 0 else []
+    if name.startswith("Edge"):
+        geo = int(name[4:]) - 1
+        if 0 <= geo < len(sketch.Geometry):
+            return [sketch.getPoint(geo, 1), sketch.getPoint(geo, 2)]
+    return []
+
+
+def _shape_points(obj, name):
+    shape = obj.Shape
+    try:
+        element = shape.getElement(name)
+    except Exception:
+        return []
+    inverse = shape.Placement.inverse()
+    if name.startswith("Vertex"):
+        return [inverse.multVec(element.Point)]
+    if name.startswith("Edge"):
+        return [inverse.multVec(v.Point) for v in element.Vertexes]
+    return []
+
+
+def corner_indices(points, polyline_points, closed):
+    """Polyline vertex indices nearest to ``points`` (corners only; others dropped)."""
+    pts = np.asarray(polyline_points, dtype=float)
+    if len(pts) == 0:
+        return []
+    span = float(np.ptp(pts, axis=0).max()) or 1.0
+    picked = set()
+    for point in points:
+        q = np.array(tuple(point), dtype=float)[: pts.shape[1]]
+        gaps = np.linalg.norm(pts - q, axis=1)
+        index = int(np.argmin(gaps))
+        if gaps[index] > MATCH_TOLERANCE * span:
+            continue
+        if not closed and index in (0, len(pts) - 1):
+            continue
+        picked.add(index)
+    return sorted(picked)
+
+
+def object_polyline(obj):
+    """(points, closed) of a base object, as the parametric fillet reads it."""
+    from freecad_euler.app.polyline_source import read_polyline
+
+    polyline = read_polyline(obj)
+    return polyline.points, polyline.closed
+
+
+def sketch_polyline(sketch):
+    """(points, closed) of a sketch's polyline, as the in-sketch fillet numbers its corners."""
+    from freecad_euler.app import sketch_fillet
+
+    polyline = sketch_fillet._polyline_lines(sketch)[0]
+    return polyline.points, polyline.closed

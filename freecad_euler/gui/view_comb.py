@@ -1,0 +1,138 @@
+"""View provider of the ``CurvatureComb`` feature: a light-blue overlay.
+
+The comb's teeth and envelope are drawn with their own Coin nodes (display
+mode "Comb") inside an ``SoAnnotation``, so that solids in front of the
+curve do not hide them; the curvature-extremum point of each fillet is
+marked with a dot.  Colours, line width and what is shown are view
+properties.  The drawing is rebuilt whenever the comb's Shape changes,
+i.e. whenever the comb (and with it the fillet it shows) recomputes.
+"""
+
+import FreeCAD
+
+from freecad_euler.gui import coin_draw
+from freecad_euler.gui.icons import icon_path
+
+MODE = "Comb"
+TEETH_COLOR = (0.55, 0.78, 1.0)       # light blue
+ENVELOPE_COLOR = (0.30, 0.60, 0.95)   # a deeper light blue
+EXTREMUM_COLOR = (0.85, 0.10, 0.10)
+
+VIEW_PROPERTIES = (
+    ("App::PropertyColor", "TeethColor", "Colour of the comb's teeth", TEETH_COLOR),
+    ("App::PropertyColor", "EnvelopeColor", "Colour of the envelope through the tooth tips",
+     ENVELOPE_COLOR),
+    ("App::PropertyColor", "ExtremumColor", "Colour of the curvature-extremum marks",
+     EXTREMUM_COLOR),
+    ("App::PropertyFloat", "CombLineWidth", "Line width of teeth and envelope, in pixels", 1.5),
+    ("App::PropertyFloat", "ExtremumSize", "Size of the curvature-extremum marks, in pixels", 9.0),
+    ("App::PropertyBool", "ShowTeeth", "Draw the teeth", True),
+    ("App::PropertyBool", "ShowEnvelope", "Draw the envelope", True),
+    ("App::PropertyBool", "ShowExtremum", "Mark the curvature extremum of each fillet", True),
+    ("App::PropertyBool", "Overlay", "Draw the comb on top of solids", True),
+)
+VIEW_NAMES = {spec[1] for spec in VIEW_PROPERTIES}
+
+
+def add_view_properties(vobj):
+    for type_name, name, doc, default in VIEW_PROPERTIES:
+        if name not in vobj.PropertiesList:
+            vobj.addProperty(type_name, name, "Comb display", doc)
+            setattr(vobj, name, default)
+
+
+def extremum_points(obj):
+    """Global points of largest curvature on the comb's source edges."""
+    from freecad_euler.app.comb_feature import source_edges
+    from freecad_euler.gui.extrema import curvature_extrema
+
+    if getattr(obj, "Source", None) is None:
+        return []
+    try:
+        edges = source_edges(obj.Source)
+    except Exception:       # a broken source is reported by the feature itself
+        return []
+    return [point for point, _ in curvature_extrema(edges)]
+
+
+class ViewProviderCurvatureComb:
+    """Draws a CurvatureComb as an overlay; keeps only plain data."""
+
+    def __init__(self, vobj):
+        add_view_properties(vobj)
+        vobj.Proxy = self
+
+    def attach(self, vobj):
+        from pivy import coin
+
+        add_view_properties(vobj)
+        self.Object = vobj.Object
+        self.ViewObject = vobj
+        self.root = coin.SoSeparator()
+        self.root.setName("EulerCombRoot")
+        vobj.addDisplayMode(self.root, MODE)
+        self.rebuild()
+
+    def getDisplayModes(self, vobj):
+        return [MODE]
+
+    def getDefaultDisplayMode(self):
+        return MODE
+
+    def setDisplayMode(self, mode):
+        return MODE
+
+    def getIcon(self):
+        return icon_path("EulerFillet_CombFeature")
+
+    def updateData(self, obj, prop):
+        if prop in ("Shape", "Placement"):
+            self.rebuild()
+
+    def onChanged(self, vobj, prop):
+        if prop in VIEW_NAMES:
+            self.rebuild()
+
+    def rebuild(self):
+        """Replace the drawing by one of the current shape and view properties."""
+        root = getattr(self, "root", None)
+        vobj = getattr(self, "ViewObject", None)
+        if root is None or vobj is None or any(n not in vobj.PropertiesList for n in VIEW_NAMES):
+            return
+        root.removeAllChildren()
+        obj = vobj.Object
+        shape = obj.Shape
+        if shape.isNull():
+            return
+        local = obj.Placement.inverse()
+        teeth, envelopes = coin_draw.comb_parts(shape)
+        to_local = lambda runs: [[local.multVec(p) for p in run] for run in runs]  # noqa: E731
+        overlay = bool(vobj.Overlay)
+        width = vobj.CombLineWidth
+        if vobj.ShowTeeth and teeth:
+            root.addChild(coin_draw.polylines_node(to_local(teeth), vobj.TeethColor, width,
+                                                   overlay=overlay, name="EulerCombTeeth"))
+        if vobj.ShowEnvelope and envelopes:
+            root.addChild(coin_draw.polylines_node(to_local(envelopes), vobj.EnvelopeColor,
+                                                   width + 0.5, overlay=overlay,
+                                                   name="EulerCombEnvelope"))
+        if vobj.ShowExtremum:
+            marks = [local.multVec(p) for p in extremum_points(obj)]
+            if marks:
+                root.addChild(coin_draw.points_node(marks, vobj.ExtremumColor, vobj.ExtremumSize,
+                                                    overlay=overlay, name="EulerCombExtrema"))
+
+    def claimChildren(self):
+        return []
+
+    def dumps(self):
+        return {"Type": "ViewProviderCurvatureComb"}
+
+    def loads(self, state):
+        return None
+
+    def __getstate__(self):
+        return self.dumps()
+
+    def __setstate__(self, state):
+        self.loads(state)
