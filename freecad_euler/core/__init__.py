@@ -14,6 +14,7 @@ from .bspline import (
     insert_knot,
     uniform_knots,
 )
+from .clothoid import ClothoidCorner, clothoid_corner, fresnel
 from .corner import (
     MAX_N,
     REVERSAL_TOLERANCE,
@@ -24,6 +25,15 @@ from .corner import (
 )
 from .curvature import curvature, integrate
 from .errors import EulerFilletError
+from .measures import (
+    ComparisonRow,
+    FilletMeasures,
+    arc_measures,
+    clothoid_measures,
+    compare_corner,
+    comparison,
+    measure_fillet,
+)
 from .monotone import critical_angle, curvature_is_monotone, half_is_monotone
 from .polygon import BEZIER, BSPLINE, euler_polygon, half_polygon
 from .polyline import FilletResult, fillet_polyline
@@ -35,10 +45,14 @@ __all__ = [
     "MAX_N",
     "REVERSAL_TOLERANCE",
     "STRAIGHT_TOLERANCE",
+    "ClothoidCorner",
+    "ComparisonRow",
     "CornerFillet",
     "EulerFilletError",
+    "FilletMeasures",
     "FilletResult",
     "Segment",
+    "arc_measures",
     "bernstein_basis",
     "bezier_derivative",
     "bezier_derivatives",
@@ -48,16 +62,22 @@ __all__ = [
     "bspline_derivatives",
     "bspline_points",
     "clamp_uniform",
+    "clothoid_corner",
+    "clothoid_measures",
+    "compare_corner",
+    "comparison",
     "corner_fillet",
     "critical_angle",
     "curvature",
     "curvature_is_monotone",
     "euler_polygon",
     "fillet_polyline",
+    "fresnel",
     "half_is_monotone",
     "half_polygon",
     "insert_knot",
     "integrate",
     "max_curvature_unit",
+    "measure_fillet",
     "uniform_knots",
 ]

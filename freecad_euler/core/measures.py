@@ -12,7 +12,8 @@ pieces' breaks, so kappa' may jump between pieces):
   kappa); a constant curvature has none;
 - joint_jump: the curvature jump where the fillet meets the straight edges (kappa = 0
   there), the largest |kappa| at the fillet's two ends.  Where it is > 0, kappa' holds a
-  Dirac delta and the integral of kappa'^2 over the rounded path is infinite.
+  Dirac delta and the integral of kappa'^2 over the rounded path is infinite (jumps
+  below JUMP_TOLERANCE * kappa_max are rounding).
 
 The circular arc (radius R = L_S / tan(alpha / 2)) and the clothoid are measured in closed
 form.
@@ -37,6 +38,8 @@ FloatArray = NDArray[np.float64]
 SAMPLES = 513
 #: |kappa'| below this fraction of its largest value counts as zero (no sign).
 RATE_TOLERANCE = 1e-9
+#: A joint jump below this fraction of kappa_max is rounding: the curvature is continuous.
+JUMP_TOLERANCE = 1e-9
 #: Newton steps refining the nearest point to the corner.
 NEWTON_STEPS = 8
 #: Turning angles of the report (degrees): 15 ... 165 and the paper's 72 and 144.
@@ -161,9 +164,14 @@ class FilletMeasures:
     joint_jump: float
 
     @property
+    def is_g2(self) -> bool:
+        """Curvature continuous at the joints (jump below JUMP_TOLERANCE * kappa_max)."""
+        return self.joint_jump <= JUMP_TOLERANCE * self.kappa_max
+
+    @property
     def curvature_variation(self) -> float:
         """Integral of kappa'^2 ds over the rounded path: infinite where kappa jumps at a joint."""
-        return np.inf if self.joint_jump > 0.0 else self.variation_inside
+        return self.variation_inside if self.is_g2 else np.inf
 
 
 def measure_fillet(segments: Sequence[Segment], corner: ArrayLike, samples: int = SAMPLES) -> FilletMeasures:
@@ -269,13 +277,19 @@ def comparison(angles_deg: Sequence[float] = REPORT_ANGLES, setback: float = 1.0
     return {float(angle): compare_corner(np.radians(angle), setback, larger_n) for angle in angles_deg}
 
 
-def curvature_profile(segments: Sequence[Segment], samples: int = 129) -> tuple[FloatArray, FloatArray]:
-    """(s, kappa) along the pieces: arc length from the first piece's start, and curvature."""
+def speed_of(segment: Segment):
+    """|P'(t)| of a piece, as a vectorised function of t."""
+    return lambda t: np.linalg.norm(segment.derivatives(t, 1)[1], axis=-1)
+
+
+def curvature_profile(segments: Sequence[Segment], samples: int = 201) -> tuple[FloatArray, FloatArray]:
+    """(s, kappa) at samples even parameters of each piece; s from the first piece's start."""
     lengths, curvatures = [], []
     start = 0.0
-    for seg, t in zip(segments, sampled(segments, samples)):
-        speed = lambda u, seg=seg: np.linalg.norm(seg.derivatives(u, 1)[1], axis=-1)  # noqa: E731
-        steps = np.array([integrate(speed, [a, b], pieces=1) for a, b in zip(t[:-1], t[1:])])
+    for seg in segments:
+        t = seg.parameters(samples)
+        speed = speed_of(seg)
+        steps = np.array([integrate(speed, pair, pieces=1) for pair in zip(t[:-1], t[1:])])
         lengths.append(start + np.concatenate([[0.0], np.cumsum(steps)]))
         curvatures.append(seg.curvature(t))
         start = float(lengths[-1][-1])
