@@ -34,6 +34,8 @@ STRAIGHT_TOLERANCE = 1e-9
 REVERSAL_TOLERANCE = 1e-3
 #: Coordinates beyond this magnitude are refused (their differences could overflow).
 MAX_COORDINATE = 1e100
+#: Euler polygon edges below this are refused (their curvature would overflow).
+SMALLEST_EDGE = 1e-290
 
 
 
@@ -97,7 +99,7 @@ def smallest_passing_n(alpha: ArrayLike, method: str, max_degree: int) -> NDArra
     |alpha| is the first n that passes.  0 where no n <= max_degree passes.
     """
     alpha = np.abs(np.asarray(alpha, dtype=float))
-    needed = float(alpha.max(initial=0.0))
+    needed = alpha.max(initial=0.0)
     reach = []
     best = -1.0
     for n in range(FIRST_N, max_degree + 1):
@@ -105,8 +107,10 @@ def smallest_passing_n(alpha: ArrayLike, method: str, max_degree: int) -> NDArra
         reach.append(best)
         if best >= needed:
             break
-    chosen = np.searchsorted(np.array(reach), alpha, side="left") + FIRST_N
-    return np.where(alpha <= best, chosen, 0)
+    chosen = np.searchsorted(reach, alpha, side="left") + FIRST_N
+    if best < needed:
+        chosen[alpha > best] = 0
+    return chosen
 
 
 def check_method(method: str) -> str:
@@ -260,8 +264,7 @@ def build_fillets(
         apex_world = p_start + apex.real[:, None] * t_in + apex.imag[:, None] * e2
     world[:, 0] = p_start
     world[:, -1] = corner + setback[:, None] * t_out
-    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
-        kappa = shape.curvature / edge
+    kappa = np.divide(shape.curvature, edge, out=np.zeros_like(edge), where=edge > SMALLEST_EDGE)
     if method == BEZIER:
         world[:, n + 1] = world[:, n]
         return FilletPoles(world[:, : n + 1], world[:, n + 1 :], None, edge, apex_world, kappa)
@@ -269,9 +272,8 @@ def build_fillets(
 
 
 def check_finite(poles: FilletPoles, labels: Sequence[int]) -> None:
-    """Refuse fillets whose size under- or overflows floating point."""
-    finite = np.isfinite(poles.kappa) & (poles.kappa > 0.0) & np.isfinite(poles.first).all(axis=(1, 2))
-    k = first_true(~finite)
+    """Refuse fillets too small for floating point (their curvature is left at 0)."""
+    k = first_true(~(poles.kappa > 0.0))
     if k is not None:
         raise EulerFilletError(
             f"corner {labels[k]}: the fillet is too small or too large for floating point "

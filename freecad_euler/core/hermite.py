@@ -1,0 +1,314 @@
+"""Planar G1 Hermite Euler spirals (method §3.2, step 1).
+
+Data P_S, T_S, P_E, T_E in the plane.  The curve is a Bézier curve (degree n) or a uniform
+cubic B-spline on an Euler polygon P_0 ... P_n whose first turning angle theta_1 is free:
+theta_i = theta_1 + (i - 1) dtheta, edge directions phi_i = i theta_1 + i (i - 1)/2 dtheta
+(Definition 1.1, polygon.edge_directions).  In the polygon's own frame the curve's tangent
+angles at its ends are
+
+    Bézier:   tau_S = phi_0 = 0,                    tau_E = phi_(n-1)
+    B-spline: tau_S = (phi_0 + phi_1)/2 = theta_1/2, tau_E = (phi_(n-2) + phi_(n-1))/2  (eqs. 7, 10)
+
+so the turning Theta = tau_E - tau_S = sum_i nu_i theta_i is linear in (theta_1, dtheta),
+with nu_i = 1 (Bézier) or 1/2 at i = 1, n - 1 and 1 else (B-spline, eq. 11).  Eliminating
+theta_1 leaves the edge angles measured from the chord P_S P_E affine in dtheta,
+
+    psi_i = a_S + alpha_i Theta + rho_i dtheta,
+
+with a_S the angle from the chord to T_S.  The chord condition (eqs. 5, 15: the curve's
+end-point difference, a weighted sum of the edges with weights omega_i, lies along the
+chord) is the single equation
+
+    g(dtheta) = sum_i omega_i sin(psi_i) = 0,   with sum_i omega_i cos(psi_i) > 0,
+
+and then l = |P_S P_E| / |sum_i omega_i exp(i psi_i)|.  Theta = a_E - a_S with both angles
+principal (in (-pi, pi]) from the chord.  Of the roots, the principal solution is the one
+with the least total turning sum_i nu_i |theta_i|: a convex function of dtheta, smallest at
+dtheta = 0, so only the nearest root on either side of 0 can win.  Roots are bracketed on
+a grid around 0 and refined by safeguarded Newton steps; everything is vectorised over the
+data.  Compare the G1 Hermite clothoid fit, whose angle psi(s) = a_S + Theta s - A s(1 - s)
+is the continuous counterpart.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Optional
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .bspline import clamp_uniform, uniform_bezier_spans
+from .corner import FIRST_N, check_degree, check_method
+from .errors import EulerFilletError
+from .monotone import curvature_is_monotone
+from .polygon import BEZIER, as_xy, edge_directions, polygon_from_directions
+from .segments import BEZIER_SEGMENT, BSPLINE_SEGMENT, Segment
+
+FloatArray = NDArray[np.float64]
+
+#: Grid step of the root bracketing: the largest change of any psi_i between grid points (rad).
+SCAN_PHASE = 0.5
+#: Grid half-widths (steps) of the two bracketing passes; the second only where needed.
+SCAN_STEPS = (16, 160)
+#: Safeguarded Newton iterations at most.
+NEWTON_ITERATIONS = 60
+
+
+@dataclass(frozen=True)
+class HermiteTerms:
+    """Per (n, method) constants: psi = a_S + alpha Theta + rho dtheta (edges 0 ... n-1),
+    theta_1 = (Theta - k2 dtheta) / k1, tau_S = sigma theta_1, chord weights omega,
+    turning weights nu (theta_1 ... theta_(n-1)), grid step h."""
+
+    n: int
+    alpha: FloatArray
+    rho: FloatArray
+    k1: float
+    k2: float
+    sigma: float
+    omega: FloatArray
+    nu: FloatArray
+    step: float
+
+
+@lru_cache(maxsize=None)
+def hermite_terms(n: int, method: str) -> HermiteTerms:
+    """The constants of the reduced equation for an n-polygon (see the module docstring)."""
+    if method == BEZIER:
+        nu = np.ones(n - 1)
+        sigma = 0.0
+        omega = np.ones(n)
+    else:
+        nu = np.ones(n - 1)
+        nu[[0, -1]] = 0.5
+        sigma = 0.5
+        # end minus start of (D_(k-1) + 4 D_k + D_(k+1)) / 6 with D_k = sum_(i<k) edge_i
+        weights = np.zeros((2, n))
+        for row, k in enumerate((1, n - 1)):
+            for offset, w in ((-1, 1.0), (0, 4.0), (1, 1.0)):
+                weights[row, : k + offset] += w / 6.0
+        omega = weights[1] - weights[0]
+    k1 = float(nu.sum())
+    k2 = float(nu @ np.arange(n - 1))
+    alpha = edge_directions(n, 1.0 / k1, 0.0) - sigma / k1
+    rho = edge_directions(n, -k2 / k1, 1.0) + sigma * k2 / k1
+    return HermiteTerms(n, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
+
+
+def _chord_sum(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> NDArray[np.complex128]:
+    """sum_i omega_i exp(i psi_i) and its dtheta-derivative, over leading axes."""
+    psi = a_s[..., None] + turning[..., None] * terms.alpha + dtheta[..., None] * terms.rho
+    e = np.exp(1j * psi) * terms.omega
+    return e.sum(axis=-1), (e * terms.rho).sum(axis=-1)
+
+
+def total_turning(turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> FloatArray:
+    """sum_i nu_i |theta_i|, the principal-solution criterion."""
+    theta1 = (turning - terms.k2 * dtheta) / terms.k1
+    theta = theta1[..., None] + dtheta[..., None] * np.arange(terms.n - 1)
+    return np.abs(theta) @ terms.nu
+
+
+def _bracket(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: int):
+    """Best sign-change bracket of g per datum on the grid j h, |j| <= steps.
+
+    Returns lo, hi, a found mask and a proven mask (no root outside the grid can turn less).
+    """
+    grid = np.arange(-steps, steps + 1) * terms.step
+    x = np.broadcast_to(grid, a_s.shape + grid.shape)
+    s, _ = _chord_sum(a_s[..., None], turning[..., None], x, terms)
+    g, re = s.imag, s.real
+    change = (g[..., :-1] * g[..., 1:] <= 0.0) & (g[..., :-1] != g[..., 1:]) & (re[..., :-1] + re[..., 1:] > 0.0)
+    mid = 0.5 * (x[..., :-1] + x[..., 1:])
+    cost = np.where(change, total_turning(turning[..., None], mid, terms), np.inf)
+    best = np.argmin(cost, axis=-1)
+    best_cost = np.take_along_axis(cost, best[..., None], axis=-1)[..., 0]
+    edges = total_turning(turning[..., None], x[..., [0, -1]], terms).min(axis=-1)
+    return grid[best], grid[best + 1], np.isfinite(best_cost), best_cost <= edges
+
+
+def _refine(a_s: FloatArray, turning: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> FloatArray:
+    """Root of g in [lo, hi] (a sign change): Newton steps, bisection when they leave the bracket."""
+    g_lo = _chord_sum(a_s, turning, lo, terms)[0].imag
+    x = 0.5 * (lo + hi)
+    lo, hi = lo.copy(), hi.copy()
+    for _ in range(NEWTON_ITERATIONS):
+        s, ds = _chord_sum(a_s, turning, x, terms)
+        g = s.imag
+        same = np.sign(g) == np.sign(g_lo)
+        lo = np.where(same, x, lo)
+        hi = np.where(same, hi, x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = g / ds.real
+        new = x - step
+        new = np.where((new > np.minimum(lo, hi)) & (new < np.maximum(lo, hi)), new, 0.5 * (lo + hi))
+        done = (g == 0.0) | (np.abs(new - x) <= 4.0 * np.finfo(float).eps * np.maximum(np.abs(x), terms.step))
+        x = np.where(g == 0.0, x, new)
+        if done.all():
+            break
+    return x
+
+
+def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """Principal (theta_1, dtheta) of the planar Hermite Euler polygon, vectorised.
+
+    a_s, a_e: angles from the chord to T_S and T_E, in (-pi, pi].  Returns theta_1,
+    dtheta and a mask of the data solved (NaN elsewhere).
+    """
+    terms = hermite_terms(int(n), check_method(method))
+    a_s = np.asarray(a_s, dtype=float)
+    turning = np.asarray(a_e, dtype=float) - a_s
+    a_s, turning = np.broadcast_arrays(a_s, turning)
+    lo, hi, found, proven = _bracket(a_s, turning, terms, SCAN_STEPS[0])
+    retry = ~proven
+    if retry.any():
+        lo2, hi2, found2, _ = _bracket(a_s[retry], turning[retry], terms, SCAN_STEPS[1])
+        lo[retry], hi[retry], found[retry] = lo2, hi2, found2
+    dtheta = np.full(a_s.shape, np.nan)
+    if found.any():
+        dtheta[found] = _refine(a_s[found], turning[found], lo[found], hi[found], terms)
+        s, _ = _chord_sum(a_s, turning, np.where(found, dtheta, 0.0), terms)
+        found &= s.real > 0.0
+        dtheta[~found] = np.nan
+    return (turning - terms.k2 * dtheta) / terms.k1, dtheta, found
+
+
+def curve_ends(polygon: NDArray[np.complex128], method: str) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """The curve's end points on its control polygon: P_0, P_n (Bézier) or
+    (P_0 + 4P_1 + P_2)/6, (P_(n-2) + 4P_(n-1) + P_n)/6 (B-spline, eqs. 7, 14)."""
+    if method == BEZIER:
+        return polygon[..., 0], polygon[..., -1]
+    kernel = np.array([1.0, 4.0, 1.0]) / 6.0
+    return polygon[..., :3] @ kernel, polygon[..., -3:] @ kernel
+
+
+@dataclass(slots=True)
+class Blend:
+    """A G1 Hermite Euler blend.
+
+    method; n: the Euler polygon's n; degree: n (Bézier) or 3; segments: one Segment record;
+    polygon: the Euler polygon P_0 ... P_n in world coordinates ((n + 1, d)); edge: l;
+    theta1, dtheta: the turning angles of the planar polygon; turning: Theta (signed, from
+    T_S to T_E in the plane); elevation: gamma (space blends, 0 for planar data);
+    normal: the middle plane's unit normal (space blends).
+    """
+
+    method: str
+    n: int
+    degree: int
+    segments: tuple[Segment, ...]
+    polygon: FloatArray
+    edge: float
+    theta1: float
+    dtheta: float
+    turning: float
+    elevation: float = 0.0
+    normal: Optional[FloatArray] = None
+
+
+@dataclass(slots=True)
+class PlanarPolygon:
+    """A solved planar Hermite polygon: unit-edge canonical polygon (complex, from the
+    origin along +x) and its world placement z -> origin + scale z (complex)."""
+
+    unit: NDArray[np.complex128]
+    origin: complex
+    scale: complex
+    theta1: float
+    dtheta: float
+    turning: float
+
+    @property
+    def world(self) -> NDArray[np.complex128]:
+        return self.origin + self.scale * self.unit
+
+
+def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, method: str) -> Optional[PlanarPolygon]:
+    """The principal Hermite polygon for unit complex tangents, or None if unsolved.
+
+    The placement is the similarity that takes the curve's end points exactly to P_S and
+    P_E, so the end points are exact and the tangents carry only the root's residual.
+    """
+    chord = pe - ps
+    a_s = np.angle(ts / chord)
+    a_e = np.angle(te / chord)
+    theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
+    if not ok:
+        return None
+    unit = polygon_from_directions(edge_directions(n, theta1, dtheta))
+    start, end = curve_ends(unit, method)
+    scale = chord / (end - start)
+    return PlanarPolygon(unit, ps - scale * start, scale, float(theta1), float(dtheta), float(a_e - a_s))
+
+
+def is_spiral(unit: NDArray[np.complex128], dtheta: float, method: str) -> bool:
+    """Exact test (monotone.py) that the signed curvature is monotone, rising for
+    dtheta >= 0 and falling else (tested on the mirror image)."""
+    xy = as_xy(unit if dtheta >= 0.0 else np.conj(unit))
+    if method == BEZIER:
+        return bool(curvature_is_monotone(xy))
+    return bool(curvature_is_monotone(uniform_bezier_spans(xy, 3)).all())
+
+
+def blend_segment(poles: FloatArray, method: str, start: FloatArray, end: FloatArray) -> Segment:
+    """The Segment record of a blend on its control polygon, end points set exactly."""
+    if method == BEZIER:
+        poles = poles.copy()
+        knots, degree, kind = None, poles.shape[0] - 1, BEZIER_SEGMENT
+    else:
+        poles, knots = clamp_uniform(poles, 3)
+        degree, kind = 3, BSPLINE_SEGMENT
+    poles[0], poles[-1] = start, end
+    return Segment(kind, degree, poles, knots)
+
+
+def check_vector(value: ArrayLike, what: str, dim: Optional[int] = None, unit: bool = False) -> FloatArray:
+    """A finite 2- or 3-vector (normalised if unit), or EulerFilletError."""
+    try:
+        v = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise EulerFilletError(f"{what}: not a vector of numbers: {value!r}") from None
+    if v.shape not in ((2,), (3,)) or (dim is not None and v.shape != (dim,)):
+        raise EulerFilletError(f"{what}: expected {dim or '2 or 3'} coordinates, got shape {v.shape}")
+    if not np.isfinite(v).all():
+        raise EulerFilletError(f"{what}: not finite (NaN or infinity)")
+    if unit:
+        norm = float(np.sqrt(v @ v))
+        if not norm > 0.0 or not np.isfinite(norm):
+            raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
+        v = v / norm
+    return v
+
+
+def hermite_2d(
+    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: str = BEZIER, max_degree: int = 20
+) -> Blend:
+    """The planar G1 Hermite Euler spiral from P_S along T_S to P_E along T_E.
+
+    The end points are exact, the end tangents exact up to rounding, and the signed
+    curvature is monotone (proved by the exact test); n runs from 4 up to max_degree and
+    the first n that passes wins.  Raises EulerFilletError if none does.
+    """
+    method = check_method(method)
+    check_degree(None, max_degree)
+    p_s, p_e = (check_vector(v, what, 2) for v, what in ((ps, "P_S"), (pe, "P_E")))
+    t_s, t_e = (check_vector(v, what, 2, unit=True) for v, what in ((ts, "T_S"), (te, "T_E")))
+    if np.array_equal(p_s, p_e):
+        raise EulerFilletError("P_S and P_E coincide: a Hermite blend needs a chord of non-zero length")
+    zs, ze = complex(*p_s), complex(*p_e)
+    unsolved = False
+    for n in range(FIRST_N, int(max_degree) + 1):
+        solved = planar_polygon(zs, complex(*t_s), ze, complex(*t_e), n, method)
+        if solved is None:
+            unsolved = True
+            continue
+        if is_spiral(solved.unit, solved.dtheta, method):
+            poles = as_xy(solved.world)
+            segment = blend_segment(poles, method, p_s, p_e)
+            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, abs(solved.scale),
+                         solved.theta1, solved.dtheta, solved.turning)
+    reason = "the chord equation has no principal root" if unsolved else "the curvature is not monotone"
+    raise EulerFilletError(
+        f"no Euler {method} spiral up to n = {max_degree} meets the Hermite data ({reason} for every n)"
+    )
