@@ -36,7 +36,7 @@ FloatArray = NDArray[np.float64]
 
 #: Samples per piece for kappa_max, extrema and the deviation's first guess.
 SAMPLES = 513
-#: |kappa'| below this fraction of its largest value counts as zero (no sign).
+#: |kappa'| or |kappa| below this fraction of its largest value counts as zero (no sign).
 RATE_TOLERANCE = 1e-9
 #: A joint jump below this fraction of kappa_max is rounding: the curvature is continuous.
 JUMP_TOLERANCE = 1e-9
@@ -116,12 +116,19 @@ def max_curvature(segments: Sequence[Segment], samples: int = SAMPLES) -> float:
 
 
 def curvature_extrema(segments: Sequence[Segment], samples: int = SAMPLES) -> int:
-    """Number of strict curvature extrema: sign changes of dkappa/ds along the pieces."""
-    rate = np.concatenate([arc_length_rate(seg, t) for seg, t in zip(segments, sampled(segments, samples))])
+    """Number of strict curvature extrema: sign changes of dkappa/ds along the pieces.
+
+    Samples where kappa' or kappa is zero to RATE_TOLERANCE (relative) carry no sign: the
+    unsigned 3D curvature has no defined slope where it vanishes.
+    """
+    params = sampled(segments, samples)
+    rate = np.concatenate([arc_length_rate(seg, t) for seg, t in zip(segments, params)])
+    kappa = np.abs(np.concatenate([seg.curvature(t) for seg, t in zip(segments, params)]))
     scale = np.abs(rate).max()
     if not scale > 0.0:
         return 0
-    signs = np.sign(rate[np.abs(rate) > RATE_TOLERANCE * scale])
+    signed = (np.abs(rate) > RATE_TOLERANCE * scale) & (kappa > RATE_TOLERANCE * kappa.max())
+    signs = np.sign(rate[signed])
     return int(np.count_nonzero(signs[1:] != signs[:-1]))
 
 
