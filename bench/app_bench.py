@@ -1,0 +1,140 @@
+"""App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire.
+
+``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
+Run inside FreeCAD's interpreter (``/usr/bin/python3`` with FreeCAD's lib
+folder on ``sys.path``, or FreeCADCmd); ``bench/run.py`` prints the table.
+"""
+import math
+import os
+import statistics
+import sys
+import time
+
+for _lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
+    if os.path.isfile(os.path.join(_lib, "FreeCAD.so")) and _lib not in sys.path:
+        sys.path.insert(0, _lib)
+
+import FreeCAD  # noqa: E402
+import Part  # noqa: E402
+import Sketcher  # noqa: E402
+
+import freecad_euler  # noqa: E402
+
+SKETCH_CORNERS = 40
+POLYLINE_CORNERS = 1000
+SPEEDUP_TARGET = 10.0
+RECOMPUTE_TARGET = 3.0
+REPEATS = 5
+
+
+def star_points(corners, outer=100.0, inner=80.0):
+    """A closed star with ``corners`` vertices (alternately convex and reflex)."""
+    return [FreeCAD.Vector((outer if i % 2 == 0 else inner) * math.cos(2 * math.pi * i / corners),
+                           (outer if i % 2 == 0 else inner) * math.sin(2 * math.pi * i / corners), 0)
+            for i in range(corners)]
+
+
+def star_sketch(doc, corners):
+    points = star_points(corners)
+    sketch = doc.addObject("Sketcher::SketchObject", "Star")
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % corners])
+                        for i in range(corners)], False)
+    sketch.addConstraint([Sketcher.Constraint("Coincident", i, 2, (i + 1) % corners, 1)
+                          for i in range(corners)])
+    doc.recompute()
+    return sketch
+
+
+def _timed(action):
+    start = time.perf_counter()
+    action()
+    return time.perf_counter() - start
+
+
+def native_fillet_seconds(corners, radius):
+    """The Sketcher's own trimming arc fillet at every corner, one after the other."""
+    doc = FreeCAD.newDocument("NativeFillet")
+    try:
+        sketch = star_sketch(doc, corners)
+        def fillet_all():
+            for line in range(corners):
+                sketch.fillet(line, 2, radius, True)
+        seconds = _timed(fillet_all)
+        assert sketch.solve() == 0
+        return seconds
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+
+
+def euler_sketch_seconds(corners, setback):
+    times = []
+    for _ in range(REPEATS):
+        doc = FreeCAD.newDocument("EulerSketch")
+        try:
+            sketch = star_sketch(doc, corners)
+            times.append(_timed(lambda: freecad_euler.fillet_sketch(
+                sketch, size_mode="Setback", size=setback)))
+            assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+    return statistics.median(times)
+
+
+def wire_floor_seconds(corners):
+    """Building ``corners`` line edges and ``Part.Wire`` from them."""
+    points = star_points(corners)
+    def build():
+        edges = [Part.LineSegment(points[i], points[(i + 1) % corners]).toShape()
+                 for i in range(corners)]
+        Part.Wire(edges)
+    return statistics.median(_timed(build) for _ in range(REPEATS))
+
+
+def recompute_seconds(corners, method):
+    doc = FreeCAD.newDocument("Recompute")
+    try:
+        points = star_points(corners)
+        base = doc.addObject("Part::Feature", "Polyline")
+        base.Shape = Part.makePolygon(points + [points[0]])
+        fillet = freecad_euler.make_fillet(base, method=method, size_mode="EdgeFraction",
+                                           size=0.3, comb=False)
+        def recompute():
+            fillet.touch()
+            doc.recompute()
+        seconds = statistics.median(_timed(recompute) for _ in range(REPEATS))
+        assert "Invalid" not in fillet.State and len(fillet.Degrees) == corners
+        return seconds
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+
+
+def _row(benchmark, value, unit, target, ok):
+    return {"benchmark": benchmark, "value": value, "unit": unit, "target": target, "ok": ok}
+
+
+def rows():
+    native = native_fillet_seconds(SKETCH_CORNERS, radius=3.0)
+    euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0)
+    speedup = native / euler
+    table = [
+        _row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", "reference", True),
+        _row(f"fillet_sketch, {SKETCH_CORNERS} corners", euler, "s", "", True),
+        _row("fillet_sketch speed-up over the arc fillet", speedup, "x",
+             f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
+    ]
+    floor = wire_floor_seconds(POLYLINE_CORNERS)
+    table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", "reference", True))
+    for method in ("Bezier", "BSpline"):
+        seconds = recompute_seconds(POLYLINE_CORNERS, method)
+        ratio = seconds / floor
+        table.append(_row(f"EulerFillet recompute, {POLYLINE_CORNERS} corners, {method}",
+                          seconds, "s", "", True))
+        table.append(_row(f"EulerFillet {method} recompute / Part.Wire floor", ratio, "x",
+                          f"<= {RECOMPUTE_TARGET:g}", ratio <= RECOMPUTE_TARGET))
+    return table
+
+
+if __name__ == "__main__":
+    for row in rows():
+        print(f"{row['benchmark']:<55} {row['value']:>10.4g} {row['unit']:<2} "
+              f"{row['target']:>10} {'ok' if row['ok'] else 'MISSED'}")
