@@ -231,8 +231,9 @@ def build_fillets(
     """Place the fillets of K corners sharing one n (eqs. 4, 9, 13).
 
     Work in the corner's local complex coordinate z (origin P_S, real axis T_in, imaginary
-    axis e2): the second half is the mirror image in the bisector, the line through
-    B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B).
+    axis e2, unit edge): the second half is the mirror image in the bisector, the line
+    through B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B).  The
+    world poles are P_S + l (Re z T_in + Im z e2).
     """
     shape = half_shape(alpha, n, method)
     edge = setback / shape.setback
@@ -241,27 +242,21 @@ def build_fillets(
     w2 = -np.exp(1j * alpha)[:, None]
     if method == BEZIER:
         unit = np.concatenate([unit, b + w2 * np.conj(unit[:, ::-1] - b)], axis=1)
-        apex = unit[:, n]
+        apex = shape.apex
     else:
         half = unit[:, :n]
         uniform = np.concatenate([half, b + w2 * np.conj(half[:, -2::-1] - b)], axis=1)
         matrix, knots = clamping_map(2 * n - 1, 3)
         unit = uniform @ matrix.T
         apex = shape.apex - shape.start
+    apex = np.ascontiguousarray(apex)
     p_start = corner - setback[:, None] * t_in
-    if corner.shape[-1] == 2:
-        left = (e2[:, 1] * t_in[:, 0] - e2[:, 0] * t_in[:, 1]) > 0.0
-        scale = edge * (t_in[:, 0] + 1j * t_in[:, 1])
-        start_c = p_start[:, 0] + 1j * p_start[:, 1]
-        world_c = start_c[:, None] + np.where(left[:, None], unit, np.conj(unit)) * scale[:, None]
-        world = world_c.view(float).reshape(world_c.shape + (2,))
-        apex_c = start_c + np.where(left, apex, np.conj(apex)) * scale
-        apex_world = apex_c.view(float).reshape(-1, 2)
-    else:
-        local = unit * edge[:, None]
-        world = p_start[:, None, :] + local.real[..., None] * t_in[:, None, :] + local.imag[..., None] * e2[:, None, :]
-        apex = apex * edge
-        apex_world = p_start + apex.real[:, None] * t_in + apex.imag[:, None] * e2
+    frame = np.empty((len(edge), 2, corner.shape[-1]))
+    frame[:, 0] = t_in
+    frame[:, 1] = e2
+    frame *= edge[:, None, None]
+    world = p_start[:, None, :] + unit.view(float).reshape(unit.shape + (2,)) @ frame
+    apex_world = p_start + (apex.view(float).reshape(-1, 1, 2) @ frame)[:, 0]
     world[:, 0] = p_start
     world[:, -1] = corner + setback[:, None] * t_out
     kappa = np.divide(shape.curvature, edge, out=np.zeros_like(edge), where=edge > SMALLEST_EDGE)
