@@ -5,6 +5,10 @@ A fillet half of the Bezier method becomes a single-span clamped
 poles); a fillet of the B-spline method becomes one cubic
 ``Part.BSplineCurve`` with the core's clamped knot vector; straight pieces
 become ``Part.LineSegment`` edges.  The conversion is exact.
+
+A whole path is written as one wire in OpenCASCADE's BRep text format and
+read back: consecutive edges then share their vertex and the wire is built
+in linear time (``Part.Wire(edges)`` is quadratic in the edge count).
 """
 
 import numpy as np
@@ -33,19 +37,23 @@ def knots_and_mults(full_knots):
     return values, mults
 
 
+def curve_data(segment):
+    """(degree, distinct knots, multiplicities) of a curved segment."""
+    degree = int(segment.degree)
+    if segment.kind == "bezier":
+        return degree, [0.0, 1.0], [degree + 1, degree + 1]
+    if segment.kind == "bspline":
+        return (degree, *knots_and_mults(segment.knots))
+    raise ValueError(f"unknown segment kind {segment.kind!r}")
+
+
 def segment_curve(segment):
     """One core segment record -> ``Part.LineSegment`` or ``Part.BSplineCurve``."""
     poles = to_vectors(segment.poles)
     if segment.kind == "line":
         return Part.LineSegment(poles[0], poles[-1])
     curve = Part.BSplineCurve()
-    degree = int(segment.degree)
-    if segment.kind == "bezier":
-        knots, mults = [0.0, 1.0], [degree + 1, degree + 1]
-    elif segment.kind == "bspline":
-        knots, mults = knots_and_mults(segment.knots)
-    else:
-        raise ValueError(f"unknown segment kind {segment.kind!r}")
+    degree, knots, mults = curve_data(segment)
     curve.buildFromPolesMultsKnots(poles, mults, knots, False, degree)
     return curve
 
@@ -69,6 +77,80 @@ def edges_to_wire(edges, group=16):
     return Part.Wire(shapes)
 
 
-def segments_to_wire(segments):
-    """Core segment records -> one ``Part.Wire``."""
+def _point_template(dim, count):
+    """%-template of ``count`` points: "x y z" each, z = 0 for 2D points."""
+    return " ".join(["%r %r 0" if dim == 2 else "%r %r %r"] * count)
+
+
+def _curve_key(segment):
+    if segment.kind == "line":
+        return ("line",)
+    degree, knots, mults = curve_data(segment)
+    return ("bspline", degree, len(segment.poles), tuple(knots), tuple(mults))
+
+
+def _curve_group(key, members, dim):
+    """BRep text of curves sharing a shape of record, and their parameter ranges."""
+    if key[0] == "line":
+        starts = np.array([m.poles[0] for m in members])
+        chords = np.array([m.poles[-1] for m in members]) - starts
+        lengths = np.linalg.norm(chords, axis=1)
+        values = np.hstack([starts, chords / lengths[:, None]])
+        template = "1 " + _point_template(dim, 2)
+        return ("\n".join([template] * len(members)) % tuple(values.ravel().tolist()),
+                [(0.0, length) for length in lengths.tolist()])
+    _, degree, pole_count, knots, mults = key
+    spans = " ".join(f"{knot!r} {mult}" for knot, mult in zip(knots, mults))
+    template = f"7 0 0 {degree} {pole_count} {len(knots)} {_point_template(dim, pole_count)} {spans}"
+    values = np.array([m.poles for m in members]).ravel().tolist()
+    return "\n".join([template] * len(members)) % tuple(values), [(knots[0], knots[-1])] * len(members)
+
+
+def segments_to_brep(segments, closed, tolerance=1e-7):
+    """Core segment records -> BRep text of one wire whose edges share their vertices.
+
+    Curves are grouped by record shape and each group is formatted at once.
+    Shapes are written sub-shapes first (vertices, edges, then the wire) and
+    referenced by their number counted from the end, as ``BRepTools`` does.
+    """
+    count = len(segments)
+    dim = segments[0].poles.shape[1]
+    groups = {}
+    for index, segment in enumerate(segments):
+        groups.setdefault(_curve_key(segment), []).append(index)
+    curve_texts, edge_values = [], [None] * count
+    written = 0
+    for key, indices in groups.items():
+        text, ranges = _curve_group(key, [segments[i] for i in indices], dim)
+        curve_texts.append(text)
+        for offset, (index, (first, last)) in enumerate(zip(indices, ranges)):
+            edge_values[index] = (written + offset + 1, first, last)
+        written += len(indices)
+    points = [s.poles[0] for s in segments] + ([] if closed else [segments[-1].poles[-1]])
+    vertex_count = len(points)
+    total = vertex_count + count + 1
+    vertex_text = "\n".join([f"Ve\n{tolerance!r}\n{_point_template(dim, 1)}\n0 0\n\n0101101\n*"]
+                            * vertex_count) % tuple(np.array(points).ravel().tolist())
+    edge_template = f"Ed\n {tolerance!r} 1 1 0\n1  %d 0 %r %r\n0\n\n0101000\n+%d 0 -%d 0 *"
+    edge_numbers = []
+    for k, (curve, first, last) in enumerate(edge_values):
+        edge_numbers += [curve, first, last, total - k, total - (k + 1) % vertex_count]
+    edge_text = "\n".join([edge_template] * count) % tuple(edge_numbers)
+    refs = " ".join(f"+{total - vertex_count - k} 0" for k in range(count))
+    wire_text = f"Wi\n\n1101{int(bool(closed))}00\n{refs} *"
+    return ("\nCASCADE Topology V1, (c) Matra-Datavision\nLocations 0\nCurve2ds 0\n"
+            f"Curves {count}\n" + "\n".join(curve_texts) + "\nPolygon3D 0\n"
+            "PolygonOnTriangulations 0\nSurfaces 0\nTriangulations 0\n\n"
+            f"TShapes {total}\n{vertex_text}\n{edge_text}\n{wire_text}\n\n+1 0\n")
+
+
+def segments_to_wire(segments, closed=None):
+    """Core segment records -> one ``Part.Wire`` (closed when its ends meet)."""
+    segments = list(segments)
+    if closed is None:
+        closed = bool(np.array_equal(segments[0].poles[0], segments[-1].poles[-1]))
+    shape = Part.Shape()
+    shape.importBrepFromString(segments_to_brep(segments, closed))
+    if shape.ShapeType == "Wire" and len(shape.Edges) == len(segments):
+        return shape
     return edges_to_wire(segments_to_edges(segments))

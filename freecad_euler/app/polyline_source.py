@@ -60,17 +60,21 @@ def _single_wire(shape, label):
     return pieces[0]
 
 
-def _check_simple_chain(wire, label):
-    """No vertex may join more than two edges (no branches, no figure eight)."""
-    degree = {}
-    for edge in wire.Edges:
-        for vertex in edge.Vertexes:
-            key = vertex.hashCode()
-            degree[key] = degree.get(key, 0) + 1
-            if degree[key] > 2:
-                raise EulerFilletError(
-                    f"{label}: the vertex at {tuple(vertex.Point)} joins more than two edges; "
-                    "one unbranched polyline is needed")
+def _check_simple_chain(wire, edge_count, label):
+    """One unbranched chain: a single walk covers every edge and no vertex repeats."""
+    vertices = edge_count if wire.isClosed() else edge_count + 1
+    if len(wire.OrderedEdges) != edge_count or len(wire.Vertexes) != vertices:
+        raise EulerFilletError(
+            f"{label}: a vertex joins more than two edges; one unbranched polyline is needed")
+
+
+def _to_local(points, placement):
+    """Global (k, 3) points -> the shape's local frame."""
+    if placement.isIdentity():
+        return points
+    matrix = placement.inverse().toMatrix()
+    rows = np.array(matrix.A, dtype=float).reshape(4, 4)
+    return points @ rows[:3, :3].T + rows[:3, 3]
 
 
 def _empty_shape_message(obj, label):
@@ -92,27 +96,28 @@ def _sub_corners(shape, subs, points, label):
             targets = [v.Point for v in shape.getElement(name).Vertexes]
         else:
             raise EulerFilletError(f"{label}: {name} is neither a vertex nor an edge")
-        for target in targets:
-            gaps = np.linalg.norm(points - np.array(tuple(target))[: points.shape[1]], axis=1)
+        local = _to_local(np.array([tuple(t) for t in targets]), shape.Placement)
+        for target in local:
+            gaps = np.linalg.norm(points - target[: points.shape[1]], axis=1)
             picked.add(int(np.argmin(gaps)))
     return sorted(picked)
 
 
 def polyline_from_shape(shape, label, subs=(), empty_message=None):
     """Shape -> ``Polyline`` in its local frame; ``EulerFilletError`` if not a polyline."""
-    if shape.isNull() or not shape.Edges:
+    edges = [] if shape.isNull() else shape.Edges
+    if not edges:
         raise EulerFilletError(empty_message or f"{label}: the base shape has no edges")
-    local = shape.copy()
-    local.Placement = FreeCAD.Placement()
-    for index, edge in enumerate(local.Edges, start=1):
+    for index, edge in enumerate(edges, start=1):
         if not _is_line(edge):
             raise EulerFilletError(
                 f"{label}: Edge{index} ({type(edge.Curve).__name__}) is not a straight line; "
                 "the base must be a polyline")
-    wire = _single_wire(local, label)
-    _check_simple_chain(wire, label)
+    wire = _single_wire(shape, label)
+    _check_simple_chain(wire, len(edges), label)
     closed = wire.isClosed()
     points = np.array([tuple(v.Point) for v in wire.OrderedVertexes], dtype=float)
+    points = _to_local(points, shape.Placement)
     if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
         points = points[:-1]
     if len(points) < 3:
@@ -120,7 +125,7 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     span = float(np.ptp(points, axis=0).max())
     if np.all(np.abs(points[:, 2]) <= 1e-12 * max(span, 1.0)):
         points = points[:, :2]
-    return Polyline(points, closed, shape.Placement, _sub_corners(local, subs, points, label))
+    return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, label))
 
 
 def read_polyline(base):
