@@ -1,0 +1,144 @@
+"""The workbench's commands; ``COMMANDS`` is the toolbar / menu order used by InitGui."""
+
+import FreeCAD
+import FreeCADGui
+
+from freecad_euler.gui import messages, selection
+from freecad_euler.gui.icons import icon_path
+
+MAX_ACTIVE_EDGES = 5000     # IsActive looks at no more edges than this
+
+
+def _straight_edges_only(obj):
+    import Part
+
+    edges = obj.Shape.Edges
+    if not edges or len(edges) > MAX_ACTIVE_EDGES:
+        return False
+    return all(isinstance(e.Curve, (Part.Line, Part.LineSegment)) for e in edges)
+
+
+def _task_dialog_open():
+    return bool(FreeCADGui.Control.activeDialog())
+
+
+class FilletCommand:
+    """A parametric Euler fillet (Bezier or B-spline) of the selected polyline."""
+
+    def __init__(self, method):
+        self.method = method
+
+    def GetResources(self):
+        if self.method == "Bezier":
+            name, what = "EulerFillet_Bezier", "Euler Bézier"
+        else:
+            name, what = "EulerFillet_BSpline", "Euler B-spline"
+        tip = (f"Round the corners of the selected sketch, wire or polyline with G2 {what} "
+               "fillets (only the selected vertices, if any). Opens a task panel with a live "
+               "preview; the result is a parametric EulerFillet object.")
+        return {"Pixmap": icon_path(name), "MenuText": f"{what} fillet",
+                "ToolTip": tip, "StatusTip": f"Parametric G2 {what} fillet of the selected polyline"}
+
+    def IsActive(self):
+        if FreeCAD.ActiveDocument is None or _task_dialog_open():
+            return False
+        target = selection.polyline_target()
+        return target is not None and not target.in_edit and _straight_edges_only(target.obj)
+
+    def Activated(self):
+        target = selection.polyline_target()
+        if target is None:
+            messages.show_error("Select one sketch, wire or polyline (or some of its vertices).")
+            return
+        from freecad_euler.gui.task_fillet import FilletTaskPanel, open_panel
+
+        try:
+            points, closed = selection.object_polyline(target.obj)
+            corners = selection.corner_indices(selection.sub_points(target), points, closed)
+            panel = FilletTaskPanel(base=target.obj, corners=corners, method=self.method)
+        except Exception as exc:
+            messages.show_error(messages.error_text(exc))
+            return
+        open_panel(panel)
+
+
+class InSketchCommand:
+    """Write Euler fillets into a sketch, like the Sketcher's own fillet."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_InSketch"), "MenuText": "Euler fillet in sketch",
+                "ToolTip": ("Write G2 Euler fillets into the selected sketch, or into the sketch "
+                            "being edited at the selected vertices, as B-spline geometry "
+                            "joined to the trimmed lines"),
+                "StatusTip": "G2 Euler fillets written into the sketch itself"}
+
+    def IsActive(self):
+        if FreeCAD.ActiveDocument is None:
+            return False
+        target = selection.sketch_target()
+        if target is None:
+            return False
+        return target.in_edit or not _task_dialog_open()
+
+    def Activated(self):
+        target = selection.sketch_target()
+        if target is None:
+            messages.show_error("Select a sketch, or vertices of the sketch being edited.")
+            return
+        from freecad_euler.gui.task_fillet import FilletTaskPanel, open_panel
+
+        try:
+            points, closed = selection.sketch_polyline(target.obj)
+            corners = selection.corner_indices(selection.sub_points(target), points, closed)
+            panel = FilletTaskPanel(base=target.obj, corners=corners, in_sketch=True)
+        except Exception as exc:
+            messages.show_error(messages.error_text(exc))
+            return
+        open_panel(panel)
+
+
+class CombCommand:
+    """A curvature comb of the selected edges or objects."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_Comb"), "MenuText": "Curvature comb",
+                "ToolTip": ("Add a parametric curvature comb of the selected edges or objects; "
+                            "it follows them when they change"),
+                "StatusTip": "Curvature comb of the selected edges or objects"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
+
+    def Activated(self):
+        from freecad_euler.app.api import make_comb
+
+        targets = selection.comb_targets()
+        if not targets:
+            messages.show_error("Select the edges or objects to show the curvature of.")
+            return
+        doc = targets[0][0].Document
+        doc.openTransaction("Curvature comb")
+        try:
+            combs = [make_comb((obj, edges)) for obj, edges in targets]
+            doc.recompute()
+        except Exception as exc:
+            doc.abortTransaction()
+            messages.show_error(messages.error_text(exc))
+            return
+        doc.commitTransaction()
+        FreeCADGui.Selection.clearSelection()
+        for comb in combs:
+            FreeCADGui.Selection.addSelection(comb)
+
+
+COMMAND_OBJECTS = {
+    "EulerFillet_Bezier": FilletCommand("Bezier"),
+    "EulerFillet_BSpline": FilletCommand("BSpline"),
+    "EulerFillet_InSketch": InSketchCommand(),
+    "EulerFillet_Comb": CombCommand(),
+}
+
+COMMANDS = list(COMMAND_OBJECTS)
+
+for _name, _command in COMMAND_OBJECTS.items():
+    FreeCADGui.addCommand(_name, _command)

@@ -1,0 +1,572 @@
+"""Task panel of the Euler fillet: options, live preview, OK / Cancel.
+
+One panel serves three uses:
+
+* a new parametric ``EulerFillet`` of a polyline (commands
+  ``EulerFillet_Bezier`` / ``EulerFillet_BSpline``);
+* editing an existing one (double click in the tree);
+* writing the fillets into a sketch (``EulerFillet_InSketch``).
+
+While the panel is open nothing in the document changes: the preview is
+drawn with temporary Coin nodes in the 3D view.  OK makes the whole change
+in one undo step; Cancel removes the preview and leaves the document as it
+was.  Errors are shown in the panel (and in the report view), never as a
+traceback.
+"""
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtCore, QtGui
+
+from freecad_euler.gui import coin_draw, messages, selection
+from freecad_euler.gui.icons import icon_path
+
+METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
+SIZE_MODES = (
+    ("Setback", "Setback: corner to fillet end"),
+    ("Deviation", "Deviation: corner to fillet middle"),
+    ("EdgeFraction", "Fraction of each edge"),
+    ("MinRadius", "Minimum radius of curvature"),
+)
+LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
+DEFAULT_FRACTION = 0.25
+PREVIEW_COLOR = (0.95, 0.45, 0.05)
+PREVIEW_WIDTH = 3.0
+ERROR_STYLE = "color: #b00020;"
+
+
+def combs_of(fillet):
+    """The CurvatureComb objects that show ``fillet``."""
+    combs = []
+    for parent in fillet.InList:
+        if selection.is_euler_feature(parent, "CurvatureComb"):
+            source = parent.Source
+            if source is not None and source[0] is fillet:
+                combs.append(parent)
+    return combs
+
+
+def _shortest_edge(points, closed):
+    import numpy as np
+
+    pts = np.asarray(points, dtype=float)
+    steps = np.diff(np.vstack([pts, pts[:1]]) if closed else pts, axis=0)
+    lengths = np.linalg.norm(steps, axis=1)
+    lengths = lengths[lengths > 0]
+    return float(lengths.min()) if len(lengths) else 1.0
+
+
+class FilletTaskPanel:
+    """The options form with its preview; ``accept`` / ``reject`` as FreeCAD expects."""
+
+    def __init__(self, *, base=None, fillet=None, corners=None, method="Bezier",
+                 in_sketch=False, floating=False):
+        from freecad_euler.gui.view_fillet import base_object
+
+        self.fillet = fillet
+        self.in_sketch = bool(in_sketch)
+        self.floating = floating
+        self.base = base_object(fillet) if fillet is not None else base
+        if self.base is None:
+            raise ValueError("no polyline to round")
+        self.doc = self.base.Document
+        if self.in_sketch:
+            self.points, self.closed = selection.sketch_polyline(self.base)
+        else:
+            self.points, self.closed = selection.object_polyline(self.base)
+        self.result = None
+        self.error = ""
+        self._reported = ""
+        self._hidden = []
+        self._preview_nodes = []
+        self._scene = None
+        self.dialog = None
+        self.closed_with = None
+
+        options = self._initial_options(method, corners)
+        self.form = self._build_form(options)
+        self._hide_edited()
+        self.update_preview()
+
+    # -- initial values ------------------------------------------------------
+    def _initial_options(self, method, corners):
+        shortest = _shortest_edge(self.points, self.closed)
+        values = {mode: 0.2 * shortest for mode in LENGTH_MODES}
+        values["EdgeFraction"] = DEFAULT_FRACTION
+        options = dict(method=method, size_mode="EdgeFraction", values=values,
+                       corners=list(corners or []), max_degree=20, degree=0,
+                       comb=not self.in_sketch, comb_scale=0.0)
+        fillet = self.fillet
+        if fillet is not None:
+            from freecad_euler.app.polyline_source import read_polyline, split_base
+
+            _, subs = split_base(fillet.Base)
+            picked = set(fillet.Corners)
+            if subs:
+                picked |= set(read_polyline(fillet.Base).corners)
+            combs = combs_of(fillet)
+            options.update(method=fillet.Method, size_mode=fillet.SizeMode,
+                           corners=sorted(picked), max_degree=fillet.MaxDegree,
+                           degree=fillet.Degree, comb=bool(combs),
+                           comb_scale=combs[0].Scale if combs else 0.0)
+            values[fillet.SizeMode] = fillet.Size
+        return options
+
+    def interior_vertices(self):
+        count = len(self.points)
+        return list(range(count)) if self.closed else list(range(1, count - 1))
+
+    # -- the form ------------------------------------------------------------
+    def _build_form(self, options):
+        form = QtGui.QWidget()
+        form.setObjectName("EulerFilletTaskPanel")
+        title = "Euler fillet in sketch" if self.in_sketch else "Euler fillet"
+        form.setWindowTitle(title)
+        form.setWindowIcon(QtGui.QIcon(icon_path("EulerFillet_InSketch" if self.in_sketch
+                                                 else "EulerFillet_Feature")))
+        layout = QtGui.QVBoxLayout(form)
+        grid = QtGui.QFormLayout()
+        layout.addLayout(grid)
+
+        label = QtGui.QLabel(f"Polyline: <b>{self.base.Label}</b> "
+                             f"({len(self.points)} vertices, {'closed' if self.closed else 'open'})")
+        label.setObjectName("baseLabel")
+        label.setWordWrap(True)
+        grid.addRow(label)
+
+        self.method = QtGui.QComboBox()
+        self.method.setObjectName("methodCombo")
+        for value, text in METHODS:
+            self.method.addItem(text, value)
+        self.method.setCurrentIndex(self._index_of(METHODS, options["method"]))
+        self.method.setToolTip("Euler Bézier: two Bézier halves per corner, degree chosen per "
+                               "corner; Euler B-spline: one cubic B-spline per corner")
+        grid.addRow("Method", self.method)
+
+        self.size_mode = QtGui.QComboBox()
+        self.size_mode.setObjectName("sizeModeCombo")
+        for value, text in SIZE_MODES:
+            self.size_mode.addItem(text, value)
+        self.size_mode.setCurrentIndex(self._index_of(SIZE_MODES, options["size_mode"]))
+        grid.addRow("Size", self.size_mode)
+
+        self.values = dict(options["values"])
+        self.length = FreeCADGui.UiLoader().createWidget("Gui::QuantitySpinBox")
+        self.length.setObjectName("sizeLength")
+        self.length.setProperty("unit", "mm")
+        self.length.setProperty("minimum", 0.0)
+        self.length.setProperty("maximum", 1.0e9)
+        self.length.setToolTip("Fillet size as a length (units allowed, e.g. 2 mm, 0.1 in)")
+        self.fraction = QtGui.QDoubleSpinBox()
+        self.fraction.setObjectName("sizeFraction")
+        self.fraction.setDecimals(4)
+        self.fraction.setRange(0.0001, 1.0)
+        self.fraction.setSingleStep(0.05)
+        self.fraction.setToolTip("Fraction of each adjacent edge taken by the fillet "
+                                 "(at most 0.5 where two fillets share an edge)")
+        grid.addRow("Value", self.length)
+        grid.addRow("Fraction", self.fraction)
+        self._value_labels = (grid.labelForField(self.length), grid.labelForField(self.fraction))
+
+        self.max_degree = QtGui.QSpinBox()
+        self.max_degree.setObjectName("maxDegreeSpin")
+        self.max_degree.setRange(4, 40)
+        self.max_degree.setValue(int(options["max_degree"]))
+        self.max_degree.setToolTip("Largest Euler polygon size tried when choosing the degree")
+        grid.addRow("Max degree", self.max_degree)
+        self.degree = int(options["degree"])
+
+        corners_box = QtGui.QGroupBox("Corners to round")
+        corners_layout = QtGui.QVBoxLayout(corners_box)
+        self.corner_list = QtGui.QListWidget()
+        self.corner_list.setObjectName("cornerList")
+        picked = set(options["corners"])
+        for vertex in self.interior_vertices():
+            item = QtGui.QListWidgetItem(self._corner_text(vertex, None))
+            item.setData(QtCore.Qt.UserRole, vertex)
+            item.setFlags(item.flags() | QtCore.Qt.ItemIsUserCheckable)
+            item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
+                               else QtCore.Qt.Unchecked)
+            self.corner_list.addItem(item)
+        self.corner_list.setMaximumHeight(160)
+        corners_layout.addWidget(self.corner_list)
+        buttons = QtGui.QHBoxLayout()
+        self.all_button = QtGui.QPushButton("All")
+        self.all_button.setObjectName("allCornersButton")
+        self.none_button = QtGui.QPushButton("None")
+        self.none_button.setObjectName("noCornersButton")
+        buttons.addWidget(self.all_button)
+        buttons.addWidget(self.none_button)
+        corners_layout.addLayout(buttons)
+        layout.addWidget(corners_box)
+
+        comb_box = QtGui.QGroupBox("Curvature comb")
+        comb_layout = QtGui.QFormLayout(comb_box)
+        self.comb = QtGui.QCheckBox("Show a curvature comb")
+        self.comb.setObjectName("combCheck")
+        self.comb.setChecked(bool(options["comb"]))
+        self.comb_scale = QtGui.QDoubleSpinBox()
+        self.comb_scale.setObjectName("combScale")
+        self.comb_scale.setRange(0.0, 1.0e9)
+        self.comb_scale.setDecimals(3)
+        self.comb_scale.setSpecialValueText("automatic")
+        self.comb_scale.setValue(float(options["comb_scale"]))
+        self.comb_scale.setToolTip("Tooth length per unit curvature (0 = automatic)")
+        comb_layout.addRow(self.comb)
+        comb_layout.addRow("Scale", self.comb_scale)
+        layout.addWidget(comb_box)
+        if self.in_sketch:
+            self.comb.setChecked(False)
+            comb_box.setVisible(False)
+
+        self.result_label = QtGui.QLabel()
+        self.result_label.setObjectName("resultLabel")
+        self.result_label.setWordWrap(True)
+        layout.addWidget(self.result_label)
+        self.error_label = QtGui.QLabel()
+        self.error_label.setObjectName("errorLabel")
+        self.error_label.setWordWrap(True)
+        self.error_label.setStyleSheet(ERROR_STYLE)
+        self.error_label.setVisible(False)
+        layout.addWidget(self.error_label)
+        layout.addStretch(1)
+
+        self._show_value_widget()
+        self.method.currentIndexChanged.connect(self._changed)
+        self.size_mode.currentIndexChanged.connect(self._mode_changed)
+        QtCore.QObject.connect(self.length, QtCore.SIGNAL("valueChanged(double)"), self._length_changed)
+        self.fraction.valueChanged.connect(self._fraction_changed)
+        self.max_degree.valueChanged.connect(self._changed)
+        self.corner_list.itemChanged.connect(self._changed)
+        self.all_button.clicked.connect(lambda: self._check_all(True))
+        self.none_button.clicked.connect(lambda: self._check_all(False))
+        self.comb.toggled.connect(self._changed)
+        self.comb_scale.valueChanged.connect(self._changed)
+        return form
+
+    @staticmethod
+    def _index_of(pairs, value):
+        for index, (key, _) in enumerate(pairs):
+            if key == value:
+                return index
+        return 0
+
+    def _corner_text(self, vertex, info):
+        x, y = self.points[vertex][:2]
+        text = f"Vertex {vertex}  ({x:.4g}, {y:.4g})"
+        return text + (f"  —  {info}" if info else "")
+
+    def _show_value_widget(self):
+        mode = self.current_size_mode()
+        is_length = mode in LENGTH_MODES
+        self.length.blockSignals(True)
+        self.fraction.blockSignals(True)
+        if is_length:
+            self.length.setProperty("rawValue", float(self.values[mode]))
+        else:
+            self.fraction.setValue(float(self.values[mode]))
+        self.length.blockSignals(False)
+        self.fraction.blockSignals(False)
+        for widget, visible in ((self.length, is_length), (self.fraction, not is_length)):
+            widget.setVisible(visible)
+        for label, visible in zip(self._value_labels, (is_length, not is_length)):
+            if label is not None:
+                label.setVisible(visible)
+
+    # -- current options -----------------------------------------------------
+    def current_method(self):
+        return self.method.itemData(self.method.currentIndex())
+
+    def current_size_mode(self):
+        return self.size_mode.itemData(self.size_mode.currentIndex())
+
+    def current_size(self):
+        return float(self.values[self.current_size_mode()])
+
+    def checked_corners(self):
+        return [self.corner_list.item(i).data(QtCore.Qt.UserRole)
+                for i in range(self.corner_list.count())
+                if self.corner_list.item(i).checkState() == QtCore.Qt.Checked]
+
+    def corners_option(self):
+        """[] for all corners, else the checked vertex indices."""
+        checked = self.checked_corners()
+        return [] if len(checked) == self.corner_list.count() else checked
+
+    def options(self):
+        return dict(method=self.current_method(), size_mode=self.current_size_mode(),
+                    size=self.current_size(), corners=self.corners_option(),
+                    degree=self.degree, max_degree=int(self.max_degree.value()))
+
+    # -- reacting to the widgets ---------------------------------------------
+    def _mode_changed(self, *_):
+        self._show_value_widget()
+        self._changed()
+
+    def _length_changed(self, value):
+        self.values[self.current_size_mode()] = float(value)
+        self._changed()
+
+    def _fraction_changed(self, value):
+        self.values["EdgeFraction"] = float(value)
+        self._changed()
+
+    def _check_all(self, state):
+        self.corner_list.blockSignals(True)
+        for i in range(self.corner_list.count()):
+            self.corner_list.item(i).setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
+        self.corner_list.blockSignals(False)
+        self._changed()
+
+    def _changed(self, *_):
+        self.update_preview()
+
+    # -- computing and drawing -----------------------------------------------
+    def compute(self):
+        """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
+        options = self.options()
+        if self.corner_list.count() and not self.checked_corners():
+            raise ValueError("no corner is selected; check at least one corner")
+        if self.in_sketch:
+            from freecad_euler.app.fillet_options import fillet_points
+            from freecad_euler.app.part_curves import segments_to_wire
+
+            result = fillet_points(self.points, self.closed, method=options["method"],
+                                   size_mode=options["size_mode"], size=options["size"],
+                                   corners=options["corners"] or None, degree=options["degree"],
+                                   max_degree=options["max_degree"])
+            wire = segments_to_wire(result.segments)
+            wire.Placement = self.base.Placement
+            return wire, result
+        from freecad_euler.app.fillet_feature import build_fillet
+
+        return build_fillet((self.base, []), **options)
+
+    def update_preview(self):
+        """Recompute the fillet for the current values and redraw the preview."""
+        self.clear_preview()
+        try:
+            wire, result = self.compute()
+        except Exception as exc:        # every failure is shown as text, never raised
+            self.result = None
+            self._set_error(messages.error_text(exc))
+            self._show_corner_info(None)
+            return False
+        self.result = result
+        self._set_error("")
+        self._show_corner_info(result)
+        self._draw(wire)
+        return True
+
+    def _set_error(self, text):
+        self.error = text
+        self.error_label.setText(text)
+        self.error_label.setVisible(bool(text))
+        if text and text != self._reported:
+            messages.report_error(text)
+        self._reported = text
+
+    def _show_corner_info(self, result):
+        degrees = dict(result.degrees) if result is not None else {}
+        sizes = dict(result.n) if result is not None else {}
+        skipped = set(result.skipped) if result is not None else set()
+        self.corner_list.blockSignals(True)
+        for i in range(self.corner_list.count()):
+            item = self.corner_list.item(i)
+            vertex = item.data(QtCore.Qt.UserRole)
+            if vertex in degrees:
+                info = (f"degree {degrees[vertex]}" if self.current_method() == "Bezier"
+                        else f"cubic, n = {sizes[vertex]}")
+            elif vertex in skipped:
+                info = "nearly straight, left as is"
+            else:
+                info = None
+            item.setText(self._corner_text(vertex, info))
+        self.corner_list.blockSignals(False)
+        if result is None:
+            self.result_label.setText("")
+            return
+        summary = ", ".join(f"{v}: {d}" for v, d in sorted(degrees.items()))
+        kind = "degrees" if self.current_method() == "Bezier" else "cubic, polygon sizes n"
+        values = summary if self.current_method() == "Bezier" else \
+            ", ".join(f"{v}: {n}" for v, n in sorted(sizes.items()))
+        self.result_label.setText(f"{len(degrees)} corner(s) rounded; {kind} per corner: {values}")
+
+    def _view(self):
+        gui_doc = FreeCADGui.getDocument(self.doc.Name)
+        return gui_doc.ActiveView if gui_doc is not None else None
+
+    def _draw(self, wire):
+        view = self._view()
+        if view is None or not hasattr(view, "getSceneGraph"):
+            return
+        self._scene = view.getSceneGraph()
+        nodes = [coin_draw.polylines_node(coin_draw.shape_polylines(wire), PREVIEW_COLOR,
+                                          PREVIEW_WIDTH, name="EulerFilletPreview")]
+        if self.comb.isChecked():
+            from freecad_euler.app.comb_feature import comb_shape
+            from freecad_euler.gui.extrema import curvature_extrema
+            from freecad_euler.gui.view_comb import ENVELOPE_COLOR, EXTREMUM_COLOR, TEETH_COLOR
+
+            teeth, envelope = coin_draw.comb_parts(
+                comb_shape(wire.Edges, scale=float(self.comb_scale.value())))
+            nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, 1.5, overlay=True,
+                                                  name="EulerFilletPreviewTeeth"))
+            nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR, 2.0, overlay=True,
+                                                  name="EulerFilletPreviewEnvelope"))
+            marks = [p for p, _ in curvature_extrema(wire.Edges)]
+            nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, 9.0, overlay=True,
+                                               name="EulerFilletPreviewExtrema"))
+        for node in nodes:
+            self._scene.addChild(node)
+        self._preview_nodes = nodes
+
+    def clear_preview(self):
+        if self._scene is not None:
+            for node in self._preview_nodes:
+                if self._scene.findChild(node) >= 0:
+                    self._scene.removeChild(node)
+        self._preview_nodes = []
+
+    def _hide_edited(self):
+        """While editing, hide the fillet and its combs' drawings (Coin only, no document change)."""
+        if self.fillet is None:
+            return
+        for obj in [self.fillet] + combs_of(self.fillet):
+            vobj = getattr(obj, "ViewObject", None)
+            switch = getattr(vobj, "SwitchNode", None)
+            if switch is not None:
+                self._hidden.append((switch, switch.whichChild.getValue()))
+                switch.whichChild = -1
+
+    def _restore_hidden(self):
+        for switch, value in self._hidden:
+            switch.whichChild = value
+        self._hidden = []
+
+    # -- FreeCAD task dialog interface ---------------------------------------
+    def getStandardButtons(self):
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def accept(self):
+        if not self.update_preview():
+            messages.report_error(f"nothing was changed: {self.error}")
+            return False
+        try:
+            self.apply()
+        except Exception as exc:
+            self._set_error(messages.error_text(exc))
+            return False
+        self._finish("accepted")
+        return True
+
+    def reject(self):
+        self._finish("rejected")
+        return True
+
+    def _finish(self, how):
+        self.clear_preview()
+        self._restore_hidden()
+        self.closed_with = how
+        if self.dialog is not None:
+            dialog, self.dialog = self.dialog, None
+            dialog.done(0)
+            return
+        gui_doc = FreeCADGui.getDocument(self.doc.Name)
+        if self.fillet is not None and gui_doc is not None and gui_doc.getInEdit() is not None:
+            gui_doc.resetEdit()       # unsetEdit closes the dialog
+        else:
+            FreeCADGui.Control.closeDialog()
+
+    # -- the document change -------------------------------------------------
+    def apply(self):
+        """Make the change in the document, as one undo step."""
+        options = self.options()
+        if self.in_sketch:
+            from freecad_euler.app.sketch_fillet import fillet_sketch
+
+            fillet_sketch(self.base, **{k: v for k, v in options.items()
+                                        if k != "corners"}, corners=options["corners"] or None)
+            self.doc.recompute()
+            return
+        doc = self.doc
+        doc.openTransaction("Edit Euler fillet" if self.fillet is not None else "Euler fillet")
+        try:
+            if self.fillet is None:
+                self._create(options)
+            else:
+                self._update(options)
+            doc.recompute()
+        except Exception:
+            doc.abortTransaction()
+            raise
+        doc.commitTransaction()
+
+    def _comb_options(self):
+        return float(self.comb_scale.value())
+
+    def _create(self, options):
+        from freecad_euler.app.api import make_comb, make_fillet
+
+        fillet = make_fillet(self.base, comb=False, **options)
+        if self.comb.isChecked():
+            make_comb(fillet, scale=self._comb_options())
+        self.fillet = fillet
+
+    def _update(self, options):
+        from freecad_euler.app.api import make_comb
+
+        fillet = self.fillet
+        fillet.Base = (self.base, [])
+        fillet.Method = options["method"]
+        fillet.SizeMode = options["size_mode"]
+        fillet.Size = options["size"]
+        fillet.Corners = options["corners"]
+        fillet.MaxDegree = options["max_degree"]
+        fillet.recompute()
+        combs = combs_of(fillet)
+        if self.comb.isChecked():
+            for comb in combs:
+                comb.Scale = self._comb_options()
+            if not combs:
+                make_comb(fillet, scale=self._comb_options())
+        else:
+            for comb in combs:
+                self.doc.removeObject(comb.Name)
+
+
+class FloatingTaskDialog(QtGui.QDialog):
+    """A non-modal window with a task panel and OK / Cancel, for use while a
+    task dialog of another workbench (the Sketcher's edit mode) is open."""
+
+    def __init__(self, panel):
+        super().__init__(FreeCADGui.getMainWindow())
+        self.setObjectName("EulerFilletFloatingDialog")
+        self.setWindowTitle(panel.form.windowTitle())
+        self.setWindowIcon(panel.form.windowIcon())
+        self.setModal(False)
+        self.setWindowModality(QtCore.Qt.NonModal)
+        self.panel = panel
+        panel.dialog = self
+        layout = QtGui.QVBoxLayout(self)
+        layout.addWidget(panel.form)
+        self.buttons = QtGui.QDialogButtonBox(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        layout.addWidget(self.buttons)
+        self.buttons.accepted.connect(panel.accept)
+        self.buttons.rejected.connect(panel.reject)
+
+    def reject(self):       # Esc or the window's close button
+        if self.panel.dialog is self:
+            self.panel.reject()
+        else:
+            super().reject()
+
+
+def open_panel(panel):
+    """Show ``panel`` in the task view, or floating if another task dialog is open."""
+    if FreeCADGui.Control.activeDialog():
+        dialog = FloatingTaskDialog(panel)
+        dialog.show()
+        return dialog
+    FreeCADGui.Control.showDialog(panel)
+    return None

@@ -1,0 +1,47 @@
+"""Fixtures of the GUI tests: they run inside FreeCAD's GUI (see run_gui_tests.py)."""
+import re
+
+import pytest
+
+import FreeCAD
+
+if not FreeCAD.GuiUp:
+    pytest.exit("the GUI tests run inside the FreeCAD GUI: "
+                "xvfb-run freecad tests/gui/run_gui_tests.py", returncode=4)
+
+import FreeCADGui  # noqa: E402
+
+from gui_helpers import close_dialogs, process_events  # noqa: E402
+
+WORKBENCH = "EulerFilletWorkbench"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def workbench():
+    """The Euler Fillet workbench, activated as a person would (once)."""
+    FreeCADGui.activateWorkbench(WORKBENCH)
+    process_events()
+    assert FreeCADGui.activeWorkbench().name() == WORKBENCH
+    return FreeCADGui.activeWorkbench()
+
+
+@pytest.fixture
+def doc(request):
+    """A fresh document shown in the GUI; closed (with any open dialog) after the test."""
+    name = re.sub(r"\W", "_", "G_" + request.node.name)[:60]
+    document = FreeCAD.newDocument(name)
+    document.UndoMode = 1
+    FreeCAD.setActiveDocument(document.Name)
+    FreeCADGui.ActiveDocument = FreeCADGui.getDocument(document.Name)
+    process_events()
+    try:
+        yield document
+    finally:
+        close_dialogs()
+        FreeCADGui.Selection.clearSelection()
+        if document.Name in FreeCAD.listDocuments():
+            gui_doc = FreeCADGui.getDocument(document.Name)
+            if gui_doc is not None and gui_doc.getInEdit() is not None:
+                gui_doc.resetEdit()
+            FreeCAD.closeDocument(document.Name)
+        process_events()

@@ -1,0 +1,219 @@
+"""Helpers of the GUI tests: build sketches, find and drive the task panel's widgets."""
+import math
+import time
+
+import FreeCAD
+import FreeCADGui
+import Part
+import Sketcher
+from PySide import QtCore, QtGui
+
+V = FreeCAD.Vector
+
+
+def process_events(seconds=0.0):
+    app = QtGui.QApplication.instance()
+    end = time.monotonic() + seconds
+    while True:
+        app.processEvents()
+        if time.monotonic() >= end:
+            break
+        time.sleep(0.01)
+
+
+def main_window():
+    return FreeCADGui.getMainWindow()
+
+
+def regular_polygon(n, radius=10.0, phase=0.0):
+    return [V(radius * math.cos(phase + 2 * math.pi * i / n),
+              radius * math.sin(phase + 2 * math.pi * i / n), 0) for i in range(n)]
+
+
+def pentagram_outline(radius=10.0):
+    """The 10 vertices of a regular pentagram outline, vertex 0 a tip."""
+    inner = radius * math.sin(math.radians(18)) / math.sin(math.radians(54))
+    return [V((radius if i % 2 == 0 else inner) * math.cos(math.pi / 2 + i * math.pi / 5),
+              (radius if i % 2 == 0 else inner) * math.sin(math.pi / 2 + i * math.pi / 5), 0)
+            for i in range(10)]
+
+
+def polyline_sketch(doc, points, closed=True, name="Sketch", placement=None):
+    """A sketch of line segments joined by coincident constraints."""
+    sketch = doc.addObject("Sketcher::SketchObject", name)
+    if placement is not None:
+        sketch.Placement = placement
+    count = len(points) if closed else len(points) - 1
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % len(points)])
+                        for i in range(count)], False)
+    joints = [Sketcher.Constraint("Coincident", i, 2, (i + 1) % count, 1)
+              for i in range(count if closed else count - 1)]
+    sketch.addConstraint(joints)
+    doc.recompute()
+    return sketch
+
+
+def select(obj, subs=()):
+    FreeCADGui.Selection.clearSelection()
+    if subs:
+        for sub in subs:
+            FreeCADGui.Selection.addSelection(obj.Document.Name, obj.Name, sub)
+    else:
+        FreeCADGui.Selection.addSelection(obj)
+    process_events()
+
+
+def run_command(name):
+    """Run a command as the toolbar does; returns whether it was active."""
+    command = FreeCADGui.Command.get(name) if hasattr(FreeCADGui, "Command") else None
+    active = command.isActive() if command is not None else True
+    FreeCADGui.runCommand(name)
+    process_events()
+    return active
+
+
+def task_form():
+    """The open Euler fillet panel's form (in the task view or floating), or None."""
+    for form in main_window().findChildren(QtGui.QWidget, "EulerFilletTaskPanel"):
+        if form.isVisible():
+            return form
+    return None
+
+
+def widget(name, cls=QtGui.QWidget):
+    form = task_form()
+    assert form is not None, "no Euler fillet task panel is open"
+    found = form.findChild(cls, name)
+    assert found is not None, f"no widget {name!r} in the task panel"
+    return found
+
+
+def _valid(widget):
+    import shiboken2
+
+    return widget is not None and shiboken2.isValid(widget)
+
+
+def dialog_button(which):
+    """The visible OK or Cancel button of the open task dialog (task view or floating)."""
+    role = QtGui.QDialogButtonBox.Ok if which == "OK" else QtGui.QDialogButtonBox.Cancel
+    form = task_form()
+    assert form is not None, "no Euler fillet task panel is open"
+    for box in main_window().findChildren(QtGui.QDialogButtonBox):
+        if not _valid(box) or not box.isVisible():
+            continue
+        button = box.button(role)
+        if _valid(button) and button.isVisible():
+            return button
+    for dialog in QtGui.QApplication.topLevelWidgets():
+        if _valid(dialog) and dialog.isVisible() and dialog.objectName() == "EulerFilletFloatingDialog":
+            button = dialog.buttons.button(role)
+            if _valid(button):
+                return button
+    raise AssertionError(f"no visible {which} button")
+
+
+def press(which):
+    """Click the dialog's own OK or Cancel button."""
+    button = dialog_button(which)
+    assert button.isEnabled()
+    button.click()
+    process_events(0.05)
+
+
+def set_combo(name, data):
+    combo = widget(name, QtGui.QComboBox)
+    index = combo.findData(data)
+    assert index >= 0, f"{name} has no item {data!r}"
+    combo.setCurrentIndex(index)
+    process_events()
+
+
+def set_length(text):
+    """Type a quantity (e.g. '2 mm', '0.1 in') into the size field."""
+    box = widget("sizeLength")
+    edit = box.findChild(QtGui.QLineEdit)
+    edit.selectAll()
+    edit.setText(text)
+    process_events()
+
+
+def set_fraction(value):
+    widget("sizeFraction", QtGui.QDoubleSpinBox).setValue(value)
+    process_events()
+
+
+def corner_items():
+    lst = widget("cornerList", QtGui.QListWidget)
+    return [lst.item(i) for i in range(lst.count())]
+
+
+def checked_corners():
+    return [item.data(QtCore.Qt.UserRole) for item in corner_items()
+            if item.checkState() == QtCore.Qt.Checked]
+
+
+def set_corners(vertices):
+    for item in corner_items():
+        item.setCheckState(QtCore.Qt.Checked if item.data(QtCore.Qt.UserRole) in vertices
+                           else QtCore.Qt.Unchecked)
+    process_events()
+
+
+def close_dialogs():
+    """Close whatever task dialog, floating panel or message box a test left open."""
+    from freecad_euler.gui import messages
+
+    messages.close_last_dialog()
+    for dialog in main_window().findChildren(QtGui.QDialog, "EulerFilletFloatingDialog"):
+        if dialog.isVisible():
+            dialog.reject()
+    if FreeCADGui.Control.activeDialog():
+        form = task_form()
+        if form is not None:
+            try:
+                press("Cancel")
+            except (AssertionError, RuntimeError):
+                pass
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+    process_events()
+
+
+def document_state(doc):
+    """Comparable text of every object's properties and shape, and the undo stack."""
+    state = {}
+    for obj in doc.Objects:
+        props = {}
+        for name in obj.PropertiesList:
+            if name in ("Shape", "ExpressionEngine", "Label2"):
+                continue
+            try:
+                value = getattr(obj, name)
+            except Exception:
+                continue
+            props[name] = repr(value)
+        shape = getattr(obj, "Shape", None)
+        if shape is not None:
+            props["Shape"] = shape.exportBrepToString() if not shape.isNull() else "null"
+        props["Visibility"] = obj.Visibility
+        state[obj.Name] = props
+    return state, doc.UndoCount, doc.RedoCount, list(doc.UndoNames)
+
+
+def euler_objects(doc, kind):
+    return [o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "Type", None) == kind]
+
+
+def scene_nodes(name):
+    """Nodes named ``name`` in the active view's scene graph."""
+    from pivy import coin
+
+    view = FreeCADGui.ActiveDocument.ActiveView
+    search = coin.SoSearchAction()
+    search.setName(coin.SbName(name))
+    search.setInterest(coin.SoSearchAction.ALL)
+    search.setSearchingAll(True)
+    search.apply(view.getSceneGraph())
+    paths = search.getPaths()
+    return [paths[i].getTail() for i in range(paths.getLength())]

@@ -1,0 +1,128 @@
+"""The fillet commands and their task panel, driven through the GUI's widgets."""
+import pytest
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtGui
+
+from gui_helpers import (checked_corners, document_state, euler_objects, pentagram_outline,
+                         polyline_sketch, press, process_events, regular_polygon, run_command,
+                         scene_nodes, select, set_combo, set_corners, set_fraction, set_length,
+                         task_form, widget)
+
+
+@pytest.fixture
+def hexagon(doc):
+    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+
+
+@pytest.fixture
+def pentagram(doc):
+    return polyline_sketch(doc, pentagram_outline(), name="Pentagram")
+
+
+def test_bezier_command_ok_creates_fillet_and_comb_in_one_undo_step(doc, hexagon):
+    select(hexagon)
+    undo_before = doc.UndoCount
+    assert run_command("EulerFillet_Bezier")
+    assert FreeCADGui.Control.activeDialog()
+    assert task_form() is not None
+    set_combo("sizeModeCombo", "EdgeFraction")
+    set_fraction(1 / 3)
+    assert scene_nodes("EulerFilletPreview"), "the live preview is drawn"
+    assert scene_nodes("EulerFilletPreviewTeeth")
+    assert "degree 4" in widget("cornerList", QtGui.QListWidget).item(0).text()
+    assert doc.UndoCount == undo_before and not euler_objects(doc, "EulerFillet")
+    press("OK")
+    assert not FreeCADGui.Control.activeDialog()
+    assert not scene_nodes("EulerFilletPreview"), "the preview is removed"
+    fillet, = euler_objects(doc, "EulerFillet")
+    comb, = euler_objects(doc, "CurvatureComb")
+    assert fillet.Method == "Bezier" and fillet.SizeMode == "EdgeFraction"
+    assert fillet.Size == pytest.approx(1 / 3, abs=1e-4)
+    assert list(fillet.Degrees) == [4] * 6
+    assert fillet.Shape.isClosed() and len(fillet.Shape.Edges) == 18
+    assert comb.Source[0] is fillet
+    assert len(comb.Shape.Edges) > 100
+    assert hexagon.ViewObject.Visibility is False
+    assert type(fillet.ViewObject.Proxy).__name__ == "ViewProviderEulerFillet"
+    assert type(comb.ViewObject.Proxy).__name__ == "ViewProviderCurvatureComb"
+    assert doc.UndoCount == undo_before + 1
+    doc.undo()
+    process_events()
+    assert not euler_objects(doc, "EulerFillet") and not euler_objects(doc, "CurvatureComb")
+    assert hexagon.ViewObject.Visibility is True
+    doc.redo()
+    process_events()
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert list(fillet.Degrees) == [4] * 6
+    assert hexagon.ViewObject.Visibility is False
+
+
+def test_cancel_leaves_document_unchanged(doc, hexagon):
+    select(hexagon)
+    before = document_state(doc)
+    assert run_command("EulerFillet_BSpline")
+    set_combo("sizeModeCombo", "Setback")
+    set_length("2.5 mm")
+    set_combo("methodCombo", "Bezier")
+    assert scene_nodes("EulerFilletPreview")
+    press("Cancel")
+    assert not FreeCADGui.Control.activeDialog()
+    assert not scene_nodes("EulerFilletPreview")
+    assert document_state(doc) == before
+
+
+def test_bspline_pentagram_and_units(doc, pentagram):
+    select(pentagram)
+    assert run_command("EulerFillet_BSpline")
+    assert widget("methodCombo", QtGui.QComboBox).currentData() == "BSpline"
+    set_combo("sizeModeCombo", "Setback")
+    set_length("0.1 cm")
+    assert widget("sizeLength").property("rawValue") == pytest.approx(1.0)
+    assert "cubic" in widget("resultLabel", QtGui.QLabel).text()
+    widget("combCheck", QtGui.QCheckBox).setChecked(False)
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert not euler_objects(doc, "CurvatureComb")
+    assert fillet.Method == "BSpline" and fillet.Size == pytest.approx(1.0)
+    assert list(fillet.Degrees) == [3] * 10
+
+
+def test_selected_vertices_preselect_corners(doc, hexagon):
+    select(hexagon, ["Vertex1", "Vertex4"])
+    assert run_command("EulerFillet_Bezier")
+    picked = checked_corners()
+    assert len(picked) == 2
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert sorted(fillet.RoundedCorners) == picked
+    points = [tuple(hexagon.Shape.getElement(n).Point) for n in ("Vertex1", "Vertex4")]
+    import numpy as np
+    from freecad_euler.app.polyline_source import read_polyline
+    poly = read_polyline(hexagon)
+    for vertex, point in zip(sorted(picked), sorted(points, key=lambda p: 0)):
+        pass
+    assert all(np.min(np.linalg.norm(poly.points - np.array(p)[:2], axis=1)) < 1e-9 for p in points)
+    assert {int(np.argmin(np.linalg.norm(poly.points - np.array(p)[:2], axis=1))) for p in points} \
+        == set(picked)
+
+
+def test_corner_list_and_error_in_panel(doc, hexagon):
+    select(hexagon)
+    assert run_command("EulerFillet_Bezier")
+    set_combo("sizeModeCombo", "Setback")
+    set_length("9 mm")           # more than half of a 10 mm edge
+    error = widget("errorLabel", QtGui.QLabel)
+    assert error.isVisible() and error.text()
+    assert "Traceback" not in error.text()
+    assert not scene_nodes("EulerFilletPreview")
+    press("OK")                   # refused: the panel stays open, nothing is made
+    assert FreeCADGui.Control.activeDialog()
+    assert not euler_objects(doc, "EulerFillet")
+    set_length("2 mm")
+    assert not widget("errorLabel", QtGui.QLabel).isVisible()
+    set_corners([0, 2])
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert list(fillet.RoundedCorners) == [0, 2] and list(fillet.Corners) == [0, 2]
