@@ -77,6 +77,24 @@ def _to_local(points, placement):
     return points @ rows[:3, :3].T + rows[:3, 3]
 
 
+def _start_at_first_edge(points, closed, first_edge, placement):
+    """Order the vertices so that the walk starts along the shape's first edge.
+
+    The vertex numbering then follows the base (for a sketch: its first
+    line, from its start point) and does not depend on how the wire was
+    assembled.
+    """
+    ends = _to_local(np.array([tuple(v.Point) for v in first_edge.Vertexes[:1] + first_edge.Vertexes[-1:]]),
+                     placement)[:, : points.shape[1]]
+    start, end = (int(np.argmin(np.linalg.norm(points - e, axis=1))) for e in ends)
+    m = len(points)
+    forward = end == (start + 1) % m if closed else end == start + 1
+    if not forward:
+        points = points[::-1]
+        start = m - 1 - start
+    return np.roll(points, -start, axis=0) if closed else points
+
+
 def _empty_shape_message(obj, label):
     geometry = getattr(obj, "Geometry", None)
     if geometry:
@@ -125,6 +143,7 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     span = float(np.ptp(points, axis=0).max())
     if np.all(np.abs(points[:, 2]) <= 1e-12 * max(span, 1.0)):
         points = points[:, :2]
+    points = _start_at_first_edge(points, closed, edges[0], shape.Placement)
     return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, label))
 
 

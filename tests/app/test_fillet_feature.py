@@ -190,3 +190,34 @@ def test_changing_size_and_method_recomputes(doc, hexagon_sketch):
     doc.recompute()
     assert list(fillet.Degrees) == [3] * 6
     assert len(fillet.Shape.Edges) == 12
+
+
+def shuffled_pentagram(doc, first_from_tip):
+    """Pentagram lines in shuffled order and directions; line 0 starts at a tip or not."""
+    points = pentagram_outline()
+    lines = [(points[i], points[(i + 1) % 10]) for i in range(10)]
+    order = [0, 7, 3, 9, 1, 5, 8, 2, 6, 4]
+    geometry = []
+    for k, i in enumerate(order):
+        start, end = lines[i]
+        if (k % 2 == 1) or (k == 0 and not first_from_tip):
+            start, end = end, start
+        geometry.append(Part.LineSegment(start, end))
+    sketch = doc.addObject("Sketcher::SketchObject", "Shuffled")
+    sketch.addGeometry(geometry, False)
+    doc.recompute()
+    return sketch
+
+
+@pytest.mark.parametrize("first_from_tip, degrees", [(True, [7, 4] * 5), (False, [4, 7] * 5)])
+def test_vertex_numbering_follows_the_first_line(doc, first_from_tip, degrees):
+    sketch = shuffled_pentagram(doc, first_from_tip)
+    fillet = freecad_euler.make_fillet(sketch, size_mode="EdgeFraction", size=0.5, comb=False)
+    assert list(fillet.Degrees) == degrees
+    start = sketch.Geometry[0].StartPoint
+    assert list(fillet.RoundedCorners) == list(range(10))
+    in_sketch = freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=0.5)
+    assert in_sketch.degrees == degrees
+    apex = sketch.Geometry[in_sketch.fillet_geometry[0]].EndPoint     # corner 0's bisector point
+    nearest = min(pentagram_outline(), key=lambda p: (p - apex).Length)
+    assert (nearest - start).Length < 1e-9
