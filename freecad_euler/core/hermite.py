@@ -50,7 +50,7 @@ FloatArray = NDArray[np.float64]
 #: Grid step of the root bracketing: the largest change of any psi_i between grid points (rad).
 SCAN_PHASE = 0.5
 #: Grid half-widths (steps) of the two bracketing passes; the second only where needed.
-SCAN_STEPS = (16, 160)
+SCAN_STEPS = (8, 40)
 #: Safeguarded Newton iterations at most.
 NEWTON_ITERATIONS = 60
 
@@ -96,11 +96,15 @@ def hermite_terms(n: int, method: str) -> HermiteTerms:
     return HermiteTerms(n, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
 
 
-def _chord_sum(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> NDArray[np.complex128]:
-    """sum_i omega_i exp(i psi_i) and its dtheta-derivative, over leading axes."""
-    psi = a_s[..., None] + turning[..., None] * terms.alpha + dtheta[..., None] * terms.rho
-    e = np.exp(1j * psi) * terms.omega
-    return e.sum(axis=-1), (e * terms.rho).sum(axis=-1)
+def _angles(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> FloatArray:
+    """psi_i from the chord, over leading axes."""
+    return a_s[..., None] + turning[..., None] * terms.alpha + dtheta[..., None] * terms.rho
+
+
+def _chord(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> tuple[FloatArray, FloatArray]:
+    """sum_i omega_i cos(psi_i) (along the chord) and g = sum_i omega_i sin(psi_i)."""
+    psi = _angles(a_s, turning, dtheta, terms)
+    return np.cos(psi) @ terms.omega, np.sin(psi) @ terms.omega
 
 
 def total_turning(turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> FloatArray:
@@ -117,8 +121,7 @@ def _bracket(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: i
     """
     grid = np.arange(-steps, steps + 1) * terms.step
     x = np.broadcast_to(grid, a_s.shape + grid.shape)
-    s, _ = _chord_sum(a_s[..., None], turning[..., None], x, terms)
-    g, re = s.imag, s.real
+    re, g = _chord(a_s[..., None], turning[..., None], x, terms)
     change = (g[..., :-1] * g[..., 1:] <= 0.0) & (g[..., :-1] != g[..., 1:]) & (re[..., :-1] + re[..., 1:] > 0.0)
     mid = 0.5 * (x[..., :-1] + x[..., 1:])
     cost = np.where(change, total_turning(turning[..., None], mid, terms), np.inf)
@@ -129,23 +132,27 @@ def _bracket(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: i
 
 
 def _refine(a_s: FloatArray, turning: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> FloatArray:
-    """Root of g in [lo, hi] (a sign change): Newton steps, bisection when they leave the bracket."""
-    g_lo = _chord_sum(a_s, turning, lo, terms)[0].imag
+    """Root of g in [lo, hi] (a sign change): Newton steps, bisection when they leave the
+    bracket; data leave the iteration once |g| is at rounding level."""
+    tol = 8.0 * np.finfo(float).eps * np.abs(terms.omega).sum()
     x = 0.5 * (lo + hi)
-    lo, hi = lo.copy(), hi.copy()
+    g_lo = _chord(a_s, turning, lo, terms)[1]
+    active = np.arange(len(x))
     for _ in range(NEWTON_ITERATIONS):
-        s, ds = _chord_sum(a_s, turning, x, terms)
-        g = s.imag
-        same = np.sign(g) == np.sign(g_lo)
-        lo = np.where(same, x, lo)
-        hi = np.where(same, hi, x)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = g / ds.real
-        new = x - step
-        new = np.where((new > np.minimum(lo, hi)) & (new < np.maximum(lo, hi)), new, 0.5 * (lo + hi))
-        done = (g == 0.0) | (np.abs(new - x) <= 4.0 * np.finfo(float).eps * np.maximum(np.abs(x), terms.step))
-        x = np.where(g == 0.0, x, new)
-        if done.all():
+        psi = _angles(a_s[active], turning[active], x[active], terms)
+        g = np.sin(psi) @ terms.omega
+        slope = np.cos(psi) @ (terms.omega * terms.rho)
+        same = (g > 0.0) == (g_lo[active] > 0.0)
+        xa = x[active]
+        lo[active] = np.where(same, xa, lo[active])
+        hi[active] = np.where(same, hi[active], xa)
+        new = xa - g / np.where(slope != 0.0, slope, np.inf)
+        inside = (new - lo[active]) * (new - hi[active]) < 0.0
+        new = np.where(inside, new, 0.5 * (lo[active] + hi[active]))
+        done = (np.abs(g) <= tol) | (new == xa)
+        x[active] = np.where(np.abs(g) <= tol, xa, new)
+        active = active[~done]
+        if not active.size:
             break
     return x
 
@@ -157,9 +164,10 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[
     dtheta and a mask of the data solved (NaN elsewhere).
     """
     terms = hermite_terms(int(n), check_method(method))
-    a_s = np.asarray(a_s, dtype=float)
-    turning = np.asarray(a_e, dtype=float) - a_s
-    a_s, turning = np.broadcast_arrays(a_s, turning)
+    a_s, a_e = np.broadcast_arrays(np.asarray(a_s, dtype=float), np.asarray(a_e, dtype=float))
+    shape = a_s.shape
+    a_s = a_s.ravel()
+    turning = a_e.ravel() - a_s
     lo, hi, found, proven = _bracket(a_s, turning, terms, SCAN_STEPS[0])
     retry = ~proven
     if retry.any():
@@ -168,10 +176,10 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[
     dtheta = np.full(a_s.shape, np.nan)
     if found.any():
         dtheta[found] = _refine(a_s[found], turning[found], lo[found], hi[found], terms)
-        s, _ = _chord_sum(a_s, turning, np.where(found, dtheta, 0.0), terms)
-        found &= s.real > 0.0
+        found &= _chord(a_s, turning, np.where(found, dtheta, 0.0), terms)[0] > 0.0
         dtheta[~found] = np.nan
-    return (turning - terms.k2 * dtheta) / terms.k1, dtheta, found
+    theta1 = (turning - terms.k2 * dtheta) / terms.k1
+    return theta1.reshape(shape), dtheta.reshape(shape), found.reshape(shape)
 
 
 def curve_ends(polygon: NDArray[np.complex128], method: str) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
@@ -236,6 +244,8 @@ def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, m
     theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
     if not ok:
         return None
+    if method != BEZIER and min(np.cos(0.5 * theta1), np.cos(0.5 * (theta1 + (n - 2) * dtheta))) <= 0.0:
+        return None  # (P_2 - P_0)/2 or (P_n - P_(n-2))/2 would point backwards (|theta| >= pi)
     unit = polygon_from_directions(edge_directions(n, theta1, dtheta))
     start, end = curve_ends(unit, method)
     scale = chord / (end - start)

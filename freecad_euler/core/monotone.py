@@ -38,7 +38,8 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return bernstein_product(a[..., 0], b[..., 0]) + bernstein_product(a[..., 1], b[..., 1])
+    """Bernstein coefficients of a . b for vector polynomials of any dimension."""
+    return sum(bernstein_product(a[..., k], b[..., k]) for k in range(a.shape[-1]))
 
 
 def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:

@@ -1,0 +1,202 @@
+"""G1 space blends through the middle plane (eqs. 17-18 and the design of method §3.2-3.3).
+
+1. The middle plane through P_S and P_E with n . T_S + n . T_E = 0 and n . (P_E - P_S) = 0,
+   so n is along (T_S + T_E) x (P_E - P_S) (eq. 17); sin(gamma) = n . T_S = -n . T_E.
+2. The planar Hermite Euler polygon (hermite.py) for the tangents projected on the plane.
+3. The lift z_i along n, the same in both tangents' elevations:
+   Bézier:   z_i = l tan(gamma) i (n - i) / (n - 1), the degree-elevated parabola
+             z(t) = n l tan(gamma) t (1 - t), so P_1 - P_0 and P_n - P_(n-1) rise by +-l tan(gamma);
+   B-spline: z_i = q(i) for the cubic q with (q(0) + 4q(1) + q(2))/6 = 0,
+             (q(n-2) + 4q(n-1) + q(n))/6 = 0 (ends in the plane, eqs. 7, 14),
+             (q(2) - q(0))/2 = l cos(theta_1/2) tan(gamma) and
+             (q(n) - q(n-2))/2 = -l cos(theta_(n-1)/2) tan(gamma) (eqs. 7, 10: the end
+             derivatives' planar parts have lengths l cos(theta/2)).  Uniform cubic
+             B-splines reproduce cubics, so z(t) is the cubic Hermite interpolant of these ends.
+   Either way the 3D end tangents are exactly T_S and T_E and the projection on the plane
+   is the planar Euler polygon.
+4. n rises from 4 until the space curve's unsigned curvature has a single extremum (or is
+   monotone), proved from the Bernstein coefficients of the numerator of d(kappa^2)/dt:
+       kappa^2 = |P' x P''|^2 / |P'|^6,
+       M = 2 (P' x P'') . (P' x P''') |P'|^2 - 6 |P' x P''|^2 (P' . P''),
+   degree 6n - 9: M changes sign at most once on the curve.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Optional
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .bezier import bernstein_product, bezier_derivative, split_bezier
+from .bspline import uniform_bezier_spans
+from .corner import FIRST_N, check_degree, check_method
+from .errors import EulerFilletError
+from .hermite import Blend, blend_segment, check_vector, planar_polygon
+from .monotone import MAX_DEPTH, _dot
+from .polygon import BEZIER, as_xy
+
+FloatArray = NDArray[np.float64]
+
+#: Sines below this count as zero: parallel vectors, coplanar data.
+PARALLEL_TOLERANCE = 1e-12
+#: Bernstein coefficients of M below this times the largest count as zero (rounding).
+SIGN_TOLERANCE = 1e-12
+
+
+def _unit(v: FloatArray) -> FloatArray:
+    return v / np.sqrt(v @ v)
+
+
+def _perpendicular(u: FloatArray) -> FloatArray:
+    """A unit vector perpendicular to the unit vector u."""
+    return _unit(np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))]))
+
+
+def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[FloatArray, float]:
+    """Unit normal n of the middle plane (eq. 17) and the elevation gamma = asin(n . T_S).
+
+    T_S = -T_E: every plane through the chord qualifies; the one holding T_S (gamma = 0).
+    T_S + T_E parallel to the chord: the data are coplanar; their plane (gamma = 0).
+    Tangents both along the chord: any plane through it.
+    """
+    c = _unit(chord)
+    s = ts + te
+    along = np.cross(ts, c)
+    in_plane = np.sqrt(along @ along) > PARALLEL_TOLERANCE
+    if np.sqrt(s @ s) <= PARALLEL_TOLERANCE:
+        if not in_plane:
+            raise EulerFilletError(
+                "T_S = -T_E along the chord: the blend would have to reverse on its own chord, "
+                "no plane is defined"
+            )
+        return _unit(along), 0.0
+    m = np.cross(s, c)
+    if np.sqrt(m @ m) <= PARALLEL_TOLERANCE * np.sqrt(s @ s):
+        return (_unit(along) if in_plane else _perpendicular(c)), 0.0
+    normal = _unit(m - (m @ c) * c)
+    sine = float(np.clip(normal @ ts, -1.0, 1.0))
+    return normal, (0.0 if abs(sine) <= PARALLEL_TOLERANCE else float(np.arcsin(sine)))
+
+
+@lru_cache(maxsize=None)
+def bspline_lift_basis(n: int) -> FloatArray:
+    """(n + 1, 2) matrix Z: z = Z @ [slope_S, slope_E] is the cubic lift q(i) of the module
+    docstring with ends in the plane and end derivatives slope_S, slope_E."""
+    u = np.arange(n + 1, dtype=float) / n
+    v = np.vander(u, 4, increasing=True)
+    k = np.array([1.0, 4.0, 1.0]) / 6.0
+    rows = np.stack([k @ v[:3], k @ v[-3:], 0.5 * (v[2] - v[0]), 0.5 * (v[-1] - v[-3])])
+    z = v @ np.linalg.solve(rows, np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]))
+    z.setflags(write=False)
+    return z
+
+
+def lift(n: int, method: str, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
+    """Heights z_0 ... z_n of the poles over the middle plane (module docstring, step 3)."""
+    rise = edge * np.tan(elevation)
+    if method == BEZIER:
+        i = np.arange(n + 1, dtype=float)
+        return rise * i * (n - i) / (n - 1)
+    last = theta1 + (n - 2) * dtheta
+    return bspline_lift_basis(n) @ np.array([rise * np.cos(0.5 * theta1), -rise * np.cos(0.5 * last)])
+
+
+def _cross3(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Bernstein coefficients of a x b for 3D vector polynomials (..., k, 3)."""
+    return np.stack(
+        [bernstein_product(a[..., (j + 1) % 3], b[..., (j + 2) % 3]) - bernstein_product(a[..., (j + 2) % 3], b[..., (j + 1) % 3])
+         for j in range(3)],
+        axis=-1,
+    )
+
+
+def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
+    """Bernstein coefficients of M (module docstring) for Bézier poles (..., n + 1, 3)."""
+    d1, d2, d3 = (bezier_derivative(poles, k) for k in (1, 2, 3))
+    c12 = _cross3(d1, d2)
+    first = bernstein_product(_dot(c12, _cross3(d1, d3)), _dot(d1, d1))
+    return 2.0 * first - 6.0 * bernstein_product(_dot(c12, c12), _dot(d1, d2))
+
+
+def _signs(coefs: FloatArray, tol: float, depth: int) -> Optional[list[int]]:
+    """The sign sequence of a Bernstein polynomial on [0, 1], or None if undecided.
+
+    Coefficients with at most one sign change (zeros, |c| <= tol, skipped) bound the
+    polynomial to at most one root there (Descartes' rule in Bernstein form), so the
+    sequence is read from them; otherwise the piece is split in halves.
+    """
+    signs = np.sign(coefs[np.abs(coefs) > tol]).astype(int)
+    if signs.size == 0:
+        return []
+    if np.count_nonzero(signs[1:] != signs[:-1]) <= 1:
+        return [int(signs[0]), int(signs[-1])]
+    if depth >= MAX_DEPTH:
+        return None
+    left, right = split_bezier(coefs)
+    a = _signs(left, tol, depth + 1)
+    b = _signs(right, tol, depth + 1) if a is not None else None
+    return None if b is None else a + b
+
+
+def single_extremum(bezier_pieces: FloatArray) -> bool:
+    """True only if the unsigned curvature of the chain of 3D Bézier pieces (k, m + 1, 3),
+    joined with continuous curvature, is monotone or has one extremum (M changes sign at
+    most once)."""
+    coefs = squared_curvature_numerator(bezier_pieces)
+    tol = SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0))
+    sequence: list[int] = []
+    for piece in coefs:
+        signs = _signs(piece, tol, 0)
+        if signs is None:
+            return False
+        sequence += signs
+    changes = sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
+    return changes <= 1
+
+
+def blend_3d(
+    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: str = BEZIER, max_degree: int = 20
+) -> Blend:
+    """The G1 space blend from P_S along T_S to P_E along T_E (module docstring).
+
+    End points exact, end tangents exactly T_S and T_E up to rounding, the unsigned
+    curvature with a single extremum; coplanar data give a planar curve in their plane.
+    Raises EulerFilletError for a zero-length chord, T_S = -T_E along the chord, or when
+    no n <= max_degree passes.
+    """
+    method = check_method(method)
+    check_degree(None, max_degree)
+    p_s, p_e = (check_vector(v, what, 3) for v, what in ((ps, "P_S"), (pe, "P_E")))
+    t_s, t_e = (check_vector(v, what, 3, unit=True) for v, what in ((ts, "T_S"), (te, "T_E")))
+    chord = p_e - p_s
+    length = float(np.sqrt(chord @ chord))
+    if not length > 0.0:
+        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
+    if not np.isfinite(length):
+        raise EulerFilletError("P_S and P_E are too far apart for floating point")
+    normal, elevation = middle_plane(t_s, t_e, chord)
+    e1 = chord / length
+    e2 = np.cross(normal, e1)
+    frame = np.stack([e1, e2, normal])
+    (xs, ys, _), (xe, ye, _) = frame @ t_s, frame @ t_e
+    unsolved = 0
+    for n in range(FIRST_N, int(max_degree) + 1):
+        solved = planar_polygon(0j, complex(xs, ys), complex(length), complex(xe, ye), n, method)
+        if solved is None:
+            unsolved += 1
+            continue
+        edge = abs(solved.scale)
+        local = np.column_stack([as_xy(solved.world), lift(n, method, edge, solved.theta1, solved.dtheta, elevation)])
+        poles = p_s + local @ frame
+        pieces = poles[None] if method == BEZIER else uniform_bezier_spans(poles, 3)
+        if single_extremum(pieces):
+            segment = blend_segment(poles, method, p_s, p_e)
+            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, edge, solved.theta1,
+                         solved.dtheta, solved.turning, elevation, normal)
+    tried = int(max_degree) - FIRST_N + 1
+    raise EulerFilletError(
+        f"no Euler {method} blend up to n = {max_degree} meets the data: the planar equation has no "
+        f"principal root for {unsolved} of {tried} n, the others give a curvature with more than one "
+        f"extremum (elevation {np.degrees(elevation):.6g} deg)"
+    )
