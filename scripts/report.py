@@ -58,6 +58,11 @@ def num(x: float) -> str:
     return f"{x:.5g}"
 
 
+def bound(x: float) -> str:
+    """The power of ten just above a rounding-level number (stable under rounding changes)."""
+    return f"1e{int(np.floor(np.log10(x))) + 1}" if x > 0.0 else "0"
+
+
 def pct(x: float, ref: float) -> str:
     """Signed relative difference in percent."""
     return f"{100.0 * (x / ref - 1.0):+.2f} %"
@@ -143,8 +148,8 @@ def reading(data: Data) -> list[str]:
         f"**Where the Euler curves beat the arc: continuity.** The arc's curvature jumps from 0 to "
         f"1/R where it meets the straight edges (at {FOCUS:g}° and setback 1: a jump of "
         f"{num(fm[ARC].joint_jump)} at each end), so its ∫κ'² ds over the rounded path is infinite. "
-        f"The clothoid and every Euler curve start and end with curvature 0 (the largest computed "
-        f"jump of an Euler curve over all angles is {euler_jumps:.1e}, rounding), and "
+        f"The clothoid and every Euler curve start and end with curvature 0 (every computed "
+        f"jump of an Euler curve, at all angles, is below {bound(euler_jumps)}: rounding), and "
         + ("each has exactly one curvature extremum, on the bisector, at every angle."
            if single else "not all of them have a single curvature extremum (see the tables).")
     )
@@ -225,7 +230,7 @@ def markdown(data: Data) -> str:
         "from the corner B to the curve; the number of strict curvature extrema; the curvature jump",
         "where the fillet meets the straight edges (0: G2). The Euler curves are measured on their",
         "Bézier / B-spline segments (Gauss–Legendre quadrature, sampled extrema, Newton for the",
-        f"deviation); their sampled κmax agrees with the closed form to {kappa_error:.1e}.",
+        f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error)}.",
         "",
     ]
     out += reading(data)
