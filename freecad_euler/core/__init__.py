@@ -25,6 +25,7 @@ from .corner import (
 )
 from .curvature import curvature, integrate
 from .errors import EulerFilletError
+from .hermite import Blend, hermite_2d, solve_hermite
 from .measures import (
     ComparisonRow,
     FilletMeasures,
@@ -38,10 +39,12 @@ from .monotone import critical_angle, curvature_is_monotone, half_is_monotone
 from .polygon import BEZIER, BSPLINE, euler_polygon, half_polygon
 from .polyline import FilletResult, fillet_polyline
 from .segments import Segment
+from .space import blend_3d, middle_plane
 
 __all__ = [
     "BEZIER",
     "BSPLINE",
+    "Blend",
     "MAX_N",
     "REVERSAL_TOLERANCE",
     "STRAIGHT_TOLERANCE",
@@ -57,6 +60,7 @@ __all__ = [
     "bezier_derivative",
     "bezier_derivatives",
     "bezier_points",
+    "blend_3d",
     "bspline_basis",
     "bspline_derivative",
     "bspline_derivatives",
@@ -75,9 +79,12 @@ __all__ = [
     "fresnel",
     "half_is_monotone",
     "half_polygon",
+    "hermite_2d",
     "insert_knot",
     "integrate",
     "max_curvature_unit",
     "measure_fillet",
+    "middle_plane",
+    "solve_hermite",
     "uniform_knots",
 ]
