@@ -132,13 +132,6 @@ def curvature_extrema(segments: Sequence[Segment], samples: int = SAMPLES) -> in
     return int(np.count_nonzero(signs[1:] != signs[:-1]))
 
 
-def curvature_jumps(segments: Sequence[Segment]) -> FloatArray:
-    """|kappa(end of piece i) - kappa(start of piece i + 1)| at each joint of a path."""
-    ends = np.array([seg.curvature(seg.domain[1])[0] for seg in segments[:-1]])
-    starts = np.array([seg.curvature(seg.domain[0])[0] for seg in segments[1:]])
-    return np.abs(ends - starts)
-
-
 def distance_to(segments: Sequence[Segment], point: ArrayLike, samples: int = SAMPLES) -> float:
     """Distance from a point to the curve: the nearest sample, refined by Newton on (P - B) . P'."""
     point = np.asarray(point, dtype=float)

@@ -14,7 +14,6 @@ from freecad_euler.core import (
 from freecad_euler.core.measures import (
     bending_energy,
     curvature_extrema,
-    curvature_jumps,
     curvature_profile,
     curvature_rate,
     curvature_variation,
@@ -22,6 +21,7 @@ from freecad_euler.core.measures import (
     max_curvature,
     path_length,
 )
+from freecad_euler.core.continuity import joints
 from freecad_euler.core.segments import BEZIER_SEGMENT, LINE
 
 GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(30)
@@ -110,9 +110,11 @@ def test_polyline_joints_are_g2_and_a_kink_is_a_jump():
     square = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]])
     result = fillet_polyline(square, closed=True, setback=1.0)
     kappa = max(result.max_curvature.values())
-    assert curvature_jumps(list(result.segments)).max() < 1e-9 * kappa
+    assert max(j.curvature for j in joints(result.segments, closed=True)) < 1e-9 * kappa
     line = Segment(LINE, 1, np.array([[-1.0, 0.0], [0.0, 0.0]]))
-    assert np.allclose(curvature_jumps([line, parabola()]), [2.0])
+    fillet = [parabola()]
+    assert np.isclose(joints([line, *fillet], closed=False)[0].curvature, 2.0)
+    assert measure_fillet(fillet, [0.0, 1.0]).joint_jump == pytest.approx(2.0)
 
 
 @pytest.mark.parametrize("alpha", [15.0, 90.0, 150.0])
