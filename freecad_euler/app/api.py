@@ -1,5 +1,6 @@
 """Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch`` (and ``make_blend``)."""
 
+from freecad_euler.app.blend_feature import EulerBlend, build_blend
 from freecad_euler.app.comb_feature import DEFAULT_SAMPLES, CurvatureComb, comb_shape, source_edges
 from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
 from freecad_euler.app.polyline_source import split_base
@@ -62,6 +63,25 @@ def _gui_hook(obj):
         on_new_object(obj)
 
 
-def make_blend(*args, **kwargs):
-    """G2 blend between two space curves (middle-plane method); needs the core's blend solver."""
-    raise NotImplementedError("make_blend: the core's space-blend solver is not available yet")
+def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
+               max_degree=20, comb=False, name="EulerBlend"):
+    """Add a parametric G1 Euler blend from the end of ``edge_a`` to the start of ``edge_b``.
+
+    Each edge is ``(object, "EdgeN")`` or a single-edge object; ``reverse_a`` leaves
+    ``edge_a`` from its start, ``reverse_b`` joins ``edge_b`` at its end.  Bad input raises
+    a ``ValueError`` (``EulerFilletError``) before anything is added.
+    """
+    links = [split_base(edge) for edge in (edge_a, edge_b)]
+    build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b, max_degree=max_degree)
+    blend = links[0][0].Document.addObject("Part::FeaturePython", name)
+    EulerBlend(blend)
+    blend.EdgeA, blend.EdgeB = links
+    blend.Method = method
+    blend.ReverseA = bool(reverse_a)
+    blend.ReverseB = bool(reverse_b)
+    blend.MaxDegree = int(max_degree)
+    blend.recompute()
+    if comb:
+        make_comb(blend)
+    _gui_hook(blend)
+    return blend

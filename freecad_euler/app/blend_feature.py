@@ -1,0 +1,132 @@
+"""The parametric ``EulerBlend`` feature: a G1 Euler blend from the end of one edge to the
+start of another (core.blend_3d, middle-plane method), as one ``Part.BSplineCurve`` edge."""
+
+import math
+
+import FreeCAD
+
+from freecad_euler.app.part_curves import segment_curve
+from freecad_euler.app.polyline_source import object_label, split_base
+from freecad_euler.core import EulerFilletError, blend_3d
+
+READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output
+METHODS = ("Bezier", "BSpline")
+
+INPUTS = (
+    ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
+    ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
+    ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
+                                           "BSpline: one cubic Euler B-spline", list(METHODS)),
+    ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
+    ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
+    ("App::PropertyInteger", "MaxDegree", "Largest Euler polygon size n tried", 20),
+)
+
+OUTPUTS = (
+    ("App::PropertyInteger", "Degree", "Degree of the blend curve"),
+    ("App::PropertyInteger", "PolygonSize", "Euler polygon size n"),
+    ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
+)
+
+
+def _add_properties(obj):
+    """Add any missing property (also on documents saved by older versions)."""
+    for type_name, name, doc, default in INPUTS:
+        if name not in obj.PropertiesList:
+            obj.addProperty(type_name, name, "Blend", doc)
+            if default is not None:
+                setattr(obj, name, default)
+    for type_name, name, doc in OUTPUTS:
+        if name not in obj.PropertiesList:
+            obj.addProperty(type_name, name, "Result", doc, READ_ONLY_OUTPUT)
+
+
+def pick_edge(link, what):
+    """``obj``, ``(obj, "EdgeN")`` or ``(obj, ["EdgeN"])`` -> the one ``Part.Edge`` meant."""
+    if link is None:
+        raise EulerFilletError(f"{what}: no edge is set")
+    obj, subs = split_base(link)
+    label = object_label(obj)
+    if len(subs) > 1:
+        raise EulerFilletError(f"{what}: pick one edge of {label}, got {subs}")
+    if subs:
+        if not subs[0].startswith("Edge"):
+            raise EulerFilletError(f"{what}: {label}.{subs[0]} is not an edge")
+        return obj.Shape.getElement(subs[0])
+    edges = obj.Shape.Edges
+    if len(edges) != 1:
+        raise EulerFilletError(f"{what}: {label} has {len(edges)} edges; name the one to use")
+    return edges[0]
+
+
+def edge_end(edge, at_end):
+    """(point, unit tangent along the edge's direction) at its end or start, as tuples."""
+    first, last = edge.ParameterRange
+    forward = edge.Orientation != "Reversed"
+    u = last if at_end == forward else first
+    tangent = edge.derivative1At(u) * (1.0 if forward else -1.0)
+    if tangent.Length == 0.0:
+        raise EulerFilletError("the edge has a zero tangent at the blend's end")
+    tangent.normalize()
+    return tuple(edge.valueAt(u)), tuple(tangent)
+
+
+def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
+    """The G1 data (P_S, T_S, P_E, T_E): end of A (start with reverse_a, going backwards)
+    and start of B (end with reverse_b, arriving backwards)."""
+    ps, ts = edge_end(edge_a, not reverse_a)
+    pe, te = edge_end(edge_b, reverse_b)
+    if reverse_a:
+        ts = tuple(-x for x in ts)
+    if reverse_b:
+        te = tuple(-x for x in te)
+    return ps, ts, pe, te
+
+
+def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False, max_degree=20):
+    """The blend edge and the core's result, from two links (see ``pick_edge``)."""
+    data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
+    result = blend_3d(*data, method=str(method), max_degree=int(max_degree))
+    return segment_curve(result.segments[0]).toShape(), result
+
+
+def feature_options(obj):
+    """The options stored on a feature, as ``build_blend`` keywords."""
+    return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB, max_degree=obj.MaxDegree)
+
+
+class EulerBlend:
+    """Proxy of a G1 Euler blend between two edges; keeps only plain data."""
+
+    Type = "EulerBlend"
+
+    def __init__(self, obj):
+        _add_properties(obj)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        try:
+            edge, result = build_blend(obj.EdgeA, obj.EdgeB, **feature_options(obj))
+        except ValueError as exc:
+            FreeCAD.Console.PrintError(f"{obj.Label}: {exc}\n")
+            raise
+        obj.Placement = FreeCAD.Placement()
+        obj.Shape = edge
+        obj.Degree = int(result.degree)
+        obj.PolygonSize = int(result.n)
+        obj.Elevation = math.degrees(result.elevation)
+
+    def onDocumentRestored(self, obj):
+        _add_properties(obj)
+
+    def dumps(self):
+        return {"Type": self.Type}
+
+    def loads(self, state):
+        self.Type = (state or {}).get("Type", "EulerBlend")
+
+    def __getstate__(self):
+        return self.dumps()
+
+    def __setstate__(self, state):
+        self.loads(state)

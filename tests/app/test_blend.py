@@ -1,0 +1,143 @@
+"""EulerBlend: a parametric G1 Euler blend between two edges, measured on the FreeCAD edge."""
+import math
+
+import pytest
+
+import FreeCAD
+import Part
+
+import freecad_euler
+from freecad_euler.core import EulerFilletError
+from helpers import V
+
+ANGLE_TOL = 1e-9
+
+
+def line(doc, a, b, name):
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = Part.LineSegment(a, b).toShape()
+    return obj
+
+
+def angle(u, v):
+    return u.getAngle(v)
+
+
+def unit(v):
+    return v * (1.0 / v.Length)
+
+
+def ends(edge):
+    first, last = edge.ParameterRange
+    return (edge.valueAt(first), unit(edge.derivative1At(first)),
+            edge.valueAt(last), unit(edge.derivative1At(last)))
+
+
+def curvature_extrema(edge, samples=2001):
+    """Sign changes of dk/du of the unsigned curvature, sampled (noise below 1e-9 k_max ignored)."""
+    first, last = edge.ParameterRange
+    curve = edge.Curve
+    k = [curve.curvature(first + (last - first) * i / (samples - 1)) for i in range(samples)]
+    top = max(k)
+    steps = [b - a for a, b in zip(k, k[1:]) if abs(b - a) > 1e-9 * top]
+    return sum(1 for a, b in zip(steps, steps[1:]) if (a > 0) != (b > 0))
+
+
+@pytest.fixture
+def skew_lines(doc):
+    """Two non-coplanar lines: the blend leaves A's end (+x) and joins B's start (+y, rising)."""
+    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
+    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
+    doc.recompute()
+    return a, b
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_blend_joins_the_edges_with_g1(doc, skew_lines, method):
+    a, b = skew_lines
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), method=method)
+    assert blend.Proxy.Type == "EulerBlend"
+    edges = blend.Shape.Edges
+    assert len(edges) == 1 and isinstance(edges[0].Curve, Part.BSplineCurve)
+    p0, t0, p1, t1 = ends(edges[0])
+    chord = (V(8, 6, 3) - V(0, 0, 0)).Length
+    assert (p0 - V(0, 0, 0)).Length <= 1e-12 * chord
+    assert (p1 - V(8, 6, 3)).Length <= 1e-12 * chord
+    assert angle(t0, V(1, 0, 0)) <= ANGLE_TOL
+    assert angle(t1, unit(V(0, 10, 2))) <= ANGLE_TOL
+    assert blend.Degree == (blend.PolygonSize if method == "Bezier" else 3)
+    assert blend.Elevation.Value != 0.0
+    assert curvature_extrema(edges[0]) <= 1
+
+
+def test_flipping_either_end(doc, skew_lines):
+    a, b = skew_lines
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), reverse_a=True, reverse_b=True)
+    p0, t0, p1, t1 = ends(blend.Shape.Edges[0])
+    assert (p0 - V(-10, 0, 0)).Length <= 1e-9
+    assert (p1 - V(8, 16, 5)).Length <= 1e-9
+    assert angle(t0, V(-1, 0, 0)) <= ANGLE_TOL
+    assert angle(t1, unit(V(0, -10, -2))) <= ANGLE_TOL
+
+
+def test_parametric_update_and_comb(doc, skew_lines):
+    a, b = skew_lines
+    blend = freecad_euler.make_blend((a, "Edge1"), b, method="BSpline", comb=True)
+    comb = [o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "Type", "") == "CurvatureComb"]
+    assert len(comb) == 1 and comb[0].Shape.Edges
+    b.Shape = Part.LineSegment(V(6, 4, -2), V(6, 14, -2)).toShape()
+    doc.recompute()
+    p0, _, p1, t1 = ends(blend.Shape.Edges[0])
+    assert (p1 - V(6, 4, -2)).Length <= 1e-9
+    assert angle(t1, V(0, 1, 0)) <= ANGLE_TOL
+    blend.Method = "Bezier"
+    doc.recompute()
+    assert blend.Degree == blend.PolygonSize >= 4
+
+
+def test_coplanar_edges_give_a_planar_blend(doc):
+    a = line(doc, V(0, 0, 0), V(10, 0, 0), "A")
+    b = line(doc, V(20, 8, 0), V(20, 20, 0), "B")
+    doc.recompute()
+    blend = freecad_euler.make_blend(a, b)
+    edge = blend.Shape.Edges[0]
+    assert max(abs(p.z) for p in edge.Curve.getPoles()) <= 1e-12
+    assert blend.Elevation.Value == 0.0
+
+
+def test_bad_input_adds_nothing(doc, skew_lines):
+    a, b = skew_lines
+    count = len(doc.Objects)
+    with pytest.raises(EulerFilletError, match="not an edge"):
+        freecad_euler.make_blend((a, "Vertex1"), b)
+    box = doc.addObject("Part::Box", "Box")
+    doc.recompute()
+    with pytest.raises(EulerFilletError, match="name the one"):
+        freecad_euler.make_blend(box, b)
+    same = line(doc, V(0, 0, 0), V(5, 0, 0), "Same")
+    with pytest.raises(EulerFilletError, match="coincide"):
+        freecad_euler.make_blend((a, "Edge1"), (same, "Edge1"))
+    assert len(doc.Objects) == count + 2
+
+
+def test_saved_document_round_trip(tmp_path):
+    doc = FreeCAD.newDocument("BlendRoundTrip")
+    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
+    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), reverse_a=True, reverse_b=True)
+    name, length, degree = blend.Name, blend.Shape.Edges[0].Length, blend.Degree
+    path = str(tmp_path / "blend.FCStd")
+    doc.saveAs(path)
+    FreeCAD.closeDocument(doc.Name)
+    again = FreeCAD.openDocument(path)
+    try:
+        restored = again.getObject(name)
+        assert restored.Proxy.Type == "EulerBlend"
+        assert restored.ReverseA and restored.ReverseB and restored.Method == "Bezier"
+        restored.touch()
+        again.recompute()
+        assert "Invalid" not in restored.State
+        assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
+        assert restored.Degree == degree
+    finally:
+        FreeCAD.closeDocument(again.Name)
