@@ -1,6 +1,8 @@
 """App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire.
 
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
+The recompute and its Part.Wire floor are timed interleaved, best of
+``REPEATS`` runs each, so that load from other processes affects both alike.
 Run inside FreeCAD's interpreter (``/usr/bin/python3`` with FreeCAD's lib
 folder on ``sys.path``, or FreeCADCmd); ``bench/run.py`` prints the table.
 """
@@ -24,7 +26,7 @@ SKETCH_CORNERS = 40
 POLYLINE_CORNERS = 1000
 SPEEDUP_TARGET = 10.0
 RECOMPUTE_TARGET = 3.0
-REPEATS = 5
+REPEATS = 7
 
 
 def star_points(corners, outer=100.0, inner=80.0):
@@ -80,30 +82,42 @@ def euler_sketch_seconds(corners, setback):
     return statistics.median(times)
 
 
-def wire_floor_seconds(corners):
+def wire_floor(corners):
     """Building ``corners`` line edges and ``Part.Wire`` from them."""
     points = star_points(corners)
     def build():
         edges = [Part.LineSegment(points[i], points[(i + 1) % corners]).toShape()
                  for i in range(corners)]
         Part.Wire(edges)
-    return statistics.median(_timed(build) for _ in range(REPEATS))
+    return build
 
 
-def recompute_seconds(corners, method):
+def fillet_recompute(doc, corners, method):
+    """A touched-and-recomputed EulerFillet of a ``corners``-vertex closed polyline."""
+    points = star_points(corners)
+    base = doc.addObject("Part::Feature", "Polyline")
+    base.Shape = Part.makePolygon(points + [points[0]])
+    fillet = freecad_euler.make_fillet(base, method=method, size_mode="EdgeFraction",
+                                       size=0.3, comb=False)
+    assert len(fillet.Degrees) == corners
+    def recompute():
+        fillet.touch()
+        doc.recompute()
+        assert "Invalid" not in fillet.State
+    return recompute
+
+
+def recompute_and_floor_seconds(corners, methods=("Bezier", "BSpline")):
+    """Best of REPEATS interleaved runs (the machine may be shared): floor, then each method."""
     doc = FreeCAD.newDocument("Recompute")
     try:
-        points = star_points(corners)
-        base = doc.addObject("Part::Feature", "Polyline")
-        base.Shape = Part.makePolygon(points + [points[0]])
-        fillet = freecad_euler.make_fillet(base, method=method, size_mode="EdgeFraction",
-                                           size=0.3, comb=False)
-        def recompute():
-            fillet.touch()
-            doc.recompute()
-        seconds = statistics.median(_timed(recompute) for _ in range(REPEATS))
-        assert "Invalid" not in fillet.State and len(fillet.Degrees) == corners
-        return seconds
+        actions = {"floor": wire_floor(corners)}
+        actions.update({method: fillet_recompute(doc, corners, method) for method in methods})
+        best = {name: math.inf for name in actions}
+        for _ in range(REPEATS):
+            for name, action in actions.items():
+                best[name] = min(best[name], _timed(action))
+        return best
     finally:
         FreeCAD.closeDocument(doc.Name)
 
@@ -117,18 +131,18 @@ def rows():
     euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0)
     speedup = native / euler
     table = [
-        _row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", "reference", True),
-        _row(f"fillet_sketch, {SKETCH_CORNERS} corners", euler, "s", "", True),
+        _row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", None, None),
+        _row(f"fillet_sketch, {SKETCH_CORNERS} corners", euler, "s", None, None),
         _row("fillet_sketch speed-up over the arc fillet", speedup, "x",
              f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
     ]
-    floor = wire_floor_seconds(POLYLINE_CORNERS)
-    table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", "reference", True))
-    for method in ("Bezier", "BSpline"):
-        seconds = recompute_seconds(POLYLINE_CORNERS, method)
+    best = recompute_and_floor_seconds(POLYLINE_CORNERS)
+    floor = best.pop("floor")
+    table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", None, None))
+    for method, seconds in best.items():
         ratio = seconds / floor
         table.append(_row(f"EulerFillet recompute, {POLYLINE_CORNERS} corners, {method}",
-                          seconds, "s", "", True))
+                          seconds, "s", None, None))
         table.append(_row(f"EulerFillet {method} recompute / Part.Wire floor", ratio, "x",
                           f"<= {RECOMPUTE_TARGET:g}", ratio <= RECOMPUTE_TARGET))
     return table
@@ -136,5 +150,6 @@ def rows():
 
 if __name__ == "__main__":
     for row in rows():
+        met = {True: "yes", False: "NO", None: ""}[row["ok"]]
         print(f"{row['benchmark']:<55} {row['value']:>10.4g} {row['unit']:<2} "
-              f"{row['target']:>10} {'ok' if row['ok'] else 'MISSED'}")
+              f"{row['target'] or '-':>10} {met}")

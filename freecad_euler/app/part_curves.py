@@ -9,6 +9,7 @@ become ``Part.LineSegment`` edges.  The conversion is exact.
 A whole path is written as one wire in OpenCASCADE's BRep text format and
 read back: consecutive edges then share their vertex and the wire is built
 in linear time (``Part.Wire(edges)`` is quadratic in the edge count).
+Numbers are written as hexadecimal floats, exact and quick to format.
 """
 
 import numpy as np
@@ -79,7 +80,12 @@ def edges_to_wire(edges, group=16):
 
 def _point_template(dim, count):
     """%-template of ``count`` points: "x y z" each, z = 0 for 2D points."""
-    return " ".join(["%r %r 0" if dim == 2 else "%r %r %r"] * count)
+    return " ".join(["%s %s 0" if dim == 2 else "%s %s %s"] * count)
+
+
+def _hex(values):
+    """Floats -> exact hexadecimal text (read back bit for bit by OpenCASCADE)."""
+    return tuple(map(float.hex, values))
 
 
 def _curve_key(segment):
@@ -97,13 +103,13 @@ def _curve_group(key, members, dim):
         lengths = np.linalg.norm(chords, axis=1)
         values = np.hstack([starts, chords / lengths[:, None]])
         template = "1 " + _point_template(dim, 2)
-        return ("\n".join([template] * len(members)) % tuple(values.ravel().tolist()),
+        return ("\n".join([template] * len(members)) % _hex(values.ravel().tolist()),
                 [(0.0, length) for length in lengths.tolist()])
     _, degree, pole_count, knots, mults = key
-    spans = " ".join(f"{knot!r} {mult}" for knot, mult in zip(knots, mults))
+    spans = " ".join(f"{knot.hex()} {mult}" for knot, mult in zip(knots, mults))
     template = f"7 0 0 {degree} {pole_count} {len(knots)} {_point_template(dim, pole_count)} {spans}"
     values = np.array([m.poles for m in members]).ravel().tolist()
-    return "\n".join([template] * len(members)) % tuple(values), [(knots[0], knots[-1])] * len(members)
+    return "\n".join([template] * len(members)) % _hex(values), [(knots[0], knots[-1])] * len(members)
 
 
 def segments_to_brep(segments, closed, tolerance=1e-7):
@@ -130,11 +136,11 @@ def segments_to_brep(segments, closed, tolerance=1e-7):
     vertex_count = len(points)
     total = vertex_count + count + 1
     vertex_text = "\n".join([f"Ve\n{tolerance!r}\n{_point_template(dim, 1)}\n0 0\n\n0101101\n*"]
-                            * vertex_count) % tuple(np.array(points).ravel().tolist())
-    edge_template = f"Ed\n {tolerance!r} 1 1 0\n1  %d 0 %r %r\n0\n\n0101000\n+%d 0 -%d 0 *"
+                            * vertex_count) % _hex(np.array(points).ravel().tolist())
+    edge_template = f"Ed\n {tolerance!r} 1 1 0\n1  %d 0 %s %s\n0\n\n0101000\n+%d 0 -%d 0 *"
     edge_numbers = []
     for k, (curve, first, last) in enumerate(edge_values):
-        edge_numbers += [curve, first, last, total - k, total - (k + 1) % vertex_count]
+        edge_numbers += [curve, first.hex(), last.hex(), total - k, total - (k + 1) % vertex_count]
     edge_text = "\n".join([edge_template] * count) % tuple(edge_numbers)
     refs = " ".join(f"+{total - vertex_count - k} 0" for k in range(count))
     wire_text = f"Wi\n\n1101{int(bool(closed))}00\n{refs} *"
@@ -151,6 +157,7 @@ def segments_to_wire(segments, closed=None):
         closed = bool(np.array_equal(segments[0].poles[0], segments[-1].poles[-1]))
     shape = Part.Shape()
     shape.importBrepFromString(segments_to_brep(segments, closed))
-    if shape.ShapeType == "Wire" and len(shape.Edges) == len(segments):
+    if (shape.ShapeType == "Wire" and len(shape.Edges) == len(segments)
+            and tuple(shape.Vertexes[0].Point)[:2] == tuple(segments[0].poles[0][:2])):
         return shape
     return edges_to_wire(segments_to_edges(segments))
