@@ -24,7 +24,7 @@ def max_gap(first, second):
     return max(max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second))
 
 
-def assert_sound_sketch(doc, sketch, edges_per_fillet):
+def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True):
     assert sketch.solve() == 0
     poles = bspline_poles(sketch)
     sketch.touch()
@@ -32,7 +32,7 @@ def assert_sound_sketch(doc, sketch, edges_per_fillet):
     assert "Invalid" not in sketch.State
     assert max_gap(bspline_poles(sketch), poles) <= 1e-9
     shape = sketch.Shape
-    assert len(shape.Wires) == 1 and shape.Wires[0].isClosed()
+    assert len(shape.Wires) == 1 and shape.Wires[0].isClosed() == closed
     assert len(shape.Wires[0].Edges) == len(shape.Edges)
     wire = shape.Wires[0]
     size = max(e.Length for e in wire.Edges if not is_line(e))
@@ -159,3 +159,23 @@ def test_selected_corners_only(doc):
     assert sorted(done.result.degrees) == [0, 3, 7]
     assert len(done.fillet_geometry) == 6
     assert_sound_sketch(doc, sketch, 2)
+
+
+OPEN_POINTS = [V(0, 0, 0), V(10, 0, 0), V(10, 10, 0), V(20, 12, 0)]
+
+
+def test_open_polyline(doc):
+    sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0)
+    assert sorted(done.result.degrees) == [1, 2]
+    assert_sound_sketch(doc, sketch, 2, closed=False)
+    ends = sketch.Shape.Wires[0].OrderedVertexes
+    assert {tuple(ends[0].Point), tuple(ends[-1].Point)} == {tuple(OPEN_POINTS[0]), tuple(OPEN_POINTS[-1])}
+
+
+def test_fillet_consuming_the_end_lines_of_an_open_polyline(doc):
+    sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=10.0, corners=[1])
+    assert done.construction_geometry == [0, 1]       # both lines of the corner are used up
+    assert_sound_sketch(doc, sketch, 2, closed=False)
+    assert len(sketch.Shape.Edges) == 3
