@@ -252,7 +252,7 @@ class FilletTaskPanel:
         return 0
 
     def _corner_text(self, vertex, info):
-        x, y = self.points[vertex][:2]
+        x, y = (round(float(c), 9) + 0.0 for c in self.points[vertex][:2])
         text = f"Vertex {vertex}  ({x:.4g}, {y:.4g})"
         return text + (f"  —  {info}" if info else "")
 

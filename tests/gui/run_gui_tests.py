@@ -44,8 +44,11 @@ def _run():
         import pytest
 
         args = ["-p", "no:cacheprovider", "--capture=sys", "-r", "fEs",
-                "-o", "console_output_style=classic", TESTS_DIR]
-        args += shlex.split(os.environ.get("EULER_GUI_PYTEST_ARGS", ""))
+                "-o", "console_output_style=classic"]
+        extra = shlex.split(os.environ.get("EULER_GUI_PYTEST_ARGS", ""))
+        if not any(os.path.exists(a.split("::")[0]) for a in extra if not a.startswith("-")):
+            args.append(TESTS_DIR)
+        args += extra
         code = int(pytest.main(args))
         if code == 5:
             print("FAILED: no GUI tests were collected in " + TESTS_DIR, flush=True)

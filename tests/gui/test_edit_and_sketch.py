@@ -1,0 +1,174 @@
+"""Editing a fillet from the tree, fillets written into sketches, deleting, errors."""
+import pytest
+
+import FreeCAD
+import FreeCADGui
+import Part
+from PySide import QtGui
+
+import freecad_euler
+from freecad_euler.gui import messages
+from gui_helpers import (V, checked_corners, document_state, euler_objects, pentagram_outline,
+                         polyline_sketch, press, process_events, regular_polygon, run_command,
+                         scene_nodes, select, set_combo, set_fraction, set_length, task_form,
+                         widget)
+
+
+@pytest.fixture
+def hexagon(doc):
+    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+
+
+def bspline_count(sketch):
+    return sum(isinstance(g, Part.BSplineCurve) for g in sketch.Geometry)
+
+
+def test_double_click_reopens_panel_and_ok_updates_in_one_step(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25)
+    comb, = euler_objects(doc, "CurvatureComb")
+    doc.recompute()
+    teeth_before = comb.Shape.exportBrepToString()
+    undo_before = doc.UndoCount
+    assert fillet.ViewObject.Proxy.doubleClicked(fillet.ViewObject)
+    process_events()
+    assert task_form() is not None
+    assert widget("methodCombo", QtGui.QComboBox).currentData() == "Bezier"
+    assert widget("sizeFraction", QtGui.QDoubleSpinBox).value() == pytest.approx(0.25)
+    assert fillet.ViewObject.SwitchNode.whichChild.getValue() == -1, "old drawing hidden"
+    set_combo("methodCombo", "BSpline")
+    set_fraction(0.4)
+    assert doc.UndoCount == undo_before, "nothing changes before OK"
+    press("OK")
+    assert not FreeCADGui.Control.activeDialog()
+    assert FreeCADGui.ActiveDocument.getInEdit() is None
+    assert fillet.ViewObject.SwitchNode.whichChild.getValue() != -1
+    assert fillet.Method == "BSpline" and fillet.Size == pytest.approx(0.4)
+    assert list(fillet.Degrees) == [3] * 6
+    assert comb.Shape.exportBrepToString() != teeth_before, "the comb followed the fillet"
+    assert doc.UndoCount == undo_before + 1
+    doc.undo()
+    doc.recompute()
+    assert fillet.Method == "Bezier" and fillet.Size == pytest.approx(0.25)
+
+
+def test_edit_cancel_leaves_document_unchanged(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25)
+    doc.recompute()
+    before = document_state(doc)
+    FreeCADGui.ActiveDocument.setEdit(fillet.Name, 0)
+    process_events()
+    set_combo("sizeModeCombo", "Deviation")
+    set_length("1 mm")
+    widget("combCheck", QtGui.QCheckBox).setChecked(False)
+    press("Cancel")
+    assert FreeCADGui.ActiveDocument.getInEdit() is None
+    assert document_state(doc) == before
+
+
+def test_edit_can_remove_the_comb(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25)
+    doc.recompute()
+    FreeCADGui.ActiveDocument.setEdit(fillet.Name, 0)
+    process_events()
+    widget("combCheck", QtGui.QCheckBox).setChecked(False)
+    press("OK")
+    assert not euler_objects(doc, "CurvatureComb")
+    doc.undo()
+    assert len(euler_objects(doc, "CurvatureComb")) == 1
+
+
+def test_in_sketch_command_writes_fillets_and_undoes(doc, hexagon):
+    select(hexagon)
+    before = [g.Content for g in hexagon.Geometry]
+    undo_before = doc.UndoCount
+    assert run_command("EulerFillet_InSketch")
+    assert not widget("combCheck", QtGui.QCheckBox).isVisible()
+    set_combo("sizeModeCombo", "EdgeFraction")
+    set_fraction(1 / 3)
+    assert scene_nodes("EulerFilletPreview")
+    press("OK")
+    assert not FreeCADGui.Control.activeDialog()
+    assert bspline_count(hexagon) == 12
+    assert hexagon.Shape.isClosed() and hexagon.Shape.Wires
+    assert doc.UndoCount == undo_before + 1
+    doc.undo()
+    doc.recompute()
+    assert [g.Content for g in hexagon.Geometry] == before
+
+
+def test_in_sketch_cancel(doc, hexagon):
+    select(hexagon)
+    before = document_state(doc)
+    assert run_command("EulerFillet_InSketch")
+    set_fraction(0.3)
+    press("Cancel")
+    assert document_state(doc) == before
+
+
+def test_in_sketch_edit_mode_at_selected_vertex(doc, hexagon):
+    FreeCADGui.ActiveDocument.setEdit(hexagon.Name)
+    process_events(0.1)
+    assert FreeCADGui.ActiveDocument.getInEdit() is not None
+    assert FreeCADGui.Control.activeDialog(), "the Sketcher's own task dialog is open"
+    FreeCADGui.Selection.clearSelection()
+    # Sketcher numbering: Vertex3 is the end point of line 1 (= vertex 2 of the hexagon)
+    FreeCADGui.Selection.addSelection(doc.Name, hexagon.Name, "Vertex3")
+    process_events()
+    geo, pos = hexagon.getGeoVertexIndex(2)
+    corner = hexagon.getPoint(geo, pos)
+    assert run_command("EulerFillet_InSketch")
+    assert task_form() is not None and task_form().window().objectName() == "EulerFilletFloatingDialog"
+    assert len(checked_corners()) == 1
+    press("OK")
+    assert task_form() is None
+    assert bspline_count(hexagon) == 2, "one corner: two Euler Bezier halves"
+    assert not any((v.Point - corner).Length < 1e-6 for v in hexagon.Shape.Vertexes), \
+        "the picked corner is rounded"
+    FreeCADGui.ActiveDocument.resetEdit()
+    process_events()
+
+
+def test_delete_shows_base_again(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25)
+    comb, = euler_objects(doc, "CurvatureComb")
+    doc.recompute()
+    assert hexagon.ViewObject.Visibility is False
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(fillet)
+    FreeCADGui.Selection.addSelection(comb)
+    FreeCADGui.runCommand("Std_Delete")
+    process_events()
+    assert not euler_objects(doc, "EulerFillet")
+    assert hexagon.ViewObject.Visibility is True
+
+
+def test_not_a_polyline_gives_a_readable_dialog(doc):
+    sketch = doc.addObject("Sketcher::SketchObject", "TwoLines")
+    sketch.addGeometry([Part.LineSegment(V(0, 0, 0), V(10, 0, 0)),
+                        Part.LineSegment(V(0, 5, 0), V(10, 5, 0))], False)
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_Bezier")
+    box = messages.LAST_DIALOG
+    assert box is not None and box.isVisible() and not box.isModal()
+    assert "disconnected" in box.text() and "Traceback" not in box.text()
+    assert not FreeCADGui.Control.activeDialog()
+    assert messages.close_last_dialog()
+    assert not euler_objects(doc, "EulerFillet")
+
+
+def test_commands_inactive_without_fitting_selection(doc, hexagon):
+    FreeCADGui.Selection.clearSelection()
+    process_events()
+    for name in ("EulerFillet_Bezier", "EulerFillet_BSpline", "EulerFillet_InSketch",
+                 "EulerFillet_Comb"):
+        assert not FreeCADGui.Command.get(name).isActive(), name
+    circle = doc.addObject("Part::Circle", "Circle")
+    doc.recompute()
+    select(circle)
+    assert not FreeCADGui.Command.get("EulerFillet_Bezier").isActive()
+    assert not FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
+    assert FreeCADGui.Command.get("EulerFillet_Comb").isActive()
+    select(hexagon)
+    assert FreeCADGui.Command.get("EulerFillet_Bezier").isActive()
+    assert FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
