@@ -54,7 +54,8 @@ def _perpendicular(u: FloatArray) -> FloatArray:
 
 
 def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[FloatArray, float]:
-    """Unit normal n of the middle plane (eq. 17) and the elevation gamma = asin(n . T_S).
+    """Unit normal n of the middle plane (eq. 17), oriented so that the elevation
+    gamma = asin(n . T_S) is >= 0.
 
     T_S = -T_E: every plane through the chord qualifies; the one holding T_S (gamma = 0).
     T_S + T_E parallel to the chord: the data are coplanar; their plane (gamma = 0).
@@ -76,7 +77,9 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
         return (_unit(along) if in_plane else _perpendicular(c)), 0.0
     normal = _unit(m - (m @ c) * c)
     sine = float(np.clip(normal @ ts, -1.0, 1.0))
-    return normal, (0.0 if abs(sine) <= PARALLEL_TOLERANCE else float(np.arcsin(sine)))
+    if abs(sine) <= PARALLEL_TOLERANCE:
+        return normal, 0.0
+    return (normal, float(np.arcsin(sine))) if sine > 0.0 else (-normal, float(np.arcsin(-sine)))
 
 
 @lru_cache(maxsize=None)

@@ -33,7 +33,8 @@ def euler_polygon_errors(points: np.ndarray) -> tuple[float, float]:
     z = edges[:, 0] + 1j * edges[:, 1]
     theta = np.angle(z[1:] / z[:-1])
     spread = float((lengths.max() - lengths.min()) / lengths.mean())
-    return spread, float(np.abs(np.diff(theta, 2)).max(initial=0.0))
+    second = np.angle(np.exp(1j * np.diff(theta, 2)))  # turning angles are taken modulo 2 pi
+    return spread, float(np.abs(second).max(initial=0.0))
 
 
 def check_blend(blend, ps, ts, pe, te) -> dict:

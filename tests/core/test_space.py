@@ -1,0 +1,169 @@
+"""Space blends through the middle plane: exact ends and tangents, the lift, one extremum of
+|kappa|, the projected Euler polygon, degenerate data."""
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
+from freecad_euler.core.space import single_extremum
+from freecad_euler.core.bspline import uniform_bezier_spans
+from blend_checks import check_blend, euler_polygon_errors
+from fillet_checks import unit
+
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+SETTINGS = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+METHODS = ["bezier", "bspline"]
+
+
+@st.composite
+def space_data(draw):
+    """Random G1 data in space, chord 1e-6 ... 1e6; tangents uniform on the sphere or, half
+    the time, within 60 deg of the chord (the useful range)."""
+    scale = 10.0 ** draw(st.floats(-6, 6))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    ps = rng.uniform(-1, 1, 3) * scale
+    chord = rng.normal(size=3) * scale
+    ts, te = unit(rng.normal(size=3)), unit(rng.normal(size=3))
+    if draw(st.booleans()):
+        c = unit(chord)
+        ts, te = unit(c + 0.6 * ts), unit(c + 0.6 * te)
+    return ps, ts, ps + chord, te
+
+
+def plane_coordinates(blend, ps, pe):
+    """Poles in the middle plane's frame: (x, y) along the chord and across, z along n."""
+    e1 = unit(pe - ps)
+    e2 = np.cross(blend.normal, e1)
+    local = (blend.polygon - ps) @ np.stack([e1, e2, blend.normal]).T
+    return local[:, :2], local[:, 2]
+
+
+@SETTINGS
+@given(space_data(), st.sampled_from(METHODS))
+def test_random_data_give_exact_blends_or_an_error(data, method):
+    ps, ts, pe, te = data
+    try:
+        blend = blend_3d(ps, ts, pe, te, method=method)
+    except EulerFilletError as exc:
+        assert str(exc)
+        return
+    check_blend(blend, ps, ts, pe, te)
+    xy, _ = plane_coordinates(blend, ps, pe)
+    spread, second = euler_polygon_errors(xy)
+    assert spread <= 1e-12 and second <= 1e-12
+
+
+def test_middle_plane_makes_equal_angles():
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        ts, te, chord = unit(rng.normal(size=3)), unit(rng.normal(size=3)), rng.normal(size=3)
+        normal, gamma = middle_plane(ts, te, chord)
+        assert abs(normal @ chord) <= 1e-14 * np.linalg.norm(chord)
+        assert normal @ ts == pytest.approx(-(normal @ te), abs=1e-15)
+        assert np.sin(gamma) == pytest.approx(normal @ ts, abs=1e-15)
+
+
+def test_bezier_lift_is_the_parabola():
+    ps, pe = np.zeros(3), np.array([10.0, 0, 0])
+    ts, te = unit([1, 0.3, 0.4]), unit([1, 0.2, -0.4])
+    blend = blend_3d(ps, ts, pe, te)
+    _, z = plane_coordinates(blend, ps, pe)
+    n = blend.n
+    i = np.arange(n + 1)
+    expected = blend.edge * np.tan(blend.elevation) * i * (n - i) / (n - 1)
+    assert np.allclose(z, expected, rtol=0, atol=1e-12 * 10)
+    assert blend.elevation > 0
+
+
+def test_bspline_lift_keeps_the_ends_in_the_plane():
+    ps, pe = np.array([1.0, 2, 3]), np.array([4.0, -2, 5])
+    ts, te = unit([1, -1, 0.7]), unit([0.8, -1.2, 0.1])
+    blend = blend_3d(ps, ts, pe, te, method="bspline")
+    _, z = plane_coordinates(blend, ps, pe)
+    assert abs(z[:3] @ [1, 4, 1]) <= 1e-12 * 6 and abs(z[-3:] @ [1, 4, 1]) <= 1e-12 * 6
+    assert np.abs(np.diff(z, 4)).max() <= 1e-12   # a cubic sequence
+    check_blend(blend, ps, ts, pe, te)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_coplanar_data_give_the_planar_blend_in_their_plane(method):
+    ps, pe = np.array([0.0, 0, 2]), np.array([3.0, 4, 2])
+    ts, te = np.array([1.0, 0, 0]), unit([0.2, 1, 0])
+    blend = blend_3d(ps, ts, pe, te, method=method)
+    assert blend.elevation == 0.0
+    assert np.abs(blend.polygon[:, 2] - 2).max() <= 1e-15 * 5
+    check_blend(blend, ps, ts, pe, te)
+    flat = hermite_2d(ps[:2], ts[:2], pe[:2], te[:2], method=method)
+    if flat.n == blend.n:
+        assert np.allclose(flat.polygon, blend.polygon[:, :2], atol=1e-12)
+
+
+def test_symmetric_arc_is_accepted_in_space_with_one_extremum():
+    """Arc-like data: no planar spiral (curvature bump), but |kappa| has one maximum."""
+    ps, pe = np.zeros(3), np.array([2.0, 0, 0])
+    ts, te = unit([1, 1, 0]), unit([1, -1, 0])
+    with pytest.raises(EulerFilletError):
+        hermite_2d(ps[:2], ts[:2], pe[:2], te[:2])
+    blend = blend_3d(ps, ts, pe, te)
+    assert check_blend(blend, ps, ts, pe, te)["extrema"] == 1
+
+
+def test_tangents_opposite_across_the_chord_give_a_u_turn():
+    ps, pe = np.zeros(3), np.array([0.0, 0, 1])
+    ts, te = np.array([1.0, 0, 0]), np.array([-1.0, 0, 0])
+    blend = blend_3d(ps, ts, pe, te)
+    assert blend.elevation == 0.0
+    assert np.abs(blend.polygon[:, 1]).max() == 0.0  # in the plane of the chord and T_S
+    check_blend(blend, ps, ts, pe, te)
+
+
+def test_sum_of_tangents_along_the_chord_is_coplanar():
+    ps, pe = np.zeros(3), np.array([4.0, 0, 0])
+    ts, te = unit([1, 0.3, 0.3]), unit([1, -0.3, -0.3])
+    normal, gamma = middle_plane(ts, te, pe - ps)
+    assert gamma == 0.0 and abs(normal @ ts) <= 1e-15
+    blend = blend_3d(ps, ts, pe, te)
+    check_blend(blend, ps, ts, pe, te)
+
+
+def test_straight_data_give_a_straight_blend():
+    blend = blend_3d([0, 0, 0], [1, 1, 1], [2, 2, 2], [1, 1, 1], method="bspline")
+    segment = blend.segments[0]
+    assert np.abs(segment.curvature(segment.parameters(11))).max() <= 1e-12
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (([0, 0, 0], [1, 0, 0], [0, 0, 0], [0, 1, 0]), "coincide"),
+        (([0, 0, 0], [1, 0, 0], [1, 0, 0], [-1, 0, 0]), "reverse on its own chord"),
+        (([0, 0, 0], [0, 0, 0], [1, 0, 0], [1, 0, 0]), "non-zero"),
+        (([0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0]), "3 coordinates"),
+        (([0, 0, 0], [1, 0, np.inf], [1, 0, 0], [1, 0, 0]), "not finite"),
+        (([0, 0, 0], [-1, 0, 0], [1, 0, 0], [-1, 0.01, 0]), "up to n = 20"),
+    ],
+)
+def test_degenerate_data_raise_eulerfillet_error(args, message):
+    with pytest.raises(EulerFilletError, match=message):
+        blend_3d(*args)
+
+
+def test_tangents_pointing_away_give_a_blend_or_a_clear_error():
+    for ts, te in (([-1, 0.2, 0.1], [-1, 0.1, -0.2]), ([-1, 0, 0.3], [1, 0, 0.3]), ([0, 1, 0], [0, 0, 1])):
+        try:
+            blend = blend_3d([0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+        except EulerFilletError as exc:
+            assert "up to n = 20" in str(exc)
+        else:
+            check_blend(blend, [0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+
+
+def test_single_extremum_test_is_exact_on_known_curves():
+    helix_like = np.array([[0, 0, 0], [1, 0, 0], [2, 0.2, 0.1], [3, 0.6, 0.3], [4, 1.2, 0.6]], dtype=float)
+    assert single_extremum(helix_like[None])
+    wiggle = np.array([[0, 0, 0], [1, 1, 0], [2, -1, 0], [3, 1, 0], [4, -1, 0], [5, 0, 0]], dtype=float)
+    assert not single_extremum(wiggle[None])
+    spans = uniform_bezier_spans(wiggle, 3)
+    assert not single_extremum(spans)
