@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from fillet_checks import angle_between
+from freecad_euler.core import EulerFilletError
 
 SAMPLES = 4001
 #: |kappa| steps below this times max |kappa| are sampling noise, not a change of direction.
@@ -55,3 +56,13 @@ def check_blend(blend, ps, ts, pe, te) -> dict:
     extrema = extremum_count(kappa)
     assert extrema <= 1, f"{extrema} extrema of |kappa|"
     return {"end": end_error, "tangent": tangent_error, "extrema": extrema, "kappa": kappa}
+
+
+def solve_or_none(solver, data, method):
+    """solver(*data, method=method), or None when it raises EulerFilletError (with a message);
+    any other exception propagates."""
+    try:
+        return solver(*data, method=method)
+    except EulerFilletError as exc:
+        assert str(exc)
+        return None

@@ -8,7 +8,7 @@ from freecad_euler.core import EulerFilletError, hermite_2d, solve_hermite
 from freecad_euler.core.corner import half_shape
 from freecad_euler.core.hermite import hermite_terms, total_turning
 from freecad_euler.core.polygon import half_dtheta
-from blend_checks import check_blend, euler_polygon_errors, is_monotone
+from blend_checks import check_blend, solve_or_none, euler_polygon_errors, is_monotone
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -36,10 +36,8 @@ def hermite_data(draw):
 @given(hermite_data(), st.sampled_from(METHODS))
 def test_random_data_give_exact_spirals_or_an_error(data, method):
     ps, ts, pe, te = data
-    try:
-        blend = hermite_2d(ps, ts, pe, te, method=method)
-    except EulerFilletError as exc:
-        assert str(exc)
+    blend = solve_or_none(hermite_2d, data, method)
+    if blend is None:
         return
     figures = check_blend(blend, ps, ts, pe, te)
     assert is_monotone(figures["kappa"])

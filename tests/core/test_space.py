@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
 from freecad_euler.core.space import single_extremum
 from freecad_euler.core.bspline import uniform_bezier_spans
-from blend_checks import check_blend, euler_polygon_errors
+from blend_checks import check_blend, solve_or_none, euler_polygon_errors
 from fillet_checks import unit
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -44,10 +44,8 @@ def plane_coordinates(blend, ps, pe):
 @given(space_data(), st.sampled_from(METHODS))
 def test_random_data_give_exact_blends_or_an_error(data, method):
     ps, ts, pe, te = data
-    try:
-        blend = blend_3d(ps, ts, pe, te, method=method)
-    except EulerFilletError as exc:
-        assert str(exc)
+    blend = solve_or_none(blend_3d, data, method)
+    if blend is None:
         return
     check_blend(blend, ps, ts, pe, te)
     xy, _ = plane_coordinates(blend, ps, pe)
