@@ -231,6 +231,9 @@ def markdown(data: Data) -> str:
         "where the fillet meets the straight edges (0: G2). The Euler curves are measured on their",
         "Bézier / B-spline segments (Gauss–Legendre quadrature, sampled extrema, Newton for the",
         f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error)}.",
+        "κ' itself jumps where the two Bézier halves meet and at the B-spline's knots (κ stays",
+        "continuous there), so ∫κ'² ds is integrated piece by piece between those joints; the",
+        "clothoid's κ' is ±c, its ∫κ'² ds = 2c²·s₁ in closed form.",
         "",
     ]
     out += reading(data)

@@ -21,14 +21,14 @@ form.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Sequence
+from typing import Callable, Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .clothoid import clothoid_corner
 from .corner import corner_fillet
-from .curvature import integrate
+from .curvature import curvature, integrate
 from .polygon import BEZIER, BSPLINE
 from .segments import Segment
 
@@ -78,25 +78,26 @@ def arc_length_rate(segment: Segment, t: ArrayLike) -> FloatArray:
         return np.where(speed > 0.0, curvature_rate(d1, d2, d3) / speed, 0.0)
 
 
+def path_integral(segments: Sequence[Segment], density: Callable[[Segment, FloatArray], FloatArray]) -> float:
+    """Sum over the pieces of the integral of density(piece, t) dt, split at each piece's breaks."""
+    return float(sum(integrate(lambda t, seg=seg: density(seg, t), seg.breaks) for seg in segments))
+
+
 def bending_energy(segments: Sequence[Segment]) -> float:
-    """Integral of kappa^2 ds over the pieces."""
-    def density(seg: Segment):
-        def f(t):
-            _, d1, _ = seg.derivatives(t, 2)
-            return seg.curvature(t) ** 2 * np.linalg.norm(d1, axis=-1)
-        return f
-    return float(sum(integrate(density(seg), seg.breaks) for seg in segments))
+    """Integral of kappa^2 ds over the pieces: of kappa^2 |P'| dt."""
+    def density(seg: Segment, t: FloatArray) -> FloatArray:
+        _, d1, d2 = seg.derivatives(t, 2)
+        return curvature(d1, d2) ** 2 * np.linalg.norm(d1, axis=-1)
+    return path_integral(segments, density)
 
 
 def curvature_variation(segments: Sequence[Segment]) -> float:
     """Integral of (dkappa/ds)^2 ds inside the pieces: of (dkappa/dt)^2 / |P'| dt."""
-    def density(seg: Segment):
-        def f(t):
-            _, d1, d2, d3 = seg.derivatives(t, 3)
-            speed = np.linalg.norm(d1, axis=-1)
-            return curvature_rate(d1, d2, d3) ** 2 / np.where(speed > 0.0, speed, np.inf)
-        return f
-    return float(sum(integrate(density(seg), seg.breaks) for seg in segments))
+    def density(seg: Segment, t: FloatArray) -> FloatArray:
+        _, d1, d2, d3 = seg.derivatives(t, 3)
+        speed = np.linalg.norm(d1, axis=-1)
+        return curvature_rate(d1, d2, d3) ** 2 / np.where(speed > 0.0, speed, np.inf)
+    return path_integral(segments, density)
 
 
 def path_length(segments: Sequence[Segment]) -> float:
