@@ -30,6 +30,7 @@ def doc(request):
     """A fresh document shown in the GUI; closed (with any open dialog) after the test."""
     name = re.sub(r"\W", "_", "G_" + request.node.name)[:60]
     document = FreeCAD.newDocument(name)
+    name = document.Name
     document.UndoMode = 1
     FreeCAD.setActiveDocument(document.Name)
     FreeCADGui.ActiveDocument = FreeCADGui.getDocument(document.Name)
@@ -39,9 +40,9 @@ def doc(request):
     finally:
         close_dialogs()
         FreeCADGui.Selection.clearSelection()
-        if document.Name in FreeCAD.listDocuments():
-            gui_doc = FreeCADGui.getDocument(document.Name)
+        if name in FreeCAD.listDocuments():
+            gui_doc = FreeCADGui.getDocument(name)
             if gui_doc is not None and gui_doc.getInEdit() is not None:
                 gui_doc.resetEdit()
-            FreeCAD.closeDocument(document.Name)
+            FreeCAD.closeDocument(name)
         process_events()

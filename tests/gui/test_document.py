@@ -1,0 +1,111 @@
+"""Undo/redo through the GUI's own commands, save and reopen, use by Part features."""
+import os
+
+import pytest
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtGui
+
+import freecad_euler
+from gui_helpers import (euler_objects, main_window, polyline_sketch, press, process_events,
+                         regular_polygon, run_command, scene_nodes, select, set_fraction,
+                         task_form, widget)
+
+
+@pytest.fixture
+def hexagon(doc):
+    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+
+
+def test_ctrl_z_ctrl_y_undo_and_redo_every_command(doc, hexagon):
+    undo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Undo")
+    redo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Redo")
+    # Ctrl+Z, and the platform's redo key (Ctrl+Y; Ctrl+Shift+Z on Linux desktops)
+    assert undo.shortcut() == QtGui.QKeySequence(QtGui.QKeySequence.Undo)
+    assert redo.shortcut() == QtGui.QKeySequence(QtGui.QKeySequence.Redo)
+    states = []
+    select(hexagon)
+    run_command("EulerFillet_BSpline")
+    press("OK")
+    states.append(len(doc.Objects))
+    fillet, = euler_objects(doc, "EulerFillet")
+    select(fillet)
+    run_command("EulerFillet_Comb")
+    states.append(len(doc.Objects))
+    sketch = polyline_sketch(doc, regular_polygon(5), name="Pentagon")
+    count_with_pentagon = len(doc.Objects)
+    select(sketch)
+    run_command("EulerFillet_InSketch")
+    press("OK")
+    assert any("BSpline" in type(g).__name__ for g in sketch.Geometry)
+    undo.trigger()                     # what Ctrl+Z does
+    process_events()
+    assert not any("BSpline" in type(g).__name__ for g in sketch.Geometry)
+    redo.trigger()                     # what Ctrl+Y does
+    process_events()
+    assert any("BSpline" in type(g).__name__ for g in sketch.Geometry)
+    undo.trigger()
+    process_events()
+    assert len(doc.Objects) == count_with_pentagon
+    undo.trigger()                     # the comb command
+    process_events()
+    assert len(euler_objects(doc, "CurvatureComb")) == 1
+    undo.trigger()                     # the fillet command
+    process_events()
+    assert not euler_objects(doc, "EulerFillet") and not euler_objects(doc, "CurvatureComb")
+    assert hexagon.ViewObject.Visibility is True
+    redo.trigger()
+    redo.trigger()
+    process_events()
+    assert len(euler_objects(doc, "EulerFillet")) == 1
+    assert len(euler_objects(doc, "CurvatureComb")) == 2
+
+
+def test_saved_document_reopens_with_view_providers(doc, hexagon, tmp_path):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=1 / 3)
+    doc.recompute()
+    path = str(tmp_path / "reopen.FCStd")
+    doc.saveAs(path)
+    name, fillet_name = doc.Name, fillet.Name
+    FreeCAD.closeDocument(name)
+    process_events()
+    reopened = FreeCAD.openDocument(path)
+    FreeCADGui.ActiveDocument = FreeCADGui.getDocument(reopened.Name)
+    process_events(0.1)
+    try:
+        fillet = reopened.getObject(fillet_name)
+        comb, = euler_objects(reopened, "CurvatureComb")
+        assert type(fillet.ViewObject.Proxy).__name__ == "ViewProviderEulerFillet"
+        assert type(comb.ViewObject.Proxy).__name__ == "ViewProviderCurvatureComb"
+        assert os.path.isfile(fillet.ViewObject.Proxy.getIcon())
+        assert comb.ViewObject.Overlay is True
+        assert scene_nodes("EulerCombTeeth") and len(scene_nodes("EulerCombExtrema")) == 1
+        assert fillet.ViewObject.Proxy.claimChildren()[0].Name == "Hexagon"
+        assert fillet.ViewObject.Proxy.doubleClicked(fillet.ViewObject)
+        process_events()
+        assert task_form() is not None
+        assert widget("sizeFraction", QtGui.QDoubleSpinBox).value() == pytest.approx(1 / 3, abs=1e-4)
+        press("Cancel")
+        assert FreeCADGui.ActiveDocument.getInEdit() is None
+    finally:
+        FreeCAD.closeDocument(reopened.Name)
+        FreeCAD.newDocument(name)      # the fixture closes a document of this name
+
+
+def test_fillet_feeds_part_features(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=1 / 3, comb=False)
+    extrusion = doc.addObject("Part::Extrusion", "Extrude")
+    extrusion.Base = fillet
+    extrusion.DirMode = "Custom"
+    extrusion.Dir = FreeCAD.Vector(0, 0, 1)
+    extrusion.LengthFwd = 5.0
+    extrusion.Solid = True
+    doc.recompute()
+    solid = extrusion.Shape
+    assert solid.isValid() and len(solid.Solids) == 1
+    assert solid.Volume > 0
+    face = doc.addObject("Part::Face", "Face")
+    face.Sources = [fillet]
+    doc.recompute()
+    assert face.Shape.isValid() and face.Shape.Area == pytest.approx(solid.Volume / 5.0, rel=1e-6)
