@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import Iterable, Sequence
 
 import numpy as np
 
@@ -137,6 +137,7 @@ def reading(data: Data) -> list[str]:
     bsp_k = column(data, BSPLINE_MIN, "kappa_max") / column(data, CLOTHOID, "kappa_max") - 1.0
     bez_e = column(data, BEZIER_MIN, "bending_energy") / column(data, CLOTHOID, "bending_energy") - 1.0
     bsp_e = column(data, BSPLINE_MIN, "bending_energy") / column(data, CLOTHOID, "bending_energy") - 1.0
+    bez_v = column(data, BEZIER_MIN, "variation_inside") / column(data, CLOTHOID, "variation_inside") - 1.0
     large, large_name, large_angle = largest_spread(data, (BEZIER_N, BSPLINE_N), measures)
     symbols = dict(kappa_max="κmax", length="length", bending_energy="∫κ² ds", deviation="deviation",
                    variation_inside="∫κ'² ds")
@@ -191,8 +192,10 @@ def reading(data: Data) -> list[str]:
     out.append(
         f"**Against the exact clothoid.** At its minimal degree the Euler Bézier's κmax is "
         f"{100 * abs(bez_k).min():.1f} % to {100 * abs(bez_k).max():.1f} % "
-        f"{'below' if (bez_k < 0).all() else 'away from'} the clothoid's and its bending energy "
-        f"{100 * bez_e.min():+.2f} % to {100 * bez_e.max():+.2f} %; the Euler B-spline at its "
+        f"{'below' if (bez_k < 0).all() else 'away from'} the clothoid's, its bending energy "
+        f"{100 * bez_e.min():+.2f} % to {100 * bez_e.max():+.2f} % and its ∫κ'² ds "
+        f"{100 * bez_v.min():+.1f} % to {100 * bez_v.max():+.1f} % from the clothoid's (its curvature "
+        f"is rounded off at the peak, see the plot); the Euler B-spline at its "
         f"minimal n has κmax {100 * bsp_k.min():+.1f} % to {100 * bsp_k.max():+.1f} % and bending "
         f"energy {100 * bsp_e.min():+.2f} % to {100 * bsp_e.max():+.2f} % from the clothoid. At n = "
         f"{LARGER_N} both sit within {100 * large:.2f} % of the clothoid on κmax, length, ∫κ² ds, "
@@ -334,12 +337,8 @@ def plot_shapes(data: Data, path: Path) -> None:
         edges = np.array([0.75 * a, b, 0.75 * c])
         ax.plot(edges[:, 0], edges[:, 1], color="0.6", linewidth=0.8)
         pair = clothoid_corner(alpha, 1.0)
-        curves: list[Callable[[], np.ndarray]] = [
-            lambda: arc_points(alpha, 1.0),
-            lambda: pair.points(np.linspace(0.0, pair.length, 400)) - [1.0, 0.0],
-        ]
-        for i, draw in enumerate(curves):
-            xy = draw()
+        closed_forms = (arc_points(alpha, 1.0), pair.points(np.linspace(0.0, pair.length, 400)) - [1.0, 0.0])
+        for i, xy in zip((ARC, CLOTHOID), closed_forms):
             ax.plot(xy[:, 0], xy[:, 1], label=NAMES[i], **STYLES[i])
         for i in EULER:
             segments = data[angle][i].segments
@@ -361,10 +360,10 @@ def main() -> None:
     data = comparison(REPORT_ANGLES)
     DOCS.mkdir(exist_ok=True)
     MARKDOWN.write_text(markdown(data) + "\n", encoding="utf-8")
-    plot_curvature(data, DOCS / CURVATURE_PNG)
-    plot_ratios(data, DOCS / RATIOS_PNG)
-    plot_shapes(data, DOCS / SHAPES_PNG)
-    print(f"report: wrote {MARKDOWN.relative_to(ROOT)} and {len(PLOT_ANGLES) and 3} pictures")
+    pictures = {CURVATURE_PNG: plot_curvature, RATIOS_PNG: plot_ratios, SHAPES_PNG: plot_shapes}
+    for name, plot in pictures.items():
+        plot(data, DOCS / name)
+    print(f"report: wrote {MARKDOWN.relative_to(ROOT)} and {', '.join(pictures)}")
 
 
 if __name__ == "__main__":
