@@ -1,0 +1,38 @@
+"""The workbench as a user meets it: toolbar, menu, icons, tips."""
+import os
+
+import FreeCADGui
+from PySide import QtGui
+
+from freecad_euler.gui.commands import COMMANDS
+from gui_helpers import main_window
+
+EXPECTED = ["EulerFillet_Bezier", "EulerFillet_BSpline", "EulerFillet_InSketch", "EulerFillet_Comb"]
+
+
+def actions_named(name):
+    return [a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == name]
+
+
+def test_commands_are_registered_with_icons_and_tips():
+    assert COMMANDS[:4] == EXPECTED
+    for name in COMMANDS:
+        command = FreeCADGui.Command.get(name)
+        assert command is not None, name
+        info = command.getInfo()
+        assert info["menuText"] and info["toolTip"] and info["statusTip"], name
+        assert os.path.isfile(info["pixmap"]), name
+        action, *_ = actions_named(name)
+        assert not action.icon().isNull()
+
+
+def test_toolbar_and_menu():
+    workbench = FreeCADGui.activeWorkbench()
+    assert workbench.MenuText == "Euler Fillet"
+    toolbars = {t.windowTitle(): t for t in main_window().findChildren(QtGui.QToolBar)}
+    assert "Euler Fillet" in toolbars and toolbars["Euler Fillet"].isVisible()
+    names = [a.objectName() for a in toolbars["Euler Fillet"].actions()]
+    assert names[:4] == EXPECTED
+    menus = [a for a in main_window().menuBar().actions() if a.text().replace("&", "") == "Euler Fillet"]
+    assert len(menus) == 1
+    assert [a.objectName() for a in menus[0].menu().actions()][:4] == EXPECTED
