@@ -4,7 +4,7 @@
 #   make install   link this checkout into FreeCAD's user Mod folder
 #   make test      core + App tests (pytest), then the GUI tests under Xvfb
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
-#   make demo      run scripts/demo.py
+#   make demo      per-corner report, gallery documents and pictures, GUI screenshots
 #   make bench     run bench/run.py
 #   make report    run scripts/report.py
 #
@@ -133,6 +133,9 @@ endef
 
 demo: setup install
 	$(call run_script,scripts/demo.py)
+	$(call run_script,scripts/gallery.py)
+	cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
+	  xvfb-run -a -s "-screen 0 1920x1200x24" $(FREECAD) "$(ROOT)/scripts/screenshots.py"
 
 bench: setup install
 	$(call run_script,bench/run.py)
