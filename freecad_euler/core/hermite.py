@@ -96,15 +96,9 @@ def hermite_terms(n: int, method: str) -> HermiteTerms:
     return HermiteTerms(n, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
 
 
-def _angles(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> FloatArray:
-    """psi_i from the chord, over leading axes."""
-    return a_s[..., None] + turning[..., None] * terms.alpha + dtheta[..., None] * terms.rho
-
-
-def _chord(a_s: FloatArray, turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> tuple[FloatArray, FloatArray]:
-    """sum_i omega_i cos(psi_i) (along the chord) and g = sum_i omega_i sin(psi_i)."""
-    psi = _angles(a_s, turning, dtheta, terms)
-    return np.cos(psi) @ terms.omega, np.sin(psi) @ terms.omega
+def _base(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms) -> FloatArray:
+    """psi_i at dtheta = 0: a_S + alpha_i Theta, (K, n)."""
+    return a_s[:, None] + turning[:, None] * terms.alpha
 
 
 def total_turning(turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) -> FloatArray:
@@ -114,46 +108,48 @@ def total_turning(turning: FloatArray, dtheta: FloatArray, terms: HermiteTerms) 
     return np.abs(theta) @ terms.nu
 
 
-def _bracket(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: int):
+def _bracket(base: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: int):
     """Best sign-change bracket of g per datum on the grid j h, |j| <= steps.
 
-    Returns lo, hi, a found mask and a proven mask (no root outside the grid can turn less).
+    Returns lo, hi, a found mask and a proven mask (no root outside the grid can turn less:
+    the total turning is convex in dtheta and least at 0).
     """
     grid = np.arange(-steps, steps + 1) * terms.step
-    x = np.broadcast_to(grid, a_s.shape + grid.shape)
-    re, g = _chord(a_s[..., None], turning[..., None], x, terms)
-    change = (g[..., :-1] * g[..., 1:] <= 0.0) & (g[..., :-1] != g[..., 1:]) & (re[..., :-1] + re[..., 1:] > 0.0)
-    mid = 0.5 * (x[..., :-1] + x[..., 1:])
-    cost = np.where(change, total_turning(turning[..., None], mid, terms), np.inf)
+    psi = base[:, None, :] + grid[:, None] * terms.rho
+    g = np.sin(psi) @ terms.omega
+    along = np.cos(psi) @ terms.omega
+    change = (g[:, :-1] * g[:, 1:] <= 0.0) & (g[:, :-1] != g[:, 1:]) & (along[:, :-1] + along[:, 1:] > 0.0)
+    mid = 0.5 * (grid[:-1] + grid[1:])
+    cost = np.where(change, total_turning(turning[:, None], mid, terms), np.inf)
     best = np.argmin(cost, axis=-1)
-    best_cost = np.take_along_axis(cost, best[..., None], axis=-1)[..., 0]
-    edges = total_turning(turning[..., None], x[..., [0, -1]], terms).min(axis=-1)
+    best_cost = cost[np.arange(len(best)), best]
+    edges = total_turning(turning[:, None], grid[[0, -1]], terms).min(axis=-1)
     return grid[best], grid[best + 1], np.isfinite(best_cost), best_cost <= edges
 
 
-def _refine(a_s: FloatArray, turning: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> FloatArray:
-    """Root of g in [lo, hi] (a sign change): Newton steps, bisection when they leave the
-    bracket; data leave the iteration once |g| is at rounding level."""
+def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> FloatArray:
+    """Root of g in [lo, hi] (a sign change): Halley steps, bisection when they leave the
+    bracket, until |g| is at rounding level."""
     tol = 8.0 * np.finfo(float).eps * np.abs(terms.omega).sum()
+    w1 = terms.omega * terms.rho
+    w2 = w1 * terms.rho
     x = 0.5 * (lo + hi)
-    g_lo = _chord(a_s, turning, lo, terms)[1]
-    active = np.arange(len(x))
+    g_lo = np.sin(base + lo[:, None] * terms.rho) @ terms.omega > 0.0
     for _ in range(NEWTON_ITERATIONS):
-        psi = _angles(a_s[active], turning[active], x[active], terms)
-        g = np.sin(psi) @ terms.omega
-        slope = np.cos(psi) @ (terms.omega * terms.rho)
-        same = (g > 0.0) == (g_lo[active] > 0.0)
-        xa = x[active]
-        lo[active] = np.where(same, xa, lo[active])
-        hi[active] = np.where(same, hi[active], xa)
-        new = xa - g / np.where(slope != 0.0, slope, np.inf)
-        inside = (new - lo[active]) * (new - hi[active]) < 0.0
-        new = np.where(inside, new, 0.5 * (lo[active] + hi[active]))
-        done = (np.abs(g) <= tol) | (new == xa)
-        x[active] = np.where(np.abs(g) <= tol, xa, new)
-        active = active[~done]
-        if not active.size:
+        psi = base + x[:, None] * terms.rho
+        sin, cos = np.sin(psi), np.cos(psi)
+        g = sin @ terms.omega
+        done = np.abs(g) <= tol
+        if done.all():
             break
+        slope = cos @ w1
+        same = (g > 0.0) == g_lo
+        lo = np.where(same, x, lo)
+        hi = np.where(same, hi, x)
+        denominator = 2.0 * slope * slope + g * (sin @ w2)
+        new = x - np.divide(2.0 * g * slope, denominator, out=np.full_like(x, np.inf), where=denominator != 0.0)
+        inside = (new - lo) * (new - hi) < 0.0
+        x = np.where(done, x, np.where(inside, new, 0.5 * (lo + hi)))
     return x
 
 
@@ -168,16 +164,18 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[
     shape = a_s.shape
     a_s = a_s.ravel()
     turning = a_e.ravel() - a_s
-    lo, hi, found, proven = _bracket(a_s, turning, terms, SCAN_STEPS[0])
-    retry = ~proven
-    if retry.any():
-        lo2, hi2, found2, _ = _bracket(a_s[retry], turning[retry], terms, SCAN_STEPS[1])
-        lo[retry], hi[retry], found[retry] = lo2, hi2, found2
+    base = _base(a_s, turning, terms)
+    lo, hi, found, proven = _bracket(base, turning, terms, SCAN_STEPS[0])
+    if not proven.all():
+        retry = ~proven
+        lo[retry], hi[retry], found[retry], _ = _bracket(base[retry], turning[retry], terms, SCAN_STEPS[1])
     dtheta = np.full(a_s.shape, np.nan)
-    if found.any():
-        dtheta[found] = _refine(a_s[found], turning[found], lo[found], hi[found], terms)
-        found &= _chord(a_s, turning, np.where(found, dtheta, 0.0), terms)[0] > 0.0
-        dtheta[~found] = np.nan
+    if found.all():
+        dtheta = _refine(base, lo, hi, terms)
+    elif found.any():
+        dtheta[found] = _refine(base[found], lo[found], hi[found], terms)
+    found &= np.cos(base + np.where(found, dtheta, 0.0)[:, None] * terms.rho) @ terms.omega > 0.0
+    dtheta[~found] = np.nan
     theta1 = (turning - terms.k2 * dtheta) / terms.k1
     return theta1.reshape(shape), dtheta.reshape(shape), found.reshape(shape)
 

@@ -1,0 +1,119 @@
+"""Space-curve benchmarks: the planar Hermite Euler solve against pyclothoids' G1 Hermite
+clothoid fit (a C++ core), single calls and batches of 10 000.
+
+pyclothoids is a reference for this benchmark only, never a dependency: it is imported if
+installed, else from the folder named by $EULER_PYCLOTHOIDS (default /tmp/pyclothoids,
+filled by ``python3 -m pip install --target /tmp/pyclothoids pyclothoids``); without it the
+comparison rows say so.  Timings are the best of REPEATS runs, the two sides interleaved.
+``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+
+import numpy as np
+
+from freecad_euler.core import blend_3d, hermite_2d, solve_hermite
+
+BATCH = 10_000
+SINGLE_CALLS = 300
+REPEATS = 5
+N = 8                     # Euler polygon size of the fixed-n solves
+SINGLE_FACTOR = 10.0      # single calls: within 10x of the clothoid fit
+ANGLE_RANGE = 0.9 * np.pi  # angles from the chord to T_S, T_E drawn in +-ANGLE_RANGE
+#: Hermite data of the single-call timings: angles from the chord to T_S and T_E.
+SINGLE = (-0.3, 0.6)
+
+
+def load_pyclothoids():
+    """The pyclothoids ``Clothoid`` class, or None."""
+    folder = os.environ.get("EULER_PYCLOTHOIDS", "/tmp/pyclothoids")
+    if os.path.isdir(folder) and folder not in sys.path:
+        sys.path.append(folder)
+    try:
+        from pyclothoids import Clothoid
+    except ImportError:
+        return None
+    return Clothoid
+
+
+def best_of(action, repeats=REPEATS) -> float:
+    """Smallest wall time of ``action()`` over the repeats (s)."""
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.perf_counter()
+        action()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def timings(clothoid) -> dict[str, float]:
+    """Seconds per call or per solve of each contender (clothoid entries if available)."""
+    rng = np.random.default_rng(0)
+    a_s, a_e = rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (2, BATCH))
+    s0, s1 = SINGLE
+    direction = [np.cos(s0), np.sin(s0)], [np.cos(s1), np.sin(s1)]
+    contenders = {
+        "solve_single": lambda: [solve_hermite(s0, s1, N, "bezier") for _ in range(SINGLE_CALLS)],
+        "hermite_single": lambda: [hermite_2d([0, 0], direction[0], [1, 0], direction[1]) for _ in range(SINGLE_CALLS)],
+        "blend_single": lambda: [blend_3d([0, 0, 0], [np.cos(s0), np.sin(s0), 0.2], [1, 0, 0],
+                                          [np.cos(s1), np.sin(s1), -0.1]) for _ in range(SINGLE_CALLS // 10)],
+        "solve_batch": lambda: solve_hermite(a_s, a_e, N, "bezier"),
+    }
+    per = {"solve_single": SINGLE_CALLS, "hermite_single": SINGLE_CALLS, "blend_single": SINGLE_CALLS // 10,
+           "solve_batch": BATCH}
+    if clothoid is not None:
+        pairs = list(zip(a_s.tolist(), a_e.tolist()))
+        contenders["clothoid_single"] = lambda: [clothoid.G1Hermite(0, 0, s0, 1, 0, s1) for _ in range(SINGLE_CALLS)]
+        contenders["clothoid_batch"] = lambda: [clothoid.G1Hermite(0, 0, p, 1, 0, q) for p, q in pairs]
+        per.update(clothoid_single=SINGLE_CALLS, clothoid_batch=BATCH)
+    best = {name: float("inf") for name in contenders}
+    for _ in range(REPEATS):  # interleaved, so that load from other processes hits all alike
+        for name, action in contenders.items():
+            best[name] = min(best[name], best_of(action, 1))
+    return {name: best[name] / per[name] for name in contenders}
+
+
+def rows() -> list[dict]:
+    clothoid = load_pyclothoids()
+    t = timings(clothoid)
+    us = {k: v * 1e6 for k, v in t.items()}
+    solved = float(solve_hermite(*np.random.default_rng(0).uniform(-ANGLE_RANGE, ANGLE_RANGE, (2, BATCH)),
+                                 N, "bezier")[2].mean())
+    out = []
+    if clothoid is None:
+        missing = "pyclothoids not installed: pip install --target /tmp/pyclothoids pyclothoids"
+        out.append({"benchmark": f"blend: clothoid reference ({missing})", "value": float("nan"), "unit": "us",
+                    "target": None, "ok": None})
+        single_target = batch_target = None
+    else:
+        single_target = SINGLE_FACTOR * us["clothoid_single"]
+        batch_target = us["clothoid_batch"]
+        out += [
+            {"benchmark": "blend: pyclothoids G1Hermite, single call", "value": us["clothoid_single"], "unit": "us",
+             "target": None, "ok": None},
+            {"benchmark": f"blend: pyclothoids G1Hermite, per solve in a loop of {BATCH}", "value": batch_target,
+             "unit": "us", "target": None, "ok": None},
+        ]
+
+    def row(name, key, target):
+        return {"benchmark": name, "value": us[key], "unit": "us", "target": target,
+                "ok": None if target is None else bool(us[key] <= target)}
+
+    out += [
+        row(f"blend: solve_hermite n={N}, single call (10x clothoid)", "solve_single", single_target),
+        row("blend: hermite_2d with degree search + exact test, single call (10x clothoid)", "hermite_single",
+            single_target),
+        row(f"blend: solve_hermite n={N}, per solve in a batch of {BATCH} (< clothoid)", "solve_batch", batch_target),
+        row("blend: blend_3d, single call", "blend_single", None),
+        {"benchmark": f"blend: share of the batch solved at n={N}", "value": solved, "unit": "", "target": None,
+         "ok": None},
+    ]
+    return out
+
+
+if __name__ == "__main__":
+    for r in rows():
+        print(f"{r['benchmark']:<85} {r['value']:>10.4g} {r['unit']:<3} target {r['target']} ok {r['ok']}")
