@@ -8,6 +8,7 @@ origin along +x, unit edge, turning |alpha| > 0) and mapped to the corner's plan
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
@@ -317,11 +318,11 @@ def as_points(points: ArrayLike, what: str) -> FloatArray:
         raise EulerFilletError(f"{what}: not an array of numbers ({exc})") from None
     if array.ndim != 2 or array.shape[1] not in (2, 3):
         raise EulerFilletError(f"{what}: expected points of 2 or 3 coordinates, got shape {array.shape}")
-    k = first_true(~np.isfinite(array).all(axis=1))
-    if k is not None:
-        raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
-    k = first_true((np.abs(array) > MAX_COORDINATE).any(axis=1))
-    if k is not None:
+    if not (np.abs(array) <= MAX_COORDINATE).all():
+        k = first_true(~np.isfinite(array).all(axis=1))
+        if k is not None:
+            raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
+        k = first_true((np.abs(array) > MAX_COORDINATE).any(axis=1))
         raise EulerFilletError(f"{what}: point {k} has a coordinate beyond +-{MAX_COORDINATE:g}")
     return array
 
@@ -389,7 +390,7 @@ def corner_fillet(
         segments=segments,
         alpha=float(sign[0] * alpha[0]),
         setback=float(setbacks[0]),
-        deviation=float(np.linalg.norm(poles.apex[0] - pts[1])),
+        deviation=math.dist(poles.apex[0], pts[1]),
         edge=float(poles.edge[0]),
         max_curvature=float(sign[0] * poles.kappa[0]),
         start=segments[0].start,
@@ -400,6 +401,8 @@ def corner_fillet(
 
 def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
     """Refuse straight (below STRAIGHT_TOLERANCE) and near-reversal corners."""
+    if ((alpha >= STRAIGHT_TOLERANCE) & (alpha <= np.pi - REVERSAL_TOLERANCE)).all():
+        return
     k = first_true(alpha < STRAIGHT_TOLERANCE)
     if k is not None:
         raise EulerFilletError(f"corner {labels[k]}: the edges are collinear, there is no corner to round")
