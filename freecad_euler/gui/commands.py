@@ -131,11 +131,42 @@ class CombCommand:
             FreeCADGui.Selection.addSelection(comb)
 
 
+class BlendCommand:
+    """A G1 Euler blend from the end of one picked edge to the start of another."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_Blend"), "MenuText": "Euler blend",
+                "ToolTip": ("Join the end of the first selected edge to the start of the second "
+                            "with a G1 Euler curve (also between edges in space, by the middle "
+                            "plane method). Opens a task panel with a live preview."),
+                "StatusTip": "G1 Euler blend between two selected edges"}
+
+    def IsActive(self):
+        return (FreeCAD.ActiveDocument is not None and not _task_dialog_open()
+                and selection.blend_edges() is not None)
+
+    def Activated(self):
+        links = selection.blend_edges()
+        if links is None:
+            messages.show_error("Select two edges: the blend leaves the first and joins the second.")
+            return
+        from freecad_euler.gui.task_blend import BlendTaskPanel
+        from freecad_euler.gui.task_fillet import open_panel
+
+        try:
+            panel = BlendTaskPanel(edges=links)
+        except Exception as exc:
+            messages.show_error(messages.error_text(exc))
+            return
+        open_panel(panel)
+
+
 COMMAND_OBJECTS = {
     "EulerFillet_Bezier": FilletCommand("Bezier"),
     "EulerFillet_BSpline": FilletCommand("BSpline"),
     "EulerFillet_InSketch": InSketchCommand(),
     "EulerFillet_Comb": CombCommand(),
+    "EulerFillet_Blend": BlendCommand(),
 }
 
 COMMANDS = list(COMMAND_OBJECTS)

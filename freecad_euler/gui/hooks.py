@@ -2,7 +2,7 @@
 
 
 def on_new_object(obj):
-    """Give a new EulerFillet / CurvatureComb its view provider and default look.
+    """Give a new EulerFillet / EulerBlend / CurvatureComb its view provider and default look.
 
     A fillet hides the polyline it was made from (it is shown again when the
     fillet is deleted).
@@ -19,6 +19,12 @@ def on_new_object(obj):
         base = base_object(obj)
         if base is not None and getattr(base, "ViewObject", None) is not None:
             base.ViewObject.Visibility = False
+    elif kind == "EulerBlend":
+        from freecad_euler.gui.view_blend import ViewProviderEulerBlend
+        from freecad_euler.gui.view_fillet import style_new
+
+        ViewProviderEulerBlend(vobj)
+        style_new(vobj)
     elif kind == "CurvatureComb":
         from freecad_euler.gui.view_comb import ViewProviderCurvatureComb
 

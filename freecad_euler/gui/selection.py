@@ -173,3 +173,22 @@ def sketch_polyline(sketch):
 
     polyline = sketch_fillet._polyline_lines(sketch)[0]
     return polyline.points, polyline.closed
+
+
+def blend_edges():
+    """The two edges picked for a blend, in pick order: [(object, "EdgeN")], or None.
+
+    An object with a single edge counts as that edge when picked whole.
+    """
+    links = []
+    for target in selected_targets():
+        if target.in_edit or not has_edges(target.obj) \
+                or is_euler_feature(target.obj, "CurvatureComb"):
+            return None
+        edges = [s for s in target.subs if s.startswith("Edge")]
+        if not target.subs and len(target.obj.Shape.Edges) == 1:
+            edges = ["Edge1"]
+        if not edges or len(edges) != len(target.subs):
+            return None
+        links += [(target.obj, name) for name in edges]
+    return links if len(links) == 2 else None

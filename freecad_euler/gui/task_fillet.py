@@ -18,7 +18,7 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-from freecad_euler.gui import coin_draw, messages, selection
+from freecad_euler.gui import messages, preview, selection
 from freecad_euler.gui.icons import icon_path
 
 METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
@@ -30,8 +30,6 @@ SIZE_MODES = (
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
 DEFAULT_FRACTION = 0.25
-PREVIEW_COLOR = (0.95, 0.45, 0.05)
-PREVIEW_WIDTH = 3.0
 ERROR_STYLE = "color: #b00020;"
 
 
@@ -78,8 +76,7 @@ class FilletTaskPanel:
         self.error = ""
         self._reported = ""
         self._hidden = []
-        self._preview_nodes = []
-        self._scene = None
+        self.preview = preview.Preview(self.doc)
         self.dialog = None
         self.closed_with = None
 
@@ -392,56 +389,20 @@ class FilletTaskPanel:
             ", ".join(f"{v}: {n}" for v, n in sorted(sizes.items()))
         self.result_label.setText(f"{len(degrees)} corner(s) rounded; {kind} per corner: {values}")
 
-    def _view(self):
-        gui_doc = FreeCADGui.getDocument(self.doc.Name)
-        return gui_doc.ActiveView if gui_doc is not None else None
-
     def _draw(self, wire):
-        view = self._view()
-        if view is None or not hasattr(view, "getSceneGraph"):
-            return
-        self._scene = view.getSceneGraph()
-        nodes = [coin_draw.polylines_node(coin_draw.shape_polylines(wire), PREVIEW_COLOR,
-                                          PREVIEW_WIDTH, name="EulerFilletPreview")]
-        if self.comb.isChecked():
-            from freecad_euler.app.comb_feature import comb_shape
-            from freecad_euler.gui.extrema import curvature_extrema
-            from freecad_euler.gui.view_comb import ENVELOPE_COLOR, EXTREMUM_COLOR, TEETH_COLOR
-
-            teeth, envelope = coin_draw.comb_parts(
-                comb_shape(wire.Edges, scale=float(self.comb_scale.value())))
-            nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, 1.5, overlay=True,
-                                                  name="EulerFilletPreviewTeeth"))
-            nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR, 2.0, overlay=True,
-                                                  name="EulerFilletPreviewEnvelope"))
-            marks = [p for p, _ in curvature_extrema(wire.Edges)]
-            nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, 9.0, overlay=True,
-                                               name="EulerFilletPreviewExtrema"))
-        for node in nodes:
-            self._scene.addChild(node)
-        self._preview_nodes = nodes
+        self.preview.show(wire, comb=self.comb.isChecked(),
+                          comb_scale=float(self.comb_scale.value()))
 
     def clear_preview(self):
-        if self._scene is not None:
-            for node in self._preview_nodes:
-                if self._scene.findChild(node) >= 0:
-                    self._scene.removeChild(node)
-        self._preview_nodes = []
+        self.preview.clear()
 
     def _hide_edited(self):
         """While editing, hide the fillet and its combs' drawings (Coin only, no document change)."""
-        if self.fillet is None:
-            return
-        for obj in [self.fillet] + combs_of(self.fillet):
-            vobj = getattr(obj, "ViewObject", None)
-            switch = getattr(vobj, "SwitchNode", None)
-            if switch is not None:
-                self._hidden.append((switch, switch.whichChild.getValue()))
-                switch.whichChild = -1
+        if self.fillet is not None:
+            self._hidden = preview.hide_drawings([self.fillet] + combs_of(self.fillet))
 
     def _restore_hidden(self):
-        for switch, value in self._hidden:
-            switch.whichChild = value
+        preview.restore_drawings(self._hidden)
         self._hidden = []
 
     # -- FreeCAD task dialog interface ---------------------------------------

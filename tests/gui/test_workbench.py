@@ -7,7 +7,8 @@ from PySide import QtGui
 from freecad_euler.gui.commands import COMMANDS
 from gui_helpers import main_window
 
-EXPECTED = ["EulerFillet_Bezier", "EulerFillet_BSpline", "EulerFillet_InSketch", "EulerFillet_Comb"]
+EXPECTED = ["EulerFillet_Bezier", "EulerFillet_BSpline", "EulerFillet_InSketch", "EulerFillet_Comb",
+            "EulerFillet_Blend"]
 
 
 def actions_named(name):
@@ -15,7 +16,7 @@ def actions_named(name):
 
 
 def test_commands_are_registered_with_icons_and_tips():
-    assert COMMANDS[:4] == EXPECTED
+    assert COMMANDS == EXPECTED
     for name in COMMANDS:
         command = FreeCADGui.Command.get(name)
         assert command is not None, name
@@ -32,7 +33,7 @@ def test_toolbar_and_menu():
     toolbars = {t.windowTitle(): t for t in main_window().findChildren(QtGui.QToolBar)}
     assert "Euler Fillet" in toolbars and toolbars["Euler Fillet"].isVisible()
     names = [a.objectName() for a in toolbars["Euler Fillet"].actions()]
-    assert names[:4] == EXPECTED
+    assert names == EXPECTED
     menus = [a for a in main_window().menuBar().actions() if a.text().replace("&", "") == "Euler Fillet"]
     assert len(menus) == 1
-    assert [a.objectName() for a in menus[0].menu().actions()][:4] == EXPECTED
+    assert [a.objectName() for a in menus[0].menu().actions()] == EXPECTED

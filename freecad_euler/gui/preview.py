@@ -1,0 +1,71 @@
+"""Temporary Coin drawing of a result that is not in the document yet."""
+
+import FreeCADGui
+
+from freecad_euler.gui import coin_draw
+
+PREVIEW_COLOR = (0.95, 0.45, 0.05)
+PREVIEW_WIDTH = 3.0
+
+
+class Preview:
+    """Draws a shape (and optionally its curvature comb) in a document's 3D view."""
+
+    def __init__(self, doc):
+        self.doc = doc
+        self._scene = None
+        self._nodes = []
+
+    def _view(self):
+        gui_doc = FreeCADGui.getDocument(self.doc.Name)
+        view = gui_doc.ActiveView if gui_doc is not None else None
+        return view if view is not None and hasattr(view, "getSceneGraph") else None
+
+    def show(self, shape, *, comb=False, comb_scale=0.0):
+        from freecad_euler.gui.view_comb import ENVELOPE_COLOR, EXTREMUM_COLOR, TEETH_COLOR
+
+        self.clear()
+        view = self._view()
+        if view is None:
+            return
+        self._scene = view.getSceneGraph()
+        nodes = [coin_draw.polylines_node(coin_draw.shape_polylines(shape), PREVIEW_COLOR,
+                                          PREVIEW_WIDTH, name="EulerFilletPreview")]
+        if comb:
+            from freecad_euler.app.comb_feature import comb_shape
+            from freecad_euler.gui.extrema import curvature_extrema
+
+            teeth, envelope = coin_draw.comb_parts(comb_shape(shape.Edges, scale=float(comb_scale)))
+            nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, 1.5, overlay=True,
+                                                  name="EulerFilletPreviewTeeth"))
+            nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR, 2.0, overlay=True,
+                                                  name="EulerFilletPreviewEnvelope"))
+            marks = [p for p, _ in curvature_extrema(shape.Edges)]
+            nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, 9.0, overlay=True,
+                                               name="EulerFilletPreviewExtrema"))
+        for node in nodes:
+            self._scene.addChild(node)
+        self._nodes = nodes
+
+    def clear(self):
+        if self._scene is not None:
+            for node in self._nodes:
+                if self._scene.findChild(node) >= 0:
+                    self._scene.removeChild(node)
+        self._nodes = []
+
+
+def hide_drawings(objects):
+    """Hide the objects' 3D drawings (Coin only, no document change); returns a restore token."""
+    hidden = []
+    for obj in objects:
+        switch = getattr(getattr(obj, "ViewObject", None), "SwitchNode", None)
+        if switch is not None:
+            hidden.append((switch, switch.whichChild.getValue()))
+            switch.whichChild = -1
+    return hidden
+
+
+def restore_drawings(hidden):
+    for switch, value in hidden:
+        switch.whichChild = value

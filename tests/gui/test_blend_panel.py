@@ -1,0 +1,89 @@
+"""The Euler blend command and its task panel."""
+import pytest
+
+import FreeCAD
+import FreeCADGui
+import Part
+from PySide import QtGui
+
+from gui_helpers import (V, document_state, euler_objects, press, process_events, run_command,
+                         scene_nodes, select, set_combo, task_form, widget)
+
+
+def line(doc, a, b, name):
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = Part.LineSegment(a, b).toShape()
+    return obj
+
+
+@pytest.fixture
+def skew_lines(doc):
+    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
+    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
+    doc.recompute()
+    return a, b
+
+
+def pick(a, b):
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(a.Document.Name, a.Name, "Edge1")
+    FreeCADGui.Selection.addSelection(b.Document.Name, b.Name, "Edge1")
+    process_events()
+
+
+def unit(v):
+    return v * (1.0 / v.Length)
+
+
+def test_blend_command_ok(doc, skew_lines):
+    a, b = skew_lines
+    select(a)
+    assert not FreeCADGui.Command.get("EulerFillet_Blend").isActive(), "one edge is not enough"
+    pick(a, b)
+    undo_before = doc.UndoCount
+    assert run_command("EulerFillet_Blend")
+    assert "Degree" in widget("resultLabel", QtGui.QLabel).text()
+    assert scene_nodes("EulerFilletPreview")
+    set_combo("methodCombo", "BSpline")
+    press("OK")
+    blend, = euler_objects(doc, "EulerBlend")
+    assert blend.Method == "BSpline" and blend.Degree == 3
+    assert type(blend.ViewObject.Proxy).__name__ == "ViewProviderEulerBlend"
+    assert len(euler_objects(doc, "CurvatureComb")) == 1
+    edge, = blend.Shape.Edges
+    first, last = edge.ParameterRange
+    assert (edge.valueAt(first) - V(0, 0, 0)).Length < 1e-9
+    assert (edge.valueAt(last) - V(8, 6, 3)).Length < 1e-9
+    assert unit(edge.derivative1At(first)).getAngle(V(1, 0, 0)) < 1e-7
+    assert unit(edge.derivative1At(last)).getAngle(unit(V(0, 10, 2))) < 1e-7
+    assert doc.UndoCount == undo_before + 1
+    doc.undo()
+    assert not euler_objects(doc, "EulerBlend")
+
+
+def test_blend_cancel_and_error(doc, skew_lines):
+    a, b = skew_lines
+    pick(a, b)
+    before = document_state(doc)
+    assert run_command("EulerFillet_Blend")
+    widget("maxDegreeSpin", QtGui.QSpinBox).setValue(4)
+    widget("reverseACheck", QtGui.QCheckBox).setChecked(True)
+    process_events()
+    press("Cancel")
+    assert document_state(doc) == before
+    assert not scene_nodes("EulerFilletPreview")
+
+
+def test_blend_edit_by_double_click(doc, skew_lines):
+    import freecad_euler
+
+    a, b = skew_lines
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"))
+    doc.recompute()
+    assert blend.ViewObject.Proxy.doubleClicked(blend.ViewObject)
+    process_events()
+    assert task_form() is not None
+    set_combo("methodCombo", "BSpline")
+    press("OK")
+    assert blend.Method == "BSpline" and blend.Degree == 3
+    assert FreeCADGui.ActiveDocument.getInEdit() is None
