@@ -217,3 +217,38 @@ def scene_nodes(name):
     search.apply(view.getSceneGraph())
     paths = search.getPaths()
     return [paths[i].getTail() for i in range(paths.getLength())]
+
+
+def tree_item(label):
+    """(tree widget, item) of the Model tree row showing ``label``."""
+    for tree in main_window().findChildren(QtGui.QTreeWidget):
+        if not tree.isVisible():
+            continue
+        items = tree.findItems(label, QtCore.Qt.MatchExactly | QtCore.Qt.MatchRecursive)
+        if items:
+            return tree, items[0]
+    raise AssertionError(f"no visible tree row {label!r}")
+
+
+def show_model_tab():
+    for tabs in main_window().findChildren(QtGui.QTabWidget):
+        for i in range(tabs.count()):
+            if tabs.tabText(i).replace("&", "") == "Model":
+                tabs.setCurrentIndex(i)
+    process_events()
+
+
+def double_click_tree(label):
+    """Double-click the tree row of ``label`` with the mouse, as a person would."""
+    show_model_tab()
+    tree, item = tree_item(label)
+    tree.scrollToItem(item)
+    process_events()
+    pos = tree.visualItemRect(item).center()
+    viewport = tree.viewport()
+    for kind in (QtCore.QEvent.MouseButtonPress, QtCore.QEvent.MouseButtonRelease,
+                 QtCore.QEvent.MouseButtonDblClick, QtCore.QEvent.MouseButtonRelease):
+        event = QtGui.QMouseEvent(kind, QtCore.QPointF(pos), QtCore.Qt.LeftButton,
+                                  QtCore.Qt.LeftButton, QtCore.Qt.NoModifier)
+        QtGui.QApplication.sendEvent(viewport, event)
+    process_events(0.05)

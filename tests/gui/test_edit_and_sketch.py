@@ -8,7 +8,7 @@ from PySide import QtGui
 
 import freecad_euler
 from freecad_euler.gui import messages
-from gui_helpers import (V, checked_corners, document_state, euler_objects, pentagram_outline,
+from gui_helpers import (V, checked_corners, double_click_tree, document_state, euler_objects, pentagram_outline,
                          polyline_sketch, press, process_events, regular_polygon, run_command,
                          scene_nodes, select, set_combo, set_fraction, set_length, task_form,
                          widget)
@@ -29,9 +29,9 @@ def test_double_click_reopens_panel_and_ok_updates_in_one_step(doc, hexagon):
     doc.recompute()
     teeth_before = comb.Shape.exportBrepToString()
     undo_before = doc.UndoCount
-    assert fillet.ViewObject.Proxy.doubleClicked(fillet.ViewObject)
-    process_events()
-    assert task_form() is not None
+    double_click_tree(fillet.Label)
+    assert task_form() is not None, "double-clicking the tree row opens the panel"
+    assert FreeCADGui.ActiveDocument.getInEdit() is not None
     assert widget("methodCombo", QtGui.QComboBox).currentData() == "Bezier"
     assert widget("sizeFraction", QtGui.QDoubleSpinBox).value() == pytest.approx(0.25)
     assert fillet.ViewObject.SwitchNode.whichChild.getValue() == -1, "old drawing hidden"
