@@ -5,6 +5,7 @@ import pytest
 
 import FreeCAD
 import FreeCADGui
+import Part
 from PySide import QtGui
 
 import freecad_euler
@@ -109,3 +110,17 @@ def test_fillet_feeds_part_features(doc, hexagon):
     face.Sources = [fillet]
     doc.recompute()
     assert face.Shape.isValid() and face.Shape.Area == pytest.approx(solid.Volume / 5.0, rel=1e-6)
+
+
+def test_fillet_feeds_a_partdesign_pad(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=1 / 3, comb=False)
+    body = doc.addObject("PartDesign::Body", "Body")
+    binder = body.newObject("PartDesign::SubShapeBinder", "FilletBinder")
+    binder.Support = [(fillet, ("",))]
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = binder
+    pad.Length = 4.0
+    doc.recompute()
+    assert pad.isValid() and pad.Shape.isValid() and len(pad.Shape.Solids) == 1
+    face = Part.Face(fillet.Shape)
+    assert pad.Shape.Volume == pytest.approx(4.0 * face.Area, rel=1e-6)

@@ -51,6 +51,19 @@ def test_double_click_reopens_panel_and_ok_updates_in_one_step(doc, hexagon):
     assert fillet.Method == "Bezier" and fillet.Size == pytest.approx(0.25)
 
 
+def test_context_menu_edit_opens_the_panel(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25, comb=False)
+    doc.recompute()
+    menu = QtGui.QMenu()
+    fillet.ViewObject.Proxy.setupContextMenu(fillet.ViewObject, menu)
+    action, = [a for a in menu.actions() if a.text() == "Edit Euler fillet"]
+    action.trigger()
+    process_events()
+    assert task_form() is not None
+    press("Cancel")
+    assert FreeCADGui.ActiveDocument.getInEdit() is None
+
+
 def test_edit_cancel_leaves_document_unchanged(doc, hexagon):
     fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25)
     doc.recompute()
