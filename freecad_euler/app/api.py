@@ -17,40 +17,35 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
     or ``(object, ["Vertex3", "Edge5", ...])``.  Bad input raises a
     ``ValueError`` (``EulerFilletError``) before anything is added.
     """
-    obj, subs = split_base(base)
+    link = split_base(base)
     options = dict(method=method, size_mode=size_mode, size=size, corners=list(corners or []),
                    degree=degree, max_degree=max_degree)
-    build_fillet((obj, subs), **options)
-    doc = obj.Document
-    fillet = doc.addObject("Part::FeaturePython", name)
-    EulerFillet(fillet)
-    fillet.Base = (obj, subs)
-    fillet.Method = method
-    fillet.SizeMode = size_mode
-    fillet.Size = float(size)
-    fillet.Corners = options["corners"]
-    fillet.Degree = int(degree)
-    fillet.MaxDegree = int(max_degree)
-    fillet.recompute()
+    build_fillet(link, **options)
+    fillet = _add_feature(link[0].Document, name, EulerFillet, Base=link, Method=method,
+                          SizeMode=size_mode, Size=float(size), Corners=options["corners"],
+                          Degree=int(degree), MaxDegree=int(max_degree))
     if comb:
         make_comb(fillet)
-    _gui_hook(fillet)
     return fillet
 
 
 def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, name="CurvatureComb"):
     """Add a parametric curvature comb of an object's (or some of its) edges."""
-    obj, subs = split_base(source)
-    comb_shape(source_edges((obj, subs)), samples=samples, scale=scale, reverse=reverse)
-    comb = obj.Document.addObject("Part::FeaturePython", name)
-    CurvatureComb(comb)
-    comb.Source = (obj, subs)
-    comb.Samples = int(samples)
-    comb.Scale = float(scale)
-    comb.Reverse = bool(reverse)
-    comb.recompute()
-    _gui_hook(comb)
-    return comb
+    link = split_base(source)
+    comb_shape(source_edges(link), samples=samples, scale=scale, reverse=reverse)
+    return _add_feature(link[0].Document, name, CurvatureComb, Source=link, Samples=int(samples),
+                        Scale=float(scale), Reverse=bool(reverse))
+
+
+def _add_feature(doc, name, proxy_class, **properties):
+    """A new ``Part::FeaturePython`` with its proxy and properties, recomputed."""
+    obj = doc.addObject("Part::FeaturePython", name)
+    proxy_class(obj)
+    for prop, value in properties.items():
+        setattr(obj, prop, value)
+    obj.recompute()
+    _gui_hook(obj)
+    return obj
 
 
 def _gui_hook(obj):

@@ -3,7 +3,9 @@
 import FreeCAD
 import Part
 
-from freecad_euler.app.polyline_source import split_base
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.polyline_source import is_line, split_base
+from freecad_euler.core.errors import EulerFilletError
 
 DEFAULT_SAMPLES = 64
 AUTO_SCALE_FRACTION = 0.2   # automatic scale: longest tooth = 20 % of the source's size
@@ -18,10 +20,6 @@ def curvature_vector(edge, u):
     if speed2 == 0.0:
         return FreeCAD.Vector()
     return d1.cross(d2).cross(d1) * (1.0 / (speed2 * speed2))
-
-
-def is_straight(edge):
-    return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 
 def sample_edge(edge, samples):
@@ -40,7 +38,7 @@ def comb_shape(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     envelope of each edge is the polyline through its tooth tips.  Straight
     edges get no teeth.  ``scale <= 0`` picks one from the geometry.
     """
-    curved = [edge for edge in edges if not is_straight(edge)]
+    curved = [edge for edge in edges if not is_line(edge)]
     sampled = [sample_edge(edge, samples) for edge in curved]
     if scale <= 0:
         kmax = max((k.Length for row in sampled for _, k in row), default=0.0)
@@ -70,58 +68,24 @@ def source_edges(source):
     edges = []
     for name in subs:
         if not name.startswith("Edge"):
-            raise ValueError(f"{obj.Label}: {name} is not an edge; a comb needs edges")
+            raise EulerFilletError(f"{obj.Label}: {name} is not an edge; a comb needs edges")
         edges.append(shape.getElement(name))
     return edges
 
 
-class CurvatureComb:
-    """Proxy of a curvature comb of another object's edges; keeps only plain data."""
+class CurvatureComb(PlainDataProxy):
+    """Proxy of a curvature comb of another object's edges."""
 
     Type = "CurvatureComb"
-
-    def __init__(self, obj):
-        _add_properties(obj)
-        obj.Proxy = self
-
-    def execute(self, obj):
-        if obj.Source is None:
-            message = f"{obj.Label}: no Source is set"
-            FreeCAD.Console.PrintError(message + "\n")
-            raise ValueError(message)
-        try:
-            obj.Shape = comb_shape(source_edges(obj.Source), samples=obj.Samples,
-                                   scale=obj.Scale, reverse=obj.Reverse)
-        except ValueError as exc:
-            FreeCAD.Console.PrintError(f"{obj.Label}: {exc}\n")
-            raise
-
-    def onDocumentRestored(self, obj):
-        _add_properties(obj)
-
-    def dumps(self):
-        return {"Type": self.Type}
-
-    def loads(self, state):
-        self.Type = (state or {}).get("Type", "CurvatureComb")
-
-    def __getstate__(self):
-        return self.dumps()
-
-    def __setstate__(self, state):
-        self.loads(state)
-
-
-def _add_properties(obj):
-    """Add any missing comb property."""
-    spec = (
+    GROUP = "Comb"
+    INPUTS = (
         ("App::PropertyLinkSub", "Source", "Object or edges whose curvature is shown", None),
         ("App::PropertyInteger", "Samples", "Teeth per curved edge", DEFAULT_SAMPLES),
         ("App::PropertyFloat", "Scale", "Tooth length per unit curvature (0 = automatic)", 0.0),
         ("App::PropertyBool", "Reverse", "Draw the teeth towards the centre of curvature", False),
     )
-    for type_name, name, doc, default in spec:
-        if name not in obj.PropertiesList:
-            obj.addProperty(type_name, name, "Comb", doc)
-            if default is not None:
-                setattr(obj, name, default)
+
+    def execute(self, obj):
+        with reported_errors(obj):
+            obj.Shape = comb_shape(source_edges(linked(obj, "Source")), samples=obj.Samples,
+                                   scale=obj.Scale, reverse=obj.Reverse)

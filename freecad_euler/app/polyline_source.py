@@ -42,7 +42,8 @@ def object_label(obj):
     return getattr(obj, "Label", None) or getattr(obj, "Name", None) or repr(obj)
 
 
-def _is_line(edge):
+def is_line(edge):
+    """Whether an edge is straight."""
     return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 
@@ -127,7 +128,7 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     if not edges:
         raise EulerFilletError(empty_message or f"{label}: the base shape has no edges")
     for index, edge in enumerate(edges, start=1):
-        if not _is_line(edge):
+        if not is_line(edge):
             raise EulerFilletError(
                 f"{label}: Edge{index} ({type(edge.Curve).__name__}) is not a straight line; "
                 "the base must be a polyline")
