@@ -29,6 +29,32 @@ TESTS_DIR = _tests_dir()
 ROOT = os.path.dirname(os.path.dirname(TESTS_DIR))
 
 
+UNEXPECTED_MODALS = []
+
+
+def _close_unexpected_modal():
+    """Close any modal dialog: nothing in the workbench may block the event loop.
+
+    This timer only fires while something runs a nested event loop (a modal
+    dialog's exec); the dialog is closed so that the run cannot hang, and the
+    run then fails.
+    """
+    from PySide import QtGui
+
+    widget = QtGui.QApplication.activeModalWidget()
+    if widget is None:
+        return
+    text = widget.windowTitle()
+    if isinstance(widget, QtGui.QMessageBox):
+        text += ": " + widget.text()
+    UNEXPECTED_MODALS.append(text)
+    print(f"\nrun_gui_tests: closed an unexpected modal dialog ({text})", flush=True)
+    if isinstance(widget, QtGui.QDialog):
+        widget.reject()
+    else:
+        widget.close()
+
+
 def _exit(code):
     sys.stdout.flush()
     sys.stderr.flush()
@@ -49,7 +75,16 @@ def _run():
         if not any(os.path.exists(a.split("::")[0]) for a in extra if not a.startswith("-")):
             args.append(TESTS_DIR)
         args += extra
+        watchdog = QtCore.QTimer()
+        watchdog.setInterval(1500)
+        watchdog.timeout.connect(_close_unexpected_modal)
+        watchdog.start()
         code = int(pytest.main(args))
+        watchdog.stop()
+        if UNEXPECTED_MODALS:
+            print(f"FAILED: {len(UNEXPECTED_MODALS)} modal dialog(s) blocked the GUI: "
+                  + "; ".join(UNEXPECTED_MODALS), flush=True)
+            code = code or 1
         if code == 5:
             print("FAILED: no GUI tests were collected in " + TESTS_DIR, flush=True)
             code = 1
