@@ -19,7 +19,9 @@ def _straight_edges_only(obj):
 
 
 def _task_dialog_open():
-    return bool(FreeCADGui.Control.activeDialog())
+    from freecad_euler.gui.task_fillet import floating_panel_open
+
+    return bool(FreeCADGui.Control.activeDialog()) or floating_panel_open()
 
 
 class FilletCommand:
@@ -77,6 +79,10 @@ class InSketchCommand:
             return False
         target = selection.sketch_target()
         if target is None:
+            return False
+        from freecad_euler.gui.task_fillet import floating_panel_open
+
+        if floating_panel_open():
             return False
         return target.in_edit or not _task_dialog_open()
 

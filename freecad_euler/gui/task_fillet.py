@@ -507,6 +507,7 @@ class FloatingTaskDialog(QtGui.QDialog):
         self.setWindowIcon(panel.form.windowIcon())
         self.setModal(False)
         self.setWindowModality(QtCore.Qt.NonModal)
+        self.setAttribute(QtCore.Qt.WA_DeleteOnClose, True)
         self.panel = panel
         panel.dialog = self
         layout = QtGui.QVBoxLayout(self)
@@ -521,6 +522,12 @@ class FloatingTaskDialog(QtGui.QDialog):
             self.panel.reject()
         else:
             super().reject()
+
+
+def floating_panel_open():
+    """True while a floating Euler Fillet panel is shown."""
+    return any(w.isVisible() for w in FreeCADGui.getMainWindow().findChildren(
+        QtGui.QDialog, "EulerFilletFloatingDialog"))
 
 
 def open_panel(panel):

@@ -70,7 +70,9 @@ def _run():
         import pytest
 
         args = ["-p", "no:cacheprovider", "--capture=sys", "-r", "fEs",
-                "-o", "console_output_style=classic"]
+                "-o", "console_output_style=classic",
+                # FreeCAD's own Draft modules are not ours to fix
+                "-W", "ignore:invalid escape sequence:DeprecationWarning"]
         extra = shlex.split(os.environ.get("EULER_GUI_PYTEST_ARGS", ""))
         if not any(os.path.exists(a.split("::")[0]) for a in extra if not a.startswith("-")):
             args.append(TESTS_DIR)

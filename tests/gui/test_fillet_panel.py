@@ -126,3 +126,44 @@ def test_corner_list_and_error_in_panel(doc, hexagon):
     press("OK")
     fillet, = euler_objects(doc, "EulerFillet")
     assert list(fillet.RoundedCorners) == [0, 2] and list(fillet.Corners) == [0, 2]
+
+
+def test_open_polyline_lists_only_its_corners(doc):
+    sketch = polyline_sketch(doc, regular_polygon(6)[:4], closed=False, name="Open")
+    select(sketch)
+    assert run_command("EulerFillet_Bezier")
+    assert checked_corners() == [1, 2], "the two end points are no corners"
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert list(fillet.RoundedCorners) == [1, 2]
+    assert not fillet.Shape.isClosed()
+
+
+def test_draft_wire_base(doc):
+    import Draft
+
+    wire = Draft.make_wire(regular_polygon(5, radius=20.0), closed=True)
+    doc.recompute()
+    select(wire)
+    assert run_command("EulerFillet_BSpline")
+    set_combo("sizeModeCombo", "MinRadius")
+    set_length("3 mm")
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert fillet.Base[0] is wire and fillet.SizeMode == "MinRadius"
+    assert all(k == pytest.approx(1 / 3.0, rel=1e-6) for k in fillet.MaxCurvature)
+    assert wire.ViewObject.Visibility is False
+
+
+def test_in_sketch_edit_mode_blocks_a_second_floating_panel(doc):
+    sketch = polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+    FreeCADGui.ActiveDocument.setEdit(sketch.Name)
+    process_events(0.1)
+    assert run_command("EulerFillet_InSketch")
+    assert task_form() is not None
+    assert not FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
+    press("Cancel")
+    assert task_form() is None
+    assert FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
+    FreeCADGui.ActiveDocument.resetEdit()
+    process_events()
