@@ -47,6 +47,7 @@ class FilletCommand:
         target = selection.polyline_target()
         return target is not None and not target.in_edit and _straight_edges_only(target.obj)
 
+    @messages.guarded
     def Activated(self):
         target = selection.polyline_target()
         if target is None:
@@ -86,6 +87,7 @@ class InSketchCommand:
             return False
         return target.in_edit or not _task_dialog_open()
 
+    @messages.guarded
     def Activated(self):
         target = selection.sketch_target()
         if target is None:
@@ -115,6 +117,7 @@ class CombCommand:
     def IsActive(self):
         return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
+    @messages.guarded
     def Activated(self):
         from freecad_euler.app.api import make_comb
 
@@ -151,6 +154,7 @@ class BlendCommand:
         return (FreeCAD.ActiveDocument is not None and not _task_dialog_open()
                 and selection.blend_edges() is not None)
 
+    @messages.guarded
     def Activated(self):
         links = selection.blend_edges()
         if links is None:

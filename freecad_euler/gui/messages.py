@@ -54,3 +54,26 @@ def error_text(exc):
     if not isinstance(exc, ValueError):
         text = f"{type(exc).__name__}: {text}"
     return text
+
+
+def guarded(method):
+    """Decorator for GUI entry points: any exception becomes a readable message.
+
+    Input errors (``ValueError``) are shown as they are; anything else is shown
+    as one line, and its traceback goes to the report view's log only.
+    """
+    import functools
+
+    @functools.wraps(method)
+    def wrapper(*args, **kwargs):
+        try:
+            return method(*args, **kwargs)
+        except Exception as exc:
+            if not isinstance(exc, ValueError):
+                import traceback
+
+                FreeCAD.Console.PrintLog(traceback.format_exc())
+            show_error(error_text(exc))
+            return None
+
+    return wrapper

@@ -28,9 +28,15 @@ class ViewProviderEulerBlend:
     def setEdit(self, vobj, mode=0):
         if mode != 0:
             return None
+        from freecad_euler.gui import messages
         from freecad_euler.gui.task_blend import BlendTaskPanel
 
-        FreeCADGui.Control.showDialog(BlendTaskPanel(blend=vobj.Object))
+        try:
+            panel = BlendTaskPanel(blend=vobj.Object)
+        except Exception as exc:
+            messages.show_error(f"{vobj.Object.Label}: {messages.error_text(exc)}")
+            return False
+        FreeCADGui.Control.showDialog(panel)
         return True
 
     def unsetEdit(self, vobj, mode=0):

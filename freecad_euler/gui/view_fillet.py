@@ -69,9 +69,14 @@ class ViewProviderEulerFillet:
     def setEdit(self, vobj, mode=0):
         if mode != 0:
             return None     # let FreeCAD handle transform and the other edit modes
+        from freecad_euler.gui import messages
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        panel = FilletTaskPanel(fillet=vobj.Object)
+        try:
+            panel = FilletTaskPanel(fillet=vobj.Object)
+        except Exception as exc:      # e.g. the base is no longer a polyline
+            messages.show_error(f"{vobj.Object.Label}: {messages.error_text(exc)}")
+            return False
         FreeCADGui.Control.showDialog(panel)
         return True
 

@@ -185,3 +185,17 @@ def test_commands_inactive_without_fitting_selection(doc, hexagon):
     select(hexagon)
     assert FreeCADGui.Command.get("EulerFillet_Bezier").isActive()
     assert FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
+
+
+def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
+    fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25, comb=False)
+    doc.recompute()
+    hexagon.addGeometry(Part.Circle(V(0, 0, 0), V(0, 0, 1), 2.0), False)   # no longer a polyline
+    doc.recompute()
+    FreeCADGui.ActiveDocument.setEdit(fillet.Name, 0)
+    process_events()
+    assert task_form() is None and FreeCADGui.ActiveDocument.getInEdit() is None
+    box = messages.LAST_DIALOG
+    assert box is not None and box.isVisible() and "not a straight line" in box.text()
+    assert "Traceback" not in box.text()
+    messages.close_last_dialog()
