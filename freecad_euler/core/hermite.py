@@ -39,7 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .bspline import clamp_uniform, uniform_bezier_spans
-from .corner import FIRST_N, check_degree, check_method
+from .corner import FIRST_N, as_points, check_degree, check_method
 from .errors import EulerFilletError
 from .monotone import curvature_is_monotone
 from .polygon import BEZIER, as_xy, edge_directions, polygon_from_directions
@@ -133,8 +133,12 @@ def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerm
     tol = 8.0 * np.finfo(float).eps * np.abs(terms.omega).sum()
     w1 = terms.omega * terms.rho
     w2 = w1 * terms.rho
-    x = 0.5 * (lo + hi)
-    g_lo = np.sin(base + lo[:, None] * terms.rho) @ terms.omega > 0.0
+    g_lo = np.sin(base + lo[:, None] * terms.rho) @ terms.omega
+    g_hi = np.sin(base + hi[:, None] * terms.rho) @ terms.omega
+    # a grid point that is a root to rounding (the signs need not agree with _bracket's sums)
+    on_grid = ((g_lo > 0.0) == (g_hi > 0.0)) | (g_lo == 0.0) | (g_hi == 0.0)
+    x = np.where(on_grid, np.where(np.abs(g_lo) <= np.abs(g_hi), lo, hi), 0.5 * (lo + hi))
+    g_lo = g_lo > 0.0
     for _ in range(NEWTON_ITERATIONS):
         psi = base + x[:, None] * terms.rho
         sin, cos = np.sin(psi), np.cos(psi)
@@ -271,22 +275,42 @@ def blend_segment(poles: FloatArray, method: str, start: FloatArray, end: FloatA
     return Segment(kind, degree, poles, knots)
 
 
-def check_vector(value: ArrayLike, what: str, dim: Optional[int] = None, unit: bool = False) -> FloatArray:
-    """A finite 2- or 3-vector (normalised if unit), or EulerFilletError."""
+def check_points(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, FloatArray]:
+    """P_S, P_E as finite dim-vectors within the core's coordinate range, distinct."""
+    points = [as_points([p], what)[0] for p, what in ((ps, "P_S"), (pe, "P_E"))]
+    for p, what in zip(points, ("P_S", "P_E")):
+        if p.shape != (dim,):
+            raise EulerFilletError(f"{what}: expected {dim} coordinates, got {p.shape[0]}")
+    if np.array_equal(points[0], points[1]):
+        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
+    return points[0], points[1]
+
+
+def norm(v: FloatArray) -> float:
+    """|v| without underflow or overflow in the squares."""
+    top = float(np.abs(v).max())
+    return top * float(np.sqrt((v / top) @ (v / top))) if top > 0.0 else 0.0
+
+
+def unit_vector(v: FloatArray) -> FloatArray:
+    """v / |v| for a non-zero v, scaled first like norm."""
+    w = v / np.abs(v).max()
+    return w / np.sqrt(w @ w)
+
+
+def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
+    """A finite, non-zero dim-vector, normalised, or EulerFilletError."""
     try:
         v = np.array(value, dtype=float)
     except (TypeError, ValueError):
         raise EulerFilletError(f"{what}: not a vector of numbers: {value!r}") from None
-    if v.shape not in ((2,), (3,)) or (dim is not None and v.shape != (dim,)):
-        raise EulerFilletError(f"{what}: expected {dim or '2 or 3'} coordinates, got shape {v.shape}")
+    if v.shape != (dim,):
+        raise EulerFilletError(f"{what}: expected {dim} coordinates, got shape {v.shape}")
     if not np.isfinite(v).all():
         raise EulerFilletError(f"{what}: not finite (NaN or infinity)")
-    if unit:
-        norm = float(np.sqrt(v @ v))
-        if not norm > 0.0 or not np.isfinite(norm):
-            raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
-        v = v / norm
-    return v
+    if not v.any():
+        raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
+    return unit_vector(v)
 
 
 def hermite_2d(
@@ -300,10 +324,8 @@ def hermite_2d(
     """
     method = check_method(method)
     check_degree(None, max_degree)
-    p_s, p_e = (check_vector(v, what, 2) for v, what in ((ps, "P_S"), (pe, "P_E")))
-    t_s, t_e = (check_vector(v, what, 2, unit=True) for v, what in ((ts, "T_S"), (te, "T_E")))
-    if np.array_equal(p_s, p_e):
-        raise EulerFilletError("P_S and P_E coincide: a Hermite blend needs a chord of non-zero length")
+    p_s, p_e = check_points(ps, pe, 2)
+    t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
     zs, ze = complex(*p_s), complex(*p_e)
     unsolved = False
     for n in range(FIRST_N, int(max_degree) + 1):

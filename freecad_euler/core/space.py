@@ -32,7 +32,7 @@ from .bezier import bernstein_product, bezier_derivative, split_bezier
 from .bspline import uniform_bezier_spans
 from .corner import FIRST_N, check_degree, check_method
 from .errors import EulerFilletError
-from .hermite import Blend, blend_segment, check_vector, planar_polygon
+from .hermite import Blend, blend_segment, check_points, check_tangent, norm, planar_polygon, unit_vector
 from .monotone import MAX_DEPTH, _dot
 from .polygon import BEZIER, as_xy
 
@@ -44,13 +44,9 @@ PARALLEL_TOLERANCE = 1e-12
 SIGN_TOLERANCE = 1e-12
 
 
-def _unit(v: FloatArray) -> FloatArray:
-    return v / np.sqrt(v @ v)
-
-
 def _perpendicular(u: FloatArray) -> FloatArray:
     """A unit vector perpendicular to the unit vector u."""
-    return _unit(np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))]))
+    return unit_vector(np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))]))
 
 
 def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[FloatArray, float]:
@@ -61,7 +57,7 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
     T_S + T_E parallel to the chord: the data are coplanar; their plane (gamma = 0).
     Tangents both along the chord: any plane through it.
     """
-    c = _unit(chord)
+    c = unit_vector(chord)
     s = ts + te
     along = np.cross(ts, c)
     in_plane = np.sqrt(along @ along) > PARALLEL_TOLERANCE
@@ -71,11 +67,11 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
                 "T_S = -T_E along the chord: the blend would have to reverse on its own chord, "
                 "no plane is defined"
             )
-        return _unit(along), 0.0
+        return unit_vector(along), 0.0
     m = np.cross(s, c)
     if np.sqrt(m @ m) <= PARALLEL_TOLERANCE * np.sqrt(s @ s):
-        return (_unit(along) if in_plane else _perpendicular(c)), 0.0
-    normal = _unit(m - (m @ c) * c)
+        return (unit_vector(along) if in_plane else _perpendicular(c)), 0.0
+    normal = unit_vector(m - (m @ c) * c)
     sine = float(np.clip(normal @ ts, -1.0, 1.0))
     if abs(sine) <= PARALLEL_TOLERANCE:
         return normal, 0.0
@@ -170,33 +166,27 @@ def blend_3d(
     """
     method = check_method(method)
     check_degree(None, max_degree)
-    p_s, p_e = (check_vector(v, what, 3) for v, what in ((ps, "P_S"), (pe, "P_E")))
-    t_s, t_e = (check_vector(v, what, 3, unit=True) for v, what in ((ts, "T_S"), (te, "T_E")))
+    p_s, p_e = check_points(ps, pe, 3)
+    t_s, t_e = check_tangent(ts, "T_S", 3), check_tangent(te, "T_E", 3)
     chord = p_e - p_s
-    length = float(np.sqrt(chord @ chord))
-    if not length > 0.0:
-        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
-    if not np.isfinite(length):
-        raise EulerFilletError("P_S and P_E are too far apart for floating point")
-    normal, elevation = middle_plane(t_s, t_e, chord)
-    e1 = chord / length
-    e2 = np.cross(normal, e1)
-    frame = np.stack([e1, e2, normal])
+    length = norm(chord)
+    e1 = unit_vector(chord)
+    normal, elevation = middle_plane(t_s, t_e, e1)
+    frame = np.stack([e1, np.cross(normal, e1), normal])
     (xs, ys, _), (xe, ye, _) = frame @ t_s, frame @ t_e
     unsolved = 0
     for n in range(FIRST_N, int(max_degree) + 1):
-        solved = planar_polygon(0j, complex(xs, ys), complex(length), complex(xe, ye), n, method)
+        solved = planar_polygon(0j, complex(xs, ys), 1 + 0j, complex(xe, ye), n, method)
         if solved is None:
             unsolved += 1
             continue
-        edge = abs(solved.scale)
+        edge = abs(solved.scale)  # in chord lengths: the test below is scale-free
         local = np.column_stack([as_xy(solved.world), lift(n, method, edge, solved.theta1, solved.dtheta, elevation)])
-        poles = p_s + local @ frame
-        pieces = poles[None] if method == BEZIER else uniform_bezier_spans(poles, 3)
-        if single_extremum(pieces):
+        if single_extremum(local[None] if method == BEZIER else uniform_bezier_spans(local, 3)):
+            poles = p_s + length * (local @ frame)
             segment = blend_segment(poles, method, p_s, p_e)
-            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, edge, solved.theta1,
-                         solved.dtheta, solved.turning, elevation, normal)
+            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, length * edge,
+                         solved.theta1, solved.dtheta, solved.turning, elevation, normal)
     tried = int(max_degree) - FIRST_N + 1
     raise EulerFilletError(
         f"no Euler {method} blend up to n = {max_degree} meets the data: the planar equation has no "

@@ -82,6 +82,22 @@ def test_corner_half_is_its_own_hermite_solution(method, n):
 
 
 @pytest.mark.parametrize("method", METHODS)
+def test_roots_are_exact_for_every_n(method):
+    """The chord equation's residual is at rounding level, also for data whose root lies on
+    the bracketing grid (symmetric data: dtheta = 0)."""
+    rng = np.random.default_rng(11)
+    a = np.concatenate([rng.uniform(-np.pi, np.pi, (2, 400)), [[0.7, -0.7, 0.0], [-0.7, 0.7, 0.0]]], axis=1)
+    for n in range(4, 21):
+        terms = hermite_terms(n, method)
+        theta1, dtheta, ok = solve_hermite(a[0], a[1], n, method)
+        assert ok[-3:].all() and np.abs(dtheta[-3:]).max() <= 1e-15
+        psi = a[0, ok, None] + (a[1, ok] - a[0, ok])[:, None] * terms.alpha + dtheta[ok, None] * terms.rho
+        assert np.abs(np.sin(psi) @ terms.omega).max() <= 1e-13
+        assert (np.cos(psi) @ terms.omega).min() > 0.0
+        assert np.isnan(dtheta[~ok]).all() and np.isnan(theta1[~ok]).all()
+
+
+@pytest.mark.parametrize("method", METHODS)
 def test_solver_is_vectorised(method):
     rng = np.random.default_rng(3)
     a = rng.uniform(-np.pi, np.pi, (2, 50))
@@ -119,7 +135,8 @@ def test_degree_rises_with_the_turning():
         (([0, 0], [0, 0], [1, 0], [1, 0]), "non-zero"),
         (([0, np.nan], [1, 0], [1, 0], [1, 0]), "not finite"),
         (([0, 0, 0], [1, 0], [1, 0], [1, 0]), "2 coordinates"),
-        (("x", [1, 0], [1, 0], [1, 0]), "not a vector"),
+        (("x", [1, 0], [1, 0], [1, 0]), "not an array of numbers"),
+        (([0, 0], "x", [1, 0], [1, 0]), "not a vector"),
         (([0, 0], [1, 0], [1, 0], [-1, 0]), "up to n = 20"),
     ],
 )

@@ -148,6 +148,17 @@ def test_degenerate_data_raise_eulerfillet_error(args, message):
         blend_3d(*args)
 
 
+@pytest.mark.parametrize("method", METHODS)
+def test_any_magnitude_gives_the_same_shape(method):
+    """Tangents of any length and chords from 1e-300 to 1e99: the blend only scales."""
+    ts, te = np.array([1.0, 0.2, 0.3]), np.array([0.3, 1.0, -0.2])
+    reference = blend_3d([0, 0, 0], ts, [1, 1, 0], te, method=method)
+    for scale, size in ((1e-300, 1e-300), (1e99, 1e308), (1e-5, 1.0)):
+        blend = blend_3d([0, 0, 0], ts * size, [scale, scale, 0], te * size, method=method)
+        assert blend.n == reference.n
+        assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0, atol=1e-12)
+
+
 def test_tangents_pointing_away_give_a_blend_or_a_clear_error():
     for ts, te in (([-1, 0.2, 0.1], [-1, 0.1, -0.2]), ([-1, 0, 0.3], [1, 0, 0.3]), ([0, 1, 0], [0, 0, 1])):
         try:
