@@ -8,9 +8,9 @@ import Part
 
 import freecad_euler
 from freecad_euler.core import EulerFilletError
-from helpers import V
+from helpers import V, curvature_samples, edge_ends, extremum_count
 
-ANGLE_TOL = 1e-9
+ANGLE_TOL = 1e-10
 
 
 def line(doc, a, b, name):
@@ -19,28 +19,19 @@ def line(doc, a, b, name):
     return obj
 
 
-def angle(u, v):
-    return u.getAngle(v)
-
-
 def unit(v):
     return v * (1.0 / v.Length)
 
 
+def angle(u, v):
+    """Angle between two vectors, accurate near 0 (unlike acos)."""
+    return math.atan2(u.cross(v).Length, u.dot(v))
+
+
 def ends(edge):
-    first, last = edge.ParameterRange
-    return (edge.valueAt(first), unit(edge.derivative1At(first)),
-            edge.valueAt(last), unit(edge.derivative1At(last)))
-
-
-def curvature_extrema(edge, samples=2001):
-    """Sign changes of dk/du of the unsigned curvature, sampled (noise below 1e-9 k_max ignored)."""
-    first, last = edge.ParameterRange
-    curve = edge.Curve
-    k = [curve.curvature(first + (last - first) * i / (samples - 1)) for i in range(samples)]
-    top = max(k)
-    steps = [b - a for a, b in zip(k, k[1:]) if abs(b - a) > 1e-9 * top]
-    return sum(1 for a, b in zip(steps, steps[1:]) if (a > 0) != (b > 0))
+    """Start point, start tangent, end point, end tangent of an edge."""
+    (p0, t0, _), (p1, t1, _) = edge_ends(edge)
+    return p0, t0, p1, t1
 
 
 @pytest.fixture
@@ -67,7 +58,7 @@ def test_blend_joins_the_edges_with_g1(doc, skew_lines, method):
     assert angle(t1, unit(V(0, 10, 2))) <= ANGLE_TOL
     assert blend.Degree == (blend.PolygonSize if method == "Bezier" else 3)
     assert blend.Elevation.Value != 0.0
-    assert curvature_extrema(edges[0]) <= 1
+    assert extremum_count(curvature_samples(edges, 2001)) <= 1
 
 
 def test_flipping_either_end(doc, skew_lines):
