@@ -25,7 +25,7 @@ and then l = |P_S P_E| / |sum_i omega_i exp(i psi_i)|.  Theta = a_E - a_S with b
 principal (in (-pi, pi]) from the chord.  Of the roots, the principal solution is the one
 with the least total turning sum_i nu_i |theta_i|: a convex function of dtheta, smallest at
 dtheta = 0, so only the nearest root on either side of 0 can win.  Roots are bracketed on
-a grid around 0 and refined by safeguarded Newton steps; everything is vectorised over the
+a grid around 0 and refined by safeguarded Halley steps; everything is vectorised over the
 data.  Compare the G1 Hermite clothoid fit, whose angle psi(s) = a_S + Theta s - A s(1 - s)
 is the continuous counterpart.
 """
@@ -51,8 +51,8 @@ FloatArray = NDArray[np.float64]
 SCAN_PHASE = 0.5
 #: Grid half-widths (steps) of the two bracketing passes; the second only where needed.
 SCAN_STEPS = (8, 40)
-#: Safeguarded Newton iterations at most.
-NEWTON_ITERATIONS = 60
+#: Safeguarded Halley iterations at most.
+REFINE_ITERATIONS = 60
 
 
 @dataclass(frozen=True)
@@ -127,9 +127,10 @@ def _bracket(base: FloatArray, turning: FloatArray, terms: HermiteTerms, steps: 
     return grid[best], grid[best + 1], np.isfinite(best_cost), best_cost <= edges
 
 
-def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> FloatArray:
+def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerms) -> tuple[FloatArray, FloatArray]:
     """Root of g in [lo, hi] (a sign change): Halley steps, bisection when they leave the
-    bracket, until |g| is at rounding level."""
+    bracket, until |g| is at rounding level.  Returns the root and sum omega_i cos(psi_i)
+    there (the chord must point forwards)."""
     tol = 8.0 * np.finfo(float).eps * np.abs(terms.omega).sum()
     w1 = terms.omega * terms.rho
     w2 = w1 * terms.rho
@@ -139,10 +140,11 @@ def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerm
     on_grid = ((g_lo > 0.0) == (g_hi > 0.0)) | (g_lo == 0.0) | (g_hi == 0.0)
     x = np.where(on_grid, np.where(np.abs(g_lo) <= np.abs(g_hi), lo, hi), 0.5 * (lo + hi))
     g_lo = g_lo > 0.0
-    for _ in range(NEWTON_ITERATIONS):
+    for _ in range(REFINE_ITERATIONS):
         psi = base + x[:, None] * terms.rho
         sin, cos = np.sin(psi), np.cos(psi)
         g = sin @ terms.omega
+        along = cos @ terms.omega
         done = np.abs(g) <= tol
         if done.all():
             break
@@ -154,7 +156,7 @@ def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerm
         new = x - np.divide(2.0 * g * slope, denominator, out=np.full_like(x, np.inf), where=denominator != 0.0)
         inside = (new - lo) * (new - hi) < 0.0
         x = np.where(done, x, np.where(inside, new, 0.5 * (lo + hi)))
-    return x
+    return x, np.where(done, along, np.nan)
 
 
 def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
@@ -173,12 +175,12 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[
     if not proven.all():
         retry = ~proven
         lo[retry], hi[retry], found[retry], _ = _bracket(base[retry], turning[retry], terms, SCAN_STEPS[1])
-    dtheta = np.full(a_s.shape, np.nan)
+    dtheta, along = np.full(a_s.shape, np.nan), np.full(a_s.shape, np.nan)
     if found.all():
-        dtheta = _refine(base, lo, hi, terms)
+        dtheta, along = _refine(base, lo, hi, terms)
     elif found.any():
-        dtheta[found] = _refine(base[found], lo[found], hi[found], terms)
-    found &= np.cos(base + np.where(found, dtheta, 0.0)[:, None] * terms.rho) @ terms.omega > 0.0
+        dtheta[found], along[found] = _refine(base[found], lo[found], hi[found], terms)
+    found = along > 0.0
     dtheta[~found] = np.nan
     theta1 = (turning - terms.k2 * dtheta) / terms.k1
     return theta1.reshape(shape), dtheta.reshape(shape), found.reshape(shape)
@@ -235,7 +237,7 @@ class PlanarPolygon:
 
 
 def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, method: str) -> Optional[PlanarPolygon]:
-    """The principal Hermite polygon for unit complex tangents, or None if unsolved.
+    """The principal Hermite polygon for complex points and tangents, or None if unsolved.
 
     The placement is the similarity that takes the curve's end points exactly to P_S and
     P_E, so the end points are exact and the tangents carry only the root's residual.
