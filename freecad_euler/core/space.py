@@ -103,11 +103,10 @@ def lift(n: int, method: str, edge: float, theta1: float, dtheta: float, elevati
 
 def _cross3(a: FloatArray, b: FloatArray) -> FloatArray:
     """Bernstein coefficients of a x b for 3D vector polynomials (..., k, 3)."""
-    return np.stack(
-        [bernstein_product(a[..., (j + 1) % 3], b[..., (j + 2) % 3]) - bernstein_product(a[..., (j + 2) % 3], b[..., (j + 1) % 3])
-         for j in range(3)],
-        axis=-1,
-    )
+    def component(j: int, k: int) -> FloatArray:
+        return bernstein_product(a[..., j], b[..., k]) - bernstein_product(a[..., k], b[..., j])
+
+    return np.stack([component(1, 2), component(2, 0), component(0, 1)], axis=-1)
 
 
 def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
