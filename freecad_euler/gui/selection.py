@@ -12,7 +12,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-import FreeCAD
 import FreeCADGui
 
 MATCH_TOLERANCE = 1e-6     # relative to the polyline's size

@@ -1,9 +1,9 @@
 """Task panel of the Euler blend between two edges: method, flips, live preview."""
 
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtGui
 
-from freecad_euler.gui import messages, preview, selection
+from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.task_fillet import ERROR_STYLE, METHODS
 

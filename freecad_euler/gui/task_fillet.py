@@ -14,7 +14,6 @@ was.  Errors are shown in the panel (and in the report view), never as a
 traceback.
 """
 
-import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
@@ -463,7 +462,7 @@ class FilletTaskPanel:
             raise
         doc.commitTransaction()
 
-    def _comb_options(self):
+    def _comb_scale(self):
         return float(self.comb_scale.value())
 
     def _create(self, options):
@@ -471,7 +470,7 @@ class FilletTaskPanel:
 
         fillet = make_fillet(self.base, comb=False, **options)
         if self.comb.isChecked():
-            make_comb(fillet, scale=self._comb_options())
+            make_comb(fillet, scale=self._comb_scale())
         self.fillet = fillet
 
     def _update(self, options):
@@ -488,9 +487,9 @@ class FilletTaskPanel:
         combs = combs_of(fillet)
         if self.comb.isChecked():
             for comb in combs:
-                comb.Scale = self._comb_options()
+                comb.Scale = self._comb_scale()
             if not combs:
-                make_comb(fillet, scale=self._comb_options())
+                make_comb(fillet, scale=self._comb_scale())
         else:
             for comb in combs:
                 self.doc.removeObject(comb.Name)

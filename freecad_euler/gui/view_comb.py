@@ -8,7 +8,6 @@ properties.  The drawing is rebuilt whenever the comb's Shape changes,
 i.e. whenever the comb (and with it the fillet it shows) recomputes.
 """
 
-import FreeCAD
 
 from freecad_euler.gui import coin_draw
 from freecad_euler.gui.icons import icon_path

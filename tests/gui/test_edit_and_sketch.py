@@ -29,6 +29,13 @@ def test_double_click_reopens_panel_and_ok_updates_in_one_step(doc, hexagon):
     doc.recompute()
     teeth_before = comb.Shape.exportBrepToString()
     undo_before = doc.UndoCount
+    from gui_helpers import show_model_tab, tree_item
+
+    show_model_tab()
+    _, item = tree_item(fillet.Label)
+    assert not item.icon(0).isNull(), "the fillet has its own tree icon"
+    assert item.childCount() == 1 and item.child(0).text(0) == hexagon.Label, \
+        "the source sketch sits under the fillet"
     double_click_tree(fillet.Label)
     assert task_form() is not None, "double-clicking the tree row opens the panel"
     assert FreeCADGui.ActiveDocument.getInEdit() is not None
