@@ -12,7 +12,7 @@ from blend_checks import check_blend, solve_or_none, euler_polygon_errors, is_mo
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
-SETTINGS = settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
 
 
@@ -22,14 +22,26 @@ def direction(angle):
 
 @st.composite
 def hermite_data(draw):
-    """Random G1 data: chord of length 1e-6 ... 1e6 anywhere, tangents at any angle."""
+    """Random G1 data: chord of length 1e-6 ... 1e6 anywhere, tangents at any angle or in
+    special positions (symmetric about the chord's bisector, parallel, along the chord,
+    pointing backwards)."""
     scale = 10.0 ** draw(st.floats(-6, 6))
     seed = draw(st.integers(0, 2**32 - 1))
     rng = np.random.default_rng(seed)
     ps = rng.uniform(-1, 1, 2) * scale
-    pe = ps + rng.normal(size=2) * scale
+    chord = rng.normal(size=2) * scale
     a, b = rng.uniform(-np.pi, np.pi, 2)
-    return ps, direction(a), pe, direction(b)
+    c = np.arctan2(chord[1], chord[0])
+    special = draw(st.sampled_from(["random", "symmetric", "s-curve", "along", "backwards"]))
+    if special == "symmetric":  # arc-like: root dtheta = 0 on the bracketing grid
+        b = 2 * c - a
+    elif special == "s-curve":
+        b = a
+    elif special == "along":
+        a = c
+    elif special == "backwards":
+        a = c + np.pi
+    return ps, direction(a), ps + chord, direction(b)
 
 
 @SETTINGS

@@ -13,22 +13,36 @@ from fillet_checks import unit
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
-SETTINGS = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
+
+
+KINDS = ["sphere", "forward", "coplanar", "opposite", "mirrored", "near-coplanar", "along"]
 
 
 @st.composite
 def space_data(draw):
-    """Random G1 data in space, chord 1e-6 ... 1e6; tangents uniform on the sphere or, half
-    the time, within 60 deg of the chord (the useful range)."""
+    """Random G1 data in space, chord 1e-6 ... 1e6.  Tangents: uniform on the sphere,
+    within ~60 deg of the chord (the useful range), or degenerate: coplanar with the chord,
+    T_S = -T_E, T_S + T_E along the chord, 1e-13 off coplanar, T_S along the chord."""
     scale = 10.0 ** draw(st.floats(-6, 6))
+    kind = draw(st.sampled_from(KINDS))
     rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
     ps = rng.uniform(-1, 1, 3) * scale
     chord = rng.normal(size=3) * scale
+    c = unit(chord)
     ts, te = unit(rng.normal(size=3)), unit(rng.normal(size=3))
-    if draw(st.booleans()):
-        c = unit(chord)
+    if kind == "forward":
         ts, te = unit(c + 0.6 * ts), unit(c + 0.6 * te)
+    elif kind in ("coplanar", "near-coplanar"):
+        normal = unit(np.cross(c, ts))
+        te = unit(te - (te @ normal) * normal + (1e-13 if kind == "near-coplanar" else 0.0) * normal)
+    elif kind == "opposite":
+        te = -ts
+    elif kind == "mirrored":
+        te = 2.0 * (ts @ c) * c - ts
+    elif kind == "along":
+        ts = c
     return ps, ts, ps + chord, te
 
 
