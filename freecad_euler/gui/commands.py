@@ -19,9 +19,21 @@ def _straight_edges_only(obj):
 
 
 def _task_dialog_open():
-    from freecad_euler.gui.task_fillet import floating_panel_open
+    from freecad_euler.gui.task_panel import floating_panel_open
 
     return bool(FreeCADGui.Control.activeDialog()) or floating_panel_open()
+
+
+def _open_panel(make_panel):
+    """Show the task panel ``make_panel()`` builds; a failure to build it is shown as a message."""
+    from freecad_euler.gui.task_panel import open_panel
+
+    try:
+        panel = make_panel()
+    except Exception as exc:
+        messages.show_error(messages.error_text(exc))
+        return
+    open_panel(panel)
 
 
 class FilletCommand:
@@ -53,16 +65,14 @@ class FilletCommand:
         if target is None:
             messages.show_error("Select one sketch, wire or polyline (or some of its vertices).")
             return
-        from freecad_euler.gui.task_fillet import FilletTaskPanel, open_panel
+        from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        try:
+        def panel():
             points, closed = selection.object_polyline(target.obj)
             corners = selection.corner_indices(selection.sub_points(target), points, closed)
-            panel = FilletTaskPanel(base=target.obj, corners=corners, method=self.method)
-        except Exception as exc:
-            messages.show_error(messages.error_text(exc))
-            return
-        open_panel(panel)
+            return FilletTaskPanel(base=target.obj, corners=corners, method=self.method)
+
+        _open_panel(panel)
 
 
 class InSketchCommand:
@@ -81,7 +91,7 @@ class InSketchCommand:
         target = selection.sketch_target()
         if target is None:
             return False
-        from freecad_euler.gui.task_fillet import floating_panel_open
+        from freecad_euler.gui.task_panel import floating_panel_open
 
         if floating_panel_open():
             return False
@@ -93,16 +103,14 @@ class InSketchCommand:
         if target is None:
             messages.show_error("Select a sketch, or vertices of the sketch being edited.")
             return
-        from freecad_euler.gui.task_fillet import FilletTaskPanel, open_panel
+        from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        try:
+        def panel():
             points, closed = selection.sketch_polyline(target.obj)
             corners = selection.corner_indices(selection.sub_points(target), points, closed)
-            panel = FilletTaskPanel(base=target.obj, corners=corners, in_sketch=True)
-        except Exception as exc:
-            messages.show_error(messages.error_text(exc))
-            return
-        open_panel(panel)
+            return FilletTaskPanel(base=target.obj, corners=corners, in_sketch=True)
+
+        _open_panel(panel)
 
 
 class CombCommand:
@@ -161,14 +169,8 @@ class BlendCommand:
             messages.show_error("Select two edges: the blend leaves the first and joins the second.")
             return
         from freecad_euler.gui.task_blend import BlendTaskPanel
-        from freecad_euler.gui.task_fillet import open_panel
 
-        try:
-            panel = BlendTaskPanel(edges=links)
-        except Exception as exc:
-            messages.show_error(messages.error_text(exc))
-            return
-        open_panel(panel)
+        _open_panel(lambda: BlendTaskPanel(edges=links))
 
 
 COMMAND_OBJECTS = {

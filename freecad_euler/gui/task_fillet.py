@@ -17,10 +17,9 @@ traceback.
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-from freecad_euler.gui import messages, preview, selection
-from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui import selection
+from freecad_euler.gui.task_panel import TaskPanel, transaction
 
-METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
 SIZE_MODES = (
     ("Setback", "Setback: corner to fillet end"),
     ("Deviation", "Deviation: corner to fillet middle"),
@@ -29,7 +28,6 @@ SIZE_MODES = (
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
 DEFAULT_FRACTION = 0.25
-ERROR_STYLE = "color: #b00020;"
 
 
 def combs_of(fillet):
@@ -53,7 +51,7 @@ def _shortest_edge(points, closed):
     return float(lengths.min()) if len(lengths) else 1.0
 
 
-class FilletTaskPanel:
+class FilletTaskPanel(TaskPanel):
     """The options form with its preview; ``accept`` / ``reject`` as FreeCAD expects."""
 
     def __init__(self, *, base=None, fillet=None, corners=None, method="Bezier",
@@ -66,22 +64,16 @@ class FilletTaskPanel:
         self.base = base_object(fillet) if fillet is not None else base
         if self.base is None:
             raise ValueError("no polyline to round")
-        self.doc = self.base.Document
+        super().__init__(self.base.Document)
         if self.in_sketch:
             self.points, self.closed = selection.sketch_polyline(self.base)
         else:
             self.points, self.closed = selection.object_polyline(self.base)
-        self.result = None
-        self.error = ""
-        self._reported = ""
-        self._hidden = []
-        self.preview = preview.Preview(self.doc)
-        self.dialog = None
-        self.closed_with = None
 
         options = self._initial_options(method, corners)
         self.form = self._build_form(options)
-        self._hide_edited()
+        if self.fillet is not None:     # the edited fillet and its combs are previewed instead
+            self._hide([self.fillet] + combs_of(self.fillet))
         self.update_preview()
 
     # -- initial values ------------------------------------------------------
@@ -114,12 +106,8 @@ class FilletTaskPanel:
 
     # -- the form ------------------------------------------------------------
     def _build_form(self, options):
-        form = QtGui.QWidget()
-        form.setObjectName("EulerFilletTaskPanel")
-        title = "Euler fillet in sketch" if self.in_sketch else "Euler fillet"
-        form.setWindowTitle(title)
-        form.setWindowIcon(QtGui.QIcon(icon_path("EulerFillet_InSketch" if self.in_sketch
-                                                 else "EulerFillet_Feature")))
+        form = self._new_form("Euler fillet in sketch" if self.in_sketch else "Euler fillet",
+                              "EulerFillet_InSketch" if self.in_sketch else "EulerFillet_Feature")
         layout = QtGui.QVBoxLayout(form)
         grid = QtGui.QFormLayout()
         layout.addLayout(grid)
@@ -130,11 +118,7 @@ class FilletTaskPanel:
         label.setWordWrap(True)
         grid.addRow(label)
 
-        self.method = QtGui.QComboBox()
-        self.method.setObjectName("methodCombo")
-        for value, text in METHODS:
-            self.method.addItem(text, value)
-        self.method.setCurrentIndex(self._index_of(METHODS, options["method"]))
+        self.method = self._method_combo(options["method"])
         self.method.setToolTip("Euler Bézier: two Bézier halves per corner, degree chosen per "
                                "corner; Euler B-spline: one cubic B-spline per corner")
         grid.addRow("Method", self.method)
@@ -143,7 +127,7 @@ class FilletTaskPanel:
         self.size_mode.setObjectName("sizeModeCombo")
         for value, text in SIZE_MODES:
             self.size_mode.addItem(text, value)
-        self.size_mode.setCurrentIndex(self._index_of(SIZE_MODES, options["size_mode"]))
+        self.size_mode.setCurrentIndex(max(self.size_mode.findData(options["size_mode"]), 0))
         grid.addRow("Size", self.size_mode)
 
         self.values = dict(options["values"])
@@ -164,10 +148,7 @@ class FilletTaskPanel:
         grid.addRow("Fraction", self.fraction)
         self._value_labels = (grid.labelForField(self.length), grid.labelForField(self.fraction))
 
-        self.max_degree = QtGui.QSpinBox()
-        self.max_degree.setObjectName("maxDegreeSpin")
-        self.max_degree.setRange(4, 40)
-        self.max_degree.setValue(int(options["max_degree"]))
+        self.max_degree = self._max_degree_spin(options["max_degree"])
         self.max_degree.setToolTip("Largest Euler polygon size tried when choosing the degree")
         grid.addRow("Max degree", self.max_degree)
         self.degree = int(options["degree"])
@@ -198,9 +179,7 @@ class FilletTaskPanel:
 
         comb_box = QtGui.QGroupBox("Curvature comb")
         comb_layout = QtGui.QFormLayout(comb_box)
-        self.comb = QtGui.QCheckBox("Show a curvature comb")
-        self.comb.setObjectName("combCheck")
-        self.comb.setChecked(bool(options["comb"]))
+        self.comb = self._comb_check(options["comb"])
         self.comb_scale = QtGui.QDoubleSpinBox()
         self.comb_scale.setObjectName("combScale")
         self.comb_scale.setRange(0.0, 1.0e9)
@@ -215,16 +194,7 @@ class FilletTaskPanel:
             self.comb.setChecked(False)
             comb_box.setVisible(False)
 
-        self.result_label = QtGui.QLabel()
-        self.result_label.setObjectName("resultLabel")
-        self.result_label.setWordWrap(True)
-        layout.addWidget(self.result_label)
-        self.error_label = QtGui.QLabel()
-        self.error_label.setObjectName("errorLabel")
-        self.error_label.setWordWrap(True)
-        self.error_label.setStyleSheet(ERROR_STYLE)
-        self.error_label.setVisible(False)
-        layout.addWidget(self.error_label)
+        self._add_status_labels(layout.addWidget)
         layout.addStretch(1)
 
         self._show_value_widget()
@@ -239,13 +209,6 @@ class FilletTaskPanel:
         self.comb.toggled.connect(self._changed)
         self.comb_scale.valueChanged.connect(self._changed)
         return form
-
-    @staticmethod
-    def _index_of(pairs, value):
-        for index, (key, _) in enumerate(pairs):
-            if key == value:
-                return index
-        return 0
 
     def _corner_text(self, vertex, info):
         x, y = (round(float(c), 9) + 0.0 for c in self.points[vertex][:2])
@@ -314,9 +277,6 @@ class FilletTaskPanel:
         self.corner_list.blockSignals(False)
         self._changed()
 
-    def _changed(self, *_):
-        self.update_preview()
-
     # -- computing and drawing -----------------------------------------------
     def compute(self):
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
@@ -338,31 +298,8 @@ class FilletTaskPanel:
 
         return build_fillet((self.base, []), **options)
 
-    def update_preview(self):
-        """Recompute the fillet for the current values and redraw the preview."""
-        self.clear_preview()
-        try:
-            wire, result = self.compute()
-        except Exception as exc:        # every failure is shown as text, never raised
-            self.result = None
-            self._set_error(messages.error_text(exc))
-            self._show_corner_info(None)
-            return False
-        self.result = result
-        self._set_error("")
-        self._show_corner_info(result)
-        self._draw(wire)
-        return True
-
-    def _set_error(self, text):
-        self.error = text
-        self.error_label.setText(text)
-        self.error_label.setVisible(bool(text))
-        if text and text != self._reported:
-            messages.report_error(text)
-        self._reported = text
-
-    def _show_corner_info(self, result):
+    def _show_result(self, result):
+        """The degree (or polygon size) of each rounded corner, in the list and below it."""
         degrees = dict(result.degrees) if result is not None else {}
         sizes = dict(result.n) if result is not None else {}
         skipped = set(result.skipped) if result is not None else set()
@@ -392,51 +329,8 @@ class FilletTaskPanel:
         self.preview.show(wire, comb=self.comb.isChecked(),
                           comb_scale=float(self.comb_scale.value()))
 
-    def clear_preview(self):
-        self.preview.clear()
-
-    def _hide_edited(self):
-        """While editing, hide the fillet and its combs' drawings (Coin only, no document change)."""
-        if self.fillet is not None:
-            self._hidden = preview.hide_drawings([self.fillet] + combs_of(self.fillet))
-
-    def _restore_hidden(self):
-        preview.restore_drawings(self._hidden)
-        self._hidden = []
-
-    # -- FreeCAD task dialog interface ---------------------------------------
-    def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
-
-    def accept(self):
-        if not self.update_preview():
-            messages.report_error(f"nothing was changed: {self.error}")
-            return False
-        try:
-            self.apply()
-        except Exception as exc:
-            self._set_error(messages.error_text(exc))
-            return False
-        self._finish("accepted")
-        return True
-
-    def reject(self):
-        self._finish("rejected")
-        return True
-
-    def _finish(self, how):
-        self.clear_preview()
-        self._restore_hidden()
-        self.closed_with = how
-        if self.dialog is not None:
-            dialog, self.dialog = self.dialog, None
-            dialog.done(0)
-            return
-        gui_doc = FreeCADGui.getDocument(self.doc.Name)
-        if self.fillet is not None and gui_doc is not None and gui_doc.getInEdit() is not None:
-            gui_doc.resetEdit()       # unsetEdit closes the dialog
-        else:
-            FreeCADGui.Control.closeDialog()
+    def _closes_by_reset_edit(self):
+        return self.fillet is not None
 
     # -- the document change -------------------------------------------------
     def apply(self):
@@ -449,18 +343,12 @@ class FilletTaskPanel:
                                         if k != "corners"}, corners=options["corners"] or None)
             self.doc.recompute()
             return
-        doc = self.doc
-        doc.openTransaction("Edit Euler fillet" if self.fillet is not None else "Euler fillet")
-        try:
+        with transaction(self.doc, "Edit Euler fillet" if self.fillet is not None else "Euler fillet"):
             if self.fillet is None:
                 self._create(options)
             else:
                 self._update(options)
-            doc.recompute()
-        except Exception:
-            doc.abortTransaction()
-            raise
-        doc.commitTransaction()
+            self.doc.recompute()
 
     def _comb_scale(self):
         return float(self.comb_scale.value())
@@ -494,46 +382,3 @@ class FilletTaskPanel:
             for comb in combs:
                 self.doc.removeObject(comb.Name)
 
-
-class FloatingTaskDialog(QtGui.QDialog):
-    """A non-modal window with a task panel and OK / Cancel, for use while a
-    task dialog of another workbench (the Sketcher's edit mode) is open."""
-
-    def __init__(self, panel):
-        super().__init__(FreeCADGui.getMainWindow())
-        self.setObjectName("EulerFilletFloatingDialog")
-        self.setWindowTitle(panel.form.windowTitle())
-        self.setWindowIcon(panel.form.windowIcon())
-        self.setModal(False)
-        self.setWindowModality(QtCore.Qt.NonModal)
-        self.setAttribute(QtCore.Qt.WA_DeleteOnClose, True)
-        self.panel = panel
-        panel.dialog = self
-        layout = QtGui.QVBoxLayout(self)
-        layout.addWidget(panel.form)
-        self.buttons = QtGui.QDialogButtonBox(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
-        layout.addWidget(self.buttons)
-        self.buttons.accepted.connect(panel.accept)
-        self.buttons.rejected.connect(panel.reject)
-
-    def reject(self):       # Esc or the window's close button
-        if self.panel.dialog is self:
-            self.panel.reject()
-        else:
-            super().reject()
-
-
-def floating_panel_open():
-    """True while a floating Euler Fillet panel is shown."""
-    return any(w.isVisible() for w in FreeCADGui.getMainWindow().findChildren(
-        QtGui.QDialog, "EulerFilletFloatingDialog"))
-
-
-def open_panel(panel):
-    """Show ``panel`` in the task view, or floating if another task dialog is open."""
-    if FreeCADGui.Control.activeDialog():
-        dialog = FloatingTaskDialog(panel)
-        dialog.show()
-        return dialog
-    FreeCADGui.Control.showDialog(panel)
-    return None

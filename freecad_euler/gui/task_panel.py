@@ -1,0 +1,223 @@
+"""What the workbench's task panels share.
+
+A panel draws a live preview while it is open (temporary Coin nodes, no
+document change), shows failures as a red line in the panel (and in the
+report view), makes its whole change in one undo step on OK and leaves the
+document as it was on Cancel.  It is shown in the task view, or in a
+floating window while another workbench's task dialog is open.
+"""
+
+import contextlib
+
+import FreeCADGui
+from PySide import QtCore, QtGui
+
+from freecad_euler.gui import messages, preview
+from freecad_euler.gui.icons import icon_path
+
+METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
+ERROR_STYLE = "color: #b00020;"
+
+
+@contextlib.contextmanager
+def transaction(doc, name):
+    """The block's document changes as one undo step; an exception aborts them and is raised."""
+    doc.openTransaction(name)
+    try:
+        yield
+    except Exception:
+        doc.abortTransaction()
+        raise
+    doc.commitTransaction()
+
+
+class TaskPanel:
+    """Preview, error line and OK / Cancel of a task panel.
+
+    A subclass builds ``self.form`` (the status lines with
+    ``_add_status_labels``) and provides:
+
+    * ``compute()`` -> (shape, result) for the current options, raising on
+      bad input;
+    * ``_show_result(result)`` to describe a result in the form (``None``
+      after a failure) and ``_draw(shape)`` to preview it;
+    * ``apply()``, the document change made by OK.
+    """
+
+    def __init__(self, doc):
+        self.doc = doc
+        self.preview = preview.Preview(doc)
+        self.result = None
+        self.error = ""
+        self._reported = ""
+        self._hidden = []
+        self.dialog = None      # the FloatingTaskDialog showing the panel, if any
+        self.closed_with = None
+
+    # -- building the form ---------------------------------------------------
+    @staticmethod
+    def _new_form(title, icon):
+        form = QtGui.QWidget()
+        form.setObjectName("EulerFilletTaskPanel")
+        form.setWindowTitle(title)
+        form.setWindowIcon(QtGui.QIcon(icon_path(icon)))
+        return form
+
+    @staticmethod
+    def _method_combo(method):
+        combo = QtGui.QComboBox()
+        combo.setObjectName("methodCombo")
+        for value, text in METHODS:
+            combo.addItem(text, value)
+        combo.setCurrentIndex(max(combo.findData(method), 0))
+        return combo
+
+    @staticmethod
+    def _max_degree_spin(value):
+        spin = QtGui.QSpinBox()
+        spin.setObjectName("maxDegreeSpin")
+        spin.setRange(4, 40)
+        spin.setValue(int(value))
+        return spin
+
+    @staticmethod
+    def _comb_check(checked):
+        check = QtGui.QCheckBox("Show a curvature comb")
+        check.setObjectName("combCheck")
+        check.setChecked(bool(checked))
+        return check
+
+    def _add_status_labels(self, add):
+        """The result line and the (hidden) error line, added with ``add`` (addWidget or addRow)."""
+        self.result_label = QtGui.QLabel()
+        self.result_label.setObjectName("resultLabel")
+        self.result_label.setWordWrap(True)
+        add(self.result_label)
+        self.error_label = QtGui.QLabel()
+        self.error_label.setObjectName("errorLabel")
+        self.error_label.setWordWrap(True)
+        self.error_label.setStyleSheet(ERROR_STYLE)
+        self.error_label.setVisible(False)
+        add(self.error_label)
+
+    # -- the preview ---------------------------------------------------------
+    def _changed(self, *_):
+        self.update_preview()
+
+    def update_preview(self):
+        """Recompute for the current values and redraw the preview; False after a failure."""
+        self.clear_preview()
+        try:
+            shape, result = self.compute()
+        except Exception as exc:        # every failure is shown as text, never raised
+            self.result = None
+            self._set_error(messages.error_text(exc))
+            self._show_result(None)
+            return False
+        self.result = result
+        self._set_error("")
+        self._show_result(result)
+        self._draw(shape)
+        return True
+
+    def clear_preview(self):
+        self.preview.clear()
+
+    def _set_error(self, text):
+        self.error = text
+        self.error_label.setText(text)
+        self.error_label.setVisible(bool(text))
+        if text and text != self._reported:
+            messages.report_error(text)
+        self._reported = text
+
+    def _hide(self, objects):
+        """While the panel is open, hide the objects' drawings (Coin only, no document change)."""
+        self._hidden = preview.hide_drawings(objects)
+
+    def _restore_hidden(self):
+        preview.restore_drawings(self._hidden)
+        self._hidden = []
+
+    # -- FreeCAD task dialog interface ---------------------------------------
+    def getStandardButtons(self):
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def accept(self):
+        if not self.update_preview():
+            messages.report_error(f"nothing was changed: {self.error}")
+            return False
+        try:
+            self.apply()
+        except Exception as exc:
+            self._set_error(messages.error_text(exc))
+            return False
+        self._finish("accepted")
+        return True
+
+    def reject(self):
+        self._finish("rejected")
+        return True
+
+    def _closes_by_reset_edit(self):
+        """Whether the panel may be closed by leaving the document's edit mode."""
+        return True
+
+    def _finish(self, how):
+        self.clear_preview()
+        self._restore_hidden()
+        self.closed_with = how
+        if self.dialog is not None:
+            dialog, self.dialog = self.dialog, None
+            dialog.done(0)
+            return
+        gui_doc = FreeCADGui.getDocument(self.doc.Name)
+        if self._closes_by_reset_edit() and gui_doc is not None \
+                and gui_doc.getInEdit() is not None:
+            gui_doc.resetEdit()       # unsetEdit closes the dialog
+        else:
+            FreeCADGui.Control.closeDialog()
+
+
+class FloatingTaskDialog(QtGui.QDialog):
+    """A non-modal window with a task panel and OK / Cancel, for use while a
+    task dialog of another workbench (the Sketcher's edit mode) is open."""
+
+    def __init__(self, panel):
+        super().__init__(FreeCADGui.getMainWindow())
+        self.setObjectName("EulerFilletFloatingDialog")
+        self.setWindowTitle(panel.form.windowTitle())
+        self.setWindowIcon(panel.form.windowIcon())
+        self.setModal(False)
+        self.setWindowModality(QtCore.Qt.NonModal)
+        self.setAttribute(QtCore.Qt.WA_DeleteOnClose, True)
+        self.panel = panel
+        panel.dialog = self
+        layout = QtGui.QVBoxLayout(self)
+        layout.addWidget(panel.form)
+        self.buttons = QtGui.QDialogButtonBox(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        layout.addWidget(self.buttons)
+        self.buttons.accepted.connect(panel.accept)
+        self.buttons.rejected.connect(panel.reject)
+
+    def reject(self):       # Esc or the window's close button
+        if self.panel.dialog is self:
+            self.panel.reject()
+        else:
+            super().reject()
+
+
+def floating_panel_open():
+    """True while a floating Euler Fillet panel is shown."""
+    return any(w.isVisible() for w in FreeCADGui.getMainWindow().findChildren(
+        QtGui.QDialog, "EulerFilletFloatingDialog"))
+
+
+def open_panel(panel):
+    """Show ``panel`` in the task view, or floating if another task dialog is open."""
+    if FreeCADGui.Control.activeDialog():
+        dialog = FloatingTaskDialog(panel)
+        dialog.show()
+        return dialog
+    FreeCADGui.Control.showDialog(panel)
+    return None
