@@ -68,15 +68,8 @@ def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=Fa
     """
     links = [split_base(edge) for edge in (edge_a, edge_b)]
     build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b, max_degree=max_degree)
-    blend = links[0][0].Document.addObject("Part::FeaturePython", name)
-    EulerBlend(blend)
-    blend.EdgeA, blend.EdgeB = links
-    blend.Method = method
-    blend.ReverseA = bool(reverse_a)
-    blend.ReverseB = bool(reverse_b)
-    blend.MaxDegree = int(max_degree)
-    blend.recompute()
+    blend = _add_feature(links[0][0].Document, name, EulerBlend, EdgeA=links[0], EdgeB=links[1], Method=method,
+                         ReverseA=bool(reverse_a), ReverseB=bool(reverse_b), MaxDegree=int(max_degree))
     if comb:
         make_comb(blend)
-    _gui_hook(blend)
     return blend

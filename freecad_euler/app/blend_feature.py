@@ -5,40 +5,12 @@ import math
 
 import FreeCAD
 
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
 from freecad_euler.app.part_curves import segment_curve
 from freecad_euler.app.polyline_source import object_label, split_base
 from freecad_euler.core import EulerFilletError, blend_3d
 
-READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output
 METHODS = ("Bezier", "BSpline")
-
-INPUTS = (
-    ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
-    ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
-    ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
-                                           "BSpline: one cubic Euler B-spline", list(METHODS)),
-    ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
-    ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
-    ("App::PropertyInteger", "MaxDegree", "Largest Euler polygon size n tried", 20),
-)
-
-OUTPUTS = (
-    ("App::PropertyInteger", "Degree", "Degree of the blend curve"),
-    ("App::PropertyInteger", "PolygonSize", "Euler polygon size n"),
-    ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
-)
-
-
-def _add_properties(obj):
-    """Add any missing property (also on documents saved by older versions)."""
-    for type_name, name, doc, default in INPUTS:
-        if name not in obj.PropertiesList:
-            obj.addProperty(type_name, name, "Blend", doc)
-            if default is not None:
-                setattr(obj, name, default)
-    for type_name, name, doc in OUTPUTS:
-        if name not in obj.PropertiesList:
-            obj.addProperty(type_name, name, "Result", doc, READ_ONLY_OUTPUT)
 
 
 def pick_edge(link, what):
@@ -95,38 +67,31 @@ def feature_options(obj):
     return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB, max_degree=obj.MaxDegree)
 
 
-class EulerBlend:
-    """Proxy of a G1 Euler blend between two edges; keeps only plain data."""
+class EulerBlend(PlainDataProxy):
+    """Proxy of a G1 Euler blend between two edges."""
 
     Type = "EulerBlend"
-
-    def __init__(self, obj):
-        _add_properties(obj)
-        obj.Proxy = self
+    GROUP = "Blend"
+    INPUTS = (
+        ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
+        ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
+        ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
+                                               "BSpline: one cubic Euler B-spline", list(METHODS)),
+        ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
+        ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
+        ("App::PropertyInteger", "MaxDegree", "Largest Euler polygon size n tried", 20),
+    )
+    OUTPUTS = (
+        ("App::PropertyInteger", "Degree", "Degree of the blend curve"),
+        ("App::PropertyInteger", "PolygonSize", "Euler polygon size n"),
+        ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
+    )
 
     def execute(self, obj):
-        try:
-            edge, result = build_blend(obj.EdgeA, obj.EdgeB, **feature_options(obj))
-        except ValueError as exc:
-            FreeCAD.Console.PrintError(f"{obj.Label}: {exc}\n")
-            raise
+        with reported_errors(obj):
+            edge, result = build_blend(linked(obj, "EdgeA"), linked(obj, "EdgeB"), **feature_options(obj))
         obj.Placement = FreeCAD.Placement()
         obj.Shape = edge
         obj.Degree = int(result.degree)
         obj.PolygonSize = int(result.n)
         obj.Elevation = math.degrees(result.elevation)
-
-    def onDocumentRestored(self, obj):
-        _add_properties(obj)
-
-    def dumps(self):
-        return {"Type": self.Type}
-
-    def loads(self, state):
-        self.Type = (state or {}).get("Type", "EulerBlend")
-
-    def __getstate__(self):
-        return self.dumps()
-
-    def __setstate__(self, state):
-        self.loads(state)
