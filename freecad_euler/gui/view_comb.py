@@ -11,6 +11,7 @@ i.e. whenever the comb (and with it the fillet it shows) recomputes.
 
 from freecad_euler.gui import coin_draw
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.view_base import PlainViewProvider
 
 MODE = "Comb"
 TEETH_COLOR = (0.55, 0.78, 1.0)       # light blue
@@ -54,19 +55,18 @@ def extremum_points(obj):
     return [point for point, _ in curvature_extrema(edges)]
 
 
-class ViewProviderCurvatureComb:
+class ViewProviderCurvatureComb(PlainViewProvider):
     """Draws a CurvatureComb as an overlay; keeps only plain data."""
 
     def __init__(self, vobj):
         add_view_properties(vobj)
-        vobj.Proxy = self
+        super().__init__(vobj)
 
     def attach(self, vobj):
         from pivy import coin
 
         add_view_properties(vobj)
-        self.Object = vobj.Object
-        self.ViewObject = vobj
+        super().attach(vobj)
         self.root = coin.SoSeparator()
         self.root.setName("EulerCombRoot")
         vobj.addDisplayMode(self.root, MODE)
@@ -123,15 +123,3 @@ class ViewProviderCurvatureComb:
 
     def claimChildren(self):
         return []
-
-    def dumps(self):
-        return {"Type": "ViewProviderCurvatureComb"}
-
-    def loads(self, state):
-        return None
-
-    def __getstate__(self):
-        return self.dumps()
-
-    def __setstate__(self, state):
-        self.loads(state)

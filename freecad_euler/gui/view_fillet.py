@@ -6,10 +6,8 @@ polyline under the fillet in the tree, opens the task panel on double
 click or "Edit", and shows the base again when the fillet is deleted.
 """
 
-import FreeCAD
-import FreeCADGui
-
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 LINE_COLOR = (0.12, 0.12, 0.12)
 LINE_WIDTH = 3.0
@@ -43,15 +41,8 @@ def other_users(base, fillet):
     return users
 
 
-class ViewProviderEulerFillet:
+class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerFillet; keeps only plain data."""
-
-    def __init__(self, vobj):
-        vobj.Proxy = self
-
-    def attach(self, vobj):
-        self.Object = vobj.Object
-        self.ViewObject = vobj
 
     def getIcon(self):
         return icon_path("EulerFillet_Feature")
@@ -60,39 +51,10 @@ class ViewProviderEulerFillet:
         base = base_object(self.Object) if hasattr(self, "Object") else None
         return [base] if base is not None else []
 
-    def updateData(self, obj, prop):
-        return None
-
-    def onChanged(self, vobj, prop):
-        return None
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None     # let FreeCAD handle transform and the other edit modes
-        from freecad_euler.gui import messages
+    def task_panel(self, obj):
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        try:
-            panel = FilletTaskPanel(fillet=vobj.Object)
-        except Exception as exc:      # e.g. the base is no longer a polyline
-            messages.show_error(f"{vobj.Object.Label}: {messages.error_text(exc)}")
-            return False
-        FreeCADGui.Control.showDialog(panel)
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        return True
-
-    def doubleClicked(self, vobj):
-        if FreeCADGui.Control.activeDialog():
-            FreeCAD.Console.PrintWarning("Euler Fillet: close the open task dialog first\n")
-            return True
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
+        return FilletTaskPanel(fillet=obj)
 
     def setupContextMenu(self, vobj, menu):
         from PySide import QtGui
@@ -108,15 +70,3 @@ class ViewProviderEulerFillet:
                 and not other_users(base, vobj.Object):
             base.ViewObject.Visibility = True
         return True
-
-    def dumps(self):
-        return {"Type": "ViewProviderEulerFillet"}
-
-    def loads(self, state):
-        return None
-
-    def __getstate__(self):
-        return self.dumps()
-
-    def __setstate__(self, state):
-        self.loads(state)
