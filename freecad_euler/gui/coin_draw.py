@@ -5,28 +5,34 @@ from pivy import coin
 import FreeCAD
 
 
+def _unlit_node(color, style, shape, *, overlay, name):
+    """A separator (an ``SoAnnotation`` if ``overlay``) drawing ``shape`` in one flat colour.
+
+    Returns the node and its (empty) ``SoCoordinate3``.
+    """
+    root = coin.SoAnnotation() if overlay else coin.SoSeparator()
+    if name:
+        root.setName(name)
+    light = coin.SoLightModel()
+    light.model = coin.SoLightModel.BASE_COLOR
+    material = coin.SoBaseColor()
+    material.rgb = tuple(color[:3])
+    coords = coin.SoCoordinate3()
+    for child in (style, light, material, coords, shape):
+        root.addChild(child)
+    return root, coords
+
+
 def polylines_node(polylines, color, width, *, overlay=False, name=""):
     """A separator drawing ``polylines`` (lists of 3D points) in one colour.
 
     ``overlay`` wraps it in an ``SoAnnotation`` so that it is drawn after,
     and on top of, everything else in the scene (solids do not hide it).
     """
-    root = coin.SoAnnotation() if overlay else coin.SoSeparator()
-    if name:
-        root.setName(name)
     style = coin.SoDrawStyle()
     style.lineWidth = float(width)
-    light = coin.SoLightModel()
-    light.model = coin.SoLightModel.BASE_COLOR
-    material = coin.SoBaseColor()
-    material.rgb = tuple(color[:3])
-    coords = coin.SoCoordinate3()
     lines = coin.SoLineSet()
-    root.addChild(style)
-    root.addChild(light)
-    root.addChild(material)
-    root.addChild(coords)
-    root.addChild(lines)
+    root, coords = _unlit_node(color, style, lines, overlay=overlay, name=name)
     set_polylines(coords, lines, polylines)
     return root
 
@@ -43,22 +49,10 @@ def set_polylines(coords, lines, polylines):
 
 def points_node(points, color, size, *, overlay=False, name=""):
     """A separator drawing ``points`` as dots of ``size`` pixels."""
-    root = coin.SoAnnotation() if overlay else coin.SoSeparator()
-    if name:
-        root.setName(name)
     style = coin.SoDrawStyle()
     style.pointSize = float(size)
-    light = coin.SoLightModel()
-    light.model = coin.SoLightModel.BASE_COLOR
-    material = coin.SoBaseColor()
-    material.rgb = tuple(color[:3])
-    coords = coin.SoCoordinate3()
     dots = coin.SoPointSet()
-    root.addChild(style)
-    root.addChild(light)
-    root.addChild(material)
-    root.addChild(coords)
-    root.addChild(dots)
+    root, coords = _unlit_node(color, style, dots, overlay=overlay, name=name)
     pts = [tuple(p)[:3] for p in points]
     if pts:
         coords.point.setValues(0, len(pts), pts)
