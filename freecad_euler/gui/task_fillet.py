@@ -14,6 +14,7 @@ was.  Errors are shown in the panel (and in the report view), never as a
 traceback.
 """
 
+import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
@@ -49,6 +50,11 @@ def _shortest_edge(points, closed):
     lengths = np.linalg.norm(steps, axis=1)
     lengths = lengths[lengths > 0]
     return float(lengths.min()) if len(lengths) else 1.0
+
+
+def display_decimals():
+    """The number of decimals FreeCAD shows lengths with (Preferences, General, Units)."""
+    return FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Units").GetInt("Decimals", 2)
 
 
 class FilletTaskPanel(TaskPanel):
@@ -211,8 +217,9 @@ class FilletTaskPanel(TaskPanel):
         return form
 
     def _corner_text(self, vertex, info):
-        x, y = (round(float(c), 9) + 0.0 for c in self.points[vertex][:2])
-        text = f"Vertex {vertex}  ({x:.4g}, {y:.4g})"
+        decimals = display_decimals()
+        x, y = (round(float(c), decimals) + 0.0 for c in self.points[vertex][:2])   # no "-0.00"
+        text = f"Vertex {vertex}  ({x:.{decimals}f}, {y:.{decimals}f})"
         return text + (f"  —  {info}" if info else "")
 
     def _show_value_widget(self):

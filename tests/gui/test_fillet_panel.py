@@ -5,10 +5,10 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
-from gui_helpers import (checked_corners, document_state, euler_objects, pentagram_outline,
-                         polyline_sketch, press, process_events, regular_polygon, run_command,
-                         scene_nodes, select, set_combo, set_corners, set_fraction, set_length,
-                         task_form, widget)
+from gui_helpers import (checked_corners, corner_items, document_state, euler_objects,
+                         pentagram_outline, polyline_sketch, press, process_events, regular_polygon,
+                         run_command, scene_nodes, select, set_combo, set_corners, set_fraction,
+                         set_length, task_form, widget)
 
 
 @pytest.fixture
@@ -167,3 +167,20 @@ def test_in_sketch_edit_mode_blocks_a_second_floating_panel(doc):
     assert FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
     FreeCADGui.ActiveDocument.resetEdit()
     process_events()
+
+
+def test_corner_list_shows_coordinates_at_the_display_precision(doc, pentagram):
+    import re
+
+    decimals = FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Units").GetInt("Decimals", 2)
+    select(pentagram)
+    assert run_command("EulerFillet_Bezier")
+    number = rf"-?\d+\.\d{{{decimals}}}" if decimals else r"-?\d+"
+    texts = [item.text() for item in corner_items()]
+    assert len(texts) == 10
+    for text in texts:
+        assert re.match(rf"Vertex \d+  \({number}, {number}\)", text), text
+        assert not re.search(r"[(\s]-0(\.0*)?[,)]", text), f"negative zero in {text!r}"
+    tip = f"({0:.{decimals}f}, {10:.{decimals}f})"
+    assert any(tip in text for text in texts), "the tip on the y axis, without float noise"
+    press("Cancel")
