@@ -2,10 +2,16 @@
 
 The lines are trimmed in place (their geometry indices are kept), the
 fillets are added as B-spline geometry and joined to the lines and to each
-other by coincident constraints.  No tangency constraint is added: the
-FreeCAD 0.20 solver accepts endpoint tangency to a B-spline only while
-nothing moves, and reports it as conflicting as soon as a dimension is
-edited.
+other by coincident constraints.  Tangency is held through the control
+polygons: at each fillet end a construction circle sits on the next pole
+(tied by the Sketcher's internal alignment, as its B-spline tool does) and
+a construction leg runs from the end to it; the leg is kept at 0 or 180
+degrees to the line the fillet leaves along, and the end legs of two
+Bezier halves at 0 degrees to each other (an angle, unlike a point on the
+line, keeps each side: no cusp when a point is dragged).  The Sketcher's
+endpoint "Tangent" to a B-spline is not used: FreeCAD 0.20 finds it
+partially redundant next to the coincidence and then rejects dimension
+edits as conflicting.
 
 The sketch's other constraints stay valid:
 
@@ -18,10 +24,12 @@ The sketch's other constraints stay valid:
 * a line that the two fillets at its ends consume completely becomes
   construction geometry, unchanged.
 
-Everything is computed before the sketch is touched; the change is one
-undoable transaction, and on any error the sketch is restored exactly.
+The trimming and the constraint changes are computed before the sketch is
+touched; the change is one undoable transaction, and on any error the
+sketch is restored exactly.
 """
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,19 +44,22 @@ from freecad_euler.app.polyline_source import object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
 
 UNDEF = -2000           # Sketcher's GeoUndef
-START, END = 1, 2        # Sketcher point positions
+START, END, MID = 1, 2, 3        # Sketcher point positions (MID: a circle's centre)
+POLE_CIRCLE = 0.25       # radius of a pole's construction circle, per length of its leg
 LENGTH_TYPES = ("Distance", "DistanceX", "DistanceY")
 TRANSACTION = "Euler fillet"
 
 
 @dataclass
 class SketchFillet:
-    """What ``fillet_sketch`` wrote: the core result and the new geometry indices."""
+    """What ``fillet_sketch`` wrote: the core result and the new geometry indices
+    (construction: consumed lines and extent copies; control: pole circles and legs)."""
 
     result: object
     degrees: list
     fillet_geometry: list = field(default_factory=list)
     construction_geometry: list = field(default_factory=list)
+    control_geometry: list = field(default_factory=list)
 
 
 @dataclass
@@ -136,7 +147,8 @@ def _vector(point):
 class _Plan:
     """The complete change to a sketch, computed without touching it."""
 
-    def __init__(self, sketch, corners):
+    def __init__(self, sketch, corners, tangency=True):
+        self.tangency = tangency
         self.geometry = list(sketch.Geometry)
         self.originals = list(sketch.Geometry)
         self.constraints = list(sketch.Constraints)
@@ -149,6 +161,8 @@ class _Plan:
             self.corner_of[(corner.line_in, corner.pos_in)] = corner
             self.corner_of[(corner.line_out, corner.pos_out)] = corner
         self.consumed = self._consumed_lines()
+        self.tangents = []         # (fillet geometry, end, line it leaves along)
+        self.halves = []           # (fillet geometry, next fillet geometry) joined end to start
         self.trimmed = {line for line, _ in self.moved} - self.consumed
         self._check_blocks(sketch)
 
@@ -269,8 +283,10 @@ class _Plan:
             ids = fillet_index[corner.vertex]
             for left, right in zip(ids, ids[1:]):
                 joints.append(Sketcher.Constraint("Coincident", left, END, right, START))
+                self.halves.append((left, right))
             for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, ids[0], START),
                                             (corner.line_out, corner.pos_out, ids[-1], END)):
+                self.tangents.append((geo, geo_pos, line))
                 if line in self.consumed:
                     ends_on_line.setdefault(line, []).append((geo, geo_pos))
                 else:
@@ -296,13 +312,52 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    return fillet_index, construction
+    control = _hold_tangency(sketch, plan.tangents, plan.halves) if plan.tangency else []
+    return fillet_index, construction, control
+
+
+def _hold_tangency(sketch, tangents, halves):
+    """G1 at the joints, each side kept: the first leg of the control polygon at each
+    fillet end at 0 or 180 degrees to the line it leaves along, and the end legs of two
+    Bezier halves at 0 degrees to each other.  A leg is a construction line from the fillet
+    end to a construction circle on the pole next to it, tied like the Sketcher's own."""
+    ends = [(geo, pos) for geo, pos, _ in tangents]
+    ends += [end for left, right in halves for end in ((left, END), (right, START))]
+    geometry = sketch.Geometry
+    first = len(geometry)
+    added, constraints = [], []
+    for k, (geo, pos) in enumerate(ends):
+        poles = geometry[geo].getPoles()
+        index = 1 if pos == START else len(poles) - 2
+        circle, leg = first + 2 * k, first + 2 * k + 1
+        end = poles[0 if pos == START else -1]
+        radius = POLE_CIRCLE * (poles[index] - end).Length
+        added += [Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), radius),
+                  Part.LineSegment(end, poles[index])]
+        constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
+                                            circle, MID, geo, index),
+                        Sketcher.Constraint("Coincident", leg, START, geo, pos),
+                        Sketcher.Constraint("Coincident", leg, END, circle, MID)]
+    sketch.addGeometry(added, True)
+    legs = [first + 2 * k + 1 for k in range(len(ends))]
+    pairs = [(line, legs[k]) for k, (_, _, line) in enumerate(tangents)]
+    pairs += [(legs[k], legs[k + 1]) for k in range(len(tangents), len(legs), 2)]
+    geometry = sketch.Geometry
+    for one, other in pairs:
+        a, b = geometry[one], geometry[other]
+        same = (a.EndPoint - a.StartPoint).dot(b.EndPoint - b.StartPoint) > 0
+        constraints.append(Sketcher.Constraint("Angle", one, other, 0.0 if same else math.pi))
+    sketch.addConstraint(constraints)
+    return list(range(first, first + len(added)))
 
 
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None,
-                  degree=0, max_degree=20):
+                  degree=0, max_degree=20, tangency=True):
     """Round the corners of a polyline sketch in place with G2 Euler fillets.
 
+    ``tangency=False`` joins the fillets by coincidence only, without the
+    control-polygon legs that keep the joints tangent when the sketch is
+    edited (a much smaller system for the solver in sketches with many corners).
     Returns a ``SketchFillet``.  Raises ``EulerFilletError`` (a ``ValueError``)
     for a sketch that is not one polyline or sizes that do not fit; the
     sketch is then left exactly as it was.
@@ -317,10 +372,10 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     snapshot = _snapshot(sketch)
     doc.openTransaction(TRANSACTION)
     try:
-        fillet_index, construction = _apply(sketch, _Plan(sketch, corner_list))
-        if sketch.solve() != 0:
+        fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, tangency))
+        sketch.recompute()        # solves; a failure marks the sketch invalid
+        if "Invalid" in sketch.State:
             raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
-        sketch.recompute()
     except Exception:
         doc.abortTransaction()
         if sketch_state(sketch) != state_of(*snapshot):
@@ -329,5 +384,5 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     doc.commitTransaction()
     ids = [i for vertex in sorted(fillet_index) for i in fillet_index[vertex]]
     degrees = [int(d) for d in per_corner(result.degrees)]
-    return SketchFillet(result, degrees, ids, construction)
+    return SketchFillet(result, degrees, ids, construction, control)
 

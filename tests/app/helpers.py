@@ -3,6 +3,7 @@
 Everything is measured on the FreeCAD edges themselves (``Curve.value``,
 ``Curve.tangent``, ``Curve.curvature``), never on the core's numbers.
 """
+import ctypes
 import math
 
 import pytest
@@ -64,12 +65,15 @@ def edge_ends(edge):
     return at(u0), at(u1)
 
 
-def joint_gaps(wire):
-    """Per joint of consecutive edges: (position gap, tangent gap, |delta kappa|)."""
+def joint_gaps(wire, curved_only=False):
+    """Per joint of consecutive edges: (position gap, tangent gap, |delta kappa|);
+    ``curved_only``: only the joints with a curved edge (the fillets' joints)."""
     edges = wire.OrderedEdges
     pairs = list(zip(edges, edges[1:]))
     if wire.isClosed():
         pairs.append((edges[-1], edges[0]))
+    if curved_only:
+        pairs = [(left, right) for left, right in pairs if not (is_line(left) and is_line(right))]
     gaps = []
     for left, right in pairs:
         (_, _, _), (p1, t1, k1) = edge_ends(left)
@@ -125,3 +129,24 @@ def hexagon_sketch(doc):
 @pytest.fixture
 def pentagram_sketch(doc):
     return polyline_sketch(doc, pentagram_outline(), name="Pentagram")
+
+
+@pytest.fixture
+def console(capfd):
+    """FreeCAD's console (the report view's feed) with warnings and errors on; call it to
+    read what was printed since the last call."""
+    kinds = ("Wrn", "Err")
+    saved = {kind: bool(FreeCAD.Console.GetStatus("Console", kind)) for kind in kinds}
+    for kind in kinds:
+        FreeCAD.Console.SetStatus("Console", kind, True)
+    libc = ctypes.CDLL(None)
+
+    def read():
+        libc.fflush(None)
+        captured = capfd.readouterr()
+        return captured.out + captured.err
+
+    read()
+    yield read
+    for kind, on in saved.items():
+        FreeCAD.Console.SetStatus("Console", kind, on)

@@ -10,9 +10,11 @@ import Sketcher
 
 import freecad_euler
 from freecad_euler.app.sketch_fillet import sketch_state
-from helpers import (V, curvature_samples, extremum_count, fillets_of, joint_gaps,  # noqa: F401
-                     hexagon_sketch, is_line, pentagram_sketch, polyline_sketch, regular_polygon,
-                     star_polygon)
+from helpers import (V, console, curvature_samples, extremum_count, fillets_of,  # noqa: F401
+                     hexagon_sketch, is_line, joint_gaps, pentagram_sketch, polyline_sketch,
+                     regular_polygon, star_polygon)
+
+SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
 
 
 def bspline_poles(sketch):
@@ -24,7 +26,17 @@ def max_gap(first, second):
     return max(max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second))
 
 
-def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True):
+def assert_solver_clean(sketch, console):
+    """FreeCAD 0.20 has no Conflicting/Redundant attributes: ``solve()`` returns -2 for
+    redundant and -3 for conflicting constraints, and partial redundancy is only a warning."""
+    assert sketch.solve() == 0
+    printed = console().lower()
+    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
+
+
+def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True, kinks=0):
+    """Solved, recompute-stable, one wire, fillets G2 to their neighbours (but ``kinks``
+    joints: fillets that end at a vertex left unrounded)."""
     assert sketch.solve() == 0
     poles = bspline_poles(sketch)
     sketch.touch()
@@ -36,9 +48,10 @@ def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True):
     assert len(shape.Wires[0].Edges) == len(shape.Edges)
     wire = shape.Wires[0]
     size = max(e.Length for e in wire.Edges if not is_line(e))
-    gaps = joint_gaps(wire)
+    gaps = joint_gaps(wire, curved_only=True)
     assert max(g[0] for g in gaps) <= 1e-9 * size
-    assert max(g[2] for g in gaps) * size <= 1e-7
+    assert sum(g[1] > 1e-9 for g in gaps) == kinks
+    assert sorted(g[2] for g in gaps)[len(gaps) - 1 - kinks] * size <= 1e-7
     for fillet in fillets_of(wire, edges_per_fillet):
         assert extremum_count(curvature_samples(fillet)) == 1
 
@@ -55,19 +68,24 @@ def assert_every_fillet_end_is_joined(sketch):
             assert joined.get((index, 1)) and joined.get((index, 2))
 
 
-def test_hexagon_in_place(doc, hexagon_sketch):
+def test_hexagon_in_place(doc, hexagon_sketch, console):
     done = freecad_euler.fillet_sketch(hexagon_sketch, method="Bezier",
                                        size_mode="EdgeFraction", size=1 / 3)
     assert done.degrees == [4] * 6
     geometry = hexagon_sketch.Geometry
-    assert len(geometry) == 18 and len(done.fillet_geometry) == 12
-    assert sum(isinstance(g, Part.LineSegment) for g in geometry) == 6
+    normal = [g for i, g in enumerate(geometry) if not hexagon_sketch.getConstruction(i)]
+    assert len(normal) == 18 and len(done.fillet_geometry) == 12
+    assert sum(isinstance(g, Part.LineSegment) for g in normal) == 6
+    assert len(done.control_geometry) == 2 * 24     # a pole circle and a leg per fillet end
+    assert all(hexagon_sketch.getConstruction(i) for i in done.control_geometry)
+    assert [c.Type for c in hexagon_sketch.Constraints].count("Angle") == 12 + 6
     for index in done.fillet_geometry:
         assert isinstance(geometry[index], Part.BSplineCurve) and geometry[index].Degree == 4
     for line in geometry[:6]:
         assert line.length() == pytest.approx(10.0 / 3)   # trimmed to the middle third
     assert_every_fillet_end_is_joined(hexagon_sketch)
     assert_sound_sketch(doc, hexagon_sketch, 2)
+    assert_solver_clean(hexagon_sketch, console)
 
 
 def test_pentagram_consumed_lines_become_construction(doc, pentagram_sketch):
@@ -177,5 +195,60 @@ def test_fillet_consuming_the_end_lines_of_an_open_polyline(doc):
     sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=10.0, corners=[1])
     assert done.construction_geometry == [0, 1]       # both lines of the corner are used up
-    assert_sound_sketch(doc, sketch, 2, closed=False)
+    assert_sound_sketch(doc, sketch, 2, closed=False, kinks=1)   # the fillet ends at vertex 2
     assert len(sketch.Shape.Edges) == 3
+
+
+def constrained_hexagon(doc):
+    extra = [Sketcher.Constraint("Distance", 0, 10.0),
+             Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 10.0),
+             Sketcher.Constraint("Equal", 1, 2),
+             Sketcher.Constraint("Horizontal", 1)]
+    return polyline_sketch(doc, regular_polygon(6), extra_constraints=extra)
+
+
+def tangent_gap(sketch):
+    return max(g[1] for g in joint_gaps(sketch.Shape.Wires[0], curved_only=True))
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_dimension_edits_keep_the_joints_tangent(doc, console, method):
+    sketch = constrained_hexagon(doc)
+    freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=2.0)
+    assert_solver_clean(sketch, console)
+    distance = [c.Type for c in sketch.Constraints].index("Distance")
+    for value in (10.5, 11.0, 12.0, 9.0):
+        sketch.setDatum(distance, FreeCAD.Units.Quantity(f"{value} mm"))
+        assert_solver_clean(sketch, console)
+        doc.recompute()
+        assert "Invalid" not in sketch.State
+        assert sketch.Constraints[distance].Value == pytest.approx(value)
+        assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
+        assert tangent_gap(sketch) <= 1e-9
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_dragged_line_ends_keep_the_joints_tangent(doc, hexagon_sketch, method):
+    freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
+    for line in range(6):
+        for pos in (1, 2):
+            start = hexagon_sketch.getPoint(line, pos)
+            hexagon_sketch.movePoint(line, pos, start + V(1.0, -0.7, 0))
+            assert hexagon_sketch.solve() == 0
+    doc.recompute()
+    assert "Invalid" not in hexagon_sketch.State
+    assert tangent_gap(hexagon_sketch) <= 1e-9        # the angle legs keep each side: no cusp
+
+
+def test_coincident_joints_only(doc, console):
+    sketch = constrained_hexagon(doc)
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0, tangency=False)
+    assert done.control_geometry == []
+    assert "Angle" not in [c.Type for c in sketch.Constraints]
+    assert_sound_sketch(doc, sketch, 2)
+    assert_solver_clean(sketch, console)
+    distance = [c.Type for c in sketch.Constraints].index("Distance")
+    sketch.setDatum(distance, FreeCAD.Units.Quantity("11 mm"))
+    assert_solver_clean(sketch, console)
+    doc.recompute()
+    assert tangent_gap(sketch) > 1e-3     # nothing holds the fillet ends along the lines
