@@ -1,7 +1,8 @@
-"""Shared builders and measurements for the App-layer tests.
+"""Shared builders and measurements for the App-layer tests (the GUI tests use the builders too).
 
 Everything is measured on the FreeCAD edges themselves (``Curve.value``,
 ``Curve.tangent``, ``Curve.curvature``), never on the core's numbers.
+Nothing here needs the GUI.
 """
 import ctypes
 import math
@@ -35,9 +36,11 @@ def star_polygon(n, outer=50.0, inner=35.0):
             for i in range(2 * n)]
 
 
-def polyline_sketch(doc, points, closed=True, extra_constraints=(), name="Sketch"):
+def polyline_sketch(doc, points, closed=True, extra_constraints=(), name="Sketch", placement=None):
     """A sketch of line segments joined by coincident constraints."""
     sketch = doc.addObject("Sketcher::SketchObject", name)
+    if placement is not None:
+        sketch.Placement = placement
     count = len(points) if closed else len(points) - 1
     sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % len(points)])
                         for i in range(count)], False)
@@ -46,6 +49,17 @@ def polyline_sketch(doc, points, closed=True, extra_constraints=(), name="Sketch
     sketch.addConstraint(joints + list(extra_constraints))
     doc.recompute()
     return sketch
+
+
+def line(doc, a, b, name):
+    """A Part::Feature holding the line segment from ``a`` to ``b``."""
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = Part.LineSegment(a, b).toShape()
+    return obj
+
+
+def unit(v):
+    return v * (1.0 / v.Length)
 
 
 def is_line(edge):
@@ -129,6 +143,15 @@ def hexagon_sketch(doc):
 @pytest.fixture
 def pentagram_sketch(doc):
     return polyline_sketch(doc, pentagram_outline(), name="Pentagram")
+
+
+@pytest.fixture
+def skew_lines(doc):
+    """Two non-coplanar lines: a blend leaves A's end (+x) and joins B's start (+y, rising)."""
+    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
+    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
+    doc.recompute()
+    return a, b
 
 
 @pytest.fixture

@@ -8,19 +8,10 @@ import Part
 
 import freecad_euler
 from freecad_euler.core import EulerFilletError
-from helpers import V, curvature_samples, edge_ends, extremum_count
+from helpers import (V, curvature_samples, edge_ends, extremum_count, line,  # noqa: F401
+                     skew_lines, unit)
 
 ANGLE_TOL = 1e-10
-
-
-def line(doc, a, b, name):
-    obj = doc.addObject("Part::Feature", name)
-    obj.Shape = Part.LineSegment(a, b).toShape()
-    return obj
-
-
-def unit(v):
-    return v * (1.0 / v.Length)
 
 
 def angle(u, v):
@@ -32,15 +23,6 @@ def ends(edge):
     """Start point, start tangent, end point, end tangent of an edge."""
     (p0, t0, _), (p1, t1, _) = edge_ends(edge)
     return p0, t0, p1, t1
-
-
-@pytest.fixture
-def skew_lines(doc):
-    """Two non-coplanar lines: the blend leaves A's end (+x) and joins B's start (+y, rising)."""
-    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
-    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
-    doc.recompute()
-    return a, b
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])

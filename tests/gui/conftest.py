@@ -12,6 +12,7 @@ if not FreeCAD.GuiUp:
 import FreeCADGui  # noqa: E402
 
 from gui_helpers import close_dialogs, process_events  # noqa: E402
+from helpers import hexagon_sketch, pentagram_sketch  # noqa: E402,F401  (fixtures)
 
 WORKBENCH = "EulerFilletWorkbench"
 
@@ -46,3 +47,15 @@ def doc(request):
                 gui_doc.resetEdit()
             FreeCAD.closeDocument(name)
         process_events()
+
+
+@pytest.fixture
+def hexagon(hexagon_sketch):
+    """A sketch of a regular hexagon with 10 mm edges, in the test's document."""
+    return hexagon_sketch
+
+
+@pytest.fixture
+def pentagram(pentagram_sketch):
+    """A sketch of a regular pentagram outline (tips 10 mm from the centre)."""
+    return pentagram_sketch

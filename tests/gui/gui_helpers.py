@@ -1,14 +1,20 @@
-"""Helpers of the GUI tests: build sketches, find and drive the task panel's widgets."""
-import math
+"""Helpers of the GUI tests: find and drive the task panel's widgets.
+
+The shapes and sketches are built by the App tests' ``helpers`` module
+(``tests/app/helpers.py``), put on ``sys.path`` here.
+"""
+import os
+import sys
 import time
 
-import FreeCAD
 import FreeCADGui
-import Part
-import Sketcher
 from PySide import QtCore, QtGui
 
-V = FreeCAD.Vector
+APP_TESTS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "app")
+if APP_TESTS not in sys.path:
+    sys.path.append(APP_TESTS)
+
+from helpers import V, pentagram_outline, polyline_sketch, regular_polygon  # noqa: E402,F401
 
 
 def process_events(seconds=0.0):
@@ -23,34 +29,6 @@ def process_events(seconds=0.0):
 
 def main_window():
     return FreeCADGui.getMainWindow()
-
-
-def regular_polygon(n, radius=10.0, phase=0.0):
-    return [V(radius * math.cos(phase + 2 * math.pi * i / n),
-              radius * math.sin(phase + 2 * math.pi * i / n), 0) for i in range(n)]
-
-
-def pentagram_outline(radius=10.0):
-    """The 10 vertices of a regular pentagram outline, vertex 0 a tip."""
-    inner = radius * math.sin(math.radians(18)) / math.sin(math.radians(54))
-    return [V((radius if i % 2 == 0 else inner) * math.cos(math.pi / 2 + i * math.pi / 5),
-              (radius if i % 2 == 0 else inner) * math.sin(math.pi / 2 + i * math.pi / 5), 0)
-            for i in range(10)]
-
-
-def polyline_sketch(doc, points, closed=True, name="Sketch", placement=None):
-    """A sketch of line segments joined by coincident constraints."""
-    sketch = doc.addObject("Sketcher::SketchObject", name)
-    if placement is not None:
-        sketch.Placement = placement
-    count = len(points) if closed else len(points) - 1
-    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % len(points)])
-                        for i in range(count)], False)
-    joints = [Sketcher.Constraint("Coincident", i, 2, (i + 1) % count, 1)
-              for i in range(count if closed else count - 1)]
-    sketch.addConstraint(joints)
-    doc.recompute()
-    return sketch
 
 
 def select(obj, subs=()):

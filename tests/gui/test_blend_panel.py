@@ -1,27 +1,11 @@
 """The Euler blend command and its task panel."""
-import pytest
-
 import FreeCAD
 import FreeCADGui
-import Part
 from PySide import QtGui
 
 from gui_helpers import (V, document_state, euler_objects, press, process_events, run_command,
                          scene_nodes, select, set_combo, task_form, widget)
-
-
-def line(doc, a, b, name):
-    obj = doc.addObject("Part::Feature", name)
-    obj.Shape = Part.LineSegment(a, b).toShape()
-    return obj
-
-
-@pytest.fixture
-def skew_lines(doc):
-    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
-    b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
-    doc.recompute()
-    return a, b
+from helpers import skew_lines, unit  # noqa: F401  (skew_lines: a fixture)
 
 
 def pick(a, b):
@@ -29,10 +13,6 @@ def pick(a, b):
     FreeCADGui.Selection.addSelection(a.Document.Name, a.Name, "Edge1")
     FreeCADGui.Selection.addSelection(b.Document.Name, b.Name, "Edge1")
     process_events()
-
-
-def unit(v):
-    return v * (1.0 / v.Length)
 
 
 def test_blend_command_ok(doc, skew_lines):

@@ -11,12 +11,7 @@ from PySide import QtGui
 import freecad_euler
 from freecad_euler.gui.view_comb import TEETH_COLOR
 from gui_helpers import (V, euler_objects, pentagram_outline, polyline_sketch, process_events,
-                         regular_polygon, run_command, scene_nodes, select)
-
-
-@pytest.fixture
-def hexagon(doc):
-    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+                         run_command, scene_nodes, select)
 
 
 def node_points(node):

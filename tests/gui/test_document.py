@@ -14,11 +14,6 @@ from gui_helpers import (euler_objects, main_window, polyline_sketch, press, pro
                          task_form, widget)
 
 
-@pytest.fixture
-def hexagon(doc):
-    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
-
-
 def test_ctrl_z_ctrl_y_undo_and_redo_every_command(doc, hexagon):
     undo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Undo")
     redo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Redo")

@@ -8,15 +8,9 @@ from PySide import QtGui
 
 import freecad_euler
 from freecad_euler.gui import messages
-from gui_helpers import (V, checked_corners, double_click_tree, document_state, euler_objects, pentagram_outline,
-                         polyline_sketch, press, process_events, regular_polygon, run_command,
-                         scene_nodes, select, set_combo, set_fraction, set_length, task_form,
-                         widget)
-
-
-@pytest.fixture
-def hexagon(doc):
-    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
+from gui_helpers import (V, checked_corners, double_click_tree, document_state, euler_objects,
+                         pentagram_outline, press, process_events, run_command, scene_nodes,
+                         select, set_combo, set_fraction, set_length, task_form, widget)
 
 
 def bspline_count(sketch):

@@ -6,19 +6,9 @@ import FreeCADGui
 from PySide import QtGui
 
 from gui_helpers import (checked_corners, corner_items, document_state, euler_objects,
-                         pentagram_outline, polyline_sketch, press, process_events, regular_polygon,
-                         run_command, scene_nodes, select, set_combo, set_corners, set_fraction,
-                         set_length, task_form, widget)
-
-
-@pytest.fixture
-def hexagon(doc):
-    return polyline_sketch(doc, regular_polygon(6), name="Hexagon")
-
-
-@pytest.fixture
-def pentagram(doc):
-    return polyline_sketch(doc, pentagram_outline(), name="Pentagram")
+                         polyline_sketch, press, process_events, regular_polygon, run_command,
+                         scene_nodes, select, set_combo, set_corners, set_fraction, set_length,
+                         task_form, widget)
 
 
 def test_bezier_command_ok_creates_fillet_and_comb_in_one_undo_step(doc, hexagon):
