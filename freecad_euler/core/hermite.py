@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Optional
+from typing import Callable, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -277,6 +277,23 @@ def blend_segment(poles: FloatArray, method: str, start: FloatArray, end: FloatA
     return Segment(kind, degree, poles, knots)
 
 
+def blend_record(
+    poles: FloatArray,
+    method: str,
+    start: FloatArray,
+    end: FloatArray,
+    edge: float,
+    solved: PlanarPolygon,
+    elevation: float = 0.0,
+    normal: Optional[FloatArray] = None,
+) -> Blend:
+    """The Blend record on an accepted control polygon (n + 1 poles)."""
+    n = len(poles) - 1
+    segment = blend_segment(poles, method, start, end)
+    return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, edge, solved.theta1, solved.dtheta,
+                 solved.turning, elevation, normal)
+
+
 def check_points(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, FloatArray]:
     """P_S, P_E as finite dim-vectors within the core's coordinate range, distinct."""
     points = [as_points([p], what)[0] for p, what in ((ps, "P_S"), (pe, "P_E"))]
@@ -315,6 +332,31 @@ def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
     return unit_vector(v)
 
 
+def degree_search(
+    planar: Callable[[int], Optional[PlanarPolygon]],
+    accept: Callable[[int, PlanarPolygon], Optional[Blend]],
+    method: str,
+    max_degree: int,
+    test: str,
+) -> Blend:
+    """Algorithm 1's loop for blends: n = 4 ... max_degree, the first solved polygon that
+    accept() turns into a Blend wins; otherwise EulerFilletError saying why."""
+    unsolved = 0
+    for n in range(FIRST_N, int(max_degree) + 1):
+        solved = planar(n)
+        if solved is None:
+            unsolved += 1
+            continue
+        blend = accept(n, solved)
+        if blend is not None:
+            return blend
+    tried = int(max_degree) - FIRST_N + 1
+    raise EulerFilletError(
+        f"no Euler {method} curve up to n = {max_degree} meets the data: the chord equation has no "
+        f"principal root for {unsolved} of {tried} n, the others fail {test}"
+    )
+
+
 def hermite_2d(
     ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: str = BEZIER, max_degree: int = 20
 ) -> Blend:
@@ -327,20 +369,13 @@ def hermite_2d(
     method = check_method(method)
     check_degree(None, max_degree)
     p_s, p_e = check_points(ps, pe, 2)
-    t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
     zs, ze = complex(*p_s), complex(*p_e)
-    unsolved = False
-    for n in range(FIRST_N, int(max_degree) + 1):
-        solved = planar_polygon(zs, complex(*t_s), ze, complex(*t_e), n, method)
-        if solved is None:
-            unsolved = True
-            continue
-        if is_spiral(solved.unit, solved.dtheta, method):
-            poles = as_xy(solved.world)
-            segment = blend_segment(poles, method, p_s, p_e)
-            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, abs(solved.scale),
-                         solved.theta1, solved.dtheta, solved.turning)
-    reason = "the chord equation has no principal root" if unsolved else "the curvature is not monotone"
-    raise EulerFilletError(
-        f"no Euler {method} spiral up to n = {max_degree} meets the Hermite data ({reason} for every n)"
-    )
+    zts, zte = (complex(*check_tangent(t, what, 2)) for t, what in ((ts, "T_S"), (te, "T_E")))
+
+    def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
+        if not is_spiral(solved.unit, solved.dtheta, method):
+            return None
+        return blend_record(as_xy(solved.world), method, p_s, p_e, abs(solved.scale), solved)
+
+    return degree_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept, method, max_degree,
+                         "the monotone-curvature test")

@@ -30,9 +30,19 @@ from numpy.typing import ArrayLike, NDArray
 
 from .bezier import bernstein_product, bezier_derivative, split_bezier
 from .bspline import uniform_bezier_spans
-from .corner import FIRST_N, check_degree, check_method
+from .corner import check_degree, check_method
 from .errors import EulerFilletError
-from .hermite import Blend, blend_segment, check_points, check_tangent, norm, planar_polygon, unit_vector
+from .hermite import (
+    Blend,
+    PlanarPolygon,
+    check_points,
+    check_tangent,
+    degree_search,
+    blend_record,
+    norm,
+    planar_polygon,
+    unit_vector,
+)
 from .monotone import MAX_DEPTH, _dot
 from .polygon import BEZIER, as_xy
 
@@ -173,22 +183,14 @@ def blend_3d(
     normal, elevation = middle_plane(t_s, t_e, e1)
     frame = np.stack([e1, np.cross(normal, e1), normal])
     (xs, ys, _), (xe, ye, _) = frame @ t_s, frame @ t_e
-    unsolved = 0
-    for n in range(FIRST_N, int(max_degree) + 1):
-        solved = planar_polygon(0j, complex(xs, ys), 1 + 0j, complex(xe, ye), n, method)
-        if solved is None:
-            unsolved += 1
-            continue
-        edge = abs(solved.scale)  # in chord lengths: the test below is scale-free
+    planar_s, planar_e = complex(xs, ys), complex(xe, ye)
+
+    def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
+        edge = abs(solved.scale)  # in chord lengths: the test is scale-free
         local = np.column_stack([as_xy(solved.world), lift(n, method, edge, solved.theta1, solved.dtheta, elevation)])
-        if single_extremum(local[None] if method == BEZIER else uniform_bezier_spans(local, 3)):
-            poles = p_s + length * (local @ frame)
-            segment = blend_segment(poles, method, p_s, p_e)
-            return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, length * edge,
-                         solved.theta1, solved.dtheta, solved.turning, elevation, normal)
-    tried = int(max_degree) - FIRST_N + 1
-    raise EulerFilletError(
-        f"no Euler {method} blend up to n = {max_degree} meets the data: the planar equation has no "
-        f"principal root for {unsolved} of {tried} n, the others give a curvature with more than one "
-        f"extremum (elevation {np.degrees(elevation):.6g} deg)"
-    )
+        if not single_extremum(local[None] if method == BEZIER else uniform_bezier_spans(local, 3)):
+            return None
+        return blend_record(p_s + length * (local @ frame), method, p_s, p_e, length * edge, solved, elevation, normal)
+
+    return degree_search(lambda n: planar_polygon(0j, planar_s, 1 + 0j, planar_e, n, method), accept, method,
+                         max_degree, f"the single-extremum test of |kappa| (elevation {np.degrees(elevation):.6g} deg)")
