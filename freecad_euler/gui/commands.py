@@ -128,21 +128,20 @@ class CombCommand:
     @messages.guarded
     def Activated(self):
         from freecad_euler.app.api import make_comb
+        from freecad_euler.gui.task_panel import transaction
 
         targets = selection.comb_targets()
         if not targets:
             messages.show_error("Select the edges or objects to show the curvature of.")
             return
         doc = targets[0][0].Document
-        doc.openTransaction("Curvature comb")
         try:
-            combs = [make_comb((obj, edges)) for obj, edges in targets]
-            doc.recompute()
+            with transaction(doc, "Curvature comb"):
+                combs = [make_comb((obj, edges)) for obj, edges in targets]
+                doc.recompute()
         except Exception as exc:
-            doc.abortTransaction()
             messages.show_error(messages.error_text(exc))
             return
-        doc.commitTransaction()
         FreeCADGui.Selection.clearSelection()
         for comb in combs:
             FreeCADGui.Selection.addSelection(comb)
