@@ -1,4 +1,6 @@
 """Bad input: a ValueError with a readable message, and the base and document left as they were."""
+import re
+
 import pytest
 
 import FreeCAD
@@ -9,7 +11,7 @@ import freecad_euler
 import freecad_euler.app.sketch_fillet as sketch_fillet_module
 from freecad_euler.app.sketch_fillet import sketch_state
 from freecad_euler.core import EulerFilletError
-from helpers import V, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
+from helpers import V, console, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
 
 
 def sketch_with(doc, geometry, construction=False):
@@ -162,3 +164,84 @@ def test_failure_while_writing_restores_the_sketch(doc, hexagon_sketch, monkeypa
     assert sketch_state(hexagon_sketch) == before
     assert hexagon_sketch.solve() == 0
     assert list(doc.UndoNames) == []
+
+
+def replace_line(sketch, index, curve):
+    geometry = sketch.Geometry
+    geometry[index] = curve
+    sketch.Geometry = geometry
+
+
+def corner_arc(sketch):
+    start, end = sketch.Geometry[1].StartPoint, sketch.Geometry[1].EndPoint
+    replace_line(sketch, 1, Part.ArcOfCircle(start, (start + end) * 0.5 + V(1, 1, 0), end))
+
+
+def corner_bspline(sketch):
+    start, end = sketch.Geometry[1].StartPoint, sketch.Geometry[1].EndPoint
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([start, (start + end) * 0.5 + V(1, 1, 0), end], [3, 3], [0, 1], False, 2)
+    replace_line(sketch, 1, curve)
+
+
+def extra_triangle(sketch):
+    points = [V(30, 0, 0), V(35, 0, 0), V(30, 5, 0)]
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % 3]) for i in range(3)], False)
+
+
+def all_construction(sketch):
+    for index in range(len(sketch.Geometry)):
+        sketch.toggleConstruction(index)
+
+
+def emptied(sketch):
+    sketch.Constraints = []
+    sketch.Geometry = []
+
+
+def size_too_large(sketch):
+    fillet_of(sketch).Size = 7.0
+
+
+def size_zero(sketch):
+    fillet_of(sketch).Size = 0.0
+
+
+def fillet_of(sketch):
+    return [o for o in sketch.InList if o.Proxy.Type == "EulerFillet"][0]
+
+
+BASE_EDITS = [
+    (corner_arc, "not a straight line"),
+    (corner_bspline, "not a straight line"),
+    (extra_triangle, "disconnected"),
+    (all_construction, "only construction geometry"),
+    (emptied, "empty"),
+    (size_too_large, "overlap"),
+    (size_zero, "> 0"),
+]
+
+
+@pytest.mark.parametrize("edit, message", BASE_EDITS, ids=[e[0].__name__ for e in BASE_EDITS])
+def test_recompute_of_a_broken_base_marks_the_feature_invalid(doc, hexagon_sketch, console, edit, message):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
+    good = [tuple(v.Point) for v in fillet.Shape.Vertexes]
+    console()
+    edit(hexagon_sketch)
+    doc.recompute()
+    assert not fillet.isValid() and "Invalid" in fillet.State
+    assert re.search(message, fillet.getStatusString())
+    printed = console()
+    assert re.search(f"{fillet.Label}: .*{message}", printed), printed
+    assert [tuple(v.Point) for v in fillet.Shape.Vertexes] == good     # the last good shape stays
+
+
+def test_recompute_of_a_holed_face_base_marks_the_feature_invalid(doc, console):
+    base = doc.addObject("Part::Feature", "Square")
+    base.Shape = Part.makePolygon(regular_polygon(4) + [regular_polygon(4)[0]])
+    fillet = freecad_euler.make_fillet(base, size_mode="Setback", size=1.0, comb=False)
+    console()
+    base.Shape = face_with_hole(doc).Shape
+    doc.recompute()
+    assert not fillet.isValid()
+    assert f"{fillet.Label}: Square: the edges form 2 disconnected" in console()

@@ -99,16 +99,27 @@ def test_placement_of_the_sketch_is_respected(doc):
             assert sketch.Shape.distToShape(end)[0] < 1e-9
 
 
-def test_extrude_gives_valid_solid(doc, hexagon_sketch):
-    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="EdgeFraction", size=1 / 3)
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+@pytest.mark.parametrize("outline", ["hexagon", "pentagram"])
+def test_extrude_gives_valid_solid(doc, method, outline):
+    points = regular_polygon(6) if outline == "hexagon" else pentagram_outline()
+    sketch = polyline_sketch(doc, points)
+    sketch.Placement = FreeCAD.Placement(V(1, 2, 3), FreeCAD.Rotation(V(1, 0, 0), 25))
+    doc.recompute()
+    fillet = freecad_euler.make_fillet(sketch, method=method, size_mode="EdgeFraction", size=1 / 3)
     extrude = doc.addObject("Part::Extrusion", "Extrude")
     extrude.Base = fillet
-    extrude.Dir = V(0, 0, 4)
+    extrude.DirMode = "Normal"
+    extrude.LengthFwd = 4.0
     extrude.Solid = True
     doc.recompute()
     solid = extrude.Shape
+    assert "Invalid" not in extrude.State
     assert solid.isValid() and len(solid.Solids) == 1
-    assert solid.Volume == pytest.approx(Part.Face(fillet.Shape).Area * 4, rel=1e-6)
+    area = Part.Face(fillet.Shape).Area
+    caps = [face.Area for face in solid.Faces if isinstance(face.Surface, Part.Plane) and face.Area > 0.5 * area]
+    assert caps == pytest.approx([area, area], rel=1e-12)
+    assert solid.Volume == pytest.approx(area * 4, rel=1e-5)    # GProp integrates B-spline faces to ~1e-6
 
 
 def test_selection_rounds_only_named_corners(doc, hexagon_sketch):
@@ -160,11 +171,36 @@ def test_space_polyline(doc):
 
 def test_draft_wire(doc):
     Draft = pytest.importorskip("Draft")
-    wire = Draft.make_wire(regular_polygon(5), closed=True, face=False)
+    placement = FreeCAD.Placement(V(3, 4, 5), FreeCAD.Rotation(V(0, 1, 1), 30))
+    wire = Draft.make_wire(regular_polygon(5), closed=True, placement=placement, face=False)
     doc.recompute()
     fillet = freecad_euler.make_fillet(wire, size_mode="EdgeFraction", size=0.25)
     assert len(fillet.Degrees) == 5
-    assert fillet.Shape.isClosed()
+    shape = fillet.Shape
+    assert shape.ShapeType == "Wire" and shape.isClosed()
+    assert [type(e.Curve).__name__ for e in shape.OrderedEdges].count("BSplineCurve") == 10
+    assert fillet.Placement.toMatrix() == wire.Placement.toMatrix()
+    for line in (e for e in shape.Edges if is_line(e)):       # the lines lie on the wire's edges
+        for end in line.Vertexes:
+            assert wire.Shape.distToShape(end)[0] < 1e-9
+
+
+def test_part_feature_with_a_selection_of_vertices_and_edges(doc):
+    points = regular_polygon(6)
+    base = doc.addObject("Part::Feature", "Hexagon")
+    base.Shape = Part.makePolygon(points + [points[0]])
+    names = {}
+    for index, vertex in enumerate(base.Shape.Vertexes, start=1):
+        names[min(range(6), key=lambda k: (vertex.Point - points[k]).Length)] = f"Vertex{index}"
+    edge5 = base.Shape.Edge5
+    ends = sorted(min(range(6), key=lambda k: (v.Point - points[k]).Length) for v in edge5.Vertexes)
+    fillet = freecad_euler.make_fillet((base, [names[3], "Edge5"]), size_mode="Setback", size=2.0)
+    assert list(fillet.RoundedCorners) == sorted({3, *ends})
+    assert list(fillet.Base[1]) == [names[3], "Edge5"]
+    curved = [e for e in fillet.Shape.Edges if not is_line(e)]
+    assert len(curved) == 2 * len(fillet.RoundedCorners)
+    for vertex in fillet.RoundedCorners:   # each rounded corner has a fillet right next to it
+        assert min(e.distToShape(Part.Vertex(points[vertex]))[0] for e in curved) < 2.0
 
 
 def test_moving_a_sketch_vertex_recomputes_fillet_and_comb(doc, hexagon_sketch):
@@ -221,3 +257,50 @@ def test_vertex_numbering_follows_the_first_line(doc, first_from_tip, degrees):
     apex = sketch.Geometry[in_sketch.fillet_geometry[0]].EndPoint     # corner 0's bisector point
     nearest = min(pentagram_outline(), key=lambda p: (p - apex).Length)
     assert (nearest - start).Length < 1e-9
+
+
+SPEC_INPUTS = ("Base", "Method", "SizeMode", "Size", "Corners", "Degree", "MaxDegree")
+SPEC_OUTPUTS = ("Degrees", "MaxCurvature")
+PROP_READ_ONLY, PROP_OUTPUT = 24, 27     # App::Property::Status bits, as getPropertyStatus lists them
+
+
+def test_property_names_and_read_only_outputs(hexagon_sketch):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
+    for name in SPEC_INPUTS + SPEC_OUTPUTS:
+        assert name in fillet.PropertiesList
+    for name in SPEC_INPUTS:
+        assert "ReadOnly" not in fillet.getEditorMode(name)
+    for name in SPEC_OUTPUTS:
+        assert fillet.getEditorMode(name) == ["ReadOnly"]
+        assert {PROP_READ_ONLY, PROP_OUTPUT} <= set(fillet.getPropertyStatus(name))
+    assert fillet.getEnumerationsOfProperty("Method") == ["Bezier", "BSpline"]
+    assert fillet.getEnumerationsOfProperty("SizeMode") == ["Setback", "Deviation", "EdgeFraction",
+                                                            "MinRadius"]
+    comb = [o for o in fillet.InList if o.Proxy.Type == "CurvatureComb"][0]
+    for name in ("Source", "Samples", "Scale", "Reverse"):
+        assert name in comb.PropertiesList
+
+
+def test_size_documentation_follows_the_size_mode(doc, hexagon_sketch):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0, comb=False)
+    assert "Distance from the corner" in fillet.getDocumentationOfProperty("Size")
+    fillet.SizeMode = "EdgeFraction"
+    fillet.Size = 0.25
+    doc.recompute()
+    assert "Fraction of each adjacent edge" in fillet.getDocumentationOfProperty("Size")
+    lines = [e.Length for e in fillet.Shape.Edges if is_line(e)]
+    assert lines == pytest.approx([5.0] * 6)          # a quarter of each 10 mm edge at each end
+
+
+def test_comb_follows_method_and_corners(doc, hexagon_sketch):
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=2.0)
+    comb = [o for o in fillet.InList if o.Proxy.Type == "CurvatureComb"][0]
+    assert len(comb.Shape.Wires) == 12                 # one envelope per Bezier half
+    fillet.Method = "BSpline"
+    doc.recompute()
+    assert len(comb.Shape.Wires) == 6
+    fillet.Corners = [2, 4]
+    doc.recompute()
+    assert list(fillet.RoundedCorners) == [2, 4]
+    assert len(comb.Shape.Wires) == 2
+    assert "Invalid" not in comb.State

@@ -69,11 +69,12 @@ def test_reopen_in_same_process(tmp_path, method):
         FreeCAD.closeDocument(reopened.Name)
 
 
-def test_reopen_in_fresh_freecadcmd(doc, tmp_path, pentagram_sketch):
+@pytest.mark.parametrize("method, degrees", [("Bezier", [7, 4] * 5), ("BSpline", [3] * 10)])
+def test_reopen_in_fresh_freecadcmd(doc, tmp_path, pentagram_sketch, method, degrees):
     freecadcmd = shutil.which("freecadcmd") or shutil.which("FreeCADCmd")
     if freecadcmd is None:
         pytest.skip("freecadcmd is not installed")
-    fillet, comb = _saved_objects(doc, pentagram_sketch, "Bezier")
+    fillet, comb = _saved_objects(doc, pentagram_sketch, method)
     expected = {o.Name: vertex_points(o.Shape) for o in (fillet, comb)}
     path = tmp_path / "fresh.FCStd"
     doc.saveAs(str(path))
@@ -86,7 +87,7 @@ def test_reopen_in_fresh_freecadcmd(doc, tmp_path, pentagram_sketch):
     restored = json.loads(out.read_text())
     assert restored[fillet.Name]["module"] == "freecad_euler.app.fillet_feature"
     assert restored[comb.Name]["module"] == "freecad_euler.app.comb_feature"
-    assert restored[fillet.Name]["degrees"] == [7, 4] * 5
+    assert restored[fillet.Name]["degrees"] == degrees
     for name, points in expected.items():
         assert "Invalid" not in restored[name]["state"]
         gap = max_vertex_gap([tuple(p) for p in restored[name]["vertices"]], points)
