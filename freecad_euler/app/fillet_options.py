@@ -1,5 +1,7 @@
 """Document-level fillet options (Method, SizeMode) -> the core's call."""
 
+import numbers
+
 from freecad_euler.core.errors import EulerFilletError
 
 METHODS = {"Bezier": "bezier", "BSpline": "bspline"}
@@ -18,6 +20,8 @@ def check_options(method, size_mode, size, degree=0, max_degree=20):
         raise EulerFilletError(f"unknown method {method!r}; use one of {sorted(METHODS)}")
     if size_mode not in SIZE_MODES:
         raise EulerFilletError(f"unknown size mode {size_mode!r}; use one of {sorted(SIZE_MODES)}")
+    if not isinstance(size, numbers.Real) or isinstance(size, bool):
+        raise EulerFilletError(f"the fillet size must be a number, got {size!r}")
     if not size > 0:
         raise EulerFilletError(f"the fillet size must be > 0, got {size!r}")
     if degree < 0:

@@ -82,6 +82,8 @@ BAD_SIZES = [
     (dict(size_mode="EdgeFraction", size=0.75), "fraction"),
     (dict(size_mode="Setback", size=0.0), "> 0"),
     (dict(size_mode="Deviation", size=-1.0), "> 0"),
+    (dict(size_mode="MinRadius", size=float("nan")), "> 0"),
+    (dict(size_mode="Setback", size="2"), "a number"),
 ]
 
 
