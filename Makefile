@@ -142,6 +142,8 @@ bench: setup install
 
 report: setup install
 	$(call run_script,scripts/report.py)
+	$(call run_script,scripts/blend_table.py)
+	$(call run_script,scripts/readme_tables.py)
 
 clean:
 	find "$(ROOT)" -name __pycache__ -type d -prune -exec rm -rf {} +

@@ -1,5 +1,8 @@
 """Regenerate the generated tables of README.md (between <!-- NAME:begin --> and <!-- NAME:end -->).
 
+The degree table is computed here; the space-blend table is copied from
+docs/blend_table.md, which scripts/blend_table.py writes (both run by `make report`).
+
     /usr/bin/python3 scripts/readme_tables.py           rewrite README.md
     /usr/bin/python3 scripts/readme_tables.py --check   exit 1 if README.md is out of date
 """
@@ -17,6 +20,7 @@ sys.path.insert(0, ROOT)
 from freecad_euler.core import REVERSAL_TOLERANCE, critical_angle  # noqa: E402
 
 README = os.path.join(ROOT, "README.md")
+BLEND_TABLE = os.path.join(ROOT, "docs", "blend_table.md")
 
 
 def _angle(value: float) -> str:
@@ -36,9 +40,18 @@ def angle_table(first: int = 4, last: int = 20) -> str:
     return "\n".join(lines)
 
 
+def blend_table() -> str:
+    """The space-blend tables written by scripts/blend_table.py (docs/blend_table.md), below
+    its title."""
+    with open(BLEND_TABLE, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("## ")) + 1
+    return "\n".join(lines[start:]).strip()
+
+
 def generated_sections() -> dict[str, str]:
     """Every generated README section, by marker name."""
-    return {"angle-table": angle_table()}
+    return {"angle-table": angle_table(), "blend-table": blend_table()}
 
 
 def render(text: str, sections: dict[str, str]) -> str:
