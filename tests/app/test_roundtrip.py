@@ -1,9 +1,12 @@
 """Save, close, reopen (in this process and in a fresh FreeCADCmd), recompute: same shapes."""
+import base64
 import json
 import os
+import re
 import shutil
 import subprocess
 import textwrap
+import zipfile
 
 import pytest
 
@@ -94,7 +97,7 @@ def test_reopen_in_fresh_freecadcmd(doc, tmp_path, pentagram_sketch, method, deg
         assert gap <= ROUND_TRIP_TOL, name
 
 
-def test_proxies_keep_only_plain_data(hexagon_sketch):
+def test_proxies_keep_only_plain_data(doc, tmp_path, hexagon_sketch):
     fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
     comb = [o for o in fillet.InList if o.Proxy.Type == "CurvatureComb"][0]
     for proxy in (fillet.Proxy, comb.Proxy):
@@ -104,3 +107,11 @@ def test_proxies_keep_only_plain_data(hexagon_sketch):
         twin = type(proxy).__new__(type(proxy))
         twin.loads(state)
         assert twin.Type == proxy.Type
+    path = tmp_path / "plain.FCStd"
+    doc.saveAs(str(path))
+    xml = zipfile.ZipFile(path).read("Document.xml").decode()
+    saved = {(module, cls): json.loads(base64.b64decode(value))
+             for value, module, cls in re.findall(
+                 r'<Python value="([^"]*)" encoded="yes" module="([^"]*)" class="([^"]*)"', xml)}
+    assert saved == {("freecad_euler.app.fillet_feature", "EulerFillet"): {"Type": "EulerFillet"},
+                     ("freecad_euler.app.comb_feature", "CurvatureComb"): {"Type": "CurvatureComb"}}
