@@ -1,5 +1,8 @@
 """App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire.
 
+fillet_sketch is timed with its tangent joints (the default: control-polygon
+legs that the solver keeps tangent on edits) and with coincident joints only.
+
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 The recompute and its Part.Wire floor are timed interleaved, best of
 ``REPEATS`` runs each, so that load from other processes affects both alike.
@@ -68,14 +71,15 @@ def native_fillet_seconds(corners, radius):
         FreeCAD.closeDocument(doc.Name)
 
 
-def euler_sketch_seconds(corners, setback):
+def euler_sketch_seconds(corners, setback, tangency=True):
+    """Median of REPEATS runs of fillet_sketch at every corner (``tangency`` as given)."""
     times = []
     for _ in range(REPEATS):
         doc = FreeCAD.newDocument("EulerSketch")
         try:
             sketch = star_sketch(doc, corners)
             times.append(_timed(lambda: freecad_euler.fillet_sketch(
-                sketch, size_mode="Setback", size=setback)))
+                sketch, size_mode="Setback", size=setback, tangency=tangency)))
             assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
         finally:
             FreeCAD.closeDocument(doc.Name)
@@ -128,14 +132,15 @@ def _row(benchmark, value, unit, target, ok):
 
 def rows():
     native = native_fillet_seconds(SKETCH_CORNERS, radius=3.0)
-    euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0)
-    speedup = native / euler
-    table = [
-        _row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", None, None),
-        _row(f"fillet_sketch, {SKETCH_CORNERS} corners", euler, "s", None, None),
-        _row("fillet_sketch speed-up over the arc fillet", speedup, "x",
-             f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
-    ]
+    table = [_row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", None, None)]
+    for tangency, joints in ((True, "tangent joints"), (False, "coincident joints")):
+        euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0, tangency=tangency)
+        speedup = native / euler
+        table += [
+            _row(f"fillet_sketch, {SKETCH_CORNERS} corners, {joints}", euler, "s", None, None),
+            _row(f"fillet_sketch ({joints}) speed-up over the arc fillet", speedup, "x",
+                 f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
+        ]
     best = recompute_and_floor_seconds(POLYLINE_CORNERS)
     floor = best.pop("floor")
     table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", None, None))
