@@ -252,12 +252,24 @@ def build_fillets(
         apex = shape.apex - shape.start
     apex = np.ascontiguousarray(apex)
     p_start = corner - setback[:, None] * t_in
-    frame = np.empty((len(edge), 2, corner.shape[-1]))
-    frame[:, 0] = t_in
-    frame[:, 1] = e2
-    frame *= edge[:, None, None]
-    world = p_start[:, None, :] + unit.view(float).reshape(unit.shape + (2,)) @ frame
-    apex_world = p_start + (apex.view(float).reshape(-1, 1, 2) @ frame)[:, 0]
+    if corner.shape[-1] == 2:
+        # e2 = +-i T_in: the local coordinate is mirrored where the corner turns clockwise
+        clockwise = (t_in[:, 0] * e2[:, 1] - t_in[:, 1] * e2[:, 0]) < 0.0
+        if clockwise.any():
+            unit[clockwise] = np.conj(unit[clockwise])
+            apex[clockwise] = np.conj(apex[clockwise])
+        scale = edge * (t_in[:, 0] + 1j * t_in[:, 1])
+        origin = p_start[:, 0] + 1j * p_start[:, 1]
+        world_c = origin[:, None] + unit * scale[:, None]
+        world = world_c.view(float).reshape(world_c.shape + (2,))
+        apex_world = (origin + apex * scale).view(float).reshape(-1, 2)
+    else:
+        frame = np.empty((len(edge), 2, 3))
+        frame[:, 0] = t_in
+        frame[:, 1] = e2
+        frame *= edge[:, None, None]
+        world = p_start[:, None, :] + unit.view(float).reshape(unit.shape + (2,)) @ frame
+        apex_world = p_start + (apex.view(float).reshape(-1, 1, 2) @ frame)[:, 0]
     world[:, 0] = p_start
     world[:, -1] = corner + setback[:, None] * t_out
     kappa = np.divide(shape.curvature, edge, out=np.zeros_like(edge), where=edge > SMALLEST_EDGE)

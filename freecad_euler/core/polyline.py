@@ -219,13 +219,12 @@ def fillet_polyline(
     if not turning.all():
         wanted, sizes, t_in, t_out, alpha, e2 = (x[turning] for x in (wanted, sizes, t_in, t_out, alpha, e2))
     idx = wanted
-    labels = idx.tolist()
-    check_turning(alpha, labels)
-    n = choose_n(alpha, labels, method, degree, max_degree)
+    check_turning(alpha, idx)
+    n = choose_n(alpha, idx, method, degree, max_degree)
     if size_kind == "fraction":
         k = first_true(sizes > 0.5)
         if k is not None:
-            raise EulerFilletError(f"corner {labels[k]}: fraction must be in (0, 0.5], got {sizes[k]:g}")
+            raise EulerFilletError(f"corner {idx[k]}: fraction must be in (0, 0.5], got {sizes[k]:g}")
         setbacks = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
     else:
         setbacks = setback_from(alpha, n, method, size_kind, sizes)
