@@ -1,17 +1,25 @@
 """``fillet_sketch``: write G2 Euler fillets into a sketch, like the Sketcher's own fillet.
 
-The lines are trimmed in place (their geometry indices are kept), the
-fillets are added as B-spline geometry and joined to the lines and to each
-other by coincident constraints.  Tangency is held through the control
-polygons: at each fillet end a construction circle sits on the next pole
-(tied by the Sketcher's internal alignment, as its B-spline tool does) and
-a construction leg runs from the end to it; the leg is kept at 0 or 180
-degrees to the line the fillet leaves along, and the end legs of two
-Bezier halves at 0 degrees to each other (an angle, unlike a point on the
-line, keeps each side: no cusp when a point is dragged).  The Sketcher's
-endpoint "Tangent" to a B-spline is not used: FreeCAD 0.20 finds it
-partially redundant next to the coincidence and then rejects dimension
-edits as conflicting.
+The lines are trimmed in place (their geometry indices are kept), each
+corner's fillet is added as one B-spline geometry and joined to the lines
+(and, across a line two fillets consume, to each other) by coincident
+constraints.  A Bezier-method fillet is written as its two degree-n
+halves joined into one clamped B-spline of degree n: the 2n + 1 poles of
+the halves (their shared pole once), knots 0, 1, 2 with multiplicities
+n + 1, n, n + 1.  The representation is exact; the knot at the join is C0
+by its multiplicity, the curve is G2 there by the halves' construction,
+and the poles next to the join are tied to nothing, so the solver leaves
+them, and the join's tangent, in place on edits.  (The EulerFillet
+feature keeps one single-span B-spline per half in its shape.)
+
+Tangency is held through the control polygons: at each fillet end a
+construction circle sits on the next pole (tied by the Sketcher's internal
+alignment, as its B-spline tool does) and a construction leg runs from the
+end to it; the leg is kept at 0 or 180 degrees to the line the fillet
+leaves along (an angle, unlike a point on the line, keeps each side: no
+cusp when a point is dragged).  The Sketcher's endpoint "Tangent" to a
+B-spline is not used: FreeCAD 0.20 finds it partially redundant next to
+the coincidence and then rejects dimension edits as conflicting.
 
 The sketch's other constraints stay valid:
 
@@ -39,7 +47,7 @@ import Part
 import Sketcher
 
 from freecad_euler.app.fillet_options import fillet_points, per_corner
-from freecad_euler.app.part_curves import segment_curve
+from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
 
@@ -52,8 +60,10 @@ TRANSACTION = "Euler fillet"
 
 @dataclass
 class SketchFillet:
-    """What ``fillet_sketch`` wrote: the core result and the new geometry indices
-    (construction: consumed lines and extent copies; control: pole circles and legs)."""
+    """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
+    the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
+    for the Bezier method its two halves joined at knot 1; construction: consumed lines
+    and extent copies; control: pole circles and legs)."""
 
     result: object
     degrees: list
@@ -144,6 +154,23 @@ def _vector(point):
     return FreeCAD.Vector(float(point[0]), float(point[1]), 0.0)
 
 
+def corner_curve(segments):
+    """A corner's fillet as one ``Part.BSplineCurve``: the B-spline method's cubic as it
+    is; the two degree-n Bezier halves joined exactly into one clamped B-spline of
+    degree n with 2n + 1 poles and knots 0, 1, 2 of multiplicities n + 1, n, n + 1
+    (the join at parameter 1)."""
+    if len(segments) == 1:
+        return segment_curve(segments[0])
+    first, second = segments
+    if first.kind != "bezier" or second.kind != "bezier" or first.degree != second.degree:
+        raise ValueError("a corner of two segments must be two Bezier halves of one degree")
+    n = int(first.degree)
+    poles = to_vectors(np.vstack([first.poles, second.poles[1:]]))
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots(poles, [n + 1, n, n + 1], [0.0, 1.0, 2.0], False, n)
+    return curve
+
+
 class _Plan:
     """The complete change to a sketch, computed without touching it."""
 
@@ -162,7 +189,6 @@ class _Plan:
             self.corner_of[(corner.line_out, corner.pos_out)] = corner
         self.consumed = self._consumed_lines()
         self.tangents = []         # (fillet geometry, end, line it leaves along)
-        self.halves = []           # (fillet geometry, next fillet geometry) joined end to start
         self.trimmed = {line for line, _ in self.moved} - self.consumed
         self._check_blocks(sketch)
 
@@ -205,7 +231,7 @@ class _Plan:
 
     def build(self):
         """-> (trimmed geometry, fillet curves, extent copies, constraints,
-        {corner: fillet geometry indices}, construction geometry indices)."""
+        {corner: fillet geometry index}, construction geometry indices)."""
         geometry = self.geometry
         for (line, pos), point in self.moved.items():
             if line in self.trimmed:
@@ -226,10 +252,8 @@ class _Plan:
         first_new = len(geometry)
         fillets, fillet_index = [], {}
         for corner in self.corners:
-            fillet_index[corner.vertex] = []
-            for segment in corner.segments:
-                fillet_index[corner.vertex].append(first_new + len(fillets))
-                fillets.append(segment_curve(segment))
+            fillet_index[corner.vertex] = first_new + len(fillets)
+            fillets.append(corner_curve(corner.segments))
         extents = {}
         for line in sorted(extent_lines):
             extents[line] = first_new + len(fillets) + len(extents)
@@ -280,12 +304,9 @@ class _Plan:
         joints = []
         ends_on_line = {}
         for corner in self.corners:
-            ids = fillet_index[corner.vertex]
-            for left, right in zip(ids, ids[1:]):
-                joints.append(Sketcher.Constraint("Coincident", left, END, right, START))
-                self.halves.append((left, right))
-            for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, ids[0], START),
-                                            (corner.line_out, corner.pos_out, ids[-1], END)):
+            fillet = fillet_index[corner.vertex]
+            for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, fillet, START),
+                                            (corner.line_out, corner.pos_out, fillet, END)):
                 self.tangents.append((geo, geo_pos, line))
                 if line in self.consumed:
                     ends_on_line.setdefault(line, []).append((geo, geo_pos))
@@ -312,17 +333,16 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    control = _hold_tangency(sketch, plan.tangents, plan.halves) if plan.tangency else []
+    control = _hold_tangency(sketch, plan.tangents) if plan.tangency else []
     return fillet_index, construction, control
 
 
-def _hold_tangency(sketch, tangents, halves):
+def _hold_tangency(sketch, tangents):
     """G1 at the joints, each side kept: the first leg of the control polygon at each
-    fillet end at 0 or 180 degrees to the line it leaves along, and the end legs of two
-    Bezier halves at 0 degrees to each other.  A leg is a construction line from the fillet
-    end to a construction circle on the pole next to it, tied like the Sketcher's own."""
+    fillet end at 0 or 180 degrees to the line it leaves along.  A leg is a construction
+    line from the fillet end to a construction circle on the pole next to it, tied like
+    the Sketcher's own."""
     ends = [(geo, pos) for geo, pos, _ in tangents]
-    ends += [end for left, right in halves for end in ((left, END), (right, START))]
     geometry = sketch.Geometry
     first = len(geometry)
     added, constraints = [], []
@@ -341,7 +361,6 @@ def _hold_tangency(sketch, tangents, halves):
     sketch.addGeometry(added, True)
     legs = [first + 2 * k + 1 for k in range(len(ends))]
     pairs = [(line, legs[k]) for k, (_, _, line) in enumerate(tangents)]
-    pairs += [(legs[k], legs[k + 1]) for k in range(len(tangents), len(legs), 2)]
     geometry = sketch.Geometry
     for one, other in pairs:
         a, b = geometry[one], geometry[other]
@@ -382,7 +401,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
             _restore(sketch, snapshot)
         raise
     doc.commitTransaction()
-    ids = [i for vertex in sorted(fillet_index) for i in fillet_index[vertex]]
+    ids = [fillet_index[vertex] for vertex in sorted(fillet_index)]
     degrees = [int(d) for d in per_corner(result.degrees)]
     return SketchFillet(result, degrees, ids, construction, control)
 

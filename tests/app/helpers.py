@@ -96,6 +96,20 @@ def joint_gaps(wire, curved_only=False):
     return gaps
 
 
+def knot_gaps(curve):
+    """Per interior knot of a B-spline: (tangent gap, |delta kappa|) between the pieces
+    on either side of it (each side cut out and evaluated at its own end)."""
+    knots = curve.getKnots()
+    gaps = []
+    for before, knot, after in zip(knots, knots[1:], knots[2:]):
+        left, right = curve.copy(), curve.copy()
+        left.segment(before, knot)
+        right.segment(knot, after)
+        gaps.append(((left.tangent(knot)[0] - right.tangent(knot)[0]).Length,
+                     abs(left.curvature(knot) - right.curvature(knot))))
+    return gaps
+
+
 def fillets_of(wire, edges_per_fillet):
     """The wire's fillets: runs of curved edges cut into groups of ``edges_per_fillet``."""
     fillets, run = [], []

@@ -254,7 +254,8 @@ def test_vertex_numbering_follows_the_first_line(doc, first_from_tip, degrees):
     assert list(fillet.RoundedCorners) == list(range(10))
     in_sketch = freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=0.5)
     assert in_sketch.degrees == degrees
-    apex = sketch.Geometry[in_sketch.fillet_geometry[0]].EndPoint     # corner 0's bisector point
+    apex = sketch.Geometry[in_sketch.fillet_geometry[0]].value(1.0)   # corner 0's bisector point:
+                                                                      # the halves' join, knot 1
     nearest = min(pentagram_outline(), key=lambda p: (p - apex).Length)
     assert (nearest - start).Length < 1e-9
 

@@ -11,8 +11,8 @@ import Sketcher
 import freecad_euler
 from freecad_euler.app.sketch_fillet import sketch_state
 from helpers import (V, console, curvature_samples, extremum_count, fillets_of,  # noqa: F401
-                     hexagon_sketch, is_line, joint_gaps, pentagram_sketch, polyline_sketch,
-                     regular_polygon, star_polygon)
+                     hexagon_sketch, is_line, joint_gaps, knot_gaps, pentagram_sketch,
+                     polyline_sketch, regular_polygon, star_polygon)
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
 
@@ -20,6 +20,17 @@ SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained"
 def bspline_poles(sketch):
     return [tuple(p) for g in sketch.Geometry if isinstance(g, Part.BSplineCurve)
             for p in g.getPoles()]
+
+
+def fillet_curves(sketch):
+    return [g for i, g in enumerate(sketch.Geometry)
+            if isinstance(g, Part.BSplineCurve) and not sketch.getConstruction(i)]
+
+
+def inner_knot_gaps(sketch):
+    """(tangent gap, |delta kappa|) at the interior knots of the sketch's fillets (for the
+    Bezier method: the join of the two halves)."""
+    return [gap for curve in fillet_curves(sketch) for gap in knot_gaps(curve)]
 
 
 def max_gap(first, second):
@@ -34,9 +45,10 @@ def assert_solver_clean(sketch, console):
     assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
 
 
-def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True, kinks=0):
-    """Solved, recompute-stable, one wire, fillets G2 to their neighbours (but ``kinks``
-    joints: fillets that end at a vertex left unrounded)."""
+def assert_sound_sketch(doc, sketch, closed=True, kinks=0):
+    """Solved, recompute-stable, one wire, one edge per fillet, fillets G2 to their
+    neighbours (but ``kinks`` joints: fillets that end at a vertex left unrounded) and G2
+    inside (at their interior knots)."""
     assert sketch.solve() == 0
     poles = bspline_poles(sketch)
     sketch.touch()
@@ -52,7 +64,10 @@ def assert_sound_sketch(doc, sketch, edges_per_fillet, closed=True, kinks=0):
     assert max(g[0] for g in gaps) <= 1e-9 * size
     assert sum(g[1] > 1e-9 for g in gaps) == kinks
     assert sorted(g[2] for g in gaps)[len(gaps) - 1 - kinks] * size <= 1e-7
-    for fillet in fillets_of(wire, edges_per_fillet):
+    inner = inner_knot_gaps(sketch)
+    assert max((g[0] for g in inner), default=0.0) <= 1e-9
+    assert max((g[1] for g in inner), default=0.0) * size <= 1e-7
+    for fillet in fillets_of(wire, 1):
         assert extremum_count(curvature_samples(fillet)) == 1
 
 
@@ -74,17 +89,20 @@ def test_hexagon_in_place(doc, hexagon_sketch, console):
     assert done.degrees == [4] * 6
     geometry = hexagon_sketch.Geometry
     normal = [g for i, g in enumerate(geometry) if not hexagon_sketch.getConstruction(i)]
-    assert len(normal) == 18 and len(done.fillet_geometry) == 12
+    assert len(normal) == 12 and len(done.fillet_geometry) == 6     # one B-spline per corner
     assert sum(isinstance(g, Part.LineSegment) for g in normal) == 6
-    assert len(done.control_geometry) == 2 * 24     # a pole circle and a leg per fillet end
+    assert len(done.control_geometry) == 2 * 12     # a pole circle and a leg per fillet end
     assert all(hexagon_sketch.getConstruction(i) for i in done.control_geometry)
-    assert [c.Type for c in hexagon_sketch.Constraints].count("Angle") == 12 + 6
+    assert [c.Type for c in hexagon_sketch.Constraints].count("Angle") == 12
     for index in done.fillet_geometry:
-        assert isinstance(geometry[index], Part.BSplineCurve) and geometry[index].Degree == 4
+        curve = geometry[index]      # the two degree-4 halves joined at knot 1
+        assert isinstance(curve, Part.BSplineCurve) and curve.Degree == 4
+        assert curve.NbPoles == 9 and curve.getKnots() == [0.0, 1.0, 2.0]
+        assert curve.getMultiplicities() == [5, 4, 5]
     for line in geometry[:6]:
         assert line.length() == pytest.approx(10.0 / 3)   # trimmed to the middle third
     assert_every_fillet_end_is_joined(hexagon_sketch)
-    assert_sound_sketch(doc, hexagon_sketch, 2)
+    assert_sound_sketch(doc, hexagon_sketch)
     assert_solver_clean(hexagon_sketch, console)
 
 
@@ -92,16 +110,17 @@ def test_pentagram_consumed_lines_become_construction(doc, pentagram_sketch):
     done = freecad_euler.fillet_sketch(pentagram_sketch, size_mode="EdgeFraction", size=0.5)
     assert done.degrees == [7, 4] * 5
     assert all(pentagram_sketch.getConstruction(i) for i in range(10))
-    assert len(pentagram_sketch.Shape.Edges) == 20
-    assert_sound_sketch(doc, pentagram_sketch, 2)
+    assert len(pentagram_sketch.Shape.Edges) == 10
+    assert_sound_sketch(doc, pentagram_sketch)
 
 
 def test_bspline_method(doc, hexagon_sketch):
     done = freecad_euler.fillet_sketch(hexagon_sketch, method="BSpline",
                                        size_mode="Setback", size=2.0)
     assert done.degrees == [3] * 6
+    assert len(done.fillet_geometry) == 6
     assert all(hexagon_sketch.Geometry[i].Degree == 3 for i in done.fillet_geometry)
-    assert_sound_sketch(doc, hexagon_sketch, 1)
+    assert_sound_sketch(doc, hexagon_sketch)
 
 
 def test_other_constraints_stay_valid(doc):
@@ -114,7 +133,7 @@ def test_other_constraints_stay_valid(doc):
     assert sketch.solve() == 0
     originals = [(g.StartPoint, g.EndPoint) for g in sketch.Geometry]
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0)
-    assert_sound_sketch(doc, sketch, 2)
+    assert_sound_sketch(doc, sketch)
     by_type = [c.Type for c in sketch.Constraints]
     for kind in ("Distance", "DistanceX", "Equal", "Horizontal"):
         assert kind in by_type
@@ -140,7 +159,8 @@ def test_extrude_and_pad_give_valid_solids(doc, hexagon_sketch):
     extrude.Solid = True
     doc.recompute()
     assert extrude.Shape.isValid() and len(extrude.Shape.Solids) == 1
-    assert extrude.Shape.Volume == pytest.approx(Part.Face(hexagon_sketch.Shape.Wires[0]).Area * 3)
+    # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
+    assert extrude.Shape.Volume == pytest.approx(Part.Face(hexagon_sketch.Shape.Wires[0]).Area * 3, rel=1e-4)
     mod = "/usr/share/freecad/Mod"
     if os.path.isdir(mod) and mod not in sys.path:
         sys.path.append(mod)
@@ -175,8 +195,8 @@ def test_selected_corners_only(doc):
     sketch = polyline_sketch(doc, star_polygon(5))
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=1.0, corners=[0, 3, 7])
     assert sorted(done.result.degrees) == [0, 3, 7]
-    assert len(done.fillet_geometry) == 6
-    assert_sound_sketch(doc, sketch, 2)
+    assert len(done.fillet_geometry) == 3
+    assert_sound_sketch(doc, sketch)
 
 
 OPEN_POINTS = [V(0, 0, 0), V(10, 0, 0), V(10, 10, 0), V(20, 12, 0)]
@@ -186,7 +206,8 @@ def test_open_polyline(doc):
     sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0)
     assert sorted(done.result.degrees) == [1, 2]
-    assert_sound_sketch(doc, sketch, 2, closed=False)
+    assert len(done.fillet_geometry) == 2
+    assert_sound_sketch(doc, sketch, closed=False)
     ends = sketch.Shape.Wires[0].OrderedVertexes
     assert {tuple(ends[0].Point), tuple(ends[-1].Point)} == {tuple(OPEN_POINTS[0]), tuple(OPEN_POINTS[-1])}
 
@@ -195,8 +216,8 @@ def test_fillet_consuming_the_end_lines_of_an_open_polyline(doc):
     sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=10.0, corners=[1])
     assert done.construction_geometry == [0, 1]       # both lines of the corner are used up
-    assert_sound_sketch(doc, sketch, 2, closed=False, kinks=1)   # the fillet ends at vertex 2
-    assert len(sketch.Shape.Edges) == 3
+    assert_sound_sketch(doc, sketch, closed=False, kinks=1)   # the fillet ends at vertex 2
+    assert len(sketch.Shape.Edges) == 2
 
 
 def constrained_hexagon(doc):
@@ -208,7 +229,9 @@ def constrained_hexagon(doc):
 
 
 def tangent_gap(sketch):
-    return max(g[1] for g in joint_gaps(sketch.Shape.Wires[0], curved_only=True))
+    """Largest tangent gap at the fillets' joints and at their interior knots."""
+    return max(g[1] for g in joint_gaps(sketch.Shape.Wires[0], curved_only=True)
+               + [(0.0, *gap) for gap in inner_knot_gaps(sketch)])
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
@@ -245,7 +268,7 @@ def test_coincident_joints_only(doc, console):
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0, tangency=False)
     assert done.control_geometry == []
     assert "Angle" not in [c.Type for c in sketch.Constraints]
-    assert_sound_sketch(doc, sketch, 2)
+    assert_sound_sketch(doc, sketch)
     assert_solver_clean(sketch, console)
     distance = [c.Type for c in sketch.Constraints].index("Distance")
     sketch.setDatum(distance, FreeCAD.Units.Quantity("11 mm"))

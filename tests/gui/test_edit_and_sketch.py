@@ -102,7 +102,7 @@ def test_in_sketch_command_writes_fillets_and_undoes(doc, hexagon):
     assert scene_nodes("EulerFilletPreview")
     press("OK")
     assert not FreeCADGui.Control.activeDialog()
-    assert bspline_count(hexagon) == 12
+    assert bspline_count(hexagon) == 6, "one B-spline per corner: the two Euler Bezier halves joined"
     assert hexagon.Shape.isClosed() and hexagon.Shape.Wires
     assert doc.UndoCount == undo_before + 1
     doc.undo()
@@ -135,7 +135,7 @@ def test_in_sketch_edit_mode_at_selected_vertex(doc, hexagon):
     assert len(checked_corners()) == 1
     press("OK")
     assert task_form() is None
-    assert bspline_count(hexagon) == 2, "one corner: two Euler Bezier halves"
+    assert bspline_count(hexagon) == 1, "one corner: one B-spline (its two Euler Bezier halves joined)"
     assert not any((v.Point - corner).Length < 1e-6 for v in hexagon.Shape.Vertexes), \
         "the picked corner is rounded"
     FreeCADGui.ActiveDocument.resetEdit()
