@@ -2,7 +2,7 @@
 
 from pivy import coin
 
-import FreeCAD
+from freecad_euler.app.polyline_source import is_line
 
 
 def _unlit_node(color, style, shape, *, overlay, name):
@@ -62,9 +62,7 @@ def points_node(points, color, size, *, overlay=False, name=""):
 
 def edge_polyline(edge, count=48):
     """Points along an edge (straight edges: their two ends)."""
-    import Part
-
-    if isinstance(edge.Curve, (Part.Line, Part.LineSegment)):
+    if is_line(edge):
         return [edge.Vertexes[0].Point, edge.Vertexes[-1].Point]
     return edge.discretize(Number=max(int(count), 2))
 
@@ -90,7 +88,3 @@ def comb_parts(comb_compound):
             for edge in child.Edges:
                 teeth.append([v.Point for v in edge.Vertexes])
     return teeth, envelopes
-
-
-def vector(p):
-    return FreeCAD.Vector(*tuple(p)[:3])

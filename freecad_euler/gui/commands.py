@@ -10,12 +10,12 @@ MAX_ACTIVE_EDGES = 5000     # IsActive looks at no more edges than this
 
 
 def _straight_edges_only(obj):
-    import Part
+    from freecad_euler.app.polyline_source import is_line
 
     edges = obj.Shape.Edges
     if not edges or len(edges) > MAX_ACTIVE_EDGES:
         return False
-    return all(isinstance(e.Curve, (Part.Line, Part.LineSegment)) for e in edges)
+    return all(is_line(e) for e in edges)
 
 
 def _task_dialog_open():

@@ -8,17 +8,13 @@ inside an edge is refined by golden-section search; one at a joint (the two
 halves of an Euler Bézier fillet meet there) is exact already.
 """
 
-import Part
+from freecad_euler.app.polyline_source import is_line
 
 SAMPLES = 64
 REFINE_STEPS = 40
 JOIN_TOLERANCE = 1e-7
 FLAT_TOLERANCE = 1e-3     # relative variation below which curvature counts as constant
 GOLDEN = 0.6180339887498949
-
-
-def _is_curved(edge):
-    return not isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 
 def _curvature(edge, u):
@@ -38,7 +34,7 @@ def _close(p, q):
 
 def chains(edges):
     """Curved edges -> [(closed, [(edge, forward)])] joined end to start."""
-    left = [e for e in edges if _is_curved(e)]
+    left = [e for e in edges if not is_line(e)]
     result = []
     while left:
         chain = [(left.pop(0), True)]

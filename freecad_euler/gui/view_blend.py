@@ -2,7 +2,6 @@
 
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
-from freecad_euler.gui.view_fillet import style_new  # noqa: F401  (same look as a fillet)
 
 
 class ViewProviderEulerBlend(TaskPanelEditing, PlainViewProvider):
