@@ -10,7 +10,7 @@ def on_new_object(obj):
     vobj = getattr(obj, "ViewObject", None)
     if vobj is None:
         return
-    kind = getattr(getattr(obj, "Proxy", None), "Type", None)
+    kind = obj.Proxy.Type
     if kind == "EulerFillet":
         from freecad_euler.gui.view_fillet import ViewProviderEulerFillet, base_object, style_new
 

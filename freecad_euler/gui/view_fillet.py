@@ -7,6 +7,7 @@ click or "Edit", and shows the base again when the fillet is deleted.
 """
 
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 LINE_COLOR = (0.12, 0.12, 0.12)
@@ -24,21 +25,15 @@ def style_new(vobj):
         pass
 
 
-def base_object(obj):
-    base = getattr(obj, "Base", None)
-    if isinstance(base, (tuple, list)):
-        base = base[0] if base else None
-    return base
+def base_object(fillet):
+    """The polyline object an EulerFillet rounds (its ``Base`` link), or None."""
+    return fillet.Base[0] if fillet.Base else None
 
 
 def other_users(base, fillet):
     """Other EulerFillet objects that use ``base``."""
-    users = []
-    for parent in getattr(base, "InList", []):
-        proxy = getattr(parent, "Proxy", None)
-        if parent is not fillet and getattr(proxy, "Type", None) == "EulerFillet":
-            users.append(parent)
-    return users
+    return [parent for parent in base.InList
+            if parent is not fillet and is_euler_feature(parent, "EulerFillet")]
 
 
 class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
