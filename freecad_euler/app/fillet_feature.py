@@ -34,16 +34,22 @@ OUTPUTS = (
 )
 
 
+def rounded_wire(points, closed, placement, **options):
+    """Round a polyline's points (``fillet_points`` options) -> (``Part.Wire`` placed at
+    ``placement``, core result)."""
+    result = fillet_points(points, closed, **options)
+    wire = segments_to_wire(result.segments)
+    wire.Placement = placement
+    return wire, result
+
+
 def build_fillet(base, *, method, size_mode, size, corners=(), degree=0, max_degree=20):
     """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result)."""
     polyline = read_polyline(base)
     picked = sorted(set(corners) | set(polyline.corners))
-    result = fillet_points(polyline.points, polyline.closed, method=method,
-                           size_mode=size_mode, size=size, corners=picked,
-                           degree=degree, max_degree=max_degree)
-    wire = segments_to_wire(result.segments)
-    wire.Placement = polyline.placement
-    return wire, result
+    return rounded_wire(polyline.points, polyline.closed, polyline.placement, method=method,
+                        size_mode=size_mode, size=size, corners=picked,
+                        degree=degree, max_degree=max_degree)
 
 
 def feature_options(obj):

@@ -290,19 +290,10 @@ class FilletTaskPanel(TaskPanel):
         options = self.options()
         if self.corner_list.count() and not self.checked_corners():
             raise ValueError("no corner is selected; check at least one corner")
+        from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
+
         if self.in_sketch:
-            from freecad_euler.app.fillet_options import fillet_points
-            from freecad_euler.app.part_curves import segments_to_wire
-
-            result = fillet_points(self.points, self.closed, method=options["method"],
-                                   size_mode=options["size_mode"], size=options["size"],
-                                   corners=options["corners"] or None, degree=options["degree"],
-                                   max_degree=options["max_degree"])
-            wire = segments_to_wire(result.segments)
-            wire.Placement = self.base.Placement
-            return wire, result
-        from freecad_euler.app.fillet_feature import build_fillet
-
+            return rounded_wire(self.points, self.closed, self.base.Placement, **options)
         return build_fillet((self.base, []), **options)
 
     def _show_result(self, result):
@@ -326,15 +317,15 @@ class FilletTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        summary = ", ".join(f"{v}: {d}" for v, d in sorted(degrees.items()))
-        kind = "degrees" if self.current_method() == "Bezier" else "cubic, polygon sizes n"
-        values = summary if self.current_method() == "Bezier" else \
-            ", ".join(f"{v}: {n}" for v, n in sorted(sizes.items()))
+        if self.current_method() == "Bezier":
+            kind, per_vertex = "degrees", degrees
+        else:
+            kind, per_vertex = "cubic, polygon sizes n", sizes
+        values = ", ".join(f"{v}: {x}" for v, x in sorted(per_vertex.items()))
         self.result_label.setText(f"{len(degrees)} corner(s) rounded; {kind} per corner: {values}")
 
     def _draw(self, wire):
-        self.preview.show(wire, comb=self.comb.isChecked(),
-                          comb_scale=float(self.comb_scale.value()))
+        self.preview.show(wire, comb=self.comb.isChecked(), comb_scale=self._comb_scale())
 
     def _closes_by_reset_edit(self):
         return self.fillet is not None
@@ -346,8 +337,7 @@ class FilletTaskPanel(TaskPanel):
         if self.in_sketch:
             from freecad_euler.app.sketch_fillet import fillet_sketch
 
-            fillet_sketch(self.base, **{k: v for k, v in options.items()
-                                        if k != "corners"}, corners=options["corners"] or None)
+            fillet_sketch(self.base, **options)
             self.doc.recompute()
             return
         with transaction(self.doc, "Edit Euler fillet" if self.fillet is not None else "Euler fillet"):
