@@ -1,13 +1,15 @@
 """Task panel of the Euler blend between two edges: method, flips, live preview."""
 
+import math
+
 from PySide import QtGui
 
 from freecad_euler.gui.task_panel import TaskPanel, transaction
 
 
 def _link_text(link):
-    obj, sub = link[0], (link[1][0] if isinstance(link[1], (list, tuple)) and link[1] else link[1])
-    return f"{obj.Label}.{sub}" if sub else obj.Label
+    obj, subs = link
+    return f"{obj.Label}.{subs[0]}" if subs else obj.Label
 
 
 class BlendTaskPanel(TaskPanel):
@@ -19,8 +21,9 @@ class BlendTaskPanel(TaskPanel):
             edges = [blend.EdgeA, blend.EdgeB]
         if not edges or len(edges) != 2:
             raise ValueError("pick two edges: the blend leaves the first and joins the second")
-        self.edges = [(link[0], list(link[1]) if isinstance(link[1], (list, tuple)) else [link[1]])
-                      for link in edges]
+        from freecad_euler.app.polyline_source import split_base
+
+        self.edges = [split_base(link) for link in edges]
         super().__init__(self.edges[0][0].Document)
         self.form = self._build_form(blend, method)
         if blend is not None:           # the edited blend is previewed instead
@@ -75,7 +78,7 @@ class BlendTaskPanel(TaskPanel):
             self.result_label.setText("")
             return
         self.result_label.setText(f"Degree {result.degree} (Euler polygon n = {result.n}); "
-                                  f"tangents {abs(result.elevation) * 57.29577951308232:.3g}° "
+                                  f"tangents {math.degrees(abs(result.elevation)):.3g}° "
                                   "off the middle plane")
 
     def _draw(self, edge):
