@@ -6,6 +6,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .curvature import curvature
 from .segments import Segment
 
 
@@ -27,7 +28,7 @@ class Joint:
 def _end_state(segment: Segment, at_end: bool) -> tuple[np.ndarray, np.ndarray, float]:
     t = [segment.domain[1] if at_end else segment.domain[0]]
     point, d1, d2 = segment.derivatives(t, 2)
-    return point[0], d1[0], float(segment.curvature(t)[0])
+    return point[0], d1[0], float(curvature(d1, d2)[0])
 
 
 def joints(segments: Sequence[Segment], closed: bool) -> list[Joint]:
