@@ -278,19 +278,13 @@ def comparison(angles_deg: Sequence[float] = REPORT_ANGLES, setback: float = 1.0
     return {float(angle): compare_corner(np.radians(angle), setback, larger_n) for angle in angles_deg}
 
 
-def speed_of(segment: Segment):
-    """|P'(t)| of a piece, as a vectorised function of t."""
-    return lambda t: np.linalg.norm(segment.derivatives(t, 1)[1], axis=-1)
-
-
 def curvature_profile(segments: Sequence[Segment], samples: int = 201) -> tuple[FloatArray, FloatArray]:
     """(s, kappa) at samples even parameters of each piece; s from the first piece's start."""
     lengths, curvatures = [], []
     start = 0.0
     for seg in segments:
         t = seg.parameters(samples)
-        speed = speed_of(seg)
-        steps = np.array([integrate(speed, pair, pieces=1) for pair in zip(t[:-1], t[1:])])
+        steps = np.array([integrate(seg.speed, pair, pieces=1) for pair in zip(t[:-1], t[1:])])
         lengths.append(start + np.concatenate([[0.0], np.cumsum(steps)]))
         curvatures.append(seg.curvature(t))
         start = float(lengths[-1][-1])

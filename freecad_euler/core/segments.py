@@ -76,6 +76,10 @@ class Segment:
         _, d1, d2 = self.derivatives(t, 2)
         return curvature(d1, d2)
 
+    def speed(self, t: ArrayLike) -> FloatArray:
+        """|P'(t)|."""
+        return np.linalg.norm(self.derivatives(t, 1)[1], axis=-1)
+
     def length(self) -> float:
         """Arc length: integral of |P'(t)| over the domain."""
-        return integrate(lambda t: np.linalg.norm(self.derivatives(t, 1)[1], axis=-1), self.breaks)
+        return integrate(self.speed, self.breaks)
