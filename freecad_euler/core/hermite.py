@@ -38,10 +38,10 @@ from typing import Callable, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bspline import clamp_uniform, uniform_bezier_spans
+from .bspline import clamp_uniform
 from .corner import FIRST_N, as_points, check_degree, check_method
 from .errors import EulerFilletError
-from .monotone import curvature_is_monotone
+from .monotone import polygon_is_monotone
 from .polygon import BEZIER, as_xy, edge_directions, polygon_from_directions
 from .segments import BEZIER_SEGMENT, BSPLINE_SEGMENT, Segment
 
@@ -259,10 +259,7 @@ def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, m
 def is_spiral(unit: NDArray[np.complex128], dtheta: float, method: str) -> bool:
     """Exact test (monotone.py) that the signed curvature is monotone, rising for
     dtheta >= 0 and falling else (tested on the mirror image)."""
-    xy = as_xy(unit if dtheta >= 0.0 else np.conj(unit))
-    if method == BEZIER:
-        return bool(curvature_is_monotone(xy))
-    return bool(curvature_is_monotone(uniform_bezier_spans(xy, 3)).all())
+    return bool(polygon_is_monotone(as_xy(unit if dtheta >= 0.0 else np.conj(unit)), method))
 
 
 def blend_segment(poles: FloatArray, method: str, start: FloatArray, end: FloatArray) -> Segment:

@@ -81,17 +81,26 @@ def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
     return flat_pass.reshape(passed.shape)
 
 
-def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
-    """Does the half fillet of turning |alpha| with an n-polygon have monotone curvature?
+def polygon_is_monotone(polygon: ArrayLike, method: str) -> np.ndarray:
+    """Exact test that the curve on the control polygons (..., n + 1, 2) has non-decreasing
+    signed curvature.
 
     Bézier: the degree-n curve on the polygon.  B-spline: every cubic span of the uniform
-    B-spline on [3, n + 1], each converted exactly to Bézier form (C2 joins keep the
-    curvature continuous, so span-wise monotone is monotone).  Vectorised over alpha.
+    B-spline, each converted exactly to Bézier form (C2 joins keep the curvature
+    continuous, so span-wise monotone is monotone).
     """
-    polygon = as_xy(half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method))
     if method == BEZIER:
         return curvature_is_monotone(polygon)
     return curvature_is_monotone(uniform_bezier_spans(polygon, 3)).all(axis=-1)
+
+
+def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
+    """Does the half fillet of turning |alpha| with an n-polygon have monotone curvature?
+
+    polygon_is_monotone on the half polygon (the B-spline on [3, n + 1]).  Vectorised
+    over alpha.
+    """
+    return polygon_is_monotone(as_xy(half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method)), method)
 
 
 @lru_cache(maxsize=None)
