@@ -14,18 +14,9 @@ class EulerFilletWorkbench(FreeCADGui.Workbench):
     ToolTip = ("Round polyline and sketch corners with curvature-continuous "
                "(G2) Euler fillets and inspect them with curvature combs")
 
-    import os as _os
-    try:
-        import freecad_euler as _pkg
-        _root = _os.path.dirname(_os.path.dirname(_os.path.abspath(_pkg.__file__)))
-        del _pkg
-    except ImportError:  # broken install: fall back to the usual Mod location
-        import FreeCAD as _app
-        _root = _os.path.join(_app.getUserAppDataDir(), "Mod", "EulerFillet")
-        del _app
-    IconsDir = _os.path.join(_os.path.normpath(_root), "icons")
-    Icon = _os.path.join(IconsDir, "EulerFillet.svg")
-    del _os, _root
+    from freecad_euler.gui.icons import ICONS_DIR as IconsDir, icon_path as _icon_path
+    Icon = _icon_path("EulerFillet")
+    del _icon_path
 
     def Initialize(self):
         import traceback
@@ -34,22 +25,14 @@ class EulerFilletWorkbench(FreeCADGui.Workbench):
         import FreeCADGui
 
         FreeCADGui.addIconPath(self.IconsDir)
-        commands = None
         try:
-            import freecad_euler.gui.commands as commands
-        except ModuleNotFoundError as exc:
-            # Only a missing GUI command module is acceptable (the workbench
-            # then has no tools yet); any other missing import is a bug.
-            if exc.name not in ("freecad_euler.gui", "freecad_euler.gui.commands"):
-                FreeCAD.Console.PrintError(
-                    "Euler Fillet: cannot load GUI commands:\n" + traceback.format_exc())
+            from freecad_euler.gui.commands import COMMANDS
         except Exception:
             FreeCAD.Console.PrintError(
                 "Euler Fillet: cannot load GUI commands:\n" + traceback.format_exc())
-        names = list(getattr(commands, "COMMANDS", None) or ())
-        if names:
-            self.appendToolbar("Euler Fillet", names)
-            self.appendMenu("Euler Fillet", names)
+            return
+        self.appendToolbar("Euler Fillet", COMMANDS)
+        self.appendMenu("Euler Fillet", COMMANDS)
 
     def Activated(self):
         pass

@@ -192,11 +192,8 @@ def probe():
         res["menu_text"] = wb.MenuText
         res["icon"] = wb.Icon
         res["class_name"] = wb.GetClassName()
-        try:
-            import freecad_euler.gui.commands as commands
-            res["commands"] = [c for c in getattr(commands, "COMMANDS", []) if c != "Separator"]
-        except ModuleNotFoundError:
-            res["commands"] = []
+        from freecad_euler.gui.commands import COMMANDS
+        res["commands"] = list(COMMANDS)
         res["toolbar_commands"] = [c for c in wb.getToolbarItems().get("Euler Fillet", [])
                                    if c != "Separator"]
         mw = FreeCADGui.getMainWindow()
