@@ -191,15 +191,25 @@ def unit_edge(shape: HalfShape, size_kind: str, size: FloatArray) -> FloatArray:
     return size * shape.curvature
 
 
-def setback_from(alpha: FloatArray, n: NDArray[np.int_], method: str, size_kind: str, size: FloatArray) -> FloatArray:
+ShapeGroups = list[tuple[int, NDArray[np.int_], HalfShape]]
+
+
+def shape_groups(alpha: FloatArray, n: NDArray[np.int_], method: str) -> ShapeGroups:
+    """The corners grouped by n (increasing): n, the corners' indices, their half shape."""
+    groups = []
+    for value in np.unique(n).tolist():
+        sel = np.flatnonzero(n == value)
+        groups.append((value, sel, half_shape(alpha[sel], value, method)))
+    return groups
+
+
+def setback_from(groups: ShapeGroups, size_kind: str, size: FloatArray) -> FloatArray:
     """L_S per corner for a size given as L_S, L_E or the smallest radius."""
     if size_kind == "setback":
         return np.asarray(size, dtype=float)
-    setback = np.empty(len(alpha))
-    for value in np.unique(n):
-        group = n == value
-        shape = half_shape(alpha[group], int(value), method)
-        setback[group] = unit_edge(shape, size_kind, size[group]) * shape.setback
+    setback = np.empty(len(size))
+    for _, sel, shape in groups:
+        setback[sel] = unit_edge(shape, size_kind, size[sel]) * shape.setback
     return setback
 
 
@@ -225,18 +235,18 @@ def build_fillets(
     t_out: FloatArray,
     e2: FloatArray,
     alpha: FloatArray,
+    shape: HalfShape,
     setback: FloatArray,
     n: int,
     method: str,
 ) -> FilletPoles:
-    """Place the fillets of K corners sharing one n (eqs. 4, 9, 13).
+    """Place the fillets of K corners sharing one n, with their half shape (eqs. 4, 9, 13).
 
     Work in the corner's local complex coordinate z (origin P_S, real axis T_in, imaginary
     axis e2, unit edge): the second half is the mirror image in the bisector, the line
     through B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B).  The
     world poles are P_S + l (Re z T_in + Im z e2).
     """
-    shape = half_shape(alpha, n, method)
     edge = setback / shape.setback
     unit = shape.polygon - shape.start[:, None]
     b = shape.setback[:, None]
@@ -391,14 +401,15 @@ def corner_fillet(
         raise EulerFilletError(f"{size_kind}: one value expected for a single corner")
     t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
     check_turning(alpha, [1])
-    n = choose_n(alpha, [1], method, degree, max_degree)
-    setbacks = setback_from(alpha, n, method, size_kind, size)
-    poles = build_fillets(pts[None, 1], t_in, t_out, e2, alpha, setbacks, int(n[0]), method)
+    groups = shape_groups(alpha, choose_n(alpha, [1], method, degree, max_degree), method)
+    setbacks = setback_from(groups, size_kind, size)
+    ((n, _, shape),) = groups
+    poles = build_fillets(pts[None, 1], t_in, t_out, e2, alpha, shape, setbacks, n, method)
     check_finite(poles, [1])
-    segments = tuple(fillet_segments(poles, 0, 1, int(n[0])))
+    segments = tuple(fillet_segments(poles, 0, 1, n))
     return CornerFillet(
-        degree=3 if method == BSPLINE else int(n[0]),
-        n=int(n[0]),
+        degree=3 if method == BSPLINE else n,
+        n=n,
         segments=segments,
         alpha=float(sign[0] * alpha[0]),
         setback=float(setbacks[0]),

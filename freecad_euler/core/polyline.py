@@ -29,6 +29,7 @@ from .corner import (
     one_size,
     positive_sizes,
     setback_from,
+    shape_groups,
 )
 from .errors import EulerFilletError
 from .polygon import BSPLINE
@@ -221,13 +222,14 @@ def fillet_polyline(
     idx = wanted
     check_turning(alpha, idx)
     n = choose_n(alpha, idx, method, degree, max_degree)
+    groups = shape_groups(alpha, n, method)
     if size_kind == "fraction":
         k = first_true(sizes > 0.5)
         if k is not None:
             raise EulerFilletError(f"corner {idx[k]}: fraction must be in (0, 0.5], got {sizes[k]:g}")
         setbacks = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
     else:
-        setbacks = setback_from(alpha, n, method, size_kind, sizes)
+        setbacks = setback_from(groups, size_kind, sizes)
 
     at_vertex = np.zeros(m)
     at_vertex[idx] = setbacks
@@ -248,18 +250,20 @@ def fillet_polyline(
     lines[:, 1] = ends - after[:, None] * unit
     lines[~keep_line, 1] = lines[~keep_line, 0]
 
-    groups = []
+    fillets = []
     kappa = np.empty(len(idx))
-    for value_n in np.unique(n).tolist():
-        sel = np.flatnonzero(n == value_n)
+    for value_n, sel, shape in groups:
         vertices = idx[sel]
-        poles = build_fillets(pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], setbacks[sel], value_n, method)
+        poles = build_fillets(
+            pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], shape, setbacks[sel], value_n, method
+        )
         check_finite(poles, vertices.tolist())
+        # the fillets end exactly where the straight pieces (or the neighbouring fillets) do
         last = poles.first if poles.second is None else poles.second
         poles.first[:, 0] = lines[(vertices - 1) % m, 1]
         last[:, -1] = lines[vertices, 0]
         kappa[sel] = poles.kappa
-        groups.append((vertices, value_n, poles))
+        fillets.append((vertices, value_n, poles))
 
     return FilletResult(
         closed=bool(closed),
@@ -269,5 +273,5 @@ def fillet_polyline(
         polygon_sizes=n,
         setback_values=setbacks,
         curvature_values=kappa,
-        segments=SegmentList(lines, keep_line, groups, m, bool(closed)),
+        segments=SegmentList(lines, keep_line, fillets, m, bool(closed)),
     )
