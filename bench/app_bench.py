@@ -6,8 +6,8 @@ legs that the solver keeps tangent on edits) and with coincident joints only.
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 The recompute and its Part.Wire floor are timed interleaved, best of
 ``REPEATS`` runs each, so that load from other processes affects both alike.
-Run inside FreeCAD's interpreter (``/usr/bin/python3`` with FreeCAD's lib
-folder on ``sys.path``, or FreeCADCmd); ``bench/run.py`` prints the table.
+Run with ``/usr/bin/python3`` (FreeCAD's modules are put on ``sys.path`` by
+``freecad_euler.app.freecad_path``) or FreeCADCmd; ``bench/run.py`` prints the table.
 """
 import math
 import os
@@ -15,9 +15,13 @@ import statistics
 import sys
 import time
 
-for _lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-    if os.path.isfile(os.path.join(_lib, "FreeCAD.so")) and _lib not in sys.path:
-        sys.path.insert(0, _lib)
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
+
+from freecad_euler.app.freecad_path import add_freecad  # noqa: E402
+
+add_freecad()
 
 import FreeCAD  # noqa: E402
 import Part  # noqa: E402

@@ -13,10 +13,6 @@ import traceback
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
-for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-    if os.path.isfile(os.path.join(lib, "FreeCAD.so")):
-        sys.path.append(lib)
-        break
 
 SUITES = ("core_bench", "blend_bench", "app_bench")
 

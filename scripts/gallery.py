@@ -7,7 +7,6 @@ and envelope.  Run: /usr/bin/python3 scripts/gallery.py [output folder]
 """
 from __future__ import annotations
 
-import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,8 +16,6 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 GALLERY = ROOT / "docs" / "gallery"
-FREECAD_LIBS = ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib", "/usr/local/lib/freecad/lib")
-FREECAD_MODS = ("/usr/share/freecad/Mod", "/usr/lib/freecad/Mod")
 POLYLINE_COLOUR, FILLET_COLOUR, COMB_COLOUR, SOLID_COLOUR = "black", "#e0009c", "#7fb8e6", "0.35"
 #: Smallest axis of a 3D picture's box, as a fraction of the largest (flat solids stay readable).
 MIN_ASPECT = 0.3
@@ -29,20 +26,16 @@ L_PLATE = ((0.0, 0.0), (40.0, 0.0), (40.0, 12.0), (14.0, 12.0), (14.0, 30.0), (0
 
 
 def load_freecad() -> None:
-    """Put FreeCAD's modules on sys.path (FREECAD_LIB overrides) and the bundled Mod folder
-    (PartDesign's Python package lives there on Debian)."""
+    """Put the checkout, FreeCAD's modules (FREECAD_LIB overrides) and the bundled Mod folder
+    (PartDesign's Python package lives there on Debian) on sys.path."""
     if str(ROOT) not in sys.path:
         sys.path.insert(0, str(ROOT))
-    env = os.environ.get("FREECAD_LIB")
-    libs = [env] if env else list(FREECAD_LIBS)
-    lib = next((d for d in libs if d and os.path.isfile(os.path.join(d, "FreeCAD.so"))), None)
-    if lib is None:
-        raise SystemExit(f"gallery: FreeCAD.so not found in {libs}; run `make setup` or set FREECAD_LIB")
-    if lib not in sys.path:
-        sys.path.insert(0, lib)
-    for mod in FREECAD_MODS:
-        if os.path.isdir(mod) and mod not in sys.path:
-            sys.path.append(mod)
+    from freecad_euler.app.freecad_path import add_freecad
+
+    try:
+        add_freecad()
+    except RuntimeError as exc:
+        raise SystemExit(f"gallery: {exc}") from None
 
 
 @dataclass

@@ -17,66 +17,20 @@ Debian 12), checked by ``test_addon.py``:
   bundled modules' Python folders (``/usr/share/freecad/Mod/*``) are neither
   on ``sys.path`` nor initialised.  The compiled modules (Part, Sketcher)
   import fine; the Python-only parts of the bundled modules are appended to
-  ``sys.path`` below (their ``Init.py`` files are not run).
+  ``sys.path`` by ``freecad_euler.app.freecad_path`` (their ``Init.py``
+  files are not run).
 """
-import os
 import re
-import sys
-from pathlib import Path
 
 import pytest
 
-FREECAD_LIB_CANDIDATES = (
-    "/usr/lib/freecad-python3/lib",
-    "/usr/lib/freecad/lib",
-    "/usr/local/lib/freecad/lib",
-    "/usr/local/lib",
-)
-FREECAD_RESOURCE_CANDIDATES = ("/usr/share/freecad", "/usr/lib/freecad")
+from freecad_euler.app.freecad_path import add_freecad
 
-
-def find_freecad_lib():
-    env = os.environ.get("FREECAD_LIB")
-    candidates = (env,) if env else FREECAD_LIB_CANDIDATES
-    for d in candidates:
-        if d and os.path.isfile(os.path.join(d, "FreeCAD.so")):
-            return os.path.realpath(d)
-    raise RuntimeError(
-        "FreeCAD's lib folder (containing FreeCAD.so) was not found in %s; "
-        "run `make setup` or set FREECAD_LIB" % (candidates,))
-
-
-FREECAD_LIB = find_freecad_lib()
-if FREECAD_LIB not in sys.path:
-    sys.path.insert(0, FREECAD_LIB)
+add_freecad()
 
 import FreeCAD  # noqa: E402
 import Part  # noqa: E402,F401
 import Sketcher  # noqa: E402,F401
-
-
-def _add_bundled_module_paths():
-    for base in FREECAD_RESOURCE_CANDIDATES:
-        mod = os.path.join(base, "Mod")
-        if not os.path.isdir(mod):
-            continue
-        for name in sorted(os.listdir(mod)):
-            p = os.path.join(mod, name)
-            if os.path.isdir(p) and p not in sys.path:
-                sys.path.append(p)
-        ext = os.path.join(base, "Ext")
-        if os.path.isdir(ext) and ext not in sys.path:
-            sys.path.append(ext)
-        return
-
-
-_add_bundled_module_paths()
-
-
-@pytest.fixture(scope="session")
-def freecad_lib():
-    """FreeCAD's lib folder (the one holding FreeCAD.so)."""
-    return FREECAD_LIB
 
 
 @pytest.fixture

@@ -1,6 +1,4 @@
 """fillet_sketch: Euler fillets written into the sketch itself."""
-import os
-import sys
 
 import pytest
 
@@ -161,9 +159,6 @@ def test_extrude_and_pad_give_valid_solids(doc, hexagon_sketch):
     assert extrude.Shape.isValid() and len(extrude.Shape.Solids) == 1
     # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
     assert extrude.Shape.Volume == pytest.approx(Part.Face(hexagon_sketch.Shape.Wires[0]).Area * 3, rel=1e-4)
-    mod = "/usr/share/freecad/Mod"
-    if os.path.isdir(mod) and mod not in sys.path:
-        sys.path.append(mod)
     pytest.importorskip("PartDesign")
     body = doc.addObject("PartDesign::Body", "Body")
     sketch = polyline_sketch(doc, regular_polygon(6), name="BodySketch")
