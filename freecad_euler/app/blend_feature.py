@@ -15,8 +15,6 @@ METHODS = ("Bezier", "BSpline")
 
 def pick_edge(link, what):
     """``obj``, ``(obj, "EdgeN")`` or ``(obj, ["EdgeN"])`` -> the one ``Part.Edge`` meant."""
-    if link is None:
-        raise EulerFilletError(f"{what}: no edge is set")
     obj, subs = split_base(link)
     label = object_label(obj)
     if len(subs) > 1:

@@ -96,7 +96,8 @@ def _start_at_first_edge(points, closed, first_edge, placement):
     return np.roll(points, -start, axis=0) if closed else points
 
 
-def _empty_shape_message(obj, label):
+def empty_shape_message(obj, label):
+    """Why ``obj`` (a sketch, or any object) gives no edges to fillet."""
     geometry = getattr(obj, "Geometry", None)
     if geometry:
         return f"{label}: the sketch has only construction geometry, no edges to fillet"
@@ -155,4 +156,4 @@ def read_polyline(base):
     shape = getattr(obj, "Shape", None)
     if shape is None:
         raise EulerFilletError(f"{label}: has no shape to fillet")
-    return polyline_from_shape(shape, label, subs, _empty_shape_message(obj, label))
+    return polyline_from_shape(shape, label, subs, empty_shape_message(obj, label))

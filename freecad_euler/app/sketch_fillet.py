@@ -48,7 +48,7 @@ import Sketcher
 
 from freecad_euler.app.fillet_options import fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
-from freecad_euler.app.polyline_source import object_label, polyline_from_shape
+from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
 
 UNDEF = -2000           # Sketcher's GeoUndef
@@ -107,8 +107,6 @@ def _polyline_lines(sketch):
     """Sketch -> (polyline, owner line per edge, True where the line starts at the edge start)."""
     label = object_label(sketch)
     geometry = sketch.Geometry
-    if not geometry:
-        raise EulerFilletError(f"{label}: the sketch is empty")
     lines = []
     for index, geo in enumerate(geometry):
         if sketch.getConstruction(index) or isinstance(geo, Part.Point):
@@ -119,7 +117,7 @@ def _polyline_lines(sketch):
                 "the sketch must be a polyline")
         lines.append(index)
     if not lines:
-        raise EulerFilletError(f"{label}: the sketch has only construction geometry, no edges to fillet")
+        raise EulerFilletError(empty_shape_message(sketch, label))
     shape = Part.Compound([geometry[i].toShape() for i in lines])
     polyline = polyline_from_shape(shape, label)
     pts = polyline.points[:, :2]
