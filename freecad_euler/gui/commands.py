@@ -67,12 +67,8 @@ class FilletCommand:
             return
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        def panel():
-            points, closed = selection.object_polyline(target.obj)
-            corners = selection.corner_indices(selection.sub_points(target), points, closed)
-            return FilletTaskPanel(base=target.obj, corners=corners, method=self.method)
-
-        _open_panel(panel)
+        _open_panel(lambda: FilletTaskPanel(base=target.obj, picked=selection.sub_points(target),
+                                            method=self.method))
 
 
 class InSketchCommand:
@@ -105,12 +101,8 @@ class InSketchCommand:
             return
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
-        def panel():
-            points, closed = selection.sketch_polyline(target.obj)
-            corners = selection.corner_indices(selection.sub_points(target), points, closed)
-            return FilletTaskPanel(base=target.obj, corners=corners, in_sketch=True)
-
-        _open_panel(panel)
+        _open_panel(lambda: FilletTaskPanel(base=target.obj, picked=selection.sub_points(target),
+                                            in_sketch=True))
 
 
 class CombCommand:

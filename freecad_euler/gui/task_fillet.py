@@ -60,13 +60,14 @@ def display_decimals():
 class FilletTaskPanel(TaskPanel):
     """The options form with its preview; ``accept`` / ``reject`` as FreeCAD expects."""
 
-    def __init__(self, *, base=None, fillet=None, corners=None, method="Bezier",
-                 in_sketch=False, floating=False):
+    def __init__(self, *, base=None, fillet=None, corners=None, picked=(), method="Bezier",
+                 in_sketch=False):
+        """``corners``: vertex indices to round; ``picked``: points (in the base's frame) of
+        the vertices picked in the view, matched to the polyline's corners."""
         from freecad_euler.gui.view_fillet import base_object
 
         self.fillet = fillet
         self.in_sketch = bool(in_sketch)
-        self.floating = floating
         self.base = base_object(fillet) if fillet is not None else base
         if self.base is None:
             raise ValueError("no polyline to round")
@@ -75,6 +76,8 @@ class FilletTaskPanel(TaskPanel):
             self.points, self.closed = selection.sketch_polyline(self.base)
         else:
             self.points, self.closed = selection.object_polyline(self.base)
+        if picked:
+            corners = selection.corner_indices(picked, self.points, self.closed)
 
         options = self._initial_options(method, corners)
         self.form = self._build_form(options)
