@@ -133,6 +133,11 @@ def _polyline_lines(sketch):
     return polyline, owners, forward.tolist()
 
 
+def sketch_polyline(sketch):
+    """The sketch's ``Polyline``, its vertices numbered as ``fillet_sketch`` numbers the corners."""
+    return _polyline_lines(sketch)[0]
+
+
 def _corners(result, polyline, owners, forward):
     m = len(polyline.points)
     by_corner = {}

@@ -168,9 +168,9 @@ def object_polyline(obj):
 
 def sketch_polyline(sketch):
     """(points, closed) of a sketch's polyline, as the in-sketch fillet numbers its corners."""
-    from freecad_euler.app import sketch_fillet
+    from freecad_euler.app.sketch_fillet import sketch_polyline as read_sketch
 
-    polyline = sketch_fillet._polyline_lines(sketch)[0]
+    polyline = read_sketch(sketch)
     return polyline.points, polyline.closed
 
 
