@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import EulerFilletError
+from .polygon import as_xy, bisector_mirror
 
 FloatArray = NDArray[np.float64]
 
@@ -117,9 +118,7 @@ class ClothoidCorner:
         first = s <= self.half_length
         c, sn = fresnel(np.where(first, s, self.length - s) / self.scale)
         z = self.scale * (c + 1j * sn)
-        corner = self.setback
-        z = np.where(first, z, corner - np.exp(1j * self.alpha) * np.conj(z - corner))
-        return np.stack([z.real, z.imag], axis=-1)
+        return as_xy(np.where(first, z, bisector_mirror(z, self.setback, self.alpha)))
 
 
 def clothoid_corner(alpha: float, setback: float = 1.0) -> ClothoidCorner:

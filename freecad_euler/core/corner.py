@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from .bspline import clamping_map
 from .errors import EulerFilletError
 from .monotone import critical_angle
-from .polygon import BEZIER, BSPLINE, METHODS, half_dtheta, half_end_points, half_polygon
+from .polygon import BEZIER, BSPLINE, METHODS, bisector_mirror, half_dtheta, half_end_points, half_polygon
 from .segments import BEZIER_SEGMENT, BSPLINE_SEGMENT, Segment
 
 FloatArray = NDArray[np.float64]
@@ -244,19 +244,18 @@ def build_fillets(
 
     Work in the corner's local complex coordinate z (origin P_S, real axis T_in, imaginary
     axis e2, unit edge): the second half is the mirror image in the bisector, the line
-    through B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B).  The
-    world poles are P_S + l (Re z T_in + Im z e2).
+    through B = L_S with direction w = i exp(i alpha/2): z' = B + w^2 conj(z - B)
+    (polygon.bisector_mirror).  The world poles are P_S + l (Re z T_in + Im z e2).
     """
     edge = setback / shape.setback
     unit = shape.polygon - shape.start[:, None]
     b = shape.setback[:, None]
-    w2 = -np.exp(1j * alpha)[:, None]
     if method == BEZIER:
-        unit = np.concatenate([unit, b + w2 * np.conj(unit[:, ::-1] - b)], axis=1)
+        unit = np.concatenate([unit, bisector_mirror(unit[:, ::-1], b, alpha[:, None])], axis=1)
         apex = shape.apex
     else:
         half = unit[:, :n]
-        uniform = np.concatenate([half, b + w2 * np.conj(half[:, -2::-1] - b)], axis=1)
+        uniform = np.concatenate([half, bisector_mirror(half[:, -2::-1], b, alpha[:, None])], axis=1)
         matrix, knots = clamping_map(2 * n - 1, 3)
         unit = uniform @ matrix.T
         apex = shape.apex - shape.start

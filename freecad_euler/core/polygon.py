@@ -102,3 +102,13 @@ def half_end_points(polygon: NDArray[np.complex128], method: str) -> tuple[NDArr
         return polygon[..., 0], polygon[..., -1]
     end = (polygon[..., -3] + 4.0 * polygon[..., -2] + polygon[..., -1]) / 6.0
     return polygon[..., 1], end
+
+
+def bisector_mirror(z: ArrayLike, corner: ArrayLike, alpha: ArrayLike) -> NDArray[np.complex128]:
+    """Mirror image of canonical points z in the bisector of a corner turning alpha.
+
+    Canonical frame: P_S at the origin, T_S along +x, the corner B = (L_S, 0).  The bisector
+    is the line through B with direction w = i exp(i alpha / 2), so
+    z' = B + w^2 conj(z - B) with w^2 = -exp(i alpha).
+    """
+    return corner + -np.exp(1j * np.asarray(alpha)) * np.conj(np.asarray(z) - corner)
