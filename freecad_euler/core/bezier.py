@@ -88,3 +88,19 @@ def bernstein_product(a: FloatArray, b: FloatArray) -> FloatArray:
     for i in range(p + 1):
         c[..., i : i + q + 1] += sa[..., i : i + 1] * sb
     return c / binomials(p + q)
+
+
+def bernstein_dot(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Bernstein coefficients of a . b for vector polynomials (..., k, d) of any dimension d."""
+    return sum(bernstein_product(a[..., k], b[..., k]) for k in range(a.shape[-1]))
+
+
+def bernstein_cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Bernstein coefficients of a x b: the scalar a_x b_y - a_y b_x for planar vector
+    polynomials (..., k, 2), the vector (..., k, 3) for space ones."""
+    def component(j: int, k: int) -> FloatArray:
+        return bernstein_product(a[..., j], b[..., k]) - bernstein_product(a[..., k], b[..., j])
+
+    if a.shape[-1] == 2:
+        return component(0, 1)
+    return np.stack([component(1, 2), component(2, 0), component(0, 1)], axis=-1)

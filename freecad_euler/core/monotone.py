@@ -21,7 +21,7 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .bezier import bernstein_product, bezier_derivative, split_bezier
+from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, split_bezier
 from .bspline import uniform_bezier_spans
 from .polygon import BEZIER, METHODS, as_xy, half_polygon
 
@@ -33,15 +33,6 @@ SCAN_STEP = np.radians(0.25)
 ANGLE_RESOLUTION = 1e-12
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return bernstein_product(a[..., 0], b[..., 1]) - bernstein_product(a[..., 1], b[..., 0])
-
-
-def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Bernstein coefficients of a . b for vector polynomials of any dimension."""
-    return sum(bernstein_product(a[..., k], b[..., k]) for k in range(a.shape[-1]))
-
-
 def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:
     """Bernstein coefficients of N(t) = (P' x P''')|P'|^2 - 3 (P' x P'')(P' . P'').
 
@@ -50,8 +41,8 @@ def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:
     d1 = bezier_derivative(poles, 1)
     d2 = bezier_derivative(poles, 2)
     d3 = bezier_derivative(poles, 3)
-    first = bernstein_product(_cross(d1, d3), _dot(d1, d1))
-    return first - 3.0 * bernstein_product(_cross(d1, d2), _dot(d1, d2))
+    first = bernstein_product(bernstein_cross(d1, d3), bernstein_dot(d1, d1))
+    return first - 3.0 * bernstein_product(bernstein_cross(d1, d2), bernstein_dot(d1, d2))
 
 
 def proves_nonnegative(coefs: np.ndarray, depth: int = 0) -> bool:

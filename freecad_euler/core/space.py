@@ -28,7 +28,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import bernstein_product, bezier_derivative, split_bezier
+from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, split_bezier
 from .bspline import uniform_bezier_spans
 from .corner import check_degree, check_method
 from .errors import EulerFilletError
@@ -43,7 +43,7 @@ from .hermite import (
     planar_polygon,
     unit_vector,
 )
-from .monotone import MAX_DEPTH, _dot
+from .monotone import MAX_DEPTH
 from .polygon import BEZIER, as_xy
 
 FloatArray = NDArray[np.float64]
@@ -111,20 +111,12 @@ def lift(n: int, method: str, edge: float, theta1: float, dtheta: float, elevati
     return bspline_lift_basis(n) @ np.array([rise * np.cos(0.5 * theta1), -rise * np.cos(0.5 * last)])
 
 
-def _cross3(a: FloatArray, b: FloatArray) -> FloatArray:
-    """Bernstein coefficients of a x b for 3D vector polynomials (..., k, 3)."""
-    def component(j: int, k: int) -> FloatArray:
-        return bernstein_product(a[..., j], b[..., k]) - bernstein_product(a[..., k], b[..., j])
-
-    return np.stack([component(1, 2), component(2, 0), component(0, 1)], axis=-1)
-
-
 def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
     """Bernstein coefficients of M (module docstring) for Bézier poles (..., n + 1, 3)."""
     d1, d2, d3 = (bezier_derivative(poles, k) for k in (1, 2, 3))
-    c12 = _cross3(d1, d2)
-    first = bernstein_product(_dot(c12, _cross3(d1, d3)), _dot(d1, d1))
-    return 2.0 * first - 6.0 * bernstein_product(_dot(c12, c12), _dot(d1, d2))
+    c12 = bernstein_cross(d1, d2)
+    first = bernstein_product(bernstein_dot(c12, bernstein_cross(d1, d3)), bernstein_dot(d1, d1))
+    return 2.0 * first - 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2))
 
 
 def _signs(coefs: FloatArray, tol: float, depth: int) -> Optional[list[int]]:
