@@ -158,22 +158,6 @@ def corner_indices(points, polyline_points, closed):
     return sorted(picked)
 
 
-def object_polyline(obj):
-    """(points, closed) of a base object, as the parametric fillet reads it."""
-    from freecad_euler.app.polyline_source import read_polyline
-
-    polyline = read_polyline(obj)
-    return polyline.points, polyline.closed
-
-
-def sketch_polyline(sketch):
-    """(points, closed) of a sketch's polyline, as the in-sketch fillet numbers its corners."""
-    from freecad_euler.app.sketch_fillet import sketch_polyline as read_sketch
-
-    polyline = read_sketch(sketch)
-    return polyline.points, polyline.closed
-
-
 def blend_edges():
     """The two edges picked for a blend, in pick order: [(object, "EdgeN")], or None.
 

@@ -73,9 +73,15 @@ class FilletTaskPanel(TaskPanel):
             raise ValueError("no polyline to round")
         super().__init__(self.base.Document)
         if self.in_sketch:
-            self.points, self.closed = selection.sketch_polyline(self.base)
+            from freecad_euler.app.sketch_fillet import sketch_polyline
+
+            polyline = sketch_polyline(self.base)
         else:
-            self.points, self.closed = selection.object_polyline(self.base)
+            from freecad_euler.app.polyline_source import read_polyline
+
+            polyline = read_polyline(fillet.Base if fillet is not None else self.base)
+        self.points, self.closed = polyline.points, polyline.closed
+        self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
             corners = selection.corner_indices(picked, self.points, self.closed)
 
@@ -95,12 +101,7 @@ class FilletTaskPanel(TaskPanel):
                        comb=not self.in_sketch, comb_scale=0.0)
         fillet = self.fillet
         if fillet is not None:
-            from freecad_euler.app.polyline_source import read_polyline, split_base
-
-            _, subs = split_base(fillet.Base)
-            picked = set(fillet.Corners)
-            if subs:
-                picked |= set(read_polyline(fillet.Base).corners)
+            picked = set(fillet.Corners) | set(self.base_corners)
             combs = combs_of(fillet)
             options.update(method=fillet.Method, size_mode=fillet.SizeMode,
                            corners=sorted(picked), max_degree=fillet.MaxDegree,
