@@ -128,17 +128,12 @@ def clamp_uniform(poles: ArrayLike, degree: int = 3) -> tuple[FloatArray, FloatA
     return np.einsum("ij,...jd->...id", matrix, poles), knots
 
 
-@lru_cache(maxsize=None)
-def _uniform_span_map(degree: int) -> FloatArray:
-    """Map from the p + 1 poles of one uniform span to its Bézier control points."""
-    return clamping_map(degree + 1, degree)[0]
-
-
 def uniform_bezier_spans(poles: ArrayLike, degree: int = 3) -> FloatArray:
     """Bézier control points of each span of a uniform B-spline.
 
-    poles: (..., m, d) -> (..., m - p, p + 1, d)."""
+    Each span's p + 1 poles map to its Bézier points by the clamping map of a one-span
+    uniform B-spline.  poles: (..., m, d) -> (..., m - p, p + 1, d)."""
     poles = np.asarray(poles, dtype=float)
     m = poles.shape[-2]
     windows = np.stack([poles[..., j : j + degree + 1, :] for j in range(m - degree)], axis=-3)
-    return np.einsum("ij,...sjd->...sid", _uniform_span_map(degree), windows)
+    return np.einsum("ij,...sjd->...sid", clamping_map(degree + 1, degree)[0], windows)
