@@ -39,7 +39,6 @@ MAX_COORDINATE = 1e100
 SMALLEST_EDGE = 1e-290
 
 
-
 def first_true(mask: NDArray[np.bool_]) -> Optional[int]:
     """Index of the first True in a 1-D mask, or None."""
     return int(np.argmax(mask)) if mask.any() else None
