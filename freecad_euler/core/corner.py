@@ -297,14 +297,17 @@ def check_finite(poles: FilletPoles, labels: Sequence[int]) -> None:
         )
 
 
+def fillet_piece(poles: FilletPoles, k: int, piece: int, corner_index: int, n: int) -> Segment:
+    """The Segment record of piece `piece` of fillet k of a group: the B-spline (piece 0),
+    or the first (0) or second (1) Bézier half."""
+    if poles.second is None:
+        return Segment(BSPLINE_SEGMENT, 3, poles.first[k], poles.knots, corner_index)
+    return Segment(BEZIER_SEGMENT, n, (poles.first, poles.second)[piece][k], None, corner_index)
+
+
 def fillet_segments(poles: FilletPoles, k: int, corner_index: int, n: int) -> list[Segment]:
     """The Segment records of fillet k of a group, in path order."""
-    if poles.second is None:
-        return [Segment(BSPLINE_SEGMENT, 3, poles.first[k], poles.knots, corner_index)]
-    return [
-        Segment(BEZIER_SEGMENT, n, poles.first[k], None, corner_index),
-        Segment(BEZIER_SEGMENT, n, poles.second[k], None, corner_index),
-    ]
+    return [fillet_piece(poles, k, piece, corner_index, n) for piece in range(1 if poles.second is None else 2)]
 
 
 @dataclass(slots=True)

@@ -24,7 +24,7 @@ from .corner import (
     check_turning,
     choose_n,
     corner_frames,
-    fillet_segments,
+    fillet_piece,
     first_true,
     one_size,
     positive_sizes,
@@ -85,7 +85,7 @@ class SegmentList(SequenceABC):
         if r >= pieces[v]:
             return Segment(LINE, 1, self._lines[v])
         _, n, poles = self._groups[group[v]]
-        return fillet_segments(poles, int(row[v]), v, n)[r]
+        return fillet_piece(poles, int(row[v]), r, v, n)
 
     def __getitem__(self, j):
         if isinstance(j, slice):
