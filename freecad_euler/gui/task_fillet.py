@@ -372,7 +372,6 @@ class FilletTaskPanel(TaskPanel):
         fillet.Size = options["size"]
         fillet.Corners = options["corners"]
         fillet.MaxDegree = options["max_degree"]
-        fillet.recompute()
         combs = combs_of(fillet)
         if self.comb.isChecked():
             for comb in combs:
