@@ -22,7 +22,8 @@ class Preview:
         return view if view is not None and hasattr(view, "getSceneGraph") else None
 
     def show(self, shape, *, comb=False, comb_scale=0.0):
-        from freecad_euler.gui.view_comb import ENVELOPE_COLOR, EXTREMUM_COLOR, TEETH_COLOR
+        from freecad_euler.gui.view_comb import (ENVELOPE_COLOR, ENVELOPE_EXTRA_WIDTH, EXTREMUM_COLOR,
+                                                 EXTREMUM_SIZE, LINE_WIDTH, TEETH_COLOR)
 
         self.clear()
         view = self._view()
@@ -36,12 +37,13 @@ class Preview:
             from freecad_euler.gui.extrema import curvature_extrema
 
             teeth, envelope = coin_draw.comb_parts(comb_shape(shape.Edges, scale=float(comb_scale)))
-            nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, 1.5, overlay=True,
+            nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, LINE_WIDTH, overlay=True,
                                                   name="EulerFilletPreviewTeeth"))
-            nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR, 2.0, overlay=True,
+            nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR,
+                                                  LINE_WIDTH + ENVELOPE_EXTRA_WIDTH, overlay=True,
                                                   name="EulerFilletPreviewEnvelope"))
             marks = [p for p, _ in curvature_extrema(shape.Edges)]
-            nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, 9.0, overlay=True,
+            nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, EXTREMUM_SIZE, overlay=True,
                                                name="EulerFilletPreviewExtrema"))
         for node in nodes:
             self._scene.addChild(node)

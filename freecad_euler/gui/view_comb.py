@@ -17,6 +17,9 @@ MODE = "Comb"
 TEETH_COLOR = (0.55, 0.78, 1.0)       # light blue
 ENVELOPE_COLOR = (0.30, 0.60, 0.95)   # a deeper light blue
 EXTREMUM_COLOR = (0.85, 0.10, 0.10)
+LINE_WIDTH = 1.5                      # of the teeth; the envelope is half a pixel wider
+ENVELOPE_EXTRA_WIDTH = 0.5
+EXTREMUM_SIZE = 9.0
 
 VIEW_PROPERTIES = (
     ("App::PropertyColor", "TeethColor", "Colour of the comb's teeth", TEETH_COLOR),
@@ -24,8 +27,10 @@ VIEW_PROPERTIES = (
      ENVELOPE_COLOR),
     ("App::PropertyColor", "ExtremumColor", "Colour of the curvature-extremum marks",
      EXTREMUM_COLOR),
-    ("App::PropertyFloat", "CombLineWidth", "Line width of teeth and envelope, in pixels", 1.5),
-    ("App::PropertyFloat", "ExtremumSize", "Size of the curvature-extremum marks, in pixels", 9.0),
+    ("App::PropertyFloat", "CombLineWidth", "Line width of teeth and envelope, in pixels",
+     LINE_WIDTH),
+    ("App::PropertyFloat", "ExtremumSize", "Size of the curvature-extremum marks, in pixels",
+     EXTREMUM_SIZE),
     ("App::PropertyBool", "ShowTeeth", "Draw the teeth", True),
     ("App::PropertyBool", "ShowEnvelope", "Draw the envelope", True),
     ("App::PropertyBool", "ShowExtremum", "Mark the curvature extremum of each fillet", True),
@@ -113,7 +118,7 @@ class ViewProviderCurvatureComb(PlainViewProvider):
                                                    overlay=overlay, name="EulerCombTeeth"))
         if vobj.ShowEnvelope and envelopes:
             root.addChild(coin_draw.polylines_node(to_local(envelopes), vobj.EnvelopeColor,
-                                                   width + 0.5, overlay=overlay,
+                                                   width + ENVELOPE_EXTRA_WIDTH, overlay=overlay,
                                                    name="EulerCombEnvelope"))
         if vobj.ShowExtremum:
             marks = [local.multVec(p) for p in extremum_points(obj)]
