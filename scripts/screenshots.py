@@ -34,20 +34,10 @@ ROOT = _root()
 OUT = os.path.join(ROOT, "docs", "screenshots")
 
 
-def _polygon(n, radius=10.0, phase=0.0):
+def _vectors(points):
     import FreeCAD
 
-    return [FreeCAD.Vector(radius * math.cos(phase + 2 * math.pi * i / n),
-                           radius * math.sin(phase + 2 * math.pi * i / n), 0) for i in range(n)]
-
-
-def _pentagram(radius=10.0):
-    import FreeCAD
-
-    inner = radius * math.sin(math.radians(18)) / math.sin(math.radians(54))
-    return [FreeCAD.Vector((radius if i % 2 == 0 else inner) * math.cos(math.pi / 2 + i * math.pi / 5),
-                           (radius if i % 2 == 0 else inner) * math.sin(math.pi / 2 + i * math.pi / 5), 0)
-            for i in range(10)]
+    return [FreeCAD.Vector(x, y, 0) for x, y in points.tolist()]
 
 
 def _sketch(doc, name, points):
@@ -87,8 +77,8 @@ def _count_color(path, rgb, tol=40):
 
 
 def _save_view(gui_doc, objects, path):
-    import FreeCADGui
     from freecad_euler.gui.view_comb import TEETH_COLOR
+    from freecad_euler.gui.view_fillet import LINE_COLOR
 
     for obj in gui_doc.Document.Objects:
         obj.ViewObject.Visibility = obj in objects
@@ -98,7 +88,7 @@ def _save_view(gui_doc, objects, path):
     QtCore.QCoreApplication.processEvents()
     view.saveImage(path, SIZE[0], SIZE[1], "White")
     comb = _count_color(path, TEETH_COLOR)
-    dark = _count_color(path, (0.12, 0.12, 0.12), tol=60)
+    dark = _count_color(path, LINE_COLOR, tol=60)
     print(f"screenshots: {os.path.relpath(path, ROOT)}: {comb} comb pixels, {dark} curve pixels",
           flush=True)
     if comb < 50 or dark < 50:
@@ -119,6 +109,8 @@ def make():
     import FreeCADGui
 
     import freecad_euler
+    from freecad_euler.examples import pentagram_outline, regular_polygon
+    from freecad_euler.gui.task_fillet import combs_of
 
     os.makedirs(OUT, exist_ok=True)
     FreeCADGui.activateWorkbench("EulerFilletWorkbench")
@@ -126,13 +118,14 @@ def make():
     mw.setGeometry(0, 0, 1600, 1000)
     doc = FreeCAD.newDocument("EulerFilletFigures")
     gui_doc = FreeCADGui.getDocument(doc.Name)
-    figures = (("hexagon", _polygon(6), 1 / 3), ("pentagram", _pentagram(), 0.5))
+    figures = (("hexagon", _vectors(regular_polygon(6)), 1 / 3),
+               ("pentagram", _vectors(pentagram_outline()), 0.5))
     for name, points, fraction in figures:
         for method in ("Bezier", "BSpline"):
             sketch = _sketch(doc, f"{name}_{method}_polygon", points)
             fillet = freecad_euler.make_fillet(sketch, method=method, size_mode="EdgeFraction",
                                                size=fraction, name=f"{name}_{method}")
-            comb = [o for o in fillet.InList if getattr(o.Proxy, "Type", "") == "CurvatureComb"][0]
+            comb, = combs_of(fillet)
             comb.Samples = COMB_SAMPLES
             doc.recompute()
             _paper_look(sketch)
@@ -170,6 +163,7 @@ def make():
                              min(mw.height(), area.height() - mw.y()))
     shot.save(path)
     from freecad_euler.gui.view_comb import TEETH_COLOR
+
     comb = _count_color(path, TEETH_COLOR)
     print(f"screenshots: {os.path.relpath(path, ROOT)}: {comb} comb pixels", flush=True)
     if comb < 50:
