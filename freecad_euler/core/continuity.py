@@ -41,8 +41,8 @@ def joints(segments: Sequence[Segment], closed: bool) -> list[Joint]:
     for left, right in pairs:
         p, d, k = _end_state(left, True)
         q, e, m = _end_state(right, False)
-        cos = float(np.dot(d, e) / (np.linalg.norm(d) * np.linalg.norm(e)))
-        sin = float(np.linalg.norm(np.cross(d, e)) if len(d) == 3 else abs(d[0] * e[1] - d[1] * e[0]))
-        sin /= float(np.linalg.norm(d) * np.linalg.norm(e))
+        speeds = float(np.linalg.norm(d) * np.linalg.norm(e))
+        cos = float(np.dot(d, e)) / speeds
+        sin = float(np.linalg.norm(np.cross(d, e)) if len(d) == 3 else abs(d[0] * e[1] - d[1] * e[0])) / speeds
         out.append(Joint(left, right, float(np.linalg.norm(p - q)), float(np.arctan2(sin, cos)), abs(k - m)))
     return out
