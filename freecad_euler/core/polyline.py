@@ -214,7 +214,7 @@ def fillet_polyline(
 
     wanted, order = _corner_indices(corners, m, closed)
     sizes = _size_per_corner(value, wanted, order, m, size_kind)
-    t_in, t_out, alpha, sign, e2 = corner_frames(pts[(wanted - 1) % m], pts[wanted], pts[(wanted + 1) % m])
+    t_in, t_out, alpha, _, e2 = corner_frames(pts[(wanted - 1) % m], pts[wanted], pts[(wanted + 1) % m])
     turning = alpha >= STRAIGHT_TOLERANCE
     skipped = wanted[~turning].tolist()
     if not turning.all():
