@@ -136,6 +136,7 @@ def padded_sketch() -> Example:
     import Sketcher
 
     from freecad_euler import fillet_sketch, make_comb
+    from freecad_euler.app.fillet_options import per_corner
 
     doc = FreeCAD.newDocument("padded_sketch")
     body = doc.addObject("PartDesign::Body", "Body")
@@ -161,8 +162,7 @@ def padded_sketch() -> Example:
         raise RuntimeError("gallery: the padded sketch did not give a valid solid")
     return Example("padded_sketch", "Sketch rounded in place (Euler B-spline), then padded into a solid",
                    doc, [], [sketch], [comb], solid=pad, method="BSpline",
-                   polygon_sizes=[rounded.n[v] for v in sorted(rounded.n)],
-                   max_curvature=[rounded.max_curvature[v] for v in sorted(rounded.max_curvature)])
+                   polygon_sizes=per_corner(rounded.n), max_curvature=per_corner(rounded.max_curvature))
 
 
 EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch)
@@ -170,16 +170,15 @@ EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, sp
 
 def edge_points(edge) -> np.ndarray:
     """Points along a Part edge: its ends for a straight edge, CURVE_POINTS otherwise."""
-    import Part
+    from freecad_euler.app.polyline_source import is_line
 
-    straight = isinstance(edge.Curve, (Part.Line, Part.LineSegment))
-    return np.array([tuple(p) for p in edge.discretize(Number=2 if straight else CURVE_POINTS)])
+    return np.array([tuple(p) for p in edge.discretize(Number=2 if is_line(edge) else CURVE_POINTS)])
 
 
 def is_curved(edge) -> bool:
-    import Part
+    from freecad_euler.app.polyline_source import is_line
 
-    return not isinstance(edge.Curve, (Part.Line, Part.LineSegment))
+    return not is_line(edge)
 
 
 def draw(example: Example, path: Path) -> None:
