@@ -1,4 +1,4 @@
-"""Independent checks of a G1 Hermite blend (bar 1 and 2 of the space-curve issue)."""
+"""Independent checks of a G1 Hermite blend, shared by the planar and space blend tests."""
 from __future__ import annotations
 
 import numpy as np

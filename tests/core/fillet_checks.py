@@ -1,4 +1,4 @@
-"""Independent checks of a rounded corner, shared by the core tests (bar 2 of the core issue)."""
+"""Independent checks of a rounded corner, shared by the core tests."""
 from __future__ import annotations
 
 import numpy as np
@@ -33,7 +33,7 @@ def sampled(segment: Segment, count: int = SAMPLES):
 
 
 def check_fillet(pieces: list[Segment], a, b, c, setback: float) -> dict:
-    """Assert every property of bar 2 for one fillet; return the measured figures."""
+    """Assert the properties of one G2 corner fillet checked below; return the measured figures."""
     a, b, c = (np.asarray(x, dtype=float) for x in (a, b, c))
     t_in, t_out = unit(b - a), unit(c - b)
     size = setback

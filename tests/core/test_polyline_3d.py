@@ -25,7 +25,7 @@ def corner_normal(a, b, c):
 
 
 def check_path(points, result, closed):
-    """Every fillet: bar 2 of the corner checks, poles in its corner's plane; every joint: G2."""
+    """Every fillet: fillet_checks.check_fillet, poles in its corner's plane; every joint: G2."""
     m = len(points)
     scale = np.abs(points).max()
     for v in result.degrees:

@@ -1,6 +1,6 @@
 """Property-based tests: random polylines, sizes 1e-6 ... 1e6, both methods, 2D and 3D.
 
-Every call either returns fillets that meet bar 2 (checked by fillet_checks) or raises
+Every call either returns fillets that pass fillet_checks.check_fillet or raises
 EulerFilletError; never NaN, never another exception type.
 """
 import numpy as np
