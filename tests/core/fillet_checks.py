@@ -6,6 +6,15 @@ import numpy as np
 from freecad_euler.core import Segment
 
 SAMPLES = 801
+GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(30)
+
+
+def quadrature(function, a, b, panels=64):
+    """Composite 30-point Gauss-Legendre rule on `panels` equal panels (independent of the core)."""
+    edges = np.linspace(a, b, panels + 1)
+    lo, hi = edges[:-1, None], edges[1:, None]
+    t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * GAUSS_X
+    return float((0.5 * (hi - lo) * GAUSS_W * function(t)).sum())
 
 
 def unit(v):

@@ -2,18 +2,9 @@
 import numpy as np
 import pytest
 
+from fillet_checks import quadrature
 from freecad_euler.core import EulerFilletError, clothoid_corner, fresnel
 from freecad_euler.core.clothoid import SERIES_LIMIT
-
-GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(30)
-
-
-def quadrature(function, a, b, panels):
-    """Composite 30-point Gauss-Legendre rule on `panels` equal panels (independent of the core)."""
-    edges = np.linspace(a, b, panels + 1)
-    lo, hi = edges[:-1, None], edges[1:, None]
-    t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * GAUSS_X
-    return float((0.5 * (hi - lo) * GAUSS_W * function(t)).sum())
 
 
 def fresnel_by_quadrature(x):

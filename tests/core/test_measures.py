@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from fillet_checks import quadrature
 from freecad_euler.core import (
     BEZIER,
     BSPLINE,
@@ -23,15 +24,6 @@ from freecad_euler.core.measures import (
 )
 from freecad_euler.core.continuity import joints
 from freecad_euler.core.segments import BEZIER_SEGMENT, LINE
-
-GAUSS_X, GAUSS_W = np.polynomial.legendre.leggauss(30)
-
-
-def quadrature(function, a, b, panels=64):
-    edges = np.linspace(a, b, panels + 1)
-    lo, hi = edges[:-1, None], edges[1:, None]
-    t = 0.5 * (lo + hi) + 0.5 * (hi - lo) * GAUSS_X
-    return float((0.5 * (hi - lo) * GAUSS_W * function(t)).sum())
 
 
 def parabola(lo=0.0, hi=1.0):
