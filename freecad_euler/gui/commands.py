@@ -84,14 +84,12 @@ class InSketchCommand:
     def IsActive(self):
         if FreeCAD.ActiveDocument is None:
             return False
-        target = selection.sketch_target()
-        if target is None:
-            return False
         from freecad_euler.gui.task_panel import floating_panel_open
 
-        if floating_panel_open():
+        target = selection.sketch_target()
+        if target is None or floating_panel_open():
             return False
-        return target.in_edit or not _task_dialog_open()
+        return target.in_edit or not FreeCADGui.Control.activeDialog()
 
     @messages.guarded
     def Activated(self):
