@@ -96,7 +96,8 @@ def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
 
 @lru_cache(maxsize=None)
 def critical_angle(n: int, method: str) -> float:
-    """Largest turning angle |alpha| < pi (to ANGLE_RESOLUTION) whose n-half passes the test.
+    """The turning angle |alpha| < pi (to ANGLE_RESOLUTION) up to which the n-half passes
+    the test: the end of the accepted range that starts at 0.
 
     A scan from 0 in SCAN_STEP steps finds the first rejected angle, then bisection narrows
     the boundary; the accepted end is returned.  Returns 0.0 if no angle passes.
