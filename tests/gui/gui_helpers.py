@@ -43,8 +43,7 @@ def select(obj, subs=()):
 
 def run_command(name):
     """Run a command as the toolbar does; returns whether it was active."""
-    command = FreeCADGui.Command.get(name) if hasattr(FreeCADGui, "Command") else None
-    active = command.isActive() if command is not None else True
+    active = FreeCADGui.Command.get(name).isActive()
     FreeCADGui.runCommand(name)
     process_events()
     return active
@@ -180,7 +179,9 @@ def document_state(doc):
 
 
 def euler_objects(doc, kind):
-    return [o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "Type", None) == kind]
+    from freecad_euler.gui.selection import is_euler_feature
+
+    return [o for o in doc.Objects if is_euler_feature(o, kind)]
 
 
 def scene_nodes(name):
