@@ -1,4 +1,5 @@
-"""What the FeaturePython proxies of the workbench share.
+"""What the FeaturePython proxies of the workbench share (and the undo-step helper of all
+document changes).
 
 A proxy keeps only plain data (its ``Type``), so a saved document holds no
 pickled Python objects; its properties are declared as tables and added on
@@ -25,6 +26,18 @@ def add_properties(obj, group, inputs, outputs=()):
     for type_name, name, doc in outputs:
         if name not in obj.PropertiesList:
             obj.addProperty(type_name, name, "Result", doc, READ_ONLY_OUTPUT)
+
+
+@contextmanager
+def transaction(doc, name):
+    """The block's document changes as one undo step; an exception aborts them and is raised."""
+    doc.openTransaction(name)
+    try:
+        yield
+    except Exception:
+        doc.abortTransaction()
+        raise
+    doc.commitTransaction()
 
 
 @contextmanager

@@ -46,6 +46,7 @@ import FreeCAD
 import Part
 import Sketcher
 
+from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.fillet_options import fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
@@ -390,20 +391,17 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
         raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight)")
-    doc = sketch.Document
     snapshot = _snapshot(sketch)
-    doc.openTransaction(TRANSACTION)
     try:
-        fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, tangency))
-        sketch.recompute()        # solves; a failure marks the sketch invalid
-        if "Invalid" in sketch.State:
-            raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
+        with transaction(sketch.Document, TRANSACTION):
+            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, tangency))
+            sketch.recompute()        # solves; a failure marks the sketch invalid
+            if "Invalid" in sketch.State:
+                raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
     except Exception:
-        doc.abortTransaction()
         if sketch_state(sketch) != state_of(*snapshot):
             _restore(sketch, snapshot)
         raise
-    doc.commitTransaction()
     ids = [fillet_index[vertex] for vertex in sorted(fillet_index)]
     degrees = [int(d) for d in per_corner(result.degrees)]
     return SketchFillet(result, degrees, ids, construction, control)

@@ -118,7 +118,7 @@ class CombCommand:
     @messages.guarded
     def Activated(self):
         from freecad_euler.app.api import make_comb
-        from freecad_euler.gui.task_panel import transaction
+        from freecad_euler.app.feature_proxy import transaction
 
         targets = selection.comb_targets()
         if not targets:

@@ -4,7 +4,8 @@ import math
 
 from PySide import QtGui
 
-from freecad_euler.gui.task_panel import TaskPanel, transaction
+from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.gui.task_panel import TaskPanel
 
 
 def _link_text(link):

@@ -19,7 +19,8 @@ import FreeCADGui
 from PySide import QtCore, QtGui
 
 from freecad_euler.gui import selection
-from freecad_euler.gui.task_panel import TaskPanel, transaction
+from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.gui.task_panel import TaskPanel
 
 SIZE_MODES = (
     ("Setback", "Setback: corner to fillet end"),

@@ -7,8 +7,6 @@ document as it was on Cancel.  It is shown in the task view, or in a
 floating window while another workbench's task dialog is open.
 """
 
-import contextlib
-
 import FreeCADGui
 from PySide import QtCore, QtGui
 
@@ -17,18 +15,6 @@ from freecad_euler.gui.icons import icon_path
 
 METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
 ERROR_STYLE = "color: #b00020;"
-
-
-@contextlib.contextmanager
-def transaction(doc, name):
-    """The block's document changes as one undo step; an exception aborts them and is raised."""
-    doc.openTransaction(name)
-    try:
-        yield
-    except Exception:
-        doc.abortTransaction()
-        raise
-    doc.commitTransaction()
 
 
 class TaskPanel:
