@@ -32,7 +32,7 @@ def edited_object():
     if gui_doc is None:
         return None
     vobj = gui_doc.getInEdit()
-    return getattr(vobj, "Object", None) if vobj is not None else None
+    return vobj.Object if vobj is not None else None
 
 
 def is_sketch(obj):

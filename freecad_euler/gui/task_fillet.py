@@ -18,8 +18,8 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-from freecad_euler.gui import selection
 from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.gui import selection
 from freecad_euler.gui.task_panel import TaskPanel
 
 SIZE_MODES = (

@@ -51,7 +51,7 @@ def extremum_points(obj):
     from freecad_euler.app.comb_feature import source_edges
     from freecad_euler.gui.extrema import curvature_extrema
 
-    if getattr(obj, "Source", None) is None:
+    if obj.Source is None:
         return []
     try:
         edges = source_edges(obj.Source)
