@@ -40,8 +40,7 @@ def add_bundled_modules():
         if not os.path.isdir(mod):
             continue
         folders = [mod] + [os.path.join(mod, name) for name in sorted(os.listdir(mod))]
-        folders = [f for f in folders if os.path.isdir(f)] + [os.path.join(base, "Ext")]
-        for folder in folders:
+        for folder in folders + [os.path.join(base, "Ext")]:
             if os.path.isdir(folder) and folder not in sys.path:
                 sys.path.append(folder)
         return
