@@ -38,10 +38,8 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # legacy ~/.FreeCAD or FREECAD_USER_* overrides are honoured.
 define USER_MOD_DIR_PY
 import os, sys
-for d in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-    if os.path.exists(os.path.join(d, "FreeCAD.so")):
-        sys.path.insert(0, d)
-        break
+from freecad_euler.app.freecad_path import find_lib
+sys.path.insert(0, find_lib())
 import FreeCAD
 print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
