@@ -2,7 +2,9 @@
 #
 #   make setup     install the Debian packages the workbench and its tests need
 #   make install   link this checkout into FreeCAD's user Mod folder
-#   make test      core + App tests (pytest), then the GUI tests under Xvfb
+#   make test      core, App and GUI suites on FreeCAD 0.20 (this machine), 1.0 and 1.1
+#                  (Debian roots built once with debootstrap; see scripts/run_tests.sh)
+#   make test-local the three suites with this machine's FreeCAD only
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots
 #   make bench     run bench/run.py
@@ -26,8 +28,13 @@ PYTEST := $(PYTHON) -m pytest -p no:cacheprovider -r fEs $(PYTEST_ARGS)
 MOD_NAME := EulerFillet
 APT_PACKAGES := freecad python3-numpy python3-pytest python3-hypothesis \
                 python3-matplotlib xvfb xauth
+# what building the FreeCAD 1.0 / 1.1 roots needs on the host
+ROOT_PACKAGES := debootstrap
+# Debian suites whose own FreeCAD the suites also run on: trixie (1.0), sid (1.1)
+FREECAD_ROOTS := trixie sid
 
 export PYTHONPATH := $(ROOT)$(if $(PYTHONPATH),:$(PYTHONPATH))
+export PYTHON PYTEST XVFB_RUN FREECAD GUI_TIMEOUT FREECAD_ROOTS
 export QTWEBENGINE_DISABLE_SANDBOX := 1
 export DEBIAN_FRONTEND := noninteractive
 
@@ -45,24 +52,32 @@ print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
 export USER_MOD_DIR_PY
 
-.PHONY: help setup install uninstall test test-core test-app test-gui demo bench report clean
+.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench report clean
 
 help:
 	@sed -n 's/^#   make /  make /p' $(lastword $(MAKEFILE_LIST))
 
-setup:
+# apt_install: install the missing ones of a list of Debian packages.
+define apt_install
 	@missing=(); \
-	for p in $(APT_PACKAGES); do \
+	for p in $(1); do \
 	  status="$$(dpkg-query -W -f='$${Status}' "$$p" 2>/dev/null || true)"; \
 	  [ "$$status" = "install ok installed" ] || missing+=("$$p"); \
 	done; \
 	if [ $${#missing[@]} -eq 0 ]; then \
-	  echo "setup: all packages present ($(APT_PACKAGES))"; \
+	  echo "$@: all packages present ($(1))"; \
 	else \
-	  echo "setup: installing $${missing[*]}"; \
+	  echo "$@: installing $${missing[*]}"; \
 	  $(SUDO) apt-get -o DPkg::Lock::Timeout=600 update; \
 	  $(SUDO) apt-get -o DPkg::Lock::Timeout=600 install -y --no-install-recommends "$${missing[@]}"; \
 	fi
+endef
+
+setup:
+	$(call apt_install,$(APT_PACKAGES))
+
+setup-roots:
+	$(call apt_install,$(ROOT_PACKAGES))
 
 install: setup
 	@moddir="$$($(PYTHON) -c "$$USER_MOD_DIR_PY" | sed -n 's/^USER_MOD_DIR=//p')"; \
@@ -84,45 +99,25 @@ uninstall:
 	if [ -L "$$link" ]; then rm -f "$$link"; echo "uninstall: removed $$link"; \
 	else echo "uninstall: no link at $$link"; fi
 
-# One pytest run per folder, so that an empty folder cannot hide behind the
-# others.  pytest exits with 5 when it collects nothing; that is a failure
-# here, as is a missing folder (exit 4).
-define pytest_sh
-( cd "$(ROOT)" && rc=0 && echo "== pytest $(1) ==" && $(PYTEST) $(1) || rc=$$?; \
-  if [ $$rc -eq 5 ]; then echo "FAILED: no tests were collected in $(1)" >&2; fi; \
-  exit $$rc )
-endef
+# Every suite on every version runs even when an earlier one fails; the target
+# fails if any did.  scripts/run_tests.sh prints one result line per version and
+# suite (one pytest run per folder, so that an empty folder cannot hide behind
+# the others; the GUI runner ends FreeCAD itself with pytest's status, and a
+# timeout kills a GUI that never does).
+test: setup setup-roots install
+	@"$(ROOT)/scripts/run_tests.sh" all
 
-# All suites run even when an earlier one fails; the target fails if any did.
-test: setup install
-	@failed=(); \
-	$(call pytest_sh,tests/core) || failed+=(tests/core); \
-	$(call pytest_sh,tests/app) || failed+=(tests/app); \
-	$(gui_sh) || failed+=(tests/gui); \
-	if [ $${#failed[@]} -ne 0 ]; then echo "make test: FAILED: $${failed[*]}" >&2; exit 1; fi; \
-	echo "make test: all suites passed"
+test-local: setup install
+	@"$(ROOT)/scripts/run_tests.sh" local
 
 test-core:
-	@$(call pytest_sh,tests/core)
+	@"$(ROOT)/scripts/run_tests.sh" local core
 
 test-app: setup install
-	@$(call pytest_sh,tests/app)
-
-# The GUI runner is executed by the real FreeCAD GUI under Xvfb; it must end
-# the process itself with os._exit(status) (FreeCAD ignores the event loop's
-# exit code), and the timeout catches a runner that never does.
-define gui_sh
-( if [ ! -f "$(ROOT)/tests/gui/run_gui_tests.py" ]; then \
-    echo "test-gui: SKIPPED -- tests/gui/run_gui_tests.py does not exist yet"; \
-  else \
-    echo "== GUI tests (tests/gui/run_gui_tests.py under $(XVFB_RUN)) =="; \
-    cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
-      $(XVFB_RUN) $(FREECAD) "$(ROOT)/tests/gui/run_gui_tests.py"; \
-  fi )
-endef
+	@"$(ROOT)/scripts/run_tests.sh" local app
 
 test-gui: setup install
-	@$(gui_sh)
+	@"$(ROOT)/scripts/run_tests.sh" local gui
 
 define run_script
 	@if [ ! -f "$(ROOT)/$(1)" ]; then echo "$@: $(1) is missing" >&2; exit 1; fi

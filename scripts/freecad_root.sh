@@ -47,11 +47,13 @@ mount_all() {
 in_root() {
   local home="/root/homes/$(printf %s "$CHECKOUT" | tr -c 'A-Za-z0-9\n' _)"
   mkdir -p "$root$home"
+  local pass=() name
+  for name in CI HYPOTHESIS_PROFILE PYTEST_ARGS EULER_GUI_PYTEST_ARGS; do
+    [ -n "${!name:-}" ] && pass+=("$name=${!name}")
+  done
   chroot "$root" env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-    HOME="$home" LANG=C.UTF-8 CI="${CI:-}" HYPOTHESIS_PROFILE="${HYPOTHESIS_PROFILE:-}" \
-    PYTEST_ARGS="${PYTEST_ARGS:-}" EULER_GUI_PYTEST_ARGS="${EULER_GUI_PYTEST_ARGS:-}" \
-    DEBIAN_FRONTEND=noninteractive QTWEBENGINE_DISABLE_SANDBOX=1 \
-    bash -c 'cd "$0" && exec "$@"' "$CHECKOUT" "$@"
+    HOME="$home" LANG=C.UTF-8 DEBIAN_FRONTEND=noninteractive QTWEBENGINE_DISABLE_SANDBOX=1 \
+    "${pass[@]}" bash -c 'cd "$0" && exec "$@"' "$CHECKOUT" "$@"
 }
 
 build() {

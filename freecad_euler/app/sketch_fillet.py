@@ -12,14 +12,16 @@ and the poles next to the join are tied to nothing, so the solver leaves
 them, and the join's tangent, in place on edits.  (The EulerFillet
 feature keeps one single-span B-spline per half in its shape.)
 
-Tangency is held through the control polygons: at each fillet end a
-construction circle sits on the next pole (tied by the Sketcher's internal
-alignment, as its B-spline tool does) and a construction leg runs from the
-end to it; the leg is kept at 0 or 180 degrees to the line the fillet
-leaves along (an angle, unlike a point on the line, keeps each side: no
-cusp when a point is dragged).  The Sketcher's endpoint "Tangent" to a
-B-spline is not used: FreeCAD 0.20 finds it partially redundant next to
-the coincidence and then rejects dimension edits as conflicting.
+The joints are held through the control polygons: at each end that
+meets a line, the fillet's poles 1 and 2 carry construction circles (tied
+by the Sketcher's internal alignment, as its B-spline tool does) kept on
+that line.  Three collinear poles at a clamped end give the line's tangent
+and zero curvature, so the joints stay tangent and curvature-continuous
+(G2) through later dimension edits and drags; what an edit does not keep
+is the fillet's Euler shape inside (its free poles stay where they were).
+The same constraints hold on FreeCAD 0.20, 1.0 and 1.1 (0.20's endpoint
+"Tangent" to a B-spline turns conflicting after an edit, and no version
+has a curvature constraint).
 
 The sketch's other constraints stay valid:
 
@@ -37,7 +39,6 @@ touched; the change is one undoable transaction, and on any error the
 sketch is restored exactly.
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -54,9 +55,12 @@ from freecad_euler.core.errors import EulerFilletError
 
 UNDEF = -2000           # Sketcher's GeoUndef
 START, END, MID = 1, 2, 3        # Sketcher point positions (MID: a circle's centre)
-POLE_CIRCLE = 0.25       # radius of a pole's construction circle, per length of its leg
 LENGTH_TYPES = ("Distance", "DistanceX", "DistanceY")
 TRANSACTION = "Euler fillet"
+#: Bezier halves are written at least at this degree (exact degree elevation), so that
+#: the poles held on the lines (1, 2 and their mirror images) are not among the poles
+#: that set the curvature at the join of the halves (n - 2 ... n + 2).
+HELD_DEGREE = 5
 
 
 @dataclass
@@ -64,7 +68,7 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: pole circles and legs)."""
+    and extent copies; control: the pole circles that hold the joints)."""
 
     result: object
     degrees: list
@@ -162,7 +166,7 @@ def corner_curve(segments):
     """A corner's fillet as one ``Part.BSplineCurve``: the B-spline method's cubic as it
     is; the two degree-n Bezier halves joined exactly into one clamped B-spline of
     degree n with 2n + 1 poles and knots 0, 1, 2 of multiplicities n + 1, n, n + 1
-    (the join at parameter 1)."""
+    (the join at parameter 1), raised to degree HELD_DEGREE where n is lower."""
     if len(segments) == 1:
         return segment_curve(segments[0])
     first, second = segments
@@ -172,14 +176,16 @@ def corner_curve(segments):
     poles = to_vectors(np.vstack([first.poles, second.poles[1:]]))
     curve = Part.BSplineCurve()
     curve.buildFromPolesMultsKnots(poles, [n + 1, n, n + 1], [0.0, 1.0, 2.0], False, n)
+    if n < HELD_DEGREE:
+        curve.increaseDegree(HELD_DEGREE)
     return curve
 
 
 class _Plan:
     """The complete change to a sketch, computed without touching it."""
 
-    def __init__(self, sketch, corners, tangency=True):
-        self.tangency = tangency
+    def __init__(self, sketch, corners, hold_joints=True):
+        self.hold_joints = hold_joints
         self.geometry = list(sketch.Geometry)
         self.originals = list(sketch.Geometry)
         self.constraints = list(sketch.Constraints)
@@ -192,7 +198,7 @@ class _Plan:
             self.corner_of[(corner.line_in, corner.pos_in)] = corner
             self.corner_of[(corner.line_out, corner.pos_out)] = corner
         self.consumed = self._consumed_lines()
-        self.tangents = []         # (fillet geometry, end, line it leaves along)
+        self.joints = []           # (fillet geometry, end, line it leaves along)
         self.trimmed = {line for line, _ in self.moved} - self.consumed
         self._check_blocks(sketch)
 
@@ -311,7 +317,7 @@ class _Plan:
             fillet = fillet_index[corner.vertex]
             for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, fillet, START),
                                             (corner.line_out, corner.pos_out, fillet, END)):
-                self.tangents.append((geo, geo_pos, line))
+                self.joints.append((geo, geo_pos, line))
                 if line in self.consumed:
                     ends_on_line.setdefault(line, []).append((geo, geo_pos))
                 else:
@@ -337,50 +343,43 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    control = _hold_tangency(sketch, plan.tangents) if plan.tangency else []
+    control = _hold_joints(sketch, plan.joints) if plan.hold_joints else []
     return fillet_index, construction, control
 
 
-def _hold_tangency(sketch, tangents):
-    """G1 at the joints, each side kept: the first leg of the control polygon at each
-    fillet end at 0 or 180 degrees to the line it leaves along.  A leg is a construction
-    line from the fillet end to a construction circle on the pole next to it, tied like
-    the Sketcher's own."""
-    ends = [(geo, pos) for geo, pos, _ in tangents]
+def _hold_joints(sketch, joints):
+    """G2 at the line joints: each fillet's first three poles (and its last three) on the
+    line it leaves along.  Pole 0 is the joint itself (coincident); poles 1 and 2 get a
+    construction circle tied to them by the Sketcher's internal alignment, as its
+    B-spline tool does, and a point-on-line constraint.  With the three poles collinear
+    along the line, the B-spline's end tangent is the line's and its end curvature is 0,
+    whatever the solver does to the rest of the sketch."""
     geometry = sketch.Geometry
     first = len(geometry)
     added, constraints = [], []
-    for k, (geo, pos) in enumerate(ends):
+    for geo, pos, line in joints:
         poles = geometry[geo].getPoles()
-        index = 1 if pos == START else len(poles) - 2
-        circle, leg = first + 2 * k, first + 2 * k + 1
-        end = poles[0 if pos == START else -1]
-        radius = POLE_CIRCLE * (poles[index] - end).Length
-        added += [Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), radius),
-                  Part.LineSegment(end, poles[index])]
-        constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
-                                            circle, MID, geo, index),
-                        Sketcher.Constraint("Coincident", leg, START, geo, pos),
-                        Sketcher.Constraint("Coincident", leg, END, circle, MID)]
+        inner = (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
+        weights = geometry[geo].getWeights()
+        for index in inner:
+            circle = first + len(added)
+            # the Sketcher ties a pole circle's radius to the pole's weight
+            added.append(Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), weights[index]))
+            constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
+                                                circle, MID, geo, index),
+                            Sketcher.Constraint("PointOnObject", circle, MID, line)]
     sketch.addGeometry(added, True)
-    legs = [first + 2 * k + 1 for k in range(len(ends))]
-    pairs = [(line, legs[k]) for k, (_, _, line) in enumerate(tangents)]
-    geometry = sketch.Geometry
-    for one, other in pairs:
-        a, b = geometry[one], geometry[other]
-        same = (a.EndPoint - a.StartPoint).dot(b.EndPoint - b.StartPoint) > 0
-        constraints.append(Sketcher.Constraint("Angle", one, other, 0.0 if same else math.pi))
     sketch.addConstraint(constraints)
     return list(range(first, first + len(added)))
 
 
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None,
-                  degree=0, max_degree=20, tangency=True):
+                  degree=0, max_degree=20, hold_joints=True):
     """Round the corners of a polyline sketch in place with G2 Euler fillets.
 
-    ``tangency=False`` joins the fillets by coincidence only, without the
-    control-polygon legs that keep the joints tangent when the sketch is
-    edited (a much smaller system for the solver in sketches with many corners).
+    ``hold_joints=False`` joins the fillets by coincidence only, without the
+    pole constraints that keep the joints tangent and curvature-continuous
+    when the sketch is edited (a smaller system for the solver).
     Returns a ``SketchFillet``.  Raises ``EulerFilletError`` (a ``ValueError``)
     for a sketch that is not one polyline or sizes that do not fit; the
     sketch is then left exactly as it was.
@@ -394,7 +393,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, tangency))
+            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, hold_joints))
             sketch.recompute()        # solves; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")

@@ -6,6 +6,9 @@ Nothing here needs the GUI.
 """
 import ctypes
 import math
+import os
+import signal
+import subprocess
 
 import pytest
 
@@ -49,6 +52,32 @@ def polyline_sketch(doc, points, closed=True, extra_constraints=(), name="Sketch
     sketch.addConstraint(joints + list(extra_constraints))
     doc.recompute()
     return sketch
+
+
+def move_point(sketch, geo, pos, target, steps=1):
+    """Drag a sketch point to ``target`` in ``steps`` equal moves, solving after each, as
+    the Sketcher does while the mouse moves (``movePoint`` on FreeCAD 0.20 / 1.0, its
+    successor ``moveGeometry`` on 1.1).  The sketch must solve (0) after each move."""
+    move = getattr(sketch, "moveGeometry", None) or sketch.movePoint
+    start = sketch.getPoint(geo, pos)
+    for k in range(1, steps + 1):
+        move(geo, pos, start + (target - start) * (k / steps))
+        assert sketch.solve() == 0
+
+
+def run_gui_process(command, *, cwd, env, timeout):
+    """Run a GUI command (xvfb-run freecad ...) in a session of its own; on timeout kill the
+    whole process group -- FreeCAD included, not only xvfb-run -- and fail.
+    Returns (return code, stdout + stderr)."""
+    proc = subprocess.Popen(command, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        pytest.fail(f"{command[0]} ... did not end within {timeout} s; killed it:\n{out}")
+    return proc.returncode, out
 
 
 def line(doc, a, b, name):

@@ -20,6 +20,7 @@ import pytest
 import FreeCAD
 
 import freecad_euler
+from helpers import run_gui_process
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 PACKAGE_XML = REPO_ROOT / "package.xml"
@@ -178,13 +179,14 @@ def test_freecadcmd_starts_cleanly_with_addon():
 GUI_PROBE = r'''
 import json, os, sys, traceback
 import FreeCAD, FreeCADGui
-from PySide2 import QtCore, QtWidgets
+from PySide import QtCore, QtGui
 
 RESULT = %(result)r
 
 def probe():
     res = {}
     try:
+        QtWidgets = getattr(__import__("PySide", fromlist=["QtWidgets"]), "QtWidgets", QtGui)
         res["listed"] = "EulerFilletWorkbench" in FreeCADGui.listWorkbenches()
         FreeCADGui.activateWorkbench("EulerFilletWorkbench")
         wb = FreeCADGui.activeWorkbench()
@@ -219,11 +221,10 @@ def test_gui_starts_cleanly_and_activates_workbench(tmp_path):
     script = tmp_path / "probe_gui.py"
     script.write_text(GUI_PROBE % {"result": str(result)})
     env = dict(os.environ, QTWEBENGINE_DISABLE_SANDBOX="1")
-    proc = subprocess.run(
+    returncode, out = run_gui_process(
         [xvfb_run, "-a", "-s", "-screen 0 1280x800x24", freecad, str(script)],
-        cwd=str(tmp_path), env=env, capture_output=True, text=True, timeout=300)
-    out = proc.stdout + proc.stderr
-    assert proc.returncode == 0, out
+        cwd=str(tmp_path), env=env, timeout=300)
+    assert returncode == 0, out
     res = json.loads(result.read_text())
     assert "exception" not in res, res["exception"]
     assert res["listed"]

@@ -8,7 +8,7 @@ import Part
 
 import freecad_euler
 from helpers import (V, curvature_samples, extremum_count, fillets_of, hexagon_sketch,  # noqa: F401
-                     is_line, joint_gaps, pentagram_outline, pentagram_sketch, polyline_sketch,
+                     is_line, joint_gaps, move_point, pentagram_outline, pentagram_sketch, polyline_sketch,
                      regular_polygon)
 
 G2_TOL = 1e-7
@@ -207,7 +207,7 @@ def test_moving_a_sketch_vertex_recomputes_fillet_and_comb(doc, hexagon_sketch):
     fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
     comb = [o for o in fillet.InList if getattr(o.Proxy, "Type", "") == "CurvatureComb"][0]
     before, comb_before = fillet.Shape.copy(), comb.Shape.copy()
-    hexagon_sketch.movePoint(0, 1, V(12, 1, 0))
+    move_point(hexagon_sketch, 0, 1, V(12, 1, 0))
     doc.recompute()
     assert "Invalid" not in fillet.State
     assert not fillet.Shape.isSame(before)

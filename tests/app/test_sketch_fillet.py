@@ -9,7 +9,7 @@ import Sketcher
 import freecad_euler
 from freecad_euler.app.sketch_fillet import sketch_state
 from helpers import (V, console, curvature_samples, extremum_count, fillets_of,  # noqa: F401
-                     hexagon_sketch, is_line, joint_gaps, knot_gaps, pentagram_sketch,
+                     hexagon_sketch, is_line, joint_gaps, knot_gaps, move_point, pentagram_sketch,
                      polyline_sketch, regular_polygon, star_polygon)
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
@@ -89,14 +89,16 @@ def test_hexagon_in_place(doc, hexagon_sketch, console):
     normal = [g for i, g in enumerate(geometry) if not hexagon_sketch.getConstruction(i)]
     assert len(normal) == 12 and len(done.fillet_geometry) == 6     # one B-spline per corner
     assert sum(isinstance(g, Part.LineSegment) for g in normal) == 6
-    assert len(done.control_geometry) == 2 * 12     # a pole circle and a leg per fillet end
+    assert len(done.control_geometry) == 2 * 12     # circles on poles 1 and 2 at each fillet end
     assert all(hexagon_sketch.getConstruction(i) for i in done.control_geometry)
-    assert [c.Type for c in hexagon_sketch.Constraints].count("Angle") == 12
+    on_line = [c for c in hexagon_sketch.Constraints if c.Type == "PointOnObject"]
+    assert sorted(c.First for c in on_line) == done.control_geometry
+    assert all(c.Second < 6 for c in on_line)       # each held pole on one of the lines
     for index in done.fillet_geometry:
-        curve = geometry[index]      # the two degree-4 halves joined at knot 1
-        assert isinstance(curve, Part.BSplineCurve) and curve.Degree == 4
-        assert curve.NbPoles == 9 and curve.getKnots() == [0.0, 1.0, 2.0]
-        assert curve.getMultiplicities() == [5, 4, 5]
+        curve = geometry[index]      # the two degree-4 halves joined at knot 1, raised to 5
+        assert isinstance(curve, Part.BSplineCurve) and curve.Degree == 5
+        assert curve.NbPoles == 11 and curve.getKnots() == [0.0, 1.0, 2.0]
+        assert curve.getMultiplicities() == [6, 5, 6]
     for line in geometry[:6]:
         assert line.length() == pytest.approx(10.0 / 3)   # trimmed to the middle third
     assert_every_fillet_end_is_joined(hexagon_sketch)
@@ -229,8 +231,16 @@ def tangent_gap(sketch):
                + [(0.0, *gap) for gap in inner_knot_gaps(sketch)])
 
 
+def curvature_gap(sketch):
+    """Largest |delta kappa| times the fillet size at the fillets' joints and interior knots."""
+    wire = sketch.Shape.Wires[0]
+    size = max(e.Length for e in wire.Edges if not is_line(e))
+    gaps = [g[2] for g in joint_gaps(wire, curved_only=True)] + [g[1] for g in inner_knot_gaps(sketch)]
+    return max(gaps) * size
+
+
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_dimension_edits_keep_the_joints_tangent(doc, console, method):
+def test_dimension_edits_keep_the_joints_g2(doc, console, method):
     sketch = constrained_hexagon(doc)
     freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=2.0)
     assert_solver_clean(sketch, console)
@@ -243,26 +253,34 @@ def test_dimension_edits_keep_the_joints_tangent(doc, console, method):
         assert sketch.Constraints[distance].Value == pytest.approx(value)
         assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
         assert tangent_gap(sketch) <= 1e-9
+        assert curvature_gap(sketch) <= 1e-7
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_dragged_line_ends_keep_the_joints_tangent(doc, hexagon_sketch, method):
+def test_dragged_line_ends_keep_the_joints_g2(doc, hexagon_sketch, method):
+    """Each joint dragged 1 mm across its line and 0.3 mm along it, away from its fillet,
+    in ten mouse moves as in the GUI.  (A joint dragged along its line towards the fillet
+    past the fillet's first pole folds the first control leg: see the README.)"""
     freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
     for line in range(6):
-        for pos in (1, 2):
+        for pos, other in ((1, 2), (2, 1)):
             start = hexagon_sketch.getPoint(line, pos)
-            hexagon_sketch.movePoint(line, pos, start + V(1.0, -0.7, 0))
-            assert hexagon_sketch.solve() == 0
+            along = start - hexagon_sketch.getPoint(line, other)
+            along.normalize()
+            across = V(-along.y, along.x, 0)
+            move_point(hexagon_sketch, line, pos, start + across * 1.0 - along * 0.3, steps=10)
     doc.recompute()
     assert "Invalid" not in hexagon_sketch.State
-    assert tangent_gap(hexagon_sketch) <= 1e-9        # the angle legs keep each side: no cusp
+    assert tangent_gap(hexagon_sketch) <= 1e-9        # no pole crossed its joint: no cusp
+    assert curvature_gap(hexagon_sketch) <= 1e-7
 
 
 def test_coincident_joints_only(doc, console):
     sketch = constrained_hexagon(doc)
-    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0, tangency=False)
+    done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0, hold_joints=False)
     assert done.control_geometry == []
-    assert "Angle" not in [c.Type for c in sketch.Constraints]
+    assert not [c for c in sketch.Constraints if c.Type == "PointOnObject"
+                and isinstance(sketch.Geometry[c.First], Part.Circle)]
     assert_sound_sketch(doc, sketch)
     assert_solver_clean(sketch, console)
     distance = [c.Type for c in sketch.Constraints].index("Distance")

@@ -4,6 +4,7 @@ The shapes and sketches are built by the App tests' ``helpers`` module
 (``tests/app/helpers.py``), put on ``sys.path`` here.
 """
 import os
+import re
 import sys
 import time
 
@@ -66,9 +67,15 @@ def widget(name, cls=QtGui.QWidget):
 
 
 def _valid(widget):
-    import shiboken2
-
-    return widget is not None and shiboken2.isValid(widget)
+    """Whether the Qt object behind ``widget`` still exists (PySide2 and PySide6 raise
+    RuntimeError on any call to a deleted one)."""
+    if widget is None:
+        return False
+    try:
+        widget.objectName()
+    except RuntimeError:
+        return False
+    return True
 
 
 def dialog_button(which):
@@ -157,6 +164,12 @@ def close_dialogs():
     process_events()
 
 
+def _content(value):
+    """Comparable text of a property value: its repr without object addresses (FreeCAD
+    1.x's ShapeMaterial, for one, prints as ``<Material at 0x...>``)."""
+    return re.sub(r" at 0x[0-9a-fA-F]+", "", repr(value))
+
+
 def document_state(doc):
     """Comparable text of every object's properties and shape, and the undo stack."""
     state = {}
@@ -169,7 +182,7 @@ def document_state(doc):
                 value = getattr(obj, name)
             except Exception:
                 continue
-            props[name] = repr(value)
+            props[name] = _content(value)
         shape = getattr(obj, "Shape", None)
         if shape is not None:
             props["Shape"] = shape.exportBrepToString() if not shape.isNull() else "null"
