@@ -7,7 +7,7 @@
 #   make test-local the three suites with this machine's FreeCAD only
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots
-#   make bench     run bench/run.py
+#   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
 #   make report    run scripts/report.py
 #
 # Everything runs with Debian's Python (/usr/bin/python3), the one FreeCAD's
@@ -52,7 +52,7 @@ print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
 export USER_MOD_DIR_PY
 
-.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench report clean
+.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench bench-local report clean
 
 help:
 	@sed -n 's/^#   make /  make /p' $(lastword $(MAKEFILE_LIST))
@@ -130,7 +130,14 @@ demo: setup install
 	cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
 	  xvfb-run -a -s "-screen 0 1920x1200x24" $(FREECAD) "$(ROOT)/scripts/screenshots.py"
 
-bench: setup install
+# The benchmarks on this machine's FreeCAD, then inside each root (FreeCAD 1.0, 1.1).
+bench: setup setup-roots install
+	$(call run_script,bench/run.py)
+	for suite in $(FREECAD_ROOTS); do \
+	  "$(ROOT)/scripts/freecad_root.sh" run "$$suite" make --no-print-directory bench-local; \
+	done
+
+bench-local: setup install
 	$(call run_script,bench/run.py)
 
 report: setup install

@@ -6,8 +6,6 @@
   <date>2026-12-14</date>
   <maintainer email="maintainers@users.noreply.github.com">Euler Fillet developers</maintainer>
   <license file="LICENSE">LGPL-2.1-or-later</license>
-  <url type="repository" branch="main">https://github.com/euler-fillet/freecad-euler-fillet</url>
-  <url type="bugtracker">https://github.com/euler-fillet/freecad-euler-fillet/issues</url>
   <icon>icons/EulerFillet.svg</icon>
   <freecadmin>0.20</freecadmin>
   <depend type="python">numpy</depend>

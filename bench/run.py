@@ -10,6 +10,8 @@ import os
 import sys
 import traceback
 
+import numpy
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
@@ -24,6 +26,12 @@ def fmt_target(row: dict) -> str:
     return f"<= {target:g}" if isinstance(target, (int, float)) else str(target)
 
 
+def freecad_version() -> str:
+    """FreeCAD's version (asked after the App benchmark imported it), or 'not loaded'."""
+    freecad = sys.modules.get("FreeCAD")
+    return ".".join(freecad.Version()[:3]) if freecad is not None else "not loaded"
+
+
 def main() -> int:
     rows = []
     for name in SUITES:
@@ -35,7 +43,8 @@ def main() -> int:
             traceback.print_exc()
             rows.append({"benchmark": f"{name}: FAILED (see above)", "value": float("nan"), "unit": "", "target": None, "ok": False})
     width = max(len(r["benchmark"]) for r in rows)
-    print(f"\n{'benchmark':<{width}}  {'value':>12}  {'unit':<5} {'target':>10}  met")
+    print(f"\nFreeCAD {freecad_version()}, Python {sys.version.split()[0]}, numpy {numpy.__version__}")
+    print(f"{'benchmark':<{width}}  {'value':>12}  {'unit':<5} {'target':>10}  met")
     print("-" * (width + 40))
     for r in rows:
         met = {True: "yes", False: "NO", None: ""}[r.get("ok")]

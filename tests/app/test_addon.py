@@ -68,8 +68,7 @@ def test_package_xml_top_level_fields(metadata):
     assert metadata.License == [{"name": "LGPL-2.1-or-later", "file": "LICENSE"}]
     assert metadata.Maintainer and metadata.Maintainer[0]["name"] == "Euler Fillet developers"
     assert "@" in metadata.Maintainer[0]["email"]
-    types = {u["type"] for u in metadata.Urls}
-    assert {"repository", "bugtracker"} <= types
+    assert metadata.Urls == []          # no address that does not exist yet
     assert metadata.Icon == "icons/EulerFillet.svg"
     assert (REPO_ROOT / metadata.Icon).is_file()
     assert metadata.FreeCADMin.startswith("0.20")

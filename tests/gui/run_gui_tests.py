@@ -10,6 +10,7 @@ prints its usual report to stdout and FreeCAD exits with pytest's exit code
 ("no tests collected" counts as a failure).  Extra pytest arguments can be
 passed in the environment variable ``EULER_GUI_PYTEST_ARGS``.
 """
+import faulthandler
 import os
 import shlex
 import sys
@@ -61,8 +62,19 @@ def _exit(code):
     os._exit(code)
 
 
+#: The whole run's limit (s): past it every thread's traceback is printed to the terminal
+#: and FreeCAD ends with status 1 (below the Makefile's timeout, which kills what is left).
+RUN_TIMEOUT = float(os.environ.get("EULER_GUI_TIMEOUT", "600"))
+#: The terminal's stdout and stderr, line-buffered: FreeCAD's own sys.stdout / sys.stderr
+#: may write to its report view only and have no file number.
+TERMINAL_OUT = os.fdopen(os.dup(1), "w", buffering=1)
+TERMINAL_ERR = os.fdopen(os.dup(2), "w", buffering=1)
+
+
 def _run():
     code = 3
+    sys.stdout, sys.stderr = TERMINAL_OUT, TERMINAL_ERR
+    faulthandler.dump_traceback_later(RUN_TIMEOUT, exit=True, file=TERMINAL_ERR)
     try:
         if ROOT not in sys.path:
             sys.path.insert(0, ROOT)

@@ -14,6 +14,17 @@ from gui_helpers import (euler_objects, main_window, polyline_sketch, press, pro
                          task_form, widget)
 
 
+def trigger(action):
+    """Press an action's key once it is enabled, as a person waits for the menu item:
+    FreeCAD updates the actions' enabled state from a timer (later on 1.1 than on 0.20)."""
+    for _ in range(100):
+        if action.isEnabled():
+            break
+        process_events(0.02)
+    assert action.isEnabled(), action.objectName()
+    action.trigger()
+
+
 def test_ctrl_z_ctrl_y_undo_and_redo_every_command(doc, hexagon):
     undo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Undo")
     redo = next(a for a in main_window().findChildren(QtGui.QAction) if a.objectName() == "Std_Redo")
@@ -35,24 +46,24 @@ def test_ctrl_z_ctrl_y_undo_and_redo_every_command(doc, hexagon):
     run_command("EulerFillet_InSketch")
     press("OK")
     assert any("BSpline" in type(g).__name__ for g in sketch.Geometry)
-    undo.trigger()                     # what Ctrl+Z does
+    trigger(undo)                      # what Ctrl+Z does
     process_events()
     assert not any("BSpline" in type(g).__name__ for g in sketch.Geometry)
-    redo.trigger()                     # what Ctrl+Y does
+    trigger(redo)                      # what Ctrl+Y does
     process_events()
     assert any("BSpline" in type(g).__name__ for g in sketch.Geometry)
-    undo.trigger()
+    trigger(undo)
     process_events()
     assert len(doc.Objects) == count_with_pentagon
-    undo.trigger()                     # the comb command
+    trigger(undo)                      # the comb command
     process_events()
     assert len(euler_objects(doc, "CurvatureComb")) == 1
-    undo.trigger()                     # the fillet command
+    trigger(undo)                      # the fillet command
     process_events()
     assert not euler_objects(doc, "EulerFillet") and not euler_objects(doc, "CurvatureComb")
     assert hexagon.ViewObject.Visibility is True
-    redo.trigger()
-    redo.trigger()
+    trigger(redo)
+    trigger(redo)
     process_events()
     assert len(euler_objects(doc, "EulerFillet")) == 1
     assert len(euler_objects(doc, "CurvatureComb")) == 2
