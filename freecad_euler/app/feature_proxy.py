@@ -17,20 +17,44 @@ READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output: shown read-only, never
 
 def add_properties(obj, group, inputs, outputs=()):
     """Add the missing properties of ``inputs`` ``(type, name, doc, default)``
-    and of read-only ``outputs`` ``(type, name, doc)``."""
+    and of read-only ``outputs`` ``(type, name, doc)``.
+
+    A constrained integer's default is ``(value, minimum, maximum, step)``; its bounds are
+    set again on an existing property (a saved document keeps only the value).
+    """
     for type_name, name, doc, default in inputs:
         if name not in obj.PropertiesList:
             obj.addProperty(type_name, name, group, doc)
             if default is not None:
                 setattr(obj, name, default)
+        elif isinstance(default, tuple):
+            setattr(obj, name, (getattr(obj, name),) + default[1:])
     for type_name, name, doc in outputs:
         if name not in obj.PropertiesList:
             obj.addProperty(type_name, name, "Result", doc, READ_ONLY_OUTPUT)
 
 
+def rename_properties(obj, renamed):
+    """Properties saved under an old name ``(old, new)``: removed, their values -> {new: value}."""
+    values = {}
+    for old, new in renamed:
+        if old in obj.PropertiesList and new not in obj.PropertiesList:
+            values[new] = getattr(obj, old)
+            obj.removeProperty(old)
+    return values
+
+
 @contextmanager
 def transaction(doc, name):
-    """The block's document changes as one undo step; an exception aborts them and is raised."""
+    """The block's document changes as one undo step; an exception aborts them and is raised.
+
+    With the document's undo off there is no step to make: opening one would leave FreeCAD's
+    application-wide active transaction open, and the next change of any document with undo
+    on would become an undo step of that name.
+    """
+    if not doc.UndoMode:
+        yield
+        return
     doc.openTransaction(name)
     try:
         yield
@@ -62,20 +86,25 @@ def linked(obj, name):
 class PlainDataProxy:
     """Base of the proxies: property tables, restore, and plain-data state.
 
-    Subclasses set ``Type``, ``GROUP``, ``INPUTS`` and ``OUTPUTS`` and define ``execute``.
+    Subclasses set ``Type``, ``GROUP``, ``INPUTS`` and ``OUTPUTS`` and define ``execute``;
+    ``RENAMED`` lists ``(old, new)`` input names of documents saved by older versions.
     """
 
     Type = ""
     GROUP = ""
     INPUTS = ()
     OUTPUTS = ()
+    RENAMED = ()
 
     def __init__(self, obj):
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         obj.Proxy = self
 
     def onDocumentRestored(self, obj):
+        migrated = rename_properties(obj, self.RENAMED)
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
+        for name, value in migrated.items():
+            setattr(obj, name, value)
 
     def dumps(self):
         return {"Type": self.Type}
