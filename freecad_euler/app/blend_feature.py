@@ -6,26 +6,25 @@ import math
 import FreeCAD
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.fillet_options import (CORE_MAX_POLYGON_SIZE, DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
+                                              MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
 from freecad_euler.app.part_curves import segment_curve
-from freecad_euler.app.polyline_source import object_label, split_base
+from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
 from freecad_euler.core import EulerFilletError, blend_3d
-
-METHODS = ("Bezier", "BSpline")
 
 
 def pick_edge(link, what):
     """``obj``, ``(obj, "EdgeN")`` or ``(obj, ["EdgeN"])`` -> the one ``Part.Edge`` meant."""
     obj, subs = split_base(link)
-    label = object_label(obj)
+    label = f"{what}: {object_label(obj)}"
     if len(subs) > 1:
-        raise EulerFilletError(f"{what}: pick one edge of {label}, got {subs}")
+        raise EulerFilletError(f"{label}: pick one edge, got {subs}")
+    shape = shape_of(obj, label, "an edge")
     if subs:
-        if not subs[0].startswith("Edge"):
-            raise EulerFilletError(f"{what}: {label}.{subs[0]} is not an edge")
-        return obj.Shape.getElement(subs[0])
-    edges = obj.Shape.Edges
+        return sub_element(shape, subs[0], label, kinds=("Edge",))
+    edges = shape.Edges
     if len(edges) != 1:
-        raise EulerFilletError(f"{what}: {label} has {len(edges)} edges; name the one to use")
+        raise EulerFilletError(f"{label} has {len(edges)} edges; name the one to use")
     return edges[0]
 
 
@@ -53,16 +52,20 @@ def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
     return ps, ts, pe, te
 
 
-def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False, max_degree=20):
+def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
+                max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
     """The blend edge and the core's result, from two links (see ``pick_edge``)."""
+    key = method_of(method).key
+    _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
     data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
-    result = blend_3d(*data, method=str(method), max_degree=int(max_degree))
+    result = blend_3d(*data, method=key, **{CORE_MAX_POLYGON_SIZE: limit})
     return segment_curve(result.segments[0]).toShape(), result
 
 
 def feature_options(obj):
     """The options stored on a feature, as ``build_blend`` keywords."""
-    return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB, max_degree=obj.MaxDegree)
+    return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB,
+                max_polygon_size=obj.MaxPolygonSize)
 
 
 class EulerBlend(PlainDataProxy):
@@ -74,16 +77,18 @@ class EulerBlend(PlainDataProxy):
         ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
         ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
         ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
-                                               "BSpline: one cubic Euler B-spline", list(METHODS)),
+                                               "BSpline: one cubic Euler B-spline", METHOD_VALUES),
         ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
         ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
-        ("App::PropertyInteger", "MaxDegree", "Largest Euler polygon size n tried", 20),
+        ("App::PropertyIntegerConstraint", "MaxPolygonSize", "Largest Euler polygon size n tried",
+         (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, 1)),
     )
     OUTPUTS = (
         ("App::PropertyInteger", "Degree", "Degree of the blend curve"),
         ("App::PropertyInteger", "PolygonSize", "Euler polygon size n"),
         ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
     )
+    RENAMED = (("MaxDegree", "MaxPolygonSize"),)
 
     def execute(self, obj):
         with reported_errors(obj):

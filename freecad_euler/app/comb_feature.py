@@ -1,13 +1,21 @@
 """Curvature combs of any Part edges, and the parametric ``CurvatureComb`` feature."""
 
+import math
+import numbers
+
 import FreeCAD
 import Part
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
-from freecad_euler.app.polyline_source import is_line, split_base
+from freecad_euler.app.fillet_options import whole_number
+from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
+from freecad_euler.core.corner import MAX_COORDINATE
 from freecad_euler.core.errors import EulerFilletError
 
 DEFAULT_SAMPLES = 64
+MIN_SAMPLES = 2
+MAX_SAMPLES = 10_000        # teeth per curved edge; keeps a comb quick to draw and recompute
+MAX_TOOTH = MAX_COORDINATE  # longest tooth (the core's largest coordinate)
 AUTO_SCALE_FRACTION = 0.2   # automatic scale: longest tooth = 20 % of the source's size
 MIN_TOOTH = 1e-9
 
@@ -30,6 +38,14 @@ def sample_edge(edge, samples):
     return [(edge.valueAt(u), curvature_vector(edge, u)) for u in params]
 
 
+def check_comb_options(samples, scale):
+    """(samples, scale) as (int in MIN_SAMPLES..MAX_SAMPLES, finite float); else ``EulerFilletError``."""
+    samples = whole_number(samples, "samples", MIN_SAMPLES, MAX_SAMPLES)
+    if not isinstance(scale, numbers.Real) or isinstance(scale, bool) or not math.isfinite(scale):
+        raise EulerFilletError(f"scale must be a finite number (0 = automatic), got {scale!r}")
+    return samples, float(scale)
+
+
 def comb_shape(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     """Teeth and envelopes of the curved edges, as one ``Part.Compound``.
 
@@ -38,10 +54,14 @@ def comb_shape(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     envelope of each edge is the polyline through its tooth tips.  Straight
     edges get no teeth.  ``scale <= 0`` picks one from the geometry.
     """
+    samples, scale = check_comb_options(samples, scale)
     curved = [edge for edge in edges if not is_line(edge)]
     sampled = [sample_edge(edge, samples) for edge in curved]
+    kmax = max((k.Length for row in sampled for _, k in row), default=0.0)
+    if kmax * scale > MAX_TOOTH:
+        raise EulerFilletError(f"scale {scale:g} makes teeth {kmax * scale:.3g} long; "
+                               f"the longest tooth must stay below {MAX_TOOTH:g}")
     if scale <= 0:
-        kmax = max((k.Length for row in sampled for _, k in row), default=0.0)
         size = Part.Compound(list(edges)).BoundBox.DiagonalLength if edges else 0.0
         scale = AUTO_SCALE_FRACTION * size / kmax if kmax > 0 else 0.0
     direction = scale if reverse else -scale
@@ -62,15 +82,10 @@ def comb_shape(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
 def source_edges(source):
     """``obj`` or ``(obj, ["Edge2", ...])`` -> the Part edges (all edges if none named)."""
     obj, subs = split_base(source)
-    shape = obj.Shape
+    shape = shape_of(obj, object_label(obj), "a shape with edges")
     if not subs:
         return list(shape.Edges)
-    edges = []
-    for name in subs:
-        if not name.startswith("Edge"):
-            raise EulerFilletError(f"{obj.Label}: {name} is not an edge; a comb needs edges")
-        edges.append(shape.getElement(name))
-    return edges
+    return [sub_element(shape, name, object_label(obj), kinds=("Edge",)) for name in subs]
 
 
 class CurvatureComb(PlainDataProxy):
@@ -80,7 +95,8 @@ class CurvatureComb(PlainDataProxy):
     GROUP = "Comb"
     INPUTS = (
         ("App::PropertyLinkSub", "Source", "Object or edges whose curvature is shown", None),
-        ("App::PropertyInteger", "Samples", "Teeth per curved edge", DEFAULT_SAMPLES),
+        ("App::PropertyIntegerConstraint", "Samples", "Teeth per curved edge",
+         (DEFAULT_SAMPLES, MIN_SAMPLES, MAX_SAMPLES, 1)),
         ("App::PropertyFloat", "Scale", "Tooth length per unit curvature (0 = automatic)", 0.0),
         ("App::PropertyBool", "Reverse", "Draw the teeth towards the centre of curvature", False),
     )

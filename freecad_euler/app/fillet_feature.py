@@ -1,7 +1,8 @@
 """The parametric ``EulerFillet`` feature (Part::FeaturePython proxy)."""
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
-from freecad_euler.app.fillet_options import METHODS, SIZE_MODES, fillet_points, per_corner
+from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
+                                              METHOD_VALUES, SIZE_MODES, check_corners, fillet_points, per_corner)
 from freecad_euler.app.part_curves import segments_to_wire
 from freecad_euler.app.polyline_source import read_polyline
 
@@ -16,13 +17,16 @@ INPUTS = (
     ("App::PropertyLinkSub", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
                                      "optionally with the vertices/edges to round", None),
     ("App::PropertyEnumeration", "Method", "Bezier: two Euler Bezier halves per corner; "
-                                           "BSpline: one cubic Euler B-spline per corner", list(METHODS)),
+                                           "BSpline: one cubic Euler B-spline per corner", METHOD_VALUES),
     ("App::PropertyEnumeration", "SizeMode", "How Size is measured", list(SIZE_MODES)),
     ("App::PropertyFloat", "Size", SIZE_DOCS["Setback"], 1.0),
     ("App::PropertyIntegerList", "Corners", "Vertex indices to round (empty = all)", None),
-    ("App::PropertyInteger", "Degree", "0 = smallest degree with monotone curvature, "
-                                       "else a fixed Euler polygon size n", None),
-    ("App::PropertyInteger", "MaxDegree", "Largest degree tried by the automatic choice", 20),
+    ("App::PropertyIntegerConstraint", "PolygonSize", "Euler polygon size n: 0 = the smallest with "
+                                                      "monotone curvature, else a fixed n",
+     (0, 0, MAX_POLYGON_SIZE, 1)),
+    ("App::PropertyIntegerConstraint", "MaxPolygonSize", "Largest Euler polygon size n tried by the "
+                                                         "automatic choice",
+     (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, 1)),
 )
 
 OUTPUTS = (
@@ -43,19 +47,19 @@ def rounded_wire(points, closed, placement, **options):
     return wire, result
 
 
-def build_fillet(base, *, method, size_mode, size, corners=(), degree=0, max_degree=20):
-    """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result)."""
+def build_fillet(base, *, corners=None, **options):
+    """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result); ``options``
+    as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks."""
     polyline = read_polyline(base)
-    picked = sorted(set(corners) | set(polyline.corners))
-    return rounded_wire(polyline.points, polyline.closed, polyline.placement, method=method,
-                        size_mode=size_mode, size=size, corners=picked,
-                        degree=degree, max_degree=max_degree)
+    picked = sorted(set(check_corners(corners)) | set(polyline.corners))
+    return rounded_wire(polyline.points, polyline.closed, polyline.placement, corners=picked, **options)
 
 
 def feature_options(obj):
     """The fillet options stored on a feature, as ``build_fillet`` keywords."""
     return dict(method=obj.Method, size_mode=obj.SizeMode, size=obj.Size,
-                corners=list(obj.Corners), degree=obj.Degree, max_degree=obj.MaxDegree)
+                corners=list(obj.Corners), polygon_size=obj.PolygonSize,
+                max_polygon_size=obj.MaxPolygonSize)
 
 
 class EulerFillet(PlainDataProxy):
@@ -65,6 +69,7 @@ class EulerFillet(PlainDataProxy):
     GROUP = "Fillet"
     INPUTS = INPUTS
     OUTPUTS = OUTPUTS
+    RENAMED = (("Degree", "PolygonSize"), ("MaxDegree", "MaxPolygonSize"))
 
     def execute(self, obj):
         with reported_errors(obj):

@@ -1,10 +1,37 @@
-"""Document-level fillet options (Method, SizeMode) -> the core's call."""
+"""The option names users see (features, scripting API, task panels) and their checks,
+mapped to the core's call.
 
+Every entry point passes its options through the checks here before it changes the
+document, so a bad argument gives one ``EulerFilletError`` naming it, whatever the entry.
+"""
+
+import math
 import numbers
+from dataclasses import dataclass
 
+from freecad_euler.core import BEZIER, BSPLINE
+from freecad_euler.core.corner import FIRST_N as FIRST_POLYGON_SIZE
+from freecad_euler.core.corner import MAX_N as MAX_POLYGON_SIZE
+from freecad_euler.core.corner import MIN_N as MIN_POLYGON_SIZE
 from freecad_euler.core.errors import EulerFilletError
 
-METHODS = {"Bezier": "bezier", "BSpline": "bspline"}
+#: Default search limit of the automatic polygon size (the core's default).
+DEFAULT_MAX_POLYGON_SIZE = 20
+#: The core's keywords for a fixed polygon size and for the search limit.
+CORE_POLYGON_SIZE, CORE_MAX_POLYGON_SIZE = "degree", "max_degree"
+
+
+@dataclass(frozen=True)
+class Method:
+    """One fillet / blend method: its enumeration value, its label in the panels, its core key."""
+
+    value: str
+    label: str
+    key: str
+
+
+METHODS = (Method("Bezier", "Euler Bézier", BEZIER), Method("BSpline", "Euler B-spline", BSPLINE))
+METHOD_VALUES = [m.value for m in METHODS]
 
 SIZE_MODES = {
     "Setback": "setback",
@@ -14,36 +41,81 @@ SIZE_MODES = {
 }
 
 
-def check_options(method, size_mode, size, degree=0, max_degree=20):
-    """Raise ``EulerFilletError`` for an unknown option or a size <= 0."""
-    if method not in METHODS:
-        raise EulerFilletError(f"unknown method {method!r}; use one of {sorted(METHODS)}")
+def method_of(method):
+    """The ``Method`` named ``method``: an enumeration value or a core key, any case."""
+    if isinstance(method, str):
+        for entry in METHODS:
+            if method.lower() in (entry.value.lower(), entry.key):
+                return entry
+    raise EulerFilletError(f"unknown method {method!r}; use one of {METHOD_VALUES}")
+
+
+def whole_number(value, name, low, high, automatic=False):
+    """``value`` as an int in [low, high]; with ``automatic``, None or 0 (automatic) -> 0."""
+    integral = isinstance(value, numbers.Integral) and not isinstance(value, bool)
+    if automatic and (value is None or (integral and value == 0)):
+        return 0
+    if not (integral and low <= value <= high):
+        allowed = f"{'0 (automatic) or ' if automatic else ''}a whole number from {low} to {high}"
+        raise EulerFilletError(f"{name} must be {allowed}, got {value!r}")
+    return int(value)
+
+
+def check_polygon_sizes(polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
+    """(n, limit): ``polygon_size`` 0/None (automatic) or MIN..MAX, ``max_polygon_size`` FIRST..MAX."""
+    size = whole_number(polygon_size, "polygon_size", MIN_POLYGON_SIZE, MAX_POLYGON_SIZE, automatic=True)
+    limit = whole_number(max_polygon_size, "max_polygon_size", FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE)
+    return size, limit
+
+
+def positive_number(value, name):
+    """``value`` as a finite float > 0."""
+    if not isinstance(value, numbers.Real) or isinstance(value, bool):
+        raise EulerFilletError(f"{name} must be a number, got {value!r}")
+    if not (value > 0 and math.isfinite(value)):
+        raise EulerFilletError(f"{name} must be > 0 and finite, got {value!r}")
+    return float(value)
+
+
+def check_corners(corners):
+    """Vertex indices: None or an iterable of whole numbers >= 0 -> list of int ([] = all)."""
+    if corners is None:
+        return []
+    if isinstance(corners, (str, bytes)) or not hasattr(corners, "__iter__"):
+        raise EulerFilletError(f"corners must be a list of vertex indices, got {corners!r}")
+    picked = list(corners)
+    for index in picked:
+        if not isinstance(index, numbers.Integral) or isinstance(index, bool) or index < 0:
+            raise EulerFilletError(f"corners must be vertex indices (whole numbers >= 0), got {index!r}")
+    return [int(index) for index in picked]
+
+
+def check_options(method, size_mode, size, corners=None, polygon_size=0,
+                  max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
+    """The fillet options checked and normalised (method as its enumeration value, size a float,
+    corners a list, polygon sizes ints, 0 = automatic); ``EulerFilletError`` names a bad one."""
+    entry = method_of(method)
     if size_mode not in SIZE_MODES:
         raise EulerFilletError(f"unknown size mode {size_mode!r}; use one of {sorted(SIZE_MODES)}")
-    if not isinstance(size, numbers.Real) or isinstance(size, bool):
-        raise EulerFilletError(f"the fillet size must be a number, got {size!r}")
-    if not size > 0:
-        raise EulerFilletError(f"the fillet size must be > 0, got {size!r}")
-    if degree < 0:
-        raise EulerFilletError(f"the degree must be 0 (automatic) or a fixed n, got {degree!r}")
-    if max_degree < 4:
-        raise EulerFilletError(f"the maximum degree must be at least 4, got {max_degree!r}")
+    size = positive_number(size, "the fillet size")
+    n, limit = check_polygon_sizes(polygon_size, max_polygon_size)
+    return dict(method=entry.value, size_mode=size_mode, size=size, corners=check_corners(corners),
+                polygon_size=n, max_polygon_size=limit)
 
 
-def fillet_points(points, closed, *, method, size_mode, size, corners=None,
-                  degree=0, max_degree=20):
-    """Run ``core.fillet_polyline`` with the document-level option names."""
+def fillet_points(points, closed, **options):
+    """Run ``core.fillet_polyline`` with the document-level options (see ``check_options``)."""
     from freecad_euler.core import fillet_polyline
 
-    check_options(method, size_mode, size, degree, max_degree)
+    options = check_options(**options)
     return fillet_polyline(
         points,
         closed=closed,
-        method=METHODS[method],
-        corners=list(corners) if corners else None,
-        degree=int(degree) or None,
-        max_degree=int(max_degree),
-        **{SIZE_MODES[size_mode]: float(size)},
+        method=method_of(options["method"]).key,
+        corners=options["corners"] or None,
+        **{CORE_POLYGON_SIZE: options["polygon_size"] or None,
+           CORE_MAX_POLYGON_SIZE: options["max_polygon_size"],
+           SIZE_MODES[options["size_mode"]]: options["size"]},
     )
 
 

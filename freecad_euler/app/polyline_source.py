@@ -15,6 +15,10 @@ import Part
 from freecad_euler.core.errors import EulerFilletError
 
 JOIN_TOLERANCE = 1e-7
+#: A point picks the polyline vertex nearest to it within this fraction of the polyline's size.
+MATCH_TOLERANCE = 1e-6
+#: Sub-element kind -> (the shape's list of them, their plural in messages).
+ELEMENT_KINDS = {"Vertex": ("Vertexes", "vertices"), "Edge": ("Edges", "edges")}
 
 
 @dataclass
@@ -33,13 +37,61 @@ def split_base(base):
         if len(base) != 2:
             raise EulerFilletError(f"base must be an object or (object, sub-names), got {base!r}")
         obj, subs = base
-        subs = [subs] if isinstance(subs, str) else list(subs or [])
-        return obj, [s for s in subs if s]
+        subs = [subs] if isinstance(subs, str) else subs
+        if not isinstance(subs, (list, tuple, type(None))):
+            raise EulerFilletError(f"{object_label(obj)}: sub-elements must be a list of names such as "
+                                   f"'Vertex3' or 'Edge5', got {subs!r}")
+        for name in subs or []:
+            if not isinstance(name, str):
+                raise EulerFilletError(f"{object_label(obj)}: sub-element names are strings such as "
+                                       f"'Vertex3' or 'Edge5', got {name!r}")
+        return obj, [s for s in subs or [] if s]
     return base, []
 
 
 def object_label(obj):
     return getattr(obj, "Label", None) or getattr(obj, "Name", None) or repr(obj)
+
+
+def shape_of(obj, label, what="a shape"):
+    """The ``Shape`` of a document object; ``EulerFilletError`` for anything without one."""
+    shape = getattr(obj, "Shape", None)
+    if shape is None:
+        raise EulerFilletError(f"{label}: has no shape; {what} is needed")
+    return shape
+
+
+def sub_element(shape, name, label, kinds=tuple(ELEMENT_KINDS)):
+    """The element ``name`` (``VertexN`` or ``EdgeN``, of ``kinds``) of ``shape``, or an
+    ``EulerFilletError`` naming it if the shape has no such element."""
+    kind = next((k for k in kinds if name.startswith(k)), None)
+    if kind is None:
+        wanted = " or ".join(k.lower() for k in kinds)
+        raise EulerFilletError(f"{label}: {name} is not a{'n' if wanted[0] in 'aeiou' else ''} {wanted}")
+    elements, plural = ELEMENT_KINDS[kind]
+    count = len(getattr(shape, elements))
+    number = name[len(kind):]
+    if not (number.isdigit() and 1 <= int(number) <= count):
+        known = f"{kind}1 to {kind}{count}" if count else f"no {plural}"
+        raise EulerFilletError(f"{label}: there is no {name} (the shape has {known})")
+    return shape.getElement(name)
+
+
+def corners_at(targets, points, closed):
+    """The corner of the polyline ``points`` at each of the local ``targets``: the index of the
+    nearest vertex within MATCH_TOLERANCE of the polyline's size, None if there is none or it
+    is an end point of an open polyline."""
+    pts = np.asarray(points, dtype=float)
+    if len(pts) == 0:
+        return [None for _ in targets]
+    reach = MATCH_TOLERANCE * (float(np.ptp(pts, axis=0).max()) or 1.0)
+    found = []
+    for target in targets:
+        gaps = np.linalg.norm(pts - np.array(tuple(target), dtype=float)[: pts.shape[1]], axis=1)
+        index = int(np.argmin(gaps))
+        end = not closed and index in (0, len(pts) - 1)
+        found.append(None if end or gaps[index] > reach else index)
+    return found
 
 
 def is_line(edge):
@@ -106,20 +158,19 @@ def empty_shape_message(obj, label):
     return f"{label}: the base shape has no edges"
 
 
-def _sub_corners(shape, subs, points, label):
-    """Sub-element names (VertexN, EdgeN) -> sorted polyline vertex indices."""
+def _sub_corners(shape, subs, points, closed, label):
+    """Sub-element names -> sorted polyline corner indices: a VertexN must be a corner, an
+    EdgeN picks the corners at its ends."""
     picked = set()
     for name in subs:
-        if name.startswith("Vertex"):
-            targets = [shape.getElement(name).Point]
-        elif name.startswith("Edge"):
-            targets = [v.Point for v in shape.getElement(name).Vertexes]
-        else:
-            raise EulerFilletError(f"{label}: {name} is neither a vertex nor an edge")
+        element = sub_element(shape, name, label)
+        targets = [v.Point for v in element.Vertexes]
         local = _to_local(np.array([tuple(t) for t in targets]), shape.Placement)
-        for target in local:
-            gaps = np.linalg.norm(points - target[: points.shape[1]], axis=1)
-            picked.add(int(np.argmin(gaps)))
+        found = corners_at(local, points, closed)
+        if name.startswith("Vertex") and found[0] is None:
+            raise EulerFilletError(f"{label}: {name} is not a corner of the polyline (an end point "
+                                   "of an open polyline cannot be rounded)")
+        picked.update(index for index in found if index is not None)
     return sorted(picked)
 
 
@@ -146,14 +197,12 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     if np.all(np.abs(points[:, 2]) <= 1e-12 * max(span, 1.0)):
         points = points[:, :2]
     points = _start_at_first_edge(points, closed, edges[0], shape.Placement)
-    return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, label))
+    return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, closed, label))
 
 
 def read_polyline(base):
     """Base (object or selection) -> ``Polyline``; ``EulerFilletError`` if not a polyline."""
     obj, subs = split_base(base)
     label = object_label(obj)
-    shape = getattr(obj, "Shape", None)
-    if shape is None:
-        raise EulerFilletError(f"{label}: has no shape to fillet")
+    shape = shape_of(obj, label, "a polyline to fillet")
     return polyline_from_shape(shape, label, subs, empty_shape_message(obj, label))

@@ -47,7 +47,7 @@ import Part
 import Sketcher
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import fillet_points, per_corner
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
@@ -375,7 +375,7 @@ def _hold_tangency(sketch, tangents):
 
 
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None,
-                  degree=0, max_degree=20, tangency=True):
+                  polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, tangency=True):
     """Round the corners of a polyline sketch in place with G2 Euler fillets.
 
     ``tangency=False`` joins the fillets by coincidence only, without the
@@ -385,9 +385,12 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     for a sketch that is not one polyline or sizes that do not fit; the
     sketch is then left exactly as it was.
     """
+    if getattr(sketch, "TypeId", None) != "Sketcher::SketchObject":
+        raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
     polyline, owners, forward = _polyline_lines(sketch)
     result = fillet_points(polyline.points, polyline.closed, method=method, size_mode=size_mode,
-                           size=size, corners=corners, degree=degree, max_degree=max_degree)
+                           size=size, corners=corners, polygon_size=polygon_size,
+                           max_polygon_size=max_polygon_size)
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
         raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight)")

@@ -2,7 +2,7 @@
 
 Corners are identified by their position: each selected vertex (or both
 ends of a selected edge) is matched to the nearest vertex of the polyline
-the command works on.  Shape sub-element names (``Vertex3`` of a sketch's
+the command works on (``polyline_source.corners_at``, the App layer's rule).  Shape sub-element names (``Vertex3`` of a sketch's
 shape, picked in the 3D view) and Sketcher names (``Vertex3`` = the
 sketch's own vertex list, picked while the sketch is in edit mode) are
 both understood.
@@ -10,11 +10,7 @@ both understood.
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 import FreeCADGui
-
-MATCH_TOLERANCE = 1e-6     # relative to the polyline's size
 
 
 @dataclass
@@ -137,25 +133,6 @@ def _shape_points(obj, name):
     if name.startswith("Edge"):
         return [inverse.multVec(v.Point) for v in element.Vertexes]
     return []
-
-
-def corner_indices(points, polyline_points, closed):
-    """Polyline vertex indices nearest to ``points`` (corners only; others dropped)."""
-    pts = np.asarray(polyline_points, dtype=float)
-    if len(pts) == 0:
-        return []
-    span = float(np.ptp(pts, axis=0).max()) or 1.0
-    picked = set()
-    for point in points:
-        q = np.array(tuple(point), dtype=float)[: pts.shape[1]]
-        gaps = np.linalg.norm(pts - q, axis=1)
-        index = int(np.argmin(gaps))
-        if gaps[index] > MATCH_TOLERANCE * span:
-            continue
-        if not closed and index in (0, len(pts) - 1):
-            continue
-        picked.add(index)
-    return sorted(picked)
 
 
 def blend_edges():

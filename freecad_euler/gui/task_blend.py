@@ -5,6 +5,7 @@ import math
 from PySide import QtGui
 
 from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.gui.task_panel import TaskPanel
 
 
@@ -45,27 +46,27 @@ class BlendTaskPanel(TaskPanel):
         self.reverse_a.setObjectName("reverseACheck")
         self.reverse_b = QtGui.QCheckBox("Join the second edge at its end")
         self.reverse_b.setObjectName("reverseBCheck")
-        self.max_degree = self._max_degree_spin(20)
+        self.max_polygon_size = self._max_polygon_size_spin(DEFAULT_MAX_POLYGON_SIZE)
         self.comb = self._comb_check(blend is None)
         if blend is not None:
             self.reverse_a.setChecked(bool(blend.ReverseA))
             self.reverse_b.setChecked(bool(blend.ReverseB))
-            self.max_degree.setValue(int(blend.MaxDegree))
+            self.max_polygon_size.setValue(int(blend.MaxPolygonSize))
             self.comb.setVisible(False)
         layout.addRow(self.reverse_a)
         layout.addRow(self.reverse_b)
-        layout.addRow("Max degree", self.max_degree)
+        layout.addRow("Max polygon size", self.max_polygon_size)
         layout.addRow(self.comb)
         self._add_status_labels(layout.addRow)
         for signal in (self.method.currentIndexChanged, self.reverse_a.toggled,
-                       self.reverse_b.toggled, self.max_degree.valueChanged, self.comb.toggled):
+                       self.reverse_b.toggled, self.max_polygon_size.valueChanged, self.comb.toggled):
             signal.connect(self._changed)
         return form
 
     def options(self):
         return dict(method=self.method.itemData(self.method.currentIndex()),
                     reverse_a=self.reverse_a.isChecked(), reverse_b=self.reverse_b.isChecked(),
-                    max_degree=int(self.max_degree.value()))
+                    max_polygon_size=int(self.max_polygon_size.value()))
 
     # -- computing and drawing -----------------------------------------------
     def compute(self):
@@ -96,6 +97,6 @@ class BlendTaskPanel(TaskPanel):
                 self.blend = make_blend(*self.edges, comb=self.comb.isChecked(), **options)
             else:
                 for key, prop in (("method", "Method"), ("reverse_a", "ReverseA"),
-                                  ("reverse_b", "ReverseB"), ("max_degree", "MaxDegree")):
+                                  ("reverse_b", "ReverseB"), ("max_polygon_size", "MaxPolygonSize")):
                     setattr(self.blend, prop, options[key])
             self.doc.recompute()

@@ -19,6 +19,8 @@ import FreeCADGui
 from PySide import QtCore, QtGui
 
 from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.app.polyline_source import corners_at
 from freecad_euler.gui import selection
 from freecad_euler.gui.task_panel import TaskPanel
 
@@ -84,7 +86,7 @@ class FilletTaskPanel(TaskPanel):
         self.points, self.closed = polyline.points, polyline.closed
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
-            corners = selection.corner_indices(picked, self.points, self.closed)
+            corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
 
         options = self._initial_options(method, corners)
         self.form = self._build_form(options)
@@ -98,15 +100,15 @@ class FilletTaskPanel(TaskPanel):
         values = {mode: 0.2 * shortest for mode in LENGTH_MODES}
         values["EdgeFraction"] = DEFAULT_FRACTION
         options = dict(method=method, size_mode="EdgeFraction", values=values,
-                       corners=list(corners or []), max_degree=20, degree=0,
+                       corners=list(corners or []), max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, polygon_size=0,
                        comb=not self.in_sketch, comb_scale=0.0)
         fillet = self.fillet
         if fillet is not None:
             picked = set(fillet.Corners) | set(self.base_corners)
             combs = combs_of(fillet)
             options.update(method=fillet.Method, size_mode=fillet.SizeMode,
-                           corners=sorted(picked), max_degree=fillet.MaxDegree,
-                           degree=fillet.Degree, comb=bool(combs),
+                           corners=sorted(picked), max_polygon_size=fillet.MaxPolygonSize,
+                           polygon_size=fillet.PolygonSize, comb=bool(combs),
                            comb_scale=combs[0].Scale if combs else 0.0)
             values[fillet.SizeMode] = fillet.Size
         return options
@@ -159,10 +161,10 @@ class FilletTaskPanel(TaskPanel):
         grid.addRow("Fraction", self.fraction)
         self._value_labels = (grid.labelForField(self.length), grid.labelForField(self.fraction))
 
-        self.max_degree = self._max_degree_spin(options["max_degree"])
-        self.max_degree.setToolTip("Largest Euler polygon size tried when choosing the degree")
-        grid.addRow("Max degree", self.max_degree)
-        self.degree = int(options["degree"])
+        self.max_polygon_size = self._max_polygon_size_spin(options["max_polygon_size"])
+        self.max_polygon_size.setToolTip("Largest Euler polygon size n tried when choosing n per corner")
+        grid.addRow("Max polygon size", self.max_polygon_size)
+        self.polygon_size = int(options["polygon_size"])
 
         corners_box = QtGui.QGroupBox("Corners to round")
         corners_layout = QtGui.QVBoxLayout(corners_box)
@@ -213,7 +215,7 @@ class FilletTaskPanel(TaskPanel):
         self.size_mode.currentIndexChanged.connect(self._mode_changed)
         QtCore.QObject.connect(self.length, QtCore.SIGNAL("valueChanged(double)"), self._length_changed)
         self.fraction.valueChanged.connect(self._fraction_changed)
-        self.max_degree.valueChanged.connect(self._changed)
+        self.max_polygon_size.valueChanged.connect(self._changed)
         self.corner_list.itemChanged.connect(self._changed)
         self.all_button.clicked.connect(lambda: self._check_all(True))
         self.none_button.clicked.connect(lambda: self._check_all(False))
@@ -267,7 +269,7 @@ class FilletTaskPanel(TaskPanel):
     def options(self):
         return dict(method=self.current_method(), size_mode=self.current_size_mode(),
                     size=self.current_size(), corners=self.corners_option(),
-                    degree=self.degree, max_degree=int(self.max_degree.value()))
+                    polygon_size=self.polygon_size, max_polygon_size=int(self.max_polygon_size.value()))
 
     # -- reacting to the widgets ---------------------------------------------
     def _mode_changed(self, *_):
@@ -372,7 +374,7 @@ class FilletTaskPanel(TaskPanel):
         fillet.SizeMode = options["size_mode"]
         fillet.Size = options["size"]
         fillet.Corners = options["corners"]
-        fillet.MaxDegree = options["max_degree"]
+        fillet.MaxPolygonSize = options["max_polygon_size"]
         combs = combs_of(fillet)
         if self.comb.isChecked():
             for comb in combs:

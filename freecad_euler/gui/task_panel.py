@@ -10,10 +10,10 @@ floating window while another workbench's task dialog is open.
 import FreeCADGui
 from PySide import QtCore, QtGui
 
+from freecad_euler.app.fillet_options import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHODS
 from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
 
-METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
 ERROR_STYLE = "color: #b00020;"
 
 
@@ -53,16 +53,16 @@ class TaskPanel:
     def _method_combo(method):
         combo = QtGui.QComboBox()
         combo.setObjectName("methodCombo")
-        for value, text in METHODS:
-            combo.addItem(text, value)
+        for entry in METHODS:
+            combo.addItem(entry.label, entry.value)
         combo.setCurrentIndex(max(combo.findData(method), 0))
         return combo
 
     @staticmethod
-    def _max_degree_spin(value):
+    def _max_polygon_size_spin(value):
         spin = QtGui.QSpinBox()
-        spin.setObjectName("maxDegreeSpin")
-        spin.setRange(4, 40)
+        spin.setObjectName("maxPolygonSizeSpin")
+        spin.setRange(FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE)
         spin.setValue(int(value))
         return spin
 

@@ -140,7 +140,7 @@ def test_edge_selection_rounds_its_two_corners(hexagon_sketch):
 
 def test_corners_property_and_fixed_degree(doc, hexagon_sketch):
     fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=2.0,
-                                       corners=[1, 3], degree=6)
+                                       corners=[1, 3], polygon_size=6)
     assert list(fillet.RoundedCorners) == [1, 3]
     assert list(fillet.Degrees) == [6, 6]
     fillet.Corners = []
@@ -260,7 +260,7 @@ def test_vertex_numbering_follows_the_first_line(doc, first_from_tip, degrees):
     assert (nearest - start).Length < 1e-9
 
 
-SPEC_INPUTS = ("Base", "Method", "SizeMode", "Size", "Corners", "Degree", "MaxDegree")
+SPEC_INPUTS = ("Base", "Method", "SizeMode", "Size", "Corners", "PolygonSize", "MaxPolygonSize")
 SPEC_OUTPUTS = ("Degrees", "MaxCurvature")
 PROP_READ_ONLY, PROP_OUTPUT = 24, 27     # App::Property::Status bits, as getPropertyStatus lists them
 

@@ -46,7 +46,7 @@ def test_blend_cancel_and_error(doc, skew_lines):
     pick(a, b)
     before = document_state(doc)
     assert run_command("EulerFillet_Blend")
-    widget("maxDegreeSpin", QtGui.QSpinBox).setValue(4)
+    widget("maxPolygonSizeSpin", QtGui.QSpinBox).setValue(4)
     widget("reverseACheck", QtGui.QCheckBox).setChecked(True)
     process_events()
     press("Cancel")
