@@ -149,6 +149,11 @@ def max_vertex_gap(first, second):
     return max((max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second)), default=0.0)
 
 
+def document_state(doc):
+    """Comparable text of a document: each object's name, type and saved content."""
+    return [(o.Name, o.TypeId, getattr(o, "Content", None)) for o in doc.Objects]
+
+
 @pytest.fixture
 def hexagon_sketch(doc):
     return polyline_sketch(doc, regular_polygon(6), name="Hexagon")

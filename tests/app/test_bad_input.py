@@ -11,7 +11,7 @@ import freecad_euler
 import freecad_euler.app.sketch_fillet as sketch_fillet_module
 from freecad_euler.app.sketch_fillet import sketch_state
 from freecad_euler.core import EulerFilletError
-from helpers import V, console, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
+from helpers import V, console, document_state, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
 
 
 def sketch_with(doc, geometry, construction=False):
@@ -85,10 +85,6 @@ BAD_SIZES = [
     (dict(size_mode="MinRadius", size=float("nan")), "> 0"),
     (dict(size_mode="Setback", size="2"), "a number"),
 ]
-
-
-def document_state(doc):
-    return [(o.Name, o.TypeId, getattr(o, "Content", None)) for o in doc.Objects]
 
 
 @pytest.mark.parametrize("make_base, message", BAD_BASES, ids=[b[0].__name__ for b in BAD_BASES])
