@@ -3,6 +3,9 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
+from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
+                                              METHODS)
+
 from gui_helpers import (V, document_state, euler_objects, press, process_events, run_command,
                          scene_nodes, select, set_combo, task_form, widget)
 from helpers import skew_lines, unit  # noqa: F401  (skew_lines: a fixture)
@@ -46,7 +49,13 @@ def test_blend_cancel_and_error(doc, skew_lines):
     pick(a, b)
     before = document_state(doc)
     assert run_command("EulerFillet_Blend")
-    widget("maxPolygonSizeSpin", QtGui.QSpinBox).setValue(4)
+    spin = widget("maxPolygonSizeSpin", QtGui.QSpinBox)
+    assert (spin.minimum(), spin.maximum(), spin.value()) == (FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
+                                                             DEFAULT_MAX_POLYGON_SIZE)
+    combo = widget("methodCombo", QtGui.QComboBox)
+    assert [(combo.itemData(i), combo.itemText(i)) for i in range(combo.count())] == \
+        [(m.value, m.label) for m in METHODS]
+    spin.setValue(4)
     widget("reverseACheck", QtGui.QCheckBox).setChecked(True)
     process_events()
     press("Cancel")
