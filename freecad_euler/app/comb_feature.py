@@ -80,9 +80,11 @@ def comb_shape(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
 
 
 def source_edges(source):
-    """``obj`` or ``(obj, ["Edge2", ...])`` -> the Part edges (all edges if none named)."""
+    """``obj`` or ``(obj, ["Edge2", ...])`` -> copies of the Part edges (all edges if none named);
+    copies, so that building the comb never marks the source's own edges as used (FreeCAD 1.x
+    saves that flag with the source's shape)."""
     obj, subs = split_base(source)
-    shape = shape_of(obj, object_label(obj), "a shape with edges")
+    shape = shape_of(obj, object_label(obj), "a shape with edges").copy()
     if not subs:
         return list(shape.Edges)
     return [sub_element(shape, name, object_label(obj), kinds=("Edge",)) for name in subs]
