@@ -4,6 +4,7 @@ Everything is measured on the FreeCAD edges themselves (``Curve.value``,
 ``Curve.tangent``, ``Curve.curvature``), never on the core's numbers.
 Nothing here needs the GUI.
 """
+import contextlib
 import ctypes
 import math
 
@@ -147,6 +148,19 @@ def vertex_points(shape):
 def max_vertex_gap(first, second):
     assert len(first) == len(second)
     return max((max(abs(a - b) for a, b in zip(p, q)) for p, q in zip(first, second)), default=0.0)
+
+
+@contextlib.contextmanager
+def reopened(doc, folder, filename):
+    """Save ``doc`` as ``folder/filename``, close it and yield it opened again (closed after)."""
+    path = str(folder / filename)
+    doc.saveAs(path)
+    FreeCAD.closeDocument(doc.Name)
+    again = FreeCAD.openDocument(path)
+    try:
+        yield again
+    finally:
+        FreeCAD.closeDocument(again.Name)
 
 
 def document_state(doc):

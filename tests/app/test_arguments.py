@@ -14,10 +14,9 @@ from freecad_euler.app.fillet_feature import EulerFillet
 from freecad_euler.app.fillet_options import (FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHOD_VALUES, METHODS,
                                               MIN_POLYGON_SIZE)
 from freecad_euler.app.polyline_source import MATCH_TOLERANCE, corners_at
-from freecad_euler.app.sketch_fillet import sketch_state
 from freecad_euler.core import BEZIER, BSPLINE, EulerFilletError
 from helpers import (V, document_state, hexagon_sketch, line, polyline_sketch,  # noqa: F401
-                     regular_polygon, skew_lines)
+                     regular_polygon, reopened, skew_lines)
 
 INF = float("inf")
 CONSTRAINED = "App::PropertyIntegerConstraint"
@@ -249,11 +248,7 @@ def test_document_saved_with_the_old_property_names_opens(tmp_path):
     old_names(fillet, {"Degree": ("PolygonSize", 5), "MaxDegree": ("MaxPolygonSize", 12)}, "Fillet")
     old_names(blend, {"MaxDegree": ("MaxPolygonSize", 9)}, "Blend")
     assert "MaxPolygonSize" not in fillet.PropertiesList and blend.MaxDegree == 9
-    path = str(tmp_path / "old_names.FCStd")
-    doc.saveAs(path)
-    FreeCAD.closeDocument(doc.Name)
-    again = FreeCAD.openDocument(path)
-    try:
+    with reopened(doc, tmp_path, "old_names.FCStd") as again:
         fillet, blend = again.getObject(fillet_name), again.getObject(blend_name)
         assert "Degree" not in fillet.PropertiesList and "MaxDegree" not in fillet.PropertiesList
         assert "MaxDegree" not in blend.PropertiesList and "Degree" in blend.PropertiesList  # an output
@@ -267,27 +262,19 @@ def test_document_saved_with_the_old_property_names_opens(tmp_path):
         assert "Invalid" not in blend.State
         fillet.MaxPolygonSize = 1000
         assert fillet.MaxPolygonSize == MAX_POLYGON_SIZE       # the bounds hold again after reopening
-    finally:
-        FreeCAD.closeDocument(again.Name)
 
 
 def test_bounds_hold_after_reopening(tmp_path):
     doc = FreeCAD.newDocument("Bounds")
     name = freecad_euler.make_fillet(polyline_sketch(doc, regular_polygon(6)), size=1.0).Name
     doc.recompute()
-    path = str(tmp_path / "bounds.FCStd")
-    doc.saveAs(path)
-    FreeCAD.closeDocument(doc.Name)
-    again = FreeCAD.openDocument(path)
-    try:
+    with reopened(doc, tmp_path, "bounds.FCStd") as again:
         fillet = again.getObject(name)
         comb = [o for o in fillet.InList if o.Proxy.Type == "CurvatureComb"][0]
         assert all("Touched" not in o.State for o in again.Objects)
         comb.Samples = 10 ** 6
         fillet.PolygonSize = -1
         assert (comb.Samples, fillet.PolygonSize) == (MAX_SAMPLES, 0)
-    finally:
-        FreeCAD.closeDocument(again.Name)
 
 
 # -- one vertex-matching rule (App and GUI) ----------------------------------

@@ -8,7 +8,7 @@ import Part
 
 import freecad_euler
 from freecad_euler.core import EulerFilletError
-from helpers import (V, curvature_samples, edge_ends, extremum_count, line,  # noqa: F401
+from helpers import (V, curvature_samples, edge_ends, extremum_count, line, reopened,  # noqa: F401
                      skew_lines, unit)
 
 ANGLE_TOL = 1e-10
@@ -99,11 +99,7 @@ def test_saved_document_round_trip(tmp_path):
     b = line(doc, V(8, 6, 3), V(8, 16, 5), "LineB")
     blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), reverse_a=True, reverse_b=True)
     name, length, degree = blend.Name, blend.Shape.Edges[0].Length, blend.Degree
-    path = str(tmp_path / "blend.FCStd")
-    doc.saveAs(path)
-    FreeCAD.closeDocument(doc.Name)
-    again = FreeCAD.openDocument(path)
-    try:
+    with reopened(doc, tmp_path, "blend.FCStd") as again:
         restored = again.getObject(name)
         assert restored.Proxy.Type == "EulerBlend"
         assert restored.ReverseA and restored.ReverseB and restored.Method == "Bezier"
@@ -112,5 +108,3 @@ def test_saved_document_round_trip(tmp_path):
         assert "Invalid" not in restored.State
         assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
         assert restored.Degree == degree
-    finally:
-        FreeCAD.closeDocument(again.Name)
