@@ -6,6 +6,8 @@
 # needs is therefore imported inside the class body or inside the methods.
 import FreeCADGui
 
+import freecad_euler.gui  # noqa: F401  registers the GUI's hooks in the App layer, for scripts too
+
 
 class EulerFilletWorkbench(FreeCADGui.Workbench):
     """Curvature-continuous (G2) fillets and curvature combs."""

@@ -5,7 +5,7 @@ import math
 
 import FreeCAD
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.part_curves import segment_curve
 from freecad_euler.app.polyline_source import object_label, split_base
 from freecad_euler.core import EulerFilletError, blend_3d
@@ -60,9 +60,13 @@ def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=F
     return segment_curve(result.segments[0]).toShape(), result
 
 
+PROPERTIES = {"method": "Method", "reverse_a": "ReverseA", "reverse_b": "ReverseB",
+              "max_degree": "MaxDegree"}    # build_blend keyword -> property
+
+
 def feature_options(obj):
     """The options stored on a feature, as ``build_blend`` keywords."""
-    return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB, max_degree=obj.MaxDegree)
+    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
 
 
 class EulerBlend(PlainDataProxy):
@@ -71,8 +75,8 @@ class EulerBlend(PlainDataProxy):
     Type = "EulerBlend"
     GROUP = "Blend"
     INPUTS = (
-        ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
-        ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
+        ("App::PropertyLinkSubGlobal", "EdgeA", "Edge the blend leaves (from its end)", None),
+        ("App::PropertyLinkSubGlobal", "EdgeB", "Edge the blend joins (at its start)", None),
         ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
                                                "BSpline: one cubic Euler B-spline", list(METHODS)),
         ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
@@ -85,9 +89,11 @@ class EulerBlend(PlainDataProxy):
         ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
     )
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            edge, result = build_blend(linked(obj, "EdgeA"), linked(obj, "EdgeB"), **feature_options(obj))
+    def build(self, obj):
+        return build_blend(linked(obj, "EdgeA"), linked(obj, "EdgeB"), **feature_options(obj))
+
+    def store(self, obj, built):
+        edge, result = built
         obj.Placement = FreeCAD.Placement()
         obj.Shape = edge
         obj.Degree = int(result.degree)

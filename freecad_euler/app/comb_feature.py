@@ -3,7 +3,7 @@
 import FreeCAD
 import Part
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.polyline_source import is_line, split_base
 from freecad_euler.core.errors import EulerFilletError
 
@@ -73,19 +73,24 @@ def source_edges(source):
     return edges
 
 
+PROPERTIES = {"samples": "Samples", "scale": "Scale", "reverse": "Reverse"}   # comb_shape keyword -> property
+
+
 class CurvatureComb(PlainDataProxy):
     """Proxy of a curvature comb of another object's edges."""
 
     Type = "CurvatureComb"
     GROUP = "Comb"
     INPUTS = (
-        ("App::PropertyLinkSub", "Source", "Object or edges whose curvature is shown", None),
+        ("App::PropertyLinkSubGlobal", "Source", "Object or edges whose curvature is shown", None),
         ("App::PropertyInteger", "Samples", "Teeth per curved edge", DEFAULT_SAMPLES),
         ("App::PropertyFloat", "Scale", "Tooth length per unit curvature (0 = automatic)", 0.0),
         ("App::PropertyBool", "Reverse", "Draw the teeth towards the centre of curvature", False),
     )
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            obj.Shape = comb_shape(source_edges(linked(obj, "Source")), samples=obj.Samples,
-                                   scale=obj.Scale, reverse=obj.Reverse)
+    def build(self, obj):
+        return comb_shape(source_edges(linked(obj, "Source")),
+                          **{key: getattr(obj, prop) for key, prop in PROPERTIES.items()})
+
+    def store(self, obj, built):
+        obj.Shape = built

@@ -1,6 +1,6 @@
 """The parametric ``EulerFillet`` feature (Part::FeaturePython proxy)."""
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import METHODS, SIZE_MODES, fillet_points, per_corner
 from freecad_euler.app.part_curves import segments_to_wire
 from freecad_euler.app.polyline_source import read_polyline
@@ -13,7 +13,7 @@ SIZE_DOCS = {
 }
 
 INPUTS = (
-    ("App::PropertyLinkSub", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
+    ("App::PropertyLinkSubGlobal", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
                                      "optionally with the vertices/edges to round", None),
     ("App::PropertyEnumeration", "Method", "Bezier: two Euler Bezier halves per corner; "
                                            "BSpline: one cubic Euler B-spline per corner", list(METHODS)),
@@ -52,10 +52,13 @@ def build_fillet(base, *, method, size_mode, size, corners=(), degree=0, max_deg
                         degree=degree, max_degree=max_degree)
 
 
+PROPERTIES = {"method": "Method", "size_mode": "SizeMode", "size": "Size", "corners": "Corners",
+              "degree": "Degree", "max_degree": "MaxDegree"}    # build_fillet keyword -> property
+
+
 def feature_options(obj):
     """The fillet options stored on a feature, as ``build_fillet`` keywords."""
-    return dict(method=obj.Method, size_mode=obj.SizeMode, size=obj.Size,
-                corners=list(obj.Corners), degree=obj.Degree, max_degree=obj.MaxDegree)
+    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
 
 
 class EulerFillet(PlainDataProxy):
@@ -66,9 +69,11 @@ class EulerFillet(PlainDataProxy):
     INPUTS = INPUTS
     OUTPUTS = OUTPUTS
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            wire, result = build_fillet(linked(obj, "Base"), **feature_options(obj))
+    def build(self, obj):
+        return build_fillet(linked(obj, "Base"), **feature_options(obj))
+
+    def store(self, obj, built):
+        wire, result = built
         obj.Placement = wire.Placement   # a recomputing Part feature imposes its Placement
         obj.Shape = wire
         obj.RoundedCorners = sorted(result.degrees)

@@ -1,6 +1,13 @@
 """FreeCAD GUI layer of Euler Fillet: commands, task panels and view providers.
 
-Nothing here is imported by the App layer unless ``FreeCAD.GuiUp`` is true;
-``freecad_euler.gui.hooks.on_new_object`` is the one entry point the
-scripting API calls to give new objects their view providers.
+The App layer never imports this package.  Loading it (InitGui does, when
+FreeCAD's GUI starts) registers ``hooks.on_new_object`` in the App layer's
+``feature_proxy.NEW_OBJECT_HOOKS``, which gives every new object its view
+provider, from the GUI commands and from scripts alike.
 """
+
+from freecad_euler.app.feature_proxy import NEW_OBJECT_HOOKS
+from freecad_euler.gui.hooks import on_new_object
+
+if on_new_object not in NEW_OBJECT_HOOKS:
+    NEW_OBJECT_HOOKS.append(on_new_object)

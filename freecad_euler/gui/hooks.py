@@ -1,11 +1,12 @@
-"""Called by the scripting API for every new object when the GUI is up."""
+"""What the GUI adds to every new object (registered in the App layer by ``freecad_euler.gui``)."""
 
 
 def on_new_object(obj):
     """Give a new EulerFillet / EulerBlend / CurvatureComb its view provider and default look.
 
     A fillet hides the polyline it was made from (it is shown again when the
-    fillet is deleted).
+    fillet is deleted).  A feature bound into a PartDesign Body from objects
+    in the Body is hidden: its binder shows it (see ``app.containers``).
     """
     vobj = getattr(obj, "ViewObject", None)
     if vobj is None:
@@ -29,3 +30,7 @@ def on_new_object(obj):
         from freecad_euler.gui.view_comb import ViewProviderCurvatureComb
 
         ViewProviderCurvatureComb(vobj)
+    from freecad_euler.app.containers import binders_of
+
+    if any(not binder.Relative for binder in binders_of(obj)):
+        vobj.Visibility = False
