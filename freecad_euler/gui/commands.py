@@ -3,8 +3,9 @@
 import FreeCAD
 import FreeCADGui
 
-from freecad_euler.gui import messages, selection
+from freecad_euler.gui import console, messages, selection
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 
 MAX_ACTIVE_EDGES = 5000     # IsActive looks at no more edges than this
 
@@ -42,16 +43,35 @@ class FilletCommand:
     def __init__(self, method):
         self.method = method
 
+    RESOURCES = {
+        "Bezier": {
+            "Pixmap": "EulerFillet_Bezier",
+            "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Bezier", "Euler Bézier fillet"),
+            "ToolTip": QT_TRANSLATE_NOOP(
+                "EulerFillet_Bezier",
+                "Round the corners of the selected sketch, wire or polyline with G2 Euler Bézier "
+                "fillets (only the selected vertices, if any). Opens a task panel with a live "
+                "preview; the result is a parametric EulerFillet object."),
+            "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Bezier",
+                                           "Parametric G2 Euler Bézier fillet of the selected polyline"),
+        },
+        "BSpline": {
+            "Pixmap": "EulerFillet_BSpline",
+            "MenuText": QT_TRANSLATE_NOOP("EulerFillet_BSpline", "Euler B-spline fillet"),
+            "ToolTip": QT_TRANSLATE_NOOP(
+                "EulerFillet_BSpline",
+                "Round the corners of the selected sketch, wire or polyline with G2 Euler B-spline "
+                "fillets (only the selected vertices, if any). Opens a task panel with a live "
+                "preview; the result is a parametric EulerFillet object."),
+            "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_BSpline",
+                                           "Parametric G2 Euler B-spline fillet of the selected polyline"),
+        },
+    }
+
     def GetResources(self):
-        if self.method == "Bezier":
-            name, what = "EulerFillet_Bezier", "Euler Bézier"
-        else:
-            name, what = "EulerFillet_BSpline", "Euler B-spline"
-        tip = (f"Round the corners of the selected sketch, wire or polyline with G2 {what} "
-               "fillets (only the selected vertices, if any). Opens a task panel with a live "
-               "preview; the result is a parametric EulerFillet object.")
-        return {"Pixmap": icon_path(name), "MenuText": f"{what} fillet",
-                "ToolTip": tip, "StatusTip": f"Parametric G2 {what} fillet of the selected polyline"}
+        resources = dict(self.RESOURCES[self.method])
+        resources["Pixmap"] = icon_path(resources["Pixmap"])
+        return resources
 
     def IsActive(self):
         if FreeCAD.ActiveDocument is None or _task_dialog_open():
@@ -63,7 +83,7 @@ class FilletCommand:
     def Activated(self):
         target = selection.polyline_target()
         if target is None:
-            messages.show_error("Select one sketch, wire or polyline (or some of its vertices).")
+            messages.show_error(translate(CONTEXT, "Select one sketch, wire or polyline (or some of its vertices)."))
             return
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
@@ -75,11 +95,14 @@ class InSketchCommand:
     """Write Euler fillets into a sketch, like the Sketcher's own fillet."""
 
     def GetResources(self):
-        return {"Pixmap": icon_path("EulerFillet_InSketch"), "MenuText": "Euler fillet in sketch",
-                "ToolTip": ("Write G2 Euler fillets into the selected sketch, or into the sketch "
-                            "being edited at the selected vertices, as B-spline geometry "
-                            "joined to the trimmed lines"),
-                "StatusTip": "G2 Euler fillets written into the sketch itself"}
+        return {"Pixmap": icon_path("EulerFillet_InSketch"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_InSketch", "Euler fillet in sketch"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_InSketch",
+                    "Write G2 Euler fillets into the selected sketch, or into the sketch being "
+                    "edited at the selected vertices, as B-spline geometry joined to the trimmed lines"),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_InSketch",
+                                               "G2 Euler fillets written into the sketch itself")}
 
     def IsActive(self):
         if FreeCAD.ActiveDocument is None:
@@ -95,7 +118,7 @@ class InSketchCommand:
     def Activated(self):
         target = selection.sketch_target()
         if target is None:
-            messages.show_error("Select a sketch, or vertices of the sketch being edited.")
+            messages.show_error(translate(CONTEXT, "Select a sketch, or vertices of the sketch being edited."))
             return
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
@@ -107,28 +130,32 @@ class CombCommand:
     """A curvature comb of the selected edges or objects."""
 
     def GetResources(self):
-        return {"Pixmap": icon_path("EulerFillet_Comb"), "MenuText": "Curvature comb",
-                "ToolTip": ("Add a parametric curvature comb of the selected edges or objects; "
-                            "it follows them when they change"),
-                "StatusTip": "Curvature comb of the selected edges or objects"}
+        return {"Pixmap": icon_path("EulerFillet_Comb"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Comb", "Curvature comb"),
+                "ToolTip": QT_TRANSLATE_NOOP("EulerFillet_Comb",
+                                             "Add a parametric curvature comb of the selected edges "
+                                             "or objects; it follows them when they change"),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Comb",
+                                               "Curvature comb of the selected edges or objects")}
 
     def IsActive(self):
         return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
     @messages.guarded
     def Activated(self):
-        from freecad_euler.app.api import make_comb
         from freecad_euler.app.feature_proxy import transaction
 
         targets = selection.comb_targets()
         if not targets:
-            messages.show_error("Select the edges or objects to show the curvature of.")
+            messages.show_error(translate(CONTEXT, "Select the edges or objects to show the curvature of."))
             return
         doc = targets[0][0].Document
+        where = console.container_keywords()
+        lines = [console.call("make_comb", (obj, edges) if edges else obj, **where)
+                 for obj, edges in targets]
         try:
-            with transaction(doc, "Curvature comb"):
-                combs = [make_comb((obj, edges)) for obj, edges in targets]
-                doc.recompute()
+            with transaction(doc, translate(CONTEXT, "Curvature comb")):
+                combs = console.new_objects(doc, lines + [console.recompute()])
         except Exception as exc:
             messages.show_error(messages.error_text(exc))
             return
@@ -141,11 +168,15 @@ class BlendCommand:
     """A G1 Euler blend from the end of one picked edge to the start of another."""
 
     def GetResources(self):
-        return {"Pixmap": icon_path("EulerFillet_Blend"), "MenuText": "Euler blend",
-                "ToolTip": ("Join the end of the first selected edge to the start of the second "
-                            "with a G1 Euler curve (also between edges in space, by the middle "
-                            "plane method). Opens a task panel with a live preview."),
-                "StatusTip": "G1 Euler blend between two selected edges"}
+        return {"Pixmap": icon_path("EulerFillet_Blend"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Blend", "Euler blend"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_Blend",
+                    "Join the end of the first selected edge to the start of the second with a G1 "
+                    "Euler curve (also between edges in space, by the middle plane method). Opens a "
+                    "task panel with a live preview."),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Blend",
+                                               "G1 Euler blend between two selected edges")}
 
     def IsActive(self):
         return (FreeCAD.ActiveDocument is not None and not _task_dialog_open()
@@ -155,7 +186,8 @@ class BlendCommand:
     def Activated(self):
         links = selection.blend_edges()
         if links is None:
-            messages.show_error("Select two edges: the blend leaves the first and joins the second.")
+            messages.show_error(translate(CONTEXT, "Select two edges: the blend leaves the first and "
+                                                   "joins the second."))
             return
         from freecad_euler.gui.task_blend import BlendTaskPanel
 

@@ -6,7 +6,11 @@ shown is kept in ``LAST_DIALOG`` so that it can be inspected and closed.
 
 import FreeCAD
 
-TITLE = "Euler Fillet"
+translate = FreeCAD.Qt.translate               # translate(context, text), as FreeCAD's own modules
+QT_TRANSLATE_NOOP = FreeCAD.Qt.QT_TRANSLATE_NOOP
+CONTEXT = "EulerFillet"
+
+TITLE = translate(CONTEXT, "Euler Fillet")
 LAST_DIALOG = None
 
 

@@ -5,6 +5,9 @@ import math
 from PySide import QtGui
 
 from freecad_euler.app.feature_proxy import transaction
+from freecad_euler.gui import console
+from freecad_euler.gui.messages import CONTEXT, translate
+from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.task_panel import TaskPanel
 
 
@@ -21,7 +24,7 @@ class BlendTaskPanel(TaskPanel):
         if blend is not None:
             edges = [blend.EdgeA, blend.EdgeB]
         if not edges or len(edges) != 2:
-            raise ValueError("pick two edges: the blend leaves the first and joins the second")
+            raise ValueError(translate(CONTEXT, "pick two edges: the blend leaves the first and joins the second"))
         from freecad_euler.app.polyline_source import split_base
 
         self.edges = [split_base(link) for link in edges]
@@ -32,18 +35,18 @@ class BlendTaskPanel(TaskPanel):
         self.update_preview()
 
     def _build_form(self, blend, method):
-        form = self._new_form("Euler blend", "EulerFillet_BlendFeature")
+        form = self._new_form(translate(CONTEXT, "Euler blend"), "EulerFillet_BlendFeature")
         layout = QtGui.QFormLayout(form)
-        label = QtGui.QLabel(f"From the end of <b>{_link_text(self.edges[0])}</b> to the start "
-                             f"of <b>{_link_text(self.edges[1])}</b>")
+        label = QtGui.QLabel(translate(CONTEXT, "From the end of <b>{}</b> to the start of <b>{}</b>").format(
+            _link_text(self.edges[0]), _link_text(self.edges[1])))
         label.setObjectName("edgesLabel")
         label.setWordWrap(True)
         layout.addRow(label)
         self.method = self._method_combo(blend.Method if blend else method)
-        layout.addRow("Method", self.method)
-        self.reverse_a = QtGui.QCheckBox("Leave the first edge from its start")
+        layout.addRow(translate(CONTEXT, "Method"), self.method)
+        self.reverse_a = QtGui.QCheckBox(translate(CONTEXT, "Leave the first edge from its start"))
         self.reverse_a.setObjectName("reverseACheck")
-        self.reverse_b = QtGui.QCheckBox("Join the second edge at its end")
+        self.reverse_b = QtGui.QCheckBox(translate(CONTEXT, "Join the second edge at its end"))
         self.reverse_b.setObjectName("reverseBCheck")
         self.max_degree = self._max_degree_spin(20)
         self.comb = self._comb_check(blend is None)
@@ -54,7 +57,7 @@ class BlendTaskPanel(TaskPanel):
             self.comb.setVisible(False)
         layout.addRow(self.reverse_a)
         layout.addRow(self.reverse_b)
-        layout.addRow("Max degree", self.max_degree)
+        layout.addRow(translate(CONTEXT, "Max degree"), self.max_degree)
         layout.addRow(self.comb)
         self._add_status_labels(layout.addRow)
         for signal in (self.method.currentIndexChanged, self.reverse_a.toggled,
@@ -78,24 +81,27 @@ class BlendTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        self.result_label.setText(f"Degree {result.degree} (Euler polygon n = {result.n}); "
-                                  f"tangents {math.degrees(abs(result.elevation)):.3g}° "
-                                  "off the middle plane")
+        self.result_label.setText(
+            translate(CONTEXT, "Degree {} (Euler polygon n = {}); tangents {}° off the middle plane").format(
+                result.degree, result.n, f"{math.degrees(abs(result.elevation)):.3g}"))
 
     def _draw(self, edge):
         self.preview.show(edge, comb=self.comb.isChecked() and self.comb.isVisible())
 
     # -- the document change -------------------------------------------------
     def apply(self):
-        """Make the blend, or change the edited one, as one undo step."""
-        options = self.options()
-        with transaction(self.doc, "Edit Euler blend" if self.blend is not None else "Euler blend"):
-            if self.blend is None:
-                from freecad_euler.app.api import make_blend
+        """Make the blend, or change the edited one, as one undo step, through console lines."""
+        from freecad_euler.app.blend_feature import PROPERTIES
 
-                self.blend = make_blend(*self.edges, comb=self.comb.isChecked(), **options)
-            else:
-                for key, prop in (("method", "Method"), ("reverse_a", "ReverseA"),
-                                  ("reverse_b", "ReverseB"), ("max_degree", "MaxDegree")):
-                    setattr(self.blend, prop, options[key])
-            self.doc.recompute()
+        options = self.options()
+        if self.blend is None:
+            name = translate(CONTEXT, "Euler blend")
+            lines = [console.call("make_blend", *self.edges, **options, comb=self.comb.isChecked(),
+                                  **console.container_keywords())]
+        else:
+            name = translate(CONTEXT, "Edit Euler blend")
+            lines = console.assign(self.blend, {PROPERTIES[key]: value for key, value in options.items()})
+        with transaction(self.doc, name):
+            added = console.new_objects(self.doc, lines + [console.recompute()])
+        if self.blend is None:
+            self.blend = next(o for o in added if is_euler_feature(o, "EulerBlend"))

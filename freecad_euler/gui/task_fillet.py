@@ -19,14 +19,15 @@ import FreeCADGui
 from PySide import QtCore, QtGui
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.gui import selection
+from freecad_euler.gui import console, selection
+from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 from freecad_euler.gui.task_panel import TaskPanel
 
 SIZE_MODES = (
-    ("Setback", "Setback: corner to fillet end"),
-    ("Deviation", "Deviation: corner to fillet middle"),
-    ("EdgeFraction", "Fraction of each edge"),
-    ("MinRadius", "Minimum radius of curvature"),
+    ("Setback", QT_TRANSLATE_NOOP("EulerFillet", "Setback: corner to fillet end")),
+    ("Deviation", QT_TRANSLATE_NOOP("EulerFillet", "Deviation: corner to fillet middle")),
+    ("EdgeFraction", QT_TRANSLATE_NOOP("EulerFillet", "Fraction of each edge")),
+    ("MinRadius", QT_TRANSLATE_NOOP("EulerFillet", "Minimum radius of curvature")),
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
 DEFAULT_FRACTION = 0.25
@@ -117,29 +118,31 @@ class FilletTaskPanel(TaskPanel):
 
     # -- the form ------------------------------------------------------------
     def _build_form(self, options):
-        form = self._new_form("Euler fillet in sketch" if self.in_sketch else "Euler fillet",
+        form = self._new_form(translate(CONTEXT, "Euler fillet in sketch") if self.in_sketch
+                              else translate(CONTEXT, "Euler fillet"),
                               "EulerFillet_InSketch" if self.in_sketch else "EulerFillet_Feature")
         layout = QtGui.QVBoxLayout(form)
         grid = QtGui.QFormLayout()
         layout.addLayout(grid)
 
-        label = QtGui.QLabel(f"Polyline: <b>{self.base.Label}</b> "
-                             f"({len(self.points)} vertices, {'closed' if self.closed else 'open'})")
+        shape = translate(CONTEXT, "closed") if self.closed else translate(CONTEXT, "open")
+        label = QtGui.QLabel(translate(CONTEXT, "Polyline: <b>{}</b> ({} vertices, {})").format(
+            self.base.Label, len(self.points), shape))
         label.setObjectName("baseLabel")
         label.setWordWrap(True)
         grid.addRow(label)
 
         self.method = self._method_combo(options["method"])
-        self.method.setToolTip("Euler Bézier: two Bézier halves per corner, degree chosen per "
-                               "corner; Euler B-spline: one cubic B-spline per corner")
-        grid.addRow("Method", self.method)
+        self.method.setToolTip(translate(CONTEXT, "Euler Bézier: two Bézier halves per corner, degree "
+                                         "chosen per corner; Euler B-spline: one cubic B-spline per corner"))
+        grid.addRow(translate(CONTEXT, "Method"), self.method)
 
         self.size_mode = QtGui.QComboBox()
         self.size_mode.setObjectName("sizeModeCombo")
         for value, text in SIZE_MODES:
-            self.size_mode.addItem(text, value)
+            self.size_mode.addItem(translate(CONTEXT, text), value)
         self.size_mode.setCurrentIndex(max(self.size_mode.findData(options["size_mode"]), 0))
-        grid.addRow("Size", self.size_mode)
+        grid.addRow(translate(CONTEXT, "Size"), self.size_mode)
 
         self.values = dict(options["values"])
         self.length = FreeCADGui.UiLoader().createWidget("Gui::QuantitySpinBox")
@@ -147,24 +150,24 @@ class FilletTaskPanel(TaskPanel):
         self.length.setProperty("unit", "mm")
         self.length.setProperty("minimum", 0.0)
         self.length.setProperty("maximum", 1.0e9)
-        self.length.setToolTip("Fillet size as a length (units allowed, e.g. 2 mm, 0.1 in)")
+        self.length.setToolTip(translate(CONTEXT, "Fillet size as a length (units allowed, e.g. 2 mm, 0.1 in)"))
         self.fraction = QtGui.QDoubleSpinBox()
         self.fraction.setObjectName("sizeFraction")
         self.fraction.setDecimals(4)
         self.fraction.setRange(0.0001, 1.0)
         self.fraction.setSingleStep(0.05)
-        self.fraction.setToolTip("Fraction of each adjacent edge taken by the fillet "
-                                 "(at most 0.5 where two fillets share an edge)")
-        grid.addRow("Value", self.length)
-        grid.addRow("Fraction", self.fraction)
+        self.fraction.setToolTip(translate(CONTEXT, "Fraction of each adjacent edge taken by the "
+                                           "fillet (at most 0.5 where two fillets share an edge)"))
+        grid.addRow(translate(CONTEXT, "Value"), self.length)
+        grid.addRow(translate(CONTEXT, "Fraction"), self.fraction)
         self._value_labels = (grid.labelForField(self.length), grid.labelForField(self.fraction))
 
         self.max_degree = self._max_degree_spin(options["max_degree"])
-        self.max_degree.setToolTip("Largest Euler polygon size tried when choosing the degree")
-        grid.addRow("Max degree", self.max_degree)
+        self.max_degree.setToolTip(translate(CONTEXT, "Largest Euler polygon size tried when choosing the degree"))
+        grid.addRow(translate(CONTEXT, "Max degree"), self.max_degree)
         self.degree = int(options["degree"])
 
-        corners_box = QtGui.QGroupBox("Corners to round")
+        corners_box = QtGui.QGroupBox(translate(CONTEXT, "Corners to round"))
         corners_layout = QtGui.QVBoxLayout(corners_box)
         self.corner_list = QtGui.QListWidget()
         self.corner_list.setObjectName("cornerList")
@@ -179,16 +182,16 @@ class FilletTaskPanel(TaskPanel):
         self.corner_list.setMaximumHeight(160)
         corners_layout.addWidget(self.corner_list)
         buttons = QtGui.QHBoxLayout()
-        self.all_button = QtGui.QPushButton("All")
+        self.all_button = QtGui.QPushButton(translate(CONTEXT, "All"))
         self.all_button.setObjectName("allCornersButton")
-        self.none_button = QtGui.QPushButton("None")
+        self.none_button = QtGui.QPushButton(translate(CONTEXT, "None"))
         self.none_button.setObjectName("noCornersButton")
         buttons.addWidget(self.all_button)
         buttons.addWidget(self.none_button)
         corners_layout.addLayout(buttons)
         layout.addWidget(corners_box)
 
-        comb_box = QtGui.QGroupBox("Curvature comb")
+        comb_box = QtGui.QGroupBox(translate(CONTEXT, "Curvature comb"))
         comb_layout = QtGui.QFormLayout(comb_box)
         self.comb = self._comb_check(options["comb"])
         self.comb_scale = QtGui.QDoubleSpinBox()
@@ -197,9 +200,9 @@ class FilletTaskPanel(TaskPanel):
         self.comb_scale.setDecimals(3)
         self.comb_scale.setSpecialValueText("automatic")
         self.comb_scale.setValue(float(options["comb_scale"]))
-        self.comb_scale.setToolTip("Tooth length per unit curvature (0 = automatic)")
+        self.comb_scale.setToolTip(translate(CONTEXT, "Tooth length per unit curvature (0 = automatic)"))
         comb_layout.addRow(self.comb)
-        comb_layout.addRow("Scale", self.comb_scale)
+        comb_layout.addRow(translate(CONTEXT, "Scale"), self.comb_scale)
         layout.addWidget(comb_box)
         if self.in_sketch:
             self.comb.setChecked(False)
@@ -224,7 +227,7 @@ class FilletTaskPanel(TaskPanel):
     def _corner_text(self, vertex, info):
         decimals = display_decimals()
         x, y = (round(float(c), decimals) + 0.0 for c in self.points[vertex][:2])   # no "-0.00"
-        text = f"Vertex {vertex}  ({x:.{decimals}f}, {y:.{decimals}f})"
+        text = translate(CONTEXT, "Vertex {}").format(vertex) + f"  ({x:.{decimals}f}, {y:.{decimals}f})"
         return text + (f"  —  {info}" if info else "")
 
     def _show_value_widget(self):
@@ -294,7 +297,7 @@ class FilletTaskPanel(TaskPanel):
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
         options = self.options()
         if self.corner_list.count() and not self.checked_corners():
-            raise ValueError("no corner is selected; check at least one corner")
+            raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
 
         if self.in_sketch:
@@ -311,10 +314,11 @@ class FilletTaskPanel(TaskPanel):
             item = self.corner_list.item(i)
             vertex = item.data(QtCore.Qt.UserRole)
             if vertex in degrees:
-                info = (f"degree {degrees[vertex]}" if self.current_method() == "Bezier"
-                        else f"cubic, n = {sizes[vertex]}")
+                info = (translate(CONTEXT, "degree {}").format(degrees[vertex])
+                        if self.current_method() == "Bezier"
+                        else translate(CONTEXT, "cubic, n = {}").format(sizes[vertex]))
             elif vertex in skipped:
-                info = "nearly straight, left as is"
+                info = translate(CONTEXT, "nearly straight, left as is")
             else:
                 info = None
             item.setText(self._corner_text(vertex, info))
@@ -323,11 +327,12 @@ class FilletTaskPanel(TaskPanel):
             self.result_label.setText("")
             return
         if self.current_method() == "Bezier":
-            kind, per_vertex = "degrees", degrees
+            kind, per_vertex = translate(CONTEXT, "degrees"), degrees
         else:
-            kind, per_vertex = "cubic, polygon sizes n", sizes
+            kind, per_vertex = translate(CONTEXT, "cubic, polygon sizes n"), sizes
         values = ", ".join(f"{v}: {x}" for v, x in sorted(per_vertex.items()))
-        self.result_label.setText(f"{len(degrees)} corner(s) rounded; {kind} per corner: {values}")
+        self.result_label.setText(translate(CONTEXT, "{} corner(s) rounded; {} per corner: {}").format(
+            len(degrees), kind, values))
 
     def _draw(self, wire):
         self.preview.show(wire, comb=self.comb.isChecked(), comb_scale=self._comb_scale())
@@ -337,49 +342,46 @@ class FilletTaskPanel(TaskPanel):
 
     # -- the document change -------------------------------------------------
     def apply(self):
-        """Make the change in the document, as one undo step."""
+        """Make the change in the document, as one undo step, through console lines."""
         options = self.options()
-        if self.in_sketch:
-            from freecad_euler.app.sketch_fillet import fillet_sketch
-
-            fillet_sketch(self.base, **options)
-            self.doc.recompute()
+        if self.in_sketch:     # fillet_sketch is one undo step of its own
+            console.run(self.doc, [console.call("fillet_sketch", self.base, **options),
+                                   console.recompute()])
             return
-        with transaction(self.doc, "Edit Euler fillet" if self.fillet is not None else "Euler fillet"):
-            if self.fillet is None:
-                self._create(options)
-            else:
-                self._update(options)
-            self.doc.recompute()
+        if self.fillet is None:
+            name, lines = translate(CONTEXT, "Euler fillet"), self._create_lines(options)
+        else:
+            name, lines = translate(CONTEXT, "Edit Euler fillet"), self._update_lines(options)
+        with transaction(self.doc, name):
+            added = console.new_objects(self.doc, lines + [console.recompute()])
+        if self.fillet is None:
+            self.fillet = next(o for o in added if selection.is_euler_feature(o, "EulerFillet"))
 
     def _comb_scale(self):
         return float(self.comb_scale.value())
 
-    def _create(self, options):
-        from freecad_euler.app.api import make_comb, make_fillet
-
-        fillet = make_fillet(self.base, comb=False, **options)
+    def _create_lines(self, options):
+        where = console.container_keywords()
+        lines = ["fillet = " + console.call("make_fillet", self.base, **options, comb=False, **where)]
         if self.comb.isChecked():
-            make_comb(fillet, scale=self._comb_scale())
-        self.fillet = fillet
+            lines.append(console.call("make_comb", console.Name("fillet"), scale=self._comb_scale(),
+                                      **where))
+        return lines
 
-    def _update(self, options):
-        from freecad_euler.app.api import make_comb
+    def _update_lines(self, options):
+        from freecad_euler.app.comb_feature import PROPERTIES as COMB_PROPERTIES
+        from freecad_euler.app.fillet_feature import PROPERTIES
 
         fillet = self.fillet
-        fillet.Base = (self.base, [])
-        fillet.Method = options["method"]
-        fillet.SizeMode = options["size_mode"]
-        fillet.Size = options["size"]
-        fillet.Corners = options["corners"]
-        fillet.MaxDegree = options["max_degree"]
+        lines = console.assign(fillet, {"Base": (self.base, [])})
+        lines += console.assign(fillet, {PROPERTIES[key]: value for key, value in options.items()})
         combs = combs_of(fillet)
-        if self.comb.isChecked():
-            for comb in combs:
-                comb.Scale = self._comb_scale()
-            if not combs:
-                make_comb(fillet, scale=self._comb_scale())
-        else:
-            for comb in combs:
-                self.doc.removeObject(comb.Name)
-
+        if not self.comb.isChecked():
+            return lines + [f"App.ActiveDocument.removeObject({console.literal(c.Name)})" for c in combs]
+        for comb in combs:
+            lines += console.assign(comb, {COMB_PROPERTIES["scale"]: self._comb_scale()})
+        if not combs:
+            group = fillet.getParentGeoFeatureGroup()
+            where = {"container": group} if group is not None else {}
+            lines.append(console.call("make_comb", fillet, scale=self._comb_scale(), **where))
+        return lines

@@ -12,8 +12,10 @@ from PySide import QtCore, QtGui
 
 from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 
-METHODS = (("Bezier", "Euler Bézier"), ("BSpline", "Euler B-spline"))
+METHODS = (("Bezier", QT_TRANSLATE_NOOP("EulerFillet", "Euler Bézier")),
+           ("BSpline", QT_TRANSLATE_NOOP("EulerFillet", "Euler B-spline")))
 ERROR_STYLE = "color: #b00020;"
 
 
@@ -54,7 +56,7 @@ class TaskPanel:
         combo = QtGui.QComboBox()
         combo.setObjectName("methodCombo")
         for value, text in METHODS:
-            combo.addItem(text, value)
+            combo.addItem(translate(CONTEXT, text), value)
         combo.setCurrentIndex(max(combo.findData(method), 0))
         return combo
 
@@ -68,7 +70,7 @@ class TaskPanel:
 
     @staticmethod
     def _comb_check(checked):
-        check = QtGui.QCheckBox("Show a curvature comb")
+        check = QtGui.QCheckBox(translate(CONTEXT, "Show a curvature comb"))
         check.setObjectName("combCheck")
         check.setChecked(bool(checked))
         return check
@@ -127,11 +129,12 @@ class TaskPanel:
 
     # -- FreeCAD task dialog interface ---------------------------------------
     def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # the flags, never int()
 
     def accept(self):
-        if not self.update_preview():
-            messages.report_error(f"nothing was changed: {self.error}")
+        """Make the previewed change (``apply``); the preview is current, it is not computed again."""
+        if self.result is None:
+            messages.report_error(translate(CONTEXT, "nothing was changed: {}").format(self.error))
             return False
         try:
             self.apply()

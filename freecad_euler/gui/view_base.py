@@ -66,7 +66,10 @@ class TaskPanelEditing:
 
     def doubleClicked(self, vobj):
         if FreeCADGui.Control.activeDialog():
-            FreeCAD.Console.PrintWarning("Euler Fillet: close the open task dialog first\n")
+            from freecad_euler.gui.messages import CONTEXT, translate
+
+            FreeCAD.Console.PrintWarning(translate(CONTEXT, "Euler Fillet: close the open task dialog first")
+                                         + "\n")
             return True
         FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
         return True

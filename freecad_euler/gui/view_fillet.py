@@ -54,8 +54,10 @@ class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
     def setupContextMenu(self, vobj, menu):
         from PySide import QtGui
 
+        from freecad_euler.gui.messages import CONTEXT, translate
+
         action = QtGui.QAction(QtGui.QIcon(icon_path("EulerFillet_Feature")),
-                               "Edit Euler fillet", menu)
+                               translate(CONTEXT, "Edit Euler fillet"), menu)
         action.triggered.connect(lambda: self.doubleClicked(vobj))
         menu.addAction(action)
 
