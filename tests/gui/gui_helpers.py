@@ -198,15 +198,20 @@ def scene_nodes(name):
     return [paths[i].getTail() for i in range(paths.getLength())]
 
 
-def tree_item(label):
-    """(tree widget, item) of the Model tree row showing ``label``."""
-    for tree in main_window().findChildren(QtGui.QTreeWidget):
-        if not tree.isVisible():
-            continue
-        items = tree.findItems(label, QtCore.Qt.MatchExactly | QtCore.Qt.MatchRecursive)
-        if items:
-            return tree, items[0]
-    raise AssertionError(f"no visible tree row {label!r}")
+def tree_item(label, wait=2.0):
+    """(tree widget, item) of the Model tree row showing ``label`` (the tree adds the rows of
+    new objects from a timer: waits up to ``wait`` seconds for it)."""
+    end = time.monotonic() + wait
+    while True:
+        for tree in main_window().findChildren(QtGui.QTreeWidget):
+            if not tree.isVisible():
+                continue
+            items = tree.findItems(label, QtCore.Qt.MatchExactly | QtCore.Qt.MatchRecursive)
+            if items:
+                return tree, items[0]
+        if time.monotonic() >= end:
+            raise AssertionError(f"no visible tree row {label!r}")
+        process_events(0.05)
 
 
 def show_model_tab():
