@@ -66,9 +66,12 @@ def widget(name, cls=QtGui.QWidget):
 
 
 def _valid(widget):
-    import shiboken2
+    try:
+        import shiboken6 as shiboken        # PySide6 (FreeCAD 1.x)
+    except ImportError:
+        import shiboken2 as shiboken        # PySide2 (FreeCAD 0.20)
 
-    return widget is not None and shiboken2.isValid(widget)
+    return widget is not None and shiboken.isValid(widget)
 
 
 def dialog_button(which):
