@@ -187,3 +187,14 @@ def console(capfd):
     yield read
     for kind, on in saved.items():
         FreeCAD.Console.SetStatus("Console", kind, on)
+
+
+class Counter:
+    """Wraps a function and counts its calls (for "computed once" tests)."""
+
+    def __init__(self, function):
+        self.function, self.calls = function, 0
+
+    def __call__(self, *args, **kwargs):
+        self.calls += 1
+        return self.function(*args, **kwargs)

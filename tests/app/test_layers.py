@@ -11,7 +11,7 @@ import pytest
 import freecad_euler
 import freecad_euler.app
 from freecad_euler.app import blend_feature, comb_feature
-from helpers import V, hexagon_sketch, is_line  # noqa: F401
+from helpers import Counter, V, hexagon_sketch, is_line  # noqa: F401
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 APP_DIR = os.path.join(ROOT, "freecad_euler", "app")
@@ -68,17 +68,6 @@ def gui_imports(path):
 def test_the_import_scan_sees_imports_inside_functions():
     path = os.path.join(ROOT, "freecad_euler", "gui", "view_fillet.py")
     assert "freecad_euler.gui.task_fillet" in gui_imports(path)    # imported inside task_panel()
-
-
-class Counter:
-    """Wraps a function and counts its calls."""
-
-    def __init__(self, function):
-        self.function, self.calls = function, 0
-
-    def __call__(self, *args, **kwargs):
-        self.calls += 1
-        return self.function(*args, **kwargs)
 
 
 @pytest.fixture

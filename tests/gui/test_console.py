@@ -17,7 +17,7 @@ import freecad_euler.core
 from freecad_euler.app import blend_feature
 from gui_helpers import (V, euler_objects, polyline_sketch, press, process_events, regular_polygon,
                          run_command, select, set_combo, set_fraction, set_length, widget)
-from helpers import skew_lines  # noqa: F401  (a fixture)
+from helpers import Counter, skew_lines  # noqa: F401  (skew_lines: a fixture)
 from PySide import QtGui
 
 VERTEX_TOL = 1e-9
@@ -239,15 +239,6 @@ def test_active_part_takes_the_fillet_and_its_comb(doc, hexagon, console_lines):
     comb, = euler_objects(doc, "CurvatureComb")
     assert fillet in part.Group and comb in part.Group
     assert console_lines[2] == 'freecad_euler.make_comb(fillet, scale=0.0, container=App.ActiveDocument.getObject("Part"))'
-
-
-class Counter:
-    def __init__(self, function):
-        self.function, self.calls = function, 0
-
-    def __call__(self, *args, **kwargs):
-        self.calls += 1
-        return self.function(*args, **kwargs)
 
 
 def test_fillet_panel_ok_solves_once(doc, hexagon, monkeypatch):
