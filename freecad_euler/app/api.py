@@ -1,27 +1,28 @@
 """Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch`` (and ``make_blend``).
 
-Each call checks all its arguments and builds its result before it adds anything; if adding
-or recomputing fails anyway, what it added is removed again: a failed call leaves the
-document as it was and raises ``EulerFilletError`` (a ``ValueError``) for bad input.
+Each ``make_*`` checks all its arguments and computes its result once, before it adds
+anything; the new feature's recompute stores that result.  If adding or recomputing fails
+anyway, what it added is removed again: a failed call leaves the document as it was and
+raises ``EulerFilletError`` (a ``ValueError``) for bad input.  ``container`` is the
+App::Part or PartDesign Body the new feature goes into (see ``containers.place``).
 """
-
-from contextlib import contextmanager
 
 from freecad_euler.app.blend_feature import EulerBlend, build_blend
 from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, check_comb_options, comb_shape,
                                             source_edges)
+from freecad_euler.app.feature_proxy import adding
 from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, check_options, check_polygon_sizes,
                                               method_of)
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
-from freecad_euler.core.errors import EulerFilletError
 
 __all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,
-                polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=True, name="EulerFillet"):
+                polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=True, container=None,
+                name="EulerFillet"):
     """Add a parametric G2 fillet of a polyline; returns the ``Part::FeaturePython``.
 
     ``base`` is a sketch, a Draft Wire, a Part feature with a polyline shape
@@ -30,26 +31,31 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
     """
     link = split_base(base)
     options = check_options(method, size_mode, size, corners, polygon_size, max_polygon_size)
-    build_fillet(link, **options)
-    with _adding(link[0].Document, name) as add:
-        fillet = add(name, EulerFillet, Base=link, Method=options["method"], SizeMode=options["size_mode"],
-                     Size=options["size"], Corners=options["corners"], PolygonSize=options["polygon_size"],
-                     MaxPolygonSize=options["max_polygon_size"])
+    built = build_fillet(link, **options)
+    with adding(link[0].Document, name) as add:
+        fillet = add(name, EulerFillet, built, container, Base=link, Method=options["method"],
+                     SizeMode=options["size_mode"], Size=options["size"], Corners=options["corners"],
+                     PolygonSize=options["polygon_size"], MaxPolygonSize=options["max_polygon_size"])
         if comb:
-            add("CurvatureComb", CurvatureComb, **_comb_properties((fillet, [])))
+            comb_built, comb_properties = _comb((fillet, []))
+            add("CurvatureComb", CurvatureComb, comb_built, container, bind=False, **comb_properties)
     return fillet
 
 
-def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, name="CurvatureComb"):
-    """Add a parametric curvature comb of an object's (or some of its) edges."""
+def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, container=None,
+              name="CurvatureComb"):
+    """Add a parametric curvature comb of an object's (or some of its) edges.
+
+    In a PartDesign Body the comb goes beside the body, unbound (it is a display aid).
+    """
     link = split_base(source)
-    properties = _comb_properties(link, samples, scale, reverse)
-    with _adding(link[0].Document, name) as add:
-        return add(name, CurvatureComb, **properties)
+    built, properties = _comb(link, samples, scale, reverse)
+    with adding(link[0].Document, name) as add:
+        return add(name, CurvatureComb, built, container, bind=False, **properties)
 
 
 def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
-               max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=False, name="EulerBlend"):
+               max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=False, container=None, name="EulerBlend"):
     """Add a parametric G1 Euler blend from the end of ``edge_a`` to the start of ``edge_b``.
 
     Each edge is ``(object, "EdgeN")`` or a single-edge object; ``reverse_a`` leaves
@@ -58,56 +64,19 @@ def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=Fa
     links = [split_base(edge) for edge in (edge_a, edge_b)]
     method = method_of(method).value
     _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
-    build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b, max_polygon_size=limit)
-    with _adding(links[0][0].Document, name) as add:
-        blend = add(name, EulerBlend, EdgeA=links[0], EdgeB=links[1], Method=method,
+    built = build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b,
+                        max_polygon_size=limit)
+    with adding(links[0][0].Document, name) as add:
+        blend = add(name, EulerBlend, built, container, EdgeA=links[0], EdgeB=links[1], Method=method,
                     ReverseA=bool(reverse_a), ReverseB=bool(reverse_b), MaxPolygonSize=limit)
         if comb:
-            add("CurvatureComb", CurvatureComb, **_comb_properties((blend, [])))
+            comb_built, comb_properties = _comb((blend, []))
+            add("CurvatureComb", CurvatureComb, comb_built, container, bind=False, **comb_properties)
     return blend
 
 
-def _comb_properties(link, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
-    """A comb's properties, checked and its shape built once (``EulerFilletError`` for bad input)."""
+def _comb(link, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
+    """A comb's shape, built once, and its properties (``EulerFilletError`` for bad input)."""
     samples, scale = check_comb_options(samples, scale)
-    comb_shape(source_edges(link), samples=samples, scale=scale, reverse=reverse)
-    return dict(Source=link, Samples=samples, Scale=scale, Reverse=bool(reverse))
-
-
-@contextmanager
-def _adding(doc, name):
-    """``add(name, proxy_class, **properties)`` for the block: each new ``Part::FeaturePython``
-    recomputed, an invalid one raised as ``EulerFilletError``.  On any failure every object the
-    block added is removed; on success each gets its view provider (with the GUI up)."""
-    if not isinstance(name, str) or not name:
-        raise EulerFilletError(f"name must be a non-empty string, got {name!r}")
-    before = {obj.Name for obj in doc.Objects}
-
-    def add(name, proxy_class, **properties):
-        obj = doc.addObject("Part::FeaturePython", name)
-        proxy_class(obj)
-        for prop, value in properties.items():
-            setattr(obj, prop, value)
-        obj.recompute()
-        if "Invalid" in obj.State:
-            raise EulerFilletError(f"{obj.Label}: {obj.getStatusString()}")
-        return obj
-
-    try:
-        yield add
-    except Exception:
-        for obj in reversed([o for o in doc.Objects if o.Name not in before]):
-            doc.removeObject(obj.Name)
-        raise
-    for obj in [o for o in doc.Objects if o.Name not in before]:
-        _gui_hook(obj)
-
-
-def _gui_hook(obj):
-    """With the GUI up, give a new object its view provider (see freecad_euler.gui.hooks)."""
-    import FreeCAD
-
-    if FreeCAD.GuiUp:
-        from freecad_euler.gui.hooks import on_new_object
-
-        on_new_object(obj)
+    built = comb_shape(source_edges(link), samples=samples, scale=scale, reverse=reverse)
+    return built, dict(Source=link, Samples=samples, Scale=scale, Reverse=bool(reverse))

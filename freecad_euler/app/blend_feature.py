@@ -5,7 +5,7 @@ import math
 
 import FreeCAD
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (CORE_MAX_POLYGON_SIZE, DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
 from freecad_euler.app.part_curves import segment_curve
@@ -62,10 +62,13 @@ def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=F
     return segment_curve(result.segments[0]).toShape(), result
 
 
+PROPERTIES = {"method": "Method", "reverse_a": "ReverseA", "reverse_b": "ReverseB",
+              "max_polygon_size": "MaxPolygonSize"}    # build_blend keyword -> property
+
+
 def feature_options(obj):
     """The options stored on a feature, as ``build_blend`` keywords."""
-    return dict(method=obj.Method, reverse_a=obj.ReverseA, reverse_b=obj.ReverseB,
-                max_polygon_size=obj.MaxPolygonSize)
+    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
 
 
 class EulerBlend(PlainDataProxy):
@@ -74,8 +77,8 @@ class EulerBlend(PlainDataProxy):
     Type = "EulerBlend"
     GROUP = "Blend"
     INPUTS = (
-        ("App::PropertyLinkSub", "EdgeA", "Edge the blend leaves (from its end)", None),
-        ("App::PropertyLinkSub", "EdgeB", "Edge the blend joins (at its start)", None),
+        ("App::PropertyLinkSubGlobal", "EdgeA", "Edge the blend leaves (from its end)", None),
+        ("App::PropertyLinkSubGlobal", "EdgeB", "Edge the blend joins (at its start)", None),
         ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
                                                "BSpline: one cubic Euler B-spline", METHOD_VALUES),
         ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
@@ -90,9 +93,11 @@ class EulerBlend(PlainDataProxy):
     )
     RENAMED = (("MaxDegree", "MaxPolygonSize"),)
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            edge, result = build_blend(linked(obj, "EdgeA"), linked(obj, "EdgeB"), **feature_options(obj))
+    def build(self, obj):
+        return build_blend(linked(obj, "EdgeA"), linked(obj, "EdgeB"), **feature_options(obj))
+
+    def store(self, obj, built):
+        edge, result = built
         obj.Placement = FreeCAD.Placement()
         obj.Shape = edge
         obj.Degree = int(result.degree)

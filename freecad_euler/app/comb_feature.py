@@ -6,7 +6,7 @@ import numbers
 import FreeCAD
 import Part
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import whole_number
 from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
 from freecad_euler.core.corner import MAX_COORDINATE
@@ -90,20 +90,25 @@ def source_edges(source):
     return [sub_element(shape, name, object_label(obj), kinds=("Edge",)) for name in subs]
 
 
+PROPERTIES = {"samples": "Samples", "scale": "Scale", "reverse": "Reverse"}   # comb_shape keyword -> property
+
+
 class CurvatureComb(PlainDataProxy):
     """Proxy of a curvature comb of another object's edges."""
 
     Type = "CurvatureComb"
     GROUP = "Comb"
     INPUTS = (
-        ("App::PropertyLinkSub", "Source", "Object or edges whose curvature is shown", None),
+        ("App::PropertyLinkSubGlobal", "Source", "Object or edges whose curvature is shown", None),
         ("App::PropertyIntegerConstraint", "Samples", "Teeth per curved edge",
          (DEFAULT_SAMPLES, MIN_SAMPLES, MAX_SAMPLES, 1)),
         ("App::PropertyFloat", "Scale", "Tooth length per unit curvature (0 = automatic)", 0.0),
         ("App::PropertyBool", "Reverse", "Draw the teeth towards the centre of curvature", False),
     )
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            obj.Shape = comb_shape(source_edges(linked(obj, "Source")), samples=obj.Samples,
-                                   scale=obj.Scale, reverse=obj.Reverse)
+    def build(self, obj):
+        return comb_shape(source_edges(linked(obj, "Source")),
+                          **{key: getattr(obj, prop) for key, prop in PROPERTIES.items()})
+
+    def store(self, obj, built):
+        obj.Shape = built

@@ -4,15 +4,22 @@ document changes).
 A proxy keeps only plain data (its ``Type``), so a saved document holds no
 pickled Python objects; its properties are declared as tables and added on
 creation and again on restore (for documents saved by older versions).
+
+The App layer never imports the Gui layer: what a new object needs from the
+GUI (its view provider) is done by the hooks in ``NEW_OBJECT_HOOKS``, which
+the Gui layer registers when it is loaded (``freecad_euler.gui``).
 """
 
 from contextlib import contextmanager
 
 import FreeCAD
 
+from freecad_euler.app.containers import place
 from freecad_euler.core.errors import EulerFilletError
 
 READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output: shown read-only, never touches
+
+NEW_OBJECT_HOOKS = []      # callables(obj) run for every new feature; filled by the Gui layer
 
 
 def add_properties(obj, group, inputs, outputs=()):
@@ -75,6 +82,44 @@ def reported_errors(obj):
         raise
 
 
+@contextmanager
+def adding(doc, name):
+    """``add(name, proxy_class, built, container=None, bind=True, **properties)`` for the
+    block: a new ``Part::FeaturePython`` with its proxy and properties, recomputed once
+    (``built``, the proxy's ``build(obj)`` result already computed for these properties,
+    is stored instead of built again); an invalid one is raised as ``EulerFilletError``.
+    On any failure every object the block added is removed; on success each goes into its
+    ``container`` (see ``containers.place``; ``bind``: bound in a PartDesign Body) and
+    gets what the GUI adds (``NEW_OBJECT_HOOKS``)."""
+    if not isinstance(name, str) or not name:
+        raise EulerFilletError(f"name must be a non-empty string, got {name!r}")
+    before = {obj.Name for obj in doc.Objects}
+    placed = []
+
+    def add(name, proxy_class, built, container=None, bind=True, **properties):
+        obj = doc.addObject("Part::FeaturePython", name)
+        proxy = proxy_class(obj)
+        for prop, value in properties.items():
+            setattr(obj, prop, value)
+        proxy.prebuilt = built
+        doc.recompute([obj])        # unlike obj.recompute(), this leaves obj no longer touched
+        if "Invalid" in obj.State:
+            raise EulerFilletError(f"{obj.Label}: {obj.getStatusString()}")
+        placed.append((obj, container, bind))
+        return obj
+
+    try:
+        yield add
+    except Exception:
+        for obj in reversed([o for o in doc.Objects if o.Name not in before]):
+            doc.removeObject(obj.Name)
+        raise
+    for obj, container, bind in placed:
+        place(obj, container, bind=bind)
+        for hook in NEW_OBJECT_HOOKS:
+            hook(obj)
+
+
 def linked(obj, name):
     """The value of link property ``name``; ``EulerFilletError`` if it is not set."""
     value = getattr(obj, name)
@@ -84,10 +129,12 @@ def linked(obj, name):
 
 
 class PlainDataProxy:
-    """Base of the proxies: property tables, restore, and plain-data state.
+    """Base of the proxies: property tables, restore, recompute and plain-data state.
 
-    Subclasses set ``Type``, ``GROUP``, ``INPUTS`` and ``OUTPUTS`` and define ``execute``;
-    ``RENAMED`` lists ``(old, new)`` input names of documents saved by older versions.
+    Subclasses set ``Type``, ``GROUP``, ``INPUTS`` and ``OUTPUTS`` and define
+    ``build(obj)`` (the result of the object's properties; raises ``ValueError``)
+    and ``store(obj, built)`` (that result written into the object); ``RENAMED`` lists
+    ``(old, new)`` input names of documents saved by older versions.
     """
 
     Type = ""
@@ -99,6 +146,13 @@ class PlainDataProxy:
     def __init__(self, obj):
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         obj.Proxy = self
+
+    def execute(self, obj):
+        built = self.__dict__.pop("prebuilt", None)
+        if built is None:
+            with reported_errors(obj):
+                built = self.build(obj)
+        self.store(obj, built)
 
     def onDocumentRestored(self, obj):
         migrated = rename_properties(obj, self.RENAMED)

@@ -1,6 +1,6 @@
 """The parametric ``EulerFillet`` feature (Part::FeaturePython proxy)."""
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked, reported_errors
+from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
                                               METHOD_VALUES, SIZE_MODES, check_corners, fillet_points, per_corner)
 from freecad_euler.app.part_curves import segments_to_wire
@@ -14,7 +14,7 @@ SIZE_DOCS = {
 }
 
 INPUTS = (
-    ("App::PropertyLinkSub", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
+    ("App::PropertyLinkSubGlobal", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
                                      "optionally with the vertices/edges to round", None),
     ("App::PropertyEnumeration", "Method", "Bezier: two Euler Bezier halves per corner; "
                                            "BSpline: one cubic Euler B-spline per corner", METHOD_VALUES),
@@ -55,11 +55,13 @@ def build_fillet(base, *, corners=None, **options):
     return rounded_wire(polyline.points, polyline.closed, polyline.placement, corners=picked, **options)
 
 
+PROPERTIES = {"method": "Method", "size_mode": "SizeMode", "size": "Size", "corners": "Corners",
+              "polygon_size": "PolygonSize", "max_polygon_size": "MaxPolygonSize"}  # build_fillet keyword -> property
+
+
 def feature_options(obj):
     """The fillet options stored on a feature, as ``build_fillet`` keywords."""
-    return dict(method=obj.Method, size_mode=obj.SizeMode, size=obj.Size,
-                corners=list(obj.Corners), polygon_size=obj.PolygonSize,
-                max_polygon_size=obj.MaxPolygonSize)
+    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
 
 
 class EulerFillet(PlainDataProxy):
@@ -71,9 +73,11 @@ class EulerFillet(PlainDataProxy):
     OUTPUTS = OUTPUTS
     RENAMED = (("Degree", "PolygonSize"), ("MaxDegree", "MaxPolygonSize"))
 
-    def execute(self, obj):
-        with reported_errors(obj):
-            wire, result = build_fillet(linked(obj, "Base"), **feature_options(obj))
+    def build(self, obj):
+        return build_fillet(linked(obj, "Base"), **feature_options(obj))
+
+    def store(self, obj, built):
+        wire, result = built
         obj.Placement = wire.Placement   # a recomputing Part feature imposes its Placement
         obj.Shape = wire
         obj.RoundedCorners = sorted(result.degrees)

@@ -13,6 +13,7 @@ from PySide import QtCore, QtGui
 from freecad_euler.app.fillet_options import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHODS
 from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 
 ERROR_STYLE = "color: #b00020;"
 
@@ -54,7 +55,7 @@ class TaskPanel:
         combo = QtGui.QComboBox()
         combo.setObjectName("methodCombo")
         for entry in METHODS:
-            combo.addItem(entry.label, entry.value)
+            combo.addItem(translate(CONTEXT, entry.label), entry.value)
         combo.setCurrentIndex(max(combo.findData(method), 0))
         return combo
 
@@ -68,7 +69,7 @@ class TaskPanel:
 
     @staticmethod
     def _comb_check(checked):
-        check = QtGui.QCheckBox("Show a curvature comb")
+        check = QtGui.QCheckBox(translate(CONTEXT, "Show a curvature comb"))
         check.setObjectName("combCheck")
         check.setChecked(bool(checked))
         return check
@@ -127,11 +128,12 @@ class TaskPanel:
 
     # -- FreeCAD task dialog interface ---------------------------------------
     def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # the flags, never int()
 
     def accept(self):
-        if not self.update_preview():
-            messages.report_error(f"nothing was changed: {self.error}")
+        """Make the previewed change (``apply``); the preview is current, it is not computed again."""
+        if self.result is None:
+            messages.report_error(translate(CONTEXT, "nothing was changed: {}").format(self.error))
             return False
         try:
             self.apply()
