@@ -42,7 +42,7 @@ def cell(method: str, gamma: float, turning: float) -> str:
     for delta in ASYMMETRY:
         ts, te = tangents(gamma, -turning / 2 + delta, turning / 2 + delta)
         try:
-            ns.append(blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method).n)
+            ns.append(blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method).polygon_size)
         except EulerFilletError:
             pass
     share = len(ns) / len(ASYMMETRY)
@@ -76,7 +76,7 @@ def random_row(method: str, label: str, dim: int) -> str:
         except EulerFilletError:
             continue
         solved += 1
-        ns.append(blend.n)
+        ns.append(blend.polygon_size)
         segment = blend.segments[0]
         p, d1 = segment.derivatives(list(segment.domain), 1)
         chord = np.linalg.norm(pe - ps)

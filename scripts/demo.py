@@ -37,7 +37,7 @@ def report(title: str, points: np.ndarray, fraction: float, method: str) -> None
         tangent = max(j.tangent for j in mine)
         jump = max(j.curvature for j in mine) * size
         print(
-            f"{v:>6} {turning_angle(points, v):>11.3f} {result.degrees[v]:>6} {result.n[v]:>3} "
+            f"{v:>6} {turning_angle(points, v):>11.3f} {result.degrees[v]:>6} {result.polygon_sizes[v]:>3} "
             f"{gap:>9.1e} {tangent:>13.1e} {jump:>10.1e}"
         )
 

@@ -162,7 +162,7 @@ def padded_sketch() -> Example:
         raise RuntimeError("gallery: the padded sketch did not give a valid solid")
     return Example("padded_sketch", "Sketch rounded in place (Euler B-spline), then padded into a solid",
                    doc, [], [sketch], [comb], solid=pad, method="BSpline",
-                   polygon_sizes=per_corner(rounded.n), max_curvature=per_corner(rounded.max_curvature))
+                   polygon_sizes=per_corner(rounded.polygon_sizes), max_curvature=per_corner(rounded.max_curvature))
 
 
 EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch)

@@ -85,7 +85,7 @@ def corner_table(rows: Sequence[ComparisonRow]) -> list[str]:
     ]
     for row in rows:
         m = row.measures
-        n = "—" if row.n is None else str(row.n)
+        n = "—" if row.polygon_size is None else str(row.polygon_size)
         variation = num(m.curvature_variation) if m.is_g2 else "∞ (0 inside)"
         extrema = "0 (κ constant)" if row.kind == "arc" else str(m.extrema)
         jump = "0" if m.is_g2 else num(m.joint_jump)
@@ -104,7 +104,7 @@ def against_clothoid(data: Data, name: str, title: str) -> list[str]:
         cells = [num(getattr(rows[ARC].measures, name)), num(ref)]
         for i in EULER:
             value = getattr(rows[i].measures, name)
-            cells.append(f"{num(value)} (n = {rows[i].n}, {pct(value, ref)})")
+            cells.append(f"{num(value)} (n = {rows[i].polygon_size}, {pct(value, ref)})")
         lines.append(f"| {angle:g}° | " + " | ".join(cells) + " |")
     return lines
 
@@ -161,8 +161,8 @@ def reading(data: Data) -> list[str]:
         + ".** "
         f"The Euler curves and the clothoid reach {kappa_ratio.min():.2f}× to {kappa_ratio.max():.2f}× "
         f"the arc's κmax (at {FOCUS:g}°: arc {num(fm[ARC].kappa_max)}, clothoid {num(fm[CLOTHOID].kappa_max)}, "
-        f"Euler Bézier n = {focus[BEZIER_MIN].n} {num(fm[BEZIER_MIN].kappa_max)}, Euler B-spline n = "
-        f"{focus[BSPLINE_MIN].n} {num(fm[BSPLINE_MIN].kappa_max)}): a G2 fillet has to build its "
+        f"Euler Bézier n = {focus[BEZIER_MIN].polygon_size} {num(fm[BEZIER_MIN].kappa_max)}, Euler B-spline n = "
+        f"{focus[BSPLINE_MIN].polygon_size} {num(fm[BSPLINE_MIN].kappa_max)}): a G2 fillet has to build its "
         f"curvature up from 0, so it peaks higher. "
         + (f"They are also longer at every angle (at {FOCUS:g}°: {num(fm[ARC].length)} for the arc, "
            f"{num(fm[CLOTHOID].length)} for the clothoid). " if longer else "")
@@ -292,8 +292,8 @@ def plot_curvature(data: Data, path: Path) -> None:
             s = np.concatenate([[-reach], s, [reach]])
             kappa = np.concatenate([[0.0], kappa, [0.0]])
             ax.plot(s, kappa, label=NAMES[i], **STYLES[i])
-        ax.set_title(f"corner turning {angle:g}°, setback 1 (minimal n: Bézier {rows[BEZIER_MIN].n}, "
-                     f"B-spline {rows[BSPLINE_MIN].n})", fontsize=10)
+        ax.set_title(f"corner turning {angle:g}°, setback 1 (minimal n: Bézier {rows[BEZIER_MIN].polygon_size}, "
+                     f"B-spline {rows[BSPLINE_MIN].polygon_size})", fontsize=10)
         ax.set_xlabel("arc length from the bisector, s")
         ax.set_ylabel("curvature κ")
         ax.set_xlim(-reach, reach)

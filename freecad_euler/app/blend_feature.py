@@ -56,7 +56,7 @@ def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
 def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False, max_degree=20):
     """The blend edge and the core's result, from two links (see ``pick_edge``)."""
     data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
-    result = blend_3d(*data, method=str(method), max_degree=int(max_degree))
+    result = blend_3d(*data, method=str(method), max_polygon_size=int(max_degree))
     return segment_curve(result.segments[0]).toShape(), result
 
 
@@ -91,5 +91,5 @@ class EulerBlend(PlainDataProxy):
         obj.Placement = FreeCAD.Placement()
         obj.Shape = edge
         obj.Degree = int(result.degree)
-        obj.PolygonSize = int(result.n)
+        obj.PolygonSize = int(result.polygon_size)
         obj.Elevation = math.degrees(result.elevation)

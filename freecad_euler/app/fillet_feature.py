@@ -73,7 +73,7 @@ class EulerFillet(PlainDataProxy):
         obj.Shape = wire
         obj.RoundedCorners = sorted(result.degrees)
         obj.Degrees = per_corner(result.degrees)
-        obj.PolygonSizes = per_corner(result.n)
+        obj.PolygonSizes = per_corner(result.polygon_sizes)
         obj.MaxCurvature = per_corner(result.max_curvature)
         obj.SkippedCorners = sorted(result.skipped)
 

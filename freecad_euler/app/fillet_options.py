@@ -41,8 +41,8 @@ def fillet_points(points, closed, *, method, size_mode, size, corners=None,
         closed=closed,
         method=METHODS[method],
         corners=list(corners) if corners else None,
-        degree=int(degree) or None,
-        max_degree=int(max_degree),
+        polygon_size=degree,
+        max_polygon_size=max_degree,
         **{SIZE_MODES[size_mode]: float(size)},
     )
 

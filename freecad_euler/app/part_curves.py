@@ -17,6 +17,8 @@ import numpy as np
 import FreeCAD
 import Part
 
+from freecad_euler.core.segments import SegmentKind
+
 
 def to_vectors(points):
     """(k, 2) or (k, 3) array -> list of ``FreeCAD.Vector`` (z = 0 for 2D)."""
@@ -41,9 +43,9 @@ def knots_and_mults(full_knots):
 def curve_data(segment):
     """(degree, distinct knots, multiplicities) of a curved segment."""
     degree = int(segment.degree)
-    if segment.kind == "bezier":
+    if segment.kind == SegmentKind.BEZIER:
         return degree, [0.0, 1.0], [degree + 1, degree + 1]
-    if segment.kind == "bspline":
+    if segment.kind == SegmentKind.BSPLINE:
         return (degree, *knots_and_mults(segment.knots))
     raise ValueError(f"unknown segment kind {segment.kind!r}")
 
@@ -51,7 +53,7 @@ def curve_data(segment):
 def segment_curve(segment):
     """One core segment record -> ``Part.LineSegment`` or ``Part.BSplineCurve``."""
     poles = to_vectors(segment.poles)
-    if segment.kind == "line":
+    if segment.kind == SegmentKind.LINE:
         return Part.LineSegment(poles[0], poles[-1])
     curve = Part.BSplineCurve()
     degree, knots, mults = curve_data(segment)
@@ -89,15 +91,15 @@ def _hex(values):
 
 
 def _curve_key(segment):
-    if segment.kind == "line":
-        return ("line",)
+    if segment.kind == SegmentKind.LINE:
+        return (SegmentKind.LINE,)
     degree, knots, mults = curve_data(segment)
-    return ("bspline", degree, len(segment.poles), tuple(knots), tuple(mults))
+    return (SegmentKind.BSPLINE, degree, len(segment.poles), tuple(knots), tuple(mults))
 
 
 def _curve_group(key, members, dim):
     """BRep text of curves sharing a shape of record, and their parameter ranges."""
-    if key[0] == "line":
+    if key[0] == SegmentKind.LINE:
         starts = np.array([m.poles[0] for m in members])
         chords = np.array([m.poles[-1] for m in members]) - starts
         lengths = np.linalg.norm(chords, axis=1)

@@ -51,6 +51,7 @@ from freecad_euler.app.fillet_options import fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.segments import SegmentKind
 
 UNDEF = -2000           # Sketcher's GeoUndef
 START, END, MID = 1, 2, 3        # Sketcher point positions (MID: a circle's centre)
@@ -166,7 +167,7 @@ def corner_curve(segments):
     if len(segments) == 1:
         return segment_curve(segments[0])
     first, second = segments
-    if first.kind != "bezier" or second.kind != "bezier" or first.degree != second.degree:
+    if first.kind != SegmentKind.BEZIER or second.kind != SegmentKind.BEZIER or first.degree != second.degree:
         raise ValueError("a corner of two segments must be two Bezier halves of one degree")
     n = int(first.degree)
     poles = to_vectors(np.vstack([first.poles, second.poles[1:]]))

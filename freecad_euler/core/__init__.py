@@ -1,8 +1,10 @@
 """Pure-numpy core of Euler Fillet: Euler polygons, Euler Bézier / B-spline fillets.
 
-No FreeCAD import anywhere below this package.  Equation numbers refer to the method
-(docs: method.md): Definition 1.1 (Euler polygon), eqs. 2-6 (Bézier half), 7-16
-(B-spline half), 17-18 (middle plane of space blends).
+No FreeCAD import anywhere below this package.  Equation numbers refer to the method,
+docs/method.md in the project: Definition 1.1 (Euler polygon), eqs. 2-6 (Bézier half),
+7-16 (B-spline half), 17-18 (middle plane of space blends).  What differs between the two
+methods lives in method.py (EulerMethod, chosen once by method_of); input checks in
+checks.py.
 """
 from .bezier import bernstein_basis, bezier_derivative, bezier_derivatives, bezier_points
 from .bspline import (
@@ -15,14 +17,8 @@ from .bspline import (
     uniform_knots,
 )
 from .clothoid import ClothoidCorner, clothoid_corner, fresnel
-from .corner import (
-    MAX_N,
-    REVERSAL_TOLERANCE,
-    STRAIGHT_TOLERANCE,
-    CornerFillet,
-    corner_fillet,
-    max_curvature_unit,
-)
+from .checks import MAX_TANGENT_ERROR, REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
+from .corner import CornerFillet, corner_fillet
 from .curvature import curvature, integrate
 from .errors import EulerFilletError
 from .hermite import Blend, hermite_2d, solve_hermite
@@ -36,25 +32,39 @@ from .measures import (
     measure_fillet,
 )
 from .monotone import critical_angle, curvature_is_monotone, half_is_monotone
-from .polygon import BEZIER, BSPLINE, euler_polygon, half_polygon
+from .method import BEZIER, BSPLINE, METHODS, EulerMethod, half_polygon, max_curvature_unit, method_of
+from .polygon import (
+    DEFAULT_MAX_POLYGON_SIZE,
+    FIRST_POLYGON_SIZE,
+    MAX_POLYGON_SIZE,
+    MIN_POLYGON_SIZE,
+    euler_polygon,
+)
 from .polyline import FilletResult, fillet_polyline
-from .segments import Segment
+from .segments import Segment, SegmentKind
 from .space import blend_3d, middle_plane
 
 __all__ = [
     "BEZIER",
     "BSPLINE",
     "Blend",
-    "MAX_N",
+    "DEFAULT_MAX_POLYGON_SIZE",
+    "FIRST_POLYGON_SIZE",
+    "MAX_POLYGON_SIZE",
+    "MAX_TANGENT_ERROR",
+    "METHODS",
+    "MIN_POLYGON_SIZE",
     "REVERSAL_TOLERANCE",
     "STRAIGHT_TOLERANCE",
     "ClothoidCorner",
     "ComparisonRow",
     "CornerFillet",
     "EulerFilletError",
+    "EulerMethod",
     "FilletMeasures",
     "FilletResult",
     "Segment",
+    "SegmentKind",
     "arc_measures",
     "bernstein_basis",
     "bezier_derivative",
@@ -84,6 +94,7 @@ __all__ = [
     "integrate",
     "max_curvature_unit",
     "measure_fillet",
+    "method_of",
     "middle_plane",
     "solve_hermite",
     "uniform_knots",

@@ -7,6 +7,7 @@ B_{i,n}(t) = C(n, i) t^i (1 - t)^(n - i).  Control points are the rows of a
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -70,6 +71,31 @@ def split_bezier(coefs: FloatArray, s: float = 0.5) -> tuple[FloatArray, FloatAr
         left[k] = work[0]
         right[n - k] = work[-1]
     return left, right
+
+
+#: de Casteljau subdivision depth after which a Bernstein sign test gives up (undecided).
+SUBDIVISION_DEPTH = 30
+
+
+def bernstein_signs(coefs: FloatArray, tol: float = 0.0, depth: int = 0) -> Optional[list[int]]:
+    """The sign sequence of a scalar Bernstein polynomial on [0, 1], or None if undecided.
+
+    Coefficients with at most one sign change (those with |c| <= tol skipped) bound the
+    polynomial to at most one root on the piece (Descartes' rule in Bernstein form), so the
+    signs at its two ends are read from them; otherwise the piece is split in halves by
+    de Casteljau, down to SUBDIVISION_DEPTH.  [] for a polynomial within tol of zero.
+    """
+    signs = np.sign(coefs[np.abs(coefs) > tol]).astype(int)
+    if signs.size == 0:
+        return []
+    if np.count_nonzero(signs[1:] != signs[:-1]) <= 1:
+        return [int(signs[0]), int(signs[-1])]
+    if depth >= SUBDIVISION_DEPTH:
+        return None
+    left, right = split_bezier(coefs)
+    a = bernstein_signs(left, tol, depth + 1)
+    b = bernstein_signs(right, tol, depth + 1) if a is not None else None
+    return None if b is None else a + b
 
 
 def bernstein_product(a: FloatArray, b: FloatArray) -> FloatArray:

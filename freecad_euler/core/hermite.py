@@ -38,12 +38,13 @@ from typing import Callable, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bspline import clamp_uniform
-from .corner import FIRST_N, as_points, check_degree, check_method
+from .checks import MAX_TANGENT_ERROR, check_chord, check_max_polygon_size, check_polygon_size, check_tangent
 from .errors import EulerFilletError
+from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .monotone import polygon_is_monotone
-from .polygon import BEZIER, as_xy, edge_directions, polygon_from_directions
-from .segments import BEZIER_SEGMENT, BSPLINE_SEGMENT, Segment
+from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
+from .segments import Segment
+from .vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 
@@ -73,22 +74,9 @@ class HermiteTerms:
 
 
 @lru_cache(maxsize=None)
-def hermite_terms(n: int, method: str) -> HermiteTerms:
+def hermite_terms(n: int, method: EulerMethod) -> HermiteTerms:
     """The constants of the reduced equation for an n-polygon (see the module docstring)."""
-    if method == BEZIER:
-        nu = np.ones(n - 1)
-        sigma = 0.0
-        omega = np.ones(n)
-    else:
-        nu = np.ones(n - 1)
-        nu[[0, -1]] = 0.5
-        sigma = 0.5
-        # end minus start of (D_(k-1) + 4 D_k + D_(k+1)) / 6 with D_k = sum_(i<k) edge_i
-        weights = np.zeros((2, n))
-        for row, k in enumerate((1, n - 1)):
-            for offset, w in ((-1, 1.0), (0, 4.0), (1, 1.0)):
-                weights[row, : k + offset] += w / 6.0
-        omega = weights[1] - weights[0]
+    nu, sigma, omega = method.hermite_weights(n)
     k1 = float(nu.sum())
     k2 = float(nu @ np.arange(n - 1))
     alpha = edge_directions(n, 1.0 / k1, 0.0) - sigma / k1
@@ -159,13 +147,18 @@ def _refine(base: FloatArray, lo: FloatArray, hi: FloatArray, terms: HermiteTerm
     return x, np.where(done, along, np.nan)
 
 
-def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
-    """Principal (theta_1, dtheta) of the planar Hermite Euler polygon, vectorised.
+def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int,
+                  method: MethodLike) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """Principal (theta_1, dtheta) of the planar Hermite Euler polygon of size n,
+    vectorised.
 
     a_s, a_e: angles from the chord to T_S and T_E, in (-pi, pi].  Returns theta_1,
     dtheta and a mask of the data solved (NaN elsewhere).
     """
-    terms = hermite_terms(int(n), check_method(method))
+    n = check_polygon_size(n)
+    if n is None:
+        raise EulerFilletError("polygon_size: solve_hermite needs a fixed polygon size")
+    terms = hermite_terms(n, method_of(method))
     a_s, a_e = np.broadcast_arrays(np.asarray(a_s, dtype=float), np.asarray(a_e, dtype=float))
     shape = a_s.shape
     a_s = a_s.ravel()
@@ -186,28 +179,19 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int, method: str) -> tuple[
     return theta1.reshape(shape), dtheta.reshape(shape), found.reshape(shape)
 
 
-def curve_ends(polygon: NDArray[np.complex128], method: str) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """The curve's end points on its control polygon: P_0, P_n (Bézier) or
-    (P_0 + 4P_1 + P_2)/6, (P_(n-2) + 4P_(n-1) + P_n)/6 (B-spline, eqs. 7, 14)."""
-    if method == BEZIER:
-        return polygon[..., 0], polygon[..., -1]
-    kernel = np.array([1.0, 4.0, 1.0]) / 6.0
-    return polygon[..., :3] @ kernel, polygon[..., -3:] @ kernel
-
-
 @dataclass(slots=True)
 class Blend:
     """A G1 Hermite Euler blend.
 
-    method; n: the Euler polygon's n; degree: n (Bézier) or 3; segments: one Segment record;
-    polygon: the Euler polygon P_0 ... P_n in world coordinates ((n + 1, d)); edge: l;
-    theta1, dtheta: the turning angles of the planar polygon; turning: Theta (signed, from
-    T_S to T_E in the plane); elevation: gamma (space blends, 0 for planar data);
-    normal: the middle plane's unit normal (space blends).
+    method; polygon_size: the Euler polygon's n; degree: the curve's (n for Bézier, 3 for
+    the B-spline); segments: one Segment record; polygon: the Euler polygon P_0 ... P_n in
+    world coordinates ((n + 1, d)); edge: l; theta1, dtheta: the turning angles of the
+    planar polygon; turning: Theta (signed, from T_S to T_E in the plane); elevation: gamma
+    (space blends, 0 for planar data); normal: the middle plane's unit normal (space blends).
     """
 
-    method: str
-    n: int
+    method: EulerMethod
+    polygon_size: int
     degree: int
     segments: tuple[Segment, ...]
     polygon: FloatArray
@@ -236,7 +220,8 @@ class PlanarPolygon:
         return self.origin + self.scale * self.unit
 
 
-def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, method: str) -> Optional[PlanarPolygon]:
+def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int,
+                   method: EulerMethod) -> Optional[PlanarPolygon]:
     """The principal Hermite polygon for complex points and tangents, or None if unsolved.
 
     The placement is the similarity that takes the curve's end points exactly to P_S and
@@ -246,37 +231,23 @@ def planar_polygon(ps: complex, ts: complex, pe: complex, te: complex, n: int, m
     a_s = np.angle(ts / chord)
     a_e = np.angle(te / chord)
     theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
-    if not ok:
+    if not ok or not method.ends_forward(theta1, theta1 + (n - 2) * dtheta):
         return None
-    if method != BEZIER and min(np.cos(0.5 * theta1), np.cos(0.5 * (theta1 + (n - 2) * dtheta))) <= 0.0:
-        return None  # (P_2 - P_0)/2 or (P_n - P_(n-2))/2 would point backwards (|theta| >= pi)
     unit = polygon_from_directions(edge_directions(n, theta1, dtheta))
-    start, end = curve_ends(unit, method)
+    start, end = method.curve_ends(unit)
     scale = chord / (end - start)
     return PlanarPolygon(unit, ps - scale * start, scale, float(theta1), float(dtheta), float(a_e - a_s))
 
 
-def is_spiral(unit: NDArray[np.complex128], dtheta: float, method: str) -> bool:
+def is_spiral(unit: NDArray[np.complex128], dtheta: float, method: EulerMethod) -> bool:
     """Exact test (monotone.py) that the signed curvature is monotone, rising for
     dtheta >= 0 and falling else (tested on the mirror image)."""
     return bool(polygon_is_monotone(as_xy(unit if dtheta >= 0.0 else np.conj(unit)), method))
 
 
-def blend_segment(poles: FloatArray, method: str, start: FloatArray, end: FloatArray) -> Segment:
-    """The Segment record of a blend on its control polygon, end points set exactly."""
-    if method == BEZIER:
-        poles = poles.copy()
-        knots, degree, kind = None, poles.shape[0] - 1, BEZIER_SEGMENT
-    else:
-        poles, knots = clamp_uniform(poles, 3)
-        degree, kind = 3, BSPLINE_SEGMENT
-    poles[0], poles[-1] = start, end
-    return Segment(kind, degree, poles, knots)
-
-
 def blend_record(
     poles: FloatArray,
-    method: str,
+    method: EulerMethod,
     start: FloatArray,
     end: FloatArray,
     edge: float,
@@ -284,95 +255,86 @@ def blend_record(
     elevation: float = 0.0,
     normal: Optional[FloatArray] = None,
 ) -> Blend:
-    """The Blend record on an accepted control polygon (n + 1 poles)."""
+    """The Blend record on an accepted control polygon (n + 1 poles), end points set exactly."""
     n = len(poles) - 1
-    segment = blend_segment(poles, method, start, end)
-    return Blend(method, n, n if method == BEZIER else 3, (segment,), poles, edge, solved.theta1, solved.dtheta,
-                 solved.turning, elevation, normal)
+    curve, knots = method.clamped(poles)
+    curve[0], curve[-1] = start, end
+    return Blend(method, n, method.curve_degree(n), (method.segment(curve, knots),), poles, edge, solved.theta1,
+                 solved.dtheta, solved.turning, elevation, normal)
 
 
-def check_points(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, FloatArray]:
-    """P_S, P_E as finite dim-vectors within the core's coordinate range, distinct."""
-    points = [as_points([p], what)[0] for p, what in ((ps, "P_S"), (pe, "P_E"))]
-    for p, what in zip(points, ("P_S", "P_E")):
-        if p.shape != (dim,):
-            raise EulerFilletError(f"{what}: expected {dim} coordinates, got {p.shape[0]}")
-    if np.array_equal(points[0], points[1]):
-        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
-    return points[0], points[1]
+def meets_ends(blend: Blend, ps: FloatArray, ts: FloatArray, pe: FloatArray, te: FloatArray) -> bool:
+    """The blend's contract at its ends: it starts at P_S and ends at P_E exactly, and its
+    end tangents (P_1 - P_0 and P_m - P_(m-1) of its poles) are within MAX_TANGENT_ERROR
+    of the unit tangents T_S and T_E."""
+    poles = blend.segments[0].poles
+    if not (np.array_equal(poles[0], ps) and np.array_equal(poles[-1], pe)):
+        return False
+    error = max(angle_between(poles[1] - poles[0], ts), angle_between(poles[-1] - poles[-2], te))
+    return bool(error <= MAX_TANGENT_ERROR)
 
 
-def norm(v: FloatArray) -> float:
-    """|v| without underflow or overflow in the squares."""
-    top = float(np.abs(v).max())
-    return top * float(np.sqrt((v / top) @ (v / top))) if top > 0.0 else 0.0
-
-
-def unit_vector(v: FloatArray) -> FloatArray:
-    """v / |v| for a non-zero v, scaled first like norm."""
-    w = v / np.abs(v).max()
-    return w / np.sqrt(w @ w)
-
-
-def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
-    """A finite, non-zero dim-vector, normalised, or EulerFilletError."""
-    try:
-        v = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise EulerFilletError(f"{what}: not a vector of numbers: {value!r}") from None
-    if v.shape != (dim,):
-        raise EulerFilletError(f"{what}: expected {dim} coordinates, got shape {v.shape}")
-    if not np.isfinite(v).all():
-        raise EulerFilletError(f"{what}: not finite (NaN or infinity)")
-    if not v.any():
-        raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
-    return unit_vector(v)
-
-
-def degree_search(
+def polygon_size_search(
     planar: Callable[[int], Optional[PlanarPolygon]],
     accept: Callable[[int, PlanarPolygon], Optional[Blend]],
-    method: str,
-    max_degree: int,
+    meets: Callable[[Blend], bool],
+    method: EulerMethod,
+    sizes: range,
     test: str,
 ) -> Blend:
-    """Algorithm 1's loop for blends: n = 4 ... max_degree, the first solved polygon that
-    accept() turns into a Blend wins; otherwise EulerFilletError saying why."""
-    unsolved = 0
-    for n in range(FIRST_N, int(max_degree) + 1):
+    """Algorithm 1's loop for blends: for n in sizes, the first solved polygon that
+    accept() turns into a Blend meeting its end contract wins; otherwise EulerFilletError
+    saying why."""
+    unsolved = missed = 0
+    for n in sizes:
         solved = planar(n)
         if solved is None:
             unsolved += 1
             continue
         blend = accept(n, solved)
-        if blend is not None:
+        if blend is None:
+            continue
+        if meets(blend):
             return blend
-    tried = int(max_degree) - FIRST_N + 1
+        missed += 1
+    which = f"with n = {sizes[0]}" if len(sizes) == 1 else f"up to n = {sizes[-1]}"
+    ends = (f", {missed} miss the end tangents by more than {MAX_TANGENT_ERROR:g} rad (too short a chord "
+            f"for the coordinates, or a tangent against the chord)") if missed else ""
     raise EulerFilletError(
-        f"no Euler {method} curve up to n = {max_degree} meets the data: the chord equation has no "
-        f"principal root for {unsolved} of {tried} n, the others fail {test}"
+        f"no {method.label} curve {which} meets the data: the chord equation has no principal root "
+        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}"
     )
 
 
+def search_sizes(polygon_size: object, max_polygon_size: object) -> range:
+    """The polygon sizes a blend tries: the fixed one, or FIRST_POLYGON_SIZE ... the limit."""
+    limit = check_max_polygon_size(max_polygon_size)
+    fixed = check_polygon_size(polygon_size)
+    return range(fixed, fixed + 1) if fixed is not None else range(FIRST_POLYGON_SIZE, limit + 1)
+
+
 def hermite_2d(
-    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: str = BEZIER, max_degree: int = 20
+    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: MethodLike = BEZIER,
+    polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> Blend:
     """The planar G1 Hermite Euler spiral from P_S along T_S to P_E along T_E.
 
-    The end points are exact, the end tangents exact up to rounding, and the signed
-    curvature is monotone (proved by the exact test); n runs from 4 up to max_degree and
-    the first n that passes wins.  Raises EulerFilletError if none does.
+    The end points are exact, the end tangents within MAX_TANGENT_ERROR (checked before
+    returning), and the signed curvature is monotone (proved by the exact test); n runs
+    from 4 up to max_polygon_size (or is the fixed polygon_size) and the first n that
+    passes wins.  Raises EulerFilletError if none does.
     """
-    method = check_method(method)
-    check_degree(None, max_degree)
-    p_s, p_e = check_points(ps, pe, 2)
-    zs, ze = complex(*p_s), complex(*p_e)
-    zts, zte = (complex(*check_tangent(t, what, 2)) for t, what in ((ts, "T_S"), (te, "T_E")))
+    method = method_of(method)
+    sizes = search_sizes(polygon_size, max_polygon_size)
+    p_s, p_e = check_chord(ps, pe, 2)
+    t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
+    zs, ze, zts, zte = (complex(*v) for v in (p_s, p_e, t_s, t_e))
 
     def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
         if not is_spiral(solved.unit, solved.dtheta, method):
             return None
         return blend_record(as_xy(solved.world), method, p_s, p_e, abs(solved.scale), solved)
 
-    return degree_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept, method, max_degree,
-                         "the monotone-curvature test")
+    return polygon_size_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept,
+                               lambda blend: meets_ends(blend, p_s, t_s, p_e, t_e), method, sizes,
+                               "the monotone-curvature test")

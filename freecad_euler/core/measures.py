@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike, NDArray
 from .clothoid import clothoid_corner
 from .corner import corner_fillet
 from .curvature import curvature, integrate
-from .polygon import BEZIER, BSPLINE
+from .method import BEZIER, BSPLINE, EulerMethod
 from .segments import Segment
 
 FloatArray = NDArray[np.float64]
@@ -232,26 +232,25 @@ def canonical_corner(alpha: float) -> tuple[FloatArray, FloatArray, FloatArray]:
 @dataclass(frozen=True, slots=True)
 class ComparisonRow:
     """One curve type at one corner: label, kind ("arc", "clothoid", "bezier", "bspline"),
-    Euler polygon n (None for arc and clothoid), closed-form kappa_max, and the measures."""
+    Euler polygon size n (None for arc and clothoid), closed-form kappa_max, and the measures."""
 
     label: str
     kind: str
-    n: Optional[int]
+    polygon_size: Optional[int]
     closed_form_kappa: float
     measures: FilletMeasures
     segments: tuple[Segment, ...] = ()
 
 
-def euler_row(alpha: float, setback: float, method: str, degree: Optional[int]) -> ComparisonRow:
-    """Measure the Euler fillet (minimal n for degree=None) of the canonical corner."""
+def euler_row(alpha: float, setback: float, method: EulerMethod, polygon_size: Optional[int]) -> ComparisonRow:
+    """Measure the Euler fillet (minimal n for polygon_size=None) of the canonical corner."""
     a, b, c = canonical_corner(alpha)
-    fillet = corner_fillet(a, b, c, method=method, setback=setback, degree=degree)
-    name = "Euler Bézier" if method == BEZIER else "Euler B-spline"
-    which = "minimal" if degree is None else "fixed"
+    fillet = corner_fillet(a, b, c, method=method, setback=setback, polygon_size=polygon_size)
+    which = "minimal" if polygon_size is None else "fixed"
     return ComparisonRow(
-        label=f"{name}, {which} n = {fillet.n}",
-        kind=method,
-        n=fillet.n,
+        label=f"{method.label}, {which} n = {fillet.polygon_size}",
+        kind=method.name,
+        polygon_size=fillet.polygon_size,
         closed_form_kappa=abs(fillet.max_curvature),
         measures=measure_fillet(fillet.segments, b),
         segments=fillet.segments,

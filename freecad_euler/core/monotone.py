@@ -21,12 +21,10 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, split_bezier
-from .bspline import uniform_bezier_spans
-from .polygon import BEZIER, METHODS, as_xy, half_polygon
+from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
+from .method import EulerMethod, MethodLike, method_of
+from .polygon import as_xy
 
-#: Subdivision depth after which an undecided piece counts as "not monotone".
-MAX_DEPTH = 30
 #: Coarse scan step (rad) before bisection for the critical angle.
 SCAN_STEP = np.radians(0.25)
 #: Width (rad) to which the critical angle is bisected; the table keeps the accepted end.
@@ -45,14 +43,11 @@ def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:
     return first - 3.0 * bernstein_product(bernstein_cross(d1, d2), bernstein_dot(d1, d2))
 
 
-def proves_nonnegative(coefs: np.ndarray, depth: int = 0) -> bool:
-    """True only if the Bernstein polynomial with these coefficients is >= 0 on [0, 1]."""
-    if coefs.min() >= 0.0:
-        return True
-    if coefs[0] < 0.0 or coefs[-1] < 0.0 or depth >= MAX_DEPTH:
-        return False
-    left, right = split_bezier(coefs)
-    return proves_nonnegative(left, depth + 1) and proves_nonnegative(right, depth + 1)
+def proves_nonnegative(coefs: np.ndarray) -> bool:
+    """True only if the Bernstein polynomial with these coefficients is >= 0 on [0, 1]:
+    its sign sequence (bezier.bernstein_signs) is decided and has no negative sign."""
+    signs = bernstein_signs(coefs)
+    return signs is not None and -1 not in signs
 
 
 def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
@@ -72,38 +67,36 @@ def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
     return flat_pass.reshape(passed.shape)
 
 
-def polygon_is_monotone(polygon: ArrayLike, method: str) -> np.ndarray:
+def polygon_is_monotone(polygon: ArrayLike, method: EulerMethod) -> np.ndarray:
     """Exact test that the curve on the control polygons (..., n + 1, 2) has non-decreasing
-    signed curvature.
-
-    Bézier: the degree-n curve on the polygon.  B-spline: every cubic span of the uniform
-    B-spline, each converted exactly to Bézier form (C2 joins keep the curvature
-    continuous, so span-wise monotone is monotone).
-    """
-    if method == BEZIER:
-        return curvature_is_monotone(polygon)
-    return curvature_is_monotone(uniform_bezier_spans(polygon, 3)).all(axis=-1)
+    signed curvature: on each of its Bézier pieces (method.bezier_pieces; a B-spline's spans
+    join with continuous curvature, so span-wise monotone is monotone)."""
+    return curvature_is_monotone(method.bezier_pieces(polygon)).all(axis=-1)
 
 
-def half_is_monotone(alpha: ArrayLike, n: int, method: str) -> np.ndarray:
+def half_is_monotone(alpha: ArrayLike, n: int, method: MethodLike) -> np.ndarray:
     """Does the half fillet of turning |alpha| with an n-polygon have monotone curvature?
 
     polygon_is_monotone on the half polygon (the B-spline on [3, n + 1]).  Vectorised
     over alpha.
     """
-    return polygon_is_monotone(as_xy(half_polygon(np.abs(np.asarray(alpha, dtype=float)), n, method)), method)
+    method = method_of(method)
+    return polygon_is_monotone(as_xy(method.half_polygon(np.abs(np.asarray(alpha, dtype=float)), n)), method)
 
 
-@lru_cache(maxsize=None)
-def critical_angle(n: int, method: str) -> float:
+def critical_angle(n: int, method: MethodLike) -> float:
     """The turning angle |alpha| < pi (to ANGLE_RESOLUTION) up to which the n-half passes
     the test: the end of the accepted range that starts at 0.
 
     A scan from 0 in SCAN_STEP steps finds the first rejected angle, then bisection narrows
-    the boundary; the accepted end is returned.  Returns 0.0 if no angle passes.
+    the boundary; the accepted end is returned (cached per n and method).  Returns 0.0 if
+    no angle passes.
     """
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}")
+    return _critical_angle(int(n), method_of(method))
+
+
+@lru_cache(maxsize=None)
+def _critical_angle(n: int, method: EulerMethod) -> float:
     if n < 3:
         return 0.0
     grid = np.arange(SCAN_STEP, np.pi, SCAN_STEP)

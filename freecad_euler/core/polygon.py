@@ -1,4 +1,4 @@
-"""Euler polygons (Definition 1.1) and the two half-fillet polygons of §2.
+"""Euler polygons (Definition 1.1) and the bounds of their size n.
 
 An Euler polygon P_0 ... P_n has equal edges l and signed turning angles
 theta_i = theta_1 + (i - 1) dtheta, i = 1 ... n - 1.  Edge i points along R(phi_i) T with
@@ -13,9 +13,14 @@ from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
 
-BEZIER = "bezier"
-BSPLINE = "bspline"
-METHODS = (BEZIER, BSPLINE)
+#: Smallest Euler polygon size n accepted for a fixed n.
+MIN_POLYGON_SIZE = 3
+#: First n tried by the automatic choice (Algorithm 1).
+FIRST_POLYGON_SIZE = 4
+#: Largest n the solvers build (Bézier degree or B-spline half-polygon size).
+MAX_POLYGON_SIZE = 60
+#: The automatic choice's default search limit.
+DEFAULT_MAX_POLYGON_SIZE = 20
 
 
 @lru_cache(maxsize=None)
@@ -73,35 +78,6 @@ def euler_polygon(
     t = np.asarray(direction, dtype=float)
     local = edge * polygon_from_directions(edge_directions(n, theta1, dtheta)) * complex(*t) / np.hypot(*t)
     return np.asarray(start, dtype=float) + as_xy(local)
-
-
-def half_dtheta(alpha: ArrayLike, n: int, method: str) -> FloatArray:
-    """Turning-angle step of a half fillet turning by alpha / 2.
-
-    Bézier (eq. 3): dtheta = alpha / ((n - 1)(n - 2)).  B-spline (eq. 12): alpha / (n - 2)^2.
-    """
-    alpha = np.asarray(alpha, dtype=float)
-    if method == BEZIER:
-        return alpha / ((n - 1) * (n - 2))
-    return alpha / (n - 2) ** 2
-
-
-def half_polygon(alpha: ArrayLike, n: int, method: str) -> NDArray[np.complex128]:
-    """Unit-edge half-fillet polygon P_0 ... P_n (theta_1 = 0) from the origin along +x,
-    as complex points (..., n + 1)."""
-    return polygon_from_directions(edge_directions(n, 0.0, half_dtheta(alpha, n, method)))
-
-
-def half_end_points(polygon: NDArray[np.complex128], method: str) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
-    """The curve's end points P_S, P_E on a half-fillet polygon.
-
-    Bézier: P_S = P_0, P_E = P_n.  B-spline (eqs. 9, 14): P_S = P_1,
-    P_E = (P_(n-2) + 4 P_(n-1) + P_n) / 6.
-    """
-    if method == BEZIER:
-        return polygon[..., 0], polygon[..., -1]
-    end = (polygon[..., -3] + 4.0 * polygon[..., -2] + polygon[..., -1]) / 6.0
-    return polygon[..., 1], end
 
 
 def bisector_mirror(z: ArrayLike, corner: ArrayLike, alpha: ArrayLike) -> NDArray[np.complex128]:

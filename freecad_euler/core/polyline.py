@@ -14,26 +14,14 @@ from typing import Iterator, Optional, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .corner import (
-    STRAIGHT_TOLERANCE,
-    as_points,
-    build_fillets,
-    check_degree,
-    check_finite,
-    check_method,
-    check_turning,
-    choose_n,
-    corner_frames,
-    fillet_piece,
-    first_true,
-    one_size,
-    positive_sizes,
-    setback_from,
-    shape_groups,
-)
+from . import checks
+from .checks import STRAIGHT_TOLERANCE, first_true
 from .errors import EulerFilletError
-from .polygon import BSPLINE
-from .segments import LINE, Segment
+from .half import choose_n, setback_from, shape_groups
+from .method import BEZIER, EulerMethod, MethodLike, method_of
+from .placement import build_fillets, corner_frames
+from .polygon import DEFAULT_MAX_POLYGON_SIZE
+from .segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 Sizes = Union[float, Sequence[float], NDArray[np.float64], None]
@@ -64,7 +52,7 @@ class SegmentList(SequenceABC):
         group = np.full(m, -1)
         row = np.zeros(m, dtype=int)
         for g, (vertices, _, poles) in enumerate(self._groups):
-            pieces[vertices] = 1 if poles.second is None else 2
+            pieces[vertices] = len(poles.pieces)
             group[vertices] = g
             row[vertices] = np.arange(len(vertices))
         counts = pieces.copy()
@@ -83,9 +71,9 @@ class SegmentList(SequenceABC):
         v = vertex[j]
         r = piece[j]
         if r >= pieces[v]:
-            return Segment(LINE, 1, self._lines[v])
-        _, n, poles = self._groups[group[v]]
-        return fillet_piece(poles, int(row[v]), r, v, n)
+            return Segment(SegmentKind.LINE, 1, self._lines[v])
+        _, _, poles = self._groups[group[v]]
+        return poles.segment(int(row[v]), r, v)
 
     def __getitem__(self, j):
         if isinstance(j, slice):
@@ -105,16 +93,16 @@ class FilletResult:
     """A rounded polyline.
 
     segments: the path in order (closed: from corner 0's fillet to the line back into it);
-    degrees: {vertex: curve degree}; n: {vertex: Euler polygon n}; setbacks: {vertex: L_S};
-    max_curvature: {vertex: unsigned kappa_max}; skipped: nearly straight vertices left as
-    they are; closed: whether the path is closed.
+    degrees: {vertex: curve degree}; polygon_sizes: {vertex: Euler polygon size n};
+    setbacks: {vertex: L_S}; max_curvature: {vertex: unsigned kappa_max}; skipped: nearly
+    straight vertices left as they are; closed: whether the path is closed.
     """
 
     closed: bool
-    method: str
+    method: EulerMethod
     skipped: list[int]
     vertices: NDArray[np.int_] = field(repr=False)
-    polygon_sizes: NDArray[np.int_] = field(repr=False)
+    size_values: NDArray[np.int_] = field(repr=False)
     setback_values: FloatArray = field(repr=False)
     curvature_values: FloatArray = field(repr=False)
     segments: SegmentList = field(repr=False)
@@ -124,11 +112,11 @@ class FilletResult:
 
     @cached_property
     def degrees(self) -> dict[int, int]:
-        return self._by_vertex(np.full(len(self.vertices), 3) if self.method == BSPLINE else self.polygon_sizes)
+        return self._by_vertex(np.broadcast_to(self.method.curve_degree(self.size_values), self.size_values.shape))
 
     @cached_property
-    def n(self) -> dict[int, int]:
-        return self._by_vertex(self.polygon_sizes)
+    def polygon_sizes(self) -> dict[int, int]:
+        return self._by_vertex(self.size_values)
 
     @cached_property
     def setbacks(self) -> dict[int, float]:
@@ -141,14 +129,16 @@ class FilletResult:
 
 def _size_per_corner(value: object, corners: NDArray[np.int_], order: Sequence[int], m: int, what: str) -> FloatArray:
     """A scalar, one value per vertex (length m) or one per listed corner, for each corner."""
+    upper = 0.5 if what == "fraction" else checks.MAX_COORDINATE
+    labels = corners.tolist()
     if np.ndim(value) == 0:
-        return positive_sizes(np.full(len(corners), value, dtype=object), corners.tolist(), what)
+        return checks.positive_sizes(np.full(len(corners), value, dtype=object), labels, what, upper)
     values = list(value)  # type: ignore[arg-type]
     if len(values) == m:
-        return positive_sizes([values[i] for i in corners], corners.tolist(), what)
+        return checks.positive_sizes([values[i] for i in corners], labels, what, upper)
     if len(values) == len(order):
         by_corner = dict(zip(order, values))
-        return positive_sizes([by_corner[i] for i in corners], corners.tolist(), what)
+        return checks.positive_sizes([by_corner[i] for i in corners], labels, what, upper)
     raise EulerFilletError(
         f"{what}: expected one value, one per vertex ({m}) or one per rounded corner ({len(order)}), got {len(values)}"
     )
@@ -175,14 +165,14 @@ def fillet_polyline(
     points: ArrayLike,
     *,
     closed: bool,
-    method: str = "bezier",
+    method: MethodLike = BEZIER,
     setback: Sizes = None,
     deviation: Sizes = None,
     fraction: Sizes = None,
     min_radius: Sizes = None,
     corners: Optional[Sequence[int]] = None,
-    degree: Optional[int] = None,
-    max_degree: int = 20,
+    polygon_size: Optional[int] = None,
+    max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> FilletResult:
     """Round the corners of a polyline with G2 Euler fillets; exactly one size argument.
 
@@ -191,14 +181,17 @@ def fillet_polyline(
     each a scalar, one value per vertex or one per entry of `corners`.  `corners` limits the
     rounding to those vertices (default: all, interior ones for an open polyline).  Corners
     turning less than STRAIGHT_TOLERANCE are left as they are and listed in `skipped`.
+    polygon_size fixes n (None or 0: the smallest passing n up to max_polygon_size).
     A closed polyline may repeat its first point at the end.
     """
-    method = check_method(method)
-    check_degree(degree, max_degree)
-    size_kind, value = one_size(
+    closed = checks.flag(closed, "closed")
+    method = method_of(method)
+    limit = checks.check_max_polygon_size(max_polygon_size)
+    fixed = checks.check_polygon_size(polygon_size)
+    size_kind, value = checks.one_size(
         {"setback": setback, "deviation": deviation, "fraction": fraction, "min_radius": min_radius}
     )
-    pts = as_points(points, "polyline")
+    pts = checks.as_points(points, "polyline")
     if closed and len(pts) > 1 and np.array_equal(pts[0], pts[-1]):
         pts = pts[:-1]
     m = len(pts)
@@ -206,10 +199,11 @@ def fillet_polyline(
         raise EulerFilletError(f"polyline: at least 3 points are needed, got {m}")
     ends = np.roll(pts, -1, axis=0) if closed else pts[1:]
     edges = ends - pts[: len(ends)]
-    lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
-    i = first_true(~(lengths > 0.0))
+    i = first_true(~edges.any(axis=1))
     if i is not None:
         raise EulerFilletError(f"corner {(i + 1) % m}: repeated point, the edge {i}-{(i + 1) % m} has zero length")
+    checks.check_lengths(edges, [f"polyline: the edge {i}-{(i + 1) % m}" for i in range(len(edges))])
+    lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
     n_edges = len(lengths)
 
     wanted, order = _corner_indices(corners, m, closed)
@@ -220,13 +214,10 @@ def fillet_polyline(
     if not turning.all():
         wanted, sizes, t_in, t_out, alpha, e2 = (x[turning] for x in (wanted, sizes, t_in, t_out, alpha, e2))
     idx = wanted
-    check_turning(alpha, idx)
-    n = choose_n(alpha, idx, method, degree, max_degree)
+    checks.check_turning(alpha, idx)
+    n = choose_n(alpha, idx, method, fixed, limit)
     groups = shape_groups(alpha, n, method)
     if size_kind == "fraction":
-        k = first_true(sizes > 0.5)
-        if k is not None:
-            raise EulerFilletError(f"corner {idx[k]}: fraction must be in (0, 0.5], got {sizes[k]:g}")
         setbacks = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
     else:
         setbacks = setback_from(groups, size_kind, sizes)
@@ -254,24 +245,21 @@ def fillet_polyline(
     kappa = np.empty(len(idx))
     for value_n, sel, shape in groups:
         vertices = idx[sel]
-        poles = build_fillets(
-            pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], shape, setbacks[sel], value_n, method
-        )
-        check_finite(poles, vertices.tolist())
+        poles = build_fillets(pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], shape, setbacks[sel],
+                              value_n, method, vertices.tolist())
         # the fillets end exactly where the straight pieces (or the neighbouring fillets) do
-        last = poles.first if poles.second is None else poles.second
-        poles.first[:, 0] = lines[(vertices - 1) % m, 1]
-        last[:, -1] = lines[vertices, 0]
+        poles.pieces[0][:, 0] = lines[(vertices - 1) % m, 1]
+        poles.pieces[-1][:, -1] = lines[vertices, 0]
         kappa[sel] = poles.kappa
         fillets.append((vertices, value_n, poles))
 
     return FilletResult(
-        closed=bool(closed),
+        closed=closed,
         method=method,
         skipped=skipped,
         vertices=idx,
-        polygon_sizes=n,
+        size_values=n,
         setback_values=setbacks,
         curvature_values=kappa,
-        segments=SegmentList(lines, keep_line, fillets, m, bool(closed)),
+        segments=SegmentList(lines, keep_line, fillets, m, closed),
     )

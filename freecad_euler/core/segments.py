@@ -7,6 +7,7 @@ knot domain).  A straight line is evaluated as a degree-1 Bézier curve.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Optional
 
 import numpy as np
@@ -18,16 +19,21 @@ from .curvature import curvature, integrate
 
 FloatArray = NDArray[np.float64]
 
-LINE = "line"
-BEZIER_SEGMENT = "bezier"
-BSPLINE_SEGMENT = "bspline"
+
+
+class SegmentKind(StrEnum):
+    """What a Segment record is; the values compare equal to the plain strings."""
+
+    LINE = "line"
+    BEZIER = "bezier"
+    BSPLINE = "bspline"
 
 
 @dataclass(slots=True, eq=False)
 class Segment:
     """One piece of a path: kind, degree, poles (k x 2 or k x 3), knots, corner index."""
 
-    kind: str
+    kind: SegmentKind
     degree: int
     poles: FloatArray
     knots: Optional[FloatArray] = None

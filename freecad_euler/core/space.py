@@ -22,29 +22,18 @@
 """
 from __future__ import annotations
 
-from functools import lru_cache
 from typing import Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, split_bezier
-from .bspline import uniform_bezier_spans
-from .corner import check_degree, check_method
+from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
+from .checks import check_chord, check_tangent
 from .errors import EulerFilletError
-from .hermite import (
-    Blend,
-    PlanarPolygon,
-    check_points,
-    check_tangent,
-    degree_search,
-    blend_record,
-    norm,
-    planar_polygon,
-    unit_vector,
-)
-from .monotone import MAX_DEPTH
-from .polygon import BEZIER, as_xy
+from .hermite import Blend, PlanarPolygon, blend_record, meets_ends, planar_polygon, polygon_size_search, search_sizes
+from .method import BEZIER, MethodLike, method_of
+from .polygon import DEFAULT_MAX_POLYGON_SIZE, as_xy
+from .vectors import norm, perpendicular, unit_vector
 
 FloatArray = NDArray[np.float64]
 
@@ -52,11 +41,6 @@ FloatArray = NDArray[np.float64]
 PARALLEL_TOLERANCE = 1e-12
 #: Bernstein coefficients of M below this times the largest count as zero (rounding).
 SIGN_TOLERANCE = 1e-12
-
-
-def _perpendicular(u: FloatArray) -> FloatArray:
-    """A unit vector perpendicular to the unit vector u."""
-    return unit_vector(np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))]))
 
 
 def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[FloatArray, float]:
@@ -80,35 +64,12 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
         return unit_vector(along), 0.0
     m = np.cross(s, c)
     if np.sqrt(m @ m) <= PARALLEL_TOLERANCE * np.sqrt(s @ s):
-        return (unit_vector(along) if in_plane else _perpendicular(c)), 0.0
+        return (unit_vector(along) if in_plane else perpendicular(c)), 0.0
     normal = unit_vector(m - (m @ c) * c)
     sine = float(np.clip(normal @ ts, -1.0, 1.0))
     if abs(sine) <= PARALLEL_TOLERANCE:
         return normal, 0.0
     return (normal, float(np.arcsin(sine))) if sine > 0.0 else (-normal, float(np.arcsin(-sine)))
-
-
-@lru_cache(maxsize=None)
-def bspline_lift_basis(n: int) -> FloatArray:
-    """(n + 1, 2) matrix Z: z = Z @ [slope_S, slope_E] is the cubic lift q(i) of the module
-    docstring with ends in the plane and end derivatives slope_S, slope_E."""
-    u = np.arange(n + 1, dtype=float) / n
-    v = np.vander(u, 4, increasing=True)
-    k = np.array([1.0, 4.0, 1.0]) / 6.0
-    rows = np.stack([k @ v[:3], k @ v[-3:], 0.5 * (v[2] - v[0]), 0.5 * (v[-1] - v[-3])])
-    z = v @ np.linalg.solve(rows, np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]))
-    z.setflags(write=False)
-    return z
-
-
-def lift(n: int, method: str, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
-    """Heights z_0 ... z_n of the poles over the middle plane (module docstring, step 3)."""
-    rise = edge * np.tan(elevation)
-    if method == BEZIER:
-        i = np.arange(n + 1, dtype=float)
-        return rise * i * (n - i) / (n - 1)
-    last = theta1 + (n - 2) * dtheta
-    return bspline_lift_basis(n) @ np.array([rise * np.cos(0.5 * theta1), -rise * np.cos(0.5 * last)])
 
 
 def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
@@ -119,26 +80,6 @@ def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
     return 2.0 * first - 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2))
 
 
-def _signs(coefs: FloatArray, tol: float, depth: int) -> Optional[list[int]]:
-    """The sign sequence of a Bernstein polynomial on [0, 1], or None if undecided.
-
-    Coefficients with at most one sign change (zeros, |c| <= tol, skipped) bound the
-    polynomial to at most one root there (Descartes' rule in Bernstein form), so the
-    sequence is read from them; otherwise the piece is split in halves.
-    """
-    signs = np.sign(coefs[np.abs(coefs) > tol]).astype(int)
-    if signs.size == 0:
-        return []
-    if np.count_nonzero(signs[1:] != signs[:-1]) <= 1:
-        return [int(signs[0]), int(signs[-1])]
-    if depth >= MAX_DEPTH:
-        return None
-    left, right = split_bezier(coefs)
-    a = _signs(left, tol, depth + 1)
-    b = _signs(right, tol, depth + 1) if a is not None else None
-    return None if b is None else a + b
-
-
 def single_extremum(bezier_pieces: FloatArray) -> bool:
     """True only if the unsigned curvature of the chain of 3D Bézier pieces (k, m + 1, 3),
     joined with continuous curvature, is monotone or has one extremum (M changes sign at
@@ -147,7 +88,7 @@ def single_extremum(bezier_pieces: FloatArray) -> bool:
     tol = SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0))
     sequence: list[int] = []
     for piece in coefs:
-        signs = _signs(piece, tol, 0)
+        signs = bernstein_signs(piece, tol)
         if signs is None:
             return False
         sequence += signs
@@ -156,18 +97,19 @@ def single_extremum(bezier_pieces: FloatArray) -> bool:
 
 
 def blend_3d(
-    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: str = BEZIER, max_degree: int = 20
+    ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: MethodLike = BEZIER,
+    polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> Blend:
     """The G1 space blend from P_S along T_S to P_E along T_E (module docstring).
 
-    End points exact, end tangents exactly T_S and T_E up to rounding, the unsigned
-    curvature with a single extremum; coplanar data give a planar curve in their plane.
-    Raises EulerFilletError for a zero-length chord, T_S = -T_E along the chord, or when
-    no n <= max_degree passes.
+    End points exact, end tangents within MAX_TANGENT_ERROR of T_S and T_E (checked before
+    returning), the unsigned curvature with a single extremum; coplanar data give a planar
+    curve in their plane.  Raises EulerFilletError for a zero-length chord, T_S = -T_E
+    along the chord, or when no n <= max_polygon_size (or the fixed polygon_size) passes.
     """
-    method = check_method(method)
-    check_degree(None, max_degree)
-    p_s, p_e = check_points(ps, pe, 3)
+    method = method_of(method)
+    sizes = search_sizes(polygon_size, max_polygon_size)
+    p_s, p_e = check_chord(ps, pe, 3)
     t_s, t_e = check_tangent(ts, "T_S", 3), check_tangent(te, "T_E", 3)
     chord = p_e - p_s
     length = norm(chord)
@@ -179,10 +121,11 @@ def blend_3d(
 
     def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
         edge = abs(solved.scale)  # in chord lengths: the test is scale-free
-        local = np.column_stack([as_xy(solved.world), lift(n, method, edge, solved.theta1, solved.dtheta, elevation)])
-        if not single_extremum(local[None] if method == BEZIER else uniform_bezier_spans(local, 3)):
+        local = np.column_stack([as_xy(solved.world), method.lift(n, edge, solved.theta1, solved.dtheta, elevation)])
+        if not single_extremum(method.bezier_pieces(local)):
             return None
         return blend_record(p_s + length * (local @ frame), method, p_s, p_e, length * edge, solved, elevation, normal)
 
-    return degree_search(lambda n: planar_polygon(0j, planar_s, 1 + 0j, planar_e, n, method), accept, method,
-                         max_degree, f"the single-extremum test of |kappa| (elevation {np.degrees(elevation):.6g} deg)")
+    return polygon_size_search(lambda n: planar_polygon(0j, planar_s, 1 + 0j, planar_e, n, method), accept,
+                               lambda blend: meets_ends(blend, p_s, t_s, p_e, t_e), method, sizes,
+                               f"the single-extremum test of |kappa| (elevation {np.degrees(elevation):.6g} deg)")

@@ -78,7 +78,7 @@ class BlendTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        self.result_label.setText(f"Degree {result.degree} (Euler polygon n = {result.n}); "
+        self.result_label.setText(f"Degree {result.degree} (Euler polygon n = {result.polygon_size}); "
                                   f"tangents {math.degrees(abs(result.elevation)):.3g}° "
                                   "off the middle plane")
 

@@ -304,7 +304,7 @@ class FilletTaskPanel(TaskPanel):
     def _show_result(self, result):
         """The degree (or polygon size) of each rounded corner, in the list and below it."""
         degrees = dict(result.degrees) if result is not None else {}
-        sizes = dict(result.n) if result is not None else {}
+        sizes = dict(result.polygon_sizes) if result is not None else {}
         skipped = set(result.skipped) if result is not None else set()
         self.corner_list.blockSignals(True)
         for i in range(self.corner_list.count()):

@@ -20,7 +20,7 @@ def test_every_fillet_meets_the_bar(method, turn):
     f = corner_fillet(a, b, c, method=method, setback=0.7)
     check_fillet(list(f.segments), a, b, c, 0.7)
     assert np.sign(f.alpha) == np.sign(turn) and np.degrees(abs(f.alpha)) == pytest.approx(abs(turn))
-    assert f.degree == (3 if method == "bspline" else f.n)
+    assert f.degree == (3 if method == "bspline" else f.polygon_size)
 
 
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
@@ -42,11 +42,11 @@ def test_max_curvature_closed_form_matches_sampling(method):
         f = corner_fillet(a, b, c, method=method, setback=1.0)
         k = np.concatenate([np.abs(s.curvature(s.parameters(4001))) for s in f.segments])
         assert k.max() == pytest.approx(abs(f.max_curvature), rel=1e-12)
-        assert abs(f.max_curvature) == pytest.approx(max_curvature_unit(np.radians(turn), f.n, method) / f.edge)
+        assert abs(f.max_curvature) == pytest.approx(max_curvature_unit(np.radians(turn), f.polygon_size, method) / f.edge)
 
 
 def test_bspline_right_angle_curvature_approaches_the_clothoid():
-    kappa = {n: corner_fillet(A, B, C, method="bspline", setback=1.0, degree=n).max_curvature for n in (4, 8, 12, 20)}
+    kappa = {n: corner_fillet(A, B, C, method="bspline", setback=1.0, polygon_size=n).max_curvature for n in (4, 8, 12, 20)}
     assert kappa[4] == pytest.approx(2.0683, abs=5e-5)
     assert kappa[20] == pytest.approx(1.8724, abs=5e-5)
     assert kappa[4] > kappa[8] > kappa[12] > kappa[20] > 1.870
@@ -55,12 +55,12 @@ def test_bspline_right_angle_curvature_approaches_the_clothoid():
 def test_degree_none_is_the_smallest_passing_and_fixed_degree_is_checked():
     a, b, c = corner_at(100)
     f = corner_fillet(a, b, c, setback=1.0)
-    assert f.n == 5 and critical_angle(4, "bezier") < np.radians(100) <= critical_angle(5, "bezier")
-    assert corner_fillet(a, b, c, setback=1.0, degree=9).n == 9
-    with pytest.raises(EulerFilletError, match="degree 4 fails the monotone-curvature test"):
-        corner_fillet(a, b, c, setback=1.0, degree=4)
+    assert f.polygon_size == 5 and critical_angle(4, "bezier") < np.radians(100) <= critical_angle(5, "bezier")
+    assert corner_fillet(a, b, c, setback=1.0, polygon_size=9).polygon_size == 9
+    with pytest.raises(EulerFilletError, match="polygon size 4 fails the monotone-curvature test"):
+        corner_fillet(a, b, c, setback=1.0, polygon_size=4)
     with pytest.raises(EulerFilletError, match="above the limit 6"):
-        corner_fillet(*corner_at(150), setback=1.0, max_degree=6)
+        corner_fillet(*corner_at(150), setback=1.0, max_polygon_size=6)
 
 
 def test_reflex_corner_is_the_mirror_image():
@@ -79,7 +79,7 @@ def test_3d_corner_is_the_planar_fillet_in_its_plane(method):
     lift = lambda p: np.array([p[0], p[1], 0.0]) @ q.T + [1.0, -2.0, 3.0]
     f2 = corner_fillet(a2, b2, c2, method=method, setback=0.9)
     f3 = corner_fillet(lift(a2), lift(b2), lift(c2), method=method, setback=0.9)
-    assert f3.n == f2.n
+    assert f3.polygon_size == f2.polygon_size
     for s2, s3 in zip(f2.segments, f3.segments):
         assert np.allclose(np.array([lift(p) for p in s2.poles]), s3.poles, atol=1e-14)
     check_fillet(list(f3.segments), lift(a2), lift(b2), lift(c2), 0.9)
@@ -95,7 +95,7 @@ def test_3d_corner_is_the_planar_fillet_in_its_plane(method):
         ({"setback": float("nan")}, "must be a finite number > 0"),
         ({"min_radius": float("inf")}, "must be a finite number > 0"),
         ({"setback": 1.0, "method": "arc"}, "unknown method"),
-        ({"setback": 1.0, "degree": 2}, "degree must be between"),
+        ({"setback": 1.0, "polygon_size": 2}, r"polygon_size must be 0 \(automatic\) or between"),
     ],
 )
 def test_bad_arguments(kwargs, message):

@@ -5,9 +5,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, hermite_2d, solve_hermite
-from freecad_euler.core.corner import half_shape
+from freecad_euler.core.half import half_shape
 from freecad_euler.core.hermite import hermite_terms, total_turning
-from freecad_euler.core.polygon import half_dtheta
+from freecad_euler.core.method import method_of
 from blend_checks import check_blend, solve_or_none, euler_polygon_errors, is_monotone
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -55,14 +55,14 @@ def test_random_data_give_exact_spirals_or_an_error(data, method):
     assert is_monotone(figures["kappa"])
     spread, second = euler_polygon_errors(blend.polygon)
     assert spread <= 1e-12 and second <= 1e-12
-    assert blend.degree == (blend.n if method == "bezier" else 3)
+    assert blend.degree == (blend.polygon_size if method == "bezier" else 3)
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_principal_root_has_the_least_turning(method):
     """Every root of the chord equation on a fine scan turns at least as much."""
     n = 8
-    terms = hermite_terms(n, method)
+    terms = hermite_terms(n, method_of(method))
     rng = np.random.default_rng(7)
     for a_s, a_e in rng.uniform(-2.5, 2.5, (40, 2)):
         theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
@@ -83,14 +83,14 @@ def test_principal_root_has_the_least_turning(method):
 def test_corner_half_is_its_own_hermite_solution(method, n):
     """A half fillet (theta_1 = 0, eqs. 3, 12) solves its own Hermite data."""
     alpha = np.radians(70.0)
-    shape = half_shape(alpha, n, method)
+    shape = half_shape(alpha, n, method_of(method))
     chord = shape.apex[0] - shape.start[0]
     a_s = np.angle(1.0 / chord)
     a_e = np.angle(np.exp(0.5j * alpha) / chord)
     theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
     assert ok
     assert abs(theta1) <= 1e-13
-    assert dtheta == pytest.approx(half_dtheta(alpha, n, method), rel=1e-12)
+    assert dtheta == pytest.approx(method_of(method).dtheta(alpha, n), rel=1e-12)
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -100,7 +100,7 @@ def test_roots_are_exact_for_every_n(method):
     rng = np.random.default_rng(11)
     a = np.concatenate([rng.uniform(-np.pi, np.pi, (2, 400)), [[0.7, -0.7, 0.0], [-0.7, 0.7, 0.0]]], axis=1)
     for n in range(4, 21):
-        terms = hermite_terms(n, method)
+        terms = hermite_terms(n, method_of(method))
         theta1, dtheta, ok = solve_hermite(a[0], a[1], n, method)
         assert ok[-3:].all() and np.abs(dtheta[-3:]).max() <= 1e-15
         psi = a[0, ok, None] + (a[1, ok] - a[0, ok])[:, None] * terms.alpha + dtheta[ok, None] * terms.rho
@@ -132,11 +132,11 @@ def test_s_curve_and_straight_line(method):
     assert blend.turning == pytest.approx(0.0, abs=1e-15)
     line = hermite_2d([1, 1], [1, 1], [3, 3], [2, 2], method=method)
     assert np.abs(line.segments[0].curvature(np.linspace(*line.segments[0].domain, 11))).max() <= 1e-12
-    assert line.n == 4
+    assert line.polygon_size == 4
 
 
 def test_degree_rises_with_the_turning():
-    ns = [hermite_2d([0, 0], direction(-0.2 * k), [1, 0], direction(0.45 * k)).n for k in (1, 2, 3)]
+    ns = [hermite_2d([0, 0], direction(-0.2 * k), [1, 0], direction(0.45 * k)).polygon_size for k in (1, 2, 3)]
     assert ns == sorted(ns) and ns[0] < ns[-1]
 
 
@@ -160,5 +160,5 @@ def test_bad_data_raise_eulerfillet_error(args, message):
 def test_bad_options_raise_eulerfillet_error():
     with pytest.raises(EulerFilletError, match="unknown method"):
         hermite_2d([0, 0], [1, 0], [1, 1], [0, 1], method="nurbs")
-    with pytest.raises(EulerFilletError, match="max_degree"):
-        hermite_2d([0, 0], [1, 0], [1, 1], [0, 1], max_degree=2)
+    with pytest.raises(EulerFilletError, match="max_polygon_size"):
+        hermite_2d([0, 0], [1, 0], [1, 1], [0, 1], max_polygon_size=2)

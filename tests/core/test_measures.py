@@ -23,13 +23,13 @@ from freecad_euler.core.measures import (
     path_length,
 )
 from freecad_euler.core.continuity import joints
-from freecad_euler.core.segments import BEZIER_SEGMENT, LINE
+from freecad_euler.core.segments import SegmentKind
 
 
 def parabola(lo=0.0, hi=1.0):
     """y = x^2 for x in [lo, hi] as a quadratic Bézier segment."""
     mid = 0.5 * (lo + hi)
-    return Segment(BEZIER_SEGMENT, 2, np.array([[lo, lo * lo], [mid, lo * hi], [hi, hi * hi]]))
+    return Segment(SegmentKind.BEZIER, 2, np.array([[lo, lo * lo], [mid, lo * hi], [hi, hi * hi]]))
 
 
 def test_parabola_closed_forms():
@@ -55,7 +55,7 @@ def test_distance_to_the_parabola():
 @pytest.mark.parametrize("dim", [2, 3])
 def test_curvature_rate_matches_finite_differences(dim):
     rng = np.random.default_rng(7 + dim)
-    seg = Segment(BEZIER_SEGMENT, 5, rng.normal(size=(6, dim)))
+    seg = Segment(SegmentKind.BEZIER, 5, rng.normal(size=(6, dim)))
     t = np.linspace(0.1, 0.9, 9)
     h = 1e-6
     numeric = (seg.curvature(t + h) - seg.curvature(t - h)) / (2 * h)
@@ -103,7 +103,7 @@ def test_polyline_joints_are_g2_and_a_kink_is_a_jump():
     result = fillet_polyline(square, closed=True, setback=1.0)
     kappa = max(result.max_curvature.values())
     assert max(j.curvature for j in joints(result.segments, closed=True)) < 1e-9 * kappa
-    line = Segment(LINE, 1, np.array([[-1.0, 0.0], [0.0, 0.0]]))
+    line = Segment(SegmentKind.LINE, 1, np.array([[-1.0, 0.0], [0.0, 0.0]]))
     fillet = [parabola()]
     assert np.isclose(joints([line, *fillet], closed=False)[0].curvature, 2.0)
     assert measure_fillet(fillet, [0.0, 1.0]).joint_jump == pytest.approx(2.0)

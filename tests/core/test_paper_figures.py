@@ -56,7 +56,7 @@ def test_bspline_figures_are_all_cubic(points, fraction):
     assert all(s.degree == 3 for s in result.segments if s.kind == "bspline")
     for seg in result.segments:
         if seg.kind == "bspline":
-            n = result.n[seg.corner]
+            n = result.polygon_sizes[seg.corner]
             assert len(seg.poles) == 2 * n - 1
     check_all(points, result)
 

@@ -114,7 +114,7 @@ def test_open_end_points_cannot_be_corners():
 def test_degree_limit_is_reported_with_the_corner():
     pts = np.array([[0, 0], [4, 0], [0, 0.4]], dtype=float)  # tip turning ~174 deg
     with pytest.raises(EulerFilletError, match="corner 1: .* above the limit 5"):
-        fillet_polyline(pts, closed=False, setback=0.1, max_degree=5)
+        fillet_polyline(pts, closed=False, setback=0.1, max_polygon_size=5)
 
 
 def test_setbacks_that_meet_exactly_drop_the_line_between():

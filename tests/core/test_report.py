@@ -30,13 +30,13 @@ def test_rows_match_the_closed_forms(angle):
     for row, method in ((bez, BEZIER), (bez_n, BEZIER), (bsp, BSPLINE), (bsp_n, BSPLINE)):
         assert np.isclose(row.measures.kappa_max, row.closed_form_kappa, rtol=1e-12)
         assert row.measures.extrema == 1 and row.measures.is_g2
-        assert alpha <= critical_angle(row.n, method)
+        assert alpha <= critical_angle(row.polygon_size, method)
     for row, method in ((bez, BEZIER), (bsp, BSPLINE)):
-        assert row.n == 4 or alpha > critical_angle(row.n - 1, method)
-    assert bez_n.n == bsp_n.n == LARGER_N
+        assert row.polygon_size == 4 or alpha > critical_angle(row.polygon_size - 1, method)
+    assert bez_n.polygon_size == bsp_n.polygon_size == LARGER_N
     # kappa_max of the unit-edge half over the edge: the same closed form as the core's.
     edge = bez.segments[0].poles[1] - bez.segments[0].poles[0]
-    assert np.isclose(bez.closed_form_kappa, max_curvature_unit(alpha, bez.n, BEZIER)[()] / np.linalg.norm(edge))
+    assert np.isclose(bez.closed_form_kappa, max_curvature_unit(alpha, bez.polygon_size, BEZIER)[()] / np.linalg.norm(edge))
 
 
 def test_the_polynomial_curves_approach_the_clothoid():

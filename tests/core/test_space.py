@@ -82,7 +82,7 @@ def test_bezier_lift_is_the_parabola():
     ts, te = unit([1, 0.3, 0.4]), unit([1, 0.2, -0.4])
     blend = blend_3d(ps, ts, pe, te)
     _, z = plane_coordinates(blend, ps, pe)
-    n = blend.n
+    n = blend.polygon_size
     i = np.arange(n + 1)
     expected = blend.edge * np.tan(blend.elevation) * i * (n - i) / (n - 1)
     assert np.allclose(z, expected, rtol=0, atol=1e-12 * 10)
@@ -108,7 +108,7 @@ def test_coplanar_data_give_the_planar_blend_in_their_plane(method):
     assert np.abs(blend.polygon[:, 2] - 2).max() <= 1e-15 * 5
     check_blend(blend, ps, ts, pe, te)
     flat = hermite_2d(ps[:2], ts[:2], pe[:2], te[:2], method=method)
-    if flat.n == blend.n:
+    if flat.polygon_size == blend.polygon_size:
         assert np.allclose(flat.polygon, blend.polygon[:, :2], atol=1e-12)
 
 
@@ -169,7 +169,7 @@ def test_any_magnitude_gives_the_same_shape(method):
     reference = blend_3d([0, 0, 0], ts, [1, 1, 0], te, method=method)
     for scale, size in ((1e-300, 1e-300), (1e99, 1e308), (1e-5, 1.0)):
         blend = blend_3d([0, 0, 0], ts * size, [scale, scale, 0], te * size, method=method)
-        assert blend.n == reference.n
+        assert blend.polygon_size == reference.polygon_size
         assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0, atol=1e-12)
 
 

@@ -1,0 +1,234 @@
+"""Input checks of every core entry point: each refusal is an EulerFilletError naming the
+argument (or the corner) at fault.
+
+Numbers are real numbers only: booleans, strings, complex values and None are refused,
+never converted.  Coordinates lie within +-MAX_COORDINATE; lengths (edges, chords, sizes)
+are at least MIN_LENGTH, so that their squares stay normal floating-point numbers; and a
+fillet's first pole edge is at least RESOLUTION times the magnitude of its coordinates, so
+that the rounding of the poles (POLE_ROUNDING relative to the coordinates) turns its end
+tangent by less than MAX_TANGENT_ERROR.
+"""
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Optional, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .errors import EulerFilletError
+from .polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, MIN_POLYGON_SIZE
+from .vectors import unit_vector
+
+FloatArray = NDArray[np.float64]
+
+#: Corners turning less than this (rad) are nearly straight: left as they are, reported.
+STRAIGHT_TOLERANCE = 1e-9
+#: Corners turning more than pi minus this (rad) are near reversals: refused.
+REVERSAL_TOLERANCE = 1e-3
+#: Coordinates and sizes beyond this magnitude are refused (their differences could overflow).
+MAX_COORDINATE = 1e100
+#: Lengths below this are refused where their squares are formed (fillets): the squares
+#: would be subnormal and lose precision.
+MIN_LENGTH = 1e-150
+#: Chords below this are refused (blends, computed without squares): their poles' edges
+#: (a chord over up to a few hundred) would come near the subnormal range.
+MIN_CHORD = 1e3 * float(np.finfo(float).tiny)
+#: Largest rounding of a computed pole, relative to the magnitude of the coordinates.
+POLE_ROUNDING = 4.0 * np.finfo(float).eps
+#: Largest end-tangent error (rad) a returned curve may have.
+MAX_TANGENT_ERROR = 1e-9
+#: Smallest first pole edge, relative to the coordinates' magnitude: the pole rounding over
+#: it is at most MAX_TANGENT_ERROR.
+RESOLUTION = POLE_ROUNDING / MAX_TANGENT_ERROR
+
+
+def first_true(mask: NDArray[np.bool_]) -> Optional[int]:
+    """Index of the first True in a 1-D mask, or None."""
+    return int(np.argmax(mask)) if mask.any() else None
+
+
+def is_real(value: object) -> bool:
+    """A real number that is not a boolean."""
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+def real_array(values: ArrayLike, what: str, noun: str = "an array of numbers") -> FloatArray:
+    """values as a float array, refusing anything but real numbers (no bool, str, complex)."""
+    if isinstance(values, (str, bytes)):
+        raise EulerFilletError(f"{what}: not {noun}: got the string {values!r}")
+    try:
+        array = np.asarray(values)
+    except (TypeError, ValueError) as exc:
+        raise EulerFilletError(f"{what}: not {noun} ({exc})") from None
+    kind = array.dtype.kind
+    if kind == "O":
+        bad = next((v for v in array.reshape(-1) if not is_real(v)), None)
+        if bad is not None:
+            raise EulerFilletError(f"{what}: not {noun}: got {bad!r}")
+    elif kind not in "iuf":
+        names = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "strings"}
+        raise EulerFilletError(f"{what}: not {noun} of real numbers: got {names.get(kind, array.dtype.name)}")
+    return array.astype(float)
+
+
+def as_points(points: ArrayLike, what: str) -> FloatArray:
+    """A float (m, 2|3) array of finite points within +-MAX_COORDINATE."""
+    array = real_array(points, what)
+    if array.ndim != 2 or array.shape[1] not in (2, 3):
+        raise EulerFilletError(f"{what}: expected points of 2 or 3 coordinates, got shape {array.shape}")
+    if not (np.abs(array) <= MAX_COORDINATE).all():
+        k = first_true(~np.isfinite(array).all(axis=1))
+        if k is not None:
+            raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
+        k = first_true((np.abs(array) > MAX_COORDINATE).any(axis=1))
+        raise EulerFilletError(f"{what}: point {k} has a coordinate beyond +-{MAX_COORDINATE:g}")
+    return array
+
+
+def as_vector(value: ArrayLike, what: str, dim: int, noun: str = "an array of numbers") -> FloatArray:
+    """One finite vector of dim coordinates (any magnitude)."""
+    array = real_array(value, what, noun)
+    if array.shape != (dim,):
+        raise EulerFilletError(f"{what}: expected {dim} coordinates, got shape {array.shape}")
+    if not np.isfinite(array).all():
+        raise EulerFilletError(f"{what}: not finite (NaN or infinity)")
+    return array
+
+
+def as_point(value: ArrayLike, what: str, dim: int) -> FloatArray:
+    """One finite point of dim coordinates within +-MAX_COORDINATE."""
+    return as_points(as_vector(value, what, dim)[None], what)[0]
+
+
+def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
+    """A finite, non-zero dim-vector, normalised."""
+    v = as_vector(value, what, dim, "a vector of numbers")
+    if not v.any():
+        raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
+    return unit_vector(v)
+
+
+def check_lengths(differences: FloatArray, what: Sequence[str], minimum: float = MIN_LENGTH) -> None:
+    """Refuse differences (k, d) whose largest component is below minimum; what[i] names
+    difference i."""
+    k = first_true(np.abs(differences).max(axis=-1) < minimum)
+    if k is not None:
+        length = float(np.abs(differences[k]).max())
+        if length == 0.0:
+            raise EulerFilletError(f"{what[k]} has zero length")
+        raise EulerFilletError(
+            f"{what[k]} is {length:.3g} long, below {minimum:.3g}: lengths that small lose precision in "
+            f"floating point"
+        )
+
+
+def check_chord(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, FloatArray]:
+    """P_S, P_E as finite dim-vectors within the core's coordinate range, at least
+    MIN_CHORD apart."""
+    p_s, p_e = as_point(ps, "P_S", dim), as_point(pe, "P_E", dim)
+    if np.array_equal(p_s, p_e):
+        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
+    check_lengths((p_e - p_s)[None], ["the chord P_S P_E"], MIN_CHORD)
+    return p_s, p_e
+
+
+def positive_sizes(values: ArrayLike, labels: Sequence[int], what: str,
+                   upper: float = MAX_COORDINATE) -> FloatArray:
+    """Sizes as floats, each a real number in [MIN_LENGTH, upper]."""
+    sizes = real_array(values, what, "a number or a sequence of numbers").reshape(-1)
+    k = first_true(~(np.isfinite(sizes) & (sizes > 0.0)))
+    if k is not None:
+        raise EulerFilletError(f"corner {labels[k]}: {what} must be a finite number > 0, got {sizes[k]!r}")
+    k = first_true(sizes > upper)
+    if k is not None:
+        range_text = "in (0, 0.5]" if upper == 0.5 else f"at most {upper:g}"
+        raise EulerFilletError(f"corner {labels[k]}: {what} must be {range_text}, got {sizes[k]:g}")
+    k = first_true(sizes < MIN_LENGTH) if upper > 1.0 else None
+    if k is not None:
+        raise EulerFilletError(
+            f"corner {labels[k]}: {what} {sizes[k]:.3g} is below {MIN_LENGTH:g}: sizes that small lose "
+            f"precision in floating point"
+        )
+    return sizes
+
+
+def one_size(sizes: dict[str, object]) -> tuple[str, object]:
+    """The one size argument given (name, value)."""
+    given = [(k, v) for k, v in sizes.items() if v is not None]
+    if len(given) != 1:
+        names = ", ".join(sizes)
+        found = ", ".join(k for k, _ in given) or "none"
+        raise EulerFilletError(f"give exactly one size argument of {names} (got {found})")
+    return given[0]
+
+
+def integer(value: object, what: str) -> int:
+    """An integral real number (not a boolean) as an int."""
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if not is_real(value) or not math.isfinite(value) or value != math.floor(value):
+        raise EulerFilletError(f"{what} must be a whole number, got {value!r}")
+    return int(value)
+
+
+def check_max_polygon_size(value: object) -> int:
+    """The automatic choice's search limit, in [FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE]."""
+    limit = integer(value, "max_polygon_size")
+    if not FIRST_POLYGON_SIZE <= limit <= MAX_POLYGON_SIZE:
+        raise EulerFilletError(
+            f"max_polygon_size must be between {FIRST_POLYGON_SIZE} and {MAX_POLYGON_SIZE}, got {limit}"
+        )
+    return limit
+
+
+def check_polygon_size(value: object) -> Optional[int]:
+    """A fixed polygon size in [MIN_POLYGON_SIZE, MAX_POLYGON_SIZE], or None (None or 0:
+    automatic)."""
+    if value is None:
+        return None
+    fixed = integer(value, "polygon_size")
+    if fixed == 0:
+        return None
+    if not MIN_POLYGON_SIZE <= fixed <= MAX_POLYGON_SIZE:
+        raise EulerFilletError(
+            f"polygon_size must be 0 (automatic) or between {MIN_POLYGON_SIZE} and {MAX_POLYGON_SIZE}, got {fixed}"
+        )
+    return fixed
+
+
+def flag(value: object, what: str) -> bool:
+    """A boolean argument: True or False only."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise EulerFilletError(f"{what} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
+    """Refuse straight (below STRAIGHT_TOLERANCE) and near-reversal corners."""
+    if ((alpha >= STRAIGHT_TOLERANCE) & (alpha <= np.pi - REVERSAL_TOLERANCE)).all():
+        return
+    k = first_true(alpha < STRAIGHT_TOLERANCE)
+    if k is not None:
+        raise EulerFilletError(f"corner {labels[k]}: the edges are collinear, there is no corner to round")
+    k = first_true(alpha > np.pi - REVERSAL_TOLERANCE)
+    if k is not None:
+        raise EulerFilletError(
+            f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg is too close to a "
+            f"reversal (180 deg) to be rounded"
+        )
+
+
+def check_resolved(first_edge: FloatArray, magnitude: FloatArray, setback: FloatArray, labels: Sequence[int]) -> None:
+    """Refuse fillets whose first pole edge (per corner) floating point cannot resolve: below
+    MIN_LENGTH, or below RESOLUTION times the magnitude of the corner's coordinates."""
+    floor = np.maximum(RESOLUTION * magnitude, MIN_LENGTH)
+    k = first_true(~(first_edge >= floor))
+    if k is not None:
+        raise EulerFilletError(
+            f"corner {labels[k]}: setback {setback[k]:.3g} is too small for coordinates of magnitude "
+            f"{magnitude[k]:.3g}: its first pole edge {first_edge[k]:.3g} is below {floor[k]:.3g}, the "
+            f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent"
+        )
+

@@ -1,0 +1,269 @@
+"""The two Euler methods as objects: everything that differs between Euler Bézier (§2.1)
+and Euler B-spline (§2.2) lives here, chosen once at the API boundary by method_of().
+
+Both build a curve on an Euler polygon P_0 ... P_n (Definition 1.1) with equal edges l and
+turning angles theta_i = theta_1 + (i - 1) dtheta.  Euler Bézier takes the degree-n Bézier
+curve on the polygon (a fillet is two mirrored halves); Euler B-spline takes the uniform
+cubic B-spline (a fillet is one cubic through both mirrored half polygons).  What differs:
+the half's step angle (eq. 3 / eq. 12), the curve's end points on its polygon (eqs. 9, 14),
+kappa_max in closed form (method §2.3), the pieces the exact curvature tests work on, the
+lift of a space blend (§3.2), the Hermite chord weights (eqs. 7, 10-11), how a fillet's
+poles are assembled, the segment kind and the curve degree.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Optional, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .bspline import clamp_uniform, clamping_map, uniform_bezier_spans
+from .errors import EulerFilletError
+from .polygon import bisector_mirror, edge_directions, polygon_from_directions
+from .segments import Segment, SegmentKind
+
+FloatArray = NDArray[np.float64]
+ComplexArray = NDArray[np.complex128]
+
+
+class EulerMethod:
+    """One Euler method.  name: "bezier" | "bspline" (method_of's key); title: the name
+    FreeCAD features show ("Bezier" | "BSpline"); label: the name in text ("Euler Bézier");
+    segment_kind; pieces: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
+    (clamped) poles per Euler polygon edge l."""
+
+    name: str
+    title: str
+    label: str
+    segment_kind: SegmentKind
+    pieces: int
+    first_edge: float
+
+    def __repr__(self) -> str:
+        return f"<Euler method {self.name}>"
+
+    def __str__(self) -> str:
+        return self.name
+
+    def curve_degree(self, n: int) -> int:
+        """The degree of the curve on an n-polygon."""
+        raise NotImplementedError
+
+    def dtheta(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """Turning-angle step of a half fillet turning by alpha / 2 (theta_1 = 0)."""
+        raise NotImplementedError
+
+    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """kappa_max of the unit-edge half turning |alpha| / 2, at P_E (closed form)."""
+        raise NotImplementedError
+
+    def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
+        """The curve's start and end points on its polygon (complex, along the last axis)."""
+        raise NotImplementedError
+
+    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
+        """The curve on the polygons (..., n + 1, d) as Bézier pieces (..., k, m + 1, d),
+        exactly, joined with continuous curvature: what the exact tests work on."""
+        raise NotImplementedError
+
+    def lift(self, n: int, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
+        """Heights z_0 ... z_n of a space blend's poles over its middle plane (§3.2)."""
+        raise NotImplementedError
+
+    def hermite_weights(self, n: int) -> tuple[FloatArray, float, FloatArray]:
+        """nu (turning weights of theta_1 ... theta_(n-1), eq. 11), sigma (tau_S = sigma
+        theta_1, eq. 7) and omega (the curve's end-point difference sum_i omega_i edge_i)."""
+        raise NotImplementedError
+
+    def ends_forward(self, theta1: float, last: float) -> bool:
+        """Whether the curve's end derivatives point forwards along the polygon."""
+        return True
+
+    def fillet_local(self, unit: ComplexArray, corner: FloatArray, alpha: FloatArray,
+                     n: int) -> tuple[ComplexArray, Optional[FloatArray]]:
+        """The fillet's poles in the corner's unit-edge frame from the half polygons unit
+        (K, n + 1; P_S at the origin), with the corner B = (corner, 0) and the turning alpha:
+        the half and its mirror image in the bisector (polygon.bisector_mirror); knots."""
+        raise NotImplementedError
+
+    def fillet_pieces(self, world: FloatArray, n: int) -> tuple[FloatArray, ...]:
+        """The fillet poles (K, m, d) of fillet_local, placed, split into the pieces' poles."""
+        raise NotImplementedError
+
+    def clamped(self, polygon: FloatArray) -> tuple[FloatArray, Optional[FloatArray]]:
+        """The poles (a copy) and knots of the curve on a polygon, as a Segment holds them."""
+        raise NotImplementedError
+
+    def segment(self, poles: FloatArray, knots: Optional[FloatArray], corner: Optional[int] = None) -> Segment:
+        """The Segment record of one piece."""
+        return Segment(self.segment_kind, self.curve_degree(len(poles) - 1), poles, knots, corner)
+
+    def half_polygon(self, alpha: ArrayLike, n: int) -> ComplexArray:
+        """Unit-edge half-fillet polygon P_0 ... P_n (theta_1 = 0) from the origin along +x,
+        as complex points (..., n + 1)."""
+        return polygon_from_directions(edge_directions(n, 0.0, self.dtheta(alpha, n)))
+
+
+class EulerBezier(EulerMethod):
+    """Euler Bézier (§2.1): the degree-n Bézier curve on the polygon; a fillet is two halves."""
+
+    name = "bezier"
+    title = "Bezier"
+    label = "Euler Bézier"
+    segment_kind = SegmentKind.BEZIER
+    pieces = 2
+    first_edge = 1.0
+
+    def curve_degree(self, n: int) -> int:
+        return n
+
+    def dtheta(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """Eq. 3: dtheta = alpha / ((n - 1)(n - 2))."""
+        return np.asarray(alpha, dtype=float) / ((n - 1) * (n - 2))
+
+    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """§2.3: kappa(1) = (n - 1)/n sin(theta_(n-1)) / l, theta_(n-1) = alpha / (n - 1)."""
+        alpha = np.abs(np.asarray(alpha, dtype=float))
+        return (n - 1) / n * np.sin((n - 2) * self.dtheta(alpha, n))
+
+    def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
+        """P_S = P_0, P_E = P_n."""
+        return polygon[..., 0], polygon[..., -1]
+
+    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
+        return np.asarray(polygon, dtype=float)[..., None, :, :]
+
+    def lift(self, n: int, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
+        """z_i = l tan(gamma) i (n - i) / (n - 1): the degree-elevated parabola."""
+        i = np.arange(n + 1, dtype=float)
+        return edge * np.tan(elevation) * i * (n - i) / (n - 1)
+
+    def hermite_weights(self, n: int) -> tuple[FloatArray, float, FloatArray]:
+        """nu_i = 1, sigma = 0, omega_i = 1 (the end points are P_0 and P_n)."""
+        return np.ones(n - 1), 0.0, np.ones(n)
+
+    def fillet_local(self, unit, corner, alpha, n):
+        """P_0 ... P_n, then the mirrored half P_n ... P_0 (2n + 2 poles, P_n twice)."""
+        return np.concatenate([unit, bisector_mirror(unit[:, ::-1], corner, alpha)], axis=1), None
+
+    def fillet_pieces(self, world, n):
+        """The two halves; the second starts exactly where the first ends."""
+        world[:, n + 1] = world[:, n]
+        return world[:, : n + 1], world[:, n + 1 :]
+
+    def clamped(self, polygon):
+        return polygon.copy(), None
+
+
+class EulerBSpline(EulerMethod):
+    """Euler B-spline (§2.2): the uniform cubic B-spline on the polygon, clamped; a fillet is
+    one cubic on the half polygon P_0 ... P_(n-1) and its mirror image (2n - 1 poles)."""
+
+    name = "bspline"
+    title = "BSpline"
+    label = "Euler B-spline"
+    segment_kind = SegmentKind.BSPLINE
+    pieces = 1
+    first_edge = 1.0 / 3.0  # clamped P_1 - P_0 = (P_2 - P_0) / 6 of the uniform poles
+
+    def curve_degree(self, n: int) -> int:
+        return 3
+
+    def dtheta(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """Eq. 12: dtheta = alpha / (n - 2)^2."""
+        return np.asarray(alpha, dtype=float) / (n - 2) ** 2
+
+    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
+        """§2.3: kappa(n + 1) = sin(theta_(n-1)) / (l cos^3(theta_(n-1) / 2)) with
+        theta_(n-1) = alpha / (n - 2), from P' = (P_n - P_(n-2))/2, P'' = P_(n-2) - 2P_(n-1) + P_n."""
+        alpha = np.abs(np.asarray(alpha, dtype=float))
+        last = (n - 2) * self.dtheta(alpha, n)
+        return np.sin(last) / np.cos(0.5 * last) ** 3
+
+    def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
+        """Eqs. 9, 14: (P_0 + 4 P_1 + P_2) / 6 and (P_(n-2) + 4 P_(n-1) + P_n) / 6."""
+        start = (polygon[..., 0] + 4.0 * polygon[..., 1] + polygon[..., 2]) / 6.0
+        end = (polygon[..., -3] + 4.0 * polygon[..., -2] + polygon[..., -1]) / 6.0
+        return start, end
+
+    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
+        """Every cubic span of the uniform B-spline, converted exactly to Bézier form."""
+        return uniform_bezier_spans(polygon, 3)
+
+    def lift(self, n: int, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
+        """z_i = q(i) for the cubic q with both curve ends in the plane and end slopes
+        l cos(theta_1 / 2) tan(gamma) and -l cos(theta_(n-1) / 2) tan(gamma)."""
+        rise = edge * np.tan(elevation)
+        last = theta1 + (n - 2) * dtheta
+        return bspline_lift_basis(n) @ np.array([rise * np.cos(0.5 * theta1), -rise * np.cos(0.5 * last)])
+
+    def hermite_weights(self, n: int) -> tuple[FloatArray, float, FloatArray]:
+        """nu = 1/2, 1, ..., 1, 1/2 (eq. 11), sigma = 1/2 (eq. 7), omega from eqs. 9, 14."""
+        nu = np.ones(n - 1)
+        nu[[0, -1]] = 0.5
+        # end minus start of (D_(k-1) + 4 D_k + D_(k+1)) / 6 with D_k = sum_(i<k) edge_i
+        weights = np.zeros((2, n))
+        for row, k in enumerate((1, n - 1)):
+            for offset, w in ((-1, 1.0), (0, 4.0), (1, 1.0)):
+                weights[row, : k + offset] += w / 6.0
+        return nu, 0.5, weights[1] - weights[0]
+
+    def ends_forward(self, theta1: float, last: float) -> bool:
+        """(P_2 - P_0)/2 and (P_n - P_(n-2))/2 point forwards: |theta_1|, |theta_(n-1)| < pi."""
+        return min(np.cos(0.5 * theta1), np.cos(0.5 * last)) > 0.0
+
+    def fillet_local(self, unit, corner, alpha, n):
+        """P_0 ... P_(n-1) and its mirror P_(n-2)' ... P_0' (P_(n-1) on the bisector), clamped."""
+        half = unit[:, :n]
+        uniform = np.concatenate([half, bisector_mirror(half[:, -2::-1], corner, alpha)], axis=1)
+        matrix, knots = clamping_map(2 * n - 1, 3)
+        return uniform @ matrix.T, knots
+
+    def fillet_pieces(self, world, n):
+        return (world,)
+
+    def clamped(self, polygon):
+        return clamp_uniform(polygon, 3)
+
+
+@lru_cache(maxsize=None)
+def bspline_lift_basis(n: int) -> FloatArray:
+    """(n + 1, 2) matrix Z: z = Z @ [slope_S, slope_E] is the cubic lift q(i) with both
+    curve ends in the plane and end derivatives slope_S, slope_E."""
+    u = np.arange(n + 1, dtype=float) / n
+    v = np.vander(u, 4, increasing=True)
+    k = np.array([1.0, 4.0, 1.0]) / 6.0
+    rows = np.stack([k @ v[:3], k @ v[-3:], 0.5 * (v[2] - v[0]), 0.5 * (v[-1] - v[-3])])
+    z = v @ np.linalg.solve(rows, np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]))
+    z.setflags(write=False)
+    return z
+
+
+BEZIER = EulerBezier()
+BSPLINE = EulerBSpline()
+METHODS = (BEZIER, BSPLINE)
+MethodLike = Union[str, EulerMethod]
+
+
+def method_of(method: MethodLike) -> EulerMethod:
+    """The method object for "bezier" | "bspline" (any case, '-' and '_' ignored, so the
+    features' "Bezier" | "BSpline" too) or for a method object itself."""
+    if isinstance(method, EulerMethod):
+        return method
+    if isinstance(method, str):
+        key = method.lower().replace("-", "").replace("_", "")
+        for candidate in METHODS:
+            if key == candidate.name:
+                return candidate
+    raise EulerFilletError(f"unknown method {method!r}: use 'bezier' or 'bspline'")
+
+
+def max_curvature_unit(alpha: ArrayLike, n: int, method: MethodLike) -> FloatArray:
+    """kappa_max of the unit-edge half of turning |alpha| > 0, at P_E (closed form, §2.3)."""
+    return method_of(method).kappa_max_unit(alpha, n)
+
+
+def half_polygon(alpha: ArrayLike, n: int, method: MethodLike) -> ComplexArray:
+    """Unit-edge half-fillet polygon of turning |alpha| for the method (complex, (..., n + 1))."""
+    return method_of(method).half_polygon(alpha, n)
