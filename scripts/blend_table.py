@@ -4,7 +4,7 @@ Table 1, over a grid of elevation angles gamma and turning angles Theta: the cho
 P_S = 0, P_E = (1, 0, 0); in the middle plane (z = 0) T_S and T_E make the angles
 -Theta/2 + delta and Theta/2 + delta with the chord, delta in ASYMMETRY (delta = 0: the
 symmetric, arc-like case); T_S rises and T_E falls by gamma.  A cell gives the share of the
-delta samples solved within max_degree 20 and the median Euler polygon size n of those.
+delta samples solved within max_polygon_size 20 and the median Euler polygon size n of those.
 Table 2: random G1 data (tangents uniform on the circle / sphere, seeded), both methods, 2D
 (hermite_2d) and 3D (blend_3d): share solved, largest end-point and end-tangent errors.
 
@@ -83,7 +83,20 @@ def random_row(method: str, label: str, dim: int) -> str:
         end_error = max(end_error, np.linalg.norm(p[0] - ps) / chord, np.linalg.norm(p[1] - pe) / chord)
         tangent_error = max(tangent_error, angle(d1[0], ts), angle(d1[1], te))
     return (f"| {dim}D | {label} | {solved / RANDOM_CASES:.1%} | {int(np.median(ns)) if ns else '-'} | "
-            f"{end_error:.1e} | {tangent_error:.1e} |")
+            f"{below(end_error, END_BOUND)} | {below(tangent_error, TANGENT_BOUND)} |")
+
+
+#: Printed bounds of the rounding-level errors: fixed, well above what any numpy version
+#: computes, so the table does not depend on the last bits of the arithmetic.
+END_BOUND = 1e-12
+TANGENT_BOUND = 1e-10
+
+
+def below(x: float, limit: float) -> str:
+    """'0' for an exact 0, else '< limit' for a rounding-level error that must stay below it."""
+    if not x < limit:
+        raise AssertionError(f"a rounding-level error {x:g} is not below its printed bound {limit:g}")
+    return "0" if x == 0.0 else f"< {limit:g}"
 
 
 def main() -> None:
@@ -94,7 +107,7 @@ def main() -> None:
         "Chord P_S P_E of unit length; in the middle plane T_S and T_E make the angles "
         "-Θ/2 + δ and Θ/2 + δ with the chord, δ = -40° ... 40° in 9 steps (δ = 0 is the "
         "symmetric, arc-like case); T_S rises and T_E falls by the elevation γ. Each cell: the "
-        "share of the 9 cases solved within max_degree 20, and the median Euler polygon size n.",
+        "share of the 9 cases solved within max_polygon_size 20, and the median Euler polygon size n.",
         "",
     ]
     for method, label in METHODS:

@@ -58,9 +58,17 @@ def num(x: float) -> str:
     return f"{x:.5g}"
 
 
-def bound(x: float) -> str:
-    """The power of ten just above a rounding-level number (stable under rounding changes)."""
-    return f"1e{int(np.floor(np.log10(x))) + 1}" if x > 0.0 else "0"
+#: Printed bounds of rounding-level figures: fixed, well above what any numpy version
+#: computes, so the text does not depend on the last bits of the arithmetic.
+JUMP_BOUND = 1e-10
+KAPPA_BOUND = 1e-11
+
+
+def bound(x: float, limit: float) -> str:
+    """limit, printed, for a rounding-level figure x that must stay below it."""
+    if not x < limit:
+        raise AssertionError(f"a rounding-level figure {x:g} is not below its printed bound {limit:g}")
+    return f"{limit:g}"
 
 
 def pct(x: float, ref: float) -> str:
@@ -150,7 +158,7 @@ def reading(data: Data) -> list[str]:
         f"1/R where it meets the straight edges (at {FOCUS:g}° and setback 1: a jump of "
         f"{num(fm[ARC].joint_jump)} at each end), so its ∫κ'² ds over the rounded path is infinite. "
         f"The clothoid and every Euler curve start and end with curvature 0 (every computed "
-        f"jump of an Euler curve, at all angles, is below {bound(euler_jumps)}: rounding), and "
+        f"jump of an Euler curve, at all angles, is below {bound(euler_jumps, JUMP_BOUND)}: rounding), and "
         + ("each has exactly one curvature extremum, on the bisector, at every angle."
            if single else "not all of them have a single curvature extremum (see the tables).")
     )
@@ -233,7 +241,7 @@ def markdown(data: Data) -> str:
         "from the corner B to the curve; the number of strict curvature extrema; the curvature jump",
         "where the fillet meets the straight edges (0: G2). The Euler curves are measured on their",
         "Bézier / B-spline segments (Gauss–Legendre quadrature, sampled extrema, Newton for the",
-        f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error)}.",
+        f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error, KAPPA_BOUND)}.",
         "κ' itself jumps where the two Bézier halves meet and at the B-spline's knots (κ stays",
         "continuous there), so ∫κ'² ds is integrated piece by piece between those joints; the",
         "clothoid's κ' is ±c, its ∫κ'² ds = 2c²·s₁ in closed form.",
