@@ -2,8 +2,8 @@
 argument (or the corner) at fault.
 
 Numbers are real numbers only: booleans, strings, complex values and None are refused,
-never converted.  Coordinates lie within +-MAX_COORDINATE; lengths (edges, chords, sizes)
-are at least MIN_LENGTH, so that their squares stay normal floating-point numbers; and a
+never converted.  Coordinates lie within +-MAX_COORDINATE; lengths (edges, sizes) are
+at least MIN_LENGTH, so that their squares and cubes stay normal floating-point numbers; and a
 fillet's first pole edge is at least RESOLUTION times the magnitude of its coordinates, so
 that the rounding of the poles (POLE_ROUNDING relative to the coordinates) turns its end
 tangent by less than MAX_TANGENT_ERROR.
@@ -29,9 +29,9 @@ STRAIGHT_TOLERANCE = 1e-9
 REVERSAL_TOLERANCE = 1e-3
 #: Coordinates and sizes beyond this magnitude are refused (their differences could overflow).
 MAX_COORDINATE = 1e100
-#: Lengths below this are refused where their squares are formed (fillets): the squares
-#: would be subnormal and lose precision.
-MIN_LENGTH = 1e-150
+#: Lengths below this are refused where their powers are formed (fillets: squared edge
+#: lengths, |P'|^3 in the curvature): those powers would underflow and lose precision.
+MIN_LENGTH = 1e-100
 #: Chords below this are refused (blends, computed without squares): their poles' edges
 #: (a chord over up to a few hundred) would come near the subnormal range.
 MIN_CHORD = 1e3 * float(np.finfo(float).tiny)
@@ -69,7 +69,7 @@ def real_array(values: ArrayLike, what: str, noun: str = "an array of numbers") 
             raise EulerFilletError(f"{what}: not {noun}: got {bad!r}")
     elif kind not in "iuf":
         names = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "strings"}
-        raise EulerFilletError(f"{what}: not {noun} of real numbers: got {names.get(kind, array.dtype.name)}")
+        raise EulerFilletError(f"{what}: not {noun}: got {names.get(kind, array.dtype.name)}")
     return array.astype(float)
 
 
