@@ -1,4 +1,4 @@
-"""Planar G1 Hermite Euler spirals (method §3.2, step 1).
+"""Planar G1 Hermite Euler spirals (method §3.1).
 
 Data P_S, T_S, P_E, T_E in the plane.  The curve is a Bézier curve (degree n) or a uniform
 cubic B-spline on an Euler polygon P_0 ... P_n whose first turning angle theta_1 is free:

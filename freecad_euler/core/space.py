@@ -1,4 +1,4 @@
-"""G1 space blends through the middle plane (eqs. 17-18 and the design of method §3.2-3.3).
+"""G1 space blends through the middle plane (eqs. 17-18, method §3.2).
 
 1. The middle plane through P_S and P_E with n . T_S + n . T_E = 0 and n . (P_E - P_S) = 0,
    so n is along (T_S + T_E) x (P_E - P_S) (eq. 17); sin(gamma) = n . T_S = -n . T_E.
