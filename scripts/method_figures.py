@@ -46,6 +46,11 @@ def draw_curves(ax, segments, colour):
         ax.plot(*points.T, color=colour, lw=2.0, label="fillet" if k == 0 else None)
 
 
+def mark_points(ax, fillet) -> None:
+    for point, text in ((fillet.start, "P_S"), (fillet.apex, "P_E"), (B, "B")):
+        ax.annotate(text, point, textcoords="offset points", xytext=(6, -12), fontsize=9)
+
+
 def finish(figure, ax, name: str) -> None:
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     figure.tight_layout()
@@ -61,8 +66,7 @@ def bezier_figure() -> None:
     ax.plot(*first.poles.T, "o-", color="tab:blue", ms=4, lw=0.8, label="Euler polygon P0 … Pn (first half)")
     ax.plot(*second.poles.T, "o--", color="tab:cyan", ms=4, lw=0.8, label="mirror image (second half)")
     draw_curves(ax, fillet.segments, "tab:red")
-    for point, text in ((fillet.start, "P_S"), (fillet.apex, "P_E"), (B, "B")):
-        ax.annotate(text, point, textcoords="offset points", xytext=(6, -12), fontsize=9)
+    mark_points(ax, fillet)
     finish(figure, ax, "method_bezier.png")
 
 
@@ -73,8 +77,7 @@ def bspline_figure() -> None:
     figure, ax = corner_axes(f"Euler B-spline, turning 100°, n = {n}: one cubic on 2n - 1 = {2 * n - 1} poles")
     ax.plot(*segment.poles.T, "s-", color="tab:green", ms=4, lw=0.8, label="clamped poles")
     draw_curves(ax, fillet.segments, "tab:red")
-    for point, text in ((fillet.start, "P_S"), (fillet.apex, "P_E"), (B, "B")):
-        ax.annotate(text, point, textcoords="offset points", xytext=(6, -12), fontsize=9)
+    mark_points(ax, fillet)
     finish(figure, ax, "method_bspline.png")
 
 
