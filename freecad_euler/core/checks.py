@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Optional, Sequence
+from typing import Callable, Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -110,16 +110,16 @@ def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
     return unit_vector(v)
 
 
-def check_lengths(differences: FloatArray, what: Sequence[str], minimum: float = MIN_LENGTH) -> None:
-    """Refuse differences (k, d) whose largest component is below minimum; what[i] names
+def check_lengths(differences: FloatArray, name: Callable[[int], str], minimum: float = MIN_LENGTH) -> None:
+    """Refuse differences (k, d) whose largest component is below minimum; name(i) names
     difference i."""
     k = first_true(np.abs(differences).max(axis=-1) < minimum)
     if k is not None:
         length = float(np.abs(differences[k]).max())
         if length == 0.0:
-            raise EulerFilletError(f"{what[k]} has zero length")
+            raise EulerFilletError(f"{name(k)} has zero length")
         raise EulerFilletError(
-            f"{what[k]} is {length:.3g} long, below {minimum:.3g}: lengths that small lose precision in "
+            f"{name(k)} is {length:.3g} long, below {minimum:.3g}: lengths that small lose precision in "
             f"floating point"
         )
 
@@ -130,7 +130,7 @@ def check_chord(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, Flo
     p_s, p_e = as_point(ps, "P_S", dim), as_point(pe, "P_E", dim)
     if np.array_equal(p_s, p_e):
         raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
-    check_lengths((p_e - p_s)[None], ["the chord P_S P_E"], MIN_CHORD)
+    check_lengths((p_e - p_s)[None], lambda _: "the chord P_S P_E", MIN_CHORD)
     return p_s, p_e
 
 

@@ -84,7 +84,7 @@ def corner_fillet(
     pts = as_points([a, b, c], "corner")
     if (pts[1:] == pts[:-1]).all(axis=1).any():
         raise EulerFilletError("corner: repeated points, the corner has a zero-length edge")
-    check_lengths(np.diff(pts, axis=0), ["corner: the edge a-b", "corner: the edge b-c"])
+    check_lengths(np.diff(pts, axis=0), lambda k: f"corner: the edge {'ab'[k]}-{'bc'[k]}")
     size = positive_sizes(value, [1], size_kind)
     if size.size != 1:
         raise EulerFilletError(f"{size_kind}: one value expected for a single corner")

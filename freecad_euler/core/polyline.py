@@ -132,7 +132,8 @@ def _size_per_corner(value: object, corners: NDArray[np.int_], order: Sequence[i
     upper = 0.5 if what == "fraction" else checks.MAX_COORDINATE
     labels = corners.tolist()
     if np.ndim(value) == 0:
-        return checks.positive_sizes(np.full(len(corners), value, dtype=object), labels, what, upper)
+        scalar = checks.real_array(value, what, "a number or a sequence of numbers")
+        return checks.positive_sizes(np.full(len(corners), scalar), labels, what, upper)
     values = list(value)  # type: ignore[arg-type]
     if len(values) == m:
         return checks.positive_sizes([values[i] for i in corners], labels, what, upper)
@@ -202,7 +203,7 @@ def fillet_polyline(
     i = first_true(~edges.any(axis=1))
     if i is not None:
         raise EulerFilletError(f"corner {(i + 1) % m}: repeated point, the edge {i}-{(i + 1) % m} has zero length")
-    checks.check_lengths(edges, [f"polyline: the edge {i}-{(i + 1) % m}" for i in range(len(edges))])
+    checks.check_lengths(edges, lambda i: f"polyline: the edge {i}-{(i + 1) % m}")
     lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
     n_edges = len(lengths)
 
