@@ -58,9 +58,17 @@ def num(x: float) -> str:
     return f"{x:.5g}"
 
 
-def bound(x: float) -> str:
-    """The power of ten just above a rounding-level number (stable under rounding changes)."""
-    return f"1e{int(np.floor(np.log10(x))) + 1}" if x > 0.0 else "0"
+#: Printed bounds of rounding-level figures: fixed, well above what any numpy version
+#: computes, so the text does not depend on the last bits of the arithmetic.
+JUMP_BOUND = 1e-10
+KAPPA_BOUND = 1e-11
+
+
+def bound(x: float, limit: float) -> str:
+    """limit, printed, for a rounding-level figure x that must stay below it."""
+    if not x < limit:
+        raise AssertionError(f"a rounding-level figure {x:g} is not below its printed bound {limit:g}")
+    return f"{limit:g}"
 
 
 def pct(x: float, ref: float) -> str:
@@ -85,7 +93,7 @@ def corner_table(rows: Sequence[ComparisonRow]) -> list[str]:
     ]
     for row in rows:
         m = row.measures
-        n = "—" if row.n is None else str(row.n)
+        n = "—" if row.polygon_size is None else str(row.polygon_size)
         variation = num(m.curvature_variation) if m.is_g2 else "∞ (0 inside)"
         extrema = "0 (κ constant)" if row.kind == "arc" else str(m.extrema)
         jump = "0" if m.is_g2 else num(m.joint_jump)
@@ -104,7 +112,7 @@ def against_clothoid(data: Data, name: str, title: str) -> list[str]:
         cells = [num(getattr(rows[ARC].measures, name)), num(ref)]
         for i in EULER:
             value = getattr(rows[i].measures, name)
-            cells.append(f"{num(value)} (n = {rows[i].n}, {pct(value, ref)})")
+            cells.append(f"{num(value)} (n = {rows[i].polygon_size}, {pct(value, ref)})")
         lines.append(f"| {angle:g}° | " + " | ".join(cells) + " |")
     return lines
 
@@ -150,7 +158,7 @@ def reading(data: Data) -> list[str]:
         f"1/R where it meets the straight edges (at {FOCUS:g}° and setback 1: a jump of "
         f"{num(fm[ARC].joint_jump)} at each end), so its ∫κ'² ds over the rounded path is infinite. "
         f"The clothoid and every Euler curve start and end with curvature 0 (every computed "
-        f"jump of an Euler curve, at all angles, is below {bound(euler_jumps)}: rounding), and "
+        f"jump of an Euler curve, at all angles, is below {bound(euler_jumps, JUMP_BOUND)}: rounding), and "
         + ("each has exactly one curvature extremum, on the bisector, at every angle."
            if single else "not all of them have a single curvature extremum (see the tables).")
     )
@@ -161,8 +169,8 @@ def reading(data: Data) -> list[str]:
         + ".** "
         f"The Euler curves and the clothoid reach {kappa_ratio.min():.2f}× to {kappa_ratio.max():.2f}× "
         f"the arc's κmax (at {FOCUS:g}°: arc {num(fm[ARC].kappa_max)}, clothoid {num(fm[CLOTHOID].kappa_max)}, "
-        f"Euler Bézier n = {focus[BEZIER_MIN].n} {num(fm[BEZIER_MIN].kappa_max)}, Euler B-spline n = "
-        f"{focus[BSPLINE_MIN].n} {num(fm[BSPLINE_MIN].kappa_max)}): a G2 fillet has to build its "
+        f"Euler Bézier n = {focus[BEZIER_MIN].polygon_size} {num(fm[BEZIER_MIN].kappa_max)}, Euler B-spline n = "
+        f"{focus[BSPLINE_MIN].polygon_size} {num(fm[BSPLINE_MIN].kappa_max)}): a G2 fillet has to build its "
         f"curvature up from 0, so it peaks higher. "
         + (f"They are also longer at every angle (at {FOCUS:g}°: {num(fm[ARC].length)} for the arc, "
            f"{num(fm[CLOTHOID].length)} for the clothoid). " if longer else "")
@@ -233,7 +241,7 @@ def markdown(data: Data) -> str:
         "from the corner B to the curve; the number of strict curvature extrema; the curvature jump",
         "where the fillet meets the straight edges (0: G2). The Euler curves are measured on their",
         "Bézier / B-spline segments (Gauss–Legendre quadrature, sampled extrema, Newton for the",
-        f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error)}.",
+        f"deviation); their sampled κmax agrees with the closed form to a relative {bound(kappa_error, KAPPA_BOUND)}.",
         "κ' itself jumps where the two Bézier halves meet and at the B-spline's knots (κ stays",
         "continuous there), so ∫κ'² ds is integrated piece by piece between those joints; the",
         "clothoid's κ' is ±c, its ∫κ'² ds = 2c²·s₁ in closed form.",
@@ -292,8 +300,8 @@ def plot_curvature(data: Data, path: Path) -> None:
             s = np.concatenate([[-reach], s, [reach]])
             kappa = np.concatenate([[0.0], kappa, [0.0]])
             ax.plot(s, kappa, label=NAMES[i], **STYLES[i])
-        ax.set_title(f"corner turning {angle:g}°, setback 1 (minimal n: Bézier {rows[BEZIER_MIN].n}, "
-                     f"B-spline {rows[BSPLINE_MIN].n})", fontsize=10)
+        ax.set_title(f"corner turning {angle:g}°, setback 1 (minimal n: Bézier {rows[BEZIER_MIN].polygon_size}, "
+                     f"B-spline {rows[BSPLINE_MIN].polygon_size})", fontsize=10)
         ax.set_xlabel("arc length from the bisector, s")
         ax.set_ylabel("curvature κ")
         ax.set_xlim(-reach, reach)

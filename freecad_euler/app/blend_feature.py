@@ -6,7 +6,7 @@ import math
 import FreeCAD
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
-from freecad_euler.app.fillet_options import (CORE_MAX_POLYGON_SIZE, DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
+from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
 from freecad_euler.app.part_curves import segment_curve
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
@@ -58,7 +58,7 @@ def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=F
     key = method_of(method).key
     _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
     data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
-    result = blend_3d(*data, method=key, **{CORE_MAX_POLYGON_SIZE: limit})
+    result = blend_3d(*data, method=key, max_polygon_size=limit)
     return segment_curve(result.segments[0]).toShape(), result
 
 
@@ -101,5 +101,5 @@ class EulerBlend(PlainDataProxy):
         obj.Placement = FreeCAD.Placement()
         obj.Shape = edge
         obj.Degree = int(result.degree)
-        obj.PolygonSize = int(result.n)
+        obj.PolygonSize = int(result.polygon_size)
         obj.Elevation = math.degrees(result.elevation)

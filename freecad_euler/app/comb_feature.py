@@ -9,7 +9,7 @@ import Part
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import whole_number
 from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
-from freecad_euler.core.corner import MAX_COORDINATE
+from freecad_euler.core.checks import MAX_COORDINATE
 from freecad_euler.core.errors import EulerFilletError
 
 DEFAULT_SAMPLES = 64

@@ -9,16 +9,9 @@ import math
 import numbers
 from dataclasses import dataclass
 
-from freecad_euler.core import BEZIER, BSPLINE
-from freecad_euler.core.corner import FIRST_N as FIRST_POLYGON_SIZE
-from freecad_euler.core.corner import MAX_N as MAX_POLYGON_SIZE
-from freecad_euler.core.corner import MIN_N as MIN_POLYGON_SIZE
+from freecad_euler.core import (BEZIER, BSPLINE, DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,  # noqa: F401
+                                MAX_POLYGON_SIZE, MIN_POLYGON_SIZE)
 from freecad_euler.core.errors import EulerFilletError
-
-#: Default search limit of the automatic polygon size (the core's default).
-DEFAULT_MAX_POLYGON_SIZE = 20
-#: The core's keywords for a fixed polygon size and for the search limit.
-CORE_POLYGON_SIZE, CORE_MAX_POLYGON_SIZE = "degree", "max_degree"
 
 
 @dataclass(frozen=True)
@@ -30,7 +23,7 @@ class Method:
     key: str
 
 
-METHODS = (Method("Bezier", "Euler Bézier", BEZIER), Method("BSpline", "Euler B-spline", BSPLINE))
+METHODS = (Method(BEZIER.title, BEZIER.label, BEZIER.name), Method(BSPLINE.title, BSPLINE.label, BSPLINE.name))
 METHOD_VALUES = [m.value for m in METHODS]
 
 SIZE_MODES = {
@@ -113,9 +106,9 @@ def fillet_points(points, closed, **options):
         closed=closed,
         method=method_of(options["method"]).key,
         corners=options["corners"] or None,
-        **{CORE_POLYGON_SIZE: options["polygon_size"] or None,
-           CORE_MAX_POLYGON_SIZE: options["max_polygon_size"],
-           SIZE_MODES[options["size_mode"]]: options["size"]},
+        polygon_size=options["polygon_size"] or None,
+        max_polygon_size=options["max_polygon_size"],
+        **{SIZE_MODES[options["size_mode"]]: options["size"]},
     )
 
 

@@ -84,7 +84,7 @@ class BlendTaskPanel(TaskPanel):
             return
         self.result_label.setText(
             translate(CONTEXT, "Degree {} (Euler polygon n = {}); tangents {}° off the middle plane").format(
-                result.degree, result.n, f"{math.degrees(abs(result.elevation)):.3g}"))
+                result.degree, result.polygon_size, f"{math.degrees(abs(result.elevation)):.3g}"))
 
     def _draw(self, edge):
         self.preview.show(edge, comb=self.comb.isChecked() and self.comb.isVisible())
