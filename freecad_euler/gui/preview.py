@@ -34,7 +34,7 @@ class Preview:
                                           PREVIEW_WIDTH, name="EulerFilletPreview")]
         if comb:
             from freecad_euler.app.comb_feature import comb_shape
-            from freecad_euler.gui.extrema import curvature_extrema
+            from freecad_euler.app.edge_geometry import curvature_maxima
 
             teeth, envelope = coin_draw.comb_parts(comb_shape(shape.Edges, scale=float(comb_scale)))
             nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, LINE_WIDTH, overlay=True,
@@ -42,7 +42,7 @@ class Preview:
             nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR,
                                                   LINE_WIDTH + ENVELOPE_EXTRA_WIDTH, overlay=True,
                                                   name="EulerFilletPreviewEnvelope"))
-            marks = [p for p, _ in curvature_extrema(shape.Edges)]
+            marks = [p for p, _ in curvature_maxima(shape.Edges)]
             nodes.append(coin_draw.points_node(marks, EXTREMUM_COLOR, EXTREMUM_SIZE, overlay=True,
                                                name="EulerFilletPreviewExtrema"))
         for node in nodes:

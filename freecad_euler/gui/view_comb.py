@@ -49,7 +49,7 @@ def add_view_properties(vobj):
 def extremum_points(obj):
     """Global points of largest curvature on the comb's source edges."""
     from freecad_euler.app.comb_feature import source_edges
-    from freecad_euler.gui.extrema import curvature_extrema
+    from freecad_euler.app.edge_geometry import curvature_maxima
 
     if obj.Source is None:
         return []
@@ -57,7 +57,7 @@ def extremum_points(obj):
         edges = source_edges(obj.Source)
     except Exception:       # a broken source is reported by the feature itself
         return []
-    return [point for point, _ in curvature_extrema(edges)]
+    return [point for point, _ in curvature_maxima(edges)]
 
 
 class ViewProviderCurvatureComb(PlainViewProvider):
