@@ -1,4 +1,5 @@
-"""App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire.
+"""App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire,
+CurvatureComb recompute vs the comb sampled with one OpenCASCADE call per sample.
 
 fillet_sketch is timed with its tangent joints (the default: control-polygon
 legs that the solver keeps tangent on edits) and with coincident joints only.
@@ -34,6 +35,9 @@ POLYLINE_CORNERS = 1000
 SPEEDUP_TARGET = 10.0
 RECOMPUTE_TARGET = 3.0
 REPEATS = 7
+COMB_SAMPLES = (10**2, 10**4)
+COMB_REPEATS = 3
+MAKE_COMB_TARGET = 0.5
 
 
 def star_points(corners, outer=100.0, inner=80.0):
@@ -130,6 +134,73 @@ def recompute_and_floor_seconds(corners, methods=("Bezier", "BSpline")):
         FreeCAD.closeDocument(doc.Name)
 
 
+def occ_comb_shape(edges, samples):
+    """The baseline: the comb as built before the numpy evaluation, one OCC call per sample
+    (valueAt, derivative1At, derivative2At) and one Part.LineSegment per tooth."""
+    from freecad_euler.app.comb_feature import AUTO_SCALE_FRACTION
+    from freecad_euler.app.polyline_source import is_line
+
+    def curvature_vector(edge, u):
+        d1, d2 = edge.derivative1At(u), edge.derivative2At(u)
+        speed2 = d1.dot(d1)
+        return d1.cross(d2).cross(d1) * (1.0 / (speed2 * speed2)) if speed2 else FreeCAD.Vector()
+
+    sampled = []
+    for edge in (e for e in edges if not is_line(e)):
+        first, last = edge.FirstParameter, edge.LastParameter
+        params = [first + (last - first) * i / (samples - 1) for i in range(samples)]
+        sampled.append([(edge.valueAt(u), curvature_vector(edge, u)) for u in params])
+    kmax = max(k.Length for row in sampled for _, k in row)
+    scale = AUTO_SCALE_FRACTION * Part.Compound(list(edges)).BoundBox.DiagonalLength / kmax
+    shapes = []
+    for row in sampled:
+        tips = []
+        for point, kvec in row:
+            tip = point - kvec * scale
+            if (tip - point).Length > 1e-9:
+                shapes.append(Part.LineSegment(point, tip).toShape())
+            if not tips or (tip - tips[-1]).Length > 1e-9:
+                tips.append(tip)
+        shapes.append(Part.makePolygon(tips))
+    return Part.Compound(shapes)
+
+
+def comb_seconds(samples_list=COMB_SAMPLES):
+    """Best of COMB_REPEATS interleaved runs: CurvatureComb recompute and the OCC-per-sample
+    baseline, on a hexagon's Euler Bezier fillet (12 curved edges); and make_comb."""
+    doc = FreeCAD.newDocument("Comb")
+    try:
+        points = star_points(6, 10.0, 10.0)
+        base = doc.addObject("Part::Feature", "Hexagon")
+        base.Shape = Part.makePolygon(points + [points[0]])
+        fillet = freecad_euler.make_fillet(base, size_mode="EdgeFraction", size=1 / 3, comb=False)
+        edges = fillet.Shape.Edges
+        holder = doc.addObject("Part::Feature", "Baseline")
+        result = {}
+        for samples in samples_list:
+            comb = freecad_euler.make_comb(fillet, samples=samples)
+            def recompute():
+                comb.touch()
+                doc.recompute()
+            def baseline():
+                holder.Shape = occ_comb_shape(edges, samples)
+            made = []
+            def make():
+                made.append(freecad_euler.make_comb(fillet, samples=samples))
+            best = {"numpy": math.inf, "occ": math.inf, "make": math.inf}
+            for _ in range(COMB_REPEATS):
+                for name, action in (("numpy", recompute), ("occ", baseline), ("make", make)):
+                    best[name] = min(best[name], _timed(action))
+                doc.removeObject(made.pop().Name)
+            teeth = [sum(c.ShapeType == "Edge" for c in o.Shape.childShapes()) for o in (comb, holder)]
+            assert teeth[0] == teeth[1] and len(comb.Shape.Wires) == len(holder.Shape.Wires)
+            result[samples] = best
+            doc.removeObject(comb.Name)
+        return result, sum(1 for e in edges if "BSpline" in type(e.Curve).__name__)
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+
+
 def _row(benchmark, value, unit, target, ok):
     return {"benchmark": benchmark, "value": value, "unit": unit, "target": target, "ok": ok}
 
@@ -154,6 +225,18 @@ def rows():
                           seconds, "s", None, None))
         table.append(_row(f"EulerFillet {method} recompute / Part.Wire floor", ratio, "x",
                           f"<= {RECOMPUTE_TARGET:g}", ratio <= RECOMPUTE_TARGET))
+    combs, curved = comb_seconds()
+    for samples, best in combs.items():
+        what = f"hexagon fillet, {curved} curved edges x {samples:g} samples"
+        table += [
+            _row(f"CurvatureComb recompute, {what}", best["numpy"], "s", None, None),
+            _row(f"  comb sampled by OCC per sample (before), {what}", best["occ"], "s", None, None),
+            _row(f"  comb speed-up, numpy over OCC per sample, {samples:g} samples",
+                 best["occ"] / best["numpy"], "x", None, None),
+            _row(f"make_comb(samples={samples:g}), {curved} curved edges", best["make"], "s",
+                 f"<= {MAKE_COMB_TARGET:g}" if samples == 10**4 else None,
+                 best["make"] <= MAKE_COMB_TARGET if samples == 10**4 else None),
+        ]
     return table
 
 

@@ -1,5 +1,8 @@
 """Small Coin (pivy) builders shared by the view providers and the previews."""
 
+import numpy as np
+
+import Part
 from pivy import coin
 
 from freecad_euler.app.polyline_source import is_line
@@ -37,14 +40,31 @@ def polylines_node(polylines, color, width, *, overlay=False, name=""):
     return root
 
 
+def as_array(run):
+    """A run of points (vectors, tuples or an array) -> float array; a (k, m, 3) array is k runs."""
+    if isinstance(run, np.ndarray):
+        return run
+    return np.array([tuple(p)[:3] for p in run], dtype=float).reshape(-1, 3)
+
+
+def transformed(runs, placement):
+    """Point runs mapped by ``placement`` (arrays, see ``as_array``)."""
+    matrix = np.array(placement.toMatrix().A, dtype=float).reshape(4, 4)
+    return [as_array(run) @ matrix[:3, :3].T + matrix[:3, 3] for run in runs]
+
+
 def set_polylines(coords, lines, polylines):
-    runs = [list(run) for run in polylines if len(run) >= 2]
-    points = [tuple(p)[:3] for run in runs for p in run]
+    """Fill ``coords`` and ``lines`` with the runs (see ``as_array``) of at least two points."""
+    blocks = [as_array(run) for run in polylines]
+    blocks = [block.reshape(-1, *block.shape[-2:]) for block in blocks
+              if block.size and block.shape[-2] >= 2]
     coords.point.setNum(0)
     lines.numVertices.setNum(0)
-    if points:
-        coords.point.setValues(0, len(points), points)
-        lines.numVertices.setValues(0, len(runs), [len(run) for run in runs])
+    if blocks:
+        points = np.concatenate([block.reshape(-1, 3) for block in blocks])
+        counts = [block.shape[1] for block in blocks for _ in range(len(block))]
+        coords.point.setValues(0, len(points), points.tolist())
+        lines.numVertices.setValues(0, len(counts), counts)
 
 
 def points_node(points, color, size, *, overlay=False, name=""):
@@ -74,6 +94,19 @@ def shape_polylines(shape, count=48):
     return [edge_polyline(edge, count) for edge in shape.Edges]
 
 
+def _wire_points(wire):
+    """The corner points of a polyline wire: its vertices, or the poles of degree-1 B-splines."""
+    points = []
+    for edge in wire.OrderedEdges:
+        curve = edge.Curve
+        if isinstance(curve, Part.BSplineCurve) and curve.Degree == 1:
+            run = curve.getPoles()
+        else:
+            run = [v.Point for v in edge.Vertexes]
+        points += run[1:] if points else run
+    return points
+
+
 def comb_parts(comb_compound):
     """A comb compound -> (teeth, envelopes), each a list of point lists."""
     teeth, envelopes = [], []
@@ -83,7 +116,7 @@ def comb_parts(comb_compound):
         if child.ShapeType == "Edge":
             teeth.append([v.Point for v in child.Vertexes])
         elif child.ShapeType == "Wire":
-            envelopes.append([v.Point for v in child.OrderedVertexes])
+            envelopes.append(_wire_points(child))
         else:
             for edge in child.Edges:
                 teeth.append([v.Point for v in edge.Vertexes])

@@ -60,6 +60,18 @@ def extremum_points(obj):
     return [point for point, _ in curvature_maxima(edges)]
 
 
+def comb_runs(obj):
+    """(teeth, envelopes) of the comb as point lists: from the arrays of its last build, or
+    read from its Shape (a comb restored from a file)."""
+    import numpy as np
+
+    drawing = obj.Proxy.last_drawing(obj)
+    if drawing is None:
+        return coin_draw.comb_parts(obj.Shape)
+    teeth = [np.stack([roots, tips], axis=1) for roots, tips in zip(drawing.roots, drawing.tips)]
+    return teeth, [e for e in drawing.envelopes if len(e) > 1]
+
+
 class ViewProviderCurvatureComb(PlainViewProvider):
     """Draws a CurvatureComb as an overlay; keeps only plain data."""
 
@@ -109,8 +121,8 @@ class ViewProviderCurvatureComb(PlainViewProvider):
         if shape.isNull():
             return
         local = obj.Placement.inverse()
-        teeth, envelopes = coin_draw.comb_parts(shape)
-        to_local = lambda runs: [[local.multVec(p) for p in run] for run in runs]  # noqa: E731
+        teeth, envelopes = comb_runs(obj)
+        to_local = lambda runs: coin_draw.transformed(runs, local)  # noqa: E731
         overlay = bool(vobj.Overlay)
         width = vobj.CombLineWidth
         if vobj.ShowTeeth and teeth:
