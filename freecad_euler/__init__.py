@@ -7,13 +7,13 @@ The package is split in layers:
 * ``freecad_euler.gui``  -- commands, task panels and view providers.
 
 The scripting entry points (``make_fillet``, ``make_comb``, ``fillet_sketch``,
-``make_blend``) are re-exported here lazily, so that ``import freecad_euler``
+``make_blend``, ``curvature_profile``) are re-exported here lazily, so that ``import freecad_euler``
 and ``import freecad_euler.core`` keep working without FreeCAD.
 """
 
 __version__ = "0.1.0"
 
-_LAZY_API = ("make_fillet", "make_comb", "fillet_sketch", "make_blend")
+_LAZY_API = ("make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile")
 
 __all__ = ["__version__", *_LAZY_API]
 

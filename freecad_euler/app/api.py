@@ -1,12 +1,14 @@
-"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch`` (and ``make_blend``)."""
+"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``, ``make_blend`` and
+``curvature_profile``."""
 
 from freecad_euler.app.blend_feature import EulerBlend, build_blend
+from freecad_euler.app.curvature_profile import curvature_profile
 from freecad_euler.app.comb_feature import DEFAULT_SAMPLES, CurvatureComb, comb_shape, source_edges
 from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 
-__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend"]
+__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,

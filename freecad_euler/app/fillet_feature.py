@@ -30,6 +30,8 @@ OUTPUTS = (
     ("App::PropertyIntegerList", "Degrees", "Degree of the fillet curves per rounded corner"),
     ("App::PropertyIntegerList", "PolygonSizes", "Euler polygon size n per rounded corner"),
     ("App::PropertyFloatList", "MaxCurvature", "Largest curvature of each fillet"),
+    ("App::PropertyFloatList", "MinRadii", "Smallest radius of curvature of each fillet "
+                                           "(1 / MaxCurvature), in mm"),
     ("App::PropertyIntegerList", "SkippedCorners", "Nearly straight vertices left unrounded"),
 )
 
@@ -75,6 +77,7 @@ class EulerFillet(PlainDataProxy):
         obj.Degrees = per_corner(result.degrees)
         obj.PolygonSizes = per_corner(result.n)
         obj.MaxCurvature = per_corner(result.max_curvature)
+        obj.MinRadii = [1.0 / k for k in obj.MaxCurvature]
         obj.SkippedCorners = sorted(result.skipped)
 
     def onChanged(self, obj, prop):

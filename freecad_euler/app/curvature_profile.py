@@ -1,0 +1,136 @@
+"""Curvature against arc length along a chain of Part edges: the data of the curvature graph.
+
+The edges are chained end to start (``edge_geometry.chains``) and sampled
+along the travel; s is the arc length from the chain's start, kappa the
+curvature: signed in the chain's plane when the chain is planar (positive
+where the chain turns counter-clockwise about the plane's normal n,
+n taken towards the source's own z axis: a sketch's normal), unsigned in
+space.  A joint is sampled on both sides (end of one edge, start of the
+next), so that a jump of curvature at a joint (an arc fillet's step) shows.
+"""
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+import FreeCAD
+import Part
+
+from freecad_euler.app.comb_feature import source_edges
+from freecad_euler.app.edge_geometry import EdgeCurve, arc_lengths, chains, sample_edge
+from freecad_euler.app.polyline_source import JOIN_TOLERANCE, is_line, object_label
+from freecad_euler.core.errors import EulerFilletError
+
+PROFILE_SAMPLES = 201       # samples per curved edge (a straight edge: its two ends)
+PLANE_TOLERANCE = 1e-9      # relative to the chain's size
+
+
+@dataclass(frozen=True)
+class CurvatureProfile:
+    """Curvature along one chain of edges (lengths in mm, curvature in 1/mm)."""
+
+    arc_length: np.ndarray      # (k,) from the chain's start, non-decreasing
+    curvature: np.ndarray       # (k,) signed in the plane (planar chains), else unsigned
+    points: np.ndarray          # (k, 3) global points of the samples
+    joints: np.ndarray          # arc length of each joint between consecutive edges
+    closed: bool
+    normal: Optional[np.ndarray]   # the plane's unit normal the sign refers to; None in space
+
+    @property
+    def planar(self):
+        return self.normal is not None
+
+    @property
+    def length(self):
+        return float(self.arc_length[-1])
+
+    @property
+    def max_curvature(self):
+        return float(self.curvature.max())
+
+    @property
+    def min_curvature(self):
+        return float(self.curvature.min())
+
+    @property
+    def smallest_radius(self):
+        """1 / max |kappa| (infinite on a straight chain)."""
+        peak = float(np.abs(self.curvature).max())
+        return 1.0 / peak if peak > 0 else float("inf")
+
+    def point_at(self, s):
+        """The point at arc length s (clipped to the chain), between the nearest samples."""
+        s = min(max(float(s), 0.0), self.length)
+        i = int(np.clip(np.searchsorted(self.arc_length, s, side="right"), 1, len(self.arc_length) - 1))
+        s0, s1 = self.arc_length[i - 1], self.arc_length[i]
+        w = 0.0 if s1 <= s0 else (s - s0) / (s1 - s0)
+        return (1.0 - w) * self.points[i - 1] + w * self.points[i]
+
+
+def _is_link(source):
+    return (isinstance(source, tuple) and len(source) == 2 and hasattr(source[0], "Shape")
+            and (isinstance(source[1], str) or all(isinstance(n, str) for n in source[1])))
+
+
+def profile_edges(source):
+    """(edges, label, z axis) of an object, ``(object, ["Edge1", ...])``, a Part edge or
+    shape, or a list of any of these."""
+    if isinstance(source, Part.Shape):
+        return list(source.Edges), "the edges", np.array([0.0, 0.0, 1.0])
+    if hasattr(source, "Shape") or _is_link(source):
+        obj = source[0] if _is_link(source) else source
+        axis = obj.Placement.Rotation.multVec(FreeCAD.Vector(0, 0, 1))
+        return source_edges(source), object_label(obj), np.array(tuple(axis))
+    parts = [profile_edges(item) for item in source]
+    if not parts:
+        raise EulerFilletError("curvature profile: no source given")
+    return ([e for edges, _, _ in parts for e in edges], ", ".join(p[1] for p in parts), parts[0][2])
+
+
+def plane_normal(points, axis):
+    """Unit normal of the plane through ``points`` (k, 3), oriented towards ``axis``; None if
+    the points leave the plane by more than PLANE_TOLERANCE times their spread."""
+    centred = points - points.mean(axis=0)
+    _, spread, rows = np.linalg.svd(centred, full_matrices=False)
+    size = float(spread[0]) if len(spread) else 0.0
+    if size == 0.0 or spread[1] <= PLANE_TOLERANCE * size:      # a point or a straight chain
+        normal = axis / np.linalg.norm(axis)
+    else:
+        normal = rows[2]
+        gap = np.abs(centred @ normal).max()
+        if gap > max(PLANE_TOLERANCE * np.ptp(points, axis=0).max(), JOIN_TOLERANCE):
+            return None
+    dot = float(normal @ axis)
+    if dot < 0 or (abs(dot) <= PLANE_TOLERANCE and normal[np.argmax(np.abs(normal))] < 0):
+        normal = -normal
+    return normal
+
+
+def curvature_profile(source, samples=PROFILE_SAMPLES):
+    """Curvature against arc length along the chain of ``source``'s edges -> CurvatureProfile.
+
+    ``source``: an object (all its edges), ``(object, ["Edge1", ...])``, a Part edge or shape,
+    or a list of these.  The edges must form one chain (open or closed).
+    """
+    edges, label, axis = profile_edges(source)
+    if not edges:
+        raise EulerFilletError(f"{label}: no edges to show the curvature of")
+    found = chains(edges)
+    if len(found) != 1:
+        raise EulerFilletError(f"{label}: the edges form {len(found)} separate chains; "
+                               "the curvature profile follows one chain")
+    closed, chain = found[0]
+    rows = []
+    for edge, forward in chain:
+        curve = EdgeCurve(edge)
+        row = sample_edge(edge, 2 if is_line(edge) else samples, forward, curve)
+        rows.append((row, arc_lengths(curve, row.parameters)))
+    points = np.concatenate([row.points for row, _ in rows])
+    normal = plane_normal(points, axis)
+    starts = np.concatenate([[0.0], np.cumsum([s[-1] for _, s in rows])])
+    arc = np.concatenate([start + s for start, (_, s) in zip(starts, rows)])
+    kappa = np.concatenate([row.curvature if normal is None else row.signed_curvature(normal)
+                            for row, _ in rows])
+    joints = starts[1:-1] if not closed else np.concatenate([[0.0], starts[1:-1]])
+    return CurvatureProfile(arc, kappa, points, joints, closed, normal)
