@@ -80,6 +80,26 @@ def points_node(points, color, size, *, overlay=False, name=""):
     return root
 
 
+def labels_node(points, texts, color, *, name=""):
+    """An overlay of screen-aligned texts, one beside each point."""
+    root = coin.SoAnnotation()
+    if name:
+        root.setName(name)
+    material = coin.SoBaseColor()
+    material.rgb = tuple(color[:3])
+    root.addChild(material)
+    for point, text in zip(points, texts):
+        group = coin.SoSeparator()
+        move = coin.SoTranslation()
+        move.translation = tuple(point)[:3]
+        label = coin.SoText2()
+        label.string = "  " + text
+        group.addChild(move)
+        group.addChild(label)
+        root.addChild(group)
+    return root
+
+
 def edge_polyline(edge, count=48):
     """Points along an edge (straight edges: their two ends)."""
     if is_line(edge):

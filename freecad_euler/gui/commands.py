@@ -162,12 +162,37 @@ class BlendCommand:
         _open_panel(lambda: BlendTaskPanel(edges=links))
 
 
+class CurvatureGraphCommand:
+    """A docked graph of curvature against arc length along the selected edges or object."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_CurvatureGraph"), "MenuText": "Curvature graph",
+                "ToolTip": ("Plot curvature (or radius of curvature) against arc length along the "
+                            "selected edges or object in a docked panel; hovering the graph marks "
+                            "the point in the 3D view"),
+                "StatusTip": "Curvature graph of the selected edges or object"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
+
+    @messages.guarded
+    def Activated(self):
+        from freecad_euler.gui.curvature_graph import open_graph
+
+        targets = selection.comb_targets()
+        if not targets:
+            messages.show_error("Select the edges or the object to plot the curvature of.")
+            return
+        open_graph(targets)
+
+
 COMMAND_OBJECTS = {
     "EulerFillet_Bezier": FilletCommand("Bezier"),
     "EulerFillet_BSpline": FilletCommand("BSpline"),
     "EulerFillet_InSketch": InSketchCommand(),
     "EulerFillet_Comb": CombCommand(),
     "EulerFillet_Blend": BlendCommand(),
+    "EulerFillet_CurvatureGraph": CurvatureGraphCommand(),
 }
 
 COMMANDS = list(COMMAND_OBJECTS)

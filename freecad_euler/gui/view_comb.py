@@ -34,6 +34,8 @@ VIEW_PROPERTIES = (
     ("App::PropertyBool", "ShowTeeth", "Draw the teeth", True),
     ("App::PropertyBool", "ShowEnvelope", "Draw the envelope", True),
     ("App::PropertyBool", "ShowExtremum", "Mark the curvature extremum of each fillet", True),
+    ("App::PropertyBool", "ShowRadius", "Label each curvature-extremum mark with the radius of "
+                                        "curvature there", False),
     ("App::PropertyBool", "Overlay", "Draw the comb on top of solids", True),
 )
 VIEW_NAMES = {spec[1] for spec in VIEW_PROPERTIES}
@@ -47,7 +49,7 @@ def add_view_properties(vobj):
 
 
 def extremum_points(obj):
-    """Global points of largest curvature on the comb's source edges."""
+    """[(global point, curvature)] of largest curvature on the comb's source edges."""
     from freecad_euler.app.comb_feature import source_edges
     from freecad_euler.app.edge_geometry import curvature_maxima
 
@@ -57,7 +59,14 @@ def extremum_points(obj):
         edges = source_edges(obj.Source)
     except Exception:       # a broken source is reported by the feature itself
         return []
-    return [point for point, _ in curvature_maxima(edges)]
+    return curvature_maxima(edges)
+
+
+def radius_label(radius):
+    """'R 2.50 mm': a radius with the user's units."""
+    import FreeCAD
+
+    return "R " + FreeCAD.Units.Quantity(float(radius), FreeCAD.Units.Length).UserString
 
 
 def comb_runs(obj):
@@ -133,10 +142,15 @@ class ViewProviderCurvatureComb(PlainViewProvider):
                                                    width + ENVELOPE_EXTRA_WIDTH, overlay=overlay,
                                                    name="EulerCombEnvelope"))
         if vobj.ShowExtremum:
-            marks = [local.multVec(p) for p in extremum_points(obj)]
+            found = extremum_points(obj)
+            marks = [local.multVec(p) for p, _ in found]
             if marks:
                 root.addChild(coin_draw.points_node(marks, vobj.ExtremumColor, vobj.ExtremumSize,
                                                     overlay=overlay, name="EulerCombExtrema"))
+            if marks and vobj.ShowRadius:
+                labels = [radius_label(1.0 / k) for _, k in found]
+                root.addChild(coin_draw.labels_node(marks, labels, vobj.ExtremumColor,
+                                                    name="EulerCombRadii"))
 
     def claimChildren(self):
         return []

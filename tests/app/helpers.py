@@ -187,3 +187,24 @@ def console(capfd):
     yield read
     for kind, on in saved.items():
         FreeCAD.Console.SetStatus("Console", kind, on)
+
+
+def runs_above(values, level):
+    """[(first, last)] index ranges (inclusive) where ``values`` (an array) exceed ``level``."""
+    import numpy as np
+
+    above = np.asarray(values) > level
+    change = np.flatnonzero(np.diff(above.astype(int)))
+    starts = sorted(list(change[~above[change]] + 1) + ([0] if above[0] else []))
+    ends = sorted(list(change[above[change]]) + ([len(above) - 1] if above[-1] else []))
+    return list(zip(starts, ends))
+
+
+def arc_fillet_polygon(doc, points, radius, name="ArcFillet"):
+    """A polygon sketch rounded by the Sketcher's own (trimming) arc fillet at every corner."""
+    sketch = polyline_sketch(doc, points, name=name)
+    for line in range(len(points)):
+        sketch.fillet(line, 2, radius, True)
+    doc.recompute()
+    assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
+    return sketch

@@ -27,7 +27,7 @@ NS = {"p": "https://wiki.freecad.org/Package_Metadata"}
 SYSTEM_PYTHON = "/usr/bin/python3"
 ICONS = (
     "EulerFillet", "EulerFillet_Bezier", "EulerFillet_BSpline",
-    "EulerFillet_InSketch", "EulerFillet_Comb", "EulerFillet_Blend",
+    "EulerFillet_InSketch", "EulerFillet_Comb", "EulerFillet_Blend", "EulerFillet_CurvatureGraph",
     "EulerFillet_Feature", "EulerFillet_CombFeature", "EulerFillet_BlendFeature",
 )
 # An error line that concerns this addon (FreeCAD reports failing Init files

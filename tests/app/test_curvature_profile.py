@@ -9,26 +9,8 @@ import Part
 
 import freecad_euler
 from freecad_euler.core.errors import EulerFilletError
-from helpers import V, hexagon_sketch, polyline_sketch, regular_polygon  # noqa: F401
-
-
-def runs_above(profile, level):
-    """[(first, last)] index ranges where the curvature exceeds ``level``."""
-    above = profile.curvature > level
-    edges = np.flatnonzero(np.diff(above.astype(int)))
-    starts = list(edges[~above[edges]] + 1) + ([0] if above[0] else [])
-    ends = list(edges[above[edges]]) + ([len(above) - 1] if above[-1] else [])
-    return list(zip(sorted(starts), sorted(ends)))
-
-
-def arc_fillet_hexagon(doc, radius=2.0):
-    """A hexagon sketch rounded by the Sketcher's own (trimming) arc fillet at every corner."""
-    sketch = polyline_sketch(doc, regular_polygon(6), name="ArcFillet")
-    for line in range(6):
-        sketch.fillet(line, 2, radius, True)
-    doc.recompute()
-    assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
-    return sketch
+from helpers import (V, arc_fillet_polygon, hexagon_sketch, polyline_sketch,  # noqa: F401
+                     regular_polygon, runs_above)
 
 
 def test_euler_fillet_of_a_hexagon_gives_six_tents_from_zero(doc, hexagon_sketch):
@@ -44,7 +26,7 @@ def test_euler_fillet_of_a_hexagon_gives_six_tents_from_zero(doc, hexagon_sketch
     assert profile.max_curvature == pytest.approx(kmax, rel=1e-6)
     assert profile.smallest_radius == pytest.approx(1 / kmax, rel=1e-6)
     assert list(fillet.MinRadii) == pytest.approx([profile.smallest_radius] * 6, rel=1e-6)
-    tents = runs_above(profile, 1e-9 * kmax)
+    tents = runs_above(profile.curvature, 1e-9 * kmax)
     assert len(tents) == 6
     for first, last in tents:
         assert abs(profile.curvature[first - 1]) < 1e-9 * kmax, "the tent rises from 0"
@@ -65,7 +47,7 @@ def test_euler_fillet_of_a_hexagon_gives_six_tents_from_zero(doc, hexagon_sketch
 
 def test_sketcher_arc_fillet_gives_steps(doc):
     radius = 2.0
-    sketch = arc_fillet_hexagon(doc, radius)
+    sketch = arc_fillet_polygon(doc, regular_polygon(6), radius)
     profile = freecad_euler.curvature_profile(sketch)
     assert profile.planar and len(profile.joints) == 12
     levels = np.unique(np.round(profile.curvature * radius, 9))
