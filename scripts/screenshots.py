@@ -171,6 +171,70 @@ def make():
     print(f"screenshots: {os.path.relpath(path, ROOT)}", flush=True)
     FreeCADGui.Control.closeDialog()
     FreeCAD.closeDocument(doc.Name)
+    _graph_window(mw, _vectors(regular_polygon(6)))
+
+
+def _graph_window(mw, points):
+    """The whole window: a hexagon's Euler Bezier fillet with its comb (radius labels on), and
+    its curvature graph docked beside the 3D view, hovered at a fillet's peak."""
+    import numpy as np
+    import FreeCAD
+    import FreeCADGui
+    from PySide import QtGui
+
+    import freecad_euler
+    from freecad_euler.gui.curvature_graph import open_panel
+    from freecad_euler.gui.task_fillet import combs_of
+    from freecad_euler.gui.view_comb import TEETH_COLOR
+
+    doc = FreeCAD.newDocument("EulerFilletGraph")
+    gui_doc = FreeCADGui.getDocument(doc.Name)
+    sketch = _sketch(doc, "hexagon", points)
+    fillet = freecad_euler.make_fillet(sketch, size_mode="EdgeFraction", size=1 / 3)
+    comb, = combs_of(fillet)
+    comb.Samples = COMB_SAMPLES
+    doc.recompute()
+    sketch.ViewObject.Visibility = False
+    comb.ViewObject.ShowRadius = True
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(fillet)
+    FreeCADGui.runCommand("EulerFillet_CurvatureGraph")
+    panel = open_panel()
+    if panel is None:
+        raise RuntimeError("the curvature graph did not open")
+    combo_view = mw.findChild(QtGui.QDockWidget, "Combo View")
+    if combo_view is not None:
+        combo_view.hide()
+    mw.resizeDocks([panel], [640], QtCore.Qt.Horizontal)
+    FreeCADGui.Selection.clearSelection()
+    gui_doc.ActiveView.viewTop()
+    gui_doc.ActiveView.fitAll()
+    _settle()
+    graph = panel.graph
+    peak = int(np.argmax(graph.values()))
+    x, _ = graph.to_pixels([graph.profile.arc_length[peak]], [0.0])
+    event = QtGui.QMouseEvent(QtCore.QEvent.MouseMove, QtCore.QPointF(float(x[0]), 100.0),
+                              QtCore.Qt.NoButton, QtCore.Qt.NoButton, QtCore.Qt.NoModifier)
+    QtGui.QApplication.sendEvent(graph, event)
+    _settle()
+    path = os.path.join(OUT, "window_curvature_graph.png")
+    screen = QtGui.QGuiApplication.primaryScreen()
+    area = screen.geometry()
+    shot = screen.grabWindow(mw.winId(), 0, 0, min(mw.width(), area.width() - mw.x()),
+                             min(mw.height(), area.height() - mw.y()))
+    shot.save(path)
+    comb_pixels = _count_color(path, TEETH_COLOR)
+    from freecad_euler.gui.curvature_graph import CURVE_COLOR
+
+    graph_pixels = _count_color(path, tuple(c / 255 for c in CURVE_COLOR))
+    print(f"screenshots: {os.path.relpath(path, ROOT)}: {comb_pixels} comb pixels, "
+          f"{graph_pixels} graph pixels", flush=True)
+    if comb_pixels < 50 or graph_pixels < 50:
+        raise RuntimeError(f"{path} does not show the comb and the curvature graph")
+    panel.close()
+    if combo_view is not None:
+        combo_view.show()
+    FreeCAD.closeDocument(doc.Name)
 
 
 def _run():

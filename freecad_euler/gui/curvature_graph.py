@@ -247,8 +247,10 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
         self.graph.set_profile(self.profile)
         p = self.profile
         kind = "signed, in the chain's plane" if p.planar else "unsigned, in space"
-        self.readout.setText(f"min κ {curvature_text(p.min_curvature)}, max κ "
-                             f"{curvature_text(p.max_curvature)}, smallest radius "
+        peak = float(np.abs(p.curvature).max())
+        low, high = (v if abs(v) > 1e-12 * peak else 0.0 for v in (p.min_curvature, p.max_curvature))
+        self.readout.setText(f"min κ {curvature_text(low)}, max κ "
+                             f"{curvature_text(high)}, smallest radius "
                              f"{length_text(p.smallest_radius) if math.isfinite(p.smallest_radius) else '∞'}"
                              f" ({kind})")
 
