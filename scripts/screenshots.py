@@ -104,6 +104,19 @@ def _settle(seconds=0.5):
         time.sleep(0.02)
 
 
+def _grab_window(mw, name):
+    """A picture of the whole main window, saved as ``docs/screenshots/<name>``."""
+    from PySide import QtGui
+
+    path = os.path.join(OUT, name)
+    screen = QtGui.QGuiApplication.primaryScreen()
+    area = screen.geometry()
+    shot = screen.grabWindow(mw.winId(), 0, 0, min(mw.width(), area.width() - mw.x()),
+                             min(mw.height(), area.height() - mw.y()))
+    shot.save(path)
+    return path
+
+
 def make():
     import FreeCAD
     import FreeCADGui
@@ -156,12 +169,7 @@ def make():
     gui_doc.ActiveView.viewTop()
     gui_doc.ActiveView.fitAll()
     _settle()
-    path = os.path.join(OUT, "window_task_panel.png")
-    screen = QtGui.QGuiApplication.primaryScreen()
-    area = screen.geometry()
-    shot = screen.grabWindow(mw.winId(), 0, 0, min(mw.width(), area.width() - mw.x()),
-                             min(mw.height(), area.height() - mw.y()))
-    shot.save(path)
+    path = _grab_window(mw, "window_task_panel.png")
     from freecad_euler.gui.view_comb import TEETH_COLOR
 
     comb = _count_color(path, TEETH_COLOR)
@@ -217,12 +225,7 @@ def _graph_window(mw, points):
                               QtCore.Qt.NoButton, QtCore.Qt.NoButton, QtCore.Qt.NoModifier)
     QtGui.QApplication.sendEvent(graph, event)
     _settle()
-    path = os.path.join(OUT, "window_curvature_graph.png")
-    screen = QtGui.QGuiApplication.primaryScreen()
-    area = screen.geometry()
-    shot = screen.grabWindow(mw.winId(), 0, 0, min(mw.width(), area.width() - mw.x()),
-                             min(mw.height(), area.height() - mw.y()))
-    shot.save(path)
+    path = _grab_window(mw, "window_curvature_graph.png")
     comb_pixels = _count_color(path, TEETH_COLOR)
     from freecad_euler.gui.curvature_graph import CURVE_COLOR
 

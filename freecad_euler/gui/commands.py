@@ -103,7 +103,14 @@ class InSketchCommand:
                                             in_sketch=True))
 
 
-class CombCommand:
+class CurveSelectionCommand:
+    """Base of the commands on the selected edges or objects: active while there are some."""
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
+
+
+class CombCommand(CurveSelectionCommand):
     """A curvature comb of the selected edges or objects."""
 
     def GetResources(self):
@@ -111,9 +118,6 @@ class CombCommand:
                 "ToolTip": ("Add a parametric curvature comb of the selected edges or objects; "
                             "it follows them when they change"),
                 "StatusTip": "Curvature comb of the selected edges or objects"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
     @messages.guarded
     def Activated(self):
@@ -162,8 +166,9 @@ class BlendCommand:
         _open_panel(lambda: BlendTaskPanel(edges=links))
 
 
-class CurvatureGraphCommand:
-    """A docked graph of curvature against arc length along the selected edges or object."""
+class CurvatureGraphCommand(CurveSelectionCommand):
+    """A docked graph of curvature against arc length along the selected edges or object;
+    it changes nothing in the document, so it calls the panel directly."""
 
     def GetResources(self):
         return {"Pixmap": icon_path("EulerFillet_CurvatureGraph"), "MenuText": "Curvature graph",
@@ -171,9 +176,6 @@ class CurvatureGraphCommand:
                             "selected edges or object in a docked panel; hovering the graph marks "
                             "the point in the 3D view"),
                 "StatusTip": "Curvature graph of the selected edges or object"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
     @messages.guarded
     def Activated(self):
