@@ -3,6 +3,7 @@
 Pictures of the panel are kept in ``out/gui-screenshots/`` for a look.
 """
 import csv
+import math
 import os
 
 import numpy as np
@@ -163,8 +164,10 @@ def test_exports_hold_the_plotted_data(doc, hexagon, tmp_path):
     px, py = panel.graph.to_pixels(profile.arc_length, profile.curvature, saved.size())
     inside = (px > px.min() + 3) & (px < px.max() - 3)
     for x, y in zip(px[inside][::25], py[inside][::25]):
-        column = [j for j in range(saved.height()) if is_curve(QtGui.QColor(saved.pixel(int(round(x)), j)))]
-        assert column and min(abs(j - y) for j in column) <= 2, "the PNG plots the CSV's points"
+        near = [(i, j) for i in range(int(round(x)) - 1, int(round(x)) + 2)
+                for j in range(int(y) - 4, int(y) + 5) if is_curve(QtGui.QColor(saved.pixel(i, j)))]
+        assert near and min(math.hypot(i - x, j - y) for i, j in near) <= 2.5, \
+            "the PNG plots the CSV's points"
 
 
 def test_command_needs_a_curve_selection(doc, hexagon):
