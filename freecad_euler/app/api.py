@@ -1,4 +1,5 @@
-"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch`` (and ``make_blend``).
+"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``, ``make_blend`` and
+``curvature_profile``.
 
 Each ``make_*`` checks all its arguments and computes its result once, before it adds
 anything; the new feature's recompute stores that result.  If adding or recomputing fails
@@ -8,8 +9,9 @@ App::Part or PartDesign Body the new feature goes into (see ``containers.place``
 """
 
 from freecad_euler.app.blend_feature import EulerBlend, build_blend
-from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, check_comb_options, comb_shape,
+from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, check_comb_options, comb_drawing,
                                             source_edges)
+from freecad_euler.app.curvature_profile import curvature_profile
 from freecad_euler.app.feature_proxy import adding
 from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, check_options, check_polygon_sizes,
@@ -17,7 +19,7 @@ from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, check_op
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 
-__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend"]
+__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,
@@ -78,5 +80,5 @@ def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=Fa
 def _comb(link, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     """A comb's shape, built once, and its properties (``EulerFilletError`` for bad input)."""
     samples, scale = check_comb_options(samples, scale)
-    built = comb_shape(source_edges(link), samples=samples, scale=scale, reverse=reverse)
+    built = comb_drawing(source_edges(link), samples=samples, scale=scale, reverse=reverse)
     return built, dict(Source=link, Samples=samples, Scale=scale, Reverse=bool(reverse))

@@ -126,7 +126,14 @@ class InSketchCommand:
                                             in_sketch=True))
 
 
-class CombCommand:
+class CurveSelectionCommand:
+    """Base of the commands on the selected edges or objects: active while there are some."""
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
+
+
+class CombCommand(CurveSelectionCommand):
     """A curvature comb of the selected edges or objects."""
 
     def GetResources(self):
@@ -137,9 +144,6 @@ class CombCommand:
                                              "or objects; it follows them when they change"),
                 "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Comb",
                                                "Curvature comb of the selected edges or objects")}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
     @messages.guarded
     def Activated(self):
@@ -194,12 +198,35 @@ class BlendCommand:
         _open_panel(lambda: BlendTaskPanel(edges=links))
 
 
+class CurvatureGraphCommand(CurveSelectionCommand):
+    """A docked graph of curvature against arc length along the selected edges or object;
+    it changes nothing in the document, so it calls the panel directly."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_CurvatureGraph"), "MenuText": "Curvature graph",
+                "ToolTip": ("Plot curvature (or radius of curvature) against arc length along the "
+                            "selected edges or object in a docked panel; hovering the graph marks "
+                            "the point in the 3D view"),
+                "StatusTip": "Curvature graph of the selected edges or object"}
+
+    @messages.guarded
+    def Activated(self):
+        from freecad_euler.gui.curvature_graph import open_graph
+
+        targets = selection.comb_targets()
+        if not targets:
+            messages.show_error("Select the edges or the object to plot the curvature of.")
+            return
+        open_graph(targets)
+
+
 COMMAND_OBJECTS = {
     "EulerFillet_Bezier": FilletCommand("Bezier"),
     "EulerFillet_BSpline": FilletCommand("BSpline"),
     "EulerFillet_InSketch": InSketchCommand(),
     "EulerFillet_Comb": CombCommand(),
     "EulerFillet_Blend": BlendCommand(),
+    "EulerFillet_CurvatureGraph": CurvatureGraphCommand(),
 }
 
 COMMANDS = list(COMMAND_OBJECTS)

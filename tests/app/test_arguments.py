@@ -138,7 +138,7 @@ def test_objects_without_a_shape(doc, skew_lines):
 
 def test_method_table_is_shared_by_the_features():
     assert METHOD_VALUES == ["Bezier", "BSpline"]
-    assert [(m.value, m.key) for m in METHODS] == [("Bezier", BEZIER), ("BSpline", BSPLINE)]
+    assert [(m.value, m.key) for m in METHODS] == [("Bezier", BEZIER.name), ("BSpline", BSPLINE.name)]
     assert [m.label for m in METHODS] == ["Euler Bézier", "Euler B-spline"]
     for proxy in (EulerFillet, freecad_euler.app.blend_feature.EulerBlend):
         method = [row for row in proxy.INPUTS if row[1] == "Method"][0]
