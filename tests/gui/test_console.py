@@ -109,7 +109,7 @@ def test_fillet_command_prints_make_fillet_and_replays(doc, hexagon, tmp_path, c
     assert console_lines[0] == "import freecad_euler"
     assert console_lines[1] == (
         'fillet = freecad_euler.make_fillet(App.ActiveDocument.getObject("Hexagon"), method="Bezier", '
-        'size_mode="EdgeFraction", size=0.3, corners=[], degree=0, max_degree=20, comb=False)')
+        'size_mode="EdgeFraction", size=0.3, corners=[], polygon_size=0, max_polygon_size=20, comb=False)')
     assert console_lines[2] == "freecad_euler.make_comb(fillet, scale=0.0)"
     assert console_lines[-1] == "App.ActiveDocument.recompute()"
     assert len(euler_objects(doc, "EulerFillet")) == 1 and len(euler_objects(doc, "CurvatureComb")) == 1
@@ -188,7 +188,7 @@ def test_blend_command_prints_make_blend_and_replays(doc, skew_lines, tmp_path, 
     assert console_lines[-2] == (
         f'freecad_euler.make_blend((App.ActiveDocument.getObject("{a.Name}"), ["Edge1"]), '
         f'(App.ActiveDocument.getObject("{b.Name}"), ["Edge1"]), method="BSpline", reverse_a=False, '
-        'reverse_b=False, max_degree=20, comb=True)')
+        'reverse_b=False, max_polygon_size=20, comb=True)')
     assert len(euler_objects(doc, "EulerBlend")) == 1
     check_replay(doc, path, console_lines, copies)
 
