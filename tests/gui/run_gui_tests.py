@@ -56,6 +56,20 @@ def _close_unexpected_modal():
         widget.close()
 
 
+#: Seconds of event processing before the first test: FreeCAD 1.1 finishes its start-up
+#: (start page, workbench loading) in the event loop after running this file.
+STARTUP_SETTLE = 3.0
+
+
+def _settle(seconds):
+    import time
+
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        QtCore.QCoreApplication.processEvents()
+        time.sleep(0.02)
+
+
 def _exit(code):
     sys.stdout.flush()
     sys.stderr.flush()
@@ -89,6 +103,7 @@ def _run():
         if not any(os.path.exists(a.split("::")[0]) for a in extra if not a.startswith("-")):
             args.append(TESTS_DIR)
         args += extra
+        _settle(STARTUP_SETTLE)
         watchdog = QtCore.QTimer()
         watchdog.setInterval(1500)
         watchdog.timeout.connect(_close_unexpected_modal)
