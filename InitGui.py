@@ -35,6 +35,9 @@ class EulerFilletWorkbench(FreeCADGui.Workbench):
             return
         self.appendToolbar("Euler Fillet", COMMANDS)
         self.appendMenu("Euler Fillet", COMMANDS)
+        from freecad_euler.gui.icons import warn_without_svg
+
+        warn_without_svg()
 
     def Activated(self):
         pass

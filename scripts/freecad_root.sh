@@ -28,6 +28,9 @@ die() { echo "freecad_root: $*" >&2; exit 1; }
 action=$1 suite=$2; shift 2
 case "$suite" in trixie|sid) ;; *) die "unknown suite '$suite' (trixie or sid)";; esac
 root="$ROOTS/$suite"
+# FreeCAD's style sheets draw check marks from SVG images: without Qt's SVG image
+# plugin (not pulled in by sid's freecad) every check box is drawn empty.
+case "$suite" in sid) PACKAGES+=(qt6-svg-plugins);; trixie) PACKAGES+=(libqt5svg5);; esac
 
 # apt inside the root: sid's index here can be past its Valid-Until date.
 APT_OPTS=(-o Acquire::Check-Valid-Until=false -o DPkg::Lock::Timeout=600 -o Acquire::Retries=3)
@@ -67,7 +70,16 @@ build() {
   unshare --mount --propagation private -- "$0" _install "$suite"
 }
 
-ensure() { [ -f "$root/$STAMP" ] || build; }
+# The stamp holds FreeCAD's version, then the package list: a root built with
+# another list gets the missing packages installed, not a rebuild.
+ensure() {
+  if [ ! -f "$root/$STAMP" ]; then
+    build
+  elif [ "$(sed -n 2p "$root/$STAMP")" != "${PACKAGES[*]}" ]; then
+    echo "freecad_root: installing the missing packages in $root" >&2
+    unshare --mount --propagation private -- "$0" _install "$suite"
+  fi
+}
 
 case "$action" in
   ensure)
@@ -86,7 +98,7 @@ case "$action" in
       --no-install-recommends "${PACKAGES[@]}" >"$ROOTS/$suite.apt.log" 2>&1 \
       || { tail -20 "$ROOTS/$suite.apt.log" >&2; die "apt-get install in $suite failed"; }
     chroot "$root" apt-get clean
-    chroot "$root" dpkg-query -W -f='${Version}\n' freecad >"$root/$STAMP"
+    { chroot "$root" dpkg-query -W -f='${Version}\n' freecad; echo "${PACKAGES[*]}"; } >"$root/$STAMP"
     ;;
   _run)       # inside the namespace
     mount_all

@@ -32,6 +32,7 @@ def _root():
 
 ROOT = _root()
 OUT = os.path.join(ROOT, "docs", "screenshots")
+STARTUP_SETTLE = 3.0  # seconds of events before the first picture: FreeCAD 1.1 finishes its start-up
 
 
 def _vectors(points):
@@ -85,7 +86,7 @@ def _save_view(gui_doc, objects, path):
     view = gui_doc.ActiveView
     view.viewTop()
     view.fitAll()
-    QtCore.QCoreApplication.processEvents()
+    _settle()  # FreeCAD 1.1 updates the scene from queued events: one pass saves a blank view
     view.saveImage(path, SIZE[0], SIZE[1], "White")
     comb = _count_color(path, TEETH_COLOR)
     dark = _count_color(path, LINE_COLOR, tol=60)
@@ -126,6 +127,7 @@ def make():
     from freecad_euler.gui.task_fillet import combs_of
 
     os.makedirs(OUT, exist_ok=True)
+    _settle(STARTUP_SETTLE)
     FreeCADGui.activateWorkbench("EulerFilletWorkbench")
     mw = FreeCADGui.getMainWindow()
     mw.setGeometry(0, 0, 1600, 1000)

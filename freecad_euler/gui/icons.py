@@ -11,3 +11,23 @@ def icon_path(name):
     if not name.endswith(".svg"):
         name += ".svg"
     return os.path.join(ICONS_DIR, name)
+
+
+def qt_reads_svg():
+    """Whether Qt has its SVG image plugin: FreeCAD's style sheets draw check marks, and
+    FreeCAD the tree icons of this workbench's objects, from SVG images."""
+    from PySide import QtGui
+
+    return b"svg" in [bytes(name.data()) for name in QtGui.QImageReader.supportedImageFormats()]
+
+
+def warn_without_svg():
+    """A report-view warning when Qt cannot read SVG images (check boxes then draw empty)."""
+    import FreeCAD
+
+    from .messages import CONTEXT, translate
+
+    if not qt_reads_svg():
+        FreeCAD.Console.PrintWarning(translate(
+            CONTEXT, "Euler Fillet: Qt cannot read SVG images, so check boxes and icons draw empty; "
+            "install Qt's SVG image plugin (Debian: qt6-svg-plugins or libqt5svg5)") + "\n")

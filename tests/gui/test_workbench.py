@@ -37,3 +37,25 @@ def test_toolbar_and_menu():
     menus = [a for a in main_window().menuBar().actions() if a.text().replace("&", "") == "Euler Fillet"]
     assert len(menus) == 1
     assert [a.objectName() for a in menus[0].menu().actions()] == EXPECTED
+
+
+def test_check_marks_draw_where_qt_reads_svg(monkeypatch):
+    """FreeCAD's style sheets draw check marks from SVG images: the suite's FreeCADs have Qt's
+    SVG plugin (a checked box is then drawn checked), and without it the workbench says so."""
+    import FreeCAD
+
+    from freecad_euler.gui import icons
+
+    assert icons.qt_reads_svg()
+    box = QtGui.QCheckBox("x")
+    box.setChecked(True)
+    checked = box.grab().toImage()
+    box.setChecked(False)
+    assert box.grab().toImage() != checked
+    warnings = []
+    monkeypatch.setattr(FreeCAD.Console, "PrintWarning", warnings.append)
+    icons.warn_without_svg()
+    assert warnings == []
+    monkeypatch.setattr(icons, "qt_reads_svg", lambda: False)
+    icons.warn_without_svg()
+    assert len(warnings) == 1 and "SVG" in warnings[0]
