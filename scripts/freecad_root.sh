@@ -18,7 +18,7 @@ ROOTS="${EULER_ROOTS:-/var/cache/euler-fillet/roots}"
 MIRROR="${EULER_MIRROR:-http://deb.debian.org/debian}"
 CHECKOUT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 PACKAGES=(freecad python3-numpy python3-pytest python3-hypothesis python3-matplotlib
-          xvfb xauth make procps)
+          xvfb xauth make procps git)
 STAMP=.euler-root-ready
 
 die() { echo "freecad_root: $*" >&2; exit 1; }

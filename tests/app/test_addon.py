@@ -173,6 +173,56 @@ def test_freecadcmd_starts_cleanly_with_addon():
     assert not _addon_errors(out), out
 
 
+# --- Addon Manager ---------------------------------------------------------------
+
+ADDON_MANAGER_INSTALL = r'''
+import json, os, sys
+from Addon import Addon
+from addonmanager_installer import AddonInstaller, InstallationMethod
+
+url, branch, target, result = %(args)r
+addon = Addon("EulerFillet", url, Addon.Status.NOT_INSTALLED, branch)
+installer = AddonInstaller(addon, allow_list=[])   # no download of the allow list
+installer.installation_path = target               # not the user Mod folder
+ok = installer.run(InstallationMethod.ANY)         # a local address: copied
+installed = os.path.join(target, "EulerFillet")
+sys.path.insert(0, installed)
+import FreeCAD, Part
+import freecad_euler
+doc = FreeCAD.newDocument("AddonManagerInstall")
+wire = doc.addObject("Part::Feature", "Wire")
+wire.Shape = Part.makePolygon([FreeCAD.Vector(*p) for p in ((0, 0, 0), (10, 0, 0), (10, 8, 0), (0, 0, 0))])
+fillet = freecad_euler.make_fillet(wire, size_mode="Setback", size=1.5)
+doc.recompute()
+outcome = {"ok": ok, "module": freecad_euler.__file__, "edges": len(fillet.Shape.Edges),
+           "closed": fillet.Shape.Wires[0].isClosed(),
+           "name": FreeCAD.Metadata(os.path.join(installed, "package.xml")).Name}
+with open(result, "w") as fh:
+    json.dump(outcome, fh)
+'''
+
+
+@pytest.mark.skipif(tuple(int(v) for v in FreeCAD.Version()[:2]) < (1, 0),
+                    reason="the Addon Manager's installer API (AddonInstaller) is FreeCAD 1.x's")
+def test_addon_manager_installs_from_a_local_clone(tmp_path):
+    """FreeCAD 1.x's Addon Manager installs a custom repository given by a local file://
+    address (it copies the checkout; git only for repositories named in its preferences),
+    and the installed copy works headless."""
+    branch = subprocess.run(["git", "-C", str(REPO_ROOT), "rev-parse", "--abbrev-ref", "HEAD"],
+                            capture_output=True, text=True, check=True).stdout.strip()
+    script, result = tmp_path / "install.py", tmp_path / "result.json"
+    target = tmp_path / "Mod"
+    target.mkdir()
+    script.write_text(ADDON_MANAGER_INSTALL % {"args": (f"file://{REPO_ROOT}", branch, str(target), str(result))})
+    proc = subprocess.run([_freecadcmd(), str(script)], cwd="/", capture_output=True, text=True, timeout=300)
+    assert result.is_file(), proc.stdout + proc.stderr
+    outcome = json.loads(result.read_text())
+    assert outcome["ok"] is True
+    assert Path(outcome["module"]).resolve() == target / "EulerFillet" / "freecad_euler" / "__init__.py"
+    assert outcome["name"] == "Euler Fillet"
+    assert outcome["edges"] == 3 + 3 * 2 and outcome["closed"]   # 3 lines, two Euler halves per corner
+
+
 # --- GUI startup ----------------------------------------------------------------
 
 GUI_PROBE = r'''
