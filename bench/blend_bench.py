@@ -2,8 +2,8 @@
 clothoid fit (a C++ core), single calls and batches of 10 000.
 
 pyclothoids is a reference for this benchmark only, never a dependency: it is imported if
-installed, else from the folder named by $EULER_PYCLOTHOIDS (default /tmp/pyclothoids,
-filled by ``python3 -m pip install --target /tmp/pyclothoids pyclothoids``); without it the
+installed, else from the folder named by $EULER_PYCLOTHOIDS (default PYCLOTHOIDS_FOLDER,
+filled by ``make pyclothoids``); without it the
 comparison rows say so.  Timings are the best of REPEATS runs, the two sides interleaved.
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 """
@@ -25,18 +25,26 @@ SINGLE_FACTOR = 10.0      # single calls: within 10x of the clothoid fit
 ANGLE_RANGE = 0.9 * np.pi  # angles from the chord to T_S, T_E drawn in +-ANGLE_RANGE
 #: Hermite data of the single-call timings: angles from the chord to T_S and T_E.
 SINGLE = (-0.3, 0.6)
+#: Where ``make pyclothoids`` installs the reference (pip --target, Debian's Python).
+PYCLOTHOIDS_FOLDER = "/var/cache/euler-fillet/pyclothoids"
+
+
+def pyclothoids_module():
+    """The pyclothoids package, or None."""
+    folder = os.environ.get("EULER_PYCLOTHOIDS", PYCLOTHOIDS_FOLDER)
+    if os.path.isdir(folder) and folder not in sys.path:
+        sys.path.append(folder)
+    try:
+        import pyclothoids
+    except ImportError:
+        return None
+    return pyclothoids
 
 
 def load_pyclothoids():
     """The pyclothoids ``Clothoid`` class, or None."""
-    folder = os.environ.get("EULER_PYCLOTHOIDS", "/tmp/pyclothoids")
-    if os.path.isdir(folder) and folder not in sys.path:
-        sys.path.append(folder)
-    try:
-        from pyclothoids import Clothoid
-    except ImportError:
-        return None
-    return Clothoid
+    module = pyclothoids_module()
+    return None if module is None else module.Clothoid
 
 
 def best_of(action, repeats=REPEATS) -> float:
@@ -84,7 +92,7 @@ def rows() -> list[dict]:
                                  N, "bezier")[2].mean())
     out = []
     if clothoid is None:
-        missing = "pyclothoids not installed: pip install --target /tmp/pyclothoids pyclothoids"
+        missing = "pyclothoids not installed: make pyclothoids"
         out.append({"benchmark": f"blend: clothoid reference ({missing})", "value": float("nan"), "unit": "us",
                     "target": None, "ok": None})
         single_target = batch_target = None

@@ -1,7 +1,9 @@
 """Write docs/comparison.md and docs/comparison_*.png: arc vs clothoid vs Euler fillets.
 
-Every number comes from freecad_euler.core.measures.comparison(); this script only formats
-them and draws the pictures (matplotlib, Agg backend; a report-only dependency).
+Every number comes from freecad_euler.core.measures.comparison(), and those of the last
+section (planar blends side by side) from docs/comparison_blend.json (scripts/blend_comparison.py,
+`make report-blend`); this script only formats them and draws the pictures (matplotlib, Agg
+backend; a report-only dependency).
 Run: /usr/bin/python3 scripts/report.py  (or `make report`).
 """
 from __future__ import annotations
@@ -13,8 +15,11 @@ from typing import Iterable, Sequence
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
+for folder in (ROOT, ROOT / "scripts"):
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
+
+import blend_comparison  # noqa: E402
 
 from freecad_euler.core import clothoid_corner  # noqa: E402
 from freecad_euler.core.measures import (  # noqa: E402
@@ -214,8 +219,9 @@ def reading(data: Data) -> list[str]:
     return out
 
 
-def markdown(data: Data) -> str:
-    """The whole of docs/comparison.md."""
+def markdown(data: Data, blends: dict | None = None) -> str:
+    """The whole of docs/comparison.md; blends: the blend comparison's data (default: read
+    from its data file)."""
     euler = [r for rows in data.values() for r in rows if r.kind in ("bezier", "bspline")]
     kappa_error = max(abs(r.measures.kappa_max / r.closed_form_kappa - 1.0) for r in euler)
     out = [
@@ -264,6 +270,7 @@ def markdown(data: Data) -> str:
     out += ["", "## Every corner", ""]
     for angle, rows in data.items():
         out += [f"### α = {angle:g}°", ""] + corner_table(rows) + [""]
+    out += blend_comparison.section(blend_comparison.load() if blends is None else blends)
     return "\n".join(out)
 
 
@@ -366,12 +373,14 @@ def main() -> None:
 
     matplotlib.use("Agg")
     data = comparison(REPORT_ANGLES)
+    blends = blend_comparison.load()
     DOCS.mkdir(exist_ok=True)
-    MARKDOWN.write_text(markdown(data) + "\n", encoding="utf-8")
+    MARKDOWN.write_text(markdown(data, blends) + "\n", encoding="utf-8")
     pictures = {CURVATURE_PNG: plot_curvature, RATIOS_PNG: plot_ratios, SHAPES_PNG: plot_shapes}
     for name, plot in pictures.items():
         plot(data, DOCS / name)
-    print(f"report: wrote {MARKDOWN.relative_to(ROOT)} and {', '.join(pictures)}")
+    blend_comparison.plot(blends, DOCS / blend_comparison.PICTURE)
+    print(f"report: wrote {MARKDOWN.relative_to(ROOT)}, {', '.join(pictures)} and {blend_comparison.PICTURE}")
 
 
 if __name__ == "__main__":
