@@ -8,7 +8,10 @@
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots
 #   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
-#   make report    run scripts/report.py
+#   make report    run scripts/report.py (docs/comparison.md, docs/blend_table.md, README tables)
+#   make report-blend  measure the blend comparison again (this machine and the FreeCAD 1.0
+#                  root) into docs/comparison_blend.json, then make report
+#   make pyclothoids  the clothoid reference of the blend comparison and bench (pip --target)
 #
 # Everything runs with Debian's Python (/usr/bin/python3), the one FreeCAD's
 # modules are built for -- not whichever python3 comes first on PATH.
@@ -32,9 +35,15 @@ APT_PACKAGES := freecad python3-numpy python3-pytest python3-hypothesis \
 ROOT_PACKAGES := debootstrap
 # Debian suites whose own FreeCAD the suites also run on: trixie (1.0), sid (1.1)
 FREECAD_ROOTS := trixie sid
+# pyclothoids, a reference for the blend comparison and the benchmark only (never a
+# dependency of the workbench): installed with pip into a folder of its own
+PYCLOTHOIDS_DIR := $(or $(EULER_PYCLOTHOIDS),/var/cache/euler-fillet/pyclothoids)
+# the root whose FreeCAD (>= 0.21) has Surface::FeatureBlendCurve
+BLEND_ROOT := trixie
 
 export PYTHONPATH := $(ROOT)$(if $(PYTHONPATH),:$(PYTHONPATH))
 export PYTHON PYTEST XVFB_RUN FREECAD GUI_TIMEOUT FREECAD_ROOTS
+export EULER_PYCLOTHOIDS := $(PYCLOTHOIDS_DIR)
 export QTWEBENGINE_DISABLE_SANDBOX := 1
 export DEBIAN_FRONTEND := noninteractive
 
@@ -52,7 +61,7 @@ print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
 export USER_MOD_DIR_PY
 
-.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench bench-local report clean
+.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench bench-local report report-blend pyclothoids clean
 
 help:
 	@sed -n 's/^#   make /  make /p' $(lastword $(MAKEFILE_LIST))
@@ -131,7 +140,7 @@ demo: setup install
 	  xvfb-run -a -s "-screen 0 1920x1200x24" $(FREECAD) "$(ROOT)/scripts/screenshots.py"
 
 # The benchmarks on this machine's FreeCAD, then inside each root (FreeCAD 1.0, 1.1).
-bench: setup setup-roots install
+bench: setup setup-roots install pyclothoids
 	$(call run_script,bench/run.py)
 	for suite in $(FREECAD_ROOTS); do \
 	  "$(ROOT)/scripts/freecad_root.sh" run "$$suite" make --no-print-directory bench-local; \
@@ -144,6 +153,21 @@ report: setup install
 	$(call run_script,scripts/report.py)
 	$(call run_script,scripts/blend_table.py)
 	$(call run_script,scripts/readme_tables.py)
+
+pyclothoids:
+	$(call apt_install,python3-pip)
+	@if PYTHONPATH="$(PYCLOTHOIDS_DIR)" $(PYTHON) -c "import pyclothoids" 2>/dev/null; then \
+	  echo "$@: present in $(PYCLOTHOIDS_DIR)"; \
+	else \
+	  $(PYTHON) -m pip install --no-input --target "$(PYCLOTHOIDS_DIR)" pyclothoids; \
+	fi
+
+# The blend comparison: data sets, this project's and pyclothoids' rows here, FreeCAD's
+# Surface BlendCurve rows in the FreeCAD 1.0 root, then the report from the data file.
+report-blend: setup setup-roots install pyclothoids
+	cd "$(ROOT)" && $(PYTHON) scripts/blend_comparison.py host
+	"$(ROOT)/scripts/freecad_root.sh" run $(BLEND_ROOT) /usr/bin/python3 scripts/blend_comparison.py freecad
+	$(MAKE) --no-print-directory report
 
 clean:
 	find "$(ROOT)" -name __pycache__ -type d -prune -exec rm -rf {} +

@@ -119,7 +119,32 @@ def rows() -> list[dict]:
         {"benchmark": f"blend: share of the batch solved at n={N}", "value": solved, "unit": "", "target": None,
          "ok": None},
     ]
-    return out
+    return out + clothoid_g2_rows(pyclothoids_module())
+
+
+#: G2 Hermite data of the SolveG2 timings: angles from the chord to T_S, T_E and k * chord at both ends.
+SINGLE_G2 = (-0.3, 0.6, 1.5, -2.0)
+#: Range of k * chord of the SolveG2 loop's random data.
+CURVATURE_RANGE = 4.0
+
+
+def clothoid_g2_rows(module) -> list[dict]:
+    """pyclothoids' SolveG2 (three clothoids, G2 Hermite), single calls and per solve in a
+    loop of BATCH random data (chord (0, 0) - (1, 0)); a note row if it is not installed."""
+    if module is None:
+        return [{"benchmark": "blend: pyclothoids SolveG2 (pyclothoids not installed: make pyclothoids)",
+                 "value": float("nan"), "unit": "us", "target": None, "ok": None}]
+    solve = module.SolveG2
+    rng = np.random.default_rng(1)
+    data = np.column_stack([rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (BATCH, 2)),
+                            rng.uniform(-CURVATURE_RANGE, CURVATURE_RANGE, (BATCH, 2))]).tolist()
+    a_s, a_e, k_s, k_e = SINGLE_G2
+    single = best_of(lambda: [solve(0, 0, a_s, k_s, 1, 0, a_e, k_e) for _ in range(SINGLE_CALLS)]) / SINGLE_CALLS
+    loop = best_of(lambda: [solve(0, 0, p, k, 1, 0, q, m) for p, q, k, m in data]) / BATCH
+    return [{"benchmark": "blend: pyclothoids SolveG2, single call", "value": single * 1e6, "unit": "us",
+             "target": None, "ok": None},
+            {"benchmark": f"blend: pyclothoids SolveG2, per solve in a loop of {BATCH}", "value": loop * 1e6,
+             "unit": "us", "target": None, "ok": None}]
 
 
 if __name__ == "__main__":

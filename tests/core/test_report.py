@@ -54,3 +54,122 @@ def test_the_committed_report_is_what_the_code_writes(report, repo_root):
     assert f"| circular arc (G1) | — | {report.num(1.0)} | {report.num(np.pi / 2)} |" in text
     for name in (report.CURVATURE_PNG, report.RATIOS_PNG, report.SHAPES_PNG):
         assert f"]({name})" in text and (repo_root / "docs" / name).is_file()
+
+
+# ---- the planar blends side by side (scripts/blend_comparison.py, docs/comparison_blend.json)
+
+@pytest.fixture(scope="module")
+def blends(report):
+    return report.blend_comparison
+
+
+@pytest.fixture(scope="module")
+def blend_data(blends):
+    return blends.load()
+
+
+def test_the_blend_section_is_what_the_code_writes_from_the_data_file(blends, blend_data, repo_root):
+    section = "\n".join(blends.section(blend_data)) + "\n"
+    committed = (repo_root / "docs" / "comparison.md").read_text(encoding="utf-8")
+    assert committed.endswith("\n" + section), "docs/comparison.md's blend section is stale: run `make report`"
+    assert f"]({blends.PICTURE})" in section and (repo_root / "docs" / blends.PICTURE).is_file()
+    present = [row["label"] for row in blend_data["rows"].values()]
+    assert "Rows present: " + "; ".join(
+        blend_data["rows"][k]["label"] for k in blends.ORDER if k in blend_data["rows"]) + "." in section
+    for label in present:
+        assert f"| {label} | " in section
+    for reason in blend_data["absent"].values():
+        assert reason in section
+
+
+def test_the_blend_data_sets_are_the_seeded_ones(blends, blend_data):
+    assert blend_data["seed"] == blends.SEED
+    assert blend_data["cases"] == blends.data_sets()
+
+
+def test_the_blend_rows_are_sane(blends, blend_data):
+    rows = blend_data["rows"]
+    assert {"hermite_2d_bezier", "hermite_2d_bspline"} <= set(rows)
+    for key, row in rows.items():
+        cases = blend_data["cases"][row["data"]]
+        assert len(row["cases"]) == len(cases)
+        solved = [r for r in row["cases"] if r["solved"]]
+        share = len(solved) / len(cases)
+        assert 0.0 <= share <= 1.0
+        for r in solved:
+            assert isinstance(r["extrema"], int) and r["extrema"] >= 0
+            assert r["kappa_max"] >= 0.0 and r["energy"] >= 0.0
+            assert r["energy"] <= r["kappa_max"] ** 2 * 1e3  # length / chord below 1000
+        assert set(row["profiles"]) <= {str(i) for i in blend_data["plotted"][row["data"]]}
+        assert key not in blend_data["absent"]
+    # the Euler spirals' curvature is monotone (proved by the solver): no interior extremum
+    for key in ("hermite_2d_bezier", "hermite_2d_bspline"):
+        assert all(r["extrema"] == 0 for r in rows[key]["cases"] if r["solved"])
+        assert 0 < sum(r["solved"] for r in rows[key]["cases"])
+    if "clothoid_g1" in rows:  # one clothoid solves every G1 pair, its curvature is linear
+        assert all(r["solved"] and r["extrema"] == 0 for r in rows["clothoid_g1"]["cases"])
+    if "clothoid_g2" in rows:  # three linear-curvature pieces: at most two interior extrema
+        assert all(r["extrema"] <= 2 for r in rows["clothoid_g2"]["cases"] if r["solved"])
+    for key in ("blendcurve_g1", "blendcurve_g2", "clothoid_g1", "clothoid_g2", "hermite_g2_bezier",
+                "hermite_g2_bspline"):
+        assert (key in rows) != (key in blend_data["absent"])
+
+
+@pytest.mark.parametrize("method", ["bezier", "bspline"])
+def test_the_project_rows_are_what_the_solvers_give_now(blends, blend_data, method):
+    solvers = {s.key: s for s in blends.project_solvers()[0]}
+    solver = solvers[f"hermite_2d_{method}"]
+    cases = blend_data["cases"]["G1"][:12]
+    stored = blend_data["rows"][solver.key]["cases"][:12]
+    for case, record in zip(cases, stored):
+        now = blends.measure(solver.solve(case), case)
+        assert now["solved"] == record["solved"], "docs/comparison_blend.json is stale: run `make report-blend`"
+        if now["solved"]:
+            assert now["extrema"] == record["extrema"]
+            assert np.isclose(now["kappa_max"], record["kappa_max"], rtol=1e-6)
+            assert np.isclose(now["energy"], record["energy"], rtol=1e-6)
+
+
+def test_the_extremum_counter(blends):
+    s = np.linspace(0.0, 3.0 * np.pi, 3001)
+    assert blends.interior_extrema(np.sin(s), 1e-6) == 3
+    assert blends.interior_extrema(np.sin(s)[:1500], 1e-6) == 1
+    ramp = np.linspace(-1.0, 1.0, 3001)
+    wiggle = 1e-9 * np.random.default_rng(0).standard_normal(ramp.size)
+    assert blends.interior_extrema(ramp + wiggle, 1e-6) == 0
+    assert blends.interior_extrema(np.concatenate([np.full(50, -1.0), ramp, np.ones(50)]), 1e-6) == 0
+    assert blends.interior_extrema(np.full(10, 2.0), 1e-6) == 0
+    assert blends.interior_extrema(np.abs(ramp), 1e-6) == 1
+    # ten periods of a wiggle: below the tolerance nothing, above it 20 extrema
+    wave = np.sin(np.linspace(0.0, 20.0 * np.pi, 3001))
+    assert blends.interior_extrema(4e-7 * wave, 1e-6) == 0
+    assert blends.interior_extrema(1e-5 * wave, 1e-6) == 20
+    assert blends.interior_extrema(np.r_[ramp, 1.0 - 1e-5, 2.0], 1e-6) == 2
+
+
+def test_the_measures_of_a_sampled_curve(blends):
+    from freecad_euler.core import Segment
+    from freecad_euler.core.measures import bending_energy, max_curvature
+
+    poles = np.array([[0.0, 0.0], [0.3, 0.4], [0.9, -0.2], [1.0, 0.0]])
+    segment = Segment("bezier", 3, poles)
+    profile = blends.segment_profile([segment])
+    assert np.isclose(profile.s[-1], segment.length(), rtol=1e-6)
+    ts, te = poles[1] - poles[0], poles[3] - poles[2]
+    case = dict(ps=[0.0, 0.0], ts=(ts / np.linalg.norm(ts)).tolist(), pe=[1.0, 0.0], te=(te / np.linalg.norm(te)).tolist())
+    record = blends.measure(profile, case)
+    assert record["solved"]
+    assert np.isclose(record["kappa_max"], max_curvature([segment]), rtol=1e-4)
+    assert np.isclose(record["energy"], bending_energy([segment]), rtol=1e-5)
+    assert record["extrema"] == curvature_extrema_of(segment)
+    off = dict(case, pe=[1.0, 1e-3])
+    assert blends.measure(profile, off) == {"solved": False}
+    assert blends.measure(profile, dict(case, ks=profile.kappa[0], ke=profile.kappa[-1] + 1e-3))["solved"] is False
+    assert blends.measure(None, case) == {"solved": False}
+
+
+def curvature_extrema_of(segment) -> int:
+    """The core's count of strict curvature extrema (unsigned curvature, sign-free samples)."""
+    from freecad_euler.core.measures import curvature_extrema
+
+    return curvature_extrema([segment])
