@@ -38,6 +38,7 @@ import json
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 from typing import Callable, Optional, Sequence
 
 import numpy as np
@@ -49,8 +50,7 @@ for folder in (ROOT, ROOT / "bench"):
         sys.path.insert(0, str(folder))
 
 from blend_bench import pyclothoids_module  # noqa: E402
-from freecad_euler import core  # noqa: E402
-from freecad_euler.core import EulerFilletError, curvature  # noqa: E402
+from freecad_euler.core import EulerFilletError, curvature, hermite_2d  # noqa: E402
 from freecad_euler.core.measures import sampled  # noqa: E402
 
 FloatArray = NDArray[np.float64]
@@ -232,16 +232,27 @@ class Solver:
     solve: Callable[[dict], Optional[Profile]]
 
 
+def core_hermite_g2() -> Optional[Callable]:
+    """freecad_euler.core's hermite_g2(ps, ts, ks, pe, te, ke, *, method) (branch g2), or
+    None where the core has none."""
+    try:
+        from freecad_euler.core import hermite_g2
+    except ImportError:
+        return None
+    return getattr(hermite_g2, "hermite_g2", hermite_g2) if isinstance(hermite_g2, ModuleType) else hermite_g2
+
+
 def project_solvers() -> tuple[list[Solver], dict[str, str]]:
     """hermite_2d on the G1 data and hermite_g2 (if the core has it) on the G2 data, both
     methods; and the rows that are absent, with the reason."""
     solvers, absent = [], {}
+    hermite_g2 = core_hermite_g2()
 
     def g1(method):
         def solve(case):
             try:
-                return segment_profile(core.hermite_2d(case["ps"], case["ts"], case["pe"], case["te"],
-                                                       method=method).segments)
+                return segment_profile(hermite_2d(case["ps"], case["ts"], case["pe"], case["te"],
+                                                  method=method).segments)
             except EulerFilletError:
                 return None
         return solve
@@ -249,8 +260,8 @@ def project_solvers() -> tuple[list[Solver], dict[str, str]]:
     def g2(method):
         def solve(case):
             try:
-                return segment_profile(core.hermite_g2(case["ps"], case["ts"], case["ks"], case["pe"], case["te"],
-                                                       case["ke"], method=method).segments)
+                return segment_profile(hermite_g2(case["ps"], case["ts"], case["ks"], case["pe"], case["te"],
+                                                  case["ke"], method=method).segments)
             except EulerFilletError:
                 return None
         return solve
@@ -259,7 +270,7 @@ def project_solvers() -> tuple[list[Solver], dict[str, str]]:
         solvers.append(Solver(f"hermite_2d_{method}", f"this project: hermite_2d, Euler {label}", "G1", "host",
                               g1(method)))
         key = f"hermite_g2_{method}"
-        if hasattr(core, "hermite_g2"):
+        if hermite_g2 is not None:
             solvers.append(Solver(key, f"this project: hermite_g2, Euler {label}", "G2", "host", g2(method)))
         else:
             absent[key] = f"this project: hermite_g2, Euler {label} -- freecad_euler.core has no hermite_g2 here"

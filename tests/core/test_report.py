@@ -84,7 +84,13 @@ def test_the_blend_section_is_what_the_code_writes_from_the_data_file(blends, bl
 
 def test_the_blend_data_sets_are_the_seeded_ones(blends, blend_data):
     assert blend_data["seed"] == blends.SEED
-    assert blend_data["cases"] == blends.data_sets()
+    seeded = blends.data_sets()  # the same draws; cos / sin may differ in the last bit between libms
+    assert blend_data["cases"].keys() == seeded.keys()
+    for name, cases in seeded.items():
+        assert len(blend_data["cases"][name]) == len(cases) == blends.CASES
+        for stored, case in zip(blend_data["cases"][name], cases):
+            assert stored.keys() == case.keys()
+            assert all(np.allclose(stored[k], case[k], rtol=1e-14, atol=0.0) for k in case)
 
 
 def test_the_blend_rows_are_sane(blends, blend_data):
@@ -173,3 +179,29 @@ def curvature_extrema_of(segment) -> int:
     from freecad_euler.core.measures import curvature_extrema
 
     return curvature_extrema([segment])
+
+
+def test_the_g2_rows_appear_with_a_core_hermite_g2(blends, blend_data, monkeypatch):
+    """With a hermite_g2 in the core (branch g2) its two rows are measured on the G2 data: here a
+    stand-in that ignores the curvatures (hermite_2d), so it meets no G2 case with k != 0."""
+    from freecad_euler.core import hermite_2d
+
+    calls = []
+
+    def stand_in(ps, ts, ks, pe, te, ke, *, method):
+        calls.append(method)
+        return hermite_2d(ps, ts, pe, te, method=method)
+
+    monkeypatch.setattr(blends, "core_hermite_g2", lambda: stand_in)
+    solvers, absent = blends.project_solvers()
+    g2 = [s for s in solvers if s.data == "G2"]
+    assert [s.key for s in g2] == ["hermite_g2_bezier", "hermite_g2_bspline"] and not absent
+    cases = blend_data["cases"]["G2"][:20]
+    rows = blends.run(g2, {"G2": cases}, {"G2": [0]})
+    assert calls == ["bezier"] * 20 + ["bspline"] * 20
+    assert all(not r["solved"] for row in rows.values() for r in row["cases"])
+    g1_rows = {k: v for k, v in blend_data["rows"].items() if v["data"] == "G1"}
+    data = dict(blend_data, rows=dict(g1_rows, **rows), absent={}, cases=dict(blend_data["cases"], G2=cases))
+    text = "\n".join(blends.section(data))
+    assert "| this project: hermite_g2, Euler Bézier | 0.0% |" in text
+    assert "| this project: hermite_g2, Euler B-spline | 0.0% |" in text
