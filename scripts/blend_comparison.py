@@ -498,6 +498,33 @@ def table(data: dict, name: str) -> list[str]:
     return lines
 
 
+REFERENCE = {"G1": "clothoid_g1", "G2": "clothoid_g2"}
+
+
+def reading(data: dict, name: str) -> list[str]:
+    """Per row of a data set, in words: share solved, share with no more interior extrema than
+    the exact clothoid solution ever has, and the median bending energy on the common cases
+    against the exact clothoid's."""
+    rows = ordered(data, name)
+    common = common_cases(data, name)
+    reference = data["rows"].get(REFERENCE[name])
+    if reference is None or not common:
+        return []
+    base = np.median([reference["cases"][i]["energy"] for i in common])
+    bound = max(r["extrema"] for r in reference["cases"] if r["solved"])
+    out = []
+    for key, row in rows:
+        solved = [r for r in row["cases"] if r["solved"]]
+        if key == REFERENCE[name] or not solved:
+            continue
+        energy = np.median([row["cases"][i]["energy"] for i in common])
+        out.append(f"- {row['label']}: solves {len(solved) / len(row['cases']):.1%} of the cases; "
+                   f"{np.mean([r['extrema'] <= bound for r in solved]):.0%} of those have at most {bound} interior "
+                   f"curvature extrema (the exact clothoid solution's most); on the {len(common)} cases all solve, "
+                   f"its median ∫κ² ds · chord is {energy / base:.3g}× the exact clothoid's.")
+    return out + [""] if out else []
+
+
 def section(data: dict) -> list[str]:
     """The section of docs/comparison.md, from the data file's contents."""
     present = [row["label"] for key in ORDER for row in [data["rows"].get(key)] if row]
@@ -536,7 +563,7 @@ def section(data: dict) -> list[str]:
         out.append("Rows absent: " + "; ".join(data["absent"][k] for k in ORDER if k in data["absent"]) + ".")
     out += ["", f"Measured with {versions}.", ""]
     for name in DATA_SETS:
-        out += [f"**{name} data**", ""] + table(data, name) + [""]
+        out += [f"**{name} data**", ""] + table(data, name) + [""] + reading(data, name)
     out += [f"![curvature of the blends]({PICTURE})", "",
             "Top: share solved, interior curvature extrema per solved case, and the median ∫κ² ds · chord "
             "on the cases that every row of its data set solves. Bottom: signed curvature κ · chord "
