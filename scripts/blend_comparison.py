@@ -18,7 +18,8 @@ Solvers: this project's hermite_2d (G1) and, where freecad_euler.core has it, he
 (G2), both methods; pyclothoids' G1Hermite (one clothoid) and SolveG2 (three clothoids,
 G2solve3arc); FreeCAD's Surface::FeatureBlendCurve (FreeCAD >= 0.21) at G1 / G2 continuity
 between two edges that end at the data: lines for G1, circular arcs of the data's
-curvature for G2 (a line where it is 0), each end derivative scaled to the chord's length.
+curvature for G2 (a line where it is 0), each end derivative scaled to the chord's length
+(and, for a table of its own, to 0.5 and 2 chords: DERIVATIVE_LENGTHS).
 
 Steps (`make report-blend` runs all three):
 
@@ -36,6 +37,7 @@ from __future__ import annotations
 
 import json
 import sys
+from importlib import metadata
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -68,6 +70,9 @@ END_TOLERANCE = 1e-7
 TANGENT_TOLERANCE = 1e-6
 CURVATURE_TOLERANCE = 1e-5
 EXTREMUM_TOLERANCE = 1e-6
+#: BlendCurve's end derivatives |B'(0)| = |B'(1)| over the chord (StartSize, EndSize set to
+#: match): the first gives the rows of the tables, the others the sensitivity table.
+DERIVATIVE_LENGTHS = (1.0, 0.5, 2.0)
 #: Cases per data set whose curvature is plotted, and the points kept of each profile.
 PLOTTED_CASES = 2
 PROFILE_POINTS = 121
@@ -280,7 +285,8 @@ def project_solvers() -> tuple[list[Solver], dict[str, str]]:
 def clothoid_solvers() -> tuple[list[Solver], dict[str, str]]:
     """pyclothoids' G1Hermite (one clothoid) and SolveG2 (three clothoids), if installed."""
     module = pyclothoids_module()
-    labels = {"clothoid_g1": "exact clothoid: pyclothoids G1Hermite", "clothoid_g2": "exact clothoids: pyclothoids SolveG2"}
+    labels = {"clothoid_g1": "exact clothoid: pyclothoids G1Hermite",
+              "clothoid_g2": "exact clothoids: pyclothoids SolveG2"}
     if module is None:
         return [], {k: f"{v} -- pyclothoids not installed" for k, v in labels.items()}
 
@@ -307,8 +313,17 @@ def clothoid_solvers() -> tuple[list[Solver], dict[str, str]]:
             Solver("clothoid_g2", labels["clothoid_g2"], "G2", "host", g2)], {}
 
 
-FREECAD_LABELS = {"blendcurve_g1": ("FreeCAD Surface BlendCurve, G1", "G1"),
-                  "blendcurve_g2": ("FreeCAD Surface BlendCurve, G2", "G2")}
+FREECAD_ROWS = {"blendcurve_g1": "G1", "blendcurve_g2": "G2"}
+
+
+def freecad_key(data: str, length: float) -> str:
+    """Row key of BlendCurve on a data set with end derivatives length * chord."""
+    return f"blendcurve_{data.lower()}" + ("" if length == DERIVATIVE_LENGTHS[0] else f"@{length:g}")
+
+
+def freecad_label(data: str, length: float) -> str:
+    label = f"FreeCAD Surface BlendCurve, {data}"
+    return label if length == DERIVATIVE_LENGTHS[0] else f"{label}, end derivatives {length:g} · chord"
 
 
 def freecad_solvers() -> tuple[list[Solver], dict[str, str], str]:
@@ -330,7 +345,8 @@ def freecad_solvers() -> tuple[list[Solver], dict[str, str], str]:
     if "Surface::FeatureBlendCurve" not in doc.supportedTypes():
         FreeCAD.closeDocument(doc.Name)
         reason = f"FreeCAD {version} has no Surface::FeatureBlendCurve (FreeCAD >= 0.21)"
-        return [], {k: f"{label} -- {reason}" for k, (label, _) in FREECAD_LABELS.items()}, version
+        return [], {k: f"{freecad_label(data, DERIVATIVE_LENGTHS[0])} -- {reason}"
+                    for k, data in FREECAD_ROWS.items()}, version
     blend = doc.addObject("Surface::FeatureBlendCurve", "Blend")
     ends = doc.addObject("Part::Feature", "StartEdge"), doc.addObject("Part::Feature", "EndEdge")
     vector = FreeCAD.Vector
@@ -352,7 +368,7 @@ def freecad_solvers() -> tuple[list[Solver], dict[str, str], str]:
         span = min(abs(k) * length, 1.0)
         return Part.ArcOfCircle(circle, u - span, u) if arriving else Part.ArcOfCircle(circle, u, u + span), radius
 
-    def solver(continuity):
+    def solver(continuity, length):
         def solve(case):
             c = chord(case)
             ks, ke = (case["ks"], case["ke"]) if continuity == 2 else (0.0, 0.0)
@@ -360,7 +376,7 @@ def freecad_solvers() -> tuple[list[Solver], dict[str, str], str]:
             end, end_rate = end_edge(case["pe"], case["te"], ke, c, False)
             ends[0].Shape, ends[1].Shape = start.toShape(), end.toShape()
             blend.StartContinuity = blend.EndContinuity = continuity
-            blend.StartSize, blend.EndSize = c / start_rate, c / end_rate
+            blend.StartSize, blend.EndSize = length * c / start_rate, length * c / end_rate
             doc.recompute()
             if not blend.isValid() or not blend.Shape.Edges:
                 return None
@@ -369,8 +385,9 @@ def freecad_solvers() -> tuple[list[Solver], dict[str, str], str]:
             return derivative_profile([(u, *curve.derivatives(u))])
         return solve
 
-    return [Solver(key, label, data, "freecad", solver(1 if data == "G1" else 2))
-            for key, (label, data) in FREECAD_LABELS.items()], {}, version
+    return [Solver(freecad_key(data, length), freecad_label(data, length), data, "freecad",
+                   solver(1 if data == "G1" else 2, length))
+            for length in DERIVATIVE_LENGTHS for data in FREECAD_ROWS.values()], {}, version
 
 
 # ---------------------------------------------------------------- measuring
@@ -415,19 +432,19 @@ def host() -> None:
     plotted = plotted_cases(first, sets)
     for row in first.values():
         row["profiles"] = {k: v for k, v in row["profiles"].items() if int(k) in plotted[row["data"]]}
-    module = pyclothoids_module()
-    data = {"seed": SEED, "cases": sets, "plotted": plotted, "rows": first, "absent": absent,
-            "versions": {"numpy (host)": np.__version__,
-                         "pyclothoids": getattr(module, "__version__", "0.2.0") if module else "absent"}}
+    versions = {"numpy (host)": np.__version__}
+    if pyclothoids_module() is not None:
+        versions["pyclothoids"] = metadata.version("pyclothoids")
+    data = {"seed": SEED, "cases": sets, "plotted": plotted, "rows": first, "absent": absent, "versions": versions}
     kept = previous is not None and previous["cases"] == sets and previous["plotted"] == plotted
-    for key, (label, _) in FREECAD_LABELS.items():
-        if kept and key in previous["rows"]:
-            data["rows"][key] = previous["rows"][key]
-        else:
-            data["absent"][key] = previous["absent"].get(key) if kept and key in previous["absent"] else (
-                f"{label} -- not measured: run `make report-blend` (FreeCAD 1.0 root)")
-    if kept and "FreeCAD" in previous["versions"]:
-        data["versions"]["FreeCAD"] = previous["versions"]["FreeCAD"]
+    if kept:
+        data["rows"].update({k: v for k, v in previous["rows"].items() if v["where"] == "freecad"})
+        data["absent"].update({k: v for k, v in previous["absent"].items() if k in FREECAD_ROWS})
+        if "FreeCAD" in previous["versions"]:
+            versions["FreeCAD"] = previous["versions"]["FreeCAD"]
+    else:
+        data["absent"].update({k: f"{freecad_label(d, DERIVATIVE_LENGTHS[0])} -- not measured: run "
+                                  "`make report-blend` (FreeCAD 1.0 root)" for k, d in FREECAD_ROWS.items()})
     save(data)
 
 
@@ -435,8 +452,13 @@ def freecad() -> None:
     """FreeCAD's BlendCurve rows on the stored data sets."""
     data = load()
     solvers, absent, version = freecad_solvers()
-    data["rows"].update(run(solvers, data["cases"], data["plotted"]))
-    for key in FREECAD_LABELS:
+    data["rows"] = {k: v for k, v in data["rows"].items() if v["where"] != "freecad"}
+    rows = run(solvers, data["cases"], data["plotted"])
+    for key, row in rows.items():
+        if key not in ORDER:  # the sensitivity rows are not plotted
+            row["profiles"] = {}
+    data["rows"].update(rows)
+    for key in FREECAD_ROWS:
         data["absent"].pop(key, None)
     data["absent"].update(absent)
     data["versions"]["FreeCAD"] = version
@@ -478,24 +500,46 @@ def spread(values: Sequence[float]) -> str:
     return f"{p50:.3g} ({p10:.3g} – {p90:.3g})"
 
 
-def table(data: dict, name: str) -> list[str]:
-    """One row per solver of a data set."""
-    common = common_cases(data, name)
-    lines = [f"| solver | solved | interior κ extrema: 0 / 1 / 2 / ≥ 3 | max \\|κ\\| · chord | ∫κ² ds · chord "
-             f"| on the {len(common)} cases all solve: max \\|κ\\| · chord, ∫κ² ds · chord |",
-             "|---|---:|---|---:|---:|---:|"]
-    for _, row in ordered(data, name):
-        solved = [r for r in row["cases"] if r["solved"]]
-        extrema = np.array([r["extrema"] for r in solved], dtype=int)
-        shares = [np.mean(extrema == k) if len(extrema) else 0.0 for k in (0, 1, 2)]
-        shares.append(np.mean(extrema >= 3) if len(extrema) else 0.0)
-        both = [row["cases"][i] for i in common]
-        lines.append(
-            f"| {row['label']} | {len(solved) / len(row['cases']):.1%} | "
+HEADER = ("| solver | solved | interior κ extrema: 0 / 1 / 2 / ≥ 3 | max \\|κ\\| · chord | ∫κ² ds · chord "
+          "| on the {} cases all solve: max \\|κ\\| · chord, ∫κ² ds · chord |")
+
+
+def table_row(row: dict, common: Sequence[int]) -> str:
+    """A row's line: share solved, extrema shares, and the measures' spreads over its solved
+    cases and over the common cases."""
+    solved = [r for r in row["cases"] if r["solved"]]
+    extrema = np.array([r["extrema"] for r in solved], dtype=int)
+    shares = [np.mean(extrema == k) if len(extrema) else 0.0 for k in (0, 1, 2)]
+    shares.append(np.mean(extrema >= 3) if len(extrema) else 0.0)
+    both = [row["cases"][i] for i in common]
+    return (f"| {row['label']} | {len(solved) / len(row['cases']):.1%} | "
             + " / ".join(f"{x:.0%}" for x in shares) + f" (max {extrema.max() if len(extrema) else '—'}) | "
             f"{spread([r['kappa_max'] for r in solved])} | {spread([r['energy'] for r in solved])} | "
             f"{spread([r['kappa_max'] for r in both])}; {spread([r['energy'] for r in both])} |")
-    return lines
+
+
+def table(data: dict, name: str) -> list[str]:
+    """One row per solver of a data set."""
+    common = common_cases(data, name)
+    return [HEADER.format(len(common)), "|---|---:|---|---:|---:|---:|"] + [
+        table_row(row, common) for _, row in ordered(data, name)]
+
+
+def sensitivity(data: dict) -> list[str]:
+    """BlendCurve at each of DERIVATIVE_LENGTHS, per data set (the common cases: those of
+    the main table)."""
+    out = []
+    for name in DATA_SETS:
+        rows = [row for row in data["rows"].values() if row["where"] == "freecad" and row["data"] == name]
+        if len(rows) > 1:
+            common = common_cases(data, name)
+            out += [f"*{name} data*", "", HEADER.format(len(common)), "|---|---:|---|---:|---:|---:|"] + [
+                table_row(r, common) for r in rows] + [""]
+    if not out:
+        return []
+    return ["**FreeCAD's BlendCurve against the length of its end derivatives** (StartSize / EndSize set so "
+            f"that |B'(0)| = |B'(1)| = {', '.join(f'{x:g}' for x in DERIVATIVE_LENGTHS)} · chord; the first is the "
+            "tables' above)", ""] + out
 
 
 REFERENCE = {"G1": "clothoid_g1", "G2": "clothoid_g2"}
@@ -553,9 +597,9 @@ def section(data: dict) -> list[str]:
         "FreeCAD's `Surface::FeatureBlendCurve` (FreeCAD ≥ 0.21) blends between two edges ending at the "
         "data — lines for G1, circular arcs of the data's curvature (a line where it is 0) for G2 — at "
         "StartContinuity = EndContinuity = 1 or 2: one Bézier curve (degree 3 / 5) whose end derivatives "
-        "are the edges', scaled by StartSize / EndSize; both are set so that each end derivative is as "
-        "long as the chord. The exact clothoids are pyclothoids' `G1Hermite` (one clothoid) and "
-        "`SolveG2` (three clothoids, G2solve3arc).",
+        "are the edges', scaled by StartSize / EndSize; both are set so that each end derivative is "
+        f"{DERIVATIVE_LENGTHS[0]:g} · chord long. The exact clothoids are pyclothoids' `G1Hermite` "
+        "(one clothoid) and `SolveG2` (three clothoids, G2solve3arc).",
         "",
         "Rows present: " + "; ".join(present) + ".",
     ]
@@ -564,6 +608,7 @@ def section(data: dict) -> list[str]:
     out += ["", f"Measured with {versions}.", ""]
     for name in DATA_SETS:
         out += [f"**{name} data**", ""] + table(data, name) + [""] + reading(data, name)
+    out += sensitivity(data)
     out += [f"![curvature of the blends]({PICTURE})", "",
             "Top: share solved, interior curvature extrema per solved case, and the median ∫κ² ds · chord "
             "on the cases that every row of its data set solves. Bottom: signed curvature κ · chord "

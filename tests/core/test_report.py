@@ -162,7 +162,8 @@ def test_the_measures_of_a_sampled_curve(blends):
     profile = blends.segment_profile([segment])
     assert np.isclose(profile.s[-1], segment.length(), rtol=1e-6)
     ts, te = poles[1] - poles[0], poles[3] - poles[2]
-    case = dict(ps=[0.0, 0.0], ts=(ts / np.linalg.norm(ts)).tolist(), pe=[1.0, 0.0], te=(te / np.linalg.norm(te)).tolist())
+    case = dict(ps=[0.0, 0.0], ts=(ts / np.linalg.norm(ts)).tolist(), pe=[1.0, 0.0],
+                te=(te / np.linalg.norm(te)).tolist())
     record = blends.measure(profile, case)
     assert record["solved"]
     assert np.isclose(record["kappa_max"], max_curvature([segment]), rtol=1e-4)
