@@ -121,6 +121,14 @@ def test_the_blend_rows_are_sane(blends, blend_data):
         assert (key in rows) != (key in blend_data["absent"])
 
 
+def test_the_g2_rows_are_there_when_the_core_has_hermite_g2(blends, blend_data):
+    has = blends.core_hermite_g2() is not None
+    for key in ("hermite_g2_bezier", "hermite_g2_bspline"):
+        assert (key in blend_data["rows"]) == has, (
+            "docs/comparison_blend.json is stale: run `/usr/bin/python3 scripts/blend_comparison.py host` "
+            "(or `make report-blend`), then `make report`")
+
+
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
 def test_the_project_rows_are_what_the_solvers_give_now(blends, blend_data, method):
     solvers = {s.key: s for s in blends.project_solvers()[0]}
