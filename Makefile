@@ -9,8 +9,7 @@
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots
 #   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
 #   make report    run scripts/report.py (docs/comparison.md, docs/blend_table.md, README tables)
-#   make report-blend  measure the blend comparison again (this machine and the FreeCAD 1.0
-#                  root) into docs/comparison_blend.json, then make report
+#   make report-blend  measure docs/comparison_blend.json again (here and in the 1.0 root), then make report
 #   make pyclothoids  the clothoid reference of the blend comparison and bench (pip --target)
 #
 # Everything runs with Debian's Python (/usr/bin/python3), the one FreeCAD's
