@@ -2,8 +2,8 @@
 clothoid fit (a C++ core), single calls and batches of 10 000.
 
 pyclothoids is a reference for this benchmark only, never a dependency: it is imported if
-installed, else from the folder named by $EULER_PYCLOTHOIDS (default /tmp/pyclothoids,
-filled by ``python3 -m pip install --target /tmp/pyclothoids pyclothoids``); without it the
+installed, else from the folder named by $EULER_PYCLOTHOIDS (default PYCLOTHOIDS_FOLDER,
+filled by ``make pyclothoids``); without it the
 comparison rows say so.  Timings are the best of REPEATS runs, the two sides interleaved.
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 """
@@ -25,18 +25,26 @@ SINGLE_FACTOR = 10.0      # single calls: within 10x of the clothoid fit
 ANGLE_RANGE = 0.9 * np.pi  # angles from the chord to T_S, T_E drawn in +-ANGLE_RANGE
 #: Hermite data of the single-call timings: angles from the chord to T_S and T_E.
 SINGLE = (-0.3, 0.6)
+#: Where ``make pyclothoids`` installs the reference (pip --target, Debian's Python).
+PYCLOTHOIDS_FOLDER = "/var/cache/euler-fillet/pyclothoids"
+
+
+def pyclothoids_module():
+    """The pyclothoids package, or None."""
+    folder = os.environ.get("EULER_PYCLOTHOIDS", PYCLOTHOIDS_FOLDER)
+    if os.path.isdir(folder) and folder not in sys.path:
+        sys.path.append(folder)
+    try:
+        import pyclothoids
+    except ImportError:
+        return None
+    return pyclothoids
 
 
 def load_pyclothoids():
     """The pyclothoids ``Clothoid`` class, or None."""
-    folder = os.environ.get("EULER_PYCLOTHOIDS", "/tmp/pyclothoids")
-    if os.path.isdir(folder) and folder not in sys.path:
-        sys.path.append(folder)
-    try:
-        from pyclothoids import Clothoid
-    except ImportError:
-        return None
-    return Clothoid
+    module = pyclothoids_module()
+    return None if module is None else module.Clothoid
 
 
 def best_of(action, repeats=REPEATS) -> float:
@@ -84,7 +92,7 @@ def rows() -> list[dict]:
                                  N, "bezier")[2].mean())
     out = []
     if clothoid is None:
-        missing = "pyclothoids not installed: pip install --target /tmp/pyclothoids pyclothoids"
+        missing = "pyclothoids not installed: make pyclothoids"
         out.append({"benchmark": f"blend: clothoid reference ({missing})", "value": float("nan"), "unit": "us",
                     "target": None, "ok": None})
         single_target = batch_target = None
@@ -111,7 +119,32 @@ def rows() -> list[dict]:
         {"benchmark": f"blend: share of the batch solved at n={N}", "value": solved, "unit": "", "target": None,
          "ok": None},
     ]
-    return out
+    return out + clothoid_g2_rows(pyclothoids_module())
+
+
+#: G2 Hermite data of the SolveG2 timings: angles from the chord to T_S, T_E and k * chord at both ends.
+SINGLE_G2 = (-0.3, 0.6, 1.5, -2.0)
+#: Range of k * chord of the SolveG2 loop's random data.
+CURVATURE_RANGE = 4.0
+
+
+def clothoid_g2_rows(module) -> list[dict]:
+    """pyclothoids' SolveG2 (three clothoids, G2 Hermite), single calls and per solve in a
+    loop of BATCH random data (chord (0, 0) - (1, 0)); a note row if it is not installed."""
+    if module is None:
+        return [{"benchmark": "blend: pyclothoids SolveG2 (pyclothoids not installed: make pyclothoids)",
+                 "value": float("nan"), "unit": "us", "target": None, "ok": None}]
+    solve = module.SolveG2
+    rng = np.random.default_rng(1)
+    data = np.column_stack([rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (BATCH, 2)),
+                            rng.uniform(-CURVATURE_RANGE, CURVATURE_RANGE, (BATCH, 2))]).tolist()
+    a_s, a_e, k_s, k_e = SINGLE_G2
+    single = best_of(lambda: [solve(0, 0, a_s, k_s, 1, 0, a_e, k_e) for _ in range(SINGLE_CALLS)]) / SINGLE_CALLS
+    loop = best_of(lambda: [solve(0, 0, p, k, 1, 0, q, m) for p, q, k, m in data]) / BATCH
+    return [{"benchmark": "blend: pyclothoids SolveG2, single call", "value": single * 1e6, "unit": "us",
+             "target": None, "ok": None},
+            {"benchmark": f"blend: pyclothoids SolveG2, per solve in a loop of {BATCH}", "value": loop * 1e6,
+             "unit": "us", "target": None, "ok": None}]
 
 
 if __name__ == "__main__":
