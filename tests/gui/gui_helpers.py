@@ -50,12 +50,31 @@ def run_command(name):
     return active
 
 
-def task_form():
-    """The open Euler fillet panel's form (in the task view or floating), or None."""
+PANEL_WAIT = 5.0  # seconds: FreeCAD 1.1 shows a task panel from queued events, after runCommand returns
+
+
+def _visible_form():
     for form in main_window().findChildren(QtGui.QWidget, "EulerFilletTaskPanel"):
-        if form.isVisible():
+        if _valid(form) and form.isVisible():
             return form
     return None
+
+
+def task_form():
+    """The open Euler fillet panel's form (in the task view or floating), waiting up to
+    PANEL_WAIT for it to show; None if none shows."""
+    end = time.monotonic() + PANEL_WAIT
+    while (form := _visible_form()) is None and time.monotonic() < end:
+        process_events(0.05)
+    return form
+
+
+def no_task_form():
+    """Whether no Euler fillet panel is shown, waiting up to PANEL_WAIT for one to close."""
+    end = time.monotonic() + PANEL_WAIT
+    while _visible_form() is not None and time.monotonic() < end:
+        process_events(0.05)
+    return _visible_form() is None
 
 
 def widget(name, cls=QtGui.QWidget):
@@ -153,14 +172,16 @@ def close_dialogs():
         if dialog.isVisible():
             dialog.reject()
     if FreeCADGui.Control.activeDialog():
-        form = task_form()
-        if form is not None:
+        if _visible_form() is not None:
             try:
                 press("Cancel")
             except (AssertionError, RuntimeError):
                 pass
         if FreeCADGui.Control.activeDialog():
             FreeCADGui.Control.closeDialog()
+    end = time.monotonic() + PANEL_WAIT       # 1.1 closes a task dialog from queued events
+    while FreeCADGui.Control.activeDialog() and time.monotonic() < end:
+        process_events(0.05)
     process_events()
 
 

@@ -9,7 +9,7 @@ from PySide import QtGui
 import freecad_euler
 from freecad_euler.gui import messages
 from gui_helpers import (V, checked_corners, double_click_tree, document_state, euler_objects,
-                         pentagram_outline, press, process_events, run_command, scene_nodes,
+                         no_task_form, pentagram_outline, press, process_events, run_command, scene_nodes,
                          select, set_combo, set_fraction, set_length, task_form, widget)
 
 
@@ -134,7 +134,7 @@ def test_in_sketch_edit_mode_at_selected_vertex(doc, hexagon):
     assert task_form() is not None and task_form().window().objectName() == "EulerFilletFloatingDialog"
     assert len(checked_corners()) == 1
     press("OK")
-    assert task_form() is None
+    assert no_task_form()
     assert bspline_count(hexagon) == 1, "one corner: one B-spline (its two Euler Bezier halves joined)"
     assert not any((v.Point - corner).Length < 1e-6 for v in hexagon.Shape.Vertexes), \
         "the picked corner is rounded"
@@ -195,7 +195,7 @@ def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
     doc.recompute()
     FreeCADGui.ActiveDocument.setEdit(fillet.Name, 0)
     process_events()
-    assert task_form() is None and FreeCADGui.ActiveDocument.getInEdit() is None
+    assert no_task_form() and FreeCADGui.ActiveDocument.getInEdit() is None
     box = messages.LAST_DIALOG
     assert box is not None and box.isVisible() and "not a straight line" in box.text()
     assert "Traceback" not in box.text()

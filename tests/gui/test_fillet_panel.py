@@ -5,7 +5,7 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
-from gui_helpers import (checked_corners, corner_items, document_state, euler_objects,
+from gui_helpers import (checked_corners, corner_items, document_state, euler_objects, no_task_form,
                          polyline_sketch, press, process_events, regular_polygon, run_command,
                          scene_nodes, select, set_combo, set_corners, set_fraction, set_length,
                          task_form, widget)
@@ -153,7 +153,7 @@ def test_in_sketch_edit_mode_blocks_a_second_floating_panel(doc):
     assert task_form() is not None
     assert not FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
     press("Cancel")
-    assert task_form() is None
+    assert no_task_form()
     assert FreeCADGui.Command.get("EulerFillet_InSketch").isActive()
     FreeCADGui.ActiveDocument.resetEdit()
     process_events()
