@@ -1,6 +1,6 @@
 """G2 corner fillets from two mirrored Euler halves (§2.1 Bézier, §2.2 B-spline).
 
-A corner A-B-C turns by alpha from AB to BC.  The first half starts at P_S on AB, at the
+A corner A-B-C turns by alpha from AB to BC (asymmetric corners, L_in != L_out: asymmetric.py).  The first half starts at P_S on AB, at the
 setback L_S before B, with tangent T_S = AB / |AB|, and ends at P_E on the bisector of the
 interior angle with its tangent turned by alpha / 2; the second half is its mirror image
 in the bisector.  Every size is solved in the canonical frame (half.py: P_S-side polygon
@@ -26,9 +26,10 @@ from .checks import (
     positive_sizes,
 )
 from .errors import EulerFilletError
+from .asymmetric import asymmetric_fillets
 from .half import choose_n, setback_from, shape_groups
-from .method import BEZIER, MethodLike, method_of
-from .placement import build_fillets, corner_frames
+from .method import BEZIER, EulerMethod, MethodLike, method_of
+from .placement import FilletPoles, build_fillets, corner_frames
 from .polygon import DEFAULT_MAX_POLYGON_SIZE
 from .segments import Segment
 
@@ -39,19 +40,25 @@ FloatArray = NDArray[np.float64]
 class CornerFillet:
     """One rounded corner.
 
-    degree: of the curves (n for Bézier halves, 3 for the B-spline); polygon_size: the Euler
-    polygon's n; segments: in path order from edge a-b to edge b-c; alpha: turning angle
-    (signed in 2D); setback L_S, deviation L_E, edge l, max_curvature (signed in 2D,
-    1/min radius); start P_S, apex P_E (on the bisector), end.
+    degree: of the curves (n for Bézier halves, the larger n of an asymmetric pair; 3 for the
+    B-spline); polygon_size, polygon_size_out: the Euler polygon sizes n_a, n_b of the halves
+    from a-b and from b-c (equal when symmetric); segments: in path order from edge a-b to
+    edge b-c; alpha: turning angle (signed in 2D); setback L_S = L_in, setback_out L_out,
+    deviation L_E = |B P_E|, edge l (l_a), edge_out (l_b), max_curvature (signed in 2D,
+    1/min radius); start P_S, apex P_E (the joint of the halves, where the curvature is
+    largest: on the bisector when symmetric), end.
     """
 
     degree: int
     polygon_size: int
+    polygon_size_out: int
     segments: tuple[Segment, ...]
     alpha: float
     setback: float
+    setback_out: float
     deviation: float
     edge: float
+    edge_out: float
     max_curvature: float
     start: FloatArray
     apex: FloatArray
@@ -72,8 +79,10 @@ def corner_fillet(
 ) -> CornerFillet:
     """Round the corner A-B-C with a G2 Euler fillet; exactly one size argument.
 
-    setback = L_S = |B P_S|; deviation = L_E = |B P_E|; min_radius = the fillet's smallest
-    radius of curvature.  polygon_size=None (or 0) takes the smallest n >= 4 passing the
+    setback = L_S = |B P_S|, or a pair (L_in, L_out): the fillet leaves a-b L_in before B
+    and joins b-c L_out after B (asymmetric, §2.5, eqs. 19-23: two halves of their own sizes
+    meeting G2 at the curvature extremum; refused outside the reachable L_out / L_in);
+    deviation = L_E = |B P_E|; min_radius = the fillet's smallest radius of curvature.  polygon_size=None (or 0) takes the smallest n >= 4 passing the
     monotone curvature test (up to max_polygon_size); an int fixes n.  The setback is not
     checked against the edge lengths: a, b, c only give the directions (see fillet_polyline).
     """
@@ -86,24 +95,50 @@ def corner_fillet(
         raise EulerFilletError("corner: repeated points, the corner has a zero-length edge")
     check_lengths(np.diff(pts, axis=0), lambda k: f"corner: the edge {'ab'[k]}-{'bc'[k]}")
     size = positive_sizes(value, [1], size_kind)
+    if size.size == 2 and size_kind == "setback" and size[0] != size[1]:
+        return _asymmetric_corner(pts, size, method, fixed, limit)
+    if size.size == 2 and size_kind == "setback":
+        size = size[:1]
     if size.size != 1:
-        raise EulerFilletError(f"{size_kind}: one value expected for a single corner")
+        pair = " or an (L_in, L_out) pair" if size_kind == "setback" else ""
+        raise EulerFilletError(f"{size_kind}: one value{pair} expected for a single corner")
     t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
     check_turning(alpha, [1])
     groups = shape_groups(alpha, choose_n(alpha, [1], method, fixed, limit), method)
     setbacks = setback_from(groups, size_kind, size)
     ((n, _, shape),) = groups
     poles = build_fillets(pts[None, 1], t_in, t_out, e2, alpha, shape, setbacks, n, method, [1])
+    return _corner_result(pts, poles, n, n, float(sign[0] * alpha[0]), float(setbacks[0]), float(setbacks[0]),
+                          float(poles.edge[0]), method)
+
+
+def _asymmetric_corner(pts: FloatArray, setback: FloatArray, method: EulerMethod, fixed: Optional[int],
+                       limit: int) -> CornerFillet:
+    """corner_fillet for a setback pair L_in != L_out (§2.5, eqs. 19-23)."""
+    t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
+    check_turning(alpha, [1])
+    (group,) = asymmetric_fillets(pts[None, 1], t_in, t_out, e2, alpha, setback[:1], setback[1:], method, fixed,
+                                  limit, [1])
+    return _corner_result(pts, group.poles, group.n_a, group.n_b, float(sign[0] * alpha[0]), float(setback[0]),
+                          float(setback[1]), float(group.edge_out[0]), method)
+
+
+def _corner_result(pts: FloatArray, poles: FilletPoles, n: int, n_out: int, alpha: float, setback: float,
+                   setback_out: float, edge_out: float, method: EulerMethod) -> CornerFillet:
+    """The CornerFillet record of the one fillet in poles."""
     segments = tuple(poles.segments(0, 1))
     return CornerFillet(
-        degree=method.curve_degree(n),
+        degree=method.curve_degree(max(n, n_out)),
         polygon_size=n,
+        polygon_size_out=n_out,
         segments=segments,
-        alpha=float(sign[0] * alpha[0]),
-        setback=float(setbacks[0]),
+        alpha=alpha,
+        setback=setback,
+        setback_out=setback_out,
         deviation=math.dist(poles.apex[0], pts[1]),
         edge=float(poles.edge[0]),
-        max_curvature=float(sign[0] * poles.kappa[0]),
+        edge_out=edge_out,
+        max_curvature=math.copysign(float(poles.kappa[0]), alpha),
         start=segments[0].start,
         apex=poles.apex[0],
         end=segments[-1].end,

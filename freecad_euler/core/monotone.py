@@ -92,17 +92,23 @@ def critical_angle(n: int, method: MethodLike) -> float:
     the boundary; the accepted end is returned (cached per n and method).  Returns 0.0 if
     no angle passes.
     """
-    return _critical_angle(int(n), method_of(method))
+    return _critical_angle(int(n), method_of(method), np.pi)
+
+
+def critical_turning(n: int, method: MethodLike) -> float:
+    """critical_angle with the scan continued up to 2 pi: the half, turning half of it, may
+    turn up to pi.  The halves of an asymmetric corner (§2.5, eq. 23) turn more than pi / 2."""
+    return _critical_angle(int(n), method_of(method), 2.0 * np.pi)
 
 
 @lru_cache(maxsize=None)
-def _critical_angle(n: int, method: EulerMethod) -> float:
+def _critical_angle(n: int, method: EulerMethod, upper: float) -> float:
     if n < 3:
         return 0.0
-    grid = np.arange(SCAN_STEP, np.pi, SCAN_STEP)
+    grid = np.arange(SCAN_STEP, upper, SCAN_STEP)
     failed = np.flatnonzero(~half_is_monotone(grid, n, method))
     if failed.size == 0:
-        accepted, rejected = float(grid[-1]), np.pi
+        accepted, rejected = float(grid[-1]), upper
     elif failed[0] == 0:
         accepted, rejected = 0.0, float(grid[0])
     else:

@@ -47,6 +47,25 @@ def corner_frames(a: FloatArray, b: FloatArray, c: FloatArray) -> tuple[FloatArr
     return t_in, t_out, np.arctan2(cross, dot), np.ones_like(dot), e2
 
 
+def to_world(local: NDArray[np.complex128], origin: FloatArray, t_in: FloatArray, e2: FloatArray,
+             scale: FloatArray) -> FloatArray:
+    """World points (K, m, d) of local complex coordinates z (K, m): origin + scale (Re z T_in
+    + Im z e2).  2D: e2 = +-i T_in, so z is conjugated where the corner turns clockwise."""
+    if origin.shape[-1] == 2:
+        clockwise = (t_in[:, 0] * e2[:, 1] - t_in[:, 1] * e2[:, 0]) < 0.0
+        if clockwise.any():
+            local = local.copy()
+            local[clockwise] = np.conj(local[clockwise])
+        rotate = scale * (t_in[:, 0] + 1j * t_in[:, 1])
+        world = (origin[:, 0] + 1j * origin[:, 1])[:, None] + local * rotate[:, None]
+        return world.view(float).reshape(world.shape + (2,))
+    frame = np.empty((len(scale), 2, 3))
+    frame[:, 0] = t_in
+    frame[:, 1] = e2
+    frame *= scale[:, None, None]
+    return origin[:, None, :] + np.ascontiguousarray(local).view(float).reshape(local.shape + (2,)) @ frame
+
+
 @dataclass(slots=True)
 class FilletPoles:
     """World-space poles of a group of fillets of one n.
@@ -96,26 +115,10 @@ def build_fillets(
     magnitude = np.abs(corner).max(axis=-1) + setback
     check_resolved(method.first_edge * edge, magnitude, setback, labels)
     unit, knots = method.fillet_local(shape.polygon - shape.start[:, None], shape.setback[:, None], alpha[:, None], n)
-    apex = np.ascontiguousarray(shape.apex - shape.start)
+    apex = shape.apex - shape.start
     p_start = corner - setback[:, None] * t_in
-    if corner.shape[-1] == 2:
-        # e2 = +-i T_in: the local coordinate is mirrored where the corner turns clockwise
-        clockwise = (t_in[:, 0] * e2[:, 1] - t_in[:, 1] * e2[:, 0]) < 0.0
-        if clockwise.any():
-            unit[clockwise] = np.conj(unit[clockwise])
-            apex[clockwise] = np.conj(apex[clockwise])
-        scale = edge * (t_in[:, 0] + 1j * t_in[:, 1])
-        origin = p_start[:, 0] + 1j * p_start[:, 1]
-        world_c = origin[:, None] + unit * scale[:, None]
-        world = world_c.view(float).reshape(world_c.shape + (2,))
-        apex_world = (origin + apex * scale).view(float).reshape(-1, 2)
-    else:
-        frame = np.empty((len(edge), 2, 3))
-        frame[:, 0] = t_in
-        frame[:, 1] = e2
-        frame *= edge[:, None, None]
-        world = p_start[:, None, :] + unit.view(float).reshape(unit.shape + (2,)) @ frame
-        apex_world = p_start + (apex.view(float).reshape(-1, 1, 2) @ frame)[:, 0]
+    world = to_world(unit, p_start, t_in, e2, edge)
+    apex_world = to_world(apex[:, None], p_start, t_in, e2, edge)[:, 0]
     world[:, 0] = p_start
     world[:, -1] = corner + setback[:, None] * t_out
     return FilletPoles(method, method.fillet_pieces(world, n), knots, edge, apex_world, shape.curvature / edge)

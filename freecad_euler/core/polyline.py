@@ -17,6 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import checks
 from .checks import STRAIGHT_TOLERANCE, first_true
 from .errors import EulerFilletError
+from .asymmetric import asymmetric_fillets
 from .half import choose_n, setback_from, shape_groups
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .placement import build_fillets, corner_frames
@@ -51,7 +52,7 @@ class SegmentList(SequenceABC):
         pieces = np.zeros(m, dtype=int)
         group = np.full(m, -1)
         row = np.zeros(m, dtype=int)
-        for g, (vertices, _, poles) in enumerate(self._groups):
+        for g, (vertices, poles) in enumerate(self._groups):
             pieces[vertices] = len(poles.pieces)
             group[vertices] = g
             row[vertices] = np.arange(len(vertices))
@@ -72,7 +73,7 @@ class SegmentList(SequenceABC):
         r = piece[j]
         if r >= pieces[v]:
             return Segment(SegmentKind.LINE, 1, self._lines[v])
-        _, _, poles = self._groups[group[v]]
+        _, poles = self._groups[group[v]]
         return poles.segment(int(row[v]), r, v)
 
     def __getitem__(self, j):
@@ -93,8 +94,10 @@ class FilletResult:
     """A rounded polyline.
 
     segments: the path in order (closed: from corner 0's fillet to the line back into it);
-    degrees: {vertex: curve degree}; polygon_sizes: {vertex: Euler polygon size n};
-    setbacks: {vertex: L_S}; max_curvature: {vertex: unsigned kappa_max}; skipped: nearly
+    degrees: {vertex: the highest curve degree of its fillet}; polygon_sizes: {vertex: Euler
+    polygon size n of the first half}; polygon_sizes_out: of the second half (§2.5; the same
+    n for a symmetric corner); setbacks: {vertex: L_S = L_in}; setbacks_out: {vertex: L_out};
+    max_curvature: {vertex: unsigned kappa_max}; skipped: nearly
     straight vertices left as they are; closed: whether the path is closed.
     """
 
@@ -103,7 +106,9 @@ class FilletResult:
     skipped: list[int]
     vertices: NDArray[np.int_] = field(repr=False)
     size_values: NDArray[np.int_] = field(repr=False)
+    size_out_values: NDArray[np.int_] = field(repr=False)
     setback_values: FloatArray = field(repr=False)
+    setback_out_values: FloatArray = field(repr=False)
     curvature_values: FloatArray = field(repr=False)
     segments: SegmentList = field(repr=False)
 
@@ -112,15 +117,24 @@ class FilletResult:
 
     @cached_property
     def degrees(self) -> dict[int, int]:
-        return self._by_vertex(np.broadcast_to(self.method.curve_degree(self.size_values), self.size_values.shape))
+        largest = np.maximum(self.size_values, self.size_out_values)
+        return self._by_vertex(np.broadcast_to(self.method.curve_degree(largest), largest.shape))
 
     @cached_property
     def polygon_sizes(self) -> dict[int, int]:
         return self._by_vertex(self.size_values)
 
     @cached_property
+    def polygon_sizes_out(self) -> dict[int, int]:
+        return self._by_vertex(self.size_out_values)
+
+    @cached_property
     def setbacks(self) -> dict[int, float]:
         return self._by_vertex(self.setback_values)
+
+    @cached_property
+    def setbacks_out(self) -> dict[int, float]:
+        return self._by_vertex(self.setback_out_values)
 
     @cached_property
     def max_curvature(self) -> dict[int, float]:
@@ -128,21 +142,33 @@ class FilletResult:
 
 
 def _size_per_corner(value: object, corners: NDArray[np.int_], order: Sequence[int], m: int, what: str) -> FloatArray:
-    """A scalar, one value per vertex (length m) or one per listed corner, for each corner."""
+    """A scalar, one value per vertex (length m) or one per listed corner, for each corner;
+    for setback also one (L_in, L_out) pair per vertex or per listed corner ((K, 2) result)."""
     upper = 0.5 if what == "fraction" else checks.MAX_COORDINATE
     labels = corners.tolist()
     if np.ndim(value) == 0:
         scalar = checks.real_array(value, what, "a number or a sequence of numbers")
         return checks.positive_sizes(np.full(len(corners), scalar), labels, what, upper)
     values = list(value)  # type: ignore[arg-type]
+    pairs = np.ndim(value) == 2
+    if pairs and (what != "setback" or np.shape(value)[1] != 2):
+        raise EulerFilletError(
+            f"{what}: expected a number or one per corner; only setback takes (L_in, L_out) pairs, "
+            f"as an array of shape (corners, 2), got shape {np.shape(value)}"
+        )
     if len(values) == m:
-        return checks.positive_sizes([values[i] for i in corners], labels, what, upper)
-    if len(values) == len(order):
+        picked = [values[i] for i in corners]
+    elif len(values) == len(order):
         by_corner = dict(zip(order, values))
-        return checks.positive_sizes([by_corner[i] for i in corners], labels, what, upper)
-    raise EulerFilletError(
-        f"{what}: expected one value, one per vertex ({m}) or one per rounded corner ({len(order)}), got {len(values)}"
-    )
+        picked = [by_corner[i] for i in corners]
+    else:
+        raise EulerFilletError(
+            f"{what}: expected one value, one per vertex ({m}) or one per rounded corner ({len(order)}), "
+            f"got {len(values)}"
+        )
+    if pairs:
+        return checks.positive_sizes(picked, np.repeat(labels, 2).tolist(), what, upper).reshape(-1, 2)
+    return checks.positive_sizes(picked, labels, what, upper)
 
 
 def _corner_indices(corners: Optional[Sequence[int]], m: int, closed: bool) -> tuple[NDArray[np.int_], list[int]]:
@@ -179,7 +205,10 @@ def fillet_polyline(
 
     setback = L_S, deviation = L_E (distance from the corner to the fillet), fraction =
     L_S / shorter adjacent edge in (0, 0.5], min_radius = smallest radius of curvature;
-    each a scalar, one value per vertex or one per entry of `corners`.  `corners` limits the
+    each a scalar, one value per vertex or one per entry of `corners`.  setback also takes
+    one (L_in, L_out) pair per vertex or per entry of `corners` (shape (K, 2)): a pair
+    with L_in != L_out gives an asymmetric corner (§2.5, eqs. 19-23; its ratio L_out / L_in
+    must lie in the range asymmetric.reachable_range gives, else it is refused).  `corners` limits the
     rounding to those vertices (default: all, interior ones for an open polyline).  Corners
     turning less than STRAIGHT_TOLERANCE are left as they are and listed in `skipped`.
     polygon_size fixes n (None or 0: the smallest passing n up to max_polygon_size).
@@ -216,43 +245,65 @@ def fillet_polyline(
         wanted, sizes, t_in, t_out, alpha, e2 = (x[turning] for x in (wanted, sizes, t_in, t_out, alpha, e2))
     idx = wanted
     checks.check_turning(alpha, idx)
-    n = choose_n(alpha, idx, method, fixed, limit)
-    groups = shape_groups(alpha, n, method)
+    pair = sizes.reshape(len(idx), -1)
+    asym = pair[:, 0] != pair[:, -1]
+    sym = np.flatnonzero(~asym)
+    n = np.zeros(len(idx), dtype=int)
+    n[sym] = choose_n(alpha[sym], idx[sym], method, fixed, limit)
+    groups = shape_groups(alpha[sym], n[sym], method)
+    setbacks = np.empty(len(idx))
     if size_kind == "fraction":
-        setbacks = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
+        setbacks[:] = sizes * np.minimum(lengths[(idx - 1) % n_edges], lengths[idx % n_edges])
+    elif size_kind == "setback":
+        setbacks[:] = pair[:, 0]
     else:
-        setbacks = setback_from(groups, size_kind, sizes)
+        setbacks[:] = setback_from(groups, size_kind, sizes)
+    setbacks_out = np.where(asym, pair[:, -1], setbacks)
 
-    at_vertex = np.zeros(m)
-    at_vertex[idx] = setbacks
-    after = at_vertex[(np.arange(n_edges) + 1) % m]
-    used = at_vertex[:n_edges] + after
+    at_in = np.zeros(m)
+    at_out = np.zeros(m)
+    at_in[idx] = setbacks
+    at_out[idx] = setbacks_out
+    after = at_in[(np.arange(n_edges) + 1) % m]
+    used = at_out[:n_edges] + after
     i = first_true(used > lengths * (1.0 + MEET_TOLERANCE))
     if i is not None:
         j = (i + 1) % m
         raise EulerFilletError(
-            f"corner {i if at_vertex[i] else j}: setbacks {at_vertex[i]:.6g} + {after[i]:.6g} "
+            f"corner {i if at_out[i] else j}: setbacks {at_out[i]:.6g} + {after[i]:.6g} "
             f"overlap on the edge {i}-{j} of length {lengths[i]:.6g}"
         )
     keep_line = used < lengths * (1.0 - MEET_TOLERANCE)
 
     unit = edges / lengths[:, None]
     lines = np.empty((n_edges, 2, pts.shape[1]))
-    lines[:, 0] = pts[:n_edges] + at_vertex[:n_edges, None] * unit
+    lines[:, 0] = pts[:n_edges] + at_out[:n_edges, None] * unit
     lines[:, 1] = ends - after[:, None] * unit
     lines[~keep_line, 1] = lines[~keep_line, 0]
 
+    placed = []
+    for value_n, sel, shape in groups:
+        rows = sym[sel]
+        vertices = idx[rows]
+        placed.append((rows, build_fillets(pts[vertices], t_in[rows], t_out[rows], e2[rows], alpha[rows], shape,
+                                           setbacks[rows], value_n, method, vertices.tolist())))
+    n_out = n.copy()
+    rows = np.flatnonzero(asym)
+    if rows.size:
+        for group in asymmetric_fillets(pts[idx[rows]], t_in[rows], t_out[rows], e2[rows], alpha[rows],
+                                        setbacks[rows], setbacks_out[rows], method, fixed, limit, idx[rows].tolist()):
+            n[rows[group.rows]] = group.n_a
+            n_out[rows[group.rows]] = group.n_b
+            placed.append((rows[group.rows], group.poles))
     fillets = []
     kappa = np.empty(len(idx))
-    for value_n, sel, shape in groups:
-        vertices = idx[sel]
-        poles = build_fillets(pts[vertices], t_in[sel], t_out[sel], e2[sel], alpha[sel], shape, setbacks[sel],
-                              value_n, method, vertices.tolist())
+    for rows, poles in placed:
+        vertices = idx[rows]
         # the fillets end exactly where the straight pieces (or the neighbouring fillets) do
         poles.pieces[0][:, 0] = lines[(vertices - 1) % m, 1]
         poles.pieces[-1][:, -1] = lines[vertices, 0]
-        kappa[sel] = poles.kappa
-        fillets.append((vertices, value_n, poles))
+        kappa[rows] = poles.kappa
+        fillets.append((vertices, poles))
 
     return FilletResult(
         closed=closed,
@@ -260,7 +311,9 @@ def fillet_polyline(
         skipped=skipped,
         vertices=idx,
         size_values=n,
+        size_out_values=n_out,
         setback_values=setbacks,
+        setback_out_values=setbacks_out,
         curvature_values=kappa,
         segments=SegmentList(lines, keep_line, fillets, m, closed),
     )
