@@ -143,6 +143,7 @@ bench-local: setup install
 report: setup install
 	$(call run_script,scripts/report.py)
 	$(call run_script,scripts/blend_table.py)
+	$(call run_script,scripts/asymmetric_range.py)
 	$(call run_script,scripts/readme_tables.py)
 
 clean:

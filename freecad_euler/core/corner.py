@@ -100,8 +100,8 @@ def corner_fillet(
     if size.size == 2 and size_kind == "setback":
         size = size[:1]
     if size.size != 1:
-        pair = " or an (L_in, L_out) pair" if size_kind == "setback" else ""
-        raise EulerFilletError(f"{size_kind}: one value{pair} expected for a single corner")
+        pair = " or an (L_in, L_out) pair" if size_kind == "setback" else " (only setback takes (L_in, L_out) pairs)"
+        raise EulerFilletError(f"{size_kind}: one value{pair} expected for a single corner, got {size.size}")
     t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
     check_turning(alpha, [1])
     groups = shape_groups(alpha, choose_n(alpha, [1], method, fixed, limit), method)
