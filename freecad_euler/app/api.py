@@ -13,7 +13,7 @@ from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, chec
                                             source_edges)
 from freecad_euler.app.curvature_profile import curvature_profile
 from freecad_euler.app.feature_proxy import adding
-from freecad_euler.app.fillet_feature import EulerFillet, build_fillet
+from freecad_euler.app.fillet_feature import EulerFillet, build_fillet, corner_size_properties
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, check_options, check_polygon_sizes,
                                               method_of)
 from freecad_euler.app.polyline_source import split_base
@@ -22,21 +22,25 @@ from freecad_euler.app.sketch_fillet import fillet_sketch
 __all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile"]
 
 
-def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None,
+def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
                 polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=True, container=None,
                 name="EulerFillet"):
     """Add a parametric G2 fillet of a polyline; returns the ``Part::FeaturePython``.
 
     ``base`` is a sketch, a Draft Wire, a Part feature with a polyline shape
     or ``(object, ["Vertex3", "Edge5", ...])``; ``polygon_size`` 0 (or None) picks the
-    Euler polygon size n per corner, up to ``max_polygon_size``.
+    Euler polygon size n per corner, up to ``max_polygon_size``.  ``corner_sizes``: one per
+    entry of ``corners``, a number (0 = the common ``size``) or, in the Setback mode, an
+    ``(in, out)`` pair of setbacks on the incoming and outgoing edge (an asymmetric corner).
     """
     link = split_base(base)
-    options = check_options(method, size_mode, size, corners, polygon_size, max_polygon_size)
+    options = check_options(method, size_mode, size, corners, polygon_size, max_polygon_size, corner_sizes)
     built = build_fillet(link, **options)
+    sizes, sizes_out = corner_size_properties(options["corner_sizes"])
     with adding(link[0].Document, name) as add:
         fillet = add(name, EulerFillet, built, container, Base=link, Method=options["method"],
                      SizeMode=options["size_mode"], Size=options["size"], Corners=options["corners"],
+                     CornerSizes=sizes, CornerSizesOut=sizes_out,
                      PolygonSize=options["polygon_size"], MaxPolygonSize=options["max_polygon_size"])
         if comb:
             comb_built, comb_properties = _comb((fillet, []))

@@ -2,9 +2,11 @@
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
-                                              METHOD_VALUES, SIZE_MODES, check_corners, fillet_points, per_corner)
+                                              METHOD_VALUES, SIZE_MODES, aligned_corner_sizes, check_corner_sizes,
+                                              check_corners, fillet_points, per_corner)
 from freecad_euler.app.part_curves import segments_to_wire
 from freecad_euler.app.polyline_source import read_polyline
+from freecad_euler.core.errors import EulerFilletError
 
 SIZE_DOCS = {
     "Setback": "Distance from the corner to where the fillet leaves each edge",
@@ -21,6 +23,10 @@ INPUTS = (
     ("App::PropertyEnumeration", "SizeMode", "How Size is measured", list(SIZE_MODES)),
     ("App::PropertyFloat", "Size", SIZE_DOCS["Setback"], 1.0),
     ("App::PropertyIntegerList", "Corners", "Vertex indices to round (empty = all)", None),
+    ("App::PropertyFloatList", "CornerSizes", "Size per entry of Corners, measured as SizeMode says "
+                                              "(0 = the common Size; empty = all common)", None),
+    ("App::PropertyFloatList", "CornerSizesOut", "Setback on the outgoing edge per entry of Corners "
+                                                 "(0 = the same as in: symmetric; Setback mode only)", None),
     ("App::PropertyIntegerConstraint", "PolygonSize", "Euler polygon size n: 0 = the smallest with "
                                                       "monotone curvature, else a fixed n",
      (0, 0, MAX_POLYGON_SIZE, 1)),
@@ -49,21 +55,49 @@ def rounded_wire(points, closed, placement, **options):
     return wire, result
 
 
-def build_fillet(base, *, corners=None, **options):
+def build_fillet(base, *, corners=None, corner_sizes=None, **options):
     """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result); ``options``
-    as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks."""
+    as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks
+    (which take the common size)."""
     polyline = read_polyline(base)
-    picked = sorted(set(check_corners(corners)) | set(polyline.corners))
-    return rounded_wire(polyline.points, polyline.closed, polyline.placement, corners=picked, **options)
+    corners = check_corners(corners)
+    pairs = check_corner_sizes(corner_sizes, corners, options.get("size_mode"))
+    picked = sorted(set(corners) | set(polyline.corners))
+    sizes = aligned_corner_sizes(corners, pairs, picked) if pairs else None
+    return rounded_wire(polyline.points, polyline.closed, polyline.placement, corners=picked,
+                        corner_sizes=sizes, **options)
 
 
 PROPERTIES = {"method": "Method", "size_mode": "SizeMode", "size": "Size", "corners": "Corners",
               "polygon_size": "PolygonSize", "max_polygon_size": "MaxPolygonSize"}  # build_fillet keyword -> property
 
 
+def corner_size_properties(pairs):
+    """(CornerSizes, CornerSizesOut) of per-corner (in, out) pairs: empty lists where all are 0."""
+    inner = [p[0] for p in pairs] if any(p[0] for p in pairs) else []
+    outer = [p[1] for p in pairs] if any(p[1] for p in pairs) else []
+    return inner, outer
+
+
+def stored_corner_sizes(obj):
+    """The per-corner (in, out) pairs stored on a feature (CornerSizes / CornerSizesOut, either
+    empty = all 0; a document saved without them has none)."""
+    inner = list(getattr(obj, "CornerSizes", []) or [])
+    outer = list(getattr(obj, "CornerSizesOut", []) or [])
+    if not inner and not outer:
+        return None
+    count = len(obj.Corners)
+    for name, values in (("CornerSizes", inner), ("CornerSizesOut", outer)):
+        if values and len(values) != count:
+            raise EulerFilletError(f"{name}: {len(values)} values for {count} entries of Corners")
+    return list(zip(inner or [0.0] * count, outer or [0.0] * count))
+
+
 def feature_options(obj):
     """The fillet options stored on a feature, as ``build_fillet`` keywords."""
-    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
+    options = {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
+    options["corner_sizes"] = stored_corner_sizes(obj)
+    return options
 
 
 class EulerFillet(PlainDataProxy):

@@ -83,17 +83,74 @@ def check_corners(corners):
     return [int(index) for index in picked]
 
 
+def size_or_zero(value, what):
+    """A per-corner size: 0 (the common one) or a finite number > 0."""
+    if isinstance(value, numbers.Real) and not isinstance(value, bool) and value == 0:
+        return 0.0
+    return positive_number(value, what)
+
+
+def check_corner_sizes(corner_sizes, corners, size_mode):
+    """Per-corner sizes, one per entry of ``corners``: each a number or an ``(in, out)`` pair
+    (0 = the common size; out 0 = the same as in) -> list of ``(in, out)`` floats.  Pairs
+    with an out size are setbacks only (Setback mode)."""
+    if corner_sizes is None:
+        return []
+    if isinstance(corner_sizes, (str, bytes)) or not hasattr(corner_sizes, "__iter__"):
+        raise EulerFilletError(f"corner_sizes must be a list with one size or (in, out) pair per corner, "
+                               f"got {corner_sizes!r}")
+    entries = list(corner_sizes)
+    if entries and len(entries) != len(corners):
+        raise EulerFilletError(f"corner_sizes: {len(entries)} values for {len(corners)} corners; give one "
+                               f"per entry of corners (0 = the common size)")
+    pairs = []
+    seen = {}
+    for corner, entry in zip(corners, entries):
+        what = f"corner {corner}: size"
+        if isinstance(entry, (numbers.Real,)) and not isinstance(entry, bool):
+            pair = (size_or_zero(entry, what), 0.0)
+        elif isinstance(entry, (tuple, list)) and len(entry) == 2:
+            pair = (size_or_zero(entry[0], what), size_or_zero(entry[1], f"corner {corner}: out size"))
+        else:
+            raise EulerFilletError(f"{what} must be a number or an (in, out) pair, got {entry!r}")
+        if pair[1] and size_mode != "Setback":
+            raise EulerFilletError(f"corner {corner}: an (in, out) pair of sizes needs the size mode Setback "
+                                   f"(got {size_mode})")
+        if seen.setdefault(corner, pair) != pair:
+            raise EulerFilletError(f"corner {corner}: listed twice in corners with different sizes")
+        pairs.append(pair)
+    return pairs
+
+
 def check_options(method, size_mode, size, corners=None, polygon_size=0,
-                  max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
+                  max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, corner_sizes=None):
     """The fillet options checked and normalised (method as its enumeration value, size a float,
-    corners a list, polygon sizes ints, 0 = automatic); ``EulerFilletError`` names a bad one."""
+    corners a list, corner sizes a list of (in, out) pairs (see ``check_corner_sizes``), polygon
+    sizes ints, 0 = automatic); ``EulerFilletError`` names a bad one."""
     entry = method_of(method)
     if size_mode not in SIZE_MODES:
         raise EulerFilletError(f"unknown size mode {size_mode!r}; use one of {sorted(SIZE_MODES)}")
     size = positive_number(size, "the fillet size")
     n, limit = check_polygon_sizes(polygon_size, max_polygon_size)
-    return dict(method=entry.value, size_mode=size_mode, size=size, corners=check_corners(corners),
+    corners = check_corners(corners)
+    return dict(method=entry.value, size_mode=size_mode, size=size, corners=corners,
+                corner_sizes=check_corner_sizes(corner_sizes, corners, size_mode),
                 polygon_size=n, max_polygon_size=limit)
+
+
+def aligned_corner_sizes(corners, corner_sizes, picked):
+    """The (in, out) pairs of ``corners`` for the vertices ``picked`` (0, 0 where none is given)."""
+    given = dict(zip(corners, corner_sizes))
+    return [given.get(vertex, (0.0, 0.0)) for vertex in picked]
+
+
+def corner_values(size, corner_sizes):
+    """The core's size argument for per-corner (in, out) pairs over the common ``size``: one
+    value per corner, or (in, out) rows when some corner is asymmetric."""
+    pairs = [(inner or size, outer or inner or size) for inner, outer in corner_sizes]
+    if all(inner == outer for inner, outer in pairs):
+        return [inner for inner, _ in pairs]
+    return [list(pair) for pair in pairs]
 
 
 def fillet_points(points, closed, **options):
@@ -101,14 +158,19 @@ def fillet_points(points, closed, **options):
     from freecad_euler.core import fillet_polyline
 
     options = check_options(**options)
+    size, corners = options["size"], options["corners"]
+    if options["corner_sizes"]:
+        # sorted, so that a list of every vertex reads the same as one value per vertex
+        corners = sorted(set(corners))
+        size = corner_values(size, aligned_corner_sizes(options["corners"], options["corner_sizes"], corners))
     return fillet_polyline(
         points,
         closed=closed,
         method=method_of(options["method"]).key,
-        corners=options["corners"] or None,
+        corners=corners or None,
         polygon_size=options["polygon_size"] or None,
         max_polygon_size=options["max_polygon_size"],
-        **{SIZE_MODES[options["size_mode"]]: options["size"]},
+        **{SIZE_MODES[options["size_mode"]]: size},
     )
 
 

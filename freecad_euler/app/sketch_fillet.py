@@ -374,11 +374,12 @@ def _hold_joints(sketch, joints):
     return list(range(first, first + len(added)))
 
 
-def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None,
+def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
                   polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, hold_joints=True):
     """Round the corners of a polyline sketch in place with G2 Euler fillets.
 
-    ``hold_joints=False`` joins the fillets by coincidence only, without the
+    ``corner_sizes`` as in ``make_fillet`` (one per entry of ``corners``: a number, or an
+    ``(in, out)`` pair of setbacks).  ``hold_joints=False`` joins the fillets by coincidence only, without the
     pole constraints that keep the joints tangent and curvature-continuous
     when the sketch is edited (a smaller system for the solver).
     Returns a ``SketchFillet``.  Raises ``EulerFilletError`` (a ``ValueError``)
@@ -389,7 +390,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
         raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
     polyline, owners, forward = _polyline_lines(sketch)
     result = fillet_points(polyline.points, polyline.closed, method=method, size_mode=size_mode,
-                           size=size, corners=corners, polygon_size=polygon_size,
+                           size=size, corners=corners, corner_sizes=corner_sizes, polygon_size=polygon_size,
                            max_polygon_size=max_polygon_size)
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
