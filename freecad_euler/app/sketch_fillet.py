@@ -51,6 +51,7 @@ from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
+from freecad_euler.core.bezier import elevate_degree
 from freecad_euler.core.errors import EulerFilletError
 from freecad_euler.core.segments import SegmentKind
 
@@ -167,14 +168,15 @@ def corner_curve(segments):
     """A corner's fillet as one ``Part.BSplineCurve``: the B-spline method's cubic as it
     is; the two degree-n Bezier halves joined exactly into one clamped B-spline of
     degree n with 2n + 1 poles and knots 0, 1, 2 of multiplicities n + 1, n, n + 1
-    (the join at parameter 1), raised to degree HELD_DEGREE where n is lower."""
+    (the join at parameter 1), raised to degree HELD_DEGREE where n is lower.  Halves of
+    different degrees (an asymmetric corner) are joined at the higher one."""
     if len(segments) == 1:
         return segment_curve(segments[0])
     first, second = segments
-    if first.kind != SegmentKind.BEZIER or second.kind != SegmentKind.BEZIER or first.degree != second.degree:
-        raise ValueError("a corner of two segments must be two Bezier halves of one degree")
-    n = int(first.degree)
-    poles = to_vectors(np.vstack([first.poles, second.poles[1:]]))
+    if first.kind != SegmentKind.BEZIER or second.kind != SegmentKind.BEZIER:
+        raise ValueError("a corner of two segments must be two Bezier halves")
+    n = int(max(first.degree, second.degree))   # an asymmetric corner's lower half is elevated to n
+    poles = to_vectors(np.vstack([elevate_degree(first.poles, n), elevate_degree(second.poles, n)[1:]]))
     curve = Part.BSplineCurve()
     curve.buildFromPolesMultsKnots(poles, [n + 1, n, n + 1], [0.0, 1.0, 2.0], False, n)
     if n < HELD_DEGREE:

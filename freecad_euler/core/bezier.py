@@ -47,6 +47,19 @@ def bezier_derivative(poles: ArrayLike, order: int = 1) -> FloatArray:
     return poles
 
 
+def elevate_degree(poles: ArrayLike, degree: int) -> FloatArray:
+    """The same curve's control points at a higher degree (exact degree elevation, repeated):
+    Q_i = i / (n + 1) P_(i-1) + (1 - i / (n + 1)) P_i, i = 0 ... n + 1."""
+    poles = np.asarray(poles, dtype=float)
+    while poles.shape[-2] - 1 < degree:
+        n = poles.shape[-2] - 1
+        w = (np.arange(n + 2, dtype=float) / (n + 1))[:, None]
+        padded = np.zeros(poles.shape[:-2] + (n + 3, poles.shape[-1]))
+        padded[..., 1:-1, :] = poles
+        poles = w * padded[..., :-1, :] + (1.0 - w) * padded[..., 1:, :]
+    return poles
+
+
 def bezier_derivatives(poles: ArrayLike, t: ArrayLike, order: int = 2) -> list[FloatArray]:
     """[P(t), P'(t), ..., P^(order)(t)] at the parameters t."""
     poles = np.asarray(poles, dtype=float)

@@ -33,6 +33,8 @@ SIZE_MODES = (
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
 DEFAULT_FRACTION = 0.25
+#: Columns of the corner list: the checkable corner, its size and its outgoing setback.
+CORNER_COLUMN, SIZE_COLUMN, OUT_COLUMN = range(3)
 
 
 def combs_of(fillet):
@@ -59,6 +61,30 @@ def _shortest_edge(points, closed):
 def display_decimals():
     """The number of decimals FreeCAD shows lengths with (Preferences, General, Units)."""
     return FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Units").GetInt("Decimals", 2)
+
+
+def size_text(value, is_length):
+    """A per-corner size cell: empty for 0 (the common size), a length with its unit or a number."""
+    if not value:
+        return ""
+    return f"{float(value)!r} mm" if is_length else repr(float(value))   # exact: read back unchanged
+
+
+def size_value(text, is_length, vertex):
+    """The number in a size cell (empty = 0): a length in mm (units allowed, a plain number is mm)
+    or a plain number (fraction); ValueError naming the corner if it is neither."""
+    text = text.strip()
+    if not text:
+        return 0.0
+    try:
+        quantity = FreeCAD.Units.Quantity(text)
+    except (ValueError, RuntimeError):
+        quantity = None
+    unit = None if quantity is None else quantity.Unit
+    if unit is not None and (unit == FreeCAD.Units.Unit() or (is_length and unit == FreeCAD.Units.Length)):
+        return float(quantity.Value)
+    wanted = translate(CONTEXT, "a length") if is_length else translate(CONTEXT, "a number")
+    raise ValueError(translate(CONTEXT, "corner {}: size {!r} is not {}").format(vertex, text, wanted))
 
 
 class FilletTaskPanel(TaskPanel):
@@ -101,12 +127,15 @@ class FilletTaskPanel(TaskPanel):
         values = {mode: 0.2 * shortest for mode in LENGTH_MODES}
         values["EdgeFraction"] = DEFAULT_FRACTION
         options = dict(method=method, size_mode="EdgeFraction", values=values,
-                       corners=list(corners or []), max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, polygon_size=0,
-                       comb=not self.in_sketch, comb_scale=0.0)
+                       corners=list(corners or []), corner_sizes={}, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE,
+                       polygon_size=0, comb=not self.in_sketch, comb_scale=0.0)
         fillet = self.fillet
         if fillet is not None:
+            from freecad_euler.app.fillet_feature import stored_corner_sizes
+
             picked = set(fillet.Corners) | set(self.base_corners)
             combs = combs_of(fillet)
+            options["corner_sizes"] = dict(zip(fillet.Corners, stored_corner_sizes(fillet) or []))
             options.update(method=fillet.Method, size_mode=fillet.SizeMode,
                            corners=sorted(picked), max_polygon_size=fillet.MaxPolygonSize,
                            polygon_size=fillet.PolygonSize, comb=bool(combs),
@@ -172,17 +201,31 @@ class FilletTaskPanel(TaskPanel):
 
         corners_box = QtGui.QGroupBox(translate(CONTEXT, "Corners to round"))
         corners_layout = QtGui.QVBoxLayout(corners_box)
-        self.corner_list = QtGui.QListWidget()
+        vertices = self.interior_vertices()
+        self.corner_list = QtGui.QTableWidget(len(vertices), 3)
         self.corner_list.setObjectName("cornerList")
+        self.corner_list.setHorizontalHeaderLabels([translate(CONTEXT, "Corner"), translate(CONTEXT, "Size"),
+                                                    translate(CONTEXT, "Out")])
+        self.corner_list.setToolTip(translate(CONTEXT, "Size: this corner's size (empty = the common size); "
+                                              "Out: its setback on the outgoing edge (Setback only; empty = "
+                                              "the same as Size, a symmetric corner)"))
+        self.corner_list.verticalHeader().setVisible(False)
+        header = self.corner_list.horizontalHeader()
+        header.setStretchLastSection(False)
+        header.setSectionResizeMode(CORNER_COLUMN, QtGui.QHeaderView.Stretch)
         picked = set(options["corners"])
-        for vertex in self.interior_vertices():
-            item = QtGui.QListWidgetItem(self._corner_text(vertex, None))
+        is_length = options["size_mode"] in LENGTH_MODES
+        for row, vertex in enumerate(vertices):
+            item = QtGui.QTableWidgetItem(self._corner_text(vertex, None))
             item.setData(QtCore.Qt.UserRole, vertex)
-            item.setFlags(item.flags() | QtCore.Qt.ItemIsUserCheckable)
+            item.setFlags(QtCore.Qt.ItemIsEnabled | QtCore.Qt.ItemIsSelectable | QtCore.Qt.ItemIsUserCheckable)
             item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
                                else QtCore.Qt.Unchecked)
-            self.corner_list.addItem(item)
-        self.corner_list.setMaximumHeight(160)
+            self.corner_list.setItem(row, CORNER_COLUMN, item)
+            inner, outer = options["corner_sizes"].get(vertex, (0.0, 0.0))
+            self.corner_list.setItem(row, SIZE_COLUMN, QtGui.QTableWidgetItem(size_text(inner, is_length)))
+            self.corner_list.setItem(row, OUT_COLUMN, QtGui.QTableWidgetItem(size_text(outer, True)))
+        self.corner_list.setMaximumHeight(200)
         corners_layout.addWidget(self.corner_list)
         buttons = QtGui.QHBoxLayout()
         self.all_button = QtGui.QPushButton(translate(CONTEXT, "All"))
@@ -249,6 +292,7 @@ class FilletTaskPanel(TaskPanel):
         for label, visible in zip(self._value_labels, (is_length, not is_length)):
             if label is not None:
                 label.setVisible(visible)
+        self.corner_list.setColumnHidden(OUT_COLUMN, mode != "Setback")
 
     # -- current options -----------------------------------------------------
     def current_method(self):
@@ -260,20 +304,51 @@ class FilletTaskPanel(TaskPanel):
     def current_size(self):
         return float(self.values[self.current_size_mode()])
 
+    def corner_items(self):
+        """The corner column's items, one per interior vertex."""
+        return [self.corner_list.item(row, CORNER_COLUMN) for row in range(self.corner_list.rowCount())]
+
     def checked_corners(self):
-        return [self.corner_list.item(i).data(QtCore.Qt.UserRole)
-                for i in range(self.corner_list.count())
-                if self.corner_list.item(i).checkState() == QtCore.Qt.Checked]
+        return [item.data(QtCore.Qt.UserRole) for item in self.corner_items()
+                if item.checkState() == QtCore.Qt.Checked]
+
+    def corner_sizes(self):
+        """{vertex: (size, out size)} of the checked corners with a size of their own (0 = common)."""
+        mode = self.current_size_mode()
+        sizes = {}
+        for row, item in enumerate(self.corner_items()):
+            vertex = item.data(QtCore.Qt.UserRole)
+            if item.checkState() != QtCore.Qt.Checked:
+                continue
+            inner = size_value(self.corner_list.item(row, SIZE_COLUMN).text(), mode in LENGTH_MODES, vertex)
+            outer = (size_value(self.corner_list.item(row, OUT_COLUMN).text(), True, vertex)
+                     if mode == "Setback" else 0.0)
+            if inner or outer:
+                sizes[vertex] = (inner, outer)
+        return sizes
 
     def corners_option(self):
         """[] for all corners, else the checked vertex indices."""
         checked = self.checked_corners()
-        return [] if len(checked) == self.corner_list.count() else checked
+        return [] if len(checked) == self.corner_list.rowCount() else checked
 
     def options(self):
-        return dict(method=self.current_method(), size_mode=self.current_size_mode(),
-                    size=self.current_size(), corners=self.corners_option(),
-                    polygon_size=self.polygon_size, max_polygon_size=int(self.max_polygon_size.value()))
+        """The options of make_fillet / fillet_sketch; corner_sizes (one number, or an (in, out)
+        pair, per entry of corners) only where a corner has a size of its own."""
+        options = dict(method=self.current_method(), size_mode=self.current_size_mode(),
+                       size=self.current_size(), corners=self.corners_option(),
+                       polygon_size=self.polygon_size, max_polygon_size=int(self.max_polygon_size.value()))
+        sizes = self.corner_sizes()
+        if sizes:
+            options["corners"] = self.checked_corners()
+            options["corner_sizes"] = [self._corner_size_literal(*sizes.get(v, (0.0, 0.0)))
+                                       for v in options["corners"]]
+        return options
+
+    @staticmethod
+    def _corner_size_literal(inner, outer):
+        """A corner_sizes entry: the number, or the (in, out) pair when the out size is given."""
+        return (inner, outer) if outer else inner
 
     # -- reacting to the widgets ---------------------------------------------
     def _mode_changed(self, *_):
@@ -290,8 +365,8 @@ class FilletTaskPanel(TaskPanel):
 
     def _check_all(self, state):
         self.corner_list.blockSignals(True)
-        for i in range(self.corner_list.count()):
-            self.corner_list.item(i).setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
+        for item in self.corner_items():
+            item.setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
         self.corner_list.blockSignals(False)
         self._changed()
 
@@ -299,7 +374,7 @@ class FilletTaskPanel(TaskPanel):
     def compute(self):
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
         options = self.options()
-        if self.corner_list.count() and not self.checked_corners():
+        if self.corner_list.rowCount() and not self.checked_corners():
             raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
 
@@ -313,8 +388,7 @@ class FilletTaskPanel(TaskPanel):
         sizes = dict(result.polygon_sizes) if result is not None else {}
         skipped = set(result.skipped) if result is not None else set()
         self.corner_list.blockSignals(True)
-        for i in range(self.corner_list.count()):
-            item = self.corner_list.item(i)
+        for item in self.corner_items():
             vertex = item.data(QtCore.Qt.UserRole)
             if vertex in degrees:
                 info = (translate(CONTEXT, "degree {}").format(degrees[vertex])
@@ -373,11 +447,15 @@ class FilletTaskPanel(TaskPanel):
 
     def _update_lines(self, options):
         from freecad_euler.app.comb_feature import PROPERTIES as COMB_PROPERTIES
-        from freecad_euler.app.fillet_feature import PROPERTIES
+        from freecad_euler.app.fillet_feature import PROPERTIES, corner_size_properties
+        from freecad_euler.app.fillet_options import check_corner_sizes
 
         fillet = self.fillet
+        pairs = check_corner_sizes(options.pop("corner_sizes", None), options["corners"], options["size_mode"])
+        sizes, sizes_out = corner_size_properties(pairs)
         lines = console.assign(fillet, {"Base": (self.base, [])})
         lines += console.assign(fillet, {PROPERTIES[key]: value for key, value in options.items()})
+        lines += console.assign(fillet, {"CornerSizes": sizes, "CornerSizesOut": sizes_out})
         combs = combs_of(fillet)
         if not self.comb.isChecked():
             return lines + [f"App.ActiveDocument.removeObject({console.literal(c.Name)})" for c in combs]

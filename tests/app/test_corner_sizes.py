@@ -146,12 +146,14 @@ def test_per_corner_sizes_in_other_modes(doc, square, mode, size, sizes):
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
 def test_fillet_sketch_with_corner_sizes(doc, method):
     sketch = polyline_sketch(doc, SQUARE)
-    freecad_euler.fillet_sketch(sketch, method=method, size=4.0, corners=[2, 0],
-                                corner_sizes=[(5.0, 3.5), 0])
+    done = freecad_euler.fillet_sketch(sketch, method=method, size=4.0, corners=[2, 0],
+                                       corner_sizes=[(5.0, 4.48), 0])
+    if method == "Bezier":   # halves of different degrees, joined into one B-spline in the sketch
+        assert (done.result.polygon_sizes[2], done.result.polygon_sizes_out[2]) == (5, 4)
     doc.recompute()
     assert "Invalid" not in sketch.State
     assert sketch.solve() == 0
     wire = sketch.Shape.Wires[0]
-    assert line_ends(wire) == edges(((4, 0), (40, 0)), ((40, 0), (40, 25)), ((36.5, 30), (0, 30)),
+    assert line_ends(wire) == edges(((4, 0), (40, 0)), ((40, 0), (40, 25)), ((35.52, 30), (0, 30)),
                                     ((0, 30), (0, 4)))
-    assert len(assert_g2(wire, PIECES[method], curved_only=True)) == 2
+    assert len(assert_g2(wire, 1, curved_only=True)) == 2
