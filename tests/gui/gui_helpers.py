@@ -128,8 +128,9 @@ def set_fraction(value):
 
 
 def corner_items():
-    lst = widget("cornerList", QtGui.QListWidget)
-    return [lst.item(i) for i in range(lst.count())]
+    """The corner list's checkable corner cells (column 0), one per interior vertex."""
+    table = widget("cornerList", QtGui.QTableWidget)
+    return [table.item(row, 0) for row in range(table.rowCount())]
 
 
 def checked_corners():

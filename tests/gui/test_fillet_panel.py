@@ -21,7 +21,7 @@ def test_bezier_command_ok_creates_fillet_and_comb_in_one_undo_step(doc, hexagon
     set_fraction(1 / 3)
     assert scene_nodes("EulerFilletPreview"), "the live preview is drawn"
     assert scene_nodes("EulerFilletPreviewTeeth")
-    assert "degree 4" in widget("cornerList", QtGui.QListWidget).item(0).text()
+    assert "degree 4" in corner_items()[0].text()
     assert doc.UndoCount == undo_before and not euler_objects(doc, "EulerFillet")
     press("OK")
     assert not FreeCADGui.Control.activeDialog()

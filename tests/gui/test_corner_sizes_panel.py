@@ -1,0 +1,202 @@
+"""Per-corner sizes in the fillet task panel: edited in the corner list, previewed, OK, saved and
+reopened in a fresh FreeCAD GUI."""
+import json
+import os
+import subprocess
+
+import pytest
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtGui
+
+import freecad_euler
+from gui_helpers import (double_click_tree, euler_objects, polyline_sketch, press, process_events, run_command,
+                         scene_nodes, select, set_combo, set_corners, set_length, task_form, widget)
+
+SQUARE = [FreeCAD.Vector(x, y, 0) for x, y in [(0, 0), (40, 0), (40, 30), (0, 30)]]
+SIZE, OUT = 1, 2   # the corner list's size columns
+
+
+def set_cell(row, column, text):
+    """Type into a cell of the corner list, as editing it does."""
+    table = widget("cornerList", QtGui.QTableWidget)
+    table.item(row, column).setText(text)
+    process_events()
+
+
+def line_ends(shape):
+    return sorted(tuple(sorted((round(v.Point.x, 9) + 0.0, round(v.Point.y, 9) + 0.0) for v in e.Vertexes))
+                  for e in shape.Edges if type(e.Curve).__name__ == "Line")
+
+
+def vertices(shape):
+    return [tuple(v.Point) for v in shape.Vertexes]
+
+
+REOPEN_SCRIPT = r'''
+import json, os, sys
+from PySide import QtCore
+
+def run():
+    result = {}
+    try:
+        import FreeCAD, FreeCADGui
+        doc = FreeCAD.openDocument(os.environ["EULER_REOPEN_PATH"])
+        QtCore.QCoreApplication.processEvents()
+        fillet = doc.getObject(os.environ["EULER_FILLET"])
+        result["sizes"] = list(fillet.CornerSizes)
+        result["sizes_out"] = list(fillet.CornerSizesOut)
+        result["corners"] = list(fillet.Corners)
+        fillet.touch()
+        doc.recompute()
+        result["state"] = list(fillet.State)
+        result["vertices"] = [tuple(v.Point) for v in fillet.Shape.Vertexes]
+        result["view"] = type(getattr(fillet.ViewObject, "Proxy", None)).__name__
+    except Exception as exc:
+        result["error"] = repr(exc)
+    with open(os.environ["EULER_REOPEN_OUT"], "w") as f:
+        json.dump(result, f)
+    sys.stdout.flush()
+    os._exit(0)
+
+QtCore.QTimer.singleShot(100, run)
+'''
+
+
+def reopen_in_fresh_gui(path, fillet_name, tmp_path):
+    script = tmp_path / "reopen_sizes.py"
+    script.write_text(REOPEN_SCRIPT)
+    out = tmp_path / "reopen_sizes.json"
+    env = dict(os.environ, EULER_REOPEN_PATH=str(path), EULER_REOPEN_OUT=str(out), EULER_FILLET=fillet_name,
+               QTWEBENGINE_DISABLE_SANDBOX="1")
+    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "freecad", str(script)],
+                   env=env, cwd=str(tmp_path), timeout=180, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, check=False)
+    return json.loads(out.read_text())
+
+
+def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monkeypatch):
+    lines = []
+    do_command = FreeCADGui.doCommand
+    monkeypatch.setattr(FreeCADGui, "doCommand", lambda line: (lines.append(line), do_command(line))[1])
+    sketch = polyline_sketch(doc, SQUARE)
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_Bezier")
+    set_combo("sizeModeCombo", "Setback")
+    set_length("4 mm")
+    assert FreeCADGui.Control.activeDialog() and task_form() is not None
+    table = widget("cornerList", QtGui.QTableWidget)
+    assert table.rowCount() == 4 and table.columnCount() == 3
+    assert not table.isColumnHidden(OUT)
+    set_cell(0, SIZE, "3 mm")
+    set_cell(0, OUT, "5 mm")
+    set_cell(2, SIZE, "0.25 in")     # 6.35 mm
+    set_cell(3, OUT, "2.5")          # a plain number is mm
+    assert error_text() == ""
+    press("OK")
+    assert task_form() is None
+    made = [line for line in lines if ".make_fillet(" in line]
+    assert len(made) == 1 and "corners=[0, 1, 2, 3]" in made[0], lines
+    recorded = made[0].split("corner_sizes=")[1]
+    assert recorded.startswith("[(3.0, 5.0), 0.0, 6.35") and ", (0.0, 2.5)]" in recorded, made[0]
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert list(fillet.Corners) == [0, 1, 2, 3]
+    assert list(fillet.CornerSizes) == pytest.approx([3.0, 0.0, 6.35, 0.0])
+    assert list(fillet.CornerSizesOut) == pytest.approx([5.0, 0.0, 0.0, 2.5])
+    assert line_ends(fillet.Shape) == sorted([((5.0, 0.0), (36.0, 0.0)), ((40.0, 4.0), (40.0, 23.65)),
+                                              ((4.0, 30.0), (33.65, 30.0)), ((0.0, 3.0), (0.0, 27.5))])
+    expected = vertices(fillet.Shape)
+
+    # the edit panel shows the stored sizes; an edit there is recorded too
+    double_click_tree(fillet.Label)
+    assert task_form() is not None
+    table = widget("cornerList", QtGui.QTableWidget)
+    assert table.item(0, SIZE).text() == "3.0 mm" and table.item(0, OUT).text() == "5.0 mm"
+    assert table.item(1, SIZE).text() == "" and table.item(2, SIZE).text() == "6.35 mm"
+    press("OK")
+    assert any(line.endswith(".CornerSizesOut = [5.0, 0.0, 0.0, 2.5]") for line in lines), lines
+    assert list(fillet.CornerSizes) == pytest.approx([3.0, 0.0, 6.35, 0.0])
+    assert vertices(fillet.Shape) == pytest.approx(expected, abs=1e-12)
+
+    path = tmp_path / "corner_sizes.FCStd"
+    doc.saveAs(str(path))
+    result = reopen_in_fresh_gui(path, fillet.Name, tmp_path)
+    assert "error" not in result, result
+    assert result["corners"] == [0, 1, 2, 3]
+    assert result["sizes"] == pytest.approx([3.0, 0.0, 6.35, 0.0])
+    assert result["sizes_out"] == pytest.approx([5.0, 0.0, 0.0, 2.5])
+    assert "Invalid" not in result["state"]
+    assert result["view"] == "ViewProviderEulerFillet"
+    assert [tuple(p) for p in result["vertices"]] == pytest.approx(expected, abs=1e-9)
+
+
+def preview_points():
+    """The points of the live preview's wire drawing (Coin coordinates)."""
+    from pivy import coin
+
+    points = []
+    for node in scene_nodes("EulerFilletPreview"):
+        search = coin.SoSearchAction()
+        search.setType(coin.SoCoordinate3.getClassTypeId())
+        search.setInterest(coin.SoSearchAction.ALL)
+        search.apply(node)
+        paths = search.getPaths()
+        for i in range(paths.getLength()):
+            points += [tuple(p.getValue()) for p in paths[i].getTail().point.getValues()]
+    return points
+
+
+def drawn(point):
+    return any(abs(p[0] - point[0]) < 1e-4 and abs(p[1] - point[1]) < 1e-4 for p in preview_points())
+
+
+def error_text():
+    label = widget("errorLabel", QtGui.QLabel)
+    return label.text() if label.isVisible() else ""
+
+
+def test_preview_follows_the_sizes_and_bad_cells_are_shown(doc):
+    sketch = polyline_sketch(doc, SQUARE)
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_BSpline")
+    set_combo("sizeModeCombo", "Setback")
+    set_length("4 mm")
+    assert drawn((4.0, 0.0)) and not drawn((6.0, 0.0))
+    set_cell(0, OUT, "6 mm")
+    assert error_text() == ""
+    assert drawn((6.0, 0.0)) and not drawn((4.0, 0.0)) and drawn((0.0, 4.0))
+    set_cell(0, OUT, "60 mm")
+    assert "corner 0" in error_text() and not scene_nodes("EulerFilletPreview")
+    set_cell(0, OUT, "6 deg")
+    assert "corner 0" in error_text() and "not a length" in error_text()
+    set_cell(0, OUT, "")
+    assert error_text() == "" and drawn((4.0, 0.0))
+    set_combo("sizeModeCombo", "EdgeFraction")
+    table = widget("cornerList", QtGui.QTableWidget)
+    assert table.isColumnHidden(OUT)
+    set_cell(1, SIZE, "0.4")     # corner 1 takes 0.4 of its shorter edge (30): 12 from the corner
+    assert error_text() == "" and drawn((28.0, 0.0)) and drawn((40.0, 12.0))
+    press("Cancel")
+    assert not euler_objects(doc, "EulerFillet")
+
+
+def test_sizes_for_in_sketch_fillet(doc):
+    sketch = polyline_sketch(doc, SQUARE)
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_InSketch")
+    set_combo("sizeModeCombo", "Setback")
+    set_length("4 mm")
+    set_corners([0, 2])
+    set_cell(2, SIZE, "5 mm")
+    set_cell(2, OUT, "6 mm")
+    assert error_text() == ""
+    press("OK")
+    assert task_form() is None
+    doc.recompute()
+    assert sketch.solve() == 0
+    ends = line_ends(sketch.Shape)
+    assert ((0.0, 30.0), (34.0, 30.0)) in ends and ((40.0, 0.0), (40.0, 25.0)) in ends
