@@ -147,14 +147,13 @@ def solve_split(alpha: FloatArray, ratio: FloatArray, n_a: int, n_b: int, method
 @dataclass(slots=True)
 class AsymmetricGroup:
     """Fillets of the corners `rows` sharing the pair (n_a, n_b): their poles (FilletPoles:
-    apex = the joint J, edge = l_a, kappa = the curvature at J), l_b and gamma_a."""
+    apex = the joint J, edge = l_a, kappa = the curvature at J) and l_b."""
 
     rows: NDArray[np.int_]
     n_a: int
     n_b: int
     poles: FilletPoles
     edge_out: FloatArray
-    split: FloatArray
 
 
 def asymmetric_local(alpha: FloatArray, gamma_a: FloatArray, setback_in: FloatArray, setback_out: FloatArray,
@@ -178,7 +177,7 @@ def asymmetric_local(alpha: FloatArray, gamma_a: FloatArray, setback_in: FloatAr
     return half_a, half_b, edge_a, edge_b, k_a / edge_a, joint
 
 
-def join_poles(half_a: ComplexArray, half_b: ComplexArray, n_a: int, n_b: int,
+def join_poles(half_a: ComplexArray, half_b: ComplexArray,
                method: EulerMethod) -> tuple[ComplexArray, Optional[FloatArray]]:
     """The fillet's local poles: Bézier: both halves (n_a + 1, then n_b + 1 poles);
     B-spline: both clamped halves as one cubic with a triple knot at J (n_a + n_b + 1 poles)."""
@@ -207,7 +206,7 @@ def asymmetric_fillets(corner: FloatArray, t_in: FloatArray, t_out: FloatArray, 
         magnitude = np.abs(corner[rows]).max(axis=-1) + np.maximum(l_in, l_out)
         check_resolved(method.first_edge * np.minimum(edge_a, edge_b), magnitude, np.minimum(l_in, l_out),
                        [labels[k] for k in rows])
-        local, knots = join_poles(half_a, half_b, p, q, method)
+        local, knots = join_poles(half_a, half_b, method)
         p_start = corner[rows] - l_in[:, None] * t_in[rows]
         ones = np.ones(len(rows))
         world = to_world(local, p_start, t_in[rows], e2[rows], ones)
@@ -219,6 +218,5 @@ def asymmetric_fillets(corner: FloatArray, t_in: FloatArray, t_out: FloatArray, 
             pieces = (world[:, : p + 1], world[:, p + 1 :])
         else:
             pieces = (world,)
-        groups.append(AsymmetricGroup(rows, p, q, FilletPoles(method, pieces, knots, edge_a, apex, kappa),
-                                      edge_b, gamma_a))
+        groups.append(AsymmetricGroup(rows, p, q, FilletPoles(method, pieces, knots, edge_a, apex, kappa), edge_b))
     return groups

@@ -1,9 +1,10 @@
 """G2 corner fillets from two mirrored Euler halves (§2.1 Bézier, §2.2 B-spline).
 
-A corner A-B-C turns by alpha from AB to BC (asymmetric corners, L_in != L_out: asymmetric.py).  The first half starts at P_S on AB, at the
+A corner A-B-C turns by alpha from AB to BC.  The first half starts at P_S on AB, at the
 setback L_S before B, with tangent T_S = AB / |AB|, and ends at P_E on the bisector of the
 interior angle with its tangent turned by alpha / 2; the second half is its mirror image
-in the bisector.  Every size is solved in the canonical frame (half.py: P_S-side polygon
+in the bisector.  An asymmetric corner (setbacks L_in != L_out, §2.5) is two halves of
+their own sizes meeting off the bisector (asymmetric.py).  Every size is solved in the canonical frame (half.py: P_S-side polygon
 from the origin along +x, unit edge, turning |alpha| > 0) and placed in the corner's plane
 (placement.py); fillet_polyline runs the same pipeline over all corners of a polyline.
 """
@@ -16,6 +17,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .asymmetric import asymmetric_fillets
 from .checks import (
     as_points,
     check_lengths,
@@ -26,7 +28,6 @@ from .checks import (
     positive_sizes,
 )
 from .errors import EulerFilletError
-from .asymmetric import asymmetric_fillets
 from .half import choose_n, setback_from, shape_groups
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .placement import FilletPoles, build_fillets, corner_frames
@@ -82,8 +83,10 @@ def corner_fillet(
     setback = L_S = |B P_S|, or a pair (L_in, L_out): the fillet leaves a-b L_in before B
     and joins b-c L_out after B (asymmetric, §2.5, eqs. 19-23: two halves of their own sizes
     meeting G2 at the curvature extremum; refused outside the reachable L_out / L_in);
-    deviation = L_E = |B P_E|; min_radius = the fillet's smallest radius of curvature.  polygon_size=None (or 0) takes the smallest n >= 4 passing the
-    monotone curvature test (up to max_polygon_size); an int fixes n.  The setback is not
+    deviation = L_E = |B P_E|; min_radius = the fillet's smallest radius of curvature.
+    polygon_size=None (or 0) takes the smallest n >= 4 passing the monotone curvature test
+    (up to max_polygon_size; for a pair, the first pair (n_a, n_b) of eq. 23); an int fixes
+    n (both halves).  The setback is not
     checked against the edge lengths: a, b, c only give the directions (see fillet_polyline).
     """
     method = method_of(method)

@@ -1,6 +1,5 @@
 """Per-corner sizes: CornerSizes / CornerSizesOut on the feature, corner_sizes in the API,
 measured on the FreeCAD edges (setbacks, G2 joints, one extremum per fillet)."""
-import math
 
 import pytest
 

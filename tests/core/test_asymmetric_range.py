@@ -1,7 +1,8 @@
 """docs/asymmetric_range.md is what scripts/asymmetric_range.py writes from the code, and its
 ranges are the ones corner_fillet accepts and refuses."""
-import importlib.util
+import importlib
 import re
+import sys
 
 import numpy as np
 import pytest
@@ -11,10 +12,12 @@ from freecad_euler.core import EulerFilletError, corner_fillet
 
 @pytest.fixture(scope="module")
 def table(repo_root):
-    spec = importlib.util.spec_from_file_location("asymmetric_range", repo_root / "scripts" / "asymmetric_range.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """The table script as a module (scripts/ is no package)."""
+    sys.path.insert(0, str(repo_root / "scripts"))
+    try:
+        return importlib.import_module("asymmetric_range")
+    finally:
+        sys.path.remove(str(repo_root / "scripts"))
 
 
 def test_the_page_is_what_the_code_writes(table, repo_root):

@@ -250,3 +250,44 @@ def double_click_tree(label):
                                   QtCore.Qt.LeftButton, QtCore.Qt.NoModifier)
         QtGui.QApplication.sendEvent(viewport, event)
     process_events(0.05)
+
+
+FRESH_GUI_SCRIPT = r'''
+import json, os, sys
+from PySide import QtCore
+
+def run():
+    result = {}
+    try:
+        import FreeCAD, FreeCADGui
+        doc = FreeCAD.openDocument(os.environ["EULER_REOPEN_PATH"])
+        QtCore.QCoreApplication.processEvents()
+%(body)s
+    except Exception as exc:
+        result["error"] = repr(exc)
+    with open(os.environ["EULER_REOPEN_OUT"], "w") as f:
+        json.dump(result, f)
+    sys.stdout.flush()
+    os._exit(0)
+
+QtCore.QTimer.singleShot(100, run)
+'''
+
+
+def reopen_in_fresh_gui(path, body, tmp_path, timeout=180, **env):
+    """Open the saved document ``path`` in a new FreeCAD GUI (xvfb) and run ``body`` there:
+    Python lines that see ``doc`` and fill the dict ``result`` (extra ``env`` variables are
+    passed); returns ``result`` as JSON read back ({"error": ...} if the body raised)."""
+    import json
+    import subprocess
+    import textwrap
+
+    script = tmp_path / "reopen.py"
+    script.write_text(FRESH_GUI_SCRIPT % {"body": textwrap.indent(textwrap.dedent(body).strip("\n"), " " * 8)})
+    out = tmp_path / "reopen.json"
+    env = dict(os.environ, EULER_REOPEN_PATH=str(path), EULER_REOPEN_OUT=str(out),
+               QTWEBENGINE_DISABLE_SANDBOX="1", **env)
+    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "freecad", str(script)],
+                   env=env, cwd=str(tmp_path), timeout=timeout, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL, check=False)
+    return json.loads(out.read_text())

@@ -1,18 +1,13 @@
 """Per-corner sizes in the fillet task panel: edited in the corner list, previewed, OK, saved and
 reopened in a fresh FreeCAD GUI."""
-import json
-import os
-import subprocess
-
 import pytest
 
 import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
-import freecad_euler
-from gui_helpers import (double_click_tree, euler_objects, polyline_sketch, press, process_events, run_command,
-                         scene_nodes, select, set_combo, set_corners, set_length, task_form, widget)
+from gui_helpers import (double_click_tree, euler_objects, polyline_sketch, press, process_events, reopen_in_fresh_gui,
+                         run_command, scene_nodes, select, set_combo, set_corners, set_length, task_form, widget)
 
 SQUARE = [FreeCAD.Vector(x, y, 0) for x, y in [(0, 0), (40, 0), (40, 30), (0, 30)]]
 SIZE, OUT = 1, 2   # the corner list's size columns
@@ -34,58 +29,35 @@ def vertices(shape):
     return [tuple(v.Point) for v in shape.Vertexes]
 
 
-REOPEN_SCRIPT = r'''
-import json, os, sys
-from PySide import QtCore
-
-def run():
-    result = {}
-    try:
-        import FreeCAD, FreeCADGui
-        doc = FreeCAD.openDocument(os.environ["EULER_REOPEN_PATH"])
-        QtCore.QCoreApplication.processEvents()
-        fillet = doc.getObject(os.environ["EULER_FILLET"])
-        result["sizes"] = list(fillet.CornerSizes)
-        result["sizes_out"] = list(fillet.CornerSizesOut)
-        result["corners"] = list(fillet.Corners)
-        fillet.touch()
-        doc.recompute()
-        result["state"] = list(fillet.State)
-        result["vertices"] = [tuple(v.Point) for v in fillet.Shape.Vertexes]
-        result["view"] = type(getattr(fillet.ViewObject, "Proxy", None)).__name__
-    except Exception as exc:
-        result["error"] = repr(exc)
-    with open(os.environ["EULER_REOPEN_OUT"], "w") as f:
-        json.dump(result, f)
-    sys.stdout.flush()
-    os._exit(0)
-
-QtCore.QTimer.singleShot(100, run)
-'''
+REOPEN_BODY = """
+fillet = doc.getObject(os.environ["EULER_FILLET"])
+result["sizes"] = list(fillet.CornerSizes)
+result["sizes_out"] = list(fillet.CornerSizesOut)
+result["corners"] = list(fillet.Corners)
+fillet.touch()
+doc.recompute()
+result["state"] = list(fillet.State)
+result["vertices"] = [tuple(v.Point) for v in fillet.Shape.Vertexes]
+result["view"] = type(getattr(fillet.ViewObject, "Proxy", None)).__name__
+"""
 
 
-def reopen_in_fresh_gui(path, fillet_name, tmp_path):
-    script = tmp_path / "reopen_sizes.py"
-    script.write_text(REOPEN_SCRIPT)
-    out = tmp_path / "reopen_sizes.json"
-    env = dict(os.environ, EULER_REOPEN_PATH=str(path), EULER_REOPEN_OUT=str(out), EULER_FILLET=fillet_name,
-               QTWEBENGINE_DISABLE_SANDBOX="1")
-    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "freecad", str(script)],
-                   env=env, cwd=str(tmp_path), timeout=180, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, check=False)
-    return json.loads(out.read_text())
+def open_panel(doc, command):
+    """The fillet panel of ``command`` on a new 40 x 30 rectangle sketch, Setback 4 mm; the sketch."""
+    sketch = polyline_sketch(doc, SQUARE)
+    doc.recompute()
+    select(sketch)
+    assert run_command(command)
+    set_combo("sizeModeCombo", "Setback")
+    set_length("4 mm")
+    return sketch
 
 
 def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monkeypatch):
     lines = []
     do_command = FreeCADGui.doCommand
     monkeypatch.setattr(FreeCADGui, "doCommand", lambda line: (lines.append(line), do_command(line))[1])
-    sketch = polyline_sketch(doc, SQUARE)
-    doc.recompute()
-    select(sketch)
-    assert run_command("EulerFillet_Bezier")
-    set_combo("sizeModeCombo", "Setback")
-    set_length("4 mm")
+    open_panel(doc, "EulerFillet_Bezier")
     assert FreeCADGui.Control.activeDialog() and task_form() is not None
     table = widget("cornerList", QtGui.QTableWidget)
     assert table.rowCount() == 4 and table.columnCount() == 3
@@ -122,7 +94,7 @@ def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monke
 
     path = tmp_path / "corner_sizes.FCStd"
     doc.saveAs(str(path))
-    result = reopen_in_fresh_gui(path, fillet.Name, tmp_path)
+    result = reopen_in_fresh_gui(path, REOPEN_BODY, tmp_path, EULER_FILLET=fillet.Name)
     assert "error" not in result, result
     assert result["corners"] == [0, 1, 2, 3]
     assert result["sizes"] == pytest.approx([3.0, 0.0, 6.35, 0.0])
@@ -158,12 +130,7 @@ def error_text():
 
 
 def test_preview_follows_the_sizes_and_bad_cells_are_shown(doc):
-    sketch = polyline_sketch(doc, SQUARE)
-    doc.recompute()
-    select(sketch)
-    assert run_command("EulerFillet_BSpline")
-    set_combo("sizeModeCombo", "Setback")
-    set_length("4 mm")
+    open_panel(doc, "EulerFillet_BSpline")
     assert drawn((4.0, 0.0)) and not drawn((6.0, 0.0))
     set_cell(0, OUT, "6 mm")
     assert error_text() == ""
@@ -184,12 +151,7 @@ def test_preview_follows_the_sizes_and_bad_cells_are_shown(doc):
 
 
 def test_sizes_for_in_sketch_fillet(doc):
-    sketch = polyline_sketch(doc, SQUARE)
-    doc.recompute()
-    select(sketch)
-    assert run_command("EulerFillet_InSketch")
-    set_combo("sizeModeCombo", "Setback")
-    set_length("4 mm")
+    sketch = open_panel(doc, "EulerFillet_InSketch")
     set_corners([0, 2])
     set_cell(2, SIZE, "5 mm")
     set_cell(2, OUT, "6 mm")

@@ -10,7 +10,7 @@ from PySide import QtGui
 
 import freecad_euler
 from gui_helpers import (euler_objects, main_window, polyline_sketch, press, process_events,
-                         regular_polygon, run_command, scene_nodes, select, set_fraction,
+                         regular_polygon, reopen_in_fresh_gui, run_command, scene_nodes, select, set_fraction,
                          task_form, widget)
 
 
@@ -132,36 +132,16 @@ def test_fillet_feeds_a_partdesign_pad(doc, hexagon):
     assert pad.Shape.Volume == pytest.approx(4.0 * face.Area, rel=1e-6)
 
 
-REOPEN_SCRIPT = r'''
-import json, os, sys
-from PySide import QtCore
-
-def run():
-    result = {}
-    try:
-        import FreeCAD, FreeCADGui
-        doc = FreeCAD.openDocument(os.environ["EULER_REOPEN_PATH"])
-        QtCore.QCoreApplication.processEvents()
-        for obj in doc.Objects:
-            proxy = getattr(obj.ViewObject, "Proxy", None)
-            result[obj.Name] = type(proxy).__name__ if proxy is not None else None
-        result["workbench_loaded"] = "freecad_euler.gui.commands" in sys.modules
-    except Exception as exc:
-        result["error"] = repr(exc)
-    with open(os.environ["EULER_REOPEN_OUT"], "w") as f:
-        json.dump(result, f)
-    sys.stdout.flush()
-    os._exit(0)
-
-QtCore.QTimer.singleShot(100, run)
-'''
+REOPEN_BODY = """
+for obj in doc.Objects:
+    proxy = getattr(obj.ViewObject, "Proxy", None)
+    result[obj.Name] = type(proxy).__name__ if proxy is not None else None
+result["workbench_loaded"] = "freecad_euler.gui.commands" in sys.modules
+"""
 
 
 def test_saved_document_opens_in_a_fresh_gui_session(doc, hexagon, tmp_path):
     """A new FreeCAD GUI restores the view providers without the workbench being activated."""
-    import json
-    import subprocess
-
     freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=1 / 3)
     line_a = doc.addObject("Part::Feature", "LineA")
     line_a.Shape = Part.LineSegment(FreeCAD.Vector(-10, 0, 0), FreeCAD.Vector(0, 0, 0)).toShape()
@@ -171,15 +151,7 @@ def test_saved_document_opens_in_a_fresh_gui_session(doc, hexagon, tmp_path):
     doc.recompute()
     path = tmp_path / "fresh.FCStd"
     doc.saveAs(str(path))
-    script = tmp_path / "reopen.py"
-    script.write_text(REOPEN_SCRIPT)
-    out = tmp_path / "reopen.json"
-    env = dict(os.environ, EULER_REOPEN_PATH=str(path), EULER_REOPEN_OUT=str(out),
-               QTWEBENGINE_DISABLE_SANDBOX="1")
-    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x800x24", "freecad", str(script)],
-                   env=env, cwd=str(tmp_path), timeout=120, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL, check=False)
-    result = json.loads(out.read_text())
+    result = reopen_in_fresh_gui(path, REOPEN_BODY, tmp_path, timeout=120)
     assert "error" not in result, result
     assert result["EulerFillet"] == "ViewProviderEulerFillet"
     assert result["CurvatureComb"] == "ViewProviderCurvatureComb"
