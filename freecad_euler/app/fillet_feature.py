@@ -39,6 +39,8 @@ OUTPUTS = (
     ("App::PropertyIntegerList", "RoundedCorners", "Vertex index of each rounded corner"),
     ("App::PropertyIntegerList", "Degrees", "Degree of the fillet curves per rounded corner"),
     ("App::PropertyIntegerList", "PolygonSizes", "Euler polygon size n per rounded corner"),
+    ("App::PropertyIntegerList", "PolygonSizesOut", "Euler polygon size n of the second half per rounded "
+                                                    "corner (differs from PolygonSizes only where asymmetric)"),
     ("App::PropertyFloatList", "MaxCurvature", "Largest curvature of each fillet"),
     ("App::PropertyFloatList", "MinRadii", "Smallest radius of curvature of each fillet "
                                            "(1 / MaxCurvature), in mm"),
@@ -119,6 +121,7 @@ class EulerFillet(PlainDataProxy):
         obj.RoundedCorners = sorted(result.degrees)
         obj.Degrees = per_corner(result.degrees)
         obj.PolygonSizes = per_corner(result.polygon_sizes)
+        obj.PolygonSizesOut = per_corner(result.polygon_sizes_out)
         obj.MaxCurvature = per_corner(result.max_curvature)
         obj.MinRadii = [1.0 / k for k in obj.MaxCurvature]
         obj.SkippedCorners = sorted(result.skipped)

@@ -56,6 +56,9 @@ def test_pairs_and_numbers_per_corner(square, method):
         curves = [e.Curve for e in fillet.Shape.Edges if not is_line(e)]
         assert sorted(max(c.getMultiplicities()[1:-1], default=1) for c in curves) == [1, 1, 3, 3]
     assert len(assert_g2(fillet.Shape, PIECES[method])) == 4
+    sizes = list(zip(fillet.PolygonSizes, fillet.PolygonSizesOut))
+    assert sizes[1][0] == sizes[1][1] and sizes[2][0] == sizes[2][1] and min(min(sizes)) >= 4
+    assert list(fillet.Degrees) == ([max(pair) for pair in sizes] if method == "Bezier" else [3] * 4)
 
 
 def test_default_size_and_base_picks(doc, square):
