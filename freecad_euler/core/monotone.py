@@ -92,25 +92,32 @@ def critical_angle(n: int, method: MethodLike) -> float:
     the boundary; the accepted end is returned (cached per n and method).  Returns 0.0 if
     no angle passes.
     """
-    return _critical_angle(int(n), method_of(method), np.pi)
+    return _critical_angle(int(n), method_of(method), 0.0, np.pi)
 
 
 def critical_turning(n: int, method: MethodLike) -> float:
-    """critical_angle with the scan continued up to 2 pi: the half, turning half of it, may
-    turn up to pi.  The halves of an asymmetric corner (§2.5, eq. 23) turn more than pi / 2."""
-    return _critical_angle(int(n), method_of(method), 2.0 * np.pi)
+    """critical_angle with the accepted range followed on up to 2 pi: the half, turning half
+    of it, may turn up to pi.  The halves of an asymmetric corner (§2.5, eq. 23) turn more
+    than pi / 2.  Where the range ends below pi this is critical_angle itself; else the scan
+    goes on from pi."""
+    method = method_of(method)
+    below = critical_angle(n, method)
+    if below < np.pi - SCAN_STEP or not half_is_monotone(np.pi, n, method):
+        return below
+    return _critical_angle(int(n), method, np.pi, 2.0 * np.pi)
 
 
 @lru_cache(maxsize=None)
-def _critical_angle(n: int, method: EulerMethod, upper: float) -> float:
+def _critical_angle(n: int, method: EulerMethod, start: float, upper: float) -> float:
+    """The end of the accepted range in [start, upper), start accepted (0, or a tested pi)."""
     if n < 3:
         return 0.0
-    grid = np.arange(SCAN_STEP, upper, SCAN_STEP)
+    grid = np.arange(start + SCAN_STEP, upper, SCAN_STEP)
     failed = np.flatnonzero(~half_is_monotone(grid, n, method))
     if failed.size == 0:
         accepted, rejected = float(grid[-1]), upper
     elif failed[0] == 0:
-        accepted, rejected = 0.0, float(grid[0])
+        accepted, rejected = start, float(grid[0])
     else:
         accepted, rejected = float(grid[failed[0] - 1]), float(grid[failed[0]])
     while rejected - accepted > ANGLE_RESOLUTION:
