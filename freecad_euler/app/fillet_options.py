@@ -107,9 +107,9 @@ def check_corner_sizes(corner_sizes, corners, size_mode):
     seen = {}
     for corner, entry in zip(corners, entries):
         what = f"corner {corner}: size"
-        if isinstance(entry, (numbers.Real,)) and not isinstance(entry, bool):
+        if isinstance(entry, numbers.Real) and not isinstance(entry, bool):
             pair = (size_or_zero(entry, what), 0.0)
-        elif isinstance(entry, (tuple, list)) and len(entry) == 2:
+        elif not isinstance(entry, (str, bytes)) and hasattr(entry, "__len__") and len(entry) == 2:
             pair = (size_or_zero(entry[0], what), size_or_zero(entry[1], f"corner {corner}: out size"))
         else:
             raise EulerFilletError(f"{what} must be a number or an (in, out) pair, got {entry!r}")

@@ -61,6 +61,14 @@ def test_pairs_and_numbers_per_corner(square, method):
     assert list(fillet.Degrees) == ([max(pair) for pair in sizes] if method == "Bezier" else [3] * 4)
 
 
+def test_corner_sizes_as_an_array(doc, square):
+    import numpy as np
+
+    fillet = freecad_euler.make_fillet(square, size=4.0, corners=[0, 2], corner_sizes=np.array([[3.0, 5.0], [4.0, 0]]),
+                                       comb=False)
+    assert list(fillet.CornerSizes) == [3.0, 4.0] and list(fillet.CornerSizesOut) == [5.0, 0.0]
+
+
 def test_default_size_and_base_picks(doc, square):
     fillet = freecad_euler.make_fillet((square, ["Vertex3"]), size=4.0, corners=[1], corner_sizes=[2.0])
     assert list(fillet.RoundedCorners) == [1, 2]
