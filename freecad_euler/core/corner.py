@@ -3,10 +3,11 @@
 A corner A-B-C turns by alpha from AB to BC.  The first half starts at P_S on AB, at the
 setback L_S before B, with tangent T_S = AB / |AB|, and ends at P_E on the bisector of the
 interior angle with its tangent turned by alpha / 2; the second half is its mirror image
-in the bisector.  An asymmetric corner (setbacks L_in != L_out, §2.5) is two halves of
-their own sizes meeting off the bisector (asymmetric.py).  Every size is solved in the canonical frame (half.py: P_S-side polygon
+in the bisector.  Every size is solved in the canonical frame (half.py: P_S-side polygon
 from the origin along +x, unit edge, turning |alpha| > 0) and placed in the corner's plane
 (placement.py); fillet_polyline runs the same pipeline over all corners of a polyline.
+An asymmetric corner (setbacks L_in != L_out, §2.5) is two halves of their own sizes
+meeting off the bisector (asymmetric.py).
 """
 from __future__ import annotations
 
@@ -86,8 +87,8 @@ def corner_fillet(
     deviation = L_E = |B P_E|; min_radius = the fillet's smallest radius of curvature.
     polygon_size=None (or 0) takes the smallest n >= 4 passing the monotone curvature test
     (up to max_polygon_size; for a pair, the first pair (n_a, n_b) of eq. 23); an int fixes
-    n (both halves).  The setback is not
-    checked against the edge lengths: a, b, c only give the directions (see fillet_polyline).
+    n (both halves).  The setback is not checked against the edge lengths: a, b, c only give
+    the directions (see fillet_polyline).
     """
     method = method_of(method)
     limit = check_max_polygon_size(max_polygon_size)

@@ -15,9 +15,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import checks
+from .asymmetric import asymmetric_fillets
 from .checks import STRAIGHT_TOLERANCE, first_true
 from .errors import EulerFilletError
-from .asymmetric import asymmetric_fillets
 from .half import choose_n, setback_from, shape_groups
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .placement import build_fillets, corner_frames
@@ -97,8 +97,8 @@ class FilletResult:
     degrees: {vertex: the highest curve degree of its fillet}; polygon_sizes: {vertex: Euler
     polygon size n of the first half}; polygon_sizes_out: of the second half (§2.5; the same
     n for a symmetric corner); setbacks: {vertex: L_S = L_in}; setbacks_out: {vertex: L_out};
-    max_curvature: {vertex: unsigned kappa_max}; skipped: nearly
-    straight vertices left as they are; closed: whether the path is closed.
+    max_curvature: {vertex: unsigned kappa_max}; skipped: nearly straight vertices left as
+    they are; closed: whether the path is closed.
     """
 
     closed: bool
@@ -208,9 +208,9 @@ def fillet_polyline(
     each a scalar, one value per vertex or one per entry of `corners`.  setback also takes
     one (L_in, L_out) pair per vertex or per entry of `corners` (shape (K, 2)): a pair
     with L_in != L_out gives an asymmetric corner (§2.5, eqs. 19-23; its ratio L_out / L_in
-    must lie in the range asymmetric.reachable_range gives, else it is refused).  `corners` limits the
-    rounding to those vertices (default: all, interior ones for an open polyline).  Corners
-    turning less than STRAIGHT_TOLERANCE are left as they are and listed in `skipped`.
+    must lie in the range asymmetric.reachable_range gives, else it is refused).  `corners`
+    limits the rounding to those vertices (default: all, interior ones for an open polyline).
+    Corners turning less than STRAIGHT_TOLERANCE are left as they are and listed in `skipped`.
     polygon_size fixes n (None or 0: the smallest passing n up to max_polygon_size).
     A closed polyline may repeat its first point at the end.
     """
