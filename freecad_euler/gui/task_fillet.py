@@ -213,6 +213,8 @@ class FilletTaskPanel(TaskPanel):
         header = self.corner_list.horizontalHeader()
         header.setStretchLastSection(False)
         header.setSectionResizeMode(CORNER_COLUMN, QtGui.QHeaderView.Stretch)
+        for column in (SIZE_COLUMN, OUT_COLUMN):
+            header.setSectionResizeMode(column, QtGui.QHeaderView.ResizeToContents)
         picked = set(options["corners"])
         is_length = options["size_mode"] in LENGTH_MODES
         for row, vertex in enumerate(vertices):
