@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .bspline import clamp_uniform
-from .checks import check_resolved
+from .checks import check_resolved, first_true, resolution_floor
 from .errors import EulerFilletError
 from .method import EulerMethod
 from .monotone import critical_turning
@@ -144,6 +144,22 @@ def solve_split(alpha: FloatArray, ratio: FloatArray, n_a: int, n_b: int, method
     return 0.5 * (lo + hi)
 
 
+def check_both_halves(first_edge: FloatArray, magnitude: FloatArray, alpha: FloatArray, ratio: FloatArray, n_a: int,
+                      n_b: int, method: EulerMethod, limit: int, polygon_size: Optional[int],
+                      labels: Sequence[int]) -> None:
+    """Refuse a ratio so near an end of the reachable range (where one half shrinks to nothing,
+    gamma -> 0) that the smaller half's first pole edge is below checks.resolution_floor."""
+    k = first_true(~(first_edge >= resolution_floor(magnitude)))
+    if k is None:
+        return
+    low, high = reachable_range(alpha[k : k + 1], method, limit, polygon_size)
+    raise EulerFilletError(
+        f"corner {labels[k]}: setback ratio L_out/L_in = {ratio[k]:.9g} is too near the end of the reachable "
+        f"range ({low[0]:.6g} to {high[0]:.6g}, {method.label}, polygon sizes ({n_a}, {n_b})): one half "
+        f"would be too small for floating point to resolve (first pole edge {first_edge[k]:.3g})"
+    )
+
+
 @dataclass(slots=True)
 class AsymmetricGroup:
     """Fillets of the corners `rows` sharing the pair (n_a, n_b): their poles (FilletPoles:
@@ -204,8 +220,10 @@ def asymmetric_fillets(corner: FloatArray, t_in: FloatArray, t_out: FloatArray, 
         gamma_a = solve_split(a, ratio[rows], p, q, method)
         half_a, half_b, edge_a, edge_b, kappa, joint = asymmetric_local(a, gamma_a, l_in, l_out, p, q, method)
         magnitude = np.abs(corner[rows]).max(axis=-1) + np.maximum(l_in, l_out)
-        check_resolved(method.first_edge * np.minimum(edge_a, edge_b), magnitude, np.minimum(l_in, l_out),
+        check_resolved(method.first_edge * np.maximum(edge_a, edge_b), magnitude, np.minimum(l_in, l_out),
                        [labels[k] for k in rows])
+        check_both_halves(method.first_edge * np.minimum(edge_a, edge_b), magnitude, a, ratio[rows], p, q, method,
+                          limit, polygon_size, [labels[k] for k in rows])
         local, knots = join_poles(half_a, half_b, method)
         p_start = corner[rows] - l_in[:, None] * t_in[rows]
         ones = np.ones(len(rows))

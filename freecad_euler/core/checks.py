@@ -220,10 +220,16 @@ def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
         )
 
 
+def resolution_floor(magnitude: FloatArray) -> FloatArray:
+    """The smallest first pole edge floating point resolves at coordinates of this magnitude:
+    RESOLUTION times it, at least MIN_LENGTH."""
+    return np.maximum(RESOLUTION * magnitude, MIN_LENGTH)
+
+
 def check_resolved(first_edge: FloatArray, magnitude: FloatArray, setback: FloatArray, labels: Sequence[int]) -> None:
     """Refuse fillets whose first pole edge (per corner) floating point cannot resolve: below
     MIN_LENGTH, or below RESOLUTION times the magnitude of the corner's coordinates."""
-    floor = np.maximum(RESOLUTION * magnitude, MIN_LENGTH)
+    floor = resolution_floor(magnitude)
     k = first_true(~(first_edge >= floor))
     if k is not None:
         raise EulerFilletError(

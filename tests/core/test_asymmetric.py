@@ -274,3 +274,17 @@ def test_bad_pairs_are_refused():
         fillet_polyline([[0, 0], [2, 0], [2, 2]], closed=False, setback=[[0.3, 0.2], [0.1, 0.1]])
     with pytest.raises(EulerFilletError, match="only setback takes"):
         fillet_polyline([[0, 0], [2, 0], [2, 2]], closed=False, setback=[[0.3, 0.2, 0.1]])
+
+
+@pytest.mark.parametrize("method", ["bezier", "bspline"])
+def test_ratio_at_the_very_end_of_the_range_is_refused_by_name(method):
+    """Near an end where a half vanishes, the half gets too small for floating point: refused
+    with the range, not with a wrong size."""
+    alpha = np.radians(90)
+    low, high = reachable_range(np.array([alpha]), method_of(method), 20)
+    a, b, c = corner_points(alpha)
+    a, b, c = a + 100.0, b + 100.0, c + 100.0     # coordinates of magnitude 100
+    with pytest.raises(EulerFilletError, match=r"corner 1: setback ratio .* too near the end of the reachable"):
+        corner_fillet(a, b, c, setback=(1.0, high[0] - 1e-9 * (high[0] - low[0])), method=method)
+    fillet = corner_fillet(a, b, c, setback=(1.0, high[0] - 1e-2 * (high[0] - low[0])), method=method)
+    assert fillet.setback_out == pytest.approx(high[0] - 1e-2 * (high[0] - low[0]), rel=1e-15)
