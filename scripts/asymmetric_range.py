@@ -57,8 +57,9 @@ def markdown(limit: int = DEFAULT_MAX_POLYGON_SIZE) -> str:
         "half proved monotone: over all pairs (n_a, n_b) of eq. 23, and over equal sizes",
         "n_a = n_b only. `corner_fillet` / `fillet_polyline` refuse a ratio outside the first",
         "range (the message gives the range). An end of a range where one half shrinks to",
-        "nothing (its turning γ → 0) is a limit, approached but not reached: ratios within",
-        "about 1e-3 of it need a half so small that floating point refuses it.",
+        "nothing (its turning γ → 0) is a limit, approached but not reached: ratios very close",
+        "to it need a half too small for floating point to resolve and are refused, naming the",
+        "range (the tests solve every ratio up to 1e-3 of the range's width from either end).",
         "",
     ]
     for method in METHODS:
