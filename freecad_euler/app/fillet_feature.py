@@ -1,10 +1,13 @@
 """The parametric ``EulerFillet`` feature (Part::FeaturePython proxy)."""
 
+import FreeCAD
+
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
                                               METHOD_VALUES, SIZE_MODES, check_corners, fillet_points, per_corner)
-from freecad_euler.app.part_curves import segments_to_wire
-from freecad_euler.app.polyline_source import read_polyline
+from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
+from freecad_euler.app.polyline_source import object_label, read_polyline, split_base
+from freecad_euler.core.chain import CurvedPiece
 
 SIZE_DOCS = {
     "Setback": "Distance from the corner to where the fillet leaves each edge",
@@ -36,17 +39,33 @@ OUTPUTS = (
     ("App::PropertyFloatList", "MaxCurvature", "Largest curvature of each fillet"),
     ("App::PropertyFloatList", "MinRadii", "Smallest radius of curvature of each fillet "
                                            "(1 / MaxCurvature), in mm"),
-    ("App::PropertyIntegerList", "SkippedCorners", "Nearly straight vertices left unrounded"),
+    ("App::PropertyIntegerList", "SkippedCorners", "Nearly straight vertices and tangent joints left unrounded"),
 )
 
 
-def rounded_wire(points, closed, placement, **options):
-    """Round a polyline's points (``fillet_points`` options) -> (``Part.Wire`` placed at
-    ``placement``, core result)."""
-    result = fillet_points(points, closed, **options)
-    wire = segments_to_wire(result.segments)
+def chain_wire(result, curves=None):
+    """The pieces of a rounded chain -> one ``Part.Wire``: fillets and lines from their
+    records, the kept stretches of curved edges cut from the base's own curves."""
+    if not curves:
+        return segments_to_wire(result.segments)
+    return edges_to_wire([curves[piece.edge].piece(piece.start, piece.end) if isinstance(piece, CurvedPiece)
+                          else segment_curve(piece).toShape() for piece in result.pieces])
+
+
+def rounded_wire(points, closed, placement, curves=None, **options):
+    """Round a chain's points (and curved edges ``curves``; ``fillet_points`` options) ->
+    (``Part.Wire`` placed at ``placement``, core result)."""
+    result = fillet_points(points, closed, curves, **options)
+    wire = chain_wire(result, curves)
     wire.Placement = placement
     return wire, result
+
+
+def report_tangent(label, picked, result):
+    """Tell which of the picked corners were left as they are because their edges are tangent."""
+    for vertex in sorted(set(picked) & set(result.tangent)):
+        FreeCAD.Console.PrintWarning(f"{label}: corner {vertex}: the edges meet tangentially; "
+                                     "there is no corner to round, it is left as it is\n")
 
 
 def build_fillet(base, *, corners=None, **options):
@@ -54,7 +73,10 @@ def build_fillet(base, *, corners=None, **options):
     as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks."""
     polyline = read_polyline(base)
     picked = sorted(set(check_corners(corners)) | set(polyline.corners))
-    return rounded_wire(polyline.points, polyline.closed, polyline.placement, corners=picked, **options)
+    built = rounded_wire(polyline.points, polyline.closed, polyline.placement, polyline.curves,
+                         corners=picked, **options)
+    report_tangent(object_label(split_base(base)[0]), picked, built[1])
+    return built
 
 
 PROPERTIES = {"method": "Method", "size_mode": "SizeMode", "size": "Size", "corners": "Corners",

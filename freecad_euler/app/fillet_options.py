@@ -96,13 +96,15 @@ def check_options(method, size_mode, size, corners=None, polygon_size=0,
                 polygon_size=n, max_polygon_size=limit)
 
 
-def fillet_points(points, closed, **options):
-    """Run ``core.fillet_polyline`` with the document-level options (see ``check_options``)."""
-    from freecad_euler.core import fillet_polyline
+def fillet_points(points, closed, curves=None, **options):
+    """Run ``core.chain.fillet_chain`` (for a pure polyline: ``core.fillet_polyline``) with the
+    document-level options (see ``check_options``); ``curves``: {edge index: curved edge}."""
+    from freecad_euler.core.chain import fillet_chain
 
     options = check_options(**options)
-    return fillet_polyline(
+    return fillet_chain(
         points,
+        curves or {},
         closed=closed,
         method=method_of(options["method"]).key,
         corners=options["corners"] or None,

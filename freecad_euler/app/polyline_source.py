@@ -1,11 +1,13 @@
-"""Read a base object (sketch, Draft Wire, Part feature, selection) as a polyline.
+"""Read a base object (sketch, Draft Wire, Part feature, selection) as a chain of edges.
 
-The vertices are returned in the base's own (local) coordinates together
-with its placement, so that the fillet can be built in the sketch plane and
-placed where the base is.
+The chain is its vertices and, per edge between consecutive vertices, a straight line or
+a curved edge (arc, circle's arc, ellipse arc, B-spline: a ``PathCurve``).  The vertices
+and curves are returned in the base's own (local) coordinates together with its
+placement, so that the fillet can be built in the sketch plane and placed where the base
+is.  A chain with curved edges must lie in that plane.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -23,12 +25,50 @@ ELEMENT_KINDS = {"Vertex": ("Vertexes", "vertices"), "Edge": ("Edges", "edges")}
 
 @dataclass
 class Polyline:
-    """Ordered polyline vertices of a base object."""
+    """Ordered chain vertices of a base object; edge k runs from vertex k to vertex k + 1."""
 
     points: np.ndarray          # (m, 2) if planar in the local XY plane, else (m, 3)
     closed: bool
     placement: FreeCAD.Placement
     corners: list               # vertex indices picked by sub-element names ([] = none)
+    curves: dict = field(default_factory=dict)    # edge index -> PathCurve of each curved edge
+
+
+class PathCurve:
+    """A curved edge of a chain in path direction, in the base's local frame: the
+    ``core.chain.CurvedEdge`` of a ``Part.Edge`` (arc length s from the path start ->
+    point, unit tangent and signed curvature kappa = (x' y'' - y' x'') / |P'|^3, its sign
+    flipped where the path runs against the edge's parameter)."""
+
+    def __init__(self, edge, forward):
+        self.edge = edge
+        self.forward = bool(forward)
+        self.length = float(edge.Length)
+        self.sign = 1.0 if forward else -1.0
+
+    def parameter(self, s):
+        """The edge parameter at arc length s from the path start."""
+        edge = self.edge
+        distance = s if self.forward else self.length - s
+        if distance <= 0.0:
+            return edge.FirstParameter
+        if distance >= self.length:
+            return edge.LastParameter
+        return edge.Curve.parameterAtDistance(distance, edge.FirstParameter)
+
+    def frame(self, s):
+        u = self.parameter(s)
+        d1 = np.array(tuple(self.edge.derivative1At(u)))[:2]
+        d2 = np.array(tuple(self.edge.derivative2At(u)))[:2]
+        speed = float(np.hypot(*d1))
+        kappa = float(d1[0] * d2[1] - d1[1] * d2[0]) / speed ** 3
+        return (np.array(tuple(self.edge.valueAt(u)))[:2], self.sign * d1 / speed, self.sign * kappa)
+
+    def piece(self, start, end):
+        """The stretch [start, end] (arc lengths from the path start) as a ``Part.Edge`` of
+        the same curve (an arc stays an arc of its circle)."""
+        low, high = sorted((self.parameter(start), self.parameter(end)))
+        return Part.Edge(self.edge.Curve, low, high)
 
 
 def split_base(base):
@@ -174,16 +214,37 @@ def _sub_corners(shape, subs, points, closed, label):
     return sorted(picked)
 
 
+def _path_curves(shape, points, closed, label):
+    """{edge index: PathCurve} of the shape's curved edges, in the local frame: edge k runs
+    from vertex k to vertex k + 1 (the base's first edge is edge 0)."""
+    local = shape.copy()
+    local.Placement = FreeCAD.Placement()
+    count = len(points) if closed else len(points) - 1
+    curves = {}
+    for index, edge in enumerate(local.Edges):
+        if is_line(edge):
+            continue
+        samples = np.array([tuple(p) for p in edge.discretize(5)])
+        span = max(float(np.ptp(points, axis=0).max()), 1.0)
+        if points.shape[1] != 2 or np.abs(samples[:, 2]).max() > 1e-9 * span:
+            raise EulerFilletError(f"{label}: Edge{index + 1} ({type(edge.Curve).__name__}) is curved and the "
+                                   "edges do not lie in one plane; a chain with curves must be planar")
+        a, b = (int(np.argmin(np.linalg.norm(points - end[:2], axis=1))) for end in samples[[0, -1]])
+        candidates = [(k, forward) for k, forward in ((a, True), (b, False))
+                      if k < count and (k + 1) % len(points) == (b if forward else a) and k not in curves]
+        if index == 0:
+            candidates = [c for c in candidates if c[0] == 0] or candidates
+        k, forward = candidates[0]
+        curves[k] = PathCurve(edge, forward)
+    return curves
+
+
 def polyline_from_shape(shape, label, subs=(), empty_message=None):
-    """Shape -> ``Polyline`` in its local frame; ``EulerFilletError`` if not a polyline."""
+    """Shape -> ``Polyline`` (a chain) in its local frame; ``EulerFilletError`` if its edges
+    do not form one unbranched chain."""
     edges = [] if shape.isNull() else shape.Edges
     if not edges:
         raise EulerFilletError(empty_message or f"{label}: the base shape has no edges")
-    for index, edge in enumerate(edges, start=1):
-        if not is_line(edge):
-            raise EulerFilletError(
-                f"{label}: Edge{index} ({type(edge.Curve).__name__}) is not a straight line; "
-                "the base must be a polyline")
     wire = _single_wire(shape, label)
     _check_simple_chain(wire, len(edges), label)
     closed = wire.isClosed()
@@ -191,13 +252,16 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     points = _to_local(points, shape.Placement)
     if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
         points = points[:-1]
-    if len(points) < 3:
-        raise EulerFilletError(f"{label}: a polyline with at least two edges is needed")
+    straight = all(is_line(edge) for edge in edges)
+    if len(points) < (3 if straight else 2) or len(edges) < 2:
+        raise EulerFilletError(f"{label}: a {'polyline' if straight else 'chain'} with at least two edges "
+                               "is needed")
     span = float(np.ptp(points, axis=0).max())
     if np.all(np.abs(points[:, 2]) <= 1e-12 * max(span, 1.0)):
         points = points[:, :2]
     points = _start_at_first_edge(points, closed, edges[0], shape.Placement)
-    return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, closed, label))
+    curves = {} if straight else _path_curves(shape, points, closed, label)
+    return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, closed, label), curves)
 
 
 def read_polyline(base):

@@ -109,32 +109,33 @@ def sketch_state(sketch):
     return state_of(sketch.Geometry, sketch.Constraints)
 
 
+def _midpoint(edge):
+    """The point halfway along a ``Part.Edge``."""
+    return np.array(tuple(edge.valueAt(edge.getParameterByLength(0.5 * edge.Length))))[:2]
+
+
 def _polyline_lines(sketch):
-    """Sketch -> (polyline, owner line per edge, True where the line starts at the edge start)."""
+    """Sketch -> (chain, owner geometry per edge, True where the geometry runs along the
+    edge).  The chain's edges are the sketch's normal geometry: lines, arcs, ellipse arcs,
+    B-splines; each edge's owner is the geometry with the same midpoint."""
     label = object_label(sketch)
     geometry = sketch.Geometry
-    lines = []
-    for index, geo in enumerate(geometry):
-        if sketch.getConstruction(index) or isinstance(geo, Part.Point):
-            continue
-        if not isinstance(geo, Part.LineSegment):
-            raise EulerFilletError(
-                f"{label}: geometry {index} ({type(geo).__name__}) is not a straight line; "
-                "the sketch must be a polyline")
-        lines.append(index)
+    lines = [index for index, geo in enumerate(geometry)
+             if not (sketch.getConstruction(index) or isinstance(geo, Part.Point))]
     if not lines:
         raise EulerFilletError(empty_shape_message(sketch, label))
-    shape = Part.Compound([geometry[i].toShape() for i in lines])
-    polyline = polyline_from_shape(shape, label)
+    shapes = [geometry[i].toShape() for i in lines]
+    polyline = polyline_from_shape(Part.Compound(shapes), label)
     pts = polyline.points[:, :2]
-    starts = np.array([tuple(geometry[i].StartPoint)[:2] for i in lines])
-    ends = np.array([tuple(geometry[i].EndPoint)[:2] for i in lines])
-    edge_ends = np.roll(pts, -1, axis=0)[: len(lines)]
-    mids = 0.5 * (pts[: len(lines)] + edge_ends)
-    gaps = np.linalg.norm(mids[:, None, :] - 0.5 * (starts + ends)[None, :, :], axis=2)
+    count = len(lines)
+    edge_ends = np.roll(pts, -1, axis=0)[:count]
+    mids = np.array([polyline.curves[k].frame(0.5 * polyline.curves[k].length)[0] if k in polyline.curves
+                     else 0.5 * (pts[k] + edge_ends[k]) for k in range(count)])
+    gaps = np.linalg.norm(mids[:, None, :] - np.array([_midpoint(e) for e in shapes])[None, :, :], axis=2)
     owner_local = np.argmin(gaps, axis=1)
-    forward = (np.linalg.norm(starts[owner_local] - pts[: len(lines)], axis=1)
-               <= np.linalg.norm(ends[owner_local] - pts[: len(lines)], axis=1))
+    starts = np.array([tuple(shapes[i].valueAt(shapes[i].FirstParameter))[:2] for i in owner_local])
+    ends = np.array([tuple(shapes[i].valueAt(shapes[i].LastParameter))[:2] for i in owner_local])
+    forward = (np.linalg.norm(starts - pts[:count], axis=1) <= np.linalg.norm(ends - pts[:count], axis=1))
     owners = [lines[i] for i in owner_local.tolist()]
     return polyline, owners, forward.tolist()
 
@@ -388,7 +389,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     if getattr(sketch, "TypeId", None) != "Sketcher::SketchObject":
         raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
     polyline, owners, forward = _polyline_lines(sketch)
-    result = fillet_points(polyline.points, polyline.closed, method=method, size_mode=size_mode,
+    result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method, size_mode=size_mode,
                            size=size, corners=corners, polygon_size=polygon_size,
                            max_polygon_size=max_polygon_size)
     corner_list = _corners(result, polyline, owners, forward)

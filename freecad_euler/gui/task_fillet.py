@@ -84,7 +84,7 @@ class FilletTaskPanel(TaskPanel):
             from freecad_euler.app.polyline_source import read_polyline
 
             polyline = read_polyline(fillet.Base if fillet is not None else self.base)
-        self.points, self.closed = polyline.points, polyline.closed
+        self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
             corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
@@ -304,7 +304,7 @@ class FilletTaskPanel(TaskPanel):
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
 
         if self.in_sketch:
-            return rounded_wire(self.points, self.closed, self.base.Placement, **options)
+            return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, **options)
         return build_fillet((self.base, []), **options)
 
     def _show_result(self, result):

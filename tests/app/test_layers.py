@@ -73,12 +73,12 @@ def test_the_import_scan_sees_imports_inside_functions():
 @pytest.fixture
 def solver_calls(monkeypatch):
     """Counting wrappers of the fillet solver, the blend solver and the comb's edge sampling."""
-    import freecad_euler.core
+    from freecad_euler.core import chain
 
-    counters = {"fillet": Counter(freecad_euler.core.fillet_polyline),
+    counters = {"fillet": Counter(chain.fillet_polyline),
                 "blend": Counter(blend_feature.blend_3d),
                 "comb": Counter(comb_feature.sample_edge)}
-    monkeypatch.setattr(freecad_euler.core, "fillet_polyline", counters["fillet"])
+    monkeypatch.setattr(chain, "fillet_polyline", counters["fillet"])
     monkeypatch.setattr(blend_feature, "blend_3d", counters["blend"])
     monkeypatch.setattr(comb_feature, "sample_edge", counters["comb"])
     return counters

@@ -1,0 +1,240 @@
+"""Rounding the corners of a chain of straight and curved edges (2D).
+
+A chain is its vertices P_0, P_1, ... and, per edge k from P_k to P_k+1, either a straight
+line (the chord) or a curved edge: anything with an arc length ``length`` and a
+``frame(s)`` giving point, unit tangent and signed curvature at arc length s from P_k
+(``CurvedEdge``; ``CircularArc`` is the exact one for arcs of circles).
+
+* A corner between two lines is rounded by fillet_polyline's line-line engine: the chain
+  is cut into its maximal runs of lines, each an open polyline (or the whole chain a
+  closed one when it has no curved edge), with the chain's corners of that run.
+* A corner at which the two edges are already tangent (|turn| < TANGENT_TOLERANCE, a
+  slot's line-arc joints) is left as it is and listed in ``skipped`` and ``tangent``.
+* A corner next to a curved edge, at an angle, is rounded by curved_corner.py: its sizes
+  are arc lengths measured from the corner along each neighbour, and the neighbour is
+  trimmed there (its kept stretch is a ``CurvedPiece``).
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Mapping, Optional, Protocol, Sequence, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import checks
+from .errors import EulerFilletError
+from .method import BEZIER, EulerMethod, MethodLike, method_of
+from .polygon import DEFAULT_MAX_POLYGON_SIZE
+from .polyline import FilletResult, fillet_polyline
+from .segments import Segment, SegmentKind
+
+FloatArray = NDArray[np.float64]
+
+#: Turning (rad) below which a corner next to a curved edge counts as tangent (a Sketcher
+#: tangency is solved to about 1e-10; a real corner turns by far more).
+TANGENT_TOLERANCE = 1e-6
+
+
+class CurvedEdge(Protocol):
+    """A curved chain edge in path direction."""
+
+    length: float
+
+    def frame(self, s: float) -> tuple[FloatArray, FloatArray, float]:
+        """(point, unit tangent, signed curvature) at arc length s in [0, length] from the start."""
+        ...
+
+
+@dataclass(frozen=True)
+class CircularArc:
+    """An arc of a circle in path direction: centre, radius r > 0, start angle phi_0 and
+    signed sweep (> 0 counter-clockwise).  At arc length s: phi = phi_0 + s / r * sign,
+    P = C + r (cos phi, sin phi), T = sign (-sin phi, cos phi), kappa = sign / r."""
+
+    center: tuple[float, float]
+    radius: float
+    start_angle: float
+    sweep: float
+
+    @property
+    def length(self) -> float:
+        return abs(self.sweep) * self.radius
+
+    def frame(self, s: float) -> tuple[FloatArray, FloatArray, float]:
+        sign = 1.0 if self.sweep > 0 else -1.0
+        phi = self.start_angle + sign * s / self.radius
+        c, d = np.cos(phi), np.sin(phi)
+        point = np.asarray(self.center, dtype=float) + self.radius * np.array([c, d])
+        return point, sign * np.array([-d, c]), sign / self.radius
+
+
+@dataclass(slots=True, eq=False)
+class CurvedPiece:
+    """The kept stretch [start, end] (arc lengths from the edge's start) of curved edge ``edge``."""
+
+    edge: int
+    start: float
+    end: float
+    corner: Optional[int] = None
+
+
+Piece = Union[Segment, CurvedPiece]
+
+
+@dataclass(eq=False)
+class ChainResult:
+    """A rounded chain: its pieces in path order (fillet and line Segments, CurvedPieces)
+    and, per rounded corner (chain vertex), the same records as FilletResult; ``skipped``:
+    corners left as they are (nearly straight or tangent), ``tangent``: those whose edges
+    meet tangentially next to a curved edge."""
+
+    closed: bool
+    method: EulerMethod
+    pieces: Sequence[Piece]
+    skipped: list[int]
+    tangent: list[int]
+    degrees: dict[int, int] = field(default_factory=dict)
+    polygon_sizes: dict[int, int] = field(default_factory=dict)
+    setbacks: dict[int, float] = field(default_factory=dict)
+    max_curvature: dict[int, float] = field(default_factory=dict)
+
+    @property
+    def segments(self) -> Sequence[Piece]:
+        """The pieces (what FilletResult calls its segments)."""
+        return self.pieces
+
+    def add(self, result: FilletResult, vertex: Sequence[int]) -> None:
+        """Take over a line run's FilletResult, its local vertex v being chain vertex vertex[v]."""
+        for name in ("degrees", "polygon_sizes", "setbacks", "max_curvature"):
+            getattr(self, name).update({vertex[v]: value for v, value in getattr(result, name).items()})
+        self.skipped += [vertex[v] for v in result.skipped]
+
+
+def _turn(t_in: FloatArray, t_out: FloatArray) -> float:
+    """Unsigned angle between two unit tangents."""
+    return float(np.arctan2(abs(t_in[0] * t_out[1] - t_in[1] * t_out[0]), float(t_in @ t_out)))
+
+
+def _sizes_by_corner(value: object, wanted: list[int], order: list[int], vertex_count: int, what: str) -> dict:
+    """A scalar, one value per vertex or one per listed corner -> {corner: value}."""
+    if np.ndim(value) == 0:
+        return {c: value for c in wanted}
+    values = list(value)  # type: ignore[arg-type]
+    if len(values) == vertex_count:
+        return {c: values[c] for c in wanted}
+    if len(values) == len(order):
+        return dict(zip(order, values))
+    raise EulerFilletError(f"{what}: expected one value, one per vertex ({vertex_count}) or one per rounded "
+                           f"corner ({len(order)}), got {len(values)}")
+
+
+def _line_runs(curved: set[int], edge_count: int, closed: bool) -> list[list[int]]:
+    """Maximal runs of consecutive straight edges, in path order (a closed chain's runs
+    start after a curved edge)."""
+    order = list(range(edge_count))
+    if closed:
+        first = min(curved)
+        order = order[first + 1:] + order[: first + 1]
+    runs, run = [], []
+    for k in order:
+        if k in curved:
+            if run:
+                runs.append(run)
+            run = []
+        else:
+            run.append(k)
+    if run:
+        runs.append(run)
+    return runs
+
+
+def fillet_chain(
+    points: ArrayLike,
+    curves: Mapping[int, CurvedEdge],
+    *,
+    closed: bool,
+    method: MethodLike = BEZIER,
+    setback: object = None,
+    deviation: object = None,
+    fraction: object = None,
+    min_radius: object = None,
+    corners: Optional[Sequence[int]] = None,
+    polygon_size: Optional[int] = None,
+    max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
+) -> ChainResult:
+    """Round the corners of a chain of lines and curved edges; the options as fillet_polyline's.
+
+    ``points``: the vertices (closed: m, edge m-1 back to P_0; open: m + 1 for m edges);
+    ``curves``: {edge index: CurvedEdge} (the other edges are straight).  Without curved
+    edges this is fillet_polyline itself.
+    """
+    closed = checks.flag(closed, "closed")
+    method = method_of(method)
+    options = dict(method=method, polygon_size=polygon_size, max_polygon_size=max_polygon_size)
+    sizes = {"setback": setback, "deviation": deviation, "fraction": fraction, "min_radius": min_radius}
+    pts = checks.as_points(points, "chain")
+    if closed and len(pts) > 1 and np.array_equal(pts[0], pts[-1]):
+        pts = pts[:-1]
+    edge_count = len(pts) if closed else len(pts) - 1
+    curved = {int(k) for k in curves}
+    if not curved:
+        result = fillet_polyline(pts, closed=closed, corners=corners, **options, **sizes)
+        return ChainResult(closed, method, result.segments, list(result.skipped), [], dict(result.degrees),
+                           dict(result.polygon_sizes), dict(result.setbacks), dict(result.max_curvature))
+    if pts.shape[1] != 2:
+        raise EulerFilletError("chain: a chain with curved edges must be planar (2D points)")
+    if edge_count < 2 or not curved <= set(range(edge_count)):
+        raise EulerFilletError(f"chain: {edge_count} edges, curved edges {sorted(curved)}; at least two "
+                               "edges are needed and the curved ones must be among them")
+    size_kind, value = checks.one_size(sizes)
+    vertex_count = len(pts)
+    first, stop = (0, vertex_count) if closed else (1, vertex_count - 1)
+    order = list(range(first, stop)) if corners is None else [int(c) for c in corners]
+    for c in order:
+        if not first <= c < stop:
+            raise EulerFilletError(f"corner {c}: cannot be rounded, it is an end point of the open chain "
+                                   f"or out of range 0..{vertex_count - 1}")
+    wanted = sorted(set(order))
+    by_corner = _sizes_by_corner(value, wanted, order, vertex_count, size_kind)
+
+    def tangents(v: int) -> tuple[FloatArray, FloatArray]:
+        k_in, k_out = (v - 1) % edge_count, v % edge_count
+        t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curved else pts[v] - pts[v - 1]
+        t_out = curves[k_out].frame(0.0)[1] if k_out in curved else pts[(v + 1) % vertex_count] - pts[v]
+        return t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)
+
+    next_to_curve = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved]
+    tangent = [c for c in next_to_curve if _turn(*tangents(c)) < TANGENT_TOLERANCE]
+    at_angle = [c for c in next_to_curve if c not in tangent]
+    if at_angle:
+        raise EulerFilletError(f"corner {at_angle[0]}: a corner next to a curved edge at an angle cannot be "
+                               "rounded yet")
+    result = ChainResult(closed, method, [], list(tangent), list(tangent))
+    pieces: list[Piece] = []
+    runs = _line_runs(curved, edge_count, closed)
+    run_of = {run[0]: run for run in runs}
+    start = min(curved) if closed else 0
+    k, covered = start, 0
+    while covered < edge_count:
+        if k in curved:
+            pieces.append(CurvedPiece(k, 0.0, curves[k].length))
+            k, covered = (k + 1) % edge_count, covered + 1
+            continue
+        run = run_of[k]
+        vertex = [(k + j) % vertex_count for j in range(len(run) + 1)]
+        local = [j for j, v in enumerate(vertex[1:-1], start=1) if v in by_corner and v not in tangent]
+        run_points = np.array([pts[v] for v in vertex])
+        if local:
+            run_sizes = {size_kind: [by_corner[vertex[j]] for j in local]}
+            rounded = fillet_polyline(run_points, closed=False, corners=local, **options, **run_sizes)
+            result.add(rounded, vertex)
+            pieces += [dataclasses.replace(s, corner=None if s.corner is None else vertex[s.corner])
+                       for s in rounded.segments]
+        else:
+            pieces += [Segment(SegmentKind.LINE, 1, run_points[j:j + 2].copy()) for j in range(len(run))]
+        k, covered = (run[-1] + 1) % edge_count, covered + len(run)
+    result.pieces = pieces
+    result.skipped.sort()
+    return result

@@ -1,0 +1,178 @@
+"""Sketches and wires mixing lines and arcs: make_fillet and fillet_sketch round the
+line-line corners, leave tangent joints as they are and keep the arcs arcs (measured on
+the FreeCAD edges)."""
+import math
+
+import pytest
+
+import FreeCAD
+import Part
+import Sketcher
+
+import freecad_euler
+from freecad_euler.core.errors import EulerFilletError
+from helpers import V, console, curvature_samples, edge_ends, extremum_count  # noqa: F401
+
+SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
+METHODS = ("Bezier", "BSpline")
+
+
+def arc(center, radius, start, end):
+    return Part.ArcOfCircle(Part.Circle(V(*center, 0), V(0, 0, 1), radius), start, end)
+
+
+def d_shape():
+    """A rectangle 10 x 10 whose right side is a half circle tangent to the top and bottom
+    lines: two tangent line-arc joints, two line-line corners."""
+    return [Part.LineSegment(V(10, 5, 0), V(0, 5, 0)), Part.LineSegment(V(0, 5, 0), V(0, -5, 0)),
+            Part.LineSegment(V(0, -5, 0), V(10, -5, 0)), arc((10, 0), 5.0, -math.pi / 2, math.pi / 2)]
+
+
+def notched_slot():
+    """A slot (two half circles of radius 5, centres 20 apart, tangent to the straight
+    sides) whose bottom side has a V notch: four tangent joints, three line-line corners."""
+    return [Part.LineSegment(V(20, 5, 0), V(0, 5, 0)), arc((0, 0), 5.0, math.pi / 2, 3 * math.pi / 2),
+            Part.LineSegment(V(0, -5, 0), V(8, -5, 0)), Part.LineSegment(V(8, -5, 0), V(10, -2, 0)),
+            Part.LineSegment(V(10, -2, 0), V(12, -5, 0)), Part.LineSegment(V(12, -5, 0), V(20, -5, 0)),
+            arc((20, 0), 5.0, -math.pi / 2, math.pi / 2)]
+
+
+SHAPES = {"d_shape": (d_shape, 2, 2), "slot": (notched_slot, 3, 4)}   # builder, line-line corners, tangent
+
+
+def profile_sketch(doc, geometry, name="Sketch"):
+    """A sketch of ``geometry`` (a closed chain in order) with a coincident constraint at
+    every joint, and a tangent one where a line meets an arc."""
+    sketch = doc.addObject("Sketcher::SketchObject", name)
+    sketch.addGeometry(geometry, False)
+    count = len(geometry)
+    constraints = []
+    for i in range(count):     # each geometry ends where the next one starts
+        j = (i + 1) % count
+        straight = isinstance(geometry[i], Part.LineSegment) and isinstance(geometry[j], Part.LineSegment)
+        constraints.append(Sketcher.Constraint("Coincident" if straight else "Tangent", i, 2, j, 1))
+    sketch.addConstraint(constraints)
+    doc.recompute()
+    assert sketch.solve() == 0
+    return sketch
+
+
+def profile_wire(doc, geometry, name="Profile"):
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = Part.Wire(Part.__sortEdges__([g.toShape() for g in geometry]))
+    doc.recompute()
+    return obj
+
+
+def circles(shape):
+    """(centre, radius) of every arc of circle among the shape's edges."""
+    return sorted((tuple(round(c, 9) for c in e.Curve.Center), round(e.Curve.Radius, 9))
+                  for e in shape.Edges if isinstance(e.Curve, Part.Circle))
+
+
+def fillet_joint_gaps(wire):
+    """(position gap, tangent gap, |delta kappa|) at every joint of a fillet (a B-spline)
+    with its neighbour, along the wire."""
+    edges = wire.OrderedEdges
+    pairs = list(zip(edges, edges[1:])) + ([(edges[-1], edges[0])] if wire.isClosed() else [])
+    gaps = []
+    for left, right in pairs:
+        if isinstance(left.Curve, Part.BSplineCurve) or isinstance(right.Curve, Part.BSplineCurve):
+            (_, _, _), (p1, t1, k1) = edge_ends(left)
+            (p2, t2, k2), _ = edge_ends(right)
+            gaps.append(((p1 - p2).Length, (t1 - t2).Length, abs(k1 - k2)))
+    return gaps
+
+
+def assert_fillets_g2(wire, fillet_count):
+    fillets = [e for e in wire.Edges if isinstance(e.Curve, Part.BSplineCurve)]
+    size = max(e.Length for e in fillets)
+    gaps = fillet_joint_gaps(wire)
+    assert len(gaps) >= 2 * fillet_count
+    assert max(g[0] for g in gaps) <= 1e-9 * size
+    assert max(g[1] for g in gaps) <= 1e-9
+    assert max(g[2] for g in gaps) * size <= 1e-7
+
+
+def assert_pad_valid(doc, wire):
+    solid = Part.Face(wire).extrude(V(0, 0, 3))
+    assert solid.isValid() and len(solid.Solids) == 1
+    assert solid.Volume == pytest.approx(Part.Face(wire).Area * 3, rel=1e-4)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("shape", sorted(SHAPES))
+@pytest.mark.parametrize("entry", ("sketch", "wire"))
+def test_make_fillet_rounds_the_line_corners(doc, shape, method, entry):
+    build, line_corners, tangent = SHAPES[shape]
+    base = profile_sketch(doc, build()) if entry == "sketch" else profile_wire(doc, build())
+    arcs = circles(base.Shape)
+    fillet = freecad_euler.make_fillet(base, method=method, size=1.0)
+    assert len(fillet.RoundedCorners) == line_corners
+    assert len(fillet.SkippedCorners) == tangent
+    wire = fillet.Shape.Wires[0]
+    assert wire.isClosed() and len(wire.Edges) == len(fillet.Shape.Edges)
+    assert circles(fillet.Shape) == arcs       # the arcs stay whole arcs: same centre and radius
+    assert sum(isinstance(e.Curve, Part.BSplineCurve) for e in wire.Edges) == line_corners * (
+        2 if method == "Bezier" else 1)
+    assert_fillets_g2(wire, line_corners)
+    pieces = 2 if method == "Bezier" else 1
+    fillets = [e for e in wire.OrderedEdges if isinstance(e.Curve, Part.BSplineCurve)]
+    for k in range(0, len(fillets), pieces):
+        assert extremum_count(curvature_samples(fillets[k:k + pieces])) == 1
+    assert_pad_valid(doc, wire)
+
+
+def test_a_picked_tangent_joint_is_left_and_reported(doc, console):
+    sketch = profile_sketch(doc, d_shape())
+    fillet = freecad_euler.make_fillet(sketch, size=1.0, corners=[0, 1])
+    assert list(fillet.RoundedCorners) == [1] and list(fillet.SkippedCorners) == [0]
+    assert "corner 0: the edges meet tangentially" in console()
+
+
+def geometry_kinds(sketch):
+    return [type(g).__name__ for i, g in enumerate(sketch.Geometry) if not sketch.getConstruction(i)]
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("shape", sorted(SHAPES))
+def test_fillet_sketch_keeps_the_arcs_and_solves(doc, console, shape, method):
+    build, line_corners, tangent = SHAPES[shape]
+    sketch = profile_sketch(doc, build())
+    arcs = [(tuple(g.Center), g.Radius, g.FirstParameter, g.LastParameter)
+            for g in sketch.Geometry if isinstance(g, Part.ArcOfCircle)]
+    done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
+    assert len(done.fillet_geometry) == line_corners
+    assert sorted(done.result.skipped) == sorted(done.result.tangent) and len(done.result.tangent) == tangent
+    assert [(tuple(g.Center), g.Radius, g.FirstParameter, g.LastParameter)
+            for g in sketch.Geometry if isinstance(g, Part.ArcOfCircle)] == arcs
+    assert sketch.solve() == 0
+    printed = console().lower()
+    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
+    for attribute in ("Conflicting", "Redundant", "PartiallyRedundant", "MalformedConstraints"):
+        assert list(getattr(sketch, attribute, [])) == []
+    doc.recompute()
+    assert "Invalid" not in sketch.State
+    wire = sketch.Shape.Wires[0]
+    assert len(sketch.Shape.Wires) == 1 and wire.isClosed()
+    assert geometry_kinds(sketch).count("BSplineCurve") == line_corners
+    assert_fillets_g2(wire, line_corners)
+    assert_pad_valid(doc, wire)
+    pytest.importorskip("PartDesign")
+    body = doc.addObject("PartDesign::Body", "Body")
+    padded = profile_sketch(doc, build(), name="BodySketch")
+    body.addObject(padded)
+    freecad_euler.fillet_sketch(padded, method=method, size=1.0)
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = padded
+    pad.Length = 3.0
+    doc.recompute()
+    assert "Invalid" not in pad.State
+    assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
+
+
+def test_a_chain_of_one_full_circle_is_refused(doc):
+    obj = doc.addObject("Part::Feature", "Circle")
+    obj.Shape = Part.Wire([Part.Circle(V(0, 0, 0), V(0, 0, 1), 4.0).toShape()])
+    with pytest.raises(EulerFilletError, match="at least two edges"):
+        freecad_euler.make_fillet(obj, size=1.0)
