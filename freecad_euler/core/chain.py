@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import checks
+from .curved_corner import CurvedCorner, curved_corner
 from .errors import EulerFilletError
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE
@@ -150,6 +151,67 @@ def _line_runs(curved: set[int], edge_count: int, closed: bool) -> list[list[int
     return runs
 
 
+def _overlap(edge: int, trims: FloatArray, length: float, what: str, vertex_count: int) -> str:
+    a, b = edge, (edge + 1) % vertex_count
+    return (f"corner {a if trims[0] else b}: setbacks {trims[0]:.6g} + {trims[1]:.6g} overlap on the {what} "
+            f"{a}-{b} of length {length:.6g}")
+
+
+def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_count: int) -> list[Segment]:
+    """A line run's pieces with its first and last line cut back by the setbacks of the
+    fillets next to curves at the run's ends."""
+    for end, edge, at in ((0, run[0], 0), (-1, run[-1], 1)):
+        cut = trims[edge, at]
+        if not cut:
+            continue
+        piece = pieces[end]
+        poles = piece.poles.copy()
+        length = float(np.linalg.norm(poles[1] - poles[0]))
+        if piece.kind != SegmentKind.LINE or cut >= length:
+            left = length if piece.kind == SegmentKind.LINE else 0.0
+            raise EulerFilletError(f"corner {(edge + at) % vertex_count}: setback {cut:.6g} is longer than what the "
+                                   f"other fillet leaves of the line {edge}-{(edge + 1) % vertex_count} "
+                                   f"({left:.6g})")
+        unit = (poles[1] - poles[0]) / length
+        poles[at] = poles[at] + (cut if at == 0 else -cut) * unit
+        pieces[end] = Segment(SegmentKind.LINE, 1, poles)
+    return pieces
+
+
+def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
+                   size: float, polygon_size: Optional[int], max_polygon_size: int) -> tuple[CurvedCorner, float]:
+    """The fillet at corner c next to a curved edge, and its setback: the arc length from
+    the corner along each neighbour (fraction: of the shorter neighbour)."""
+    k_in, k_out = (c - 1) % edge_count, c % edge_count
+    lengths = [curves[k].length if k in curves else float(np.linalg.norm(pts[(k + 1) % len(pts)] - pts[k]))
+               for k in (k_in, k_out)]
+    if size_kind == "fraction":
+        setback = float(size) * min(lengths)
+    elif size_kind == "setback":
+        setback = float(checks.positive_sizes([size], [c], "setback")[0])
+    else:
+        raise EulerFilletError(f"corner {c}: next to a curved edge the size is an arc length along the "
+                               f"neighbours: use a setback or an edge fraction, not {size_kind}")
+    for k, length in zip((k_in, k_out), lengths):
+        if setback >= length:
+            raise EulerFilletError(f"corner {c}: setback {setback:.6g} is longer than the neighbouring "
+                                   f"{'curved edge' if k in curves else 'line'} {k}-{(k + 1) % len(pts)} "
+                                   f"of length {length:.6g}")
+    if k_in in curves:
+        p_s, t_s, k_s = curves[k_in].frame(curves[k_in].length - setback)
+    else:
+        t_s = (pts[c] - pts[k_in]) / lengths[0]
+        p_s, k_s = pts[c] - setback * t_s, 0.0
+    if k_out in curves:
+        p_e, t_e, k_e = curves[k_out].frame(setback)
+    else:
+        t_e = (pts[(c + 1) % len(pts)] - pts[c]) / lengths[1]
+        p_e, k_e = pts[c] + setback * t_e, 0.0
+    corner = curved_corner(p_s, t_s, k_s, p_e, t_e, k_e, label=c, polygon_size=polygon_size,
+                           max_polygon_size=max_polygon_size)
+    return corner, setback
+
+
 def fillet_chain(
     points: ArrayLike,
     curves: Mapping[int, CurvedEdge],
@@ -208,18 +270,29 @@ def fillet_chain(
     next_to_curve = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved]
     tangent = [c for c in next_to_curve if _turn(*tangents(c)) < TANGENT_TOLERANCE]
     at_angle = [c for c in next_to_curve if c not in tangent]
-    if at_angle:
-        raise EulerFilletError(f"corner {at_angle[0]}: a corner next to a curved edge at an angle cannot be "
-                               "rounded yet")
     result = ChainResult(closed, method, [], list(tangent), list(tangent))
+    trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
+    fillets = {}
+    for c in at_angle:
+        fillets[c] = _curved_fillet(pts, curves, c, edge_count, size_kind, by_corner[c], polygon_size,
+                                    max_polygon_size)
+        corner, setback = fillets[c]
+        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = setback
+        result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size
+        result.setbacks[c], result.max_curvature[c] = setback, corner.max_curvature
     pieces: list[Piece] = []
     runs = _line_runs(curved, edge_count, closed)
     run_of = {run[0]: run for run in runs}
     start = min(curved) if closed else 0
     k, covered = start, 0
     while covered < edge_count:
+        if k in fillets:
+            pieces += [dataclasses.replace(s, corner=k) for s in fillets[k][0].segments]
         if k in curved:
-            pieces.append(CurvedPiece(k, 0.0, curves[k].length))
+            kept = (trims[k, 0], curves[k].length - trims[k, 1])
+            if kept[1] <= kept[0]:
+                raise EulerFilletError(_overlap(k, trims[k], curves[k].length, "curved edge", vertex_count))
+            pieces.append(CurvedPiece(k, *kept))
             k, covered = (k + 1) % edge_count, covered + 1
             continue
         run = run_of[k]
@@ -230,10 +303,11 @@ def fillet_chain(
             run_sizes = {size_kind: [by_corner[vertex[j]] for j in local]}
             rounded = fillet_polyline(run_points, closed=False, corners=local, **options, **run_sizes)
             result.add(rounded, vertex)
-            pieces += [dataclasses.replace(s, corner=None if s.corner is None else vertex[s.corner])
-                       for s in rounded.segments]
+            run_pieces = [dataclasses.replace(s, corner=None if s.corner is None else vertex[s.corner])
+                          for s in rounded.segments]
         else:
-            pieces += [Segment(SegmentKind.LINE, 1, run_points[j:j + 2].copy()) for j in range(len(run))]
+            run_pieces = [Segment(SegmentKind.LINE, 1, run_points[j:j + 2].copy()) for j in range(len(run))]
+        pieces += _trim_run(run_pieces, run, trims, vertex_count)
         k, covered = (run[-1] + 1) % edge_count, covered + len(run)
     result.pieces = pieces
     result.skipped.sort()
