@@ -178,38 +178,53 @@ def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_c
     return pieces
 
 
-def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
-                   size: float, polygon_size: Optional[int], max_polygon_size: int) -> tuple[CurvedCorner, float]:
-    """The fillet at corner c next to a curved edge, and its setback: the arc length from
-    the corner along each neighbour (fraction: of the shorter neighbour)."""
-    k_in, k_out = (c - 1) % edge_count, c % edge_count
-    lengths = [curves[k].length if k in curves else float(np.linalg.norm(pts[(k + 1) % len(pts)] - pts[k]))
-               for k in (k_in, k_out)]
+def _edge_length(pts: FloatArray, curves: Mapping[int, CurvedEdge], k: int) -> float:
+    return curves[k].length if k in curves else float(np.linalg.norm(pts[(k + 1) % len(pts)] - pts[k]))
+
+
+def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
+                    size: float) -> float:
+    """The setback of corner c next to a curved edge: the arc length from the corner along
+    each neighbour (fraction: of the shorter neighbour)."""
+    lengths = [_edge_length(pts, curves, k) for k in ((c - 1) % edge_count, c % edge_count)]
     if size_kind == "fraction":
-        setback = float(size) * min(lengths)
-    elif size_kind == "setback":
-        setback = float(checks.positive_sizes([size], [c], "setback")[0])
-    else:
-        raise EulerFilletError(f"corner {c}: next to a curved edge the size is an arc length along the "
-                               f"neighbours: use a setback or an edge fraction, not {size_kind}")
-    for k, length in zip((k_in, k_out), lengths):
-        if setback >= length:
-            raise EulerFilletError(f"corner {c}: setback {setback:.6g} is longer than the neighbouring "
-                                   f"{'curved edge' if k in curves else 'line'} {k}-{(k + 1) % len(pts)} "
-                                   f"of length {length:.6g}")
+        return float(size) * min(lengths)
+    if size_kind == "setback":
+        return float(checks.positive_sizes([size], [c], "setback")[0])
+    raise EulerFilletError(f"corner {c}: next to a curved edge the size is an arc length along the "
+                           f"neighbours: use a setback or an edge fraction, not {size_kind}")
+
+
+def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: FloatArray) -> None:
+    """Refuse setbacks of fillets next to curves that do not fit on an edge."""
+    count = len(pts)
+    for k in np.flatnonzero(trims.sum(axis=1)).tolist():
+        length = _edge_length(pts, curves, k)
+        what = "curved edge" if k in curves else "line"
+        c = k if trims[k, 0] else (k + 1) % count
+        if trims[k].max() >= length:
+            raise EulerFilletError(f"corner {c}: setback {trims[k].max():.6g} is longer than the neighbouring "
+                                   f"{what} {k}-{(k + 1) % count} of length {length:.6g}")
+        if trims[k].sum() >= length:
+            raise EulerFilletError(_overlap(k, trims[k], length, what, count))
+
+
+def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, setback: float,
+                   polygon_size: Optional[int], max_polygon_size: int) -> CurvedCorner:
+    """The fillet at corner c next to a curved edge, from the neighbours' states at the setback."""
+    k_in, k_out = (c - 1) % edge_count, c % edge_count
     if k_in in curves:
         p_s, t_s, k_s = curves[k_in].frame(curves[k_in].length - setback)
     else:
-        t_s = (pts[c] - pts[k_in]) / lengths[0]
+        t_s = (pts[c] - pts[k_in]) / _edge_length(pts, curves, k_in)
         p_s, k_s = pts[c] - setback * t_s, 0.0
     if k_out in curves:
         p_e, t_e, k_e = curves[k_out].frame(setback)
     else:
-        t_e = (pts[(c + 1) % len(pts)] - pts[c]) / lengths[1]
+        t_e = (pts[(c + 1) % len(pts)] - pts[c]) / _edge_length(pts, curves, k_out)
         p_e, k_e = pts[c] + setback * t_e, 0.0
-    corner = curved_corner(p_s, t_s, k_s, p_e, t_e, k_e, label=c, polygon_size=polygon_size,
-                           max_polygon_size=max_polygon_size)
-    return corner, setback
+    return curved_corner(p_s, t_s, k_s, p_e, t_e, k_e, label=c, polygon_size=polygon_size,
+                         max_polygon_size=max_polygon_size)
 
 
 def fillet_chain(
@@ -272,14 +287,16 @@ def fillet_chain(
     at_angle = [c for c in next_to_curve if c not in tangent]
     result = ChainResult(closed, method, [], list(tangent), list(tangent))
     trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
+    for c in at_angle:
+        setback = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c])
+        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = result.setbacks[c] = setback
+    _check_trims(pts, curves, trims)
     fillets = {}
     for c in at_angle:
-        fillets[c] = _curved_fillet(pts, curves, c, edge_count, size_kind, by_corner[c], polygon_size,
-                                    max_polygon_size)
-        corner, setback = fillets[c]
-        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = setback
+        fillets[c] = corner = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], polygon_size,
+                                             max_polygon_size)
         result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size
-        result.setbacks[c], result.max_curvature[c] = setback, corner.max_curvature
+        result.max_curvature[c] = corner.max_curvature
     pieces: list[Piece] = []
     runs = _line_runs(curved, edge_count, closed)
     run_of = {run[0]: run for run in runs}
@@ -287,7 +304,7 @@ def fillet_chain(
     k, covered = start, 0
     while covered < edge_count:
         if k in fillets:
-            pieces += [dataclasses.replace(s, corner=k) for s in fillets[k][0].segments]
+            pieces += [dataclasses.replace(s, corner=k) for s in fillets[k].segments]
         if k in curved:
             kept = (trims[k, 0], curves[k].length - trims[k, 1])
             if kept[1] <= kept[0]:

@@ -1,0 +1,149 @@
+"""Corners next to arcs: G2 at both ends and at the join, one curvature extremum; chains of
+lines and arcs rounded by fillet_chain."""
+import numpy as np
+import pytest
+
+from freecad_euler.core import EulerFilletError
+from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
+from freecad_euler.core.curved_corner import curved_corner, elevate, set_start_curvature
+from freecad_euler.core.segments import Segment, SegmentKind
+
+
+def unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def end_state(segment, t):
+    _, d1, _ = segment.derivatives(np.array([t]), 2)
+    return segment.points(np.array([t]))[0], unit(d1[0]), float(segment.curvature(np.array([t]))[0])
+
+
+def extrema(segments, samples=2000):
+    t = np.linspace(0.0, 1.0, samples)
+    kappa = np.concatenate([s.curvature(t) for s in segments])
+    steps = np.diff(kappa)
+    steps = steps[np.abs(steps) > 1e-9 * np.abs(kappa).max()]
+    return int(np.count_nonzero(np.diff(np.sign(steps))))
+
+
+def assert_g2_corner(corner, ps, ts, ks, pe, te, ke):
+    first, second = corner.segments
+    p, t, k = end_state(first, 0.0)
+    assert np.array_equal(p, ps) and np.linalg.norm(t - ts) <= 1e-12 and abs(k - ks) <= 1e-9
+    p, t, k = end_state(second, 1.0)
+    assert np.array_equal(p, pe) and np.linalg.norm(t - te) <= 1e-12 and abs(k - ke) <= 1e-9
+    p1, t1, k1 = end_state(first, 1.0)
+    p2, t2, k2 = end_state(second, 0.0)
+    assert np.array_equal(p1, p2) and np.linalg.norm(t1 - t2) <= 1e-9
+    assert abs(k1 - k2) <= 1e-8 * abs(k1)
+    assert extrema(corner.segments) == 1
+
+
+# a line along +x into the corner at the origin, then an arc leaving upwards (radius, turning
+# left = convex neighbour, right = concave), rounded with setback 1 on both
+ARCS = [(1.5, 1.0)] + [(r, side) for r in (2.0, 5.0, 20.0, 200.0) for side in (1.0, -1.0)]
+
+
+def line_then_arc(radius, side, setback=1.0):
+    arc = CircularArc((-side * radius, 0.0), radius, 0.0 if side > 0 else np.pi, side * np.pi / 2)
+    pe, te, ke = arc.frame(setback)
+    return (np.array([-setback, 0.0]), np.array([1.0, 0.0]), 0.0, pe, te, ke)
+
+
+@pytest.mark.parametrize("radius, side", ARCS)
+def test_line_arc_corner_is_g2_with_one_extremum(radius, side):
+    data = line_then_arc(radius, side)
+    corner = curved_corner(*data)
+    assert_g2_corner(corner, *data)
+    assert corner.degree >= 5 and corner.polygon_size >= 4
+
+
+@pytest.mark.parametrize("r1, r2, s1, s2", [(5.0, 5.0, 1, 1), (3.0, 8.0, 1, -1), (4.0, 2.5, -1, -1),
+                                            (10.0, 3.0, -1, 1)])
+def test_arc_arc_corner_is_g2_with_one_extremum(r1, r2, s1, s2):
+    """Two arcs meeting at the origin at 90 deg: the first arrives along +x (curving to side
+    s1), the second leaves along +y (curving to side s2)."""
+    arrive = CircularArc((0.0, s1 * r1), r1, -s1 * np.pi / 2 - s1 * 1.0 / r1, s1 * 1.0 / r1)
+    ps, ts, ks = arrive.frame(0.0)
+    p0, t0, _ = arrive.frame(1.0)
+    assert np.allclose(p0, 0.0) and np.allclose(t0, [1.0, 0.0])
+    leave = CircularArc((-s2 * r2, 0.0), r2, 0.0 if s2 > 0 else np.pi, s2 * 1.0)
+    pe, te, ke = leave.frame(1.0)
+    corner = curved_corner(ps, ts, ks, pe, te, ke)
+    assert_g2_corner(corner, ps, ts, ks, pe, te, ke)
+    assert abs(ks) == pytest.approx(1 / r1) and abs(ke) == pytest.approx(1 / r2)
+
+
+def test_mirror_image_turning_right():
+    ps, ts, ks, pe, te, ke = line_then_arc(5.0, 1.0)
+    flip = np.array([1.0, -1.0])
+    corner = curved_corner(ps * flip, ts * flip, -ks, pe * flip, te * flip, -ke)
+    assert_g2_corner(corner, ps * flip, ts * flip, -ks, pe * flip, te * flip, -ke)
+    assert corner.split[0] < 0 and corner.split[1] < 0
+
+
+def test_too_tight_an_arc_leaves_no_fair_fillet():
+    with pytest.raises(EulerFilletError, match="corner 7: .*(no fair fillet|above the limit 6)"):
+        curved_corner(*line_then_arc(1.05, 1.0), label=7, max_polygon_size=6)
+
+
+def test_near_reversal_is_refused():
+    with pytest.raises(EulerFilletError, match="corner 3: .*reversal"):
+        curved_corner([-1, 0], [1, 0], 0.0, [-1, 1e-6], [-1, 1e-5], 0.0, label=3)
+
+
+def test_elevation_and_curvature_move_are_exact():
+    poles = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.5], [3.0, 2.0]])
+    raised = elevate(poles, 6)
+    t = np.linspace(0, 1, 7)
+    assert np.allclose(Segment(SegmentKind.BEZIER, 6, raised).points(t), Segment(SegmentKind.BEZIER, 3, poles).points(t),
+                       atol=1e-14)
+    moved = set_start_curvature(raised, -0.3)
+    assert Segment(SegmentKind.BEZIER, 6, moved).curvature(np.array([0.0]))[0] == pytest.approx(-0.3, abs=1e-12)
+    assert np.array_equal(moved[[0, 1, 3, 4, 5, 6]], raised[[0, 1, 3, 4, 5, 6]])
+
+
+def d_chain():
+    """Half a disc: the diameter from (-5, 0) to (5, 0), then the half circle back: two
+    line-arc corners at 90 deg."""
+    return np.array([[-5.0, 0.0], [5.0, 0.0]]), {1: CircularArc((0.0, 0.0), 5.0, 0.0, np.pi)}
+
+
+@pytest.mark.parametrize("method", ["bezier", "bspline"])
+def test_chain_rounds_line_arc_corners_and_trims_the_arc(method):
+    points, curves = d_chain()
+    result = fillet_chain(points, curves, closed=True, method=method, setback=1.0)
+    assert sorted(result.degrees) == [0, 1] and result.skipped == []
+    arcs = [p for p in result.pieces if isinstance(p, CurvedPiece)]
+    assert len(arcs) == 1 and arcs[0].start == pytest.approx(1.0) and arcs[0].end == pytest.approx(5 * np.pi - 1)
+    lines = [p for p in result.pieces if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
+    assert len(lines) == 1 and np.allclose(lines[0].poles, [[-4.0, 0.0], [4.0, 0.0]])
+    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    assert len(fillets) == 4
+    arc = curves[1]
+    by_corner = {v: [f for f in fillets if f.corner == v] for v in (0, 1)}
+    assert [len(halves) for halves in by_corner.values()] == [2, 2]
+    assert all(extrema(halves) == 1 for halves in by_corner.values())
+    # at corner 1 the fillet ends on the arc at arc length 1 from the corner, at corner 0 it
+    # starts there, 1 before the arc's end
+    for (p, t, k), s in ((end_state(by_corner[1][1], 1.0), 1.0), (end_state(by_corner[0][0], 0.0), 5 * np.pi - 1)):
+        q, u, c = arc.frame(s)
+        assert np.allclose(p, q, atol=1e-12) and np.allclose(t, u, atol=1e-12) and k == pytest.approx(c, abs=1e-9)
+
+
+def test_chain_mixes_line_line_and_curved_corners():
+    points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
+    curves = {2: CircularArc((5.0, 10.0), 5.0, 0.0, np.pi)}       # a semicircular top from (10,10) to (0,10)
+    result = fillet_chain(points, curves, closed=True, setback=1.0)
+    assert sorted(result.degrees) == [0, 1]        # the line-line corners
+    assert sorted(result.tangent) == [2, 3] and sorted(result.skipped) == [2, 3]
+
+
+def test_setback_longer_than_the_arc_is_refused():
+    points, _ = d_chain()
+    short = {1: CircularArc((0.0, 0.0), 5.0, 0.0, np.pi)}
+    with pytest.raises(EulerFilletError, match="corner 0: setback 20 is longer than the neighbouring line 0-1 of length 10"):
+        fillet_chain(points, short, closed=True, setback=20.0)
+    with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the line 0-1"):
+        fillet_chain(points, short, closed=True, setback=6.0)
