@@ -6,7 +6,7 @@ from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
                                               METHOD_VALUES, SIZE_MODES, check_corners, fillet_points, per_corner)
 from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
-from freecad_euler.app.polyline_source import object_label, read_polyline, split_base
+from freecad_euler.app.polyline_source import named_errors, object_label, read_polyline, split_base
 from freecad_euler.core.chain import CurvedPiece
 
 SIZE_DOCS = {
@@ -73,9 +73,11 @@ def build_fillet(base, *, corners=None, **options):
     as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks."""
     polyline = read_polyline(base)
     picked = sorted(set(check_corners(corners)) | set(polyline.corners))
-    built = rounded_wire(polyline.points, polyline.closed, polyline.placement, polyline.curves,
-                         corners=picked, **options)
-    report_tangent(object_label(split_base(base)[0]), picked, built[1])
+    label = object_label(split_base(base)[0])
+    with named_errors(label):
+        built = rounded_wire(polyline.points, polyline.closed, polyline.placement, polyline.curves,
+                             corners=picked, **options)
+    report_tangent(label, picked, built[1])
     return built
 
 

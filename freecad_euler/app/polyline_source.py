@@ -7,6 +7,7 @@ placement, so that the fillet can be built in the sketch plane and placed where 
 is.  A chain with curved edges must lie in that plane.
 """
 
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -91,6 +92,18 @@ def split_base(base):
 
 def object_label(obj):
     return getattr(obj, "Label", None) or getattr(obj, "Name", None) or repr(obj)
+
+
+@contextmanager
+def named_errors(label):
+    """An ``EulerFilletError`` of the block (the core's name only the corner) prefixed with the
+    object's label, unless it names it already."""
+    try:
+        yield
+    except EulerFilletError as exc:
+        if str(exc).startswith(f"{label}:"):
+            raise
+        raise EulerFilletError(f"{label}: {exc}") from exc
 
 
 def shape_of(obj, label, what="a shape"):

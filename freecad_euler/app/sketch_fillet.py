@@ -50,7 +50,7 @@ import Sketcher
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
-from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
+from freecad_euler.app.polyline_source import empty_shape_message, named_errors, object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
 from freecad_euler.core.segments import SegmentKind
 
@@ -160,6 +160,35 @@ def _corners(result, polyline, owners, forward):
     return corners
 
 
+def _curve_cuts(result, polyline, corners):
+    """{(geometry, end): parameter} where a fillet next to a curved edge trims it: the
+    curve's parameter at the setback (arc length from the corner along it)."""
+    m = len(polyline.points)
+    cuts = {}
+    for corner in corners:
+        k_in, k_out = (corner.vertex - 1) % m, corner.vertex
+        setback = result.setbacks[corner.vertex]
+        if k_in in polyline.curves:
+            curve = polyline.curves[k_in]
+            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - setback)
+        if k_out in polyline.curves:
+            cuts[(corner.line_out, corner.pos_out)] = polyline.curves[k_out].parameter(setback)
+    return cuts
+
+
+def trimmed_curve(geo, cuts):
+    """A copy of sketch curve ``geo`` cut at {end (START / END): parameter}: the same circle,
+    ellipse or B-spline, on the shorter parameter range."""
+    first = cuts.get(START, geo.FirstParameter)
+    last = cuts.get(END, geo.LastParameter)
+    curve = geo.copy()
+    if isinstance(curve, Part.BSplineCurve):
+        curve.segment(first, last)
+    else:
+        curve.setParameterRange(first, last)
+    return curve
+
+
 def _vector(point):
     return FreeCAD.Vector(float(point[0]), float(point[1]), 0.0)
 
@@ -186,8 +215,9 @@ def corner_curve(segments):
 class _Plan:
     """The complete change to a sketch, computed without touching it."""
 
-    def __init__(self, sketch, corners, hold_joints=True):
+    def __init__(self, sketch, corners, hold_joints=True, cuts=None):
         self.hold_joints = hold_joints
+        self.cuts = cuts or {}     # (curve, end) -> parameter where a fillet trims a curved edge
         self.geometry = list(sketch.Geometry)
         self.originals = list(sketch.Geometry)
         self.constraints = list(sketch.Constraints)
@@ -246,11 +276,14 @@ class _Plan:
         {corner: fillet geometry index}, construction geometry indices)."""
         geometry = self.geometry
         for (line, pos), point in self.moved.items():
-            if line in self.trimmed:
+            if line in self.trimmed and (line, pos) not in self.cuts:
                 if pos == START:
                     geometry[line].StartPoint = _vector(point)
                 else:
                     geometry[line].EndPoint = _vector(point)
+        for curve in {geo for geo, _ in self.cuts}:
+            geometry[curve] = trimmed_curve(geometry[curve], {pos: u for (geo, pos), u in self.cuts.items()
+                                                              if geo == curve})
         kept, dependent, extent_lines = [], [], set()
         for c in self.constraints:
             if self._is_corner_joint(c):
@@ -345,7 +378,9 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    control = _hold_joints(sketch, plan.joints) if plan.hold_joints else []
+    on_lines = [joint for joint in plan.joints if (joint[2], START) not in plan.cuts
+                and (joint[2], END) not in plan.cuts]      # a joint on a curved edge is held by coincidence
+    control = _hold_joints(sketch, on_lines) if plan.hold_joints else []
     return fillet_index, construction, control
 
 
@@ -389,16 +424,18 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     if getattr(sketch, "TypeId", None) != "Sketcher::SketchObject":
         raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
     polyline, owners, forward = _polyline_lines(sketch)
-    result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method, size_mode=size_mode,
-                           size=size, corners=corners, polygon_size=polygon_size,
-                           max_polygon_size=max_polygon_size)
+    with named_errors(object_label(sketch)):
+        result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method,
+                               size_mode=size_mode, size=size, corners=corners, polygon_size=polygon_size,
+                               max_polygon_size=max_polygon_size)
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
-        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight)")
+        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight or tangent)")
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, hold_joints))
+            plan = _Plan(sketch, corner_list, hold_joints, _curve_cuts(result, polyline, corner_list))
+            fillet_index, construction, control = _apply(sketch, plan)
             sketch.recompute()        # solves; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")

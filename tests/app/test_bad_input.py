@@ -22,18 +22,19 @@ def sketch_with(doc, geometry, construction=False):
     return sketch
 
 
-def arc_corner(doc):
+def short_arc(doc):
+    """A triangle whose corner at (10, 0) is followed by an arc shorter than the setback 1."""
     return sketch_with(doc, [
         Part.LineSegment(V(0, 0, 0), V(10, 0, 0)),
-        Part.ArcOfCircle(Part.Circle(V(10, 5, 0), V(0, 0, 1), 5), -1.5707963267948966, 1.5707963267948966),
-        Part.LineSegment(V(10, 10, 0), V(0, 0, 0))])
+        Part.ArcOfCircle(V(10, 0, 0), V(10.2, 0.3, 0), V(10, 0.6, 0)),
+        Part.LineSegment(V(10, 0.6, 0), V(0, 0, 0))])
 
 
-def bspline_corner(doc):
+def reversing_bspline(doc):
+    """A line and a B-spline that leaves its end nearly backwards (a turn of 180 deg - 1e-4)."""
     curve = Part.BSplineCurve()
-    curve.buildFromPolesMultsKnots([V(10, 0, 0), V(14, 5, 0), V(10, 10, 0)], [3, 3], [0, 1], False, 2)
-    return sketch_with(doc, [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), curve,
-                             Part.LineSegment(V(10, 10, 0), V(0, 0, 0))])
+    curve.buildFromPolesMultsKnots([V(10, 0, 0), V(5, 0.0005, 0), V(0, 0, 0)], [3, 3], [0, 1], False, 2)
+    return sketch_with(doc, [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), curve])
 
 
 def two_triangles(doc):
@@ -68,8 +69,8 @@ def face_with_hole(doc):
 
 
 BAD_BASES = [
-    (arc_corner, "not a straight line"),
-    (bspline_corner, "not a straight line"),
+    (short_arc, "corner 1: setback 1 is longer than the neighbouring curved edge 1-2"),
+    (reversing_bspline, "corner [01]: .*reversal"),
     (two_triangles, "disconnected"),
     (face_with_hole, "disconnected"),
     (branched, "branched|more than two edges"),
@@ -171,15 +172,22 @@ def replace_line(sketch, index, curve):
 
 
 def corner_arc(sketch):
+    """Line 1 becomes a flat arc; its corners are then rounded along it, and a setback of 12
+    no longer fits on it."""
     start, end = sketch.Geometry[1].StartPoint, sketch.Geometry[1].EndPoint
-    replace_line(sketch, 1, Part.ArcOfCircle(start, (start + end) * 0.5 + V(1, 1, 0), end))
+    replace_line(sketch, 1, Part.ArcOfCircle(start, (start + end) * 0.5 + V(0.5, 0.5, 0), end))
+    fillet_of(sketch).Size = 12.0
 
 
 def corner_bspline(sketch):
+    """Line 1 becomes a B-spline that doubles back at its start: no corner to round there."""
     start, end = sketch.Geometry[1].StartPoint, sketch.Geometry[1].EndPoint
+    back = sketch.Geometry[0].StartPoint
     curve = Part.BSplineCurve()
-    curve.buildFromPolesMultsKnots([start, (start + end) * 0.5 + V(1, 1, 0), end], [3, 3], [0, 1], False, 2)
+    poles = [start, start + (back - start) * 0.3, start + (back - start) * 0.6, start + (back - start) * 0.9, end]
+    curve.buildFromPolesMultsKnots(poles, [5, 5], [0, 1], False, 4)
     replace_line(sketch, 1, curve)
+    fillet_of(sketch).Size = 0.2       # its ends on the neighbours then turn by more than 180 deg - 1e-3
 
 
 def extra_triangle(sketch):
@@ -210,8 +218,8 @@ def fillet_of(sketch):
 
 
 BASE_EDITS = [
-    (corner_arc, "not a straight line"),
-    (corner_bspline, "not a straight line"),
+    (corner_arc, "setback 12 is longer than the neighbouring"),
+    (corner_bspline, "reversal"),
     (extra_triangle, "disconnected"),
     (all_construction, "only construction geometry"),
     (emptied, "empty"),

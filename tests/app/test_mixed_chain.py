@@ -11,7 +11,7 @@ import Sketcher
 
 import freecad_euler
 from freecad_euler.core.errors import EulerFilletError
-from helpers import V, console, curvature_samples, edge_ends, extremum_count  # noqa: F401
+from helpers import V, console, curvature_samples, edge_ends, extremum_count, unit  # noqa: F401
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
 METHODS = ("Bezier", "BSpline")
@@ -40,17 +40,23 @@ def notched_slot():
 SHAPES = {"d_shape": (d_shape, 2, 2), "slot": (notched_slot, 3, 4)}   # builder, line-line corners, tangent
 
 
+def tangent_at(geo, end):
+    edge = geo.toShape()
+    return unit(edge.tangentAt(edge.LastParameter if end else edge.FirstParameter))
+
+
 def profile_sketch(doc, geometry, name="Sketch"):
-    """A sketch of ``geometry`` (a closed chain in order) with a coincident constraint at
-    every joint, and a tangent one where a line meets an arc."""
+    """A sketch of ``geometry`` (a closed chain in order, each piece ending where the next
+    starts) with a coincident constraint at every joint, a tangent one where the pieces
+    meet tangentially."""
     sketch = doc.addObject("Sketcher::SketchObject", name)
     sketch.addGeometry(geometry, False)
     count = len(geometry)
     constraints = []
-    for i in range(count):     # each geometry ends where the next one starts
+    for i in range(count):
         j = (i + 1) % count
-        straight = isinstance(geometry[i], Part.LineSegment) and isinstance(geometry[j], Part.LineSegment)
-        constraints.append(Sketcher.Constraint("Coincident" if straight else "Tangent", i, 2, j, 1))
+        tangent = (tangent_at(geometry[i], True) - tangent_at(geometry[j], False)).Length < 1e-9
+        constraints.append(Sketcher.Constraint("Tangent" if tangent else "Coincident", i, 2, j, 1))
     sketch.addConstraint(constraints)
     doc.recompute()
     assert sketch.solve() == 0
@@ -176,3 +182,84 @@ def test_a_chain_of_one_full_circle_is_refused(doc):
     obj.Shape = Part.Wire([Part.Circle(V(0, 0, 0), V(0, 0, 1), 4.0).toShape()])
     with pytest.raises(EulerFilletError, match="at least two edges"):
         freecad_euler.make_fillet(obj, size=1.0)
+
+
+def half_disc():
+    """The diameter from (-5, 0) to (5, 0) and the half circle back: two line-arc corners at 90 deg."""
+    return [Part.LineSegment(V(-5, 0, 0), V(5, 0, 0)), arc((0, 0), 5.0, 0.0, math.pi)]
+
+
+def lens():
+    """Two arcs of radius 10 through (-6, 0) and (6, 0): two arc-arc corners at 106 deg."""
+    a = math.atan2(8, 6)
+    return [arc((0, -8), 10.0, a, math.pi - a), arc((0, 8), 10.0, math.pi + a, 2 * math.pi - a)]
+
+
+def arched_window():
+    """A 10 x 5 rectangle under an arc of centre (5, 0): two line-line corners, two line-arc
+    corners at 45 deg."""
+    return [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), Part.LineSegment(V(10, 0, 0), V(10, 5, 0)),
+            arc((5, 0), math.hypot(5, 5), math.pi / 4, 3 * math.pi / 4), Part.LineSegment(V(0, 5, 0), V(0, 0, 0))]
+
+
+CURVED = {"half_disc": (half_disc, 2), "lens": (lens, 2), "arched_window": (arched_window, 4)}
+
+
+def arc_lengths(shape):
+    return sorted(round(e.Length, 9) for e in shape.Edges if isinstance(e.Curve, Part.Circle))
+
+
+def assert_one_extremum_per_fillet(wire, rounded):
+    """Each fillet (a run of B-spline edges) has one curvature extremum."""
+    runs, run = [], []
+    for edge in wire.OrderedEdges + wire.OrderedEdges[:1]:
+        if isinstance(edge.Curve, Part.BSplineCurve):
+            run.append(edge)
+        elif run:
+            runs.append(run)
+            run = []
+    assert len(runs) == rounded
+    for fillet in runs:
+        assert extremum_count(curvature_samples(fillet)) == 1
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("shape", sorted(CURVED))
+@pytest.mark.parametrize("entry", ("sketch", "wire"))
+def test_make_fillet_rounds_corners_next_to_arcs(doc, shape, method, entry):
+    build, rounded = CURVED[shape]
+    base = profile_sketch(doc, build()) if entry == "sketch" else profile_wire(doc, build())
+    arcs, lengths = circles(base.Shape), arc_lengths(base.Shape)
+    fillet = freecad_euler.make_fillet(base, method=method, size=1.0)
+    assert len(fillet.RoundedCorners) == rounded and list(fillet.SkippedCorners) == []
+    wire = fillet.Shape.Wires[0]
+    assert wire.isClosed() and len(wire.Edges) == len(fillet.Shape.Edges)
+    assert circles(fillet.Shape) == arcs          # trimmed arcs of the same circles
+    trimmed = arc_lengths(fillet.Shape)
+    assert all(t < l for t, l in zip(trimmed, lengths))
+    assert_fillets_g2(wire, rounded)
+    assert_one_extremum_per_fillet(wire, rounded)
+    assert_pad_valid(doc, wire)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("shape", sorted(CURVED))
+def test_fillet_sketch_rounds_corners_next_to_arcs(doc, console, shape, method):
+    build, rounded = CURVED[shape]
+    sketch = profile_sketch(doc, build())
+    arcs = circles(sketch.Shape)
+    done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
+    assert len(done.fillet_geometry) == rounded
+    assert sketch.solve() == 0
+    printed = console().lower()
+    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
+    for attribute in ("Conflicting", "Redundant", "PartiallyRedundant", "MalformedConstraints"):
+        assert list(getattr(sketch, attribute, [])) == []
+    doc.recompute()
+    assert "Invalid" not in sketch.State
+    assert len(sketch.Shape.Wires) == 1
+    wire = sketch.Shape.Wires[0]
+    assert wire.isClosed() and circles(sketch.Shape) == arcs
+    assert_fillets_g2(wire, rounded)
+    assert_one_extremum_per_fillet(wire, rounded)
+    assert_pad_valid(doc, wire)
