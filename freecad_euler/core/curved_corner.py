@@ -20,8 +20,9 @@ kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to
    curvature (d - 1)/d * cross(b_1 - b_0, b_2 - b_1) / |b_1 - b_0|^3 (§2.3) equals kappa_S
    (kappa_E): the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d of
    half 1, 0 ... 2 of half 2) are untouched, so the fillet is G2 at both ends and inside.
-3. Fairness: the curvature along both halves, sampled, must rise to the join and fall from
-   it (one extremum); otherwise larger n are tried, up to max_polygon_size.
+3. Fairness: the exact test of Algorithm 1 (monotone.py) must prove the curvature rising
+   along half 1 and falling along half 2 (one extremum, at the join); otherwise larger n
+   are tried, up to max_polygon_size.
 """
 from __future__ import annotations
 
@@ -34,7 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 from .checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
 from .errors import EulerFilletError
 from .half import choose_n
-from .monotone import critical_angle
+from .monotone import critical_angle, curvature_is_monotone
 from .method import BEZIER
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
 from .segments import Segment, SegmentKind
@@ -50,10 +51,6 @@ BISECTIONS = 60
 #: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
 FIXED_POINT_STEPS = 60
 SETTLED = 1e-13
-#: Curvature samples per half in the fairness check.
-SAMPLES = 400
-#: Relative curvature change below which two samples count as equal (fairness check).
-FLAT = 1e-9
 
 
 @dataclass(slots=True)
@@ -180,12 +177,14 @@ def _as_xy(z: NDArray[np.complex128]) -> FloatArray:
 
 
 def is_fair(segments: tuple[Segment, ...], sign: float) -> bool:
-    """The signed curvature (times the turning's sign) rises and then falls once: one extremum."""
-    t = np.linspace(0.0, 1.0, SAMPLES)
-    kappa = sign * np.concatenate([s.curvature(t) for s in segments])
-    steps = np.diff(kappa)
-    steps = steps[np.abs(steps) > FLAT * np.abs(kappa).max()]
-    return bool(len(steps) and steps[0] > 0 and np.count_nonzero(np.diff(np.sign(steps))) == 1)
+    """Exact test (monotone.curvature_is_monotone) that the curvature rises along half 1 and
+    falls along half 2, in the frame where the fillet turns left (y mirrored when sign < 0):
+    half 2 is tested reversed and mirrored, which turns falling into rising.  Then the join
+    is the one curvature extremum."""
+    flip = np.array([1.0, sign])
+    first = segments[0].poles * flip
+    second = (segments[1].poles * flip)[::-1] * np.array([1.0, -1.0])
+    return bool(curvature_is_monotone(first) and curvature_is_monotone(second))
 
 
 def curved_corner(
