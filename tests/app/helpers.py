@@ -66,6 +66,17 @@ def move_point(sketch, geo, pos, target, steps=1):
         assert sketch.solve() == 0
 
 
+def pad_in_body(doc, sketch, length=3.0):
+    """A PartDesign Pad of ``sketch`` (moved into a new Body), recomputed."""
+    body = doc.addObject("PartDesign::Body", "Body")
+    body.addObject(sketch)
+    pad = body.newObject("PartDesign::Pad", "Pad")
+    pad.Profile = sketch
+    pad.Length = length
+    doc.recompute()
+    return pad
+
+
 def run_gui_process(command, *, cwd, env, timeout):
     """Run a GUI command (xvfb-run freecad ...) in a session of its own; on timeout kill the
     whole process group -- FreeCAD included, not only xvfb-run -- and fail.

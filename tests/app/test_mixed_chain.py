@@ -11,7 +11,7 @@ import Sketcher
 
 import freecad_euler
 from freecad_euler.core.errors import EulerFilletError
-from helpers import V, console, curvature_samples, edge_ends, extremum_count, unit  # noqa: F401
+from helpers import V, console, curvature_samples, edge_ends, extremum_count, pad_in_body, unit  # noqa: F401
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
 METHODS = ("Bezier", "BSpline")
@@ -136,6 +136,21 @@ def test_a_picked_tangent_joint_is_left_and_reported(doc, console):
     assert "corner 0: the edges meet tangentially" in console()
 
 
+def solved_wire(doc, sketch, console):
+    """The sketch solves (0) with no solver complaint on any FreeCAD version (0.20 has no
+    Conflicting / Redundant attributes: its complaints are printed), recomputes valid and
+    gives one closed wire, returned."""
+    assert sketch.solve() == 0
+    printed = console().lower()
+    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
+    for attribute in ("Conflicting", "Redundant", "PartiallyRedundant", "MalformedConstraints"):
+        assert list(getattr(sketch, attribute, [])) == []
+    doc.recompute()
+    assert "Invalid" not in sketch.State
+    assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
+    return sketch.Shape.Wires[0]
+
+
 def geometry_kinds(sketch):
     return [type(g).__name__ for i, g in enumerate(sketch.Geometry) if not sketch.getConstruction(i)]
 
@@ -152,27 +167,14 @@ def test_fillet_sketch_keeps_the_arcs_and_solves(doc, console, shape, method):
     assert sorted(done.result.skipped) == sorted(done.result.tangent) and len(done.result.tangent) == tangent
     assert [(tuple(g.Center), g.Radius, g.FirstParameter, g.LastParameter)
             for g in sketch.Geometry if isinstance(g, Part.ArcOfCircle)] == arcs
-    assert sketch.solve() == 0
-    printed = console().lower()
-    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
-    for attribute in ("Conflicting", "Redundant", "PartiallyRedundant", "MalformedConstraints"):
-        assert list(getattr(sketch, attribute, [])) == []
-    doc.recompute()
-    assert "Invalid" not in sketch.State
-    wire = sketch.Shape.Wires[0]
-    assert len(sketch.Shape.Wires) == 1 and wire.isClosed()
+    wire = solved_wire(doc, sketch, console)
     assert geometry_kinds(sketch).count("BSplineCurve") == line_corners
     assert_fillets_g2(wire, line_corners)
     assert_pad_valid(doc, wire)
     pytest.importorskip("PartDesign")
-    body = doc.addObject("PartDesign::Body", "Body")
     padded = profile_sketch(doc, build(), name="BodySketch")
-    body.addObject(padded)
     freecad_euler.fillet_sketch(padded, method=method, size=1.0)
-    pad = body.newObject("PartDesign::Pad", "Pad")
-    pad.Profile = padded
-    pad.Length = 3.0
-    doc.recompute()
+    pad = pad_in_body(doc, padded)
     assert "Invalid" not in pad.State
     assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
 
@@ -250,16 +252,12 @@ def test_fillet_sketch_rounds_corners_next_to_arcs(doc, console, shape, method):
     arcs = circles(sketch.Shape)
     done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
     assert len(done.fillet_geometry) == rounded
-    assert sketch.solve() == 0
-    printed = console().lower()
-    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
-    for attribute in ("Conflicting", "Redundant", "PartiallyRedundant", "MalformedConstraints"):
-        assert list(getattr(sketch, attribute, [])) == []
-    doc.recompute()
-    assert "Invalid" not in sketch.State
-    assert len(sketch.Shape.Wires) == 1
-    wire = sketch.Shape.Wires[0]
-    assert wire.isClosed() and circles(sketch.Shape) == arcs
+    wire = solved_wire(doc, sketch, console)
+    assert circles(sketch.Shape) == arcs
     assert_fillets_g2(wire, rounded)
     assert_one_extremum_per_fillet(wire, rounded)
     assert_pad_valid(doc, wire)
+    pytest.importorskip("PartDesign")
+    pad = pad_in_body(doc, sketch)
+    assert "Invalid" not in pad.State
+    assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1

@@ -9,7 +9,7 @@ import Sketcher
 import freecad_euler
 from freecad_euler.app.sketch_fillet import sketch_state
 from helpers import (V, console, curvature_samples, extremum_count, fillets_of,  # noqa: F401
-                     hexagon_sketch, is_line, joint_gaps, knot_gaps, move_point, pentagram_sketch,
+                     hexagon_sketch, is_line, joint_gaps, knot_gaps, move_point, pad_in_body, pentagram_sketch,
                      polyline_sketch, regular_polygon, star_polygon)
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
@@ -162,14 +162,9 @@ def test_extrude_and_pad_give_valid_solids(doc, hexagon_sketch):
     # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
     assert extrude.Shape.Volume == pytest.approx(Part.Face(hexagon_sketch.Shape.Wires[0]).Area * 3, rel=1e-4)
     pytest.importorskip("PartDesign")
-    body = doc.addObject("PartDesign::Body", "Body")
     sketch = polyline_sketch(doc, regular_polygon(6), name="BodySketch")
-    body.addObject(sketch)
     freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=1 / 3)
-    pad = body.newObject("PartDesign::Pad", "Pad")
-    pad.Profile = sketch
-    pad.Length = 3.0
-    doc.recompute()
+    pad = pad_in_body(doc, sketch)
     assert "Invalid" not in pad.State
     assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
     assert pad.Shape.Volume == pytest.approx(extrude.Shape.Volume, rel=1e-9)
