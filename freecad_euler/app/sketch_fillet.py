@@ -69,7 +69,8 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: the pole circles that hold the joints)."""
+    and extent copies; control: the pole circles (and, on arcs, tangent lines) that hold
+    the joints)."""
 
     result: object
     degrees: list
@@ -378,9 +379,9 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    on_lines = [joint for joint in plan.joints if (joint[2], START) not in plan.cuts
-                and (joint[2], END) not in plan.cuts]      # a joint on a curved edge is held by coincidence
-    control = _hold_joints(sketch, on_lines) if plan.hold_joints else []
+    on_curves = [joint for joint in plan.joints if (joint[2], START) in plan.cuts or (joint[2], END) in plan.cuts]
+    on_lines = [joint for joint in plan.joints if joint not in on_curves]
+    control = _hold_joints(sketch, on_lines) + _hold_curve_joints(sketch, on_curves) if plan.hold_joints else []
     return fillet_index, construction, control
 
 
@@ -407,6 +408,39 @@ def _hold_joints(sketch, joints):
                             Sketcher.Constraint("PointOnObject", circle, MID, line)]
     sketch.addGeometry(added, True)
     sketch.addConstraint(constraints)
+    return list(range(first, first + len(added)))
+
+
+#: Curves a construction line can be tied tangent to (edge to edge) on every FreeCAD version.
+TANGENT_CURVES = (Part.ArcOfCircle, Part.ArcOfEllipse)
+
+
+def _hold_curve_joints(sketch, joints):
+    """G1 at the joints on arcs (of circles or ellipses): the fillet's pole next to the
+    joint carries a pole circle, and a construction line from the joint to it is tied
+    tangent to the arc, so the fillet leaves along the arc's tangent through later edits.
+    (Its end curvature, set to the arc's, has no Sketcher constraint to hold it; a joint on
+    a B-spline is held by its coincidence only.)"""
+    geometry = sketch.Geometry
+    first = len(geometry)
+    added, constraints = [], []
+    for geo, pos, curve in joints:
+        if not isinstance(geometry[curve], TANGENT_CURVES):
+            continue
+        poles = geometry[geo].getPoles()
+        index = 1 if pos == START else len(poles) - 2
+        circle, line = first + len(added), first + len(added) + 1
+        joint = poles[0] if pos == START else poles[-1]
+        end = min((START, END), key=lambda p: (sketch.getPoint(curve, p) - joint).Length)
+        added += [Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), geometry[geo].getWeights()[index]),
+                  Part.LineSegment(joint, poles[index])]
+        # the end-to-end tangency (an angle condition) also puts the line's start on the joint
+        constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint", circle, MID, geo, index),
+                        Sketcher.Constraint("Coincident", line, END, circle, MID),
+                        Sketcher.Constraint("Tangent", line, START, curve, end)]
+    if added:
+        sketch.addGeometry(added, True)
+        sketch.addConstraint(constraints)
     return list(range(first, first + len(added)))
 
 

@@ -261,3 +261,43 @@ def test_fillet_sketch_rounds_corners_next_to_arcs(doc, console, shape, method):
     pad = pad_in_body(doc, sketch)
     assert "Invalid" not in pad.State
     assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
+
+
+def fillet_joints(wire):
+    """(tangent gap, |delta kappa| * fillet size, True where the neighbour is a line) at each
+    fillet joint with a line or an arc."""
+    edges = wire.OrderedEdges
+    size = max(e.Length for e in edges if isinstance(e.Curve, Part.BSplineCurve))
+    joints = []
+    for left, right in zip(edges, edges[1:] + edges[:1]):
+        kinds = [isinstance(e.Curve, Part.BSplineCurve) for e in (left, right)]
+        if kinds.count(True) == 1:
+            (_, _, _), (_, t1, k1) = edge_ends(left)
+            (_, t2, k2), _ = edge_ends(right)
+            line = isinstance((right if kinds[0] else left).Curve, (Part.Line, Part.LineSegment))
+            joints.append(((t1 - t2).Length, abs(k1 - k2) * size, line))
+    return joints
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_dimension_edits_keep_the_arc_joints_tangent(doc, console, method):
+    """A half disc with its radius and its centre's place dimensioned: after each edit of the
+    radius the sketch solves, every fillet joint stays tangent, the joints on the line stay
+    curvature-continuous (the arc joints' curvature is not held by a constraint)."""
+    sketch = profile_sketch(doc, half_disc())
+    sketch.addConstraint([Sketcher.Constraint("Radius", 1, 5.0), Sketcher.Constraint("Coincident", 1, 3, -1, 1),
+                          Sketcher.Constraint("PointOnObject", 0, 1, -1)])
+    assert sketch.solve() == 0
+    done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
+    assert len(done.control_geometry) == 2 * 2 + 2 * 2     # line joints: 2 pole circles; arc joints: circle + line
+    solved_wire(doc, sketch, console)
+    radius = [c.Type for c in sketch.Constraints].index("Radius")
+    for value in (5.5, 6.0, 4.5):
+        sketch.setDatum(radius, FreeCAD.Units.Quantity(f"{value} mm"))
+        wire = solved_wire(doc, sketch, console)
+        arcs = [e for e in wire.Edges if isinstance(e.Curve, Part.Circle)]
+        assert len(arcs) == 1 and arcs[0].Curve.Radius == pytest.approx(value)
+        joints = fillet_joints(wire)
+        assert len(joints) == 4
+        assert max(g[0] for g in joints) <= 1e-9
+        assert max(g[1] for g in joints if g[2]) <= 1e-7
