@@ -227,6 +227,23 @@ def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, ed
                          max_polygon_size=max_polygon_size)
 
 
+def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed: bool) -> list[int]:
+    """The corners next to a curved edge at which the two edges meet tangentially (turning
+    less than TANGENT_TOLERANCE): joints with no corner to round."""
+    pts = np.asarray(points, dtype=float)
+    edge_count = len(pts) if closed else len(pts) - 1
+    found = []
+    for v in range(0 if closed else 1, edge_count if closed else len(pts) - 1):
+        k_in, k_out = (v - 1) % edge_count, v % edge_count
+        if k_in not in curves and k_out not in curves:
+            continue
+        t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curves else pts[v] - pts[v - 1]
+        t_out = curves[k_out].frame(0.0)[1] if k_out in curves else pts[(v + 1) % len(pts)] - pts[v]
+        if _turn(t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)) < TANGENT_TOLERANCE:
+            found.append(v)
+    return found
+
+
 def fillet_chain(
     points: ArrayLike,
     curves: Mapping[int, CurvedEdge],
@@ -276,15 +293,9 @@ def fillet_chain(
     wanted = sorted(set(order))
     by_corner = _sizes_by_corner(value, wanted, order, vertex_count, size_kind)
 
-    def tangents(v: int) -> tuple[FloatArray, FloatArray]:
-        k_in, k_out = (v - 1) % edge_count, v % edge_count
-        t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curved else pts[v] - pts[v - 1]
-        t_out = curves[k_out].frame(0.0)[1] if k_out in curved else pts[(v + 1) % vertex_count] - pts[v]
-        return t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)
-
-    next_to_curve = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved]
-    tangent = [c for c in next_to_curve if _turn(*tangents(c)) < TANGENT_TOLERANCE]
-    at_angle = [c for c in next_to_curve if c not in tangent]
+    joints = set(tangent_vertices(pts, curves, closed))
+    tangent = [c for c in wanted if c in joints]
+    at_angle = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved and c not in joints]
     result = ChainResult(closed, method, [], list(tangent), list(tangent))
     trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
     for c in at_angle:

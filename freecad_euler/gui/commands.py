@@ -10,13 +10,10 @@ from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 MAX_ACTIVE_EDGES = 5000     # IsActive looks at no more edges than this
 
 
-def _straight_edges_only(obj):
-    from freecad_euler.app.polyline_source import is_line
-
-    edges = obj.Shape.Edges
-    if not edges or len(edges) > MAX_ACTIVE_EDGES:
-        return False
-    return all(is_line(e) for e in edges)
+def _chain_edges(obj):
+    """Whether an object has edges that can form a chain with corners: two or more (lines,
+    arcs, curves; a full circle alone has no corner), and few enough for IsActive to look at."""
+    return 2 <= len(obj.Shape.Edges) <= MAX_ACTIVE_EDGES
 
 
 def _task_dialog_open():
@@ -77,7 +74,7 @@ class FilletCommand:
         if FreeCAD.ActiveDocument is None or _task_dialog_open():
             return False
         target = selection.polyline_target()
-        return target is not None and not target.in_edit and _straight_edges_only(target.obj)
+        return target is not None and not target.in_edit and _chain_edges(target.obj)
 
     @messages.guarded
     def Activated(self):

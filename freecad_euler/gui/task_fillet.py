@@ -32,6 +32,7 @@ SIZE_MODES = (
     ("MinRadius", QT_TRANSLATE_NOOP("EulerFillet", "Minimum radius of curvature")),
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
+TANGENT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "tangent joint, left as is")
 DEFAULT_FRACTION = 0.25
 
 
@@ -85,6 +86,9 @@ class FilletTaskPanel(TaskPanel):
 
             polyline = read_polyline(fillet.Base if fillet is not None else self.base)
         self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
+        from freecad_euler.core.chain import tangent_vertices
+
+        self.tangent = set(tangent_vertices(self.points, self.curves, self.closed))   # not selectable
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
             corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
@@ -178,9 +182,13 @@ class FilletTaskPanel(TaskPanel):
         for vertex in self.interior_vertices():
             item = QtGui.QListWidgetItem(self._corner_text(vertex, None))
             item.setData(QtCore.Qt.UserRole, vertex)
-            item.setFlags(item.flags() | QtCore.Qt.ItemIsUserCheckable)
-            item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
-                               else QtCore.Qt.Unchecked)
+            if vertex in self.tangent:      # a tangent joint: listed, not selectable
+                item.setFlags(item.flags() & ~QtCore.Qt.ItemIsEnabled)
+                item.setText(self._corner_text(vertex, translate(CONTEXT, TANGENT_TEXT)))
+            else:
+                item.setFlags(item.flags() | QtCore.Qt.ItemIsUserCheckable)
+                item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
+                                   else QtCore.Qt.Unchecked)
             self.corner_list.addItem(item)
         self.corner_list.setMaximumHeight(160)
         corners_layout.addWidget(self.corner_list)
@@ -260,15 +268,19 @@ class FilletTaskPanel(TaskPanel):
     def current_size(self):
         return float(self.values[self.current_size_mode()])
 
+    def selectable_items(self):
+        """The corner list's items that can be checked (tangent joints cannot)."""
+        items = [self.corner_list.item(i) for i in range(self.corner_list.count())]
+        return [item for item in items if item.data(QtCore.Qt.UserRole) not in self.tangent]
+
     def checked_corners(self):
-        return [self.corner_list.item(i).data(QtCore.Qt.UserRole)
-                for i in range(self.corner_list.count())
-                if self.corner_list.item(i).checkState() == QtCore.Qt.Checked]
+        return [item.data(QtCore.Qt.UserRole) for item in self.selectable_items()
+                if item.checkState() == QtCore.Qt.Checked]
 
     def corners_option(self):
         """[] for all corners, else the checked vertex indices."""
         checked = self.checked_corners()
-        return [] if len(checked) == self.corner_list.count() else checked
+        return [] if len(checked) == len(self.selectable_items()) else checked
 
     def options(self):
         return dict(method=self.current_method(), size_mode=self.current_size_mode(),
@@ -290,8 +302,8 @@ class FilletTaskPanel(TaskPanel):
 
     def _check_all(self, state):
         self.corner_list.blockSignals(True)
-        for i in range(self.corner_list.count()):
-            self.corner_list.item(i).setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
+        for item in self.selectable_items():
+            item.setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
         self.corner_list.blockSignals(False)
         self._changed()
 
@@ -299,7 +311,7 @@ class FilletTaskPanel(TaskPanel):
     def compute(self):
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
         options = self.options()
-        if self.corner_list.count() and not self.checked_corners():
+        if self.selectable_items() and not self.checked_corners():
             raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
 
@@ -320,6 +332,8 @@ class FilletTaskPanel(TaskPanel):
                 info = (translate(CONTEXT, "degree {}").format(degrees[vertex])
                         if self.current_method() == "Bezier"
                         else translate(CONTEXT, "cubic, n = {}").format(sizes[vertex]))
+            elif vertex in self.tangent:
+                info = translate(CONTEXT, TANGENT_TEXT)
             elif vertex in skipped:
                 info = translate(CONTEXT, "nearly straight, left as is")
             else:

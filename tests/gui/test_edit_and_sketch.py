@@ -197,6 +197,6 @@ def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
     process_events()
     assert task_form() is None and FreeCADGui.ActiveDocument.getInEdit() is None
     box = messages.LAST_DIALOG
-    assert box is not None and box.isVisible() and "not a straight line" in box.text()
+    assert box is not None and box.isVisible() and "disconnected" in box.text()
     assert "Traceback" not in box.text()
     messages.close_last_dialog()

@@ -174,3 +174,39 @@ def test_corner_list_shows_coordinates_at_the_display_precision(doc, pentagram):
     tip = f"({0:.{decimals}f}, {10:.{decimals}f})"
     assert any(tip in text for text in texts), "the tip on the y axis, without float noise"
     press("Cancel")
+
+
+def test_tangent_joints_are_listed_but_not_selectable(doc):
+    """A slot with a V notch: its four line-arc joints are tangent (listed, disabled,
+    unchecked), its three notch corners are rounded; all selectable checked = all corners."""
+    import math
+
+    import Part
+    import Sketcher
+    from PySide import QtCore
+
+    V = FreeCAD.Vector
+
+    def arc(cx, start, end):
+        return Part.ArcOfCircle(Part.Circle(V(cx, 0, 0), V(0, 0, 1), 5.0), start, end)
+
+    geometry = [Part.LineSegment(V(20, 5, 0), V(0, 5, 0)), arc(0, math.pi / 2, 3 * math.pi / 2),
+                Part.LineSegment(V(0, -5, 0), V(8, -5, 0)), Part.LineSegment(V(8, -5, 0), V(10, -2, 0)),
+                Part.LineSegment(V(10, -2, 0), V(12, -5, 0)), Part.LineSegment(V(12, -5, 0), V(20, -5, 0)),
+                arc(20, -math.pi / 2, math.pi / 2)]
+    sketch = doc.addObject("Sketcher::SketchObject", "Slot")
+    sketch.addGeometry(geometry, False)
+    sketch.addConstraint([Sketcher.Constraint("Tangent" if {i, (i + 1) % 7} & {1, 6} else "Coincident",
+                                              i, 2, (i + 1) % 7, 1) for i in range(7)])
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_Bezier")
+    items = corner_items()
+    assert len(items) == 7
+    tangent = [item for item in items if not item.flags() & QtCore.Qt.ItemIsEnabled]
+    assert len(tangent) == 4 and all("tangent joint" in item.text() for item in tangent)
+    assert len(checked_corners()) == 3
+    press("OK")
+    fillet, = euler_objects(doc, "EulerFillet")
+    assert len(fillet.RoundedCorners) == 3 and len(fillet.SkippedCorners) == 4
+    assert list(fillet.Corners) == []
