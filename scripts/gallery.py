@@ -165,7 +165,41 @@ def padded_sketch() -> Example:
                    polygon_sizes=per_corner(rounded.polygon_sizes), max_curvature=per_corner(rounded.max_curvature))
 
 
-EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch)
+def mixed_profile() -> Example:
+    """A sketch of lines and arcs: a bracket with a half-round end (tangent joints, left as they
+    are) and an arched top whose ends meet the lines at an angle (line-arc corners)."""
+    import math
+
+    import FreeCAD
+    import Part
+    import Sketcher
+
+    from freecad_euler import make_comb, make_fillet
+
+    doc = FreeCAD.newDocument("mixed_profile")
+    sketch = doc.addObject("Sketcher::SketchObject", "Profile")
+    axis = FreeCAD.Vector(0, 0, 1)
+    top = FreeCAD.Vector(5, 22, 0)
+    radius = math.hypot(5, 4)
+    geometry = [Part.LineSegment(*vectors([(0, 0), (30, 0)])),
+                Part.ArcOfCircle(Part.Circle(FreeCAD.Vector(30, 8, 0), axis, 8.0), -math.pi / 2, math.pi / 2),
+                Part.LineSegment(*vectors([(30, 16), (14, 16)])),
+                Part.LineSegment(*vectors([(14, 16), (10, 26)])),
+                Part.ArcOfCircle(Part.Circle(top, axis, radius), math.atan2(4, 5), math.pi - math.atan2(4, 5)),
+                Part.LineSegment(*vectors([(0, 26), (0, 0)]))]
+    sketch.addGeometry(geometry, False)
+    sketch.addConstraint([Sketcher.Constraint("Tangent" if i in (0, 1) else "Coincident", i, 2, (i + 1) % 6, 1)
+                          for i in range(6)])
+    doc.recompute()
+    fillet = make_fillet(sketch, method="Bezier", size_mode="Setback", size=2.0, comb=False)
+    comb = make_comb(fillet)
+    doc.recompute()
+    return Example("mixed_profile", "Lines and arcs: line-line and line-arc corners rounded (Euler Bézier), "
+                   "tangent joints left, arcs kept", doc, [sketch], [fillet], [comb], method=fillet.Method,
+                   polygon_sizes=list(fillet.PolygonSizes), max_curvature=list(fillet.MaxCurvature))
+
+
+EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch, mixed_profile)
 
 
 def edge_points(edge) -> np.ndarray:
@@ -175,14 +209,15 @@ def edge_points(edge) -> np.ndarray:
     return np.array([tuple(p) for p in edge.discretize(Number=2 if is_line(edge) else CURVE_POINTS)])
 
 
-def is_curved(edge) -> bool:
-    from freecad_euler.app.polyline_source import is_line
+def is_fillet(edge) -> bool:
+    """The fillets are B-spline edges (an arc or other curve of the base is not)."""
+    import Part
 
-    return not is_line(edge)
+    return isinstance(edge.Curve, Part.BSplineCurve)
 
 
 def draw(example: Example, path: Path) -> None:
-    """The picture: polyline black, fillets magenta (their straight parts black), comb light blue."""
+    """The picture: polyline black, fillets magenta (the straight parts and kept arcs black), comb light blue."""
     import matplotlib.pyplot as plt
 
     fig = plt.figure(figsize=(7.5, 6.4))
@@ -196,14 +231,14 @@ def draw(example: Example, path: Path) -> None:
     for comb in example.combs:
         plot(comb.Shape.Edges, color=COMB_COLOUR, linewidth=0.7)
     if example.solid is not None:
-        plot([e for e in example.solid.Shape.Edges if not is_curved(e)], color=SOLID_COLOUR, linewidth=0.8)
-        plot([e for e in example.solid.Shape.Edges if is_curved(e)], color=FILLET_COLOUR, linewidth=1.2)
+        plot([e for e in example.solid.Shape.Edges if not is_fillet(e)], color=SOLID_COLOUR, linewidth=0.8)
+        plot([e for e in example.solid.Shape.Edges if is_fillet(e)], color=FILLET_COLOUR, linewidth=1.2)
     for base in example.polyline:
         plot(base.Shape.Edges, color=POLYLINE_COLOUR, linewidth=0.8, linestyle=(0, (4, 2)))
     for fillet in example.fillets:
         shape_edges = fillet.Shape.Edges
-        plot([e for e in shape_edges if not is_curved(e)], color=POLYLINE_COLOUR, linewidth=1.4)
-        plot([e for e in shape_edges if is_curved(e)], color=FILLET_COLOUR, linewidth=2.0)
+        plot([e for e in shape_edges if not is_fillet(e)], color=POLYLINE_COLOUR, linewidth=1.4)
+        plot([e for e in shape_edges if is_fillet(e)], color=FILLET_COLOUR, linewidth=2.0)
     if ax.name == "3d":
         everything = np.concatenate([edge_points(e) for o in example.fillets + example.combs
                                      + ([example.solid] if example.solid is not None else [])
