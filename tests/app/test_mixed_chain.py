@@ -301,3 +301,42 @@ def test_dimension_edits_keep_the_arc_joints_tangent(doc, console, method):
         assert len(joints) == 4
         assert max(g[0] for g in joints) <= 1e-9
         assert max(g[1] for g in joints if g[2]) <= 1e-7
+
+
+def ellipse_and_bspline():
+    """A closed chain: a line, a quarter of an ellipse, a B-spline and a line, every joint at
+    an angle (line-ellipse, ellipse-B-spline, B-spline-line, line-line)."""
+    ellipse = Part.ArcOfEllipse(Part.Ellipse(V(10, 0, 0), 6.0, 3.0), 0.0, math.pi / 2)   # (16, 0) -> (10, 3)
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([V(10, 3, 0), V(6, 9, 0), V(2, 6, 0), V(0, 8, 0)], [4, 4], [0, 1], False, 3)
+    return [Part.LineSegment(V(0, 0, 0), V(16, 0, 0)), ellipse, curve, Part.LineSegment(V(0, 8, 0), V(0, 0, 0))]
+
+
+def curve_kinds(shape):
+    return sorted(type(e.Curve).__name__ for e in shape.Edges if not isinstance(e.Curve, (Part.Line, Part.LineSegment)))
+
+
+@pytest.mark.parametrize("entry", ("make_fillet", "fillet_sketch"))
+def test_corners_next_to_an_ellipse_and_a_bspline(doc, console, entry):
+    sketch = profile_sketch(doc, ellipse_and_bspline())
+    before = curve_kinds(sketch.Shape)
+    if entry == "make_fillet":
+        fillet = freecad_euler.make_fillet(sketch, size=0.8)
+        assert list(fillet.RoundedCorners) == [0, 1, 2, 3]
+        wire = fillet.Shape.Wires[0]
+        assert wire.isClosed()
+    else:
+        done = freecad_euler.fillet_sketch(sketch, size=0.8)
+        assert len(done.fillet_geometry) == 4
+        wire = solved_wire(doc, sketch, console)
+    def is_base_curve(edge):      # the fillets are B-splines of degree >= 5 or with >= 7 poles
+        curve = edge.Curve
+        return isinstance(curve, Part.Ellipse) or (isinstance(curve, Part.BSplineCurve) and curve.NbPoles == 4)
+
+    kept = [e for e in wire.Edges if is_base_curve(e)]
+    assert sorted(type(e.Curve).__name__ for e in kept) == ["BSplineCurve", "Ellipse"]   # curves stay curves
+    ellipse = next(e for e in kept if isinstance(e.Curve, Part.Ellipse))
+    assert (ellipse.Curve.MajorRadius, ellipse.Curve.MinorRadius) == pytest.approx((6.0, 3.0))
+    assert curve_kinds(sketch.Shape if entry == "fillet_sketch" else wire).count("Ellipse") == before.count("Ellipse")
+    assert_fillets_g2(wire, 4)
+    assert_pad_valid(doc, wire)

@@ -147,3 +147,18 @@ def test_setback_longer_than_the_arc_is_refused():
         fillet_chain(points, short, closed=True, setback=20.0)
     with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the line 0-1"):
         fillet_chain(points, short, closed=True, setback=6.0)
+
+
+def test_open_chain_line_arc_line():
+    """Line (0,0)-(10,0), an arc bulging up from (10,0) to (20,0), a line to (30,0): the two
+    line-arc corners are rounded, the open ends are not corners."""
+    points = np.array([[0.0, 0.0], [10.0, 0.0], [20.0, 0.0], [30.0, 0.0]])
+    curves = {1: CircularArc((15.0, -5.0), np.hypot(5, 5), 3 * np.pi / 4, -np.pi / 2)}
+    assert np.allclose(curves[1].frame(0.0)[0], [10.0, 0.0]) and np.allclose(curves[1].frame(curves[1].length)[0],
+                                                                          [20.0, 0.0])
+    result = fillet_chain(points, curves, closed=False, setback=1.5)
+    assert sorted(result.degrees) == [1, 2]
+    assert np.array_equal(result.pieces[0].poles[0], points[0])
+    assert np.array_equal(result.pieces[-1].poles[-1], points[-1])
+    with pytest.raises(EulerFilletError, match="corner 0: cannot be rounded"):
+        fillet_chain(points, curves, closed=False, setback=1.5, corners=[0])
