@@ -1,13 +1,13 @@
-"""G2 fillets at corners next to curved edges: two Euler Bézier halves of their own sizes.
+"""G2 fillets at corners next to curved edges: two Euler Bézier halves of their own sizes
+(docs/method.md §3.3).
 
 Data (2D): P_S, T_S, kappa_S where the fillet leaves the incoming neighbour and P_E, T_E,
 kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to T_E.
 
-1. Halves (the line-line corner's two halves, no longer mirror images): half 1 is the
-   canonical Euler half turning beta_1 (half.half_shape(2 beta_1, n): apex A(beta_1), apex
-   curvature K(beta_1) per unit edge, eqs. 5-6), scaled by l_1 and placed at P_S along T_S;
-   half 2 is the half turning beta_2 = alpha - beta_1, scaled by l_2, run backwards from
-   P_E along -T_E (its mirror image).  In the frame P_S = 0, T_S = 1 the apexes meet when
+1. Halves (the line-line corner's two halves, no longer mirror images): half k is an Euler
+   Bézier half (Definition 1.1) turning beta_k with first turning angle theta_1 and edge
+   l_k (euler_half); half 1 starts at P_S along T_S, half 2 is run backwards from P_E along
+   -T_E (its mirror image).  In the frame P_S = 0, T_S = 1 the joins meet when
 
        l_1 A(beta_1) + l_2 T_E conj(A(beta_2)) = P_E,                       (C1)
 
@@ -15,14 +15,15 @@ kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to
    exp(i beta_1)), and the curvatures meet when K(beta_1) l_2 - K(beta_2) l_1 = 0 (C2), a
    root in beta_1 in (0, alpha) bracketed on a grid and refined by bisection.  The join is
    the fillet's one curvature extremum, as on the bisector of a line-line corner.
-2. End curvature: each half is raised to degree d >= 5 (exact degree elevation) and its
-   pole 2 (half 2: pole d - 2) is moved along the end's normal so that the Bézier end
-   curvature (d - 1)/d * cross(b_1 - b_0, b_2 - b_1) / |b_1 - b_0|^3 (§2.3) equals kappa_S
-   (kappa_E): the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d of
-   half 1, 0 ... 2 of half 2) are untouched, so the fillet is G2 at both ends and inside.
-3. Fairness: the exact test of Algorithm 1 (monotone.py) must prove the curvature rising
-   along half 1 and falling along half 2 (one extremum, at the join); otherwise larger n
-   are tried, up to max_polygon_size.
+2. End curvature: the halves' end curvatures (n - 1)/n sin(theta_1) / l (§2.3) give
+   theta_1 = asin(kappa l n / (n - 1)) per half; (C1)-(C2) and theta_1 are solved in turn
+   until the edges settle.  Each half is raised to degree d >= 5 (exact degree elevation)
+   and the end curvature's residual removed by moving pole 2 (half 2: pole d - 2) along the
+   end's normal: the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d
+   of half 1, 0 ... 2 of half 2) are untouched, so the fillet is G2 at both ends and inside.
+3. Fairness: the exact test of Algorithm 1 (monotone.py, §2.4) must prove the curvature
+   rising along half 1 and falling along half 2 (one extremum, at the join); otherwise
+   larger n are tried, up to max_polygon_size.
 """
 from __future__ import annotations
 
