@@ -188,9 +188,9 @@ def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, e
     each neighbour (fraction: of the shorter neighbour)."""
     lengths = [_edge_length(pts, curves, k) for k in ((c - 1) % edge_count, c % edge_count)]
     if size_kind == "fraction":
-        return float(size) * min(lengths)
+        return float(checks.positive_sizes([size], [c], size_kind, 0.5)[0]) * min(lengths)
     if size_kind == "setback":
-        return float(checks.positive_sizes([size], [c], "setback")[0])
+        return float(checks.positive_sizes([size], [c], size_kind)[0])
     raise EulerFilletError(f"corner {c}: next to a curved edge the size is an arc length along the "
                            f"neighbours: use a setback or an edge fraction, not {size_kind}")
 

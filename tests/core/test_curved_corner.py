@@ -162,3 +162,18 @@ def test_open_chain_line_arc_line():
     assert np.array_equal(result.pieces[-1].poles[-1], points[-1])
     with pytest.raises(EulerFilletError, match="corner 0: cannot be rounded"):
         fillet_chain(points, curves, closed=False, setback=1.5, corners=[0])
+
+
+@pytest.mark.parametrize("sizes, message", [(dict(fraction=0.7), "corner 0: fraction must be in \\(0, 0.5\\]"),
+                                            (dict(setback=-1.0), "corner 0: setback must be a finite number > 0"),
+                                            (dict(min_radius=1.0), "corner 0: next to a curved edge .* not min_radius")])
+def test_sizes_next_to_curves_are_checked(sizes, message):
+    points, curves = d_chain()
+    with pytest.raises(EulerFilletError, match=message):
+        fillet_chain(points, curves, closed=True, **sizes)
+
+
+def test_fraction_next_to_curves_is_of_the_shorter_neighbour():
+    points, curves = d_chain()
+    result = fillet_chain(points, curves, closed=True, fraction=0.25)
+    assert result.setbacks == pytest.approx({0: 2.5, 1: 2.5})      # a quarter of the 10 long diameter
