@@ -47,8 +47,8 @@ FloatArray = NDArray[np.float64]
 MIN_DEGREE = 5
 #: Grid of beta_1 / alpha on which (C2) is bracketed.
 SPLIT_GRID = np.linspace(0.0, 1.0, 241)[1:-1]
-#: Bisection steps refining the root of (C2).
-BISECTIONS = 60
+#: Regula falsi (Illinois) steps at most refining the root of (C2).
+REFINE_STEPS = 100
 #: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
 FIXED_POINT_STEPS = 60
 SETTLED = 1e-13
@@ -96,13 +96,12 @@ def set_end_curvature(poles: FloatArray, kappa: float) -> FloatArray:
     return set_start_curvature(poles[::-1], -kappa)[::-1]
 
 
-def euler_half(beta: ArrayLike, theta1: ArrayLike, n: int) -> tuple[NDArray[np.complex128], FloatArray]:
+def euler_half(beta: ArrayLike, theta1: float, n: int) -> tuple[NDArray[np.complex128], FloatArray]:
     """Unit-edge Euler Bézier half from the origin along +x turning beta, first turning
     angle theta_1 (Definition 1.1: theta_i = theta_1 + (i - 1) dtheta; the end tangent's
     phi_(n-1) = (n - 1) theta_1 + (n - 1)(n - 2)/2 dtheta = beta fixes dtheta) ->
     (polygon (..., n + 1), apex curvature (n - 1)/n sin(theta_(n-1)) per unit edge, §2.3)."""
-    beta, theta1 = np.broadcast_arrays(np.asarray(beta, dtype=float), np.asarray(theta1, dtype=float))
-    dtheta = 2.0 * (beta - (n - 1) * theta1) / ((n - 1) * (n - 2))
+    dtheta = 2.0 * (np.asarray(beta, dtype=float) - (n - 1) * theta1) / ((n - 1) * (n - 2))
     polygon = polygon_from_directions(edge_directions(n, theta1, dtheta))
     return polygon, (n - 1) / n * np.sin(theta1 + (n - 2) * dtheta)
 
@@ -136,18 +135,41 @@ def split_turning(alpha: float, te: complex, pe: complex, n: int,
     if len(change) == 0:
         return None
     best = change[np.argmin(np.abs(beta[change] - 0.5 * alpha))]      # the root nearest the bisector
-    lo, hi, g_lo = beta[best], beta[best + 1], g[best]
-    for _ in range(BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        a, b, c, d = _lengths(np.array([mid]), alpha, te, pe, n, theta)
-        g_mid = float(c[0] * b[0] - d[0] * a[0])
-        if np.sign(g_mid) == np.sign(g_lo):
-            lo, g_lo = mid, g_mid
-        else:
-            hi = mid
-    beta1 = 0.5 * (lo + hi)
+    beta1 = _refine(lambda b: _gap(b, alpha, te, pe, n, theta), beta[best], beta[best + 1], g[best], g[best + 1])
     l1, l2, _, _ = _lengths(np.array([beta1]), alpha, te, pe, n, theta)
     return beta1, float(l1[0]), float(l2[0])
+
+
+def _gap(beta1: float, alpha: float, te: complex, pe: complex, n: int, theta: tuple[float, float]) -> float:
+    """(C2)'s K_1 l_2 - K_2 l_1 at one beta_1."""
+    l1, l2, k1, k2 = _lengths(np.array([beta1]), alpha, te, pe, n, theta)
+    return float(k1[0] * l2[0] - k2[0] * l1[0])
+
+
+def _refine(g, lo: float, hi: float, g_lo: float, g_hi: float) -> float:
+    """A root of g in the bracket [lo, hi] (signs of g_lo, g_hi differ): regula falsi with the
+    Illinois step (the kept end's value halved when it is kept twice), until the bracket or
+    the step reaches the float resolution."""
+    side, mid = 0, lo
+    for _ in range(REFINE_STEPS):
+        previous = mid
+        mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+        if not lo < mid < hi:
+            mid = 0.5 * (lo + hi)
+        g_mid = g(mid)
+        if g_mid == 0.0 or hi - lo <= 4.0 * np.finfo(float).eps * hi or mid == previous:
+            return mid
+        if np.sign(g_mid) == np.sign(g_lo):
+            lo, g_lo = mid, g_mid
+            if side == -1:
+                g_hi *= 0.5
+            side = -1
+        else:
+            hi, g_hi = mid, g_mid
+            if side == 1:
+                g_lo *= 0.5
+            side = 1
+    return mid
 
 
 def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
