@@ -11,7 +11,8 @@ import Sketcher
 
 import freecad_euler
 from freecad_euler.core.errors import EulerFilletError
-from helpers import V, console, curvature_samples, edge_ends, extremum_count, pad_in_body, unit  # noqa: F401
+from helpers import (V, console, curvature_samples, edge_ends, extremum_count, max_vertex_gap,  # noqa: F401
+                     pad_in_body, reopened, unit)
 
 SOLVER_COMPLAINTS = ("redundant", "conflicting", "malformed", "over-constrained")
 METHODS = ("Bezier", "BSpline")
@@ -340,3 +341,23 @@ def test_corners_next_to_an_ellipse_and_a_bspline(doc, console, entry):
     assert curve_kinds(sketch.Shape if entry == "fillet_sketch" else wire).count("Ellipse") == before.count("Ellipse")
     assert_fillets_g2(wire, 4)
     assert_pad_valid(doc, wire)
+
+
+def test_a_placed_sketch_keeps_its_arcs_in_place_and_reopens(tmp_path):
+    doc = FreeCAD.newDocument("MixedRoundTrip")       # closed by reopened()
+    sketch = profile_sketch(doc, arched_window())
+    sketch.Placement = FreeCAD.Placement(V(3, -2, 7), FreeCAD.Rotation(V(1, 1, 0), 35))
+    doc.recompute()
+    arcs = circles(sketch.Shape)            # global centres of the placed sketch's arcs
+    fillet = freecad_euler.make_fillet(sketch, method="Bezier", size=1.0)
+    assert circles(fillet.Shape) == arcs
+    wire = fillet.Shape.Wires[0]
+    assert_fillets_g2(wire, 4)
+    vertices = [tuple(v.Point) for v in fillet.Shape.Vertexes]
+    name = fillet.Name
+    with reopened(doc, tmp_path, "mixed.FCStd") as again:
+        restored = again.getObject(name)
+        restored.touch()
+        again.recompute()
+        assert restored.isValid() and list(restored.RoundedCorners) == [0, 1, 2, 3]
+        assert max_vertex_gap([tuple(v.Point) for v in restored.Shape.Vertexes], vertices) <= 1e-9
