@@ -11,7 +11,8 @@ from freecad_euler.core.chain import CurvedPiece
 
 SIZE_DOCS = {
     "Setback": "Distance from the corner to where the fillet leaves each edge",
-    "Deviation": "Distance from the corner to the fillet's midpoint on the bisector",
+    "Deviation": "Distance from the corner to the fillet's midpoint on the bisector (next to a curve: "
+                 "to its curvature extremum)",
     "EdgeFraction": "Fraction of each adjacent edge taken by the fillet (0 < f <= 0.5 shared)",
     "MinRadius": "Smallest radius of curvature of each fillet",
 }

@@ -26,13 +26,20 @@ from numpy.typing import ArrayLike, NDArray
 from . import checks
 from .curved_corner import CurvedCorner, curved_corner
 from .errors import EulerFilletError
+from .half import half_shape
 from .method import BEZIER, EulerMethod, MethodLike, method_of
-from .polygon import DEFAULT_MAX_POLYGON_SIZE
+from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
 from .polyline import FilletResult, fillet_polyline
 from .segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 
+#: Relative accuracy (of log size) and steps at most of the setback solved for a deviation
+#: or a smallest radius next to a curve; the farthest such a setback may reach along the
+#: shorter neighbour.
+SIZE_TOLERANCE = 1e-12
+SIZE_STEPS = 40
+SETBACK_REACH = 0.999
 #: Turning (rad) below which a corner next to a curved edge counts as tangent (a Sketcher
 #: tangency is solved to about 1e-10; a real corner turns by far more).
 TANGENT_TOLERANCE = 1e-6
@@ -183,16 +190,60 @@ def _edge_length(pts: FloatArray, curves: Mapping[int, CurvedEdge], k: int) -> f
 
 
 def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
-                    size: float) -> float:
-    """The setback of corner c next to a curved edge: the arc length from the corner along
-    each neighbour (fraction: of the shorter neighbour)."""
+                    size: float, solve) -> tuple[float, Optional[CurvedCorner]]:
+    """The setback of corner c next to a curved edge (the arc length from the corner along
+    each neighbour) and, where finding it needed one, the fillet there: fraction = of the
+    shorter neighbour; deviation = distance from the corner to the fillet's join (its
+    curvature extremum); min_radius = 1 / the fillet's largest curvature.  The last two are
+    solved for by secant steps on log L from the line-line corner's ratio (§2.1: L_S / L_E
+    and L_S kappa_max of the symmetric corner of the same turning); ``solve(L)`` is the
+    fillet at setback L."""
     lengths = [_edge_length(pts, curves, k) for k in ((c - 1) % edge_count, c % edge_count)]
+    upper = 0.5 if size_kind == "fraction" else checks.MAX_COORDINATE
+    size = float(checks.positive_sizes([size], [c], size_kind, upper)[0])
     if size_kind == "fraction":
-        return float(checks.positive_sizes([size], [c], size_kind, 0.5)[0]) * min(lengths)
+        return size * min(lengths), None
     if size_kind == "setback":
-        return float(checks.positive_sizes([size], [c], size_kind)[0])
-    raise EulerFilletError(f"corner {c}: next to a curved edge the size is an arc length along the "
-                           f"neighbours: use a setback or an edge fraction, not {size_kind}")
+        return size, None
+    shape = half_shape(np.array([max(_turn(*_tangents(pts, curves, c, edge_count)), checks.STRAIGHT_TOLERANCE)]),
+                       FIRST_POLYGON_SIZE, BEZIER)
+    per_size = float(shape.setback[0] / (shape.deviation[0] if size_kind == "deviation" else 1.0 / shape.curvature[0]))
+
+    def measure(corner: CurvedCorner) -> float:
+        if size_kind == "deviation":
+            return float(np.linalg.norm(corner.segments[0].poles[-1] - pts[c]))
+        return 1.0 / corner.max_curvature
+
+    longest = SETBACK_REACH * min(lengths)
+    guesses = [min(size * per_size, longest)]
+    values = []
+    unreachable = f"corner {c}: no setback along the neighbours gives the {size_kind} {size:.6g}"
+    for _ in range(SIZE_STEPS):
+        try:
+            corner = solve(guesses[-1])
+        except EulerFilletError as exc:
+            reason = str(exc).removeprefix(f"corner {c}: ")
+            raise EulerFilletError(f"{unreachable}: at setback {guesses[-1]:.6g}, {reason}") from exc
+        values.append(np.log(measure(corner) / size))
+        if abs(values[-1]) <= SIZE_TOLERANCE:
+            return guesses[-1], corner
+        if len(values) == 1 or values[-1] == values[-2]:
+            step = -values[-1]
+        else:
+            step = -values[-1] * (np.log(guesses[-1]) - np.log(guesses[-2])) / (values[-1] - values[-2])
+        following = float(np.exp(np.log(guesses[-1]) + step))
+        if following >= longest and guesses[-1] >= longest:
+            break
+        guesses.append(min(following, longest))
+    raise EulerFilletError(f"{unreachable} (the neighbours are {lengths[0]:.6g} and {lengths[1]:.6g} long)")
+
+
+def _tangents(pts: FloatArray, curves: Mapping[int, CurvedEdge], v: int, edge_count: int) -> tuple[FloatArray, FloatArray]:
+    """Unit tangents of the edges into and out of vertex v."""
+    k_in, k_out = (v - 1) % edge_count, v % edge_count
+    t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curves else pts[v] - pts[v - 1]
+    t_out = curves[k_out].frame(0.0)[1] if k_out in curves else pts[(v + 1) % len(pts)] - pts[v]
+    return t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)
 
 
 def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: FloatArray) -> None:
@@ -234,12 +285,8 @@ def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed
     edge_count = len(pts) if closed else len(pts) - 1
     found = []
     for v in range(0 if closed else 1, edge_count if closed else len(pts) - 1):
-        k_in, k_out = (v - 1) % edge_count, v % edge_count
-        if k_in not in curves and k_out not in curves:
-            continue
-        t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curves else pts[v] - pts[v - 1]
-        t_out = curves[k_out].frame(0.0)[1] if k_out in curves else pts[(v + 1) % len(pts)] - pts[v]
-        if _turn(t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)) < TANGENT_TOLERANCE:
+        if {(v - 1) % edge_count, v % edge_count} & set(curves) and \
+                _turn(*_tangents(pts, curves, v, edge_count)) < TANGENT_TOLERANCE:
             found.append(v)
     return found
 
@@ -298,14 +345,19 @@ def fillet_chain(
     at_angle = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved and c not in joints]
     result = ChainResult(closed, method, [], list(tangent), list(tangent))
     trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
-    for c in at_angle:
-        setback = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c])
-        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = result.setbacks[c] = setback
-    _check_trims(pts, curves, trims)
     fillets = {}
     for c in at_angle:
-        fillets[c] = corner = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], polygon_size,
-                                             max_polygon_size)
+        def solve(setback: float, c: int = c) -> CurvedCorner:
+            return _curved_fillet(pts, curves, c, edge_count, setback, polygon_size, max_polygon_size)
+
+        setback, fillets[c] = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c], solve)
+        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = result.setbacks[c] = setback
+    _check_trims(pts, curves, trims)
+    for c in at_angle:
+        if fillets[c] is None:
+            fillets[c] = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], polygon_size,
+                                        max_polygon_size)
+        corner = fillets[c]
         result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size
         result.max_curvature[c] = corner.max_curvature
     pieces: list[Piece] = []

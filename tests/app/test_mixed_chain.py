@@ -361,3 +361,12 @@ def test_a_placed_sketch_keeps_its_arcs_in_place_and_reopens(tmp_path):
         again.recompute()
         assert restored.isValid() and list(restored.RoundedCorners) == [0, 1, 2, 3]
         assert max_vertex_gap([tuple(v.Point) for v in restored.Shape.Vertexes], vertices) <= 1e-9
+
+
+@pytest.mark.parametrize("size_mode, size", [("MinRadius", 0.6), ("Deviation", 0.9), ("EdgeFraction", 0.1)])
+def test_every_size_mode_next_to_arcs(doc, size_mode, size):
+    fillet = freecad_euler.make_fillet(profile_wire(doc, half_disc()), size_mode=size_mode, size=size)
+    assert list(fillet.RoundedCorners) == [0, 1]
+    if size_mode == "MinRadius":
+        assert list(fillet.MinRadii) == pytest.approx([size, size], rel=1e-9)
+    assert_fillets_g2(fillet.Shape.Wires[0], 2)

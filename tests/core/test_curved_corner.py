@@ -166,7 +166,7 @@ def test_open_chain_line_arc_line():
 
 @pytest.mark.parametrize("sizes, message", [(dict(fraction=0.7), "corner 0: fraction must be in \\(0, 0.5\\]"),
                                             (dict(setback=-1.0), "corner 0: setback must be a finite number > 0"),
-                                            (dict(min_radius=1.0), "corner 0: next to a curved edge .* not min_radius")])
+                                            (dict(min_radius=80.0), "corner 0: no setback .* gives the min_radius 80")])
 def test_sizes_next_to_curves_are_checked(sizes, message):
     points, curves = d_chain()
     with pytest.raises(EulerFilletError, match=message):
@@ -177,3 +177,16 @@ def test_fraction_next_to_curves_is_of_the_shorter_neighbour():
     points, curves = d_chain()
     result = fillet_chain(points, curves, closed=True, fraction=0.25)
     assert result.setbacks == pytest.approx({0: 2.5, 1: 2.5})      # a quarter of the 10 long diameter
+
+
+@pytest.mark.parametrize("kind, size", [("min_radius", 0.7), ("deviation", 0.8)])
+def test_deviation_and_min_radius_next_to_curves_are_met(kind, size):
+    points, curves = d_chain()
+    result = fillet_chain(points, curves, closed=True, **{kind: size})
+    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    for vertex in (0, 1):
+        first = next(f for f in fillets if f.corner == vertex)
+        if kind == "min_radius":
+            assert 1.0 / result.max_curvature[vertex] == pytest.approx(size, rel=1e-9)
+        else:
+            assert np.linalg.norm(first.poles[-1] - points[vertex]) == pytest.approx(size, rel=1e-9)
