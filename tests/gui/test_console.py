@@ -245,8 +245,10 @@ def test_fillet_panel_ok_solves_once(doc, hexagon, monkeypatch):
     select(hexagon)
     assert run_command("EulerFillet_Bezier")
     set_fraction(0.3)
-    counter = Counter(freecad_euler.core.fillet_polyline)
-    monkeypatch.setattr(freecad_euler.core, "fillet_polyline", counter)
+    from freecad_euler.core import chain
+
+    counter = Counter(chain.fillet_polyline)           # the solver the App layer calls
+    monkeypatch.setattr(chain, "fillet_polyline", counter)
     press("OK")
     assert len(euler_objects(doc, "EulerFillet")) == 1
     assert counter.calls == 1
