@@ -22,6 +22,7 @@ from .corner import CornerFillet, corner_fillet
 from .curvature import curvature, integrate
 from .errors import EulerFilletError
 from .hermite import Blend, hermite_2d, solve_hermite
+from .hermite_g2 import G2Blend, hermite_g2
 from .measures import (
     ComparisonRow,
     FilletMeasures,
@@ -63,6 +64,7 @@ __all__ = [
     "EulerMethod",
     "FilletMeasures",
     "FilletResult",
+    "G2Blend",
     "Segment",
     "SegmentKind",
     "arc_measures",
@@ -90,6 +92,7 @@ __all__ = [
     "half_is_monotone",
     "half_polygon",
     "hermite_2d",
+    "hermite_g2",
     "insert_knot",
     "integrate",
     "max_curvature_unit",

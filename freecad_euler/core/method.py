@@ -58,6 +58,31 @@ class EulerMethod:
         """kappa_max of the unit-edge half turning |alpha| / 2, at P_E (closed form)."""
         raise NotImplementedError
 
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """kappa l at an end of the curve on an equal-edge polygon (edge l, n edges per
+        piece) whose turning angle next to that end is theta."""
+        raise NotImplementedError
+
+    def end_turning(self, u: ArrayLike, n: int) -> tuple[FloatArray, FloatArray]:
+        """The inverse of end_curvature_unit: theta with kappa l = u, and d theta / d u
+        (NaN where no turning angle gives u)."""
+        raise NotImplementedError
+
+    def g2_turning_map(self, sizes: tuple[int, int, int]) -> FloatArray:
+        """The (N - 1, 6) matrix taking g = (theta_S, theta_a-, theta_a+, theta_b-, theta_b+,
+        theta_E) to the turning angles of the G2 blend's polygon of N = sum(sizes) edges:
+        three linear runs (Euler polygons of the sizes) from theta_S to theta_a- (the turning
+        at the first joint seen from the first run), theta_a+ to theta_b-, theta_b+ to theta_E."""
+        raise NotImplementedError
+
+    def g2_pieces(self, polygon: FloatArray, sizes: tuple[int, int, int]) -> list[FloatArray]:
+        """The G2 blend on its polygon (N + 1 poles) as Bézier pieces in order, exactly."""
+        raise NotImplementedError
+
+    def g2_segments(self, polygon: FloatArray, sizes: tuple[int, int, int]) -> tuple[Segment, ...]:
+        """The Segment records of a G2 blend on its polygon (N + 1 poles)."""
+        raise NotImplementedError
+
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """The curve's start and end points on its polygon (complex, along the last axis)."""
         raise NotImplementedError
@@ -125,7 +150,33 @@ class EulerBezier(EulerMethod):
     def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
         """§2.3: kappa(1) = (n - 1)/n sin(theta_(n-1)) / l, theta_(n-1) = alpha / (n - 1)."""
         alpha = np.abs(np.asarray(alpha, dtype=float))
-        return (n - 1) / n * np.sin((n - 2) * self.dtheta(alpha, n))
+        return self.end_curvature_unit((n - 2) * self.dtheta(alpha, n), n)
+
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """kappa_0 l = (n - 1)/n |d_1 x d_2| / |d_1|^3 l = (n - 1)/n sin(theta_1) (edges d_1, d_2 of
+        length l turning by theta_1), the same at the last end with theta_(n-1)."""
+        return (n - 1) / n * np.sin(np.asarray(theta, dtype=float))
+
+    def end_turning(self, u: ArrayLike, n: int) -> tuple[FloatArray, FloatArray]:
+        """theta = asin(u n / (n - 1)), d theta / d u = n / ((n - 1) cos theta); NaN for
+        |u| >= (n - 1)/n (no polygon of that edge reaches that curvature)."""
+        s = np.asarray(u, dtype=float) * n / (n - 1)
+        inside = np.abs(s) < 1.0
+        theta = np.arcsin(np.where(inside, s, np.nan))
+        return theta, n / ((n - 1) * np.cos(theta))
+
+    def g2_turning_map(self, sizes):
+        """Three Bezier pieces end to end, each piece's last edge along the next one's first
+        (turning 0 at the two joint vertices): runs of n_j - 1 angles."""
+        return g2_map(tuple(sizes), True)
+
+    def g2_pieces(self, polygon, sizes):
+        """P_0 ... P_(n_A), P_(n_A) ... P_(n_A + n_B), ... (the joints shared exactly)."""
+        cuts = np.concatenate([[0], np.cumsum(sizes)])
+        return [polygon[a: b + 1] for a, b in zip(cuts[:-1], cuts[1:])]
+
+    def g2_segments(self, polygon, sizes):
+        return tuple(self.segment(piece.copy(), None) for piece in self.g2_pieces(polygon, sizes))
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """P_S = P_0, P_E = P_n."""
@@ -178,8 +229,34 @@ class EulerBSpline(EulerMethod):
         """§2.3: kappa(n + 1) = sin(theta_(n-1)) / (l cos^3(theta_(n-1) / 2)) with
         theta_(n-1) = alpha / (n - 2), from P' = (P_n - P_(n-2))/2, P'' = P_(n-2) - 2P_(n-1) + P_n."""
         alpha = np.abs(np.asarray(alpha, dtype=float))
-        last = (n - 2) * self.dtheta(alpha, n)
-        return np.sin(last) / np.cos(0.5 * last) ** 3
+        return self.end_curvature_unit((n - 2) * self.dtheta(alpha, n), n)
+
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """kappa l = sin(theta) / cos^3(theta / 2) = 2 t sqrt(1 + t^2), t = tan(theta / 2), from
+        P' = (P_2 - P_0)/2, P'' = P_0 - 2 P_1 + P_2 at the start (eq. 9), alike at the end."""
+        theta = np.asarray(theta, dtype=float)
+        return np.sin(theta) / np.cos(0.5 * theta) ** 3
+
+    def end_turning(self, u: ArrayLike, n: int) -> tuple[FloatArray, FloatArray]:
+        """t = u / sqrt(2 (1 + sqrt(1 + u^2))) solves 2 t sqrt(1 + t^2) = u, theta = 2 atan t;
+        d theta / d u = 1 / (sqrt(1 + t^2) (1 + 2 t^2)).  Every u has one."""
+        u = np.asarray(u, dtype=float)
+        t = u / np.sqrt(2.0 * (1.0 + np.hypot(1.0, u)))
+        return 2.0 * np.arctan(t), 1.0 / (np.hypot(1.0, t) * (1.0 + 2.0 * t * t))
+
+    def g2_turning_map(self, sizes):
+        """One cubic B-spline on the whole polygon: its turning angles run linearly through the
+        vertices 1, n_A, n_A + n_B, N - 1 (end_turning is the same for every n, so
+        theta_a- = theta_a+; the curve is C2, so G2 everywhere)."""
+        return g2_map(tuple(sizes), False)
+
+    def g2_pieces(self, polygon, sizes):
+        return list(self.bezier_pieces(polygon))
+
+    def g2_segments(self, polygon, sizes):
+        """The one clamped cubic on the whole polygon (N + 1 uniform poles)."""
+        poles, knots = self.clamped(polygon)
+        return (self.segment(poles, knots),)
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """Eqs. 9, 14: (P_0 + 4 P_1 + P_2) / 6 and (P_(n-2) + 4 P_(n-1) + P_n) / 6."""
@@ -225,6 +302,27 @@ class EulerBSpline(EulerMethod):
 
     def clamped(self, polygon):
         return clamp_uniform(polygon, 3)
+
+
+@lru_cache(maxsize=None)
+def g2_map(sizes: tuple[int, int, int], separate: bool) -> FloatArray:
+    """(N - 1, 6) linear interpolation of g (EulerMethod.g2_turning_map) over the vertices
+    1 ... N - 1 of N = n_A + n_B + n_C edges.  separate (Bezier pieces): the runs cover the
+    vertices inside each piece, the two joint vertices turn by 0; else (one B-spline) the
+    runs meet at the joint vertices, which take the earlier run's value."""
+    cuts = np.concatenate([[0], np.cumsum(sizes)])
+    edges = int(cuts[-1])
+    matrix = np.zeros((edges - 1, 6))
+    for j in range(3):
+        first, last = (cuts[j] + 1, cuts[j + 1] - 1) if separate else (max(cuts[j], 1), min(cuts[j + 1], edges - 1))
+        run = np.arange(first, last + 1)
+        w = (run - first) / (last - first)
+        if not separate and j > 0:
+            run, w = run[1:], w[1:]
+        matrix[run - 1, 2 * j] = 1.0 - w
+        matrix[run - 1, 2 * j + 1] = w
+    matrix.setflags(write=False)
+    return matrix
 
 
 @lru_cache(maxsize=None)

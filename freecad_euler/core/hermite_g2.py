@@ -1,0 +1,346 @@
+"""Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
+
+The blend is one Euler polygon of N = 3n equal edges l whose turning angles run linearly in
+three runs (Definition 1.1 on each run): theta_S -> theta_a, theta_a -> theta_b,
+theta_b -> theta_E, tau = M (theta_S, theta_a, theta_b, theta_E) (EulerMethod.g2_turning_map).
+Euler Bézier takes the three degree-n Bézier curves on the runs, joined with a zero turning
+at the joint vertices, so point, tangent and, from the same n and l, curvature
+(n - 1)/n sin(theta) / l agree at the joints; Euler B-spline takes one uniform cubic on the
+whole polygon (C2).  The curvature at an end is kappa l = EulerMethod.end_curvature_unit(theta)
+(Bézier: kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3; B-spline: sin(theta) / cos^3(theta / 2)
+from eq. 9), so the end conditions fix
+
+    theta_S = end_turning(k_S l),   theta_E = end_turning(k_E l)
+
+exactly.  In the frame of the unit chord along +x with a_S, a_E the angles from the chord to
+T_S, T_E (principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j
+(sigma as in method.hermite_weights: the curve's start tangent is sigma theta_1 off the
+first edge), and the three remaining unknowns x = (l, theta_a, theta_b) solve
+
+    sum_i nu_i tau_i = a_E - a_S                 (turning, eq. 11 over the whole polygon)
+    l sum_k omega_k exp(i phi_k) = 1             (the curve's end minus start, eqs. 5, 15)
+
+by Newton's method with the exact Jacobian, along the homotopy that scales
+(a_S, a_E, k_S, k_E) from 0 (the straight polygon) to 1 with an adaptive step.  This is the
+discrete counterpart of three clothoid arcs of equal length (Bertolazzi-Frego's G2solve3arc);
+the solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
+
+Curvature extrema: on every Bézier piece (method.bezier_pieces) the sign of dk/dt is that of
+N(t) of monotone.py, whose Bernstein sign sequence bezier.bernstein_signs proves; the count
+of sign changes along the whole blend is its number of interior curvature extrema, accepted
+up to MAX_EXTREMA (two: what three linear-curvature pieces have).  The polygon sizes are
+searched for the fewest extrema.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Optional
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .bezier import bernstein_signs
+from .checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
+from .errors import EulerFilletError
+from .hermite import search_sizes
+from .method import BEZIER, EulerMethod, MethodLike, method_of
+from .monotone import curvature_derivative_numerator
+from .polygon import DEFAULT_MAX_POLYGON_SIZE, MIN_POLYGON_SIZE, as_xy
+from .segments import Segment
+from .vectors import angle_between, norm
+
+FloatArray = NDArray[np.float64]
+
+#: Most interior curvature extrema a G2 blend may have (three linear-curvature pieces).
+MAX_EXTREMA = 2
+#: Largest end-curvature error of a returned blend, relative to |k| + 1 / chord.
+CURVATURE_TOLERANCE = 1e-9
+#: Largest |k| chord the solver is built for (the issue's bar: 100 % of data up to this).
+MAX_CURVATURE_CHORD = 20.0
+#: Newton residual accepted on the homotopy's way, and at its end.
+PATH_RESIDUAL = 1e-9
+FINAL_RESIDUAL = 1e-14
+#: Newton iterations per homotopy step, and the smallest step before giving up.
+STEP_ITERATIONS = 8
+MIN_STEP = 1.0 / 64.0
+#: Bernstein coefficients of N below this (relative to the largest) count as zero in the
+#: extremum count: rounding of a constant-curvature stretch, not a sign.
+SIGN_TOLERANCE = 1e-12
+#: Outer run sizes tried, as shares of the middle run's n (short outer runs first: they
+#: take the end curvatures to the middle's within a short stretch).
+OUTER_SHARES = (0.25, 0.5, 1.0)
+
+
+@dataclass(slots=True)
+class G2Blend:
+    """A G2 Hermite Euler blend.
+
+    method; polygon_size: n of each of the three Euler runs; degree: the curves' (n for
+    Bézier pieces, 3 for the B-spline); segments: three Bézier pieces or one B-spline;
+    polygon: the 3n + 1 equal-edge poles in world coordinates; edge: l; turnings:
+    (theta_S, theta_a, theta_b, theta_E); curvatures: kappa = end_curvature_unit(theta) / l
+    at the start, the two run joints and the end (exact at the ends and at the Bézier joints;
+    at the B-spline's joint vertices the same formula); turning: Theta
+    (from T_S to T_E); extrema: the proved number of interior curvature extrema;
+    elevation, normal: as Blend (planar: 0, None)."""
+
+    method: EulerMethod
+    polygon_size: int
+    degree: int
+    segments: tuple[Segment, ...]
+    polygon: FloatArray
+    edge: float
+    turnings: tuple[float, float, float, float]
+    curvatures: tuple[float, float, float, float]
+    turning: float
+    extrema: int
+    elevation: float = 0.0
+    normal: Optional[FloatArray] = None
+
+
+@dataclass(frozen=True)
+class G2Terms:
+    """Per (sizes, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the column
+    of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)), chord weights omega."""
+
+    sizes: tuple[int, int, int]
+    turning_map: FloatArray
+    phi: FloatArray
+    nu: FloatArray
+    sigma: float
+    omega: FloatArray
+
+
+@lru_cache(maxsize=None)
+def g2_terms(sizes: tuple[int, int, int], method: EulerMethod) -> G2Terms:
+    """The constants of the G2 equations for runs of these sizes (module docstring)."""
+    matrix = method.g2_turning_map(sizes)
+    nu, sigma, omega = method.hermite_weights(sum(sizes))
+    phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
+    phi[:, 0] -= sigma
+    phi.setflags(write=False)
+    return G2Terms(sizes, matrix, phi, nu @ matrix, sigma, omega)
+
+
+def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
+                   method: EulerMethod) -> tuple[FloatArray, FloatArray]:
+    """g (K, 6) at x = (l, u_a, u_b) (u = kappa l at the joints) and dg/dx (K, 6, 3): the
+    end angles from k_S l and k_E l, the joint angles of each run from u_a, u_b."""
+    l = x[:, 0]
+    n_a, n_b, n_c = terms.sizes
+    columns = [(data[:, 2] * l, n_a, 0, data[:, 2]), (x[:, 1], n_a, 1, 1.0), (x[:, 1], n_b, 1, 1.0),
+               (x[:, 2], n_b, 2, 1.0), (x[:, 2], n_c, 2, 1.0), (data[:, 3] * l, n_c, 0, data[:, 3])]
+    g = np.empty((len(x), 6))
+    dg = np.zeros((len(x), 6, 3))
+    for j, (u, n, var, factor) in enumerate(columns):
+        g[:, j], slope = method.end_turning(u, n)
+        dg[:, j, var] = slope * factor
+    return g, dg
+
+
+def _residual(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod):
+    """Residuals (K, 3) of (turning, Re, Im of the chord equation) and their Jacobian (K, 3, 3)
+    at x = (l, u_a, u_b) for data (a_S, a_E, k_S, k_E) (K, 4), unit chord."""
+    l = x[:, 0]
+    g, dg = turning_angles(x, data, terms, method)
+    e = np.exp(1j * (data[:, :1] + g @ terms.phi.T))
+    chord = e @ terms.omega
+    dchord = (1j * l[:, None] * ((e * terms.omega) @ terms.phi))[:, None, :] @ dg
+    dchord = dchord[:, 0]
+    dchord[:, 0] += chord
+    turn = g @ terms.nu
+    residual = np.stack([turn - (data[:, 1] - data[:, 0]), (l * chord).real - 1.0, (l * chord).imag], axis=-1)
+    jac = np.stack([terms.nu @ dg, dchord.real, dchord.imag], axis=1)
+    return residual, jac
+
+
+def _newton(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod,
+            iterations: int, tol: float) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Newton steps on all data at once; returns the iterates and where max |r| <= tol."""
+    done = np.zeros(len(x), dtype=bool)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for _ in range(iterations):
+            r, jac = _residual(x, data, terms, method)
+            size = np.abs(r).max(axis=-1)
+            done = size <= tol
+            bad = ~np.isfinite(size) | ~np.isfinite(jac).all(axis=(1, 2))
+            if (done | bad).all():
+                break
+            still = ~(done | bad)
+            jac = np.where(still[:, None, None], jac, np.eye(3))
+            singular = np.abs(np.linalg.det(jac)) < 1e-300
+            jac[singular] = np.eye(3)
+            step = np.linalg.solve(jac, np.where((still & ~singular)[:, None], r, 0.0)[..., None])[..., 0]
+            x = x - step
+            x[:, 0] = np.where(x[:, 0] > 0.0, x[:, 0], np.nan)
+    return x, done
+
+
+def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Solve the G2 equations for all data (K, 4) along the homotopy lambda: 0 -> 1 of
+    lambda (a_S, a_E, k_S, k_E), from the straight polygon; per datum adaptive steps."""
+    count = len(data)
+    unit = 1.0 / abs(terms.omega.sum())
+    x = np.tile([unit, 0.0, 0.0], (count, 1))
+    lam = np.zeros(count)
+    step = np.ones(count)
+    active = np.ones(count, dtype=bool)
+    while active.any():
+        idx = np.flatnonzero(active)
+        target = np.minimum(lam[idx] + step[idx], 1.0)
+        trial, ok = _newton(x[idx].copy(), data[idx] * target[:, None], terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
+        x[idx[ok]] = trial[ok]
+        lam[idx[ok]] = target[ok]
+        step[idx] = np.where(ok, np.minimum(2.0 * step[idx], 1.0), 0.5 * step[idx])
+        active = (lam < 1.0) & (step >= MIN_STEP)
+    solved = lam >= 1.0
+    if solved.any():
+        keep = np.flatnonzero(solved)
+        x[keep], ok = _newton(x[keep], data[keep], terms, method, STEP_ITERATIONS, FINAL_RESIDUAL)
+        residual = np.abs(_residual(x[keep], data[keep], terms, method)[0]).max(axis=-1)
+        solved[keep] = ok | (residual <= 1e2 * FINAL_RESIDUAL)
+    return x, solved
+
+
+def canonical_polygon(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod) -> NDArray[np.complex128]:
+    """The solved polygon (complex, N + 1 points) in the unit-chord frame, first pole at 0,
+    and g."""
+    g = turning_angles(x[None], datum[None], terms, method)[0][0]
+    phi = datum[0] + terms.phi @ g
+    return np.concatenate([[0.0], np.cumsum(x[0] * np.exp(1j * phi))]), g
+
+
+def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
+    """The number of interior curvature extrema of joined planar Bézier pieces (each
+    (m + 1, 2)) with continuous curvature, proved on the Bernstein form of N(t)
+    (monotone.py): the sign changes of dk/dt along them.  None if a sign is undecided."""
+    signs: list[int] = []
+    for row in (curvature_derivative_numerator(piece) for piece in pieces):
+        scale = np.abs(row).max()
+        piece = bernstein_signs(row / scale if scale > 0.0 else row, SIGN_TOLERANCE)
+        if piece is None:
+            return None
+        signs.extend(piece)
+    return int(np.count_nonzero(np.diff(np.asarray(signs)) != 0)) if signs else 0
+
+
+def check_curvature(value: object, what: str) -> float:
+    """A finite signed curvature."""
+    return float(as_vector(np.atleast_1d(value), what, 1, "a number")[0])
+
+
+def meets_g2_ends(segments: tuple[Segment, ...], ps: FloatArray, ts: FloatArray, ks: float,
+                  pe: FloatArray, te: FloatArray, ke: float, chord: float) -> bool:
+    """The contract at the ends: exact end points, end tangents within MAX_TANGENT_ERROR,
+    end curvatures within CURVATURE_TOLERANCE (|k| + 1 / chord)."""
+    first, last = segments[0], segments[-1]
+    if not (np.array_equal(first.poles[0], ps) and np.array_equal(last.poles[-1], pe)):
+        return False
+    lo, hi = first.domain[0], last.domain[1]
+    if max(angle_between(first.poles[1] - first.poles[0], ts),
+           angle_between(last.poles[-1] - last.poles[-2], te)) > MAX_TANGENT_ERROR:
+        return False
+    k0, k1 = float(first.curvature([lo])[0]), float(last.curvature([hi])[0])
+    return (abs(k0 - ks) <= CURVATURE_TOLERANCE * (abs(ks) + 1.0 / chord)
+            and abs(k1 - ke) <= CURVATURE_TOLERANCE * (abs(ke) + 1.0 / chord))
+
+
+def hermite_g2(
+    ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLike, ke: float, *,
+    method: MethodLike = BEZIER, polygon_size: Optional[int] = None,
+    max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
+) -> G2Blend:
+    """The planar G2 Hermite Euler blend from P_S along T_S with signed curvature k_S to P_E
+    along T_E with k_E (module docstring).
+
+    End points exact, end tangents within MAX_TANGENT_ERROR, end curvatures within
+    CURVATURE_TOLERANCE (|k| + 1/chord), G2 joints, at most MAX_EXTREMA interior curvature
+    extrema (proved); of the polygon sizes n (the fixed polygon_size, or FIRST_POLYGON_SIZE
+    ... max_polygon_size) the one with the fewest extrema wins, the smallest n on ties.
+    Raises EulerFilletError for invalid data or when no n passes.
+    """
+    method = method_of(method)
+    search = search_sizes(polygon_size, max_polygon_size)
+    p_s, p_e = check_chord(ps, pe, 2)
+    t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
+    k_s, k_e = check_curvature(ks, "k_S"), check_curvature(ke, "k_E")
+    chord_vector = complex(*(p_e - p_s))
+    chord = norm(p_e - p_s)
+    a_s, a_e = np.angle(complex(*t_s) / chord_vector), np.angle(complex(*t_e) / chord_vector)
+    datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
+    best: Optional[G2Blend] = None
+    tried: list[str] = []
+    for sizes in run_sizes(search):
+        blend = _solve_sizes(datum, sizes, method, p_s, p_e, chord_vector)
+        if blend is None:
+            tried.append(f"runs {sizes}: no solution or undecided signs")
+        elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
+            tried.append(f"runs {sizes}: misses the end conditions")
+        elif blend.extrema > MAX_EXTREMA:
+            tried.append(f"runs {sizes}: {blend.extrema} curvature extrema")
+        elif best is None or blend.extrema < best.extrema:
+            best = blend
+            if best.extrema <= profile_extrema(best.curvatures):
+                break
+    if best is None:
+        raise EulerFilletError(
+            f"no G2 {method.label} blend meets the data (k_S chord = {datum[2]:.6g}, k_E chord = "
+            f"{datum[3]:.6g}) {span(search)}: " + "; ".join(tried[-3:])
+        )
+    return best
+
+
+def run_sizes(search: range) -> list[tuple[int, int, int]]:
+    """The run sizes tried, in order: for each polygon size n of the search, the middle run
+    n with outer runs OUTER_SHARES of it (at least MIN_POLYGON_SIZE), shortest first."""
+    out: list[tuple[int, int, int]] = []
+    for n in search:
+        for share in OUTER_SHARES:
+            outer = max(MIN_POLYGON_SIZE, int(round(share * n)))
+            if (outer, n, outer) not in out:
+                out.append((outer, n, outer))
+    return out
+
+
+def span(search: range) -> str:
+    """The search in words."""
+    return f"with n = {search[0]}" if len(search) == 1 else f"up to n = {search[-1]}"
+
+
+def profile_extrema(curvatures: tuple[float, float, float, float]) -> int:
+    """Interior extrema of the piecewise-linear curvature profile through the run ends:
+    the direction changes of (k_S, k_a, k_b, k_E), the count the Euler runs follow."""
+    steps = np.sign(np.diff(np.asarray(curvatures)))
+    steps = steps[steps != 0]
+    return int(np.count_nonzero(steps[1:] != steps[:-1]))
+
+
+def _solve_sizes(datum: FloatArray, sizes: tuple[int, int, int], method: EulerMethod, p_s: FloatArray,
+                 p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
+    """The blend with these run sizes, or None if the homotopy or the extremum proof fails."""
+    terms = g2_terms(sizes, method)
+    x, ok = _path(datum[None], terms, method)
+    if not ok[0]:
+        return None
+    return g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector)
+
+
+def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod, p_s: FloatArray,
+              p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
+    """Place the solved polygon by the similarity taking the curve's ends to P_S and P_E
+    exactly, build the segments and count the extrema (None if unproved)."""
+    unit, g = canonical_polygon(x, datum, terms, method)
+    extrema = count_extrema(method.g2_pieces(as_xy(unit), terms.sizes))
+    if extrema is None:
+        return None
+    start, end = method.curve_ends(unit)
+    scale = chord_vector / (end - start)
+    world = as_xy(complex(*p_s) + scale * (unit - start))
+    segments = method.g2_segments(world, terms.sizes)
+    segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
+    edge = float(x[0] * abs(scale))
+    curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([1.0, edge, edge, 1.0])
+    return G2Blend(method, max(terms.sizes), method.curve_degree(max(terms.sizes)), segments, world, edge,
+                   tuple(float(v) for v in g), tuple(float(v) for v in curvatures), float(datum[1] - datum[0]),
+                   extrema)

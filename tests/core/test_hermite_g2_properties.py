@@ -1,0 +1,169 @@
+"""Planar G2 Hermite Euler blends (core.hermite_g2): the contract on every returned blend,
+checked independently of the solver, and the share of the data solved."""
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from blend_checks import extremum_count, is_monotone
+from fillet_checks import angle_between
+from freecad_euler.core import EulerFilletError, MAX_TANGENT_ERROR, hermite_g2
+from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA
+
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+SETTINGS = settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+METHODS = ["bezier", "bspline"]
+SAMPLES = 2001
+
+
+def direction(angle):
+    return np.array([np.cos(angle), np.sin(angle)])
+
+
+@st.composite
+def g2_data(draw, kmax=20.0):
+    """Random G2 data: chord 1e-6 ... 1e6 anywhere, tangents at any angle or in special
+    positions, curvatures |k| chord <= kmax or zero at one or both ends."""
+    scale = 10.0 ** draw(st.floats(-6, 6))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    ps = rng.uniform(-1, 1, 2) * scale
+    chord = rng.normal(size=2)
+    chord *= scale / np.linalg.norm(chord)
+    c = np.arctan2(chord[1], chord[0])
+    a, b = rng.uniform(-np.pi, np.pi, 2)
+    ks, ke = rng.uniform(-kmax, kmax, 2)
+    special = draw(st.sampled_from(["random", "collinear", "symmetric", "mirrored", "s-curve",
+                                    "nearly-reversed", "zero-start", "zero-both"]))
+    if special == "collinear":
+        a = b = c
+    elif special == "symmetric":
+        b, ke = 2 * c - a, -ks
+    elif special == "mirrored":
+        b, ke = 2 * c - a, ks
+    elif special == "s-curve":
+        b = a
+    elif special == "nearly-reversed":
+        a, b = c + 0.5 * np.pi - 1e-3, c - 0.5 * np.pi + 1e-3
+    elif special == "zero-start":
+        ks = 0.0
+    elif special == "zero-both":
+        ks = ke = 0.0
+    return ps, direction(a), ks / scale, ps + chord, direction(b), ke / scale
+
+
+def check_g2(blend, ps, ts, ks, pe, te, ke):
+    """Assert the contract: exact end points, tangents, end curvatures, G2 joints, the
+    extremum count (sampled, against the proved one); return the sampled curvature."""
+    chord = np.linalg.norm(pe - ps)
+    first, last = blend.segments[0], blend.segments[-1]
+    assert np.array_equal(first.poles[0], ps) and np.array_equal(last.poles[-1], pe)
+    assert angle_between(first.poles[1] - first.poles[0], ts) <= MAX_TANGENT_ERROR
+    assert angle_between(last.poles[-1] - last.poles[-2], te) <= MAX_TANGENT_ERROR
+    k0 = first.curvature([first.domain[0]])[0]
+    k1 = last.curvature([last.domain[1]])[0]
+    assert abs(k0 - ks) <= CURVATURE_TOLERANCE * (abs(ks) + 1 / chord), (k0, ks)
+    assert abs(k1 - ke) <= CURVATURE_TOLERANCE * (abs(ke) + 1 / chord), (k1, ke)
+    for a, b in zip(blend.segments[:-1], blend.segments[1:]):
+        assert np.array_equal(a.poles[-1], b.poles[0])
+        assert angle_between(a.poles[-1] - a.poles[-2], b.poles[1] - b.poles[0]) <= 1e-12
+        ka, kb = a.curvature([a.domain[1]])[0], b.curvature([b.domain[0]])[0]
+        assert abs(ka - kb) <= 1e-9 * (abs(ka) + 1 / chord)
+    kappa = np.concatenate([s.curvature(s.parameters(SAMPLES)) for s in blend.segments])
+    assert np.isfinite(kappa).all()
+    assert blend.extrema <= MAX_EXTREMA
+    signed = np.diff(kappa)
+    noise = 1e-9 * np.abs(kappa).max()
+    steps = np.sign(signed[np.abs(signed) > noise])
+    assert np.count_nonzero(steps[1:] != steps[:-1]) <= blend.extrema
+    return kappa
+
+
+def solve(data, method):
+    try:
+        return hermite_g2(*data, method=method)
+    except EulerFilletError as exc:
+        assert "G2" in str(exc)
+        return None
+
+
+@SETTINGS
+@given(g2_data(), st.sampled_from(METHODS))
+def test_every_returned_g2_blend_meets_the_contract(data, method):
+    blend = solve(data, method)
+    if blend is not None:
+        check_g2(blend, *data)
+
+
+def seeded_data(count, kmax, seed):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        a, b = rng.uniform(-np.pi, np.pi, 2)
+        ks, ke = rng.uniform(-kmax, kmax, 2)
+        yield np.zeros(2), direction(a), ks, np.array([1.0, 0.0]), direction(b), ke
+
+
+#: Measured shares on these seeded sets (12 cases each): the floor this branch reaches.
+SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.6}
+
+
+@pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
+def test_share_solved_on_moderate_curvature(method, kmax):
+    data = list(seeded_data(12, kmax, 7))
+    solved = [(blend, d) for blend, d in ((solve(d, method), d) for d in data) if blend is not None]
+    for blend, d in solved:
+        check_g2(blend, *d)
+    share = len(solved) / len(data)
+    assert share >= SHARE_FLOOR[(method, kmax)], share
+
+
+@pytest.mark.xfail(strict=True, reason="issue 11 bar not reached: 100 % of data with |k| <= 20/chord")
+@pytest.mark.parametrize("method", METHODS)
+def test_share_solved_is_the_whole_bar(method):
+    data = list(seeded_data(8, 20.0, 11))
+    assert all(solve(d, method) is not None for d in data)
+
+
+@pytest.mark.xfail(strict=True, raises=EulerFilletError,
+                   reason="not reached: on constant-curvature data the Euler runs' curvature ripples "
+                          "(an extremum per piece or span), more than two extrema")
+@pytest.mark.parametrize("method", METHODS)
+def test_a_circle_arc_is_met_with_its_own_curvature(method):
+    """Data on one circle (k_S = k_E = 1/R, symmetric tangents): the blend keeps its
+    curvature near 1/R, ends exact."""
+    r = 2.0
+    a = np.radians(40)
+    ps, pe = r * np.array([np.cos(-a), np.sin(-a)]), r * np.array([np.cos(a), np.sin(a)])
+    ts, te = direction(-a + np.pi / 2), direction(a + np.pi / 2)
+    blend = hermite_g2(ps, ts, 1 / r, pe, te, 1 / r, method=method)
+    kappa = check_g2(blend, ps, ts, 1 / r, pe, te, 1 / r)
+    assert np.abs(kappa * r - 1).max() < 0.05
+
+
+@pytest.mark.parametrize("bad,reason", [
+    (dict(pe=(0.0, 0.0)), "coincide"),
+    (dict(ks=float("nan")), "k_S"),
+    (dict(ke=float("inf")), "k_E"),
+    (dict(ts=(0.0, 0.0)), "T_S"),
+    (dict(te=(float("nan"), 1.0)), "T_E"),
+    (dict(method="spline"), "method"),
+    (dict(max_polygon_size=2), "max_polygon_size"),
+])
+def test_invalid_data_raise_with_the_reason(bad, reason):
+    args = dict(ps=(0.0, 0.0), ts=(1.0, 0.0), ks=0.5, pe=(1.0, 0.0), te=(1.0, 0.0), ke=-0.5)
+    args.update(bad)
+    options = {k: args.pop(k) for k in ("method", "max_polygon_size") if k in args}
+    with pytest.raises(EulerFilletError, match=reason):
+        hermite_g2(args["ps"], args["ts"], args["ks"], args["pe"], args["te"], args["ke"], **options)
+
+
+def test_monotone_data_give_a_monotone_blend():
+    """Data a single clothoid meets (curvature 0 -> 2 along a spiral) are met monotonically."""
+    s = np.linspace(0.0, 1.0, 20001)
+    k = 2.0 * s
+    psi = s * s
+    z = np.concatenate([[0.0], np.cumsum(np.exp(1j * 0.5 * (psi[1:] + psi[:-1])) * np.diff(s))])
+    ps, pe = np.zeros(2), np.array([z[-1].real, z[-1].imag])
+    blend = hermite_g2(ps, (1.0, 0.0), 0.0, pe, direction(1.0), 2.0, method="bspline")
+    kappa = check_g2(blend, ps, (1.0, 0.0), 0.0, pe, direction(1.0), 2.0)
+    assert blend.extrema == 0 and is_monotone(kappa) and extremum_count(kappa) == 0
