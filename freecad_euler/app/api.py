@@ -8,7 +8,7 @@ raises ``EulerFilletError`` (a ``ValueError``) for bad input.  ``container`` is 
 App::Part or PartDesign Body the new feature goes into (see ``containers.place``).
 """
 
-from freecad_euler.app.blend_feature import EulerBlend, build_blend
+from freecad_euler.app.blend_feature import EulerBlend, build_blend, check_continuity
 from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, check_comb_options, comb_drawing,
                                             source_edges)
 from freecad_euler.app.curvature_profile import curvature_profile
@@ -57,20 +57,25 @@ def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, cont
 
 
 def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
-               max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=False, container=None, name="EulerBlend"):
-    """Add a parametric G1 Euler blend from the end of ``edge_a`` to the start of ``edge_b``.
+               max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, continuity="G1", comb=False, container=None,
+               name="EulerBlend"):
+    """Add a parametric Euler blend from the end of ``edge_a`` to the start of ``edge_b``.
 
     Each edge is ``(object, "EdgeN")`` or a single-edge object; ``reverse_a`` leaves
-    ``edge_a`` from its start, ``reverse_b`` joins ``edge_b`` at its end.
+    ``edge_a`` from its start, ``reverse_b`` joins ``edge_b`` at its end.  ``continuity``
+    "G1" matches the tangents (space edges too), "G2" the curvatures as well (edges whose
+    ends lie in one plane).
     """
     links = [split_base(edge) for edge in (edge_a, edge_b)]
     method = method_of(method).value
     _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
+    continuity = check_continuity(continuity)
     built = build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b,
-                        max_polygon_size=limit)
+                        max_polygon_size=limit, continuity=continuity)
     with adding(links[0][0].Document, name) as add:
         blend = add(name, EulerBlend, built, container, EdgeA=links[0], EdgeB=links[1], Method=method,
-                    ReverseA=bool(reverse_a), ReverseB=bool(reverse_b), MaxPolygonSize=limit)
+                    ReverseA=bool(reverse_a), ReverseB=bool(reverse_b), MaxPolygonSize=limit,
+                    Continuity=continuity)
         if comb:
             comb_built, comb_properties = _comb((blend, []))
             add("CurvatureComb", CurvatureComb, comb_built, container, bind=False, **comb_properties)

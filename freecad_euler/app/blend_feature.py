@@ -1,16 +1,33 @@
-"""The parametric ``EulerBlend`` feature: a G1 Euler blend from the end of one edge to the
-start of another (core.blend_3d, middle-plane method), as one ``Part.BSplineCurve`` edge."""
+"""The parametric ``EulerBlend`` feature: an Euler blend from the end of one edge to the
+start of another, as one ``Part.BSplineCurve`` edge.
+
+Continuity "G1": core.blend_3d (middle-plane method).  Continuity "G2": core.hermite_g2 in
+the plane of the data, with each edge's signed curvature at its end: in the plane of unit
+normal n, k = (P' x P'') . n / |P'|^3 along the edge's parameter (edge_geometry's numpy
+evaluation of lines, arcs, ellipses, B-splines), negated where the blend travels the edge
+against its parameter (a reversed edge, ReverseA / ReverseB: P' changes sign, P'' not).
+The three Bézier pieces of a G2 Euler Bézier blend become one B-spline of degree n with
+interior knots of multiplicity n (the same curve; G2 at the joints)."""
 
 import math
 
+import numpy as np
+
 import FreeCAD
+import Part
 
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
-from freecad_euler.app.part_curves import segment_curve
+from freecad_euler.app.edge_geometry import EdgeCurve
+from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
-from freecad_euler.core import EulerFilletError, blend_3d
+from freecad_euler.core import EulerFilletError, blend_3d, hermite_g2
+from freecad_euler.core.bezier import elevate_degree
+
+CONTINUITY_VALUES = ["G1", "G2"]
+#: Largest out-of-plane component (relative) of a G2 blend's data: beyond it, space data.
+PLANAR_TOLERANCE = 1e-9
 
 
 def pick_edge(link, what):
@@ -30,14 +47,28 @@ def pick_edge(link, what):
 
 def edge_end(edge, at_end):
     """(point, unit tangent along the edge's direction) at its end or start, as tuples."""
-    first, last = edge.ParameterRange
-    forward = edge.Orientation != "Reversed"
-    u = last if at_end == forward else first
-    tangent = edge.derivative1At(u) * (1.0 if forward else -1.0)
+    u, sign = end_parameter(edge, at_end)
+    tangent = edge.derivative1At(u) * sign
     if tangent.Length == 0.0:
         raise EulerFilletError("the edge has a zero tangent at the blend's end")
     tangent.normalize()
     return tuple(edge.valueAt(u)), tuple(tangent)
+
+
+def end_parameter(edge, at_end):
+    """(u, sign): the parameter of the edge's end (or start) along its direction, and +1 or
+    -1 as that direction runs with or against the parameter."""
+    first, last = edge.ParameterRange
+    forward = edge.Orientation != "Reversed"
+    return (last if at_end == forward else first), (1.0 if forward else -1.0)
+
+
+def edge_curvature_vector(edge, at_end):
+    """(P' x P'') / |P'|^3 at the edge's end (or start), along the edge's parameter: its
+    length is the curvature, its direction the osculating plane's normal."""
+    u, _ = end_parameter(edge, at_end)
+    _, d1, d2 = (v[0] for v in EdgeCurve(edge).derivatives([u]))
+    return np.cross(d1, d2) / np.linalg.norm(d1) ** 3
 
 
 def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
@@ -52,18 +83,89 @@ def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
     return ps, ts, pe, te
 
 
+def check_continuity(continuity):
+    """"G1" or "G2" (any case) -> the enumeration value."""
+    if isinstance(continuity, str) and continuity.upper() in CONTINUITY_VALUES:
+        return continuity.upper()
+    raise EulerFilletError(f"continuity must be one of {CONTINUITY_VALUES}, got {continuity!r}")
+
+
+def blend_plane(ps, ts, pe, te, curvatures):
+    """(origin P_S, unit chord e_1, e_2, unit normal n) of the plane of planar G2 data;
+    EulerFilletError for space data (tangents or curvature planes off the plane)."""
+    ps, ts, pe, te = (np.asarray(v, dtype=float) for v in (ps, ts, pe, te))
+    chord = pe - ps
+    length = np.linalg.norm(chord)
+    e1 = chord / length
+    # the plane's normal from the tangent or the curvature vector (a normal itself) that
+    # fixes it best: |e_1 x T| and |c| |chord| measure how well
+    candidates = [np.cross(e1, ts), np.cross(e1, te)] + [c * length for c in curvatures]
+    normal = max(candidates, key=np.linalg.norm)
+    if np.linalg.norm(normal) <= PLANAR_TOLERANCE:
+        normal = np.cross(e1, np.eye(3)[int(np.argmin(np.abs(e1)))])
+    normal = normal / np.linalg.norm(normal)
+    off = max([abs(normal @ ts), abs(normal @ te)]
+              + [np.linalg.norm(np.cross(c, normal)) * length for c in curvatures])
+    if off > PLANAR_TOLERANCE:
+        raise EulerFilletError(
+            f"continuity G2: the edges' ends are not in one plane (tangent or curvature {off:.3g} off "
+            f"it); G2 blends are planar only, use continuity G1 for space data")
+    return ps, e1, np.cross(normal, e1), normal
+
+
+def planar_g2(edge_a, edge_b, reverse_a, reverse_b, key, limit):
+    """hermite_g2 on the edges' ends in their plane; the result placed back in space."""
+    ps, ts, pe, te = blend_data(edge_a, edge_b, reverse_a, reverse_b)
+    vectors = [edge_curvature_vector(edge_a, not reverse_a), edge_curvature_vector(edge_b, reverse_b)]
+    origin, e1, e2, normal = blend_plane(ps, ts, pe, te, vectors)
+    signs = [end_parameter(edge_a, not reverse_a)[1] * (-1.0 if reverse_a else 1.0),
+             end_parameter(edge_b, reverse_b)[1] * (-1.0 if reverse_b else 1.0)]
+    ks, ke = (sign * float(v @ normal) for sign, v in zip(signs, vectors))
+    frame = np.stack([e1, e2])
+
+    def local(v, point=False):
+        return frame @ (np.asarray(v, dtype=float) - (origin if point else 0.0))
+
+    result = hermite_g2(local(ps, True), local(ts), ks, local(pe, True), local(te), ke, method=key,
+                        max_polygon_size=limit)
+    for segment in result.segments:
+        segment.poles = origin + segment.poles @ frame
+    result.segments[0].poles[0], result.segments[-1].poles[-1] = ps, pe
+    return result
+
+
+def joined_curve(segments):
+    """Segments joined end to end -> one ``Part.BSplineCurve``: a single segment as it is,
+    Bézier pieces raised to the highest degree n, joined with interior knots of
+    multiplicity n (the same curve)."""
+    if len(segments) == 1:
+        return segment_curve(segments[0])
+    degree = max(int(s.degree) for s in segments)
+    pieces = [elevate_degree(s.poles, degree) for s in segments]
+    poles = np.concatenate([pieces[0]] + [p[1:] for p in pieces[1:]])
+    count = len(segments)
+    mults = [degree + 1] + [degree] * (count - 1) + [degree + 1]
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots(to_vectors(poles), mults, [float(k) for k in range(count + 1)], False, degree)
+    return curve
+
+
 def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
-                max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
+                max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, continuity="G1"):
     """The blend edge and the core's result, from two links (see ``pick_edge``)."""
     key = method_of(method).key
     _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
-    data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
-    result = blend_3d(*data, method=key, max_polygon_size=limit)
-    return segment_curve(result.segments[0]).toShape(), result
+    continuity = check_continuity(continuity)
+    edges = pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB")
+    if continuity == "G2":
+        result = planar_g2(*edges, reverse_a, reverse_b, key, limit)
+    else:
+        result = blend_3d(*blend_data(*edges, reverse_a, reverse_b), method=key, max_polygon_size=limit)
+    return joined_curve(result.segments).toShape(), result
 
 
 PROPERTIES = {"method": "Method", "reverse_a": "ReverseA", "reverse_b": "ReverseB",
-              "max_polygon_size": "MaxPolygonSize"}    # build_blend keyword -> property
+              "max_polygon_size": "MaxPolygonSize", "continuity": "Continuity"}  # build_blend keyword -> property
 
 
 def feature_options(obj):
@@ -72,7 +174,7 @@ def feature_options(obj):
 
 
 class EulerBlend(PlainDataProxy):
-    """Proxy of a G1 Euler blend between two edges."""
+    """Proxy of a G1 or G2 Euler blend between two edges."""
 
     Type = "EulerBlend"
     GROUP = "Blend"
@@ -85,6 +187,9 @@ class EulerBlend(PlainDataProxy):
         ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
         ("App::PropertyIntegerConstraint", "MaxPolygonSize", "Largest Euler polygon size n tried",
          (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, 1)),
+        ("App::PropertyEnumeration", "Continuity", "G1: tangent continuous (space edges too); G2: "
+                                                   "curvature continuous too (edges in one plane)",
+         CONTINUITY_VALUES),
     )
     OUTPUTS = (
         ("App::PropertyInteger", "Degree", "Degree of the blend curve"),

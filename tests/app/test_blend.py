@@ -108,3 +108,122 @@ def test_saved_document_round_trip(tmp_path):
         assert "Invalid" not in restored.State
         assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
         assert restored.Degree == degree
+
+
+# -- continuity G2 -----------------------------------------------------------------------------
+
+def arc(doc, centre, radius, start_deg, end_deg, name):
+    """A Part::Feature arc of circle in the XY plane, counter-clockwise from start to end."""
+    circle = Part.Circle(centre, V(0, 0, 1), radius)
+    feature = doc.addObject("Part::Feature", name)
+    feature.Shape = Part.ArcOfCircle(circle, math.radians(start_deg), math.radians(end_deg)).toShape()
+    return feature
+
+
+def spline(doc, points, name):
+    """A Part::Feature B-spline interpolating points (XY plane)."""
+    curve = Part.BSplineCurve()
+    curve.interpolate(points)
+    feature = doc.addObject("Part::Feature", name)
+    feature.Shape = curve.toShape()
+    return feature
+
+
+def signed_curvature(edge, count):
+    """Signed curvature (d1 x d2).z / |d1|^3 along an XY-plane edge, from the Part edge."""
+    u0, u1 = edge.ParameterRange
+    values = []
+    for i in range(count):
+        u = u0 + (u1 - u0) * i / (count - 1)
+        d1, d2 = edge.derivative1At(u), edge.derivative2At(u)
+        values.append(d1.cross(d2).z / d1.Length ** 3)
+    return values
+
+
+def travel_end(edge, at_end, backwards=False):
+    """(point, unit tangent, signed curvature) at an XY-plane edge's end (or start) along the
+    direction it is travelled (the edge's direction, or against it with ``backwards``)."""
+    (p0, t0, _), (p1, t1, _) = edge_ends(edge)
+    u0, u1 = edge.ParameterRange
+    forward = edge.Orientation != "Reversed"
+    u = u1 if at_end == forward else u0
+    d1, d2 = edge.derivative1At(u), edge.derivative2At(u)
+    sign = (1.0 if forward else -1.0) * (-1.0 if backwards else 1.0)
+    tangent = (t1 if at_end else t0) * (-1.0 if backwards else 1.0)
+    return (p1 if at_end else p0), tangent, sign * d1.cross(d2).z / d1.Length ** 3
+
+
+def g2_gaps(edge_a, blend_edge, edge_b, reverse_a=False, reverse_b=False):
+    """(point, tangent, signed curvature) gaps at both joints, measured on the Part edges;
+    the point gap and the curvature gap relative to the chord."""
+    leave, join = travel_end(edge_a, not reverse_a, reverse_a), travel_end(edge_b, reverse_b, reverse_b)
+    start, end = travel_end(blend_edge, False), travel_end(blend_edge, True)
+    chord = (end[0] - start[0]).Length
+    return [((p[0] - q[0]).Length / chord, angle(p[1], q[1]), abs(p[2] - q[2]) * chord)
+            for p, q in ((leave, start), (join, end))]
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_g2_blend_between_two_arcs_is_g2_on_the_part_edges(doc, method):
+    a = arc(doc, V(0, 0, 0), 10.0, -60.0, 0.0, "ArcA")
+    b = arc(doc, V(6, 14, 0), 4.0, 0.0, 90.0, "ArcB")
+    doc.recompute()
+    blend = freecad_euler.make_blend(a, b, method=method, continuity="G2")
+    assert blend.Continuity == "G2"
+    edge, = blend.Shape.Edges
+    for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0]):
+        assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+    assert max(abs(p.z) for p in edge.Curve.getPoles()) <= 1e-12
+    assert extremum_count(signed_curvature(edge, 2001)) <= 2
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_g2_blend_between_an_arc_and_a_bspline(doc, method):
+    a = arc(doc, V(0, 0, 0), 10.0, -60.0, 0.0, "ArcA")
+    b = spline(doc, [V(12, 12, 0), V(14, 16, 0), V(18, 18, 0), V(22, 17, 0)], "SplineB")
+    doc.recompute()
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), method=method, continuity="G2")
+    edge, = blend.Shape.Edges
+    for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0]):
+        assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+
+
+def test_g2_curvature_sign_follows_reversed_edges(doc):
+    """Leaving an arc from its start (ReverseA) runs it backwards: its curvature changes sign."""
+    a = arc(doc, V(0, 0, 0), 10.0, 0.0, 60.0, "ArcA")
+    b = arc(doc, V(16, -8, 0), 6.0, 90.0, 180.0, "ArcB")
+    doc.recompute()
+    blend = freecad_euler.make_blend(a, b, continuity="G2", reverse_a=True, reverse_b=True)
+    edge, = blend.Shape.Edges
+    for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0], True, True):
+        assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+
+
+def test_g2_refuses_space_data_and_bad_values(doc, skew_lines):
+    a, b = skew_lines
+    count = len(doc.Objects)
+    with pytest.raises(EulerFilletError, match="not in one plane"):
+        freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), continuity="G2")
+    for bad in ("G3", "", None, 2):
+        with pytest.raises(EulerFilletError, match="continuity"):
+            freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), continuity=bad)
+    assert len(doc.Objects) == count
+
+
+def test_continuity_is_saved_and_old_documents_get_g1(tmp_path):
+    doc = FreeCAD.newDocument("BlendG2RoundTrip")
+    a = arc(doc, V(0, 0, 0), 10.0, -60.0, 0.0, "ArcA")
+    b = arc(doc, V(6, 14, 0), 4.0, 0.0, 90.0, "ArcB")
+    doc.recompute()
+    blend = freecad_euler.make_blend(a, b, continuity="G2")
+    old = freecad_euler.make_blend(a, b)
+    old.removeProperty("Continuity")   # as saved before the property existed
+    name, old_name, length = blend.Name, old.Name, blend.Shape.Edges[0].Length
+    with reopened(doc, tmp_path, "blend_g2.FCStd") as again:
+        restored = again.getObject(name)
+        assert restored.Continuity == "G2"
+        assert again.getObject(old_name).Continuity == "G1"
+        restored.touch()
+        again.recompute()
+        assert "Invalid" not in restored.State
+        assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
