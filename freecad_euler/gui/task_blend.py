@@ -1,9 +1,10 @@
-"""Task panel of the Euler blend between two edges: method, flips, live preview."""
+"""Task panel of the Euler blend between two edges: method, continuity, flips, live preview."""
 
 import math
 
 from PySide import QtGui
 
+from freecad_euler.app.blend_feature import CONTINUITY_VALUES
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.gui import console
@@ -45,6 +46,8 @@ class BlendTaskPanel(TaskPanel):
         layout.addRow(label)
         self.method = self._method_combo(blend.Method if blend else method)
         layout.addRow(translate(CONTEXT, "Method"), self.method)
+        self.continuity = self._continuity_combo(blend.Continuity if blend else "G1")
+        layout.addRow(translate(CONTEXT, "Continuity"), self.continuity)
         self.reverse_a = QtGui.QCheckBox(translate(CONTEXT, "Leave the first edge from its start"))
         self.reverse_a.setObjectName("reverseACheck")
         self.reverse_b = QtGui.QCheckBox(translate(CONTEXT, "Join the second edge at its end"))
@@ -61,7 +64,7 @@ class BlendTaskPanel(TaskPanel):
         layout.addRow(translate(CONTEXT, "Max polygon size"), self.max_polygon_size)
         layout.addRow(self.comb)
         self._add_status_labels(layout.addRow)
-        for signal in (self.method.currentIndexChanged, self.reverse_a.toggled,
+        for signal in (self.method.currentIndexChanged, self.continuity.currentIndexChanged, self.reverse_a.toggled,
                        self.reverse_b.toggled, self.max_polygon_size.valueChanged, self.comb.toggled):
             signal.connect(self._changed)
         return form
@@ -69,7 +72,19 @@ class BlendTaskPanel(TaskPanel):
     def options(self):
         return dict(method=self.method.itemData(self.method.currentIndex()),
                     reverse_a=self.reverse_a.isChecked(), reverse_b=self.reverse_b.isChecked(),
-                    max_polygon_size=int(self.max_polygon_size.value()))
+                    max_polygon_size=int(self.max_polygon_size.value()),
+                    continuity=self.continuity.itemData(self.continuity.currentIndex()))
+
+    @staticmethod
+    def _continuity_combo(value):
+        combo = QtGui.QComboBox()
+        combo.setObjectName("continuityCombo")
+        labels = {"G1": translate(CONTEXT, "G1: tangents match (space edges too)"),
+                  "G2": translate(CONTEXT, "G2: curvatures match too (edges in one plane)")}
+        for entry in CONTINUITY_VALUES:
+            combo.addItem(labels[entry], entry)
+        combo.setCurrentIndex(max(combo.findData(value), 0))
+        return combo
 
     # -- computing and drawing -----------------------------------------------
     def compute(self):
@@ -82,9 +97,12 @@ class BlendTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        self.result_label.setText(
-            translate(CONTEXT, "Degree {} (Euler polygon n = {}); tangents {}° off the middle plane").format(
-                result.degree, result.polygon_size, f"{math.degrees(abs(result.elevation)):.3g}"))
+        text = translate(CONTEXT, "Degree {} (Euler polygon n = {}); tangents {}° off the middle plane").format(
+            result.degree, result.polygon_size, f"{math.degrees(abs(result.elevation)):.3g}")
+        if hasattr(result, "extrema"):
+            text = translate(CONTEXT, "G2: degree {} (Euler polygon n = {}), {} interior curvature extrema").format(
+                result.degree, result.polygon_size, result.extrema)
+        self.result_label.setText(text)
 
     def _draw(self, edge):
         self.preview.show(edge, comb=self.comb.isChecked() and self.comb.isVisible())

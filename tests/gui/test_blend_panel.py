@@ -1,6 +1,9 @@
 """The Euler blend command and its task panel."""
+import math
+
 import FreeCAD
 import FreeCADGui
+import Part
 from PySide import QtGui
 
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
@@ -76,3 +79,33 @@ def test_blend_edit_by_double_click(doc, skew_lines):
     press("OK")
     assert blend.Method == "BSpline" and blend.Degree == 3
     assert FreeCADGui.ActiveDocument.getInEdit() is None
+
+
+def arc(doc, centre, radius, start_deg, end_deg, name):
+    feature = doc.addObject("Part::Feature", name)
+    circle = Part.Circle(centre, V(0, 0, 1), radius)
+    feature.Shape = Part.ArcOfCircle(circle, math.radians(start_deg), math.radians(end_deg)).toShape()
+    return feature
+
+
+def test_blend_panel_g2(doc, monkeypatch):
+    lines = []
+    original = FreeCADGui.doCommand
+    monkeypatch.setattr(FreeCADGui, "doCommand", lambda line: (lines.append(line), original(line)))
+    a = arc(doc, V(0, 0, 0), 10.0, -60.0, 0.0, "ArcA")
+    b = arc(doc, V(6, 14, 0), 4.0, 0.0, 90.0, "ArcB")
+    doc.recompute()
+    pick(a, b)
+    assert run_command("EulerFillet_Blend")
+    combo = widget("continuityCombo", QtGui.QComboBox)
+    assert [combo.itemData(i) for i in range(combo.count())] == ["G1", "G2"]
+    assert combo.itemData(combo.currentIndex()) == "G1"
+    set_combo("continuityCombo", "G2")
+    assert "G2" in widget("resultLabel", QtGui.QLabel).text()
+    press("OK")
+    blend, = euler_objects(doc, "EulerBlend")
+    assert blend.Continuity == "G2"
+    assert any(line.startswith("freecad_euler.make_blend(") and 'continuity="G2"' in line for line in lines)
+    edge, = blend.Shape.Edges
+    first = edge.FirstParameter
+    assert abs(edge.Curve.curvature(first) - 0.1) * 14.0 < 1e-7

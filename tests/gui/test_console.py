@@ -188,7 +188,7 @@ def test_blend_command_prints_make_blend_and_replays(doc, skew_lines, tmp_path, 
     assert console_lines[-2] == (
         f'freecad_euler.make_blend((App.ActiveDocument.getObject("{a.Name}"), ["Edge1"]), '
         f'(App.ActiveDocument.getObject("{b.Name}"), ["Edge1"]), method="BSpline", reverse_a=False, '
-        'reverse_b=False, max_polygon_size=20, comb=True)')
+        'reverse_b=False, max_polygon_size=20, continuity="G1", comb=True)')
     assert len(euler_objects(doc, "EulerBlend")) == 1
     check_replay(doc, path, console_lines, copies)
 
