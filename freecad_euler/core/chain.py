@@ -10,9 +10,10 @@ line (the chord) or a curved edge: anything with an arc length ``length`` and a
   closed one when it has no curved edge), with the chain's corners of that run.
 * A corner at which the two edges are already tangent (|turn| < TANGENT_TOLERANCE, a
   slot's line-arc joints) is left as it is and listed in ``skipped`` and ``tangent``.
-* A corner next to a curved edge, at an angle, is rounded by curved_corner.py: its sizes
-  are arc lengths measured from the corner along each neighbour, and the neighbour is
-  trimmed there (its kept stretch is a ``CurvedPiece``).
+* A corner next to a curved edge, at an angle, is rounded by
+  curved_corner.corner_next_to_curves (docs/method.md §3.3): its setback is an arc length
+  measured from the corner along each neighbour, and the neighbour is trimmed there (its
+  kept stretch is a ``CurvedPiece``).
 """
 from __future__ import annotations
 
@@ -24,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import checks
-from .curved_corner import CurvedCorner, curved_corner
+from .curved_corner import CurvedCorner, corner_next_to_curves
 from .errors import EulerFilletError
 from .half import half_shape
 from .method import BEZIER, EulerMethod, MethodLike, method_of
@@ -261,7 +262,7 @@ def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: Float
 
 
 def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, setback: float,
-                   polygon_size: Optional[int], max_polygon_size: int) -> CurvedCorner:
+                   method: EulerMethod, polygon_size: Optional[int], max_polygon_size: int) -> CurvedCorner:
     """The fillet at corner c next to a curved edge, from the neighbours' states at the setback."""
     k_in, k_out = (c - 1) % edge_count, c % edge_count
     if k_in in curves:
@@ -274,8 +275,8 @@ def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, ed
     else:
         t_e = (pts[(c + 1) % len(pts)] - pts[c]) / _edge_length(pts, curves, k_out)
         p_e, k_e = pts[c] + setback * t_e, 0.0
-    return curved_corner(p_s, t_s, k_s, p_e, t_e, k_e, label=c, polygon_size=polygon_size,
-                         max_polygon_size=max_polygon_size)
+    return corner_next_to_curves(p_s, t_s, k_s, p_e, t_e, k_e, method=method, label=c, polygon_size=polygon_size,
+                                 max_polygon_size=max_polygon_size)
 
 
 def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed: bool) -> list[int]:
@@ -348,14 +349,14 @@ def fillet_chain(
     fillets = {}
     for c in at_angle:
         def solve(setback: float, c: int = c) -> CurvedCorner:
-            return _curved_fillet(pts, curves, c, edge_count, setback, polygon_size, max_polygon_size)
+            return _curved_fillet(pts, curves, c, edge_count, setback, method, polygon_size, max_polygon_size)
 
         setback, fillets[c] = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c], solve)
         trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = result.setbacks[c] = setback
     _check_trims(pts, curves, trims)
     for c in at_angle:
         if fillets[c] is None:
-            fillets[c] = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], polygon_size,
+            fillets[c] = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], method, polygon_size,
                                         max_polygon_size)
         corner = fillets[c]
         result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size

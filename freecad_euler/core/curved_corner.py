@@ -37,7 +37,8 @@ from .checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
 from .errors import EulerFilletError
 from .half import choose_n
 from .monotone import critical_angle, curvature_is_monotone
-from .method import BEZIER
+from .hermite_g2 import hermite_g2
+from .method import BEZIER, BSPLINE, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
 from .segments import Segment, SegmentKind
 
@@ -49,6 +50,9 @@ MIN_DEGREE = 5
 SPLIT_GRID = np.linspace(0.0, 1.0, 241)[1:-1]
 #: Regula falsi (Illinois) steps at most refining the root of (C2).
 REFINE_STEPS = 100
+#: Samples and golden-section steps locating the largest |curvature| of a B-spline fillet.
+PEAK_SAMPLES = 2001
+GOLDEN_STEPS = 80
 #: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
 FIXED_POINT_STEPS = 60
 SETTLED = 1e-13
@@ -56,13 +60,14 @@ SETTLED = 1e-13
 
 @dataclass(slots=True)
 class CurvedCorner:
-    """A fillet next to curved edges: its two Bézier halves (path order), the Euler polygon
-    size n, the curve degree d, beta_1 and beta_2, and the largest |curvature| (at the join)."""
+    """A fillet next to curved edges: its pieces in path order (two Bézier halves, or one
+    cubic B-spline from hermite_g2), the Euler polygon size n, the curve degree d, the
+    halves' turnings beta_1 and beta_2 (None for the B-spline), and the largest |curvature|."""
 
-    segments: tuple[Segment, Segment]
+    segments: tuple[Segment, ...]
     polygon_size: int
     degree: int
-    split: tuple[float, float]
+    split: Optional[tuple[float, float]]
     max_curvature: float
 
 
@@ -270,3 +275,44 @@ def curved_corner(
     raise EulerFilletError(
         f"corner {label}: the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one "
         f"curvature extremum) up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size")
+
+
+def peak_curvature(segment: Segment) -> float:
+    """The largest |curvature| of a segment: the best of PEAK_SAMPLES samples, refined by
+    golden-section search between its neighbours (the peak of a one-extremum fillet)."""
+    lo, hi = segment.domain
+    t = np.linspace(lo, hi, PEAK_SAMPLES)
+    k = np.abs(segment.curvature(t))
+    i = int(np.argmax(k))
+    a, b = t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)]
+    ratio = (np.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(GOLDEN_STEPS):
+        c, d = b - ratio * (b - a), a + ratio * (b - a)
+        kc, kd = np.abs(segment.curvature(np.array([c, d])))
+        if kc >= kd:
+            b = d
+        else:
+            a = c
+    return float(max(k[i], np.abs(segment.curvature(np.array([0.5 * (a + b)])))[0]))
+
+
+def corner_next_to_curves(
+    ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLike, ke: float, *,
+    method: MethodLike = BEZIER, label: object = "corner", polygon_size: Optional[int] = None,
+    max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
+) -> CurvedCorner:
+    """The fillet of a corner next to curved edges in the method's form: Euler Bézier, the two
+    halves of curved_corner; Euler B-spline, the one cubic of hermite_g2 (G2 Hermite on one
+    equal-edge polygon) where it has exactly one curvature extremum (proved there), else the
+    two Bézier halves."""
+    if method_of(method) is BSPLINE:
+        try:
+            blend = hermite_g2(ps, ts, ks, pe, te, ke, method=BSPLINE, polygon_size=polygon_size,
+                               max_polygon_size=max_polygon_size)
+        except EulerFilletError:
+            blend = None
+        if blend is not None and blend.extrema == 1:
+            (segment,) = blend.segments
+            return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak_curvature(segment))
+    return curved_corner(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,
+                         max_polygon_size=max_polygon_size)

@@ -206,6 +206,9 @@ def arched_window():
 
 
 CURVED = {"half_disc": (half_disc, 2), "lens": (lens, 2), "arched_window": (arched_window, 4)}
+#: Where the B-spline method's hermite_g2 cubic has one curvature extremum at every corner
+#: (at the lens's arc-arc corners it finds none, and the two Bezier halves are used).
+ONE_CUBIC = ("half_disc", "arched_window")
 
 
 def arc_lengths(shape):
@@ -235,6 +238,11 @@ def test_make_fillet_rounds_corners_next_to_arcs(doc, shape, method, entry):
     arcs, lengths = circles(base.Shape), arc_lengths(base.Shape)
     fillet = freecad_euler.make_fillet(base, method=method, size=1.0)
     assert len(fillet.RoundedCorners) == rounded and list(fillet.SkippedCorners) == []
+    bsplines = [e for e in fillet.Shape.Edges if isinstance(e.Curve, Part.BSplineCurve)]
+    if method == "BSpline" and shape in ONE_CUBIC:      # one cubic B-spline per corner, next to arcs too
+        assert list(fillet.Degrees) == [3] * rounded and len(bsplines) == rounded
+    else:                            # two Euler Bezier halves per corner
+        assert len(bsplines) == 2 * rounded and min(fillet.Degrees) >= 4
     wire = fillet.Shape.Wires[0]
     assert wire.isClosed() and len(wire.Edges) == len(fillet.Shape.Edges)
     assert circles(fillet.Shape) == arcs          # trimmed arcs of the same circles

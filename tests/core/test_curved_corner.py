@@ -20,8 +20,7 @@ def end_state(segment, t):
 
 
 def extrema(segments, samples=2000):
-    t = np.linspace(0.0, 1.0, samples)
-    kappa = np.concatenate([s.curvature(t) for s in segments])
+    kappa = np.concatenate([s.curvature(s.parameters(samples)) for s in segments])
     steps = np.diff(kappa)
     steps = steps[np.abs(steps) > 1e-9 * np.abs(kappa).max()]
     return int(np.count_nonzero(np.diff(np.sign(steps))))
@@ -119,15 +118,19 @@ def test_chain_rounds_line_arc_corners_and_trims_the_arc(method):
     assert len(arcs) == 1 and arcs[0].start == pytest.approx(1.0) and arcs[0].end == pytest.approx(5 * np.pi - 1)
     lines = [p for p in result.pieces if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
     assert len(lines) == 1 and np.allclose(lines[0].poles, [[-4.0, 0.0], [4.0, 0.0]])
+    pieces = 2 if method == "bezier" else 1      # two Euler Bezier halves / one cubic B-spline
     fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
-    assert len(fillets) == 4
+    assert len(fillets) == 2 * pieces
+    assert all(f.kind == ("bezier" if method == "bezier" else "bspline") for f in fillets)
     arc = curves[1]
     by_corner = {v: [f for f in fillets if f.corner == v] for v in (0, 1)}
-    assert [len(halves) for halves in by_corner.values()] == [2, 2]
+    assert [len(halves) for halves in by_corner.values()] == [pieces, pieces]
     assert all(extrema(halves) == 1 for halves in by_corner.values())
     # at corner 1 the fillet ends on the arc at arc length 1 from the corner, at corner 0 it
     # starts there, 1 before the arc's end
-    for (p, t, k), s in ((end_state(by_corner[1][1], 1.0), 1.0), (end_state(by_corner[0][0], 0.0), 5 * np.pi - 1)):
+    last = by_corner[1][-1]
+    for (p, t, k), s in ((end_state(last, last.domain[1]), 1.0),
+                         (end_state(by_corner[0][0], by_corner[0][0].domain[0]), 5 * np.pi - 1)):
         q, u, c = arc.frame(s)
         assert np.allclose(p, q, atol=1e-12) and np.allclose(t, u, atol=1e-12) and k == pytest.approx(c, abs=1e-9)
 
@@ -190,3 +193,21 @@ def test_deviation_and_min_radius_next_to_curves_are_met(kind, size):
             assert 1.0 / result.max_curvature[vertex] == pytest.approx(size, rel=1e-9)
         else:
             assert np.linalg.norm(first.poles[-1] - points[vertex]) == pytest.approx(size, rel=1e-9)
+
+
+@pytest.mark.parametrize("radius, side", [(5.0, 1.0), (2.0, -1.0), (1.5, -1.0)])
+def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
+    from freecad_euler.core.curved_corner import corner_next_to_curves, peak_curvature
+
+    data = line_then_arc(radius, side)
+    corner = corner_next_to_curves(*data, method="bspline")
+    (segment,) = corner.segments
+    assert segment.kind == "bspline" and segment.degree == 3 and corner.split is None
+    ps, ts, ks, pe, te, ke = data
+    for (p, t, k), (q, u, c) in ((end_state(segment, segment.domain[0]), (ps, ts, ks)),
+                                 (end_state(segment, segment.domain[1]), (pe, te, ke))):
+        assert np.allclose(p, q, atol=1e-12) and np.linalg.norm(t - u) <= 1e-9 and abs(k - c) <= 1e-8
+    assert extrema([segment]) == 1
+    sampled = np.abs(segment.curvature(segment.parameters(20001))).max()
+    assert corner.max_curvature == pytest.approx(sampled, rel=1e-6) and corner.max_curvature >= sampled
+    assert peak_curvature(segment) == corner.max_curvature
