@@ -268,8 +268,9 @@ class _Plan:
         lines = {geo for geo, pos in refs if (geo, pos) in self.moved and geo in self.trimmed}
         if c.Type in LENGTH_TYPES and c.First in self.trimmed and c.FirstPos == 0 and c.Second == UNDEF:
             lines.add(c.First)
-        if c.Type == "Equal":
-            lines |= {geo for geo in (c.First, c.Second) if geo in self.trimmed}
+        if c.Type == "Equal":      # an Equal radius of a trimmed arc stays valid on it
+            lines |= {geo for geo in (c.First, c.Second)
+                      if geo in self.trimmed and isinstance(self.originals[geo], Part.LineSegment)}
         return lines
 
     def build(self):
@@ -319,6 +320,10 @@ class _Plan:
     def _extent_ties(self, extents):
         ties = []
         for line, extent in extents.items():
+            if isinstance(self.originals[line], Part.ArcOfCircle):    # the copy stays on the arc's circle
+                ties += [Sketcher.Constraint("Coincident", extent, MID, line, MID),
+                         Sketcher.Constraint("Equal", extent, line)]
+                continue
             for pos in (START, END):
                 if (line, pos) in self.moved:
                     ties.append(Sketcher.Constraint("PointOnObject", line, pos, extent))

@@ -378,3 +378,24 @@ def test_every_size_mode_next_to_arcs(doc, size_mode, size):
     if size_mode == "MinRadius":
         assert list(fillet.MinRadii) == pytest.approx([size, size], rel=1e-9)
     assert_fillets_g2(fillet.Shape.Wires[0], 2)
+
+
+def test_constraints_on_the_arcs_stay_valid(doc, console):
+    """A lens whose arcs are Equal, one with a Radius, its corner points dimensioned: after
+    fillet_sketch the sketch solves clean; the arcs keep their circle through a radius edit
+    and the fillets stay tangent to them."""
+    sketch = profile_sketch(doc, lens())
+    sketch.addConstraint([Sketcher.Constraint("Equal", 0, 1), Sketcher.Constraint("Radius", 0, 10.0),
+                          Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 6.0),
+                          Sketcher.Constraint("PointOnObject", 0, 1, -1),
+                          Sketcher.Constraint("DistanceX", 1, 1, -1, 1, 6.0)])
+    assert sketch.solve() == 0
+    freecad_euler.fillet_sketch(sketch, method="Bezier", size=1.0)
+    solved_wire(doc, sketch, console)
+    radius = [c.Type for c in sketch.Constraints].index("Radius")
+    for value in (10.5, 9.0):
+        sketch.setDatum(radius, FreeCAD.Units.Quantity(f"{value} mm"))
+        wire = solved_wire(doc, sketch, console)
+        arcs = [e for e in wire.Edges if isinstance(e.Curve, Part.Circle)]
+        assert len(arcs) == 2 and [a.Curve.Radius for a in arcs] == pytest.approx([value, value])
+        assert max(g[0] for g in fillet_joints(wire)) <= 1e-9
