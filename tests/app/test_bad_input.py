@@ -251,3 +251,25 @@ def test_recompute_of_a_holed_face_base_marks_the_feature_invalid(doc, console):
     doc.recompute()
     assert not fillet.isValid()
     assert f"{fillet.Label}: Square: the edges form 2 disconnected" in console()
+
+
+def tight_hook(doc):
+    """A line into an arc of radius 1.2 at 90 deg (corner 1), closed by a line."""
+    return sketch_with(doc, [Part.LineSegment(V(-10, 0, 0), V(0, 0, 0)),
+                             Part.ArcOfCircle(Part.Circle(V(-1.2, 0, 0), V(0, 0, 1), 1.2), 0.0, 1.5707963267948966),
+                             Part.LineSegment(V(-1.2, 1.2, 0), V(-10, 0, 0))])
+
+
+@pytest.mark.parametrize("entry", ("make_fillet", "fillet_sketch"))
+def test_no_fair_fillet_next_to_a_tight_arc(doc, entry):
+    """Setback 1 on an arc of radius 1.2 needs polygon size 9 for one curvature extremum:
+    with max_polygon_size 8 it is refused, naming the corner, and nothing changes."""
+    sketch = tight_hook(doc)
+    before, sketch_before = document_state(doc), sketch_state(sketch)
+    make = getattr(freecad_euler, entry)
+    with pytest.raises(EulerFilletError, match="Bad: corner 1: .* leaves no fair fillet .* up to polygon size 8"):
+        make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=8)
+    assert document_state(doc) == before and sketch_state(sketch) == sketch_before
+    done = make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=9)
+    polygon_sizes = done.PolygonSizes if entry == "make_fillet" else list(done.result.polygon_sizes.values())
+    assert list(polygon_sizes) == [9]
