@@ -46,18 +46,27 @@ def tangent_at(geo, end):
     return unit(edge.tangentAt(edge.LastParameter if end else edge.FirstParameter))
 
 
+def end_point(geo, pos):
+    return geo.StartPoint if pos == 1 else geo.EndPoint
+
+
 def profile_sketch(doc, geometry, name="Sketch"):
-    """A sketch of ``geometry`` (a closed chain in order, each piece ending where the next
-    starts) with a coincident constraint at every joint, a tangent one where the pieces
-    meet tangentially."""
+    """A sketch of ``geometry`` (a closed chain in order; each piece may run either way) with
+    a coincident constraint at every joint, a tangent one where the pieces meet tangentially
+    along the walk."""
     sketch = doc.addObject("Sketcher::SketchObject", name)
     sketch.addGeometry(geometry, False)
     count = len(geometry)
-    constraints = []
+    constraints, entry = [], 1
     for i in range(count):
-        j = (i + 1) % count
-        tangent = (tangent_at(geometry[i], True) - tangent_at(geometry[j], False)).Length < 1e-9
-        constraints.append(Sketcher.Constraint("Tangent" if tangent else "Coincident", i, 2, j, 1))
+        j, leave = (i + 1) % count, 3 - entry
+        here = end_point(geometry[i], leave)
+        arrive = 1 if j == 0 or (end_point(geometry[j], 1) - here).Length < 1e-9 else 2
+        out_dir = tangent_at(geometry[i], leave == 2) * (1 if leave == 2 else -1)
+        in_dir = tangent_at(geometry[j], arrive == 2) * (1 if arrive == 1 else -1)
+        tangent = (out_dir - in_dir).Length < 1e-9
+        constraints.append(Sketcher.Constraint("Tangent" if tangent else "Coincident", i, leave, j, arrive))
+        entry = arrive
     sketch.addConstraint(constraints)
     doc.recompute()
     assert sketch.solve() == 0
@@ -192,6 +201,12 @@ def half_disc():
     return [Part.LineSegment(V(-5, 0, 0), V(5, 0, 0)), arc((0, 0), 5.0, 0.0, math.pi)]
 
 
+def half_disc_against_the_arc():
+    """The half disc walked clockwise: its first line runs from (5, 0) to (-5, 0), so the
+    chain runs along the (counter-clockwise) arc against its parameter."""
+    return [Part.LineSegment(V(5, 0, 0), V(-5, 0, 0)), arc((0, 0), 5.0, 0.0, math.pi)]
+
+
 def lens():
     """Two arcs of radius 10 through (-6, 0) and (6, 0): two arc-arc corners at 106 deg."""
     a = math.atan2(8, 6)
@@ -205,10 +220,11 @@ def arched_window():
             arc((5, 0), math.hypot(5, 5), math.pi / 4, 3 * math.pi / 4), Part.LineSegment(V(0, 5, 0), V(0, 0, 0))]
 
 
-CURVED = {"half_disc": (half_disc, 2), "lens": (lens, 2), "arched_window": (arched_window, 4)}
+CURVED = {"half_disc": (half_disc, 2), "lens": (lens, 2), "arched_window": (arched_window, 4),
+          "half_disc_against_the_arc": (half_disc_against_the_arc, 2)}
 #: Where the B-spline method's hermite_g2 cubic has one curvature extremum at every corner
 #: (at the lens's arc-arc corners it finds none, and the two Bezier halves are used).
-ONE_CUBIC = ("half_disc", "arched_window")
+ONE_CUBIC = ("half_disc", "arched_window", "half_disc_against_the_arc")
 
 
 def arc_lengths(shape):
