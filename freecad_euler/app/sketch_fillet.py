@@ -48,7 +48,8 @@ import Part
 import Sketcher
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, fillet_points, per_corner
+from freecad_euler.app.fillet_feature import report_tangent
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_corners, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, named_errors, object_label, polyline_from_shape
 from freecad_euler.core.errors import EulerFilletError
@@ -467,6 +468,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
         result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method,
                                size_mode=size_mode, size=size, corners=corners, polygon_size=polygon_size,
                                max_polygon_size=max_polygon_size)
+    report_tangent(object_label(sketch), check_corners(corners), result)
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
         raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight or tangent)")

@@ -143,7 +143,29 @@ def test_a_picked_tangent_joint_is_left_and_reported(doc, console):
     sketch = profile_sketch(doc, d_shape())
     fillet = freecad_euler.make_fillet(sketch, size=1.0, corners=[0, 1])
     assert list(fillet.RoundedCorners) == [1] and list(fillet.SkippedCorners) == [0]
-    assert "corner 0: the edges meet tangentially" in console()
+    assert "Sketch: corner 0: the edges meet tangentially" in console()
+    done = freecad_euler.fillet_sketch(sketch, size=1.0, corners=[0, 1])
+    assert sorted(done.result.degrees) == [1] and done.result.tangent == [0]
+    assert "Sketch: corner 0: the edges meet tangentially" in console()
+
+
+def test_an_open_sketch_chain_line_arc_line(doc, console):
+    sketch = doc.addObject("Sketcher::SketchObject", "Open")
+    sketch.addGeometry([Part.LineSegment(V(0, 0, 0), V(10, 0, 0)),
+                        Part.ArcOfCircle(Part.Circle(V(15, -5, 0), V(0, 0, 1), math.hypot(5, 5)),
+                                         math.pi / 4, 3 * math.pi / 4),
+                        Part.LineSegment(V(20, 0, 0), V(30, 0, 0))], False)
+    sketch.addConstraint([Sketcher.Constraint("Coincident", 0, 2, 1, 2), Sketcher.Constraint("Coincident", 1, 1, 2, 1)])
+    doc.recompute()
+    done = freecad_euler.fillet_sketch(sketch, size=1.5)
+    assert sorted(done.result.degrees) == [1, 2]
+    assert sketch.solve() == 0
+    printed = console().lower()
+    assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
+    doc.recompute()
+    wire = sketch.Shape.Wires[0]
+    assert len(sketch.Shape.Wires) == 1 and not wire.isClosed()
+    assert_fillets_g2(wire, 2)
 
 
 def solved_wire(doc, sketch, console):
