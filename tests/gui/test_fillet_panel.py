@@ -210,3 +210,32 @@ def test_tangent_joints_are_listed_but_not_selectable(doc):
     fillet, = euler_objects(doc, "EulerFillet")
     assert len(fillet.RoundedCorners) == 3 and len(fillet.SkippedCorners) == 4
     assert list(fillet.Corners) == []
+
+
+def test_in_sketch_fillet_of_a_half_disc(doc):
+    """The in-sketch command on a line and a half circle: the preview and OK round both
+    line-arc corners, the arc stays an arc of its circle, the sketch solves."""
+    import math
+
+    import Part
+    import Sketcher
+
+    V = FreeCAD.Vector
+    sketch = doc.addObject("Sketcher::SketchObject", "HalfDisc")
+    sketch.addGeometry([Part.LineSegment(V(-5, 0, 0), V(5, 0, 0)),
+                        Part.ArcOfCircle(Part.Circle(V(0, 0, 0), V(0, 0, 1), 5.0), 0.0, math.pi)], False)
+    sketch.addConstraint([Sketcher.Constraint("Coincident", 0, 2, 1, 1), Sketcher.Constraint("Coincident", 1, 2, 0, 1)])
+    doc.recompute()
+    select(sketch)
+    assert run_command("EulerFillet_InSketch")
+    assert checked_corners() == [0, 1]
+    set_combo("sizeModeCombo", "Setback")
+    set_length("1 mm")
+    assert scene_nodes("EulerFilletPreview")
+    press("OK")
+    assert not FreeCADGui.Control.activeDialog()
+    normal = [g for i, g in enumerate(sketch.Geometry) if not sketch.getConstruction(i)]
+    assert sum(isinstance(g, Part.BSplineCurve) for g in normal) == 2
+    arcs = [g for g in normal if isinstance(g, Part.ArcOfCircle)]
+    assert len(arcs) == 1 and arcs[0].Radius == pytest.approx(5.0) and arcs[0].Center.Length < 1e-9
+    assert sketch.solve() == 0 and sketch.Shape.isClosed()
