@@ -437,3 +437,19 @@ def test_constraints_on_the_arcs_stay_valid(doc, console):
         arcs = [e for e in wire.Edges if isinstance(e.Curve, Part.Circle)]
         assert len(arcs) == 2 and [a.Curve.Radius for a in arcs] == pytest.approx([value, value])
         assert max(g[0] for g in fillet_joints(wire)) <= 1e-9
+
+
+def test_a_wire_with_a_reversed_arc_edge(doc):
+    """A half disc as a compound whose arc edge is reversed (orientation "Reversed"): the
+    reader joins the edges, both corners are rounded G2 and the arc is kept."""
+    line = Part.LineSegment(V(-5, 0, 0), V(5, 0, 0)).toShape()
+    edge = Part.ArcOfCircle(Part.Circle(V(0, 0, 0), V(0, 0, 1), 5.0), 0.0, math.pi).toShape()
+    edge.reverse()
+    obj = doc.addObject("Part::Feature", "Reversed")
+    obj.Shape = Part.Compound([line, edge])
+    assert "Reversed" in [e.Orientation for e in obj.Shape.Edges]
+    for method in METHODS:
+        fillet = freecad_euler.make_fillet(obj, method=method, size=1.0, comb=False)
+        assert list(fillet.RoundedCorners) == [0, 1]
+        assert circles(fillet.Shape) == circles(obj.Shape)
+        assert_fillets_g2(fillet.Shape.Wires[0], 2)
