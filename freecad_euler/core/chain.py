@@ -30,7 +30,7 @@ from .errors import EulerFilletError
 from .half import half_shape
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
-from .polyline import FilletResult, fillet_polyline
+from .polyline import MEET_TOLERANCE, FilletResult, fillet_polyline
 from .segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
@@ -167,7 +167,8 @@ def _overlap(edge: int, trims: FloatArray, length: float, what: str, vertex_coun
 
 def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_count: int) -> list[Segment]:
     """A line run's pieces with its first and last line cut back by the setbacks of the
-    fillets next to curves at the run's ends."""
+    fillets next to curves at the run's ends; a line they consume exactly (within
+    MEET_TOLERANCE) is left out, the fillets then meet."""
     for end, edge, at in ((0, run[0], 0), (-1, run[-1], 1)):
         cut = trims[edge, at]
         if not cut:
@@ -175,7 +176,10 @@ def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_c
         piece = pieces[end]
         poles = piece.poles.copy()
         length = float(np.linalg.norm(poles[1] - poles[0]))
-        if piece.kind != SegmentKind.LINE or cut >= length:
+        if piece.kind == SegmentKind.LINE and abs(cut - length) <= MEET_TOLERANCE * length:
+            pieces.pop(end)
+            continue
+        if piece.kind != SegmentKind.LINE or cut > length:
             left = length if piece.kind == SegmentKind.LINE else 0.0
             raise EulerFilletError(f"corner {(edge + at) % vertex_count}: setback {cut:.6g} is longer than what the "
                                    f"other fillet leaves of the line {edge}-{(edge + 1) % vertex_count} "
@@ -254,10 +258,10 @@ def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: Float
         length = _edge_length(pts, curves, k)
         what = "curved edge" if k in curves else "line"
         c = k if trims[k, 0] else (k + 1) % count
-        if trims[k].max() >= length:
+        if trims[k].max() > length * (1.0 + MEET_TOLERANCE):
             raise EulerFilletError(f"corner {c}: setback {trims[k].max():.6g} is longer than the neighbouring "
                                    f"{what} {k}-{(k + 1) % count} of length {length:.6g}")
-        if trims[k].sum() >= length:
+        if trims[k].sum() > length * (1.0 + MEET_TOLERANCE):
             raise EulerFilletError(_overlap(k, trims[k], length, what, count))
 
 
@@ -371,9 +375,8 @@ def fillet_chain(
             pieces += [dataclasses.replace(s, corner=k) for s in fillets[k].segments]
         if k in curved:
             kept = (trims[k, 0], curves[k].length - trims[k, 1])
-            if kept[1] <= kept[0]:
-                raise EulerFilletError(_overlap(k, trims[k], curves[k].length, "curved edge", vertex_count))
-            pieces.append(CurvedPiece(k, *kept))
+            if kept[1] - kept[0] > MEET_TOLERANCE * curves[k].length:    # else the fillets meet on it
+                pieces.append(CurvedPiece(k, *kept))
             k, covered = (k + 1) % edge_count, covered + 1
             continue
         run = run_of[k]

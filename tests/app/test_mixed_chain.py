@@ -100,11 +100,13 @@ def fillet_joint_gaps(wire):
     return gaps
 
 
-def assert_fillets_g2(wire, fillet_count):
+def assert_fillets_g2(wire, fillet_count, meeting=0):
+    """G2 at every joint of a fillet: at least two per fillet, less ``meeting`` joints where
+    two fillets (one B-spline edge each) meet."""
     fillets = [e for e in wire.Edges if isinstance(e.Curve, Part.BSplineCurve)]
     size = max(e.Length for e in fillets)
     gaps = fillet_joint_gaps(wire)
-    assert len(gaps) >= 2 * fillet_count
+    assert len(gaps) >= 2 * fillet_count - meeting
     assert max(g[0] for g in gaps) <= 1e-9 * size
     assert max(g[1] for g in gaps) <= 1e-9
     assert max(g[2] for g in gaps) * size <= 1e-7
@@ -113,7 +115,8 @@ def assert_fillets_g2(wire, fillet_count):
 def assert_pad_valid(doc, wire):
     solid = Part.Face(wire).extrude(V(0, 0, 3))
     assert solid.isValid() and len(solid.Solids) == 1
-    assert solid.Volume == pytest.approx(Part.Face(wire).Area * 3, rel=1e-4)
+    # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
+    assert solid.Volume == pytest.approx(Part.Face(wire).Area * 3, rel=1e-3)
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -453,3 +456,20 @@ def test_a_wire_with_a_reversed_arc_edge(doc):
         assert list(fillet.RoundedCorners) == [0, 1]
         assert circles(fillet.Shape) == circles(obj.Shape)
         assert_fillets_g2(fillet.Shape.Wires[0], 2)
+
+
+@pytest.mark.parametrize("entry", ("make_fillet", "fillet_sketch"))
+def test_fillets_meeting_on_a_line_next_to_an_arc(doc, console, entry):
+    """Edge fraction 0.5 on the arched window: on each 5 long side a line-line fillet and a
+    line-arc fillet meet at the midpoint; the side lines are consumed."""
+    sketch = profile_sketch(doc, arched_window())
+    if entry == "make_fillet":
+        wire = freecad_euler.make_fillet(sketch, size_mode="EdgeFraction", size=0.5, comb=False).Shape.Wires[0]
+        assert sum(isinstance(e.Curve, (Part.Line, Part.LineSegment)) for e in wire.Edges) == 1
+    else:
+        done = freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=0.5)
+        assert sorted(done.construction_geometry) == [1, 3]      # the two side lines, consumed
+        wire = solved_wire(doc, sketch, console)
+    assert wire.isClosed()
+    assert_fillets_g2(wire, 4, meeting=2)
+    assert_pad_valid(doc, wire)

@@ -211,3 +211,18 @@ def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
     sampled = np.abs(segment.curvature(segment.parameters(20001))).max()
     assert corner.max_curvature == pytest.approx(sampled, rel=1e-6) and corner.max_curvature >= sampled
     assert peak_curvature(segment) == corner.max_curvature
+
+
+def test_fillets_next_to_curves_may_meet_exactly():
+    """Edge fraction 0.5 on an arched window (10 x 5 under an arc of centre (5, 0)): on each
+    5 long side the line-line fillet and the line-arc fillet take 2.5 each and meet at its
+    midpoint, no zero-length line is left there."""
+    points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 5.0], [0.0, 5.0]])
+    curves = {2: CircularArc((5.0, 0.0), np.hypot(5.0, 5.0), np.pi / 4, np.pi / 2)}
+    result = fillet_chain(points, curves, closed=True, fraction=0.5)
+    assert result.setbacks == pytest.approx({0: 2.5, 1: 2.5, 2: 2.5, 3: 2.5})
+    lines = [p for p in result.pieces if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
+    assert len(lines) == 1 and np.allclose(lines[0].poles, [[2.5, 0.0], [7.5, 0.0]])      # the bottom's middle
+    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    for side in ([10.0, 2.5], [0.0, 2.5]):       # where the fillets meet on the sides
+        assert sum(np.allclose(f.poles[0], side) or np.allclose(f.poles[-1], side) for f in fillets) == 2
