@@ -153,9 +153,10 @@ def corner_values(size, corner_sizes):
     return [list(pair) for pair in pairs]
 
 
-def fillet_points(points, closed, **options):
-    """Run ``core.fillet_polyline`` with the document-level options (see ``check_options``)."""
-    from freecad_euler.core import fillet_polyline
+def fillet_points(points, closed, curves=None, **options):
+    """Run ``core.chain.fillet_chain`` (for a pure polyline: ``core.fillet_polyline``) with the
+    document-level options (see ``check_options``); ``curves``: {edge index: curved edge}."""
+    from freecad_euler.core.chain import fillet_chain
 
     options = check_options(**options)
     size, corners = options["size"], options["corners"]
@@ -163,8 +164,9 @@ def fillet_points(points, closed, **options):
         # sorted, so that a list of every vertex reads the same as one value per vertex
         corners = sorted(set(corners))
         size = corner_values(size, aligned_corner_sizes(options["corners"], options["corner_sizes"], corners))
-    return fillet_polyline(
+    return fillet_chain(
         points,
+        curves or {},
         closed=closed,
         method=method_of(options["method"]).key,
         corners=corners or None,

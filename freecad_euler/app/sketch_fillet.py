@@ -48,9 +48,10 @@ import Part
 import Sketcher
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, fillet_points, per_corner
+from freecad_euler.app.fillet_feature import report_tangent
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_corners, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
-from freecad_euler.app.polyline_source import empty_shape_message, object_label, polyline_from_shape
+from freecad_euler.app.polyline_source import empty_shape_message, named_errors, object_label, polyline_from_shape
 from freecad_euler.core.bezier import elevate_degree
 from freecad_euler.core.errors import EulerFilletError
 from freecad_euler.core.segments import SegmentKind
@@ -70,7 +71,8 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: the pole circles that hold the joints)."""
+    and extent copies; control: the pole circles (and, on arcs, tangent lines) that hold
+    the joints)."""
 
     result: object
     degrees: list
@@ -110,32 +112,33 @@ def sketch_state(sketch):
     return state_of(sketch.Geometry, sketch.Constraints)
 
 
+def _midpoint(edge):
+    """The point halfway along a ``Part.Edge``."""
+    return np.array(tuple(edge.valueAt(edge.getParameterByLength(0.5 * edge.Length))))[:2]
+
+
 def _polyline_lines(sketch):
-    """Sketch -> (polyline, owner line per edge, True where the line starts at the edge start)."""
+    """Sketch -> (chain, owner geometry per edge, True where the geometry runs along the
+    edge).  The chain's edges are the sketch's normal geometry: lines, arcs, ellipse arcs,
+    B-splines; each edge's owner is the geometry with the same midpoint."""
     label = object_label(sketch)
     geometry = sketch.Geometry
-    lines = []
-    for index, geo in enumerate(geometry):
-        if sketch.getConstruction(index) or isinstance(geo, Part.Point):
-            continue
-        if not isinstance(geo, Part.LineSegment):
-            raise EulerFilletError(
-                f"{label}: geometry {index} ({type(geo).__name__}) is not a straight line; "
-                "the sketch must be a polyline")
-        lines.append(index)
+    lines = [index for index, geo in enumerate(geometry)
+             if not (sketch.getConstruction(index) or isinstance(geo, Part.Point))]
     if not lines:
         raise EulerFilletError(empty_shape_message(sketch, label))
-    shape = Part.Compound([geometry[i].toShape() for i in lines])
-    polyline = polyline_from_shape(shape, label)
+    shapes = [geometry[i].toShape() for i in lines]
+    polyline = polyline_from_shape(Part.Compound(shapes), label)
     pts = polyline.points[:, :2]
-    starts = np.array([tuple(geometry[i].StartPoint)[:2] for i in lines])
-    ends = np.array([tuple(geometry[i].EndPoint)[:2] for i in lines])
-    edge_ends = np.roll(pts, -1, axis=0)[: len(lines)]
-    mids = 0.5 * (pts[: len(lines)] + edge_ends)
-    gaps = np.linalg.norm(mids[:, None, :] - 0.5 * (starts + ends)[None, :, :], axis=2)
+    count = len(lines)
+    edge_ends = np.roll(pts, -1, axis=0)[:count]
+    mids = np.array([polyline.curves[k].frame(0.5 * polyline.curves[k].length)[0] if k in polyline.curves
+                     else 0.5 * (pts[k] + edge_ends[k]) for k in range(count)])
+    gaps = np.linalg.norm(mids[:, None, :] - np.array([_midpoint(e) for e in shapes])[None, :, :], axis=2)
     owner_local = np.argmin(gaps, axis=1)
-    forward = (np.linalg.norm(starts[owner_local] - pts[: len(lines)], axis=1)
-               <= np.linalg.norm(ends[owner_local] - pts[: len(lines)], axis=1))
+    starts = np.array([tuple(shapes[i].valueAt(shapes[i].FirstParameter))[:2] for i in owner_local])
+    ends = np.array([tuple(shapes[i].valueAt(shapes[i].LastParameter))[:2] for i in owner_local])
+    forward = (np.linalg.norm(starts - pts[:count], axis=1) <= np.linalg.norm(ends - pts[:count], axis=1))
     owners = [lines[i] for i in owner_local.tolist()]
     return polyline, owners, forward.tolist()
 
@@ -158,6 +161,35 @@ def _corners(result, polyline, owners, forward):
                                owners[k_out], START if forward[k_out] else END,
                                by_corner[vertex]))
     return corners
+
+
+def _curve_cuts(result, polyline, corners):
+    """{(geometry, end): parameter} where a fillet next to a curved edge trims it: the
+    curve's parameter at the setback (arc length from the corner along it)."""
+    m = len(polyline.points)
+    cuts = {}
+    for corner in corners:
+        k_in, k_out = (corner.vertex - 1) % m, corner.vertex
+        setback = result.setbacks[corner.vertex]
+        if k_in in polyline.curves:
+            curve = polyline.curves[k_in]
+            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - setback)
+        if k_out in polyline.curves:
+            cuts[(corner.line_out, corner.pos_out)] = polyline.curves[k_out].parameter(setback)
+    return cuts
+
+
+def trimmed_curve(geo, cuts):
+    """A copy of sketch curve ``geo`` cut at {end (START / END): parameter}: the same circle,
+    ellipse or B-spline, on the shorter parameter range."""
+    first = cuts.get(START, geo.FirstParameter)
+    last = cuts.get(END, geo.LastParameter)
+    curve = geo.copy()
+    if isinstance(curve, Part.BSplineCurve):
+        curve.segment(first, last)
+    else:
+        curve.setParameterRange(first, last)
+    return curve
 
 
 def _vector(point):
@@ -187,8 +219,9 @@ def corner_curve(segments):
 class _Plan:
     """The complete change to a sketch, computed without touching it."""
 
-    def __init__(self, sketch, corners, hold_joints=True):
+    def __init__(self, sketch, corners, hold_joints=True, cuts=None):
         self.hold_joints = hold_joints
+        self.cuts = cuts or {}     # (curve, end) -> parameter where a fillet trims a curved edge
         self.geometry = list(sketch.Geometry)
         self.originals = list(sketch.Geometry)
         self.constraints = list(sketch.Constraints)
@@ -238,8 +271,9 @@ class _Plan:
         lines = {geo for geo, pos in refs if (geo, pos) in self.moved and geo in self.trimmed}
         if c.Type in LENGTH_TYPES and c.First in self.trimmed and c.FirstPos == 0 and c.Second == UNDEF:
             lines.add(c.First)
-        if c.Type == "Equal":
-            lines |= {geo for geo in (c.First, c.Second) if geo in self.trimmed}
+        if c.Type == "Equal":      # an Equal radius of a trimmed arc stays valid on it
+            lines |= {geo for geo in (c.First, c.Second)
+                      if geo in self.trimmed and isinstance(self.originals[geo], Part.LineSegment)}
         return lines
 
     def build(self):
@@ -247,11 +281,14 @@ class _Plan:
         {corner: fillet geometry index}, construction geometry indices)."""
         geometry = self.geometry
         for (line, pos), point in self.moved.items():
-            if line in self.trimmed:
+            if line in self.trimmed and (line, pos) not in self.cuts:
                 if pos == START:
                     geometry[line].StartPoint = _vector(point)
                 else:
                     geometry[line].EndPoint = _vector(point)
+        for curve in {geo for geo, _ in self.cuts}:
+            geometry[curve] = trimmed_curve(geometry[curve], {pos: u for (geo, pos), u in self.cuts.items()
+                                                              if geo == curve})
         kept, dependent, extent_lines = [], [], set()
         for c in self.constraints:
             if self._is_corner_joint(c):
@@ -286,6 +323,10 @@ class _Plan:
     def _extent_ties(self, extents):
         ties = []
         for line, extent in extents.items():
+            if isinstance(self.originals[line], Part.ArcOfCircle):    # the copy stays on the arc's circle
+                ties += [Sketcher.Constraint("Coincident", extent, MID, line, MID),
+                         Sketcher.Constraint("Equal", extent, line)]
+                continue
             for pos in (START, END):
                 if (line, pos) in self.moved:
                     ties.append(Sketcher.Constraint("PointOnObject", line, pos, extent))
@@ -346,7 +387,9 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    control = _hold_joints(sketch, plan.joints) if plan.hold_joints else []
+    on_curves = [joint for joint in plan.joints if (joint[2], START) in plan.cuts or (joint[2], END) in plan.cuts]
+    on_lines = [joint for joint in plan.joints if joint not in on_curves]
+    control = _hold_joints(sketch, on_lines) + _hold_curve_joints(sketch, on_curves) if plan.hold_joints else []
     return fillet_index, construction, control
 
 
@@ -376,6 +419,39 @@ def _hold_joints(sketch, joints):
     return list(range(first, first + len(added)))
 
 
+#: Curves a construction line can be tied tangent to (edge to edge) on every FreeCAD version.
+TANGENT_CURVES = (Part.ArcOfCircle, Part.ArcOfEllipse)
+
+
+def _hold_curve_joints(sketch, joints):
+    """G1 at the joints on arcs (of circles or ellipses): the fillet's pole next to the
+    joint carries a pole circle, and a construction line from the joint to it is tied
+    tangent to the arc, so the fillet leaves along the arc's tangent through later edits.
+    (Its end curvature, set to the arc's, has no Sketcher constraint to hold it; a joint on
+    a B-spline is held by its coincidence only.)"""
+    geometry = sketch.Geometry
+    first = len(geometry)
+    added, constraints = [], []
+    for geo, pos, curve in joints:
+        if not isinstance(geometry[curve], TANGENT_CURVES):
+            continue
+        poles = geometry[geo].getPoles()
+        index = 1 if pos == START else len(poles) - 2
+        circle, line = first + len(added), first + len(added) + 1
+        joint = poles[0] if pos == START else poles[-1]
+        end = min((START, END), key=lambda p: (sketch.getPoint(curve, p) - joint).Length)
+        added += [Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), geometry[geo].getWeights()[index]),
+                  Part.LineSegment(joint, poles[index])]
+        # the end-to-end tangency (an angle condition) also puts the line's start on the joint
+        constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint", circle, MID, geo, index),
+                        Sketcher.Constraint("Coincident", line, END, circle, MID),
+                        Sketcher.Constraint("Tangent", line, START, curve, end)]
+    if added:
+        sketch.addGeometry(added, True)
+        sketch.addConstraint(constraints)
+    return list(range(first, first + len(added)))
+
+
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
                   polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, hold_joints=True):
     """Round the corners of a polyline sketch in place with G2 Euler fillets.
@@ -391,16 +467,19 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     if getattr(sketch, "TypeId", None) != "Sketcher::SketchObject":
         raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
     polyline, owners, forward = _polyline_lines(sketch)
-    result = fillet_points(polyline.points, polyline.closed, method=method, size_mode=size_mode,
-                           size=size, corners=corners, corner_sizes=corner_sizes, polygon_size=polygon_size,
-                           max_polygon_size=max_polygon_size)
+    with named_errors(object_label(sketch)):
+        result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method,
+                               size_mode=size_mode, size=size, corners=corners, corner_sizes=corner_sizes,
+                               polygon_size=polygon_size, max_polygon_size=max_polygon_size)
+    report_tangent(object_label(sketch), check_corners(corners), result)
     corner_list = _corners(result, polyline, owners, forward)
     if not corner_list:
-        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight)")
+        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight or tangent)")
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, hold_joints))
+            plan = _Plan(sketch, corner_list, hold_joints, _curve_cuts(result, polyline, corner_list))
+            fillet_index, construction, control = _apply(sketch, plan)
             sketch.recompute()        # solves; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")

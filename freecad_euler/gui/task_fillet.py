@@ -32,6 +32,7 @@ SIZE_MODES = (
     ("MinRadius", QT_TRANSLATE_NOOP("EulerFillet", "Minimum radius of curvature")),
 )
 LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
+TANGENT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "tangent joint, left as is")
 DEFAULT_FRACTION = 0.25
 #: Columns of the corner list: the checkable corner, its size and its outgoing setback.
 CORNER_COLUMN, SIZE_COLUMN, OUT_COLUMN = range(3)
@@ -110,7 +111,10 @@ class FilletTaskPanel(TaskPanel):
             from freecad_euler.app.polyline_source import read_polyline
 
             polyline = read_polyline(fillet.Base if fillet is not None else self.base)
-        self.points, self.closed = polyline.points, polyline.closed
+        self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
+        from freecad_euler.core.chain import tangent_vertices
+
+        self.tangent = set(tangent_vertices(self.points, self.curves, self.closed))   # not selectable
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
             corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
@@ -220,9 +224,13 @@ class FilletTaskPanel(TaskPanel):
         for row, vertex in enumerate(vertices):
             item = QtGui.QTableWidgetItem(self._corner_text(vertex, None))
             item.setData(QtCore.Qt.UserRole, vertex)
-            item.setFlags(QtCore.Qt.ItemIsEnabled | QtCore.Qt.ItemIsSelectable | QtCore.Qt.ItemIsUserCheckable)
-            item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
-                               else QtCore.Qt.Unchecked)
+            if vertex in self.tangent:      # a tangent joint: listed, not selectable
+                item.setFlags(QtCore.Qt.ItemIsSelectable)
+                item.setText(self._corner_text(vertex, translate(CONTEXT, TANGENT_TEXT)))
+            else:
+                item.setFlags(QtCore.Qt.ItemIsEnabled | QtCore.Qt.ItemIsSelectable | QtCore.Qt.ItemIsUserCheckable)
+                item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
+                                   else QtCore.Qt.Unchecked)
             self.corner_list.setItem(row, CORNER_COLUMN, item)
             inner, outer = options["corner_sizes"].get(vertex, (0.0, 0.0))
             self.corner_list.setItem(row, SIZE_COLUMN, QtGui.QTableWidgetItem(size_text(inner, is_length)))
@@ -310,8 +318,12 @@ class FilletTaskPanel(TaskPanel):
         """The corner column's items, one per interior vertex."""
         return [self.corner_list.item(row, CORNER_COLUMN) for row in range(self.corner_list.rowCount())]
 
+    def selectable_items(self):
+        """The corner column's items that can be checked (tangent joints cannot)."""
+        return [item for item in self.corner_items() if item.data(QtCore.Qt.UserRole) not in self.tangent]
+
     def checked_corners(self):
-        return [item.data(QtCore.Qt.UserRole) for item in self.corner_items()
+        return [item.data(QtCore.Qt.UserRole) for item in self.selectable_items()
                 if item.checkState() == QtCore.Qt.Checked]
 
     def corner_sizes(self):
@@ -320,7 +332,7 @@ class FilletTaskPanel(TaskPanel):
         sizes = {}
         for row, item in enumerate(self.corner_items()):
             vertex = item.data(QtCore.Qt.UserRole)
-            if item.checkState() != QtCore.Qt.Checked:
+            if vertex in self.tangent or item.checkState() != QtCore.Qt.Checked:
                 continue
             inner = size_value(self.corner_list.item(row, SIZE_COLUMN).text(), mode in LENGTH_MODES, vertex)
             outer = (size_value(self.corner_list.item(row, OUT_COLUMN).text(), True, vertex)
@@ -332,7 +344,7 @@ class FilletTaskPanel(TaskPanel):
     def corners_option(self):
         """[] for all corners, else the checked vertex indices."""
         checked = self.checked_corners()
-        return [] if len(checked) == self.corner_list.rowCount() else checked
+        return [] if len(checked) == len(self.selectable_items()) else checked
 
     def options(self):
         """The options of make_fillet / fillet_sketch; corner_sizes (one number, or an (in, out)
@@ -367,7 +379,7 @@ class FilletTaskPanel(TaskPanel):
 
     def _check_all(self, state):
         self.corner_list.blockSignals(True)
-        for item in self.corner_items():
+        for item in self.selectable_items():
             item.setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
         self.corner_list.blockSignals(False)
         self._changed()
@@ -376,12 +388,12 @@ class FilletTaskPanel(TaskPanel):
     def compute(self):
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
         options = self.options()
-        if self.corner_list.rowCount() and not self.checked_corners():
+        if self.selectable_items() and not self.checked_corners():
             raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
 
         if self.in_sketch:
-            return rounded_wire(self.points, self.closed, self.base.Placement, **options)
+            return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, **options)
         return build_fillet((self.base, []), **options)
 
     def _show_result(self, result):
@@ -396,6 +408,8 @@ class FilletTaskPanel(TaskPanel):
                 info = (translate(CONTEXT, "degree {}").format(degrees[vertex])
                         if self.current_method() == "Bezier"
                         else translate(CONTEXT, "cubic, n = {}").format(sizes[vertex]))
+            elif vertex in self.tangent:
+                info = translate(CONTEXT, TANGENT_TEXT)
             elif vertex in skipped:
                 info = translate(CONTEXT, "nearly straight, left as is")
             else:

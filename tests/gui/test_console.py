@@ -13,7 +13,7 @@ import FreeCAD
 import FreeCADGui
 import Part
 
-import freecad_euler.core
+from freecad_euler.core import chain
 from freecad_euler.app import blend_feature
 from gui_helpers import (V, euler_objects, polyline_sketch, press, process_events, regular_polygon,
                          run_command, select, set_combo, set_fraction, set_length, widget)
@@ -188,7 +188,7 @@ def test_blend_command_prints_make_blend_and_replays(doc, skew_lines, tmp_path, 
     assert console_lines[-2] == (
         f'freecad_euler.make_blend((App.ActiveDocument.getObject("{a.Name}"), ["Edge1"]), '
         f'(App.ActiveDocument.getObject("{b.Name}"), ["Edge1"]), method="BSpline", reverse_a=False, '
-        'reverse_b=False, max_polygon_size=20, comb=True)')
+        'reverse_b=False, max_polygon_size=20, continuity="G1", comb=True)')
     assert len(euler_objects(doc, "EulerBlend")) == 1
     check_replay(doc, path, console_lines, copies)
 
@@ -245,8 +245,8 @@ def test_fillet_panel_ok_solves_once(doc, hexagon, monkeypatch):
     select(hexagon)
     assert run_command("EulerFillet_Bezier")
     set_fraction(0.3)
-    counter = Counter(freecad_euler.core.fillet_polyline)
-    monkeypatch.setattr(freecad_euler.core, "fillet_polyline", counter)
+    counter = Counter(chain.fillet_polyline)           # the solver the App layer calls
+    monkeypatch.setattr(chain, "fillet_polyline", counter)
     press("OK")
     assert len(euler_objects(doc, "EulerFillet")) == 1
     assert counter.calls == 1
