@@ -111,6 +111,43 @@ def rows() -> list[dict]:
         {"benchmark": f"blend: share of the batch solved at n={N}", "value": solved, "unit": "", "target": None,
          "ok": None},
     ]
+    return out + g2_rows()
+
+
+#: G2 data of the single-call timing: angles from the chord to T_S, T_E; k_S, k_E chord.
+G2_SINGLE = (-0.3, 0.6, 0.5, 2.0)
+#: Run sizes and batch of the batched G2 solve (one homotopy for the whole batch).
+G2_SIZES = (4, 16, 4)
+G2_BATCH = 1_000
+G2_SINGLE_CALLS = 20
+G2_CURVATURE = 2.0     # |k| chord of the batch, drawn uniformly in +-G2_CURVATURE
+
+
+def g2_rows() -> list[dict]:
+    """Time per G2 solve: hermite_g2 single calls (run-size search, exact extremum proof) and
+    the batched Newton homotopy of the G2 equations at fixed run sizes, with its share solved."""
+    from freecad_euler.core import BSPLINE, hermite_g2
+    from freecad_euler.core.hermite_g2 import _path, g2_terms
+
+    a, b, ks, ke = G2_SINGLE
+    args = ([0, 0], [np.cos(a), np.sin(a)], ks, [1, 0], [np.cos(b), np.sin(b)], ke)
+    rng = np.random.default_rng(0)
+    data = np.column_stack([rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (G2_BATCH, 2)),
+                            rng.uniform(-G2_CURVATURE, G2_CURVATURE, (G2_BATCH, 2))])
+    terms = g2_terms(G2_SIZES, BSPLINE)
+    out = []
+    for method in ("bezier", "bspline"):
+        single = best_of(lambda: [hermite_g2(*args, method=method) for _ in range(G2_SINGLE_CALLS)], 3)
+        out.append({"benchmark": f"blend G2: hermite_g2 {method}, run-size search + exact test, single call",
+                    "value": single / G2_SINGLE_CALLS * 1e6, "unit": "us", "target": None, "ok": None})
+    solved = []
+    batch = best_of(lambda: solved.append(_path(data, terms, BSPLINE)[1]), 3)
+    out += [
+        {"benchmark": f"blend G2: Newton homotopy, B-spline runs {G2_SIZES}, per solve in a batch of {G2_BATCH}",
+         "value": batch / G2_BATCH * 1e6, "unit": "us", "target": None, "ok": None},
+        {"benchmark": f"blend G2: share of that batch solved (|k| chord <= {G2_CURVATURE:g}, before the "
+                      f"extremum test)", "value": float(solved[-1].mean()), "unit": "", "target": None, "ok": None},
+    ]
     return out
 
 
