@@ -74,29 +74,37 @@ OUTER_SHARES = (0.25, 0.5, 1.0)
 
 @dataclass(slots=True)
 class G2Blend:
-    """A G2 Hermite Euler blend.
+    """A planar G2 Hermite Euler blend.
 
-    method; polygon_size: n of each of the three Euler runs; degree: the curves' (n for
-    Bézier pieces, 3 for the B-spline); segments: three Bézier pieces or one B-spline;
-    polygon: the 3n + 1 equal-edge poles in world coordinates; edge: l; turnings:
-    (theta_S, theta_a, theta_b, theta_E); curvatures: kappa = end_curvature_unit(theta) / l
-    at the start, the two run joints and the end (exact at the ends and at the Bézier joints;
-    at the B-spline's joint vertices the same formula); turning: Theta
-    (from T_S to T_E); extrema: the proved number of interior curvature extrema;
-    elevation, normal: as Blend (planar: 0, None)."""
+    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); segments: three
+    Bézier pieces (degrees n_A, n_B, n_C) or one cubic B-spline; polygon: the N + 1
+    equal-edge poles in world coordinates; edge: l; turnings: g = (theta_S, theta_a-,
+    theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
+    joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
+    T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
+    and elevation read as a Blend's: the largest run, its curve degree, 0 (planar)."""
 
     method: EulerMethod
-    polygon_size: int
-    degree: int
+    sizes: tuple[int, int, int]
     segments: tuple[Segment, ...]
     polygon: FloatArray
     edge: float
-    turnings: tuple[float, float, float, float]
+    turnings: tuple[float, ...]
     curvatures: tuple[float, float, float, float]
     turning: float
     extrema: int
-    elevation: float = 0.0
-    normal: Optional[FloatArray] = None
+
+    @property
+    def polygon_size(self) -> int:
+        return max(self.sizes)
+
+    @property
+    def degree(self) -> int:
+        return self.method.curve_degree(self.polygon_size)
+
+    @property
+    def elevation(self) -> float:
+        return 0.0
 
 
 @dataclass(frozen=True)
@@ -341,6 +349,5 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([1.0, edge, edge, 1.0])
-    return G2Blend(method, max(terms.sizes), method.curve_degree(max(terms.sizes)), segments, world, edge,
-                   tuple(float(v) for v in g), tuple(float(v) for v in curvatures), float(datum[1] - datum[0]),
-                   extrema)
+    return G2Blend(method, terms.sizes, segments, world, edge, tuple(float(v) for v in g),
+                   tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)
