@@ -1,35 +1,37 @@
 """Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
 
-The blend is one Euler polygon of N = 3n equal edges l whose turning angles run linearly in
-three runs (Definition 1.1 on each run): theta_S -> theta_a, theta_a -> theta_b,
-theta_b -> theta_E, tau = M (theta_S, theta_a, theta_b, theta_E) (EulerMethod.g2_turning_map).
-Euler Bézier takes the three degree-n Bézier curves on the runs, joined with a zero turning
-at the joint vertices, so point, tangent and, from the same n and l, curvature
-(n - 1)/n sin(theta) / l agree at the joints; Euler B-spline takes one uniform cubic on the
-whole polygon (C2).  The curvature at an end is kappa l = EulerMethod.end_curvature_unit(theta)
-(Bézier: kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3; B-spline: sin(theta) / cos^3(theta / 2)
-from eq. 9), so the end conditions fix
+The blend lives on one polygon of N = n_A + n_B + n_C equal edges l whose turning angles
+run linearly in three runs (an Euler polygon each, Definition 1.1): theta_S -> theta_a-,
+theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g (EulerMethod.g2_turning_map).  Euler
+Bézier takes the three Bézier curves of degrees n_A, n_B, n_C on the runs, joined with a
+zero turning at the two joint vertices (so point and tangent agree); Euler B-spline takes
+one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run is
+kappa l = u = EulerMethod.end_curvature_unit(theta, n)
 
-    theta_S = end_turning(k_S l),   theta_E = end_turning(k_E l)
+    Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
+    B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
 
-exactly.  In the frame of the unit chord along +x with a_S, a_E the angles from the chord to
-T_S, T_E (principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j
-(sigma as in method.hermite_weights: the curve's start tangent is sigma theta_1 off the
-first edge), and the three remaining unknowns x = (l, theta_a, theta_b) solve
+and its inverse end_turning gives every turning angle from u: theta_S from k_S l, theta_E
+from k_E l (the end curvatures exact), theta_a-, theta_a+ from the joint's u_a, theta_b-,
+theta_b+ from u_b (so both pieces at a Bézier joint have the same curvature: G2).  In the
+frame of the unit chord along +x with a_S, a_E the angles from the chord to T_S, T_E
+(principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j (sigma
+of method.hermite_weights: the curve's start tangent is sigma theta_1 off the first edge),
+and the three unknowns x = (l, u_a, u_b) solve
 
-    sum_i nu_i tau_i = a_E - a_S                 (turning, eq. 11 over the whole polygon)
+    sum_i nu_i tau_i = a_E - a_S                 (the turning, eq. 11 over the polygon)
     l sum_k omega_k exp(i phi_k) = 1             (the curve's end minus start, eqs. 5, 15)
 
-by Newton's method with the exact Jacobian, along the homotopy that scales
-(a_S, a_E, k_S, k_E) from 0 (the straight polygon) to 1 with an adaptive step.  This is the
-discrete counterpart of three clothoid arcs of equal length (Bertolazzi-Frego's G2solve3arc);
-the solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
+by Newton's method with the exact Jacobian along the homotopy that scales (a_S, a_E, k_S,
+k_E) from 0 (the straight polygon) to 1 in adaptive steps, vectorised over data.  It is
+the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
+solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
 
-Curvature extrema: on every Bézier piece (method.bezier_pieces) the sign of dk/dt is that of
-N(t) of monotone.py, whose Bernstein sign sequence bezier.bernstein_signs proves; the count
-of sign changes along the whole blend is its number of interior curvature extrema, accepted
-up to MAX_EXTREMA (two: what three linear-curvature pieces have).  The polygon sizes are
-searched for the fewest extrema.
+Curvature extrema: on every Bézier piece (method.g2_pieces; a B-spline's spans) the sign
+of dk/dt is that of N(t) of monotone.py, whose Bernstein sign sequence
+bezier.bernstein_signs proves; the sign changes along the blend are its interior
+curvature extrema, accepted up to MAX_EXTREMA (two: what three linear-curvature pieces
+have).  The run sizes are searched (run_sizes) for the fewest extrema.
 """
 from __future__ import annotations
 
@@ -56,8 +58,6 @@ FloatArray = NDArray[np.float64]
 MAX_EXTREMA = 2
 #: Largest end-curvature error of a returned blend, relative to |k| + 1 / chord.
 CURVATURE_TOLERANCE = 1e-9
-#: Largest |k| chord the solver is built for (the issue's bar: 100 % of data up to this).
-MAX_CURVATURE_CHORD = 20.0
 #: Newton residual accepted on the homotopy's way, and at its end.
 PATH_RESIDUAL = 1e-9
 FINAL_RESIDUAL = 1e-14
@@ -67,9 +67,10 @@ MIN_STEP = 1.0 / 64.0
 #: Bernstein coefficients of N below this (relative to the largest) count as zero in the
 #: extremum count: rounding of a constant-curvature stretch, not a sign.
 SIGN_TOLERANCE = 1e-12
-#: Outer run sizes tried, as shares of the middle run's n (short outer runs first: they
-#: take the end curvatures to the middle's within a short stretch).
-OUTER_SHARES = (0.25, 0.5, 1.0)
+#: Run sizes tried, as (outer, middle) shares of the polygon size n: short outer runs take
+#: the end curvatures to the middle's within a short stretch; a short middle run keeps a
+#: curvature hump (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple.
+RUN_SHARES = ((0.25, 1.0), (0.5, 1.0), (1.0, 1.0), (1.0, 0.25))
 
 
 @dataclass(slots=True)
@@ -281,12 +282,13 @@ def hermite_g2(
     tried: list[str] = []
     for sizes in run_sizes(search):
         blend = _solve_sizes(datum, sizes, method, p_s, p_e, chord_vector)
+        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes}"
         if blend is None:
-            tried.append(f"runs {sizes}: no solution or undecided signs")
+            tried.append(f"{what}: no solution or undecided signs")
         elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
-            tried.append(f"runs {sizes}: misses the end conditions")
+            tried.append(f"{what}: misses the end conditions")
         elif blend.extrema > MAX_EXTREMA:
-            tried.append(f"runs {sizes}: {blend.extrema} curvature extrema")
+            tried.append(f"{what}: {blend.extrema} curvature extrema")
         elif best is None or blend.extrema < best.extrema:
             best = blend
             if best.extrema <= profile_extrema(best.curvatures):
@@ -300,14 +302,16 @@ def hermite_g2(
 
 
 def run_sizes(search: range) -> list[tuple[int, int, int]]:
-    """The run sizes tried, in order: for each polygon size n of the search, the middle run
-    n with outer runs OUTER_SHARES of it (at least MIN_POLYGON_SIZE), shortest first."""
+    """The run sizes tried, in order: for each polygon size n of the search (an automatic
+    search takes every n up to 6, then the even ones and its limit), (outer, middle) =
+    RUN_SHARES of n (at least MIN_POLYGON_SIZE each), the outer runs alike."""
     out: list[tuple[int, int, int]] = []
-    for n in search:
-        for share in OUTER_SHARES:
-            outer = max(MIN_POLYGON_SIZE, int(round(share * n)))
-            if (outer, n, outer) not in out:
-                out.append((outer, n, outer))
+    sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
+    for n in sizes:
+        for outer_share, middle_share in RUN_SHARES:
+            outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
+            if (outer, middle, outer) not in out:
+                out.append((outer, middle, outer))
     return out
 
 

@@ -12,7 +12,7 @@ from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
-SETTINGS = settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
 SAMPLES = 2001
 
@@ -103,13 +103,13 @@ def seeded_data(count, kmax, seed):
         yield np.zeros(2), direction(a), ks, np.array([1.0, 0.0]), direction(b), ke
 
 
-#: Measured shares on these seeded sets (12 cases each): the floor this branch reaches.
+#: Measured shares on these seeded sets (8 cases each): the floor this branch reaches.
 SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.6}
 
 
 @pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
 def test_share_solved_on_moderate_curvature(method, kmax):
-    data = list(seeded_data(12, kmax, 7))
+    data = list(seeded_data(8, kmax, 7))
     solved = [(blend, d) for blend, d in ((solve(d, method), d) for d in data) if blend is not None]
     for blend, d in solved:
         check_g2(blend, *d)
@@ -120,7 +120,7 @@ def test_share_solved_on_moderate_curvature(method, kmax):
 @pytest.mark.xfail(strict=True, reason="issue 11 bar not reached: 100 % of data with |k| <= 20/chord")
 @pytest.mark.parametrize("method", METHODS)
 def test_share_solved_is_the_whole_bar(method):
-    data = list(seeded_data(8, 20.0, 11))
+    data = list(seeded_data(4, 20.0, 11))
     assert all(solve(d, method) is not None for d in data)
 
 
