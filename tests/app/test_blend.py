@@ -188,6 +188,19 @@ def test_g2_blend_between_an_arc_and_a_bspline(doc, method):
         assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
 
 
+def test_g2_blend_from_a_line_to_an_ellipse(doc):
+    """A line (curvature 0) and an arc of ellipse (curvature from its axes) in the XY plane."""
+    a = line(doc, V(-10, 0, 0), V(0, 0, 0), "LineA")
+    ellipse = Part.Ellipse(V(10, 8, 0), 6.0, 3.0)
+    b = doc.addObject("Part::Feature", "EllipseB")
+    b.Shape = Part.ArcOfEllipse(ellipse, math.radians(270), math.radians(340)).toShape()
+    doc.recompute()
+    blend = freecad_euler.make_blend(a, b, method="BSpline", continuity="G2")
+    edge, = blend.Shape.Edges
+    for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0]):
+        assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+
+
 def test_g2_curvature_sign_follows_reversed_edges(doc):
     """Leaving an arc from its start (ReverseA) runs it backwards: its curvature changes sign."""
     a = arc(doc, V(0, 0, 0), 10.0, 0.0, 60.0, "ArcA")

@@ -33,10 +33,12 @@ def g2_data(draw, kmax=20.0):
     c = np.arctan2(chord[1], chord[0])
     a, b = rng.uniform(-np.pi, np.pi, 2)
     ks, ke = rng.uniform(-kmax, kmax, 2)
-    special = draw(st.sampled_from(["random", "collinear", "symmetric", "mirrored", "s-curve",
+    special = draw(st.sampled_from(["random", "collinear", "opposite", "symmetric", "mirrored", "s-curve",
                                     "nearly-reversed", "zero-start", "zero-both"]))
     if special == "collinear":
         a = b = c
+    elif special == "opposite":
+        b = a + np.pi
     elif special == "symmetric":
         b, ke = 2 * c - a, -ks
     elif special == "mirrored":
