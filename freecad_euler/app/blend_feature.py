@@ -24,6 +24,7 @@ from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_g2
 from freecad_euler.core.bezier import elevate_degree
+from freecad_euler.core.checks import check_chord
 
 CONTINUITY_VALUES = ["G1", "G2"]
 #: Largest out-of-plane component (relative) of a G2 blend's data: beyond it, space data.
@@ -116,6 +117,7 @@ def blend_plane(ps, ts, pe, te, curvatures):
 def planar_g2(edge_a, edge_b, reverse_a, reverse_b, key, limit):
     """hermite_g2 on the edges' ends in their plane; the result placed back in space."""
     ps, ts, pe, te = blend_data(edge_a, edge_b, reverse_a, reverse_b)
+    check_chord(ps, pe, 3)
     vectors = [edge_curvature_vector(edge_a, not reverse_a), edge_curvature_vector(edge_b, reverse_b)]
     origin, e1, e2, normal = blend_plane(ps, ts, pe, te, vectors)
     signs = [end_parameter(edge_a, not reverse_a)[1] * (-1.0 if reverse_a else 1.0),
@@ -130,6 +132,7 @@ def planar_g2(edge_a, edge_b, reverse_a, reverse_b, key, limit):
                         max_polygon_size=limit)
     for segment in result.segments:
         segment.poles = origin + segment.poles @ frame
+    result.polygon = origin + result.polygon @ frame
     result.segments[0].poles[0], result.segments[-1].poles[-1] = ps, pe
     return result
 

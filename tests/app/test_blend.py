@@ -217,10 +217,13 @@ def test_g2_refuses_space_data_and_bad_values(doc, skew_lines):
     count = len(doc.Objects)
     with pytest.raises(EulerFilletError, match="not in one plane"):
         freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), continuity="G2")
+    same = line(doc, V(0, 0, 0), V(5, 0, 0), "Same")
+    with pytest.raises(EulerFilletError, match="coincide"):
+        freecad_euler.make_blend((a, "Edge1"), (same, "Edge1"), continuity="G2")
     for bad in ("G3", "", None, 2):
         with pytest.raises(EulerFilletError, match="continuity"):
             freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), continuity=bad)
-    assert len(doc.Objects) == count
+    assert len(doc.Objects) == count + 1
 
 
 def test_continuity_is_saved_and_old_documents_get_g1(tmp_path):
