@@ -281,10 +281,14 @@ def hermite_g2(
     best: Optional[G2Blend] = None
     tried: list[str] = []
     for sizes in run_sizes(search):
-        blend = _solve_sizes(datum, sizes, method, p_s, p_e, chord_vector)
+        terms = g2_terms(sizes, method)
+        x, ok = _path(datum[None], terms, method)
+        blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
         what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes}"
-        if blend is None:
-            tried.append(f"{what}: no solution or undecided signs")
+        if not ok[0]:
+            tried.append(f"{what}: the G2 equations unsolved")
+        elif blend is None:
+            tried.append(f"{what}: curvature extrema undecided")
         elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
             tried.append(f"{what}: misses the end conditions")
         elif blend.extrema > MAX_EXTREMA:
@@ -326,16 +330,6 @@ def profile_extrema(curvatures: tuple[float, float, float, float]) -> int:
     steps = np.sign(np.diff(np.asarray(curvatures)))
     steps = steps[steps != 0]
     return int(np.count_nonzero(steps[1:] != steps[:-1]))
-
-
-def _solve_sizes(datum: FloatArray, sizes: tuple[int, int, int], method: EulerMethod, p_s: FloatArray,
-                 p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
-    """The blend with these run sizes, or None if the homotopy or the extremum proof fails."""
-    terms = g2_terms(sizes, method)
-    x, ok = _path(datum[None], terms, method)
-    if not ok[0]:
-        return None
-    return g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector)
 
 
 def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod, p_s: FloatArray,
