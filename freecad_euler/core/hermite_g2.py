@@ -1,26 +1,29 @@
 """Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
 
-The blend lives on one polygon of N = n_A + n_B + n_C equal edges l whose turning angles
-run linearly in three runs (an Euler polygon each, Definition 1.1): theta_S -> theta_a-,
+The blend lives on one polygon of N = n_A + n_B + n_C edges whose turning angles run
+linearly in three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run
+and rho l in the outer runs; rho = 1 for the B-spline): theta_S -> theta_a-,
 theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g (EulerMethod.g2_turning_map).  Euler
 Bézier takes the three Bézier curves of degrees n_A, n_B, n_C on the runs, joined with a
 zero turning at the two joint vertices (so point and tangent agree); Euler B-spline takes
-one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run is
-kappa l = u = EulerMethod.end_curvature_unit(theta, n)
+one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run of
+edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
 
     Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
     B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
 
-and its inverse end_turning gives every turning angle from u: theta_S from k_S l, theta_E
-from k_E l (the end curvatures exact), theta_a-, theta_a+ from the joint's u_a, theta_b-,
-theta_b+ from u_b (so both pieces at a Bézier joint have the same curvature: G2).  In the
+and its inverse end_turning gives every turning angle from u: theta_S from k_S rho l,
+theta_E from k_E rho l (the end curvatures exact), theta_a- from rho u_a, theta_a+ from
+u_a = kappa_a l, alike at the second joint (so both pieces at a Bézier joint have the same
+curvature: G2).  In the
 frame of the unit chord along +x with a_S, a_E the angles from the chord to T_S, T_E
 (principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j (sigma
 of method.hermite_weights: the curve's start tangent is sigma theta_1 off the first edge),
 and the three unknowns x = (l, u_a, u_b) solve
 
     sum_i nu_i tau_i = a_E - a_S                 (the turning, eq. 11 over the polygon)
-    l sum_k omega_k exp(i phi_k) = 1             (the curve's end minus start, eqs. 5, 15)
+    l sum_k omega_k r_k exp(i phi_k) = 1         (the curve's end minus start, eqs. 5, 15;
+                                                  r_k = rho on the outer runs, 1 else)
 
 by Newton's method with the exact Jacobian along the homotopy that scales (a_S, a_E, k_S,
 k_E) from 0 (the straight polygon) to 1 in adaptive steps, vectorised over data.  It is
@@ -67,19 +70,23 @@ MIN_STEP = 1.0 / 64.0
 #: Bernstein coefficients of N below this (relative to the largest) count as zero in the
 #: extremum count: rounding of a constant-curvature stretch, not a sign.
 SIGN_TOLERANCE = 1e-12
-#: Run sizes tried, as (outer, middle) shares of the polygon size n: short outer runs take
-#: the end curvatures to the middle's within a short stretch; a short middle run keeps a
-#: curvature hump (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple.
-RUN_SHARES = ((0.25, 1.0), (0.5, 1.0), (1.0, 1.0), (1.0, 0.25))
+#: Run configurations tried: (outer, middle) shares of the polygon size n and the outer
+#: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
+#: the middle's within a short stretch; a short middle run keeps a curvature hump
+#: (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple; outer runs of
+#: short edges (Bézier pieces only) turn little while the curvature changes a lot, so the
+#: middle piece is nearly the G1 Hermite curve of the data and high end curvatures are met.
+RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25), (1.0, 1.0, 0.1), (1.0, 1.0, 0.04))
 
 
 @dataclass(slots=True)
 class G2Blend:
     """A planar G2 Hermite Euler blend.
 
-    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); segments: three
-    Bézier pieces (degrees n_A, n_B, n_C) or one cubic B-spline; polygon: the N + 1
-    equal-edge poles in world coordinates; edge: l; turnings: g = (theta_S, theta_a-,
+    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); ratio: rho, the
+    outer runs' edge over the middle's; segments: three Bézier pieces (degrees n_A, n_B,
+    n_C) or one cubic B-spline; polygon: the N + 1 poles in world coordinates (equal edges
+    within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
     theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
     joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
     T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
@@ -87,6 +94,7 @@ class G2Blend:
 
     method: EulerMethod
     sizes: tuple[int, int, int]
+    ratio: float
     segments: tuple[Segment, ...]
     polygon: FloatArray
     edge: float
@@ -110,26 +118,32 @@ class G2Blend:
 
 @dataclass(frozen=True)
 class G2Terms:
-    """Per (sizes, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the column
-    of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)), chord weights omega."""
+    """Per (sizes, ratio, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the
+    column of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)); the outer runs'
+    edges ratio l_A / l = l_C / l = rho, each edge's length over l ((N,)) and the chord
+    weights omega times them."""
 
     sizes: tuple[int, int, int]
+    ratio: float
     turning_map: FloatArray
     phi: FloatArray
     nu: FloatArray
     sigma: float
+    lengths: FloatArray
     omega: FloatArray
 
 
 @lru_cache(maxsize=None)
-def g2_terms(sizes: tuple[int, int, int], method: EulerMethod) -> G2Terms:
+def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0) -> G2Terms:
     """The constants of the G2 equations for runs of these sizes (module docstring)."""
     matrix = method.g2_turning_map(sizes)
     nu, sigma, omega = method.hermite_weights(sum(sizes))
     phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
     phi[:, 0] -= sigma
-    phi.setflags(write=False)
-    return G2Terms(sizes, matrix, phi, nu @ matrix, sigma, omega)
+    lengths = np.repeat([ratio, 1.0, ratio], sizes)
+    for array in (phi, lengths):
+        array.setflags(write=False)
+    return G2Terms(sizes, ratio, matrix, phi, nu @ matrix, sigma, lengths, omega * lengths)
 
 
 def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
@@ -138,8 +152,10 @@ def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
     end angles from k_S l and k_E l, the joint angles of each run from u_a, u_b."""
     l = x[:, 0]
     n_a, n_b, n_c = terms.sizes
-    columns = [(data[:, 2] * l, n_a, 0, data[:, 2]), (x[:, 1], n_a, 1, 1.0), (x[:, 1], n_b, 1, 1.0),
-               (x[:, 2], n_b, 2, 1.0), (x[:, 2], n_c, 2, 1.0), (data[:, 3] * l, n_c, 0, data[:, 3])]
+    rho = terms.ratio
+    columns = [(data[:, 2] * l * rho, n_a, 0, data[:, 2] * rho), (x[:, 1] * rho, n_a, 1, rho),
+               (x[:, 1], n_b, 1, 1.0), (x[:, 2], n_b, 2, 1.0), (x[:, 2] * rho, n_c, 2, rho),
+               (data[:, 3] * l * rho, n_c, 0, data[:, 3] * rho)]
     g = np.empty((len(x), 6))
     dg = np.zeros((len(x), 6, 3))
     for j, (u, n, var, factor) in enumerate(columns):
@@ -217,7 +233,7 @@ def canonical_polygon(x: FloatArray, datum: FloatArray, terms: G2Terms, method: 
     and g."""
     g = turning_angles(x[None], datum[None], terms, method)[0][0]
     phi = datum[0] + terms.phi @ g
-    return np.concatenate([[0.0], np.cumsum(x[0] * np.exp(1j * phi))]), g
+    return np.concatenate([[0.0], np.cumsum(x[0] * terms.lengths * np.exp(1j * phi))]), g
 
 
 def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
@@ -280,11 +296,11 @@ def hermite_g2(
     datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
     best: Optional[G2Blend] = None
     tried: list[str] = []
-    for sizes in run_sizes(search):
-        terms = g2_terms(sizes, method)
+    for sizes, ratio in run_sizes(search, method):
+        terms = g2_terms(sizes, method, ratio)
         x, ok = _path(datum[None], terms, method)
         blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
-        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes}"
+        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} (outer edges x {ratio:g})"
         if not ok[0]:
             tried.append(f"{what}: the G2 equations unsolved")
         elif blend is None:
@@ -305,17 +321,21 @@ def hermite_g2(
     return best
 
 
-def run_sizes(search: range) -> list[tuple[int, int, int]]:
-    """The run sizes tried, in order: for each polygon size n of the search (an automatic
-    search takes every n up to 6, then the even ones and its limit), (outer, middle) =
-    RUN_SHARES of n (at least MIN_POLYGON_SIZE each), the outer runs alike."""
-    out: list[tuple[int, int, int]] = []
+def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float]]:
+    """The run sizes and outer edge ratios tried, in order: for each polygon size n of the
+    search (an automatic search takes every n up to 6, then the even ones and its limit),
+    (outer, middle, ratio) of RUN_SHARES ((outer, middle) shares of n, at least
+    MIN_POLYGON_SIZE each, the outer runs alike); ratios other than 1 only for methods whose
+    runs are separate curves (method.g2_free_edges)."""
+    out: list[tuple[tuple[int, int, int], float]] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
     for n in sizes:
-        for outer_share, middle_share in RUN_SHARES:
+        for outer_share, middle_share, ratio in RUN_SHARES:
+            if ratio != 1.0 and not method.g2_free_edges:
+                continue
             outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
-            if (outer, middle, outer) not in out:
-                out.append((outer, middle, outer))
+            if ((outer, middle, outer), ratio) not in out:
+                out.append(((outer, middle, outer), ratio))
     return out
 
 
@@ -347,5 +367,5 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([1.0, edge, edge, 1.0])
-    return G2Blend(method, terms.sizes, segments, world, edge, tuple(float(v) for v in g),
+    return G2Blend(method, terms.sizes, terms.ratio, segments, world, edge, tuple(float(v) for v in g),
                    tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)

@@ -31,7 +31,8 @@ class EulerMethod:
     """One Euler method.  name: "bezier" | "bspline" (method_of's key); title: the name
     FreeCAD features show ("Bezier" | "BSpline"); label: the name in text ("Euler Bézier");
     segment_kind; pieces: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
-    (clamped) poles per Euler polygon edge l."""
+    (clamped) poles per Euler polygon edge l; g2_free_edges: whether a G2 blend's three
+    runs are separate curves that may have edges of their own length."""
 
     name: str
     title: str
@@ -39,6 +40,7 @@ class EulerMethod:
     segment_kind: SegmentKind
     pieces: int
     first_edge: float
+    g2_free_edges: bool
 
     def __repr__(self) -> str:
         return f"<Euler method {self.name}>"
@@ -138,6 +140,7 @@ class EulerBezier(EulerMethod):
     label = "Euler Bézier"
     segment_kind = SegmentKind.BEZIER
     pieces = 2
+    g2_free_edges = True
     first_edge = 1.0
 
     def curve_degree(self, n: int) -> int:
@@ -216,6 +219,7 @@ class EulerBSpline(EulerMethod):
     label = "Euler B-spline"
     segment_kind = SegmentKind.BSPLINE
     pieces = 1
+    g2_free_edges = False
     first_edge = 1.0 / 3.0  # clamped P_1 - P_0 = (P_2 - P_0) / 6 of the uniform poles
 
     def curve_degree(self, n: int) -> int:

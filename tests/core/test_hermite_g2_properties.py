@@ -106,11 +106,11 @@ def seeded_data(count, kmax, seed):
 
 
 #: Measured shares on these seeded sets (8 cases each): the floor this branch reaches.
-SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.6}
+SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.85, ("bspline", 20.0): 0.3, ("bezier", 20.0): 0.85}
 
 
 @pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
-def test_share_solved_on_moderate_curvature(method, kmax):
+def test_share_solved(method, kmax):
     data = list(seeded_data(8, kmax, 7))
     solved = [(blend, d) for blend, d in ((solve(d, method), d) for d in data) if blend is not None]
     for blend, d in solved:
