@@ -1,35 +1,40 @@
 """Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
 
-The blend is one Euler polygon of N = 3n equal edges l whose turning angles run linearly in
-three runs (Definition 1.1 on each run): theta_S -> theta_a, theta_a -> theta_b,
-theta_b -> theta_E, tau = M (theta_S, theta_a, theta_b, theta_E) (EulerMethod.g2_turning_map).
-Euler Bézier takes the three degree-n Bézier curves on the runs, joined with a zero turning
-at the joint vertices, so point, tangent and, from the same n and l, curvature
-(n - 1)/n sin(theta) / l agree at the joints; Euler B-spline takes one uniform cubic on the
-whole polygon (C2).  The curvature at an end is kappa l = EulerMethod.end_curvature_unit(theta)
-(Bézier: kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3; B-spline: sin(theta) / cos^3(theta / 2)
-from eq. 9), so the end conditions fix
+The blend lives on one polygon of N = n_A + n_B + n_C edges whose turning angles run
+linearly in three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run
+and rho l in the outer runs; rho = 1 for the B-spline): theta_S -> theta_a-,
+theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g (EulerMethod.g2_turning_map).  Euler
+Bézier takes the three Bézier curves of degrees n_A, n_B, n_C on the runs, joined with a
+zero turning at the two joint vertices (so point and tangent agree); Euler B-spline takes
+one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run of
+edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
 
-    theta_S = end_turning(k_S l),   theta_E = end_turning(k_E l)
+    Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
+    B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
 
-exactly.  In the frame of the unit chord along +x with a_S, a_E the angles from the chord to
-T_S, T_E (principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j
-(sigma as in method.hermite_weights: the curve's start tangent is sigma theta_1 off the
-first edge), and the three remaining unknowns x = (l, theta_a, theta_b) solve
+and its inverse end_turning gives every turning angle from u: theta_S from k_S rho l,
+theta_E from k_E rho l (the end curvatures exact), theta_a- from rho u_a, theta_a+ from
+u_a = kappa_a l, alike at the second joint (so both pieces at a Bézier joint have the same
+curvature: G2).  In the
+frame of the unit chord along +x with a_S, a_E the angles from the chord to T_S, T_E
+(principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j (sigma
+of method.hermite_weights: the curve's start tangent is sigma theta_1 off the first edge),
+and the three unknowns x = (l, u_a, u_b) solve
 
-    sum_i nu_i tau_i = a_E - a_S                 (turning, eq. 11 over the whole polygon)
-    l sum_k omega_k exp(i phi_k) = 1             (the curve's end minus start, eqs. 5, 15)
+    sum_i nu_i tau_i = a_E - a_S                 (the turning, eq. 11 over the polygon)
+    l sum_k omega_k r_k exp(i phi_k) = 1         (the curve's end minus start, eqs. 5, 15;
+                                                  r_k = rho on the outer runs, 1 else)
 
-by Newton's method with the exact Jacobian, along the homotopy that scales
-(a_S, a_E, k_S, k_E) from 0 (the straight polygon) to 1 with an adaptive step.  This is the
-discrete counterpart of three clothoid arcs of equal length (Bertolazzi-Frego's G2solve3arc);
-the solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
+by Newton's method with the exact Jacobian along the homotopy that scales (a_S, a_E, k_S,
+k_E) from 0 (the straight polygon) to 1 in adaptive steps, vectorised over data.  It is
+the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
+solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
 
-Curvature extrema: on every Bézier piece (method.bezier_pieces) the sign of dk/dt is that of
-N(t) of monotone.py, whose Bernstein sign sequence bezier.bernstein_signs proves; the count
-of sign changes along the whole blend is its number of interior curvature extrema, accepted
-up to MAX_EXTREMA (two: what three linear-curvature pieces have).  The polygon sizes are
-searched for the fewest extrema.
+Curvature extrema: on every Bézier piece (method.g2_pieces; a B-spline's spans) the sign
+of dk/dt is that of N(t) of monotone.py, whose Bernstein sign sequence
+bezier.bernstein_signs proves; the sign changes along the blend are its interior
+curvature extrema, accepted up to MAX_EXTREMA (two: what three linear-curvature pieces
+have).  The run sizes are searched (run_sizes) for the fewest extrema.
 """
 from __future__ import annotations
 
@@ -56,8 +61,6 @@ FloatArray = NDArray[np.float64]
 MAX_EXTREMA = 2
 #: Largest end-curvature error of a returned blend, relative to |k| + 1 / chord.
 CURVATURE_TOLERANCE = 1e-9
-#: Largest |k| chord the solver is built for (the issue's bar: 100 % of data up to this).
-MAX_CURVATURE_CHORD = 20.0
 #: Newton residual accepted on the homotopy's way, and at its end.
 PATH_RESIDUAL = 1e-9
 FINAL_RESIDUAL = 1e-14
@@ -67,60 +70,80 @@ MIN_STEP = 1.0 / 64.0
 #: Bernstein coefficients of N below this (relative to the largest) count as zero in the
 #: extremum count: rounding of a constant-curvature stretch, not a sign.
 SIGN_TOLERANCE = 1e-12
-#: Outer run sizes tried, as shares of the middle run's n (short outer runs first: they
-#: take the end curvatures to the middle's within a short stretch).
-OUTER_SHARES = (0.25, 0.5, 1.0)
+#: Run configurations tried: (outer, middle) shares of the polygon size n and the outer
+#: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
+#: the middle's within a short stretch; a short middle run keeps a curvature hump
+#: (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple; outer runs of
+#: short edges (Bézier pieces only) turn little while the curvature changes a lot, so the
+#: middle piece is nearly the G1 Hermite curve of the data and high end curvatures are met.
+RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25), (1.0, 1.0, 0.1), (1.0, 1.0, 0.04))
 
 
 @dataclass(slots=True)
 class G2Blend:
-    """A G2 Hermite Euler blend.
+    """A planar G2 Hermite Euler blend.
 
-    method; polygon_size: n of each of the three Euler runs; degree: the curves' (n for
-    Bézier pieces, 3 for the B-spline); segments: three Bézier pieces or one B-spline;
-    polygon: the 3n + 1 equal-edge poles in world coordinates; edge: l; turnings:
-    (theta_S, theta_a, theta_b, theta_E); curvatures: kappa = end_curvature_unit(theta) / l
-    at the start, the two run joints and the end (exact at the ends and at the Bézier joints;
-    at the B-spline's joint vertices the same formula); turning: Theta
-    (from T_S to T_E); extrema: the proved number of interior curvature extrema;
-    elevation, normal: as Blend (planar: 0, None)."""
+    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); ratio: rho, the
+    outer runs' edge over the middle's; segments: three Bézier pieces (degrees n_A, n_B,
+    n_C) or one cubic B-spline; polygon: the N + 1 poles in world coordinates (equal edges
+    within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
+    theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
+    joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
+    T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
+    and elevation read as a Blend's: the largest run, its curve degree, 0 (planar)."""
 
     method: EulerMethod
-    polygon_size: int
-    degree: int
+    sizes: tuple[int, int, int]
+    ratio: float
     segments: tuple[Segment, ...]
     polygon: FloatArray
     edge: float
-    turnings: tuple[float, float, float, float]
+    turnings: tuple[float, ...]
     curvatures: tuple[float, float, float, float]
     turning: float
     extrema: int
-    elevation: float = 0.0
-    normal: Optional[FloatArray] = None
+
+    @property
+    def polygon_size(self) -> int:
+        return max(self.sizes)
+
+    @property
+    def degree(self) -> int:
+        return self.method.curve_degree(self.polygon_size)
+
+    @property
+    def elevation(self) -> float:
+        return 0.0
 
 
 @dataclass(frozen=True)
 class G2Terms:
-    """Per (sizes, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the column
-    of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)), chord weights omega."""
+    """Per (sizes, ratio, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the
+    column of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)); the outer runs'
+    edges ratio l_A / l = l_C / l = rho, each edge's length over l ((N,)) and the chord
+    weights omega times them."""
 
     sizes: tuple[int, int, int]
+    ratio: float
     turning_map: FloatArray
     phi: FloatArray
     nu: FloatArray
     sigma: float
+    lengths: FloatArray
     omega: FloatArray
 
 
 @lru_cache(maxsize=None)
-def g2_terms(sizes: tuple[int, int, int], method: EulerMethod) -> G2Terms:
+def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0) -> G2Terms:
     """The constants of the G2 equations for runs of these sizes (module docstring)."""
     matrix = method.g2_turning_map(sizes)
     nu, sigma, omega = method.hermite_weights(sum(sizes))
     phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
     phi[:, 0] -= sigma
-    phi.setflags(write=False)
-    return G2Terms(sizes, matrix, phi, nu @ matrix, sigma, omega)
+    lengths = np.repeat([ratio, 1.0, ratio], sizes)
+    for array in (phi, lengths):
+        array.setflags(write=False)
+    return G2Terms(sizes, ratio, matrix, phi, nu @ matrix, sigma, lengths, omega * lengths)
 
 
 def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
@@ -129,8 +152,10 @@ def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
     end angles from k_S l and k_E l, the joint angles of each run from u_a, u_b."""
     l = x[:, 0]
     n_a, n_b, n_c = terms.sizes
-    columns = [(data[:, 2] * l, n_a, 0, data[:, 2]), (x[:, 1], n_a, 1, 1.0), (x[:, 1], n_b, 1, 1.0),
-               (x[:, 2], n_b, 2, 1.0), (x[:, 2], n_c, 2, 1.0), (data[:, 3] * l, n_c, 0, data[:, 3])]
+    rho = terms.ratio
+    columns = [(data[:, 2] * l * rho, n_a, 0, data[:, 2] * rho), (x[:, 1] * rho, n_a, 1, rho),
+               (x[:, 1], n_b, 1, 1.0), (x[:, 2], n_b, 2, 1.0), (x[:, 2] * rho, n_c, 2, rho),
+               (data[:, 3] * l * rho, n_c, 0, data[:, 3] * rho)]
     g = np.empty((len(x), 6))
     dg = np.zeros((len(x), 6, 3))
     for j, (u, n, var, factor) in enumerate(columns):
@@ -208,7 +233,7 @@ def canonical_polygon(x: FloatArray, datum: FloatArray, terms: G2Terms, method: 
     and g."""
     g = turning_angles(x[None], datum[None], terms, method)[0][0]
     phi = datum[0] + terms.phi @ g
-    return np.concatenate([[0.0], np.cumsum(x[0] * np.exp(1j * phi))]), g
+    return np.concatenate([[0.0], np.cumsum(x[0] * terms.lengths * np.exp(1j * phi))]), g
 
 
 def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
@@ -271,14 +296,19 @@ def hermite_g2(
     datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
     best: Optional[G2Blend] = None
     tried: list[str] = []
-    for sizes in run_sizes(search):
-        blend = _solve_sizes(datum, sizes, method, p_s, p_e, chord_vector)
-        if blend is None:
-            tried.append(f"runs {sizes}: no solution or undecided signs")
+    for sizes, ratio in run_sizes(search, method):
+        terms = g2_terms(sizes, method, ratio)
+        x, ok = _path(datum[None], terms, method)
+        blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
+        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} (outer edges x {ratio:g})"
+        if not ok[0]:
+            tried.append(f"{what}: the G2 equations unsolved")
+        elif blend is None:
+            tried.append(f"{what}: curvature extrema undecided")
         elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
-            tried.append(f"runs {sizes}: misses the end conditions")
+            tried.append(f"{what}: misses the end conditions")
         elif blend.extrema > MAX_EXTREMA:
-            tried.append(f"runs {sizes}: {blend.extrema} curvature extrema")
+            tried.append(f"{what}: {blend.extrema} curvature extrema")
         elif best is None or blend.extrema < best.extrema:
             best = blend
             if best.extrema <= profile_extrema(best.curvatures):
@@ -291,15 +321,21 @@ def hermite_g2(
     return best
 
 
-def run_sizes(search: range) -> list[tuple[int, int, int]]:
-    """The run sizes tried, in order: for each polygon size n of the search, the middle run
-    n with outer runs OUTER_SHARES of it (at least MIN_POLYGON_SIZE), shortest first."""
-    out: list[tuple[int, int, int]] = []
-    for n in search:
-        for share in OUTER_SHARES:
-            outer = max(MIN_POLYGON_SIZE, int(round(share * n)))
-            if (outer, n, outer) not in out:
-                out.append((outer, n, outer))
+def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float]]:
+    """The run sizes and outer edge ratios tried, in order: for each polygon size n of the
+    search (an automatic search takes every n up to 6, then the even ones and its limit),
+    (outer, middle, ratio) of RUN_SHARES ((outer, middle) shares of n, at least
+    MIN_POLYGON_SIZE each, the outer runs alike); ratios other than 1 only for methods whose
+    runs are separate curves (method.g2_free_edges)."""
+    out: list[tuple[tuple[int, int, int], float]] = []
+    sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
+    for n in sizes:
+        for outer_share, middle_share, ratio in RUN_SHARES:
+            if ratio != 1.0 and not method.g2_free_edges:
+                continue
+            outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
+            if ((outer, middle, outer), ratio) not in out:
+                out.append(((outer, middle, outer), ratio))
     return out
 
 
@@ -314,16 +350,6 @@ def profile_extrema(curvatures: tuple[float, float, float, float]) -> int:
     steps = np.sign(np.diff(np.asarray(curvatures)))
     steps = steps[steps != 0]
     return int(np.count_nonzero(steps[1:] != steps[:-1]))
-
-
-def _solve_sizes(datum: FloatArray, sizes: tuple[int, int, int], method: EulerMethod, p_s: FloatArray,
-                 p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
-    """The blend with these run sizes, or None if the homotopy or the extremum proof fails."""
-    terms = g2_terms(sizes, method)
-    x, ok = _path(datum[None], terms, method)
-    if not ok[0]:
-        return None
-    return g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector)
 
 
 def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod, p_s: FloatArray,
@@ -341,6 +367,5 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([1.0, edge, edge, 1.0])
-    return G2Blend(method, max(terms.sizes), method.curve_degree(max(terms.sizes)), segments, world, edge,
-                   tuple(float(v) for v in g), tuple(float(v) for v in curvatures), float(datum[1] - datum[0]),
-                   extrema)
+    return G2Blend(method, terms.sizes, terms.ratio, segments, world, edge, tuple(float(v) for v in g),
+                   tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)

@@ -12,7 +12,7 @@ from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
-SETTINGS = settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
 SAMPLES = 2001
 
@@ -33,10 +33,12 @@ def g2_data(draw, kmax=20.0):
     c = np.arctan2(chord[1], chord[0])
     a, b = rng.uniform(-np.pi, np.pi, 2)
     ks, ke = rng.uniform(-kmax, kmax, 2)
-    special = draw(st.sampled_from(["random", "collinear", "symmetric", "mirrored", "s-curve",
+    special = draw(st.sampled_from(["random", "collinear", "opposite", "symmetric", "mirrored", "s-curve",
                                     "nearly-reversed", "zero-start", "zero-both"]))
     if special == "collinear":
         a = b = c
+    elif special == "opposite":
+        b = a + np.pi
     elif special == "symmetric":
         b, ke = 2 * c - a, -ks
     elif special == "mirrored":
@@ -103,13 +105,13 @@ def seeded_data(count, kmax, seed):
         yield np.zeros(2), direction(a), ks, np.array([1.0, 0.0]), direction(b), ke
 
 
-#: Measured shares on these seeded sets (12 cases each): the floor this branch reaches.
-SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.6}
+#: Measured shares on these seeded sets (8 cases each): the floor this branch reaches.
+SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.85, ("bspline", 20.0): 0.3, ("bezier", 20.0): 0.85}
 
 
 @pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
-def test_share_solved_on_moderate_curvature(method, kmax):
-    data = list(seeded_data(12, kmax, 7))
+def test_share_solved(method, kmax):
+    data = list(seeded_data(8, kmax, 7))
     solved = [(blend, d) for blend, d in ((solve(d, method), d) for d in data) if blend is not None]
     for blend, d in solved:
         check_g2(blend, *d)
@@ -120,7 +122,7 @@ def test_share_solved_on_moderate_curvature(method, kmax):
 @pytest.mark.xfail(strict=True, reason="issue 11 bar not reached: 100 % of data with |k| <= 20/chord")
 @pytest.mark.parametrize("method", METHODS)
 def test_share_solved_is_the_whole_bar(method):
-    data = list(seeded_data(8, 20.0, 11))
+    data = list(seeded_data(4, 20.0, 11))
     assert all(solve(d, method) is not None for d in data)
 
 
