@@ -232,3 +232,20 @@ def check_resolved(first_edge: FloatArray, magnitude: FloatArray, setback: Float
             f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent"
         )
 
+
+
+#: Sines below this count as zero: parallel vectors (T_S = -T_E along the chord).
+PARALLEL_TOLERANCE = 1e-12
+
+
+def check_reversal(ts: FloatArray, te: FloatArray, chord: FloatArray) -> None:
+    """Refuse unit tangents T_S = -T_E along the chord: the blend would have to reverse on
+    its own chord (every plane through it, both turning senses, are equally good)."""
+    c = unit_vector(chord)
+    s = ts + te
+    side = ts - (ts @ c) * c
+    if np.sqrt(s @ s) <= PARALLEL_TOLERANCE and np.sqrt(side @ side) <= PARALLEL_TOLERANCE:
+        raise EulerFilletError(
+            "T_S = -T_E along the chord: the blend would have to reverse on its own chord, "
+            "no plane and no turning sense is defined"
+        )

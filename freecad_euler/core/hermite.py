@@ -38,10 +38,28 @@ from typing import Callable, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .checks import MAX_TANGENT_ERROR, check_chord, check_max_polygon_size, check_polygon_size, check_tangent
+from .blend_pieces import (
+    MAX_CURVATURE_GAP,
+    HalfSplit,
+    Kind,
+    Piece,
+    chain_extrema,
+    euler_angles,
+    joint_errors,
+    split_candidates,
+    split_polygons,
+)
+from .checks import (
+    MAX_TANGENT_ERROR,
+    check_chord,
+    check_max_polygon_size,
+    check_polygon_size,
+    check_reversal,
+    check_tangent,
+)
 from .errors import EulerFilletError
 from .method import BEZIER, EulerMethod, MethodLike, method_of
-from .monotone import polygon_is_monotone
+from .monotone import curvature_derivative_numerator, polygon_is_monotone
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
 from .segments import Segment
 from .vectors import angle_between
@@ -181,13 +199,16 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int,
 
 @dataclass(slots=True)
 class Blend:
-    """A G1 Hermite Euler blend.
+    """A G1 Hermite Euler blend: one Euler curve, or two Euler halves joined G2
+    (blend_pieces.py).
 
-    method; polygon_size: the Euler polygon's n; degree: the curve's (n for Bézier, 3 for
-    the B-spline); segments: one Segment record; polygon: the Euler polygon P_0 ... P_n in
-    world coordinates ((n + 1, d)); edge: l; theta1, dtheta: the turning angles of the
-    planar polygon; turning: Theta (signed, from T_S to T_E in the plane); elevation: gamma
-    (space blends, 0 for planar data); normal: the middle plane's unit normal (space blends).
+    method; kind: Kind.SINGLE | CORNER | JOINT; pieces: one Piece record per Euler curve, in
+    path order (n, polygon, l, theta_1, dtheta of each); segments: their Segment records,
+    one per piece.  polygon_size: the largest n of the pieces; degree: the curve degree of
+    that n (n for Bézier, 3 for the B-spline); polygon, edge, theta1, dtheta: those of the
+    first piece (the whole blend's for a single curve); turning: Theta (signed, from T_S to
+    T_E in the plane, the total over the pieces); elevation: gamma (space blends, 0 for
+    planar data); normal: the middle plane's unit normal (space blends).
     """
 
     method: EulerMethod
@@ -201,6 +222,8 @@ class Blend:
     turning: float
     elevation: float = 0.0
     normal: Optional[FloatArray] = None
+    kind: Kind = Kind.SINGLE
+    pieces: tuple[Piece, ...] = ()
 
 
 @dataclass(slots=True)
@@ -260,17 +283,59 @@ def blend_record(
     curve, knots = method.clamped(poles)
     curve[0], curve[-1] = start, end
     return Blend(method, n, method.curve_degree(n), (method.segment(curve, knots),), poles, edge, solved.theta1,
-                 solved.dtheta, solved.turning, elevation, normal)
+                 solved.dtheta, solved.turning, elevation, normal, Kind.SINGLE,
+                 (Piece(n, poles, edge, solved.theta1, solved.dtheta),))
+
+
+def split_record(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod,
+                 place: Callable[[NDArray[np.complex128]], FloatArray], numerator: Callable[[FloatArray], FloatArray],
+                 chord: float, turning: float, elevation: float = 0.0,
+                 normal: Optional[FloatArray] = None) -> Optional[Blend]:
+    """The Blend of a two-half split (blend_pieces.py), its chord-frame points placed by
+    place(); None unless it passes the whole-blend tests: the curvature derivative's
+    numerator (numerator(), on the Bézier pieces of both halves) changes sign at most once
+    (exact, blend_pieces.chain_extrema), and the joint is G2 (same point, tangents within
+    MAX_TANGENT_ERROR, curvature jump below MAX_CURVATURE_GAP / chord)."""
+    polygons = [place(z) for z in split_polygons(split, a_s, a_e, method)]
+    bezier = [piece for polygon in polygons for piece in method.bezier_pieces(polygon)]
+    extrema = chain_extrema(bezier, numerator)
+    if extrema is None or extrema > 1:
+        return None
+    ends = place(np.array([0.0, split.joint, 1.0]))
+    segments, pieces = [], []
+    for k, polygon in enumerate(polygons):
+        curve, knots = method.clamped(polygon)
+        curve[0], curve[-1] = ends[k], ends[k + 1]
+        segments.append(method.segment(curve, knots))
+        pieces.append(Piece(split.n, polygon, *euler_angles(polygon)))
+    gap, angle, jump = joint_errors(segments)
+    if gap != 0.0 or angle > MAX_TANGENT_ERROR or jump * chord > MAX_CURVATURE_GAP:
+        return None
+    first = pieces[0]
+    return Blend(method, split.n, method.curve_degree(split.n), tuple(segments), first.polygon, first.edge,
+                 first.theta1, first.dtheta, turning, elevation, normal, split.kind, tuple(pieces))
+
+
+def split_search(a_s: float, a_e: float, sizes: range, method: EulerMethod,
+                 build: Callable[[HalfSplit], Optional[Blend]], meets: Callable[[Blend], bool]) -> Optional[Blend]:
+    """The first split (blend_pieces.split_candidates, n rising through sizes) that build()
+    accepts and that meets its end contract, or None."""
+    for n in sizes:
+        for split in split_candidates(a_s, a_e, n, method):
+            blend = build(split)
+            if blend is not None and meets(blend):
+                return blend
+    return None
 
 
 def meets_ends(blend: Blend, ps: FloatArray, ts: FloatArray, pe: FloatArray, te: FloatArray) -> bool:
     """The blend's contract at its ends: it starts at P_S and ends at P_E exactly, and its
     end tangents (P_1 - P_0 and P_m - P_(m-1) of its poles) are within MAX_TANGENT_ERROR
     of the unit tangents T_S and T_E."""
-    poles = blend.segments[0].poles
-    if not (np.array_equal(poles[0], ps) and np.array_equal(poles[-1], pe)):
+    first, last = blend.segments[0].poles, blend.segments[-1].poles
+    if not (np.array_equal(first[0], ps) and np.array_equal(last[-1], pe)):
         return False
-    error = max(angle_between(poles[1] - poles[0], ts), angle_between(poles[-1] - poles[-2], te))
+    error = max(angle_between(first[1] - first[0], ts), angle_between(last[-1] - last[-2], te))
     return bool(error <= MAX_TANGENT_ERROR)
 
 
@@ -281,10 +346,11 @@ def polygon_size_search(
     method: EulerMethod,
     sizes: range,
     test: str,
+    split: Callable[[], Optional[Blend]],
 ) -> Blend:
     """Algorithm 1's loop for blends: for n in sizes, the first solved polygon that
-    accept() turns into a Blend meeting its end contract wins; otherwise EulerFilletError
-    saying why."""
+    accept() turns into a Blend meeting its end contract wins; otherwise the two-half
+    split (split(), blend_pieces.py); otherwise EulerFilletError saying why."""
     unsolved = missed = 0
     for n in sizes:
         solved = planar(n)
@@ -297,12 +363,16 @@ def polygon_size_search(
         if meets(blend):
             return blend
         missed += 1
+    blend = split()
+    if blend is not None:
+        return blend
     which = f"with n = {sizes[0]}" if len(sizes) == 1 else f"up to n = {sizes[-1]}"
     ends = (f", {missed} miss the end tangents by more than {MAX_TANGENT_ERROR:g} rad (too short a chord "
             f"for the coordinates, or a tangent against the chord)") if missed else ""
     raise EulerFilletError(
         f"no {method.label} curve {which} meets the data: the chord equation has no principal root "
-        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}"
+        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}; no split into two Euler halves "
+        f"joined G2 passes either"
     )
 
 
@@ -320,9 +390,12 @@ def hermite_2d(
     """The planar G1 Hermite Euler spiral from P_S along T_S to P_E along T_E.
 
     The end points are exact, the end tangents within MAX_TANGENT_ERROR (checked before
-    returning), and the signed curvature is monotone (proved by the exact test); n runs
-    from 4 up to max_polygon_size (or is the fixed polygon_size) and the first n that
-    passes wins.  Raises EulerFilletError if none does.
+    returning).  One Euler curve with monotone signed curvature (proved by the exact test)
+    where one exists: n runs from 4 up to max_polygon_size (or is the fixed polygon_size)
+    and the first n that passes wins.  Otherwise two Euler halves of one n joined G2
+    (blend_pieces.py) whose signed curvature has at most one interior extremum (proved
+    exactly).  Raises EulerFilletError for T_S = -T_E along the chord (left and right
+    turns are mirror images, none is the blend) and if no n passes either way.
     """
     method = method_of(method)
     sizes = search_sizes(polygon_size, max_polygon_size)
@@ -330,11 +403,21 @@ def hermite_2d(
     t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
     zs, ze, zts, zte = (complex(*v) for v in (p_s, p_e, t_s, t_e))
 
+    chord = ze - zs
+    check_reversal(t_s, t_e, p_e - p_s)
+    a_s, a_e = float(np.angle(zts / chord)), float(np.angle(zte / chord))
+
     def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
         if not is_spiral(solved.unit, solved.dtheta, method):
             return None
         return blend_record(as_xy(solved.world), method, p_s, p_e, abs(solved.scale), solved)
 
-    return polygon_size_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept,
-                               lambda blend: meets_ends(blend, p_s, t_s, p_e, t_e), method, sizes,
-                               "the monotone-curvature test")
+    def build(split: HalfSplit) -> Optional[Blend]:
+        return split_record(split, a_s, a_e, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
+                            abs(chord), a_e - a_s)
+
+    def meets(blend: Blend) -> bool:
+        return meets_ends(blend, p_s, t_s, p_e, t_e)
+
+    return polygon_size_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept, meets, method, sizes,
+                               "the monotone-curvature test", lambda: split_search(a_s, a_e, sizes, method, build, meets))

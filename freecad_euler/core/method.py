@@ -56,6 +56,11 @@ class EulerMethod:
 
     def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
         """kappa_max of the unit-edge half turning |alpha| / 2, at P_E (closed form)."""
+        return self.end_curvature_unit((n - 2) * self.dtheta(np.abs(np.asarray(alpha, dtype=float)), n), n)
+
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """Signed curvature times l at an end of the curve on a unit-edge Euler polygon whose
+        end turning angle (theta_1 or theta_(n-1)) is theta (§2.3)."""
         raise NotImplementedError
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
@@ -122,10 +127,9 @@ class EulerBezier(EulerMethod):
         """Eq. 3: dtheta = alpha / ((n - 1)(n - 2))."""
         return np.asarray(alpha, dtype=float) / ((n - 1) * (n - 2))
 
-    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
-        """§2.3: kappa(1) = (n - 1)/n sin(theta_(n-1)) / l, theta_(n-1) = alpha / (n - 1)."""
-        alpha = np.abs(np.asarray(alpha, dtype=float))
-        return (n - 1) / n * np.sin((n - 2) * self.dtheta(alpha, n))
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """§2.3: kappa(1) = (n - 1)/n sin(theta_(n-1)) / l (theta_(n-1) = alpha / (n - 1) for a half)."""
+        return (n - 1) / n * np.sin(np.asarray(theta, dtype=float))
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """P_S = P_0, P_E = P_n."""
@@ -174,12 +178,11 @@ class EulerBSpline(EulerMethod):
         """Eq. 12: dtheta = alpha / (n - 2)^2."""
         return np.asarray(alpha, dtype=float) / (n - 2) ** 2
 
-    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
-        """§2.3: kappa(n + 1) = sin(theta_(n-1)) / (l cos^3(theta_(n-1) / 2)) with
-        theta_(n-1) = alpha / (n - 2), from P' = (P_n - P_(n-2))/2, P'' = P_(n-2) - 2P_(n-1) + P_n."""
-        alpha = np.abs(np.asarray(alpha, dtype=float))
-        last = (n - 2) * self.dtheta(alpha, n)
-        return np.sin(last) / np.cos(0.5 * last) ** 3
+    def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
+        """§2.3: kappa(n + 1) = sin(theta_(n-1)) / (l cos^3(theta_(n-1) / 2)) (theta_(n-1) =
+        alpha / (n - 2) for a half), from P' = (P_n - P_(n-2))/2, P'' = P_(n-2) - 2P_(n-1) + P_n."""
+        theta = np.asarray(theta, dtype=float)
+        return np.sin(theta) / np.cos(0.5 * theta) ** 3
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """Eqs. 9, 14: (P_0 + 4 P_1 + P_2) / 6 and (P_(n-2) + 4 P_(n-1) + P_n) / 6."""

@@ -28,17 +28,26 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
-from .checks import check_chord, check_tangent
+from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
 from .errors import EulerFilletError
-from .hermite import Blend, PlanarPolygon, blend_record, meets_ends, planar_polygon, polygon_size_search, search_sizes
+from .hermite import (
+    Blend,
+    HalfSplit,
+    PlanarPolygon,
+    blend_record,
+    meets_ends,
+    planar_polygon,
+    polygon_size_search,
+    search_sizes,
+    split_record,
+    split_search,
+)
 from .method import BEZIER, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, as_xy
 from .vectors import norm, perpendicular, unit_vector
 
 FloatArray = NDArray[np.float64]
 
-#: Sines below this count as zero: parallel vectors, coplanar data.
-PARALLEL_TOLERANCE = 1e-12
 #: Bernstein coefficients of M below this times the largest count as zero (rounding).
 SIGN_TOLERANCE = 1e-12
 
@@ -51,16 +60,12 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
     T_S + T_E parallel to the chord: the data are coplanar; their plane (gamma = 0).
     Tangents both along the chord: any plane through it.
     """
+    check_reversal(ts, te, chord)
     c = unit_vector(chord)
     s = ts + te
     along = np.cross(ts, c)
     in_plane = np.sqrt(along @ along) > PARALLEL_TOLERANCE
     if np.sqrt(s @ s) <= PARALLEL_TOLERANCE:
-        if not in_plane:
-            raise EulerFilletError(
-                "T_S = -T_E along the chord: the blend would have to reverse on its own chord, "
-                "no plane is defined"
-            )
         return unit_vector(along), 0.0
     m = np.cross(s, c)
     if np.sqrt(m @ m) <= PARALLEL_TOLERANCE * np.sqrt(s @ s):
@@ -126,6 +131,24 @@ def blend_3d(
             return None
         return blend_record(p_s + length * (local @ frame), method, p_s, p_e, length * edge, solved, elevation, normal)
 
+    def meets(blend: Blend) -> bool:
+        return meets_ends(blend, p_s, t_s, p_e, t_e)
+
+    def split() -> Optional[Blend]:
+        """Coplanar data (gamma = 0): the planar two-half split in their plane."""
+        if elevation != 0.0:
+            return None
+        a_s, a_e = float(np.angle(planar_s)), float(np.angle(planar_e))
+
+        def place(z: NDArray[np.complex128]) -> FloatArray:
+            return p_s + length * (as_xy(z) @ frame[:2])
+
+        def build(candidate: HalfSplit) -> Optional[Blend]:
+            return split_record(candidate, a_s, a_e, method, place, squared_curvature_numerator, length,
+                                a_e - a_s, elevation, normal)
+
+        return split_search(a_s, a_e, sizes, method, build, meets)
+
     return polygon_size_search(lambda n: planar_polygon(0j, planar_s, 1 + 0j, planar_e, n, method), accept,
-                               lambda blend: meets_ends(blend, p_s, t_s, p_e, t_e), method, sizes,
-                               f"the single-extremum test of |kappa| (elevation {np.degrees(elevation):.6g} deg)")
+                               meets, method, sizes,
+                               f"the single-extremum test of |kappa| (elevation {np.degrees(elevation):.6g} deg)", split)

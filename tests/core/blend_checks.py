@@ -39,23 +39,41 @@ def euler_polygon_errors(points: np.ndarray) -> tuple[float, float]:
 
 
 def check_blend(blend, ps, ts, pe, te) -> dict:
-    """Assert the end points (1e-12 of the chord), end tangents (1e-10 rad), finiteness and a
-    single extremum of |kappa|; return the measured figures."""
+    """Assert the end points (1e-12 of the chord), end tangents (1e-10 rad), finiteness, G2
+    joints between the pieces (same point, tangents within 1e-9 rad, curvature jump below
+    1e-7 / chord) and a single extremum of |kappa| over the whole blend; return the
+    measured figures (kappa sampled along all pieces in path order)."""
     ps, ts, pe, te = (np.asarray(v, dtype=float) for v in (ps, ts, pe, te))
-    (segment,) = blend.segments
-    assert np.isfinite(segment.poles).all()
+    segments = blend.segments
+    assert len(segments) == len(blend.pieces) >= 1
     chord = np.linalg.norm(pe - ps)
-    lo, hi = segment.domain
-    p, d1 = segment.derivatives([lo, hi], 1)
-    end_error = max(np.linalg.norm(p[0] - ps), np.linalg.norm(p[1] - pe)) / chord
-    tangent_error = max(angle_between(d1[0], ts), angle_between(d1[1], te))
+    ends, kappas = [], []
+    for segment in segments:
+        assert np.isfinite(segment.poles).all()
+        p, d1, d2 = segment.derivatives(list(segment.domain), 2)
+        ends.append((p, d1, d2))
+        kappas.append(segment.curvature(segment.parameters(SAMPLES)))
+    end_error = max(np.linalg.norm(ends[0][0][0] - ps), np.linalg.norm(ends[-1][0][1] - pe)) / chord
+    tangent_error = max(angle_between(ends[0][1][0], ts), angle_between(ends[-1][1][1], te))
     assert end_error <= 1e-12, end_error
     assert tangent_error <= 1e-10, tangent_error
-    kappa = segment.curvature(segment.parameters(SAMPLES))
+    for (pa, da, _), (pb, db, _), ka, kb in zip(ends, ends[1:], kappas, kappas[1:]):
+        assert np.array_equal(pa[1], pb[0])
+        assert angle_between(da[1], db[0]) <= 1e-9
+        assert abs(ka[-1] - kb[0]) * chord <= 1e-7, (ka[-1], kb[0])
+    kappa = np.concatenate(kappas)
     assert np.isfinite(kappa).all()
     extrema = extremum_count(kappa)
     assert extrema <= 1, f"{extrema} extrema of |kappa|"
-    return {"end": end_error, "tangent": tangent_error, "extrema": extrema, "kappa": kappa}
+    return {"end": end_error, "tangent": tangent_error, "extrema": extrema, "kappa": kappa,
+            "signed_extrema": signed_extremum_count(kappa) if len(ps) == 2 else extrema}
+
+
+def signed_extremum_count(kappa: np.ndarray) -> int:
+    """Interior extrema of the sampled signed curvature."""
+    steps = np.diff(kappa)
+    steps = steps[np.abs(steps) > NOISE * max(np.abs(kappa).max(), 1e-300)]
+    return int(np.count_nonzero(np.sign(steps[1:]) != np.sign(steps[:-1])))
 
 
 def solve_or_none(solver, data, method):

@@ -167,10 +167,13 @@ def test_odd_argument_types_are_refused_by_every_entry_point(name, pick):
 def test_odd_blend_data_are_refused(which, bad, dim):
     data = dict(ps=np.zeros(dim), ts=np.eye(dim)[0], pe=np.ones(dim), te=np.eye(dim)[1])
     data[which] = bad if not isinstance(bad, float) else np.full(dim, bad)
-    if which in ("ts", "te") and isinstance(bad, float) and np.isfinite(bad) and bad != 0:
-        return  # a finite non-zero tangent of any length is good
+    solver = hermite_2d if dim == 2 else blend_3d
+    if isinstance(bad, float) and np.isfinite(bad) and (bad != 0 if which in ("ts", "te") else abs(bad) <= 1e100):
+        # a finite non-zero tangent of any length, a point within the coordinate range: good data, solved
+        assert solver(data["ps"], data["ts"], data["pe"], data["te"]).segments
+        return
     with pytest.raises(EulerFilletError):
-        (hermite_2d if dim == 2 else blend_3d)(data["ps"], data["ts"], data["pe"], data["te"])
+        solver(data["ps"], data["ts"], data["pe"], data["te"])
 
 
 def blend_data(rng, dim, kind, exponent):

@@ -52,9 +52,13 @@ def test_random_data_give_exact_spirals_or_an_error(data, method):
     if blend is None:
         return
     figures = check_blend(blend, ps, ts, pe, te)
-    assert is_monotone(figures["kappa"])
-    spread, second = euler_polygon_errors(blend.polygon)
-    assert spread <= 1e-12 and second <= 1e-12
+    if blend.kind == "single":
+        assert is_monotone(figures["kappa"])
+    else:
+        assert figures["signed_extrema"] <= 1
+    for piece in blend.pieces:
+        spread, second = euler_polygon_errors(piece.polygon)
+        assert spread <= 1e-12 and second <= 1e-12
     assert blend.degree == (blend.polygon_size if method == "bezier" else 3)
 
 
@@ -149,7 +153,8 @@ def test_degree_rises_with_the_turning():
         (([0, 0, 0], [1, 0], [1, 0], [1, 0]), "2 coordinates"),
         (("x", [1, 0], [1, 0], [1, 0]), "not an array of numbers"),
         (([0, 0], "x", [1, 0], [1, 0]), "not a vector"),
-        (([0, 0], [1, 0], [1, 0], [-1, 0]), "up to n = 20"),
+        (([0, 0], [1, 0], [1, 0], [-1, 0]), "T_S = -T_E along the chord"),
+        (([0, 0], [-1, 0], [1, 0], [1, 0]), "T_S = -T_E along the chord"),
     ],
 )
 def test_bad_data_raise_eulerfillet_error(args, message):

@@ -113,11 +113,14 @@ def test_coplanar_data_give_the_planar_blend_in_their_plane(method):
 
 
 def test_symmetric_arc_is_accepted_in_space_with_one_extremum():
-    """Arc-like data: no planar spiral (curvature bump), but |kappa| has one maximum."""
+    """Arc-like data: no planar spiral (curvature bump); in the plane two halves meeting at
+    the one maximum (the corner fillet at the tangents' intersection), in space one curve
+    whose |kappa| has one maximum."""
     ps, pe = np.zeros(3), np.array([2.0, 0, 0])
     ts, te = unit([1, 1, 0]), unit([1, -1, 0])
-    with pytest.raises(EulerFilletError):
-        hermite_2d(ps[:2], ts[:2], pe[:2], te[:2])
+    flat = hermite_2d(ps[:2], ts[:2], pe[:2], te[:2])
+    assert flat.kind == "corner" and len(flat.segments) == 2
+    assert check_blend(flat, ps[:2], ts[:2], pe[:2], te[:2])["extrema"] == 1
     blend = blend_3d(ps, ts, pe, te)
     assert check_blend(blend, ps, ts, pe, te)["extrema"] == 1
 

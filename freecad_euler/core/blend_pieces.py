@@ -1,0 +1,295 @@
+"""G1 blends of two Euler halves joined G2, for the data no single Euler curve solves.
+
+Why a single Euler curve fails (docs/blend_table.md, 400 random planar cases each): the
+chord equation of hermite.py has a principal root for almost every datum and some n, but
+for tangents against the chord (|a_S| or |a_E| > 90 deg from the chord) the principal
+polygon's end turning angles stay large (theta_1 or theta_(n-1) of 30 ... 55 deg at
+n = 20: the curve curls back at an end) and its Bézier / B-spline curvature is not
+monotone below n = 25 ... 60 or not at all; near-symmetric (arc-like) data need a constant
+curvature an Euler polygon with dtheta != 0 cannot give.  Two halves solve both.
+
+A half (half.py) of signed turning beta is the canonical polygon of a corner half fillet
+(theta_1 = 0, method.half_polygon(2|beta|, n), conjugated for beta < 0), unit edge, from
+the origin along +x: its curvature is 0 at the start and rises monotonically to
+sign(beta) kappa_u(beta) / l at the end (method §2.3, kappa_max_unit), where the tangent
+has turned by beta; h(beta) is its end point minus its start point.  Working in the chord
+frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
+
+* corner (Kind CORNER): a half from P_S turning beta_1 and a half from P_E backwards
+  turning beta_2, beta_1 + beta_2 = Theta, meeting at J with the curvature's one extremum:
+          1 - l_2 exp(i a_E) h(-beta_2) = J = l_1 exp(i a_S) h(beta_1),
+  two real equations linear in (l_1, l_2) for each beta_1, and the G2 condition
+      f(beta_1) = kappa_u(beta_1) / l_1 - kappa_u(beta_2) / l_2 = 0,
+  solved by bracketing and bisection; l_1, l_2 > 0.  This is the (asymmetric) corner
+  fillet at the virtual corner C where the tangent lines meet.
+* joint (Kind JOINT): both halves start at J with curvature 0 and tangent angle x:
+      1 = exp(i x) (l_2 h(a_E - x) + l_1 h(a_S - x)),
+  linear in (l_1, l_2) for each x; x is chosen where l_1 = l_2 (root of log(l_1 / l_2)),
+  else the feasible grid point nearest to it.  The curvature is monotone (an inflection at
+  J, beta_1 beta_2 < 0) or has its one extremum, 0, at J.
+
+Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
+at most one interior extremum by the exact Bernstein test (chain_extrema), end contract
+(hermite.meets_ends).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+from functools import lru_cache
+from typing import Iterator, Optional, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .bezier import bernstein_signs
+from .method import EulerMethod
+from .monotone import curvature_derivative_numerator, half_is_monotone
+from .segments import Segment
+
+FloatArray = NDArray[np.float64]
+ComplexArray = NDArray[np.complex128]
+
+#: Grid of the free parameter (beta_1 or x) per solve.
+SPLIT_GRID = 721
+#: Bisection steps on the free parameter (to rounding).
+BISECTION_STEPS = 80
+#: Bernstein coefficients below this times a piece's largest count as zero (rounding).
+SIGN_TOLERANCE = 1e-12
+#: Step (rad) of the scan for a half's largest monotone turning.
+HALF_STEP = np.radians(0.5)
+#: Largest curvature jump at a joint, times the chord.
+MAX_CURVATURE_GAP = 1e-7
+
+
+class Kind(StrEnum):
+    """How a blend is built: one Euler curve, or two halves with the extremum (or 0) at J."""
+
+    SINGLE = "single"
+    CORNER = "corner"
+    JOINT = "joint"
+
+
+@dataclass(slots=True)
+class Piece:
+    """One Euler piece of a blend, in path order: its polygon size n, its Euler polygon
+    (world coordinates, (n + 1, d)), edge l, theta_1 and dtheta read in path order."""
+
+    polygon_size: int
+    polygon: FloatArray
+    edge: float
+    theta1: float
+    dtheta: float
+
+
+@dataclass(slots=True)
+class HalfSplit:
+    """A solved two-half split in the chord frame: kind, n, the halves' signed turnings
+    (beta_1 from P_S, beta_2 to P_E), their edges (per chord) and the joint J (complex)."""
+
+    kind: Kind
+    n: int
+    beta: tuple[float, float]
+    edge: tuple[float, float]
+    joint: complex
+
+
+def half_ends(beta: FloatArray, n: int, method: EulerMethod) -> tuple[ComplexArray, FloatArray]:
+    """h(beta) (end minus start of the unit-edge half) and kappa_u(beta) (its end curvature
+    times l, unsigned), vectorised over beta."""
+    beta = np.asarray(beta, dtype=float)
+    polygon = method.half_polygon(2.0 * np.abs(beta), n)
+    start, end = method.curve_ends(polygon)
+    h = end - start
+    return np.where(beta < 0.0, np.conj(h), h), method.kappa_max_unit(2.0 * np.abs(beta), n)
+
+
+def half_polygon_signed(beta: float, n: int, method: EulerMethod) -> ComplexArray:
+    """The unit-edge half of signed turning beta, translated so its curve starts at 0."""
+    polygon = method.half_polygon(2.0 * abs(beta), n)
+    polygon = polygon - method.curve_ends(polygon)[0]
+    return np.conj(polygon) if beta < 0.0 else polygon
+
+
+def solve_pair(u: ComplexArray, v: ComplexArray) -> tuple[FloatArray, FloatArray]:
+    """(l_1, l_2) with l_1 u + l_2 v = 1 (Cramer's rule on Re, Im), NaN where u || v."""
+    det = u.real * v.imag - u.imag * v.real
+    safe = np.where(det != 0.0, det, np.nan)
+    return v.imag / safe, -u.imag / safe
+
+
+def _bisect(fun, lo: float, hi: float, f_lo: float) -> float:
+    """A root of fun in [lo, hi] with fun(lo) of sign f_lo (bisection to rounding)."""
+    for _ in range(BISECTION_STEPS):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        value = fun(mid)
+        if np.isnan(value):
+            return np.nan
+        if (value > 0.0) == (f_lo > 0.0):
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def _corner_lengths(beta1: FloatArray, a_s: float, a_e: float, turning: float, n: int, method: EulerMethod):
+    beta2 = turning - beta1
+    h1, k1 = half_ends(beta1, n, method)
+    h2, k2 = half_ends(-beta2, n, method)
+    l1, l2 = solve_pair(np.exp(1j * a_s) * h1, np.exp(1j * a_e) * h2)
+    return l1, l2, k1 / l1 - k2 / l2, h1
+
+
+def corner_split(a_s: float, a_e: float, turning: float, n: int, method: EulerMethod) -> Optional[HalfSplit]:
+    """The CORNER split of turning Theta (module docstring): beta_1 in (0, Theta) with
+    l_1, l_2 > 0 and f(beta_1) = 0, the root nearest the middle; None if there is none."""
+    if turning == 0.0:
+        return None
+    grid = turning * np.linspace(0.0, 1.0, SPLIT_GRID)[1:-1]
+    l1, l2, f, _ = _corner_lengths(grid, a_s, a_e, turning, n, method)
+    ok = (l1 > 0.0) & (l2 > 0.0) & np.isfinite(f)
+    change = np.flatnonzero(ok[:-1] & ok[1:] & (np.sign(f[:-1]) != np.sign(f[1:])))
+    if change.size == 0:
+        return None
+    k = int(change[np.argmin(np.abs(change - SPLIT_GRID / 2))])
+
+    def fun(b: float) -> float:
+        return float(_corner_lengths(np.array([b]), a_s, a_e, turning, n, method)[2][0])
+
+    beta1 = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(f[k]))
+    l1, l2, _, h1 = _corner_lengths(np.array([beta1]), a_s, a_e, turning, n, method)
+    if not (l1[0] > 0.0 and l2[0] > 0.0):
+        return None
+    joint = complex(l1[0] * np.exp(1j * a_s) * h1[0])
+    return HalfSplit(Kind.CORNER, n, (beta1, turning - beta1), (float(l1[0]), float(l2[0])), joint)
+
+
+def _joint_lengths(x: FloatArray, a_s: float, a_e: float, n: int, method: EulerMethod):
+    h2, _ = half_ends(a_e - x, n, method)
+    h1, _ = half_ends(a_s - x, n, method)
+    rotation = np.exp(1j * x)
+    l1, l2 = solve_pair(rotation * h1, rotation * h2)
+    return l1, l2, h1
+
+
+def joint_split(a_s: float, a_e: float, limit: float, n: int, method: EulerMethod) -> Optional[HalfSplit]:
+    """The JOINT split (module docstring): the tangent angle x at J with both halves
+    turning at most `limit` and l_1, l_2 > 0, l_1 = l_2 where possible; None if none."""
+    lo, hi = max(a_s, a_e) - limit, min(a_s, a_e) + limit
+    if not lo < hi:
+        return None
+    grid = np.linspace(lo, hi, SPLIT_GRID)[1:-1]
+    l1, l2, _ = _joint_lengths(grid, a_s, a_e, n, method)
+    ok = (l1 > 0.0) & (l2 > 0.0)
+    if not ok.any():
+        return None
+    g = np.where(ok, np.log(np.where(ok, l1 / np.where(ok, l2, 1.0), 1.0)), np.nan)
+    change = np.flatnonzero(ok[:-1] & ok[1:] & (np.sign(g[:-1]) != np.sign(g[1:])))
+    if change.size:
+        k = int(change[0])
+
+        def fun(x: float) -> float:
+            a, b, _ = _joint_lengths(np.array([x]), a_s, a_e, n, method)
+            return float(np.log(a[0] / b[0])) if a[0] > 0.0 and b[0] > 0.0 else np.nan
+
+        x = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(g[k]))
+    else:
+        x = float(grid[np.nanargmin(np.abs(g))])
+    l1, l2, h1 = _joint_lengths(np.array([x]), a_s, a_e, n, method)
+    if not (l1[0] > 0.0 and l2[0] > 0.0):
+        return None
+    joint = complex(l1[0] * np.exp(1j * x) * h1[0])
+    return HalfSplit(Kind.JOINT, n, (x - a_s, a_e - x), (float(l1[0]), float(l2[0])), joint)
+
+
+def split_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod) -> tuple[ComplexArray, ComplexArray]:
+    """The two halves' Euler polygons in path order, chord frame (P_S = 0, P_E = 1)."""
+    (b1, b2), (l1, l2), n = split.beta, split.edge, split.n
+    if split.kind is Kind.CORNER:
+        first = l1 * np.exp(1j * a_s) * half_polygon_signed(b1, n, method)
+        second = 1.0 - l2 * np.exp(1j * a_e) * half_polygon_signed(-b2, n, method)
+        return first, second[::-1]
+    x = a_s + b1
+    first = split.joint - l1 * np.exp(1j * x) * half_polygon_signed(-b1, n, method)
+    second = split.joint + l2 * np.exp(1j * x) * half_polygon_signed(b2, n, method)
+    return first[::-1], second
+
+
+def euler_angles(polygon: FloatArray) -> tuple[float, float, float]:
+    """(l, theta_1, dtheta) of an Euler polygon (k, 2|3) read in path order (planar turning
+    angles; unsigned in 3D)."""
+    edges = np.diff(polygon, axis=0)
+    lengths = np.linalg.norm(edges, axis=-1)
+    if polygon.shape[-1] == 2:
+        z = edges[:, 0] + 1j * edges[:, 1]
+        theta = np.angle(z[1:] / z[:-1])
+    else:
+        cos = np.einsum("ij,ij->i", edges[1:], edges[:-1]) / (lengths[1:] * lengths[:-1])
+        theta = np.arccos(np.clip(cos, -1.0, 1.0))
+    return float(lengths.mean()), float(theta[0]), float(theta[1] - theta[0]) if len(theta) > 1 else 0.0
+
+
+def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[int]:
+    """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
+    joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
+    exactly per piece (bezier.bernstein_signs); None if a piece is undecided."""
+    sequence: list[int] = []
+    for poles in bezier_pieces:
+        coefs = numerator(np.asarray(poles, dtype=float))
+        signs = bernstein_signs(coefs, SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0)))
+        if signs is None:
+            return None
+        sequence += signs
+    return sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
+
+
+def planar_extrema(segments_pieces: Sequence[FloatArray]) -> Optional[int]:
+    """chain_extrema of the signed curvature (N of monotone.py) of planar Bézier pieces."""
+    return chain_extrema(segments_pieces, curvature_derivative_numerator)
+
+
+def joint_errors(segments: Sequence[Segment]) -> tuple[float, float, float]:
+    """At the joints of consecutive segments: the largest point gap, tangent angle (rad)
+    and curvature jump (|kappa_a - kappa_b|, signed curvature in 2D, the curvature vectors
+    in 3D)."""
+    gap = angle = jump = 0.0
+    for a, b in zip(segments, segments[1:]):
+        _, da1, da2 = (v[0] for v in a.derivatives([a.domain[1]], 2))
+        _, db1, db2 = (v[0] for v in b.derivatives([b.domain[0]], 2))
+        gap = max(gap, float(np.linalg.norm(a.end - b.start)))
+        ua, ub = da1 / np.linalg.norm(da1), db1 / np.linalg.norm(db1)
+        angle = max(angle, float(np.arctan2(np.linalg.norm(np.cross(ua, ub)) if len(ua) == 3 else abs(np.cross(ua, ub)),
+                                            ua @ ub)))
+        ka = (da2 - (da2 @ ua) * ua) / (da1 @ da1)
+        kb = (db2 - (db2 @ ub) * ub) / (db1 @ db1)
+        jump = max(jump, float(np.linalg.norm(ka - kb)))
+    return gap, angle, jump
+
+
+@lru_cache(maxsize=None)
+def half_limit(n: int, method: EulerMethod) -> float:
+    """The largest |beta| (to HALF_STEP) up to which every half of size n passes the exact
+    monotone test (half_is_monotone on the corner turning 2 |beta|)."""
+    beta = np.arange(1, int(np.pi / HALF_STEP)) * HALF_STEP
+    failed = np.flatnonzero(~half_is_monotone(2.0 * beta, n, method))
+    if failed.size == 0:
+        return float(beta[-1])
+    return float(beta[failed[0] - 1]) if failed[0] > 0 else 0.0
+
+
+def split_candidates(a_s: float, a_e: float, n: int, method: EulerMethod) -> Iterator[HalfSplit]:
+    """The two-half splits of size n to try, in order: the CORNER split of the principal
+    turning Theta = a_E - a_S, the JOINT split, then both the other way round
+    (Theta -+ 2 pi); only those whose halves turn at most half_limit(n)."""
+    limit = half_limit(n, method)
+    turning = a_e - a_s
+    other = turning - np.copysign(2.0 * np.pi, turning)
+    for make in (lambda: corner_split(a_s, a_e, turning, n, method),
+                 lambda: joint_split(a_s, a_e, limit, n, method),
+                 lambda: corner_split(a_s, a_e, other, n, method),
+                 lambda: joint_split(a_s, a_s + other, limit, n, method)):
+        split = make()
+        if split is not None and max(abs(split.beta[0]), abs(split.beta[1])) <= limit:
+            yield split
