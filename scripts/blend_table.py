@@ -4,9 +4,11 @@ Table 1, over a grid of elevation angles gamma and turning angles Theta: the cho
 P_S = 0, P_E = (1, 0, 0); in the middle plane (z = 0) T_S and T_E make the angles
 -Theta/2 + delta and Theta/2 + delta with the chord, delta in ASYMMETRY (delta = 0: the
 symmetric, arc-like case); T_S rises and T_E falls by gamma.  A cell gives the share of the
-delta samples solved within max_polygon_size 20 and the median Euler polygon size n of those.
+delta samples solved within max_polygon_size 20, the median Euler polygon size n of those and,
+marked "+2", how many of them are two Euler pieces joined G2.
 Table 2: random G1 data (tangents uniform on the circle / sphere, seeded), both methods, 2D
-(hermite_2d) and 3D (blend_3d): share solved, largest end-point and end-tangent errors.
+(hermite_2d) and 3D (blend_3d): share solved, median n, how many blends are one Euler curve
+or two pieces (by split kind), largest end-point and end-tangent errors.
 
 Run: /usr/bin/python3 scripts/blend_table.py
 """
@@ -14,6 +16,7 @@ from __future__ import annotations
 
 import os
 import sys
+from collections import Counter
 
 import numpy as np
 
@@ -21,6 +24,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d  # noqa: E402
+from freecad_euler.core.blend_pieces import Kind  # noqa: E402
 
 ELEVATIONS = (0, 10, 20, 30, 45, 60, 75)
 TURNINGS = (15, 30, 60, 90, 120, 150, 180)
@@ -28,6 +32,12 @@ ASYMMETRY = np.linspace(-40.0, 40.0, 9)
 RANDOM_CASES = 400
 METHODS = (("bezier", "Bézier"), ("bspline", "B-spline"))
 OUTPUT = os.path.join(ROOT, "docs", "blend_table.md")
+KIND_NAMES = {
+    Kind.SINGLE: "one Euler curve",
+    Kind.CORNER: "two halves meeting at the curvature extremum (corner split)",
+    Kind.JOINT: "two halves meeting at zero curvature (joint split)",
+    Kind.SPIRALS: "two Euler spirals joined G2 (spiral split)",
+}
 
 
 def tangents(gamma: float, a_s: float, a_e: float) -> tuple[np.ndarray, np.ndarray]:
@@ -38,15 +48,17 @@ def tangents(gamma: float, a_s: float, a_e: float) -> tuple[np.ndarray, np.ndarr
 
 
 def cell(method: str, gamma: float, turning: float) -> str:
-    ns = []
+    ns, split = [], 0
     for delta in ASYMMETRY:
         ts, te = tangents(gamma, -turning / 2 + delta, turning / 2 + delta)
         try:
-            ns.append(blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method).polygon_size)
+            blend = blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method)
         except EulerFilletError:
-            pass
+            continue
+        ns.append(blend.polygon_size)
+        split += len(blend.segments) > 1
     share = len(ns) / len(ASYMMETRY)
-    return f"{share:.0%}" + (f" / {int(np.median(ns))}" if ns else "")
+    return f"{share:.0%}" + (f" / {int(np.median(ns))}" if ns else "") + (f" (+2: {split})" if split else "")
 
 
 def grid_table(method: str, label: str) -> list[str]:
@@ -66,7 +78,7 @@ def angle(u: np.ndarray, v: np.ndarray) -> float:
 def random_row(method: str, label: str, dim: int) -> str:
     rng = np.random.default_rng(2026 + dim)
     solver = hermite_2d if dim == 2 else blend_3d
-    solved, end_error, tangent_error, ns = 0, 0.0, 0.0, []
+    solved, end_error, tangent_error, ns, kinds = 0, 0.0, 0.0, [], Counter()
     for _ in range(RANDOM_CASES):
         ps, pe = rng.normal(size=(2, dim))
         ts, te = rng.normal(size=(2, dim))
@@ -77,12 +89,15 @@ def random_row(method: str, label: str, dim: int) -> str:
             continue
         solved += 1
         ns.append(blend.polygon_size)
-        segment = blend.segments[0]
-        p, d1 = segment.derivatives(list(segment.domain), 1)
+        kinds[blend.kind] += 1
+        first, last = blend.segments[0], blend.segments[-1]
+        p0, d0 = first.derivatives([first.domain[0]], 1)
+        p1, d1 = last.derivatives([last.domain[1]], 1)
         chord = np.linalg.norm(pe - ps)
-        end_error = max(end_error, np.linalg.norm(p[0] - ps) / chord, np.linalg.norm(p[1] - pe) / chord)
-        tangent_error = max(tangent_error, angle(d1[0], ts), angle(d1[1], te))
-    return (f"| {dim}D | {label} | {solved / RANDOM_CASES:.1%} | {int(np.median(ns)) if ns else '-'} | "
+        end_error = max(end_error, np.linalg.norm(p0[0] - ps) / chord, np.linalg.norm(p1[0] - pe) / chord)
+        tangent_error = max(tangent_error, angle(d0[0], ts), angle(d1[0], te))
+    pieces = " / ".join(str(kinds[kind]) for kind in Kind)
+    return (f"| {dim}D | {label} | {solved / RANDOM_CASES:.1%} | {int(np.median(ns)) if ns else '-'} | {pieces} | "
             f"{below(end_error, END_BOUND)} | {below(tangent_error, TANGENT_BOUND)} |")
 
 
@@ -107,7 +122,8 @@ def main() -> None:
         "Chord P_S P_E of unit length; in the middle plane T_S and T_E make the angles "
         "-Θ/2 + δ and Θ/2 + δ with the chord, δ = -40° ... 40° in 9 steps (δ = 0 is the "
         "symmetric, arc-like case); T_S rises and T_E falls by the elevation γ. Each cell: the "
-        "share of the 9 cases solved within max_polygon_size 20, and the median Euler polygon size n.",
+        "share of the 9 cases solved within max_polygon_size 20, the median Euler polygon size n "
+        "(of the largest piece) and, as \"+2: k\", how many of them are two Euler pieces joined G2.",
         "",
     ]
     for method, label in METHODS:
@@ -115,8 +131,10 @@ def main() -> None:
     lines += [
         f"### Random G1 data ({RANDOM_CASES} cases each, tangents uniform on the circle / sphere)",
         "",
-        "| data | method | solved | median n | max end error / chord | max tangent error (rad) |",
-        "|---|---|---|---|---|---|",
+        "Pieces: how many blends are " + " / ".join(KIND_NAMES[kind] for kind in Kind) + ".",
+        "",
+        "| data | method | solved | median n | pieces | max end error / chord | max tangent error (rad) |",
+        "|---|---|---|---|---|---|---|",
     ]
     for dim in (2, 3):
         lines += [random_row(method, label, dim) for method, label in METHODS]

@@ -1,5 +1,6 @@
 """The parametric ``EulerBlend`` feature: a G1 Euler blend from the end of one edge to the
-start of another (core.blend_3d, middle-plane method), as one ``Part.BSplineCurve`` edge."""
+start of another (core.blend_3d, middle-plane method): one ``Part.BSplineCurve`` edge, or
+one wire of an edge per Euler piece where the core joins two pieces G2."""
 
 import math
 
@@ -8,7 +9,7 @@ import FreeCAD
 from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
-from freecad_euler.app.part_curves import segment_curve
+from freecad_euler.app.part_curves import edges_to_wire, segment_curve
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
 from freecad_euler.core import EulerFilletError, blend_3d
 
@@ -54,12 +55,14 @@ def blend_data(edge_a, edge_b, reverse_a=False, reverse_b=False):
 
 def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
                 max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
-    """The blend edge and the core's result, from two links (see ``pick_edge``)."""
+    """The blend shape (an edge, or a wire of one edge per piece) and the core's result, from
+    two links (see ``pick_edge``)."""
     key = method_of(method).key
     _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
     data = blend_data(pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB"), reverse_a, reverse_b)
     result = blend_3d(*data, method=key, max_polygon_size=limit)
-    return segment_curve(result.segments[0]).toShape(), result
+    edges = [segment_curve(segment).toShape() for segment in result.segments]
+    return (edges[0] if len(edges) == 1 else edges_to_wire(edges)), result
 
 
 PROPERTIES = {"method": "Method", "reverse_a": "ReverseA", "reverse_b": "ReverseB",

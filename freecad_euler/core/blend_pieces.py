@@ -24,8 +24,8 @@ frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
   fillet at the virtual corner C where the tangent lines meet.
 * joint (Kind JOINT): both halves start at J with curvature 0 and tangent angle x:
       1 = exp(i x) (l_2 h(a_E - x) + l_1 h(a_S - x)),
-  linear in (l_1, l_2) for each x; x is chosen where l_1 = l_2 (root of log(l_1 / l_2)),
-  else the feasible grid point nearest to it.  The curvature is monotone (an inflection at
+  x is chosen where l_1 = l_2 = l (the sum points along the chord: a root in x), which
+  also covers point-symmetric data, where the two terms are parallel.  The curvature is monotone (an inflection at
   J, beta_1 beta_2 < 0) or has its one extremum, 0, at J.
 
 Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
@@ -68,6 +68,7 @@ class Kind(StrEnum):
     SINGLE = "single"
     CORNER = "corner"
     JOINT = "joint"
+    SPIRALS = "spirals"
 
 
 @dataclass(slots=True)
@@ -84,14 +85,17 @@ class Piece:
 
 @dataclass(slots=True)
 class HalfSplit:
-    """A solved two-half split in the chord frame: kind, n, the halves' signed turnings
-    (beta_1 from P_S, beta_2 to P_E), their edges (per chord) and the joint J (complex)."""
+    """A solved two-piece split in the chord frame: kind, n, the pieces' signed turnings
+    (beta_1 from P_S, beta_2 to P_E), their edges (per chord), the joint J (complex) and
+    the pieces' Euler polygons in path order (complex, chord frame; split_polygons for
+    halves)."""
 
     kind: Kind
     n: int
     beta: tuple[float, float]
     edge: tuple[float, float]
     joint: complex
+    polygons: tuple[ComplexArray, ComplexArray] = ()
 
 
 def half_ends(beta: FloatArray, n: int, method: EulerMethod) -> tuple[ComplexArray, FloatArray]:
@@ -163,45 +167,42 @@ def corner_split(a_s: float, a_e: float, turning: float, n: int, method: EulerMe
     if not (l1[0] > 0.0 and l2[0] > 0.0):
         return None
     joint = complex(l1[0] * np.exp(1j * a_s) * h1[0])
-    return HalfSplit(Kind.CORNER, n, (beta1, turning - beta1), (float(l1[0]), float(l2[0])), joint)
+    return with_polygons(HalfSplit(Kind.CORNER, n, (beta1, turning - beta1), (float(l1[0]), float(l2[0])), joint),
+                         a_s, a_e, method)
 
 
-def _joint_lengths(x: FloatArray, a_s: float, a_e: float, n: int, method: EulerMethod):
-    h2, _ = half_ends(a_e - x, n, method)
+def _joint_sum(x: FloatArray, a_s: float, a_e: float, n: int, method: EulerMethod) -> tuple[ComplexArray, ComplexArray]:
+    """exp(i x) (h(a_S - x) + h(a_E - x)) (equal edges: l times it is the chord), and h(a_S - x)."""
     h1, _ = half_ends(a_s - x, n, method)
-    rotation = np.exp(1j * x)
-    l1, l2 = solve_pair(rotation * h1, rotation * h2)
-    return l1, l2, h1
+    h2, _ = half_ends(a_e - x, n, method)
+    return np.exp(1j * x) * (h1 + h2), h1
 
 
 def joint_split(a_s: float, a_e: float, limit: float, n: int, method: EulerMethod) -> Optional[HalfSplit]:
-    """The JOINT split (module docstring): the tangent angle x at J with both halves
-    turning at most `limit` and l_1, l_2 > 0, l_1 = l_2 where possible; None if none."""
+    """The JOINT split (module docstring) with equal edges l_1 = l_2 = l: the tangent
+    angle x at J where exp(i x) (h(a_S - x) + h(a_E - x)) points along the chord
+    (g(x) = its angle = 0, bracketed and bisected), both halves turning at most `limit`;
+    l = 1 / |that sum|.  None if there is no such x."""
     lo, hi = max(a_s, a_e) - limit, min(a_s, a_e) + limit
     if not lo < hi:
         return None
-    grid = np.linspace(lo, hi, SPLIT_GRID)[1:-1]
-    l1, l2, _ = _joint_lengths(grid, a_s, a_e, n, method)
-    ok = (l1 > 0.0) & (l2 > 0.0)
-    if not ok.any():
+    grid = np.linspace(lo, hi, SPLIT_GRID)
+    total, _ = _joint_sum(grid, a_s, a_e, n, method)
+    g = np.angle(total)
+    change = np.flatnonzero((np.sign(g[:-1]) != np.sign(g[1:])) & (np.abs(g[:-1] - g[1:]) < np.pi)
+                            & (total.real[:-1] > 0.0))
+    if change.size == 0:
         return None
-    g = np.where(ok, np.log(np.where(ok, l1 / np.where(ok, l2, 1.0), 1.0)), np.nan)
-    change = np.flatnonzero(ok[:-1] & ok[1:] & (np.sign(g[:-1]) != np.sign(g[1:])))
-    if change.size:
-        k = int(change[0])
+    k = int(change[np.argmin(np.abs(change - SPLIT_GRID / 2))])
 
-        def fun(x: float) -> float:
-            a, b, _ = _joint_lengths(np.array([x]), a_s, a_e, n, method)
-            return float(np.log(a[0] / b[0])) if a[0] > 0.0 and b[0] > 0.0 else np.nan
+    def fun(x: float) -> float:
+        return float(np.angle(_joint_sum(np.array([x]), a_s, a_e, n, method)[0][0]))
 
-        x = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(g[k]))
-    else:
-        x = float(grid[np.nanargmin(np.abs(g))])
-    l1, l2, h1 = _joint_lengths(np.array([x]), a_s, a_e, n, method)
-    if not (l1[0] > 0.0 and l2[0] > 0.0):
-        return None
-    joint = complex(l1[0] * np.exp(1j * x) * h1[0])
-    return HalfSplit(Kind.JOINT, n, (x - a_s, a_e - x), (float(l1[0]), float(l2[0])), joint)
+    x = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(g[k]))
+    total, h1 = _joint_sum(np.array([x]), a_s, a_e, n, method)
+    edge = 1.0 / abs(total[0])
+    joint = complex(edge * np.exp(1j * x) * h1[0])
+    return with_polygons(HalfSplit(Kind.JOINT, n, (x - a_s, a_e - x), (edge, edge), joint), a_s, a_e, method)
 
 
 def split_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod) -> tuple[ComplexArray, ComplexArray]:
@@ -215,6 +216,12 @@ def split_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod
     first = split.joint - l1 * np.exp(1j * x) * half_polygon_signed(-b1, n, method)
     second = split.joint + l2 * np.exp(1j * x) * half_polygon_signed(b2, n, method)
     return first[::-1], second
+
+
+def with_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod) -> HalfSplit:
+    """The split with its halves' polygons (split_polygons) filled in."""
+    split.polygons = split_polygons(split, a_s, a_e, method)
+    return split
 
 
 def euler_angles(polygon: FloatArray) -> tuple[float, float, float]:

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Callable, Optional
+from typing import Callable, Iterator, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -47,7 +47,6 @@ from .blend_pieces import (
     euler_angles,
     joint_errors,
     split_candidates,
-    split_polygons,
 )
 from .checks import (
     MAX_TANGENT_ERROR,
@@ -72,6 +71,19 @@ SCAN_PHASE = 0.5
 SCAN_STEPS = (8, 40)
 #: Safeguarded Halley iterations at most.
 REFINE_ITERATIONS = 60
+#: Joint grid of the two-spiral split, in the chord frame (P_S = 0, P_E = 1).
+SPIRAL_JOINTS = (np.linspace(-0.5, 1.5, 7), np.linspace(-1.0, 1.0, 7))
+#: Tangent angles at the joint tried by the two-spiral split (a full turn).
+SPIRAL_TANGENTS = 36
+#: Every SPIRAL_SIZE_STEP-th polygon size of the search is tried by the two-spiral split.
+SPIRAL_SIZE_STEP = 2
+#: Bracketed joints of the two-spiral split refined and tested per n, fairest first.
+SPIRAL_TRIES = 6
+#: Multisection steps on the joint's tangent angle, and subintervals per step (to rounding).
+SPIRAL_STEPS = 12
+SPIRAL_SECTIONS = 24
+#: Largest relative curvature mismatch |k_1 - k_2| / (|k_1| + |k_2|) accepted after bisection.
+SPIRAL_MATCH = 1e-9
 
 
 @dataclass(frozen=True)
@@ -287,7 +299,7 @@ def blend_record(
                  (Piece(n, poles, edge, solved.theta1, solved.dtheta),))
 
 
-def split_record(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod,
+def split_record(split: HalfSplit, method: EulerMethod,
                  place: Callable[[NDArray[np.complex128]], FloatArray], numerator: Callable[[FloatArray], FloatArray],
                  chord: float, turning: float, elevation: float = 0.0,
                  normal: Optional[FloatArray] = None) -> Optional[Blend]:
@@ -296,7 +308,7 @@ def split_record(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod,
     numerator (numerator(), on the Bézier pieces of both halves) changes sign at most once
     (exact, blend_pieces.chain_extrema), and the joint is G2 (same point, tangents within
     MAX_TANGENT_ERROR, curvature jump below MAX_CURVATURE_GAP / chord)."""
-    polygons = [place(z) for z in split_polygons(split, a_s, a_e, method)]
+    polygons = [place(z) for z in split.polygons]
     bezier = [piece for polygon in polygons for piece in method.bezier_pieces(polygon)]
     extrema = chain_extrema(bezier, numerator)
     if extrema is None or extrema > 1:
@@ -316,15 +328,96 @@ def split_record(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod,
                  first.theta1, first.dtheta, turning, elevation, normal, split.kind, tuple(pieces))
 
 
+@dataclass(slots=True)
+class SpiralPieces:
+    """The principal Euler curves of size n on the sub-chords P_S J and J P_E (chord frame,
+    vectorised over joints J and tangent angles tau at J): each piece's unit polygon, the
+    placement scale (complex), its polygon's turning sum theta_i, the total absolute
+    turning sum |theta_i| of both (cost) and a solved mask; mismatch = (k_1(J) - k_2(J)) / (|k_1| + |k_2|), the G2 condition."""
+
+    polygons: tuple[NDArray[np.complex128], NDArray[np.complex128]]
+    scales: tuple[NDArray[np.complex128], NDArray[np.complex128]]
+    turnings: tuple[FloatArray, FloatArray]
+    mismatch: FloatArray
+    cost: FloatArray
+    ok: NDArray[np.bool_]
+
+
+def spiral_pieces(a_s: float, a_e: float, joint: NDArray[np.complex128], tau: FloatArray, n: int,
+                  method: EulerMethod) -> SpiralPieces:
+    """Solve both sub-problems (solve_hermite) for every joint J and tangent angle tau."""
+    joint, tau = np.broadcast_arrays(joint, tau)
+    polygons, scales, turnings, curvatures, costs = [], [], [], [], []
+    ok = np.ones(joint.shape, dtype=bool)
+    for origin, chord, start, end in ((0.0, joint, a_s, tau), (joint, 1.0 - joint, tau, a_e)):
+        direction = np.angle(chord)
+        theta1, dtheta, solved = solve_hermite(np.angle(np.exp(1j * (start - direction))),
+                                               np.angle(np.exp(1j * (end - direction))), n, method)
+        theta1, dtheta = np.where(solved, theta1, 0.0), np.where(solved, dtheta, 0.0)
+        last = theta1 + (n - 2) * dtheta
+        unit = polygon_from_directions(edge_directions(n, theta1, dtheta))
+        first, final = method.curve_ends(unit)
+        span = final - first
+        scale = chord / np.where(span != 0.0, span, 1.0)
+        ok &= solved & method.ends_forward(theta1, last) & (span != 0.0)
+        edge = np.abs(scale)
+        polygons.append(np.asarray(origin)[..., None] + scale[..., None] * (unit - first[..., None]))
+        scales.append(scale)
+        turnings.append((n - 1) * theta1 + 0.5 * (n - 1) * (n - 2) * dtheta)
+        curvatures.append((method.end_curvature_unit(theta1, n) / edge, method.end_curvature_unit(last, n) / edge))
+        steps = theta1[..., None] + dtheta[..., None] * np.arange(n - 1)
+        costs.append(np.abs(steps).sum(axis=-1))
+    k1, k2 = curvatures[0][1], curvatures[1][0]
+    mismatch = (k1 - k2) / np.maximum(np.abs(k1) + np.abs(k2), np.finfo(float).tiny)
+    return SpiralPieces(tuple(polygons), tuple(scales), tuple(turnings), mismatch, costs[0] + costs[1], ok)
+
+
+def spiral_splits(a_s: float, a_e: float, n: int, method: EulerMethod) -> Iterator[HalfSplit]:
+    """Two principal Euler curves of size n joined G2 at J (Kind.SPIRALS): on the grid of
+    joints SPIRAL_JOINTS and tangent angles tau at J, the sign changes of the curvature
+    mismatch along tau, fairest (least sum |theta_i|) first, narrowed in tau (multisection,
+    all brackets at once) to a G2 joint."""
+    x, y = np.meshgrid(*SPIRAL_JOINTS)
+    joints = (x + 1j * y).ravel()
+    joints = joints[(np.abs(joints) > 1e-9) & (np.abs(1.0 - joints) > 1e-9)]
+    step = 2.0 * np.pi / SPIRAL_TANGENTS
+    tau = np.arange(SPIRAL_TANGENTS) * step - np.pi
+    grid = spiral_pieces(a_s, a_e, joints[:, None], tau[None, :], n, method)
+    f, f_next = grid.mismatch, np.roll(grid.mismatch, -1, axis=1)
+    ok_next = np.roll(grid.ok, -1, axis=1)
+    change = grid.ok & ok_next & (np.sign(f) != np.sign(f_next)) & (np.abs(f - f_next) < 1.0)
+    rows, cols = np.nonzero(change)
+    order = np.argsort(grid.cost[rows, cols], kind="stable")[:SPIRAL_TRIES]
+    rows, cols = rows[order], cols[order]
+    joint, lo, width = joints[rows], tau[cols], np.full(len(rows), step)
+    positive = f[rows, cols] > 0.0
+    sections = np.arange(SPIRAL_SECTIONS + 1) / SPIRAL_SECTIONS
+    for _ in range(SPIRAL_STEPS):
+        # multisection: the first subinterval of each bracket where the mismatch changes sign
+        points = lo[:, None] + width[:, None] * sections
+        value = spiral_pieces(a_s, a_e, joint[:, None], points, n, method).mismatch
+        same = (value > 0.0) == positive[:, None]
+        first = np.argmin(same, axis=1) - 1
+        first = np.clip(first, 0, SPIRAL_SECTIONS - 1)
+        lo, width = points[np.arange(len(lo)), first], width / SPIRAL_SECTIONS
+    pieces = spiral_pieces(a_s, a_e, joint, lo + 0.5 * width, n, method)
+    for k in np.flatnonzero(pieces.ok & (np.abs(pieces.mismatch) <= SPIRAL_MATCH)):
+        yield HalfSplit(Kind.SPIRALS, n, (float(pieces.turnings[0][k]), float(pieces.turnings[1][k])),
+                        (float(np.abs(pieces.scales[0][k])), float(np.abs(pieces.scales[1][k]))), complex(joint[k]),
+                        (pieces.polygons[0][k], pieces.polygons[1][k]))
+
+
 def split_search(a_s: float, a_e: float, sizes: range, method: EulerMethod,
                  build: Callable[[HalfSplit], Optional[Blend]], meets: Callable[[Blend], bool]) -> Optional[Blend]:
-    """The first split (blend_pieces.split_candidates, n rising through sizes) that build()
-    accepts and that meets its end contract, or None."""
-    for n in sizes:
-        for split in split_candidates(a_s, a_e, n, method):
-            blend = build(split)
-            if blend is not None and meets(blend):
-                return blend
+    """The first split that build() accepts and that meets its end contract, or None: the
+    two-half splits (blend_pieces.split_candidates) with n rising through sizes, then the
+    two-spiral splits with every SPIRAL_SIZE_STEP-th n."""
+    for candidates, tried in ((split_candidates, sizes), (spiral_splits, sizes[::SPIRAL_SIZE_STEP])):
+        for n in tried:
+            for split in candidates(a_s, a_e, n, method):
+                blend = build(split)
+                if blend is not None and meets(blend):
+                    return blend
     return None
 
 
@@ -413,7 +506,7 @@ def hermite_2d(
         return blend_record(as_xy(solved.world), method, p_s, p_e, abs(solved.scale), solved)
 
     def build(split: HalfSplit) -> Optional[Blend]:
-        return split_record(split, a_s, a_e, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
+        return split_record(split, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
                             abs(chord), a_e - a_s)
 
     def meets(blend: Blend) -> bool:

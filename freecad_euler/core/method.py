@@ -81,9 +81,9 @@ class EulerMethod:
         theta_1, eq. 7) and omega (the curve's end-point difference sum_i omega_i edge_i)."""
         raise NotImplementedError
 
-    def ends_forward(self, theta1: float, last: float) -> bool:
-        """Whether the curve's end derivatives point forwards along the polygon."""
-        return True
+    def ends_forward(self, theta1: ArrayLike, last: ArrayLike) -> NDArray[np.bool_]:
+        """Whether the curve's end derivatives point forwards along the polygon (vectorised)."""
+        return np.full(np.shape(theta1), True)
 
     def fillet_local(self, unit: ComplexArray, corner: FloatArray, alpha: FloatArray,
                      n: int) -> tuple[ComplexArray, Optional[FloatArray]]:
@@ -212,9 +212,9 @@ class EulerBSpline(EulerMethod):
                 weights[row, : k + offset] += w / 6.0
         return nu, 0.5, weights[1] - weights[0]
 
-    def ends_forward(self, theta1: float, last: float) -> bool:
+    def ends_forward(self, theta1: ArrayLike, last: ArrayLike) -> NDArray[np.bool_]:
         """(P_2 - P_0)/2 and (P_n - P_(n-2))/2 point forwards: |theta_1|, |theta_(n-1)| < pi."""
-        return min(np.cos(0.5 * theta1), np.cos(0.5 * last)) > 0.0
+        return np.minimum(np.cos(0.5 * theta1), np.cos(0.5 * last)) > 0.0
 
     def fillet_local(self, unit, corner, alpha, n):
         """P_0 ... P_(n-1) and its mirror P_(n-2)' ... P_0' (P_(n-1) on the bisector), clamped."""

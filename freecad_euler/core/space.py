@@ -144,7 +144,7 @@ def blend_3d(
             return p_s + length * (as_xy(z) @ frame[:2])
 
         def build(candidate: HalfSplit) -> Optional[Blend]:
-            return split_record(candidate, a_s, a_e, method, place, squared_curvature_numerator, length,
+            return split_record(candidate, method, place, squared_curvature_numerator, length,
                                 a_e - a_s, elevation, normal)
 
         return split_search(a_s, a_e, sizes, method, build, meets)

@@ -9,6 +9,8 @@ from freecad_euler.core import EulerFilletError
 SAMPLES = 4001
 #: |kappa| steps below this times max |kappa| are sampling noise, not a change of direction.
 NOISE = 1e-9
+#: max |kappa| times the chord below this: a straight blend, its sampled curvature is rounding.
+STRAIGHT = 1e-9
 
 
 def extremum_count(kappa: np.ndarray) -> int:
@@ -41,8 +43,9 @@ def euler_polygon_errors(points: np.ndarray) -> tuple[float, float]:
 def check_blend(blend, ps, ts, pe, te) -> dict:
     """Assert the end points (1e-12 of the chord), end tangents (1e-10 rad), finiteness, G2
     joints between the pieces (same point, tangents within 1e-9 rad, curvature jump below
-    1e-7 / chord) and a single extremum of |kappa| over the whole blend; return the
-    measured figures (kappa sampled along all pieces in path order)."""
+    1e-7 / chord) and a single extremum of the curvature over the whole blend (signed in
+    the plane, |kappa| in space); return the measured figures (kappa sampled along all
+    pieces in path order, extrema: of |kappa|, signed_extrema: of the signed curvature)."""
     ps, ts, pe, te = (np.asarray(v, dtype=float) for v in (ps, ts, pe, te))
     segments = blend.segments
     assert len(segments) == len(blend.pieces) >= 1
@@ -63,10 +66,12 @@ def check_blend(blend, ps, ts, pe, te) -> dict:
         assert abs(ka[-1] - kb[0]) * chord <= 1e-7, (ka[-1], kb[0])
     kappa = np.concatenate(kappas)
     assert np.isfinite(kappa).all()
-    extrema = extremum_count(kappa)
-    assert extrema <= 1, f"{extrema} extrema of |kappa|"
-    return {"end": end_error, "tangent": tangent_error, "extrema": extrema, "kappa": kappa,
-            "signed_extrema": signed_extremum_count(kappa) if len(ps) == 2 else extrema}
+    straight = np.abs(kappa).max() * chord <= STRAIGHT
+    extrema = 0 if straight else extremum_count(kappa)
+    signed = signed_extremum_count(kappa) if len(ps) == 2 and not straight else extrema
+    # the plane: the signed curvature has at most one extremum; space: |kappa| has
+    assert signed <= 1, f"{signed} extrema of the curvature"
+    return {"end": end_error, "tangent": tangent_error, "extrema": extrema, "kappa": kappa, "signed_extrema": signed}
 
 
 def signed_extremum_count(kappa: np.ndarray) -> int:

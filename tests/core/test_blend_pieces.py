@@ -1,0 +1,194 @@
+"""G1 blends of one Euler curve or two Euler pieces joined G2 (core/blend_pieces.py): the
+contract of every accepted blend, and how many of the valid data are solved."""
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d
+from freecad_euler.core.blend_pieces import Kind, corner_split, half_ends, half_limit, joint_errors, joint_split
+from freecad_euler.core.method import METHODS, method_of
+from blend_checks import check_blend, euler_polygon_errors
+
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+NAMES = [m.name for m in METHODS]
+KINDS = ["random", "collinear", "opposite", "s-curve", "mirrored", "nearly reversed", "convex"]
+
+
+def unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def g1_data(rng, dim, kind, scale):
+    """G1 data of a kind (KINDS), chord of length ~scale anywhere."""
+    ps = rng.uniform(-1, 1, dim) * scale
+    chord = rng.normal(size=dim) * scale
+    c = unit(chord)
+    ts, te = unit(rng.normal(size=dim)), unit(rng.normal(size=dim))
+    if kind == "collinear":
+        ts = te = c
+    elif kind == "opposite":  # T_S = -T_E across the chord: a U-turn
+        side = unit(ts - (ts @ c) * c)
+        ts = unit(c + 2.0 * side)
+        te = -ts
+    elif kind == "s-curve":  # point-symmetric about the chord's midpoint
+        te = ts
+    elif kind == "mirrored":  # mirror images in the chord: arc-like, symmetric about its bisector
+        te = 2.0 * (ts @ c) * c - ts
+    elif kind == "nearly reversed":
+        te = unit(-ts + 1e-3 * rng.normal(size=dim))
+    elif kind == "convex":  # the tangent lines meet ahead of P_S and behind P_E
+        side = unit(rng.normal(size=dim) - (rng.normal(size=dim) @ c) * c) if dim == 3 else np.array([-c[1], c[0]])
+        a, b = rng.uniform(0.05, 1.5, 2)
+        ts, te = np.cos(a) * c + np.sin(a) * side, np.cos(b) * c - np.sin(b) * side
+    return ps, ts, ps + chord, te
+
+
+def guaranteed(kind, data, method):
+    """Data the constructions always solve: straight, convex (the corner split at the
+    tangents' intersection), U-turns across the chord, and planar arc-like data whose halves
+    turn at most half_limit(20) (a turn of up to 311 deg Bézier, 351 deg B-spline)."""
+    ps, ts, pe, te = data
+    if kind in ("collinear", "convex", "opposite"):
+        return True
+    if kind == "mirrored" and len(ps) == 2:
+        c = unit(pe - ps)
+        return np.arccos(np.clip(ts @ c, -1.0, 1.0)) <= half_limit(20, method_of(method)) - 1e-3
+    return False
+
+
+def check_pieces(blend, data):
+    """The contract of an accepted blend (check_blend: exact ends, tangents, G2 joints, one
+    extremum of |kappa|), the pieces' polygons Euler polygons, the joints G2 by the core's
+    own measure too, and in the plane at most one extremum of the signed curvature."""
+    figures = check_blend(blend, *data)
+    assert blend.kind in tuple(Kind)
+    assert (len(blend.pieces) == 1) == (blend.kind == Kind.SINGLE)
+    assert blend.polygon_size == max(piece.polygon_size for piece in blend.pieces)
+    for piece in blend.pieces:
+        if len(data[0]) == 2:
+            spread, second = euler_polygon_errors(piece.polygon)
+            assert spread <= 1e-10 and second <= 1e-10
+    chord = np.linalg.norm(data[2] - data[0])
+    gap, angle, jump = joint_errors(blend.segments)
+    assert gap == 0.0 and angle <= 1e-9 and jump * chord <= 1e-7
+    if len(data[0]) == 2:
+        assert figures["signed_extrema"] <= 1
+    return figures
+
+
+@SETTINGS
+@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES))
+def test_planar_blends_meet_the_contract(seed, kind, exponent, method):
+    data = g1_data(np.random.default_rng(seed), 2, kind, 10.0**exponent)
+    try:
+        blend = hermite_2d(*data, method=method)
+    except EulerFilletError as exc:
+        assert not guaranteed(kind, data, method), exc
+        return
+    check_pieces(blend, data)
+
+
+@SETTINGS
+@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES))
+def test_space_blends_meet_the_contract(seed, kind, exponent, method):
+    data = g1_data(np.random.default_rng(seed), 3, kind, 10.0**exponent)
+    try:
+        blend = blend_3d(*data, method=method)
+    except EulerFilletError as exc:
+        assert kind != "collinear", exc
+        return
+    check_pieces(blend, data)
+
+
+#: Measured shares solved of SHARE_CASES random data (seeded, tangents uniform on the
+#: circle / sphere), floors a change must not fall below; the bar of issue 11 is 1.0.
+SHARE_CASES = 40
+SHARE_FLOORS = {(2, "bezier"): 0.6, (2, "bspline"): 0.7, (3, "bezier"): 0.3, (3, "bspline"): 0.2}
+
+
+@pytest.mark.parametrize("dim, method", sorted(SHARE_FLOORS))
+def test_share_of_random_data_solved(dim, method):
+    rng = np.random.default_rng(11)
+    solver = hermite_2d if dim == 2 else blend_3d
+    solved = 0
+    for _ in range(SHARE_CASES):
+        data = g1_data(rng, dim, "random", 1.0)
+        try:
+            blend = solver(*data, method=method)
+        except EulerFilletError:
+            continue
+        check_pieces(blend, data)
+        solved += 1
+    assert solved >= SHARE_FLOORS[dim, method] * SHARE_CASES, solved
+
+
+@pytest.mark.parametrize("method", NAMES)
+@pytest.mark.parametrize("kind", ["collinear", "convex", "mirrored", "opposite"])
+def test_every_planar_case_of_the_guaranteed_kinds_is_solved(kind, method):
+    """Straight, convex (the corner split), arc-like and U-turn data: 100 % of guaranteed()."""
+    rng = np.random.default_rng(7)
+    cases = [g1_data(rng, 2, kind, 1.0) for _ in range(12)]
+    cases = [data for data in cases if guaranteed(kind, data, method)]
+    for data in cases:
+        check_pieces(hermite_2d(*data, method=method), data)
+    assert len(cases) >= 8
+
+
+@pytest.mark.parametrize("method", NAMES)
+def test_arc_data_give_the_corner_fillet_of_the_virtual_corner(method):
+    """Symmetric data: two halves of equal size meeting at the curvature maximum on the
+    chord's bisector, as the corner fillet at the tangents' intersection."""
+    ps, pe = np.array([0.0, 0.0]), np.array([2.0, 0.0])
+    ts, te = unit([1, 1]), unit([1, -1])
+    blend = hermite_2d(ps, ts, pe, te, method=method)
+    assert blend.kind == Kind.CORNER and len(blend.segments) == 2
+    joint = blend.segments[0].end
+    assert abs(joint[0] - 1.0) <= 1e-12
+    assert np.isclose(blend.pieces[0].edge, blend.pieces[1].edge, rtol=1e-9)
+    kappa = check_pieces(blend, (ps, ts, pe, te))["kappa"]
+    assert np.argmax(np.abs(kappa)) in (len(kappa) // 2 - 1, len(kappa) // 2)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_corner_split_matches_curvature_at_the_joint(method):
+    """f(beta_1) = kappa_u(beta_1)/l_1 - kappa_u(beta_2)/l_2 = 0 at the split found, and
+    both halves reach J (the two linear equations)."""
+    a_s, a_e = 0.7, -0.8
+    split = corner_split(a_s, a_e, a_e - a_s, 8, method)
+    (b1, b2), (l1, l2) = split.beta, split.edge
+    h1, k1 = half_ends(np.array([b1]), 8, method)
+    h2, k2 = half_ends(np.array([-b2]), 8, method)
+    assert abs(k1[0] / l1 - k2[0] / l2) <= 1e-9 * k1[0] / l1
+    assert abs(l1 * np.exp(1j * a_s) * h1[0] - split.joint) <= 1e-14
+    assert abs(1.0 - l2 * np.exp(1j * a_e) * h2[0] - split.joint) <= 1e-12
+    assert b1 + b2 == pytest.approx(a_e - a_s, abs=1e-15)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_joint_split_is_an_inflection_for_s_data(method):
+    """S data (both tangents on one side of the chord): the halves meet at J with curvature
+    0 and turn opposite ways, so the signed curvature is monotone."""
+    split = joint_split(0.5, 0.5, np.pi / 2, 8, method)
+    assert split.beta[0] * split.beta[1] < 0.0
+    assert split.edge[0] == pytest.approx(split.edge[1], rel=1e-9)
+    data = (np.zeros(2), unit([np.cos(0.5), np.sin(0.5)]), np.array([1.0, 0.0]), unit([np.cos(0.5), np.sin(0.5)]))
+    blend = hermite_2d(*data, method=method)
+    check_pieces(blend, data)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_reversal_on_the_chord_is_refused_with_the_reason(dim):
+    c = np.eye(dim)[0]
+    solver = hermite_2d if dim == 2 else blend_3d
+    for ts, te in ((c, -c), (-c, c)):
+        with pytest.raises(EulerFilletError, match="T_S = -T_E along the chord"):
+            solver(np.zeros(dim), ts, c, te)
+
+
+def test_methods_are_objects_or_names():
+    data = g1_data(np.random.default_rng(3), 2, "convex", 1.0)
+    assert hermite_2d(*data, method="BSpline").method is method_of("bspline")
