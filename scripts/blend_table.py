@@ -29,7 +29,7 @@ from freecad_euler.core.blend_pieces import Kind  # noqa: E402
 ELEVATIONS = (0, 10, 20, 30, 45, 60, 75)
 TURNINGS = (15, 30, 60, 90, 120, 150, 180)
 ASYMMETRY = np.linspace(-40.0, 40.0, 9)
-RANDOM_CASES = 400
+RANDOM_CASES = 200
 METHODS = (("bezier", "Bézier"), ("bspline", "B-spline"))
 OUTPUT = os.path.join(ROOT, "docs", "blend_table.md")
 KIND_NAMES = {

@@ -299,12 +299,12 @@ def blend_record(
                  (Piece(n, poles, edge, solved.theta1, solved.dtheta),))
 
 
-def split_record(split: HalfSplit, method: EulerMethod,
-                 place: Callable[[NDArray[np.complex128]], FloatArray], numerator: Callable[[FloatArray], FloatArray],
-                 chord: float, turning: float, elevation: float = 0.0,
-                 normal: Optional[FloatArray] = None) -> Optional[Blend]:
-    """The Blend of a two-half split (blend_pieces.py), its chord-frame points placed by
-    place(); None unless it passes the whole-blend tests: the curvature derivative's
+def split_record(split: HalfSplit, method: EulerMethod, place: Callable[[np.ndarray], FloatArray],
+                 numerator: Callable[[FloatArray], FloatArray], ends: tuple[FloatArray, FloatArray],
+                 turning: float, elevation: float = 0.0, normal: Optional[FloatArray] = None) -> Optional[Blend]:
+    """The Blend of a two-piece split (blend_pieces.py), its chord-frame points (complex in
+    the plane, (k, 3) in space) placed by place(), the curve ends exactly ends = (P_S, P_E);
+    None unless it passes the whole-blend tests: the curvature derivative's
     numerator (numerator(), on the Bézier pieces of both halves) changes sign at most once
     (exact, blend_pieces.chain_extrema), and the joint is G2 (same point, tangents within
     MAX_TANGENT_ERROR, curvature jump below MAX_CURVATURE_GAP / chord)."""
@@ -313,7 +313,8 @@ def split_record(split: HalfSplit, method: EulerMethod,
     extrema = chain_extrema(bezier, numerator)
     if extrema is None or extrema > 1:
         return None
-    ends = place(np.array([0.0, split.joint, 1.0]))
+    chord = float(np.linalg.norm(ends[1] - ends[0]))
+    ends = (ends[0], place(np.array([split.joint]))[0], ends[1])
     segments, pieces = [], []
     for k, polygon in enumerate(polygons):
         curve, knots = method.clamped(polygon)
@@ -507,7 +508,7 @@ def hermite_2d(
 
     def build(split: HalfSplit) -> Optional[Blend]:
         return split_record(split, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
-                            abs(chord), a_e - a_s)
+                            (p_s, p_e), a_e - a_s)
 
     def meets(blend: Blend) -> bool:
         return meets_ends(blend, p_s, t_s, p_e, t_e)

@@ -22,17 +22,17 @@
 """
 from __future__ import annotations
 
-from typing import Optional
+from typing import Iterator, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
+from .blend_pieces import HalfSplit, Kind, half_ends, half_polygon_signed
 from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
 from .errors import EulerFilletError
 from .hermite import (
     Blend,
-    HalfSplit,
     PlanarPolygon,
     blend_record,
     meets_ends,
@@ -101,6 +101,92 @@ def single_extremum(bezier_pieces: FloatArray) -> bool:
     return changes <= 1
 
 
+#: Grid of the joint tangent T_J of the space joint split: polar angles from the chord
+#: and azimuths about it.
+JOINT_POLAR = 36
+JOINT_AZIMUTH = 72
+#: Multisection steps and subintervals per step on the azimuth (to rounding).
+JOINT_STEPS = 12
+JOINT_SECTIONS = 24
+#: Relative residual of the chord equation accepted after multisection.
+JOINT_RESIDUAL = 1e-12
+
+
+def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method) -> tuple:
+    """For joint tangents u (..., 3): the halves' unit-edge chords H_1 (reversed half from J
+    along -u ending along -T_S) and H_2 (half from J along u ending along T_E), their
+    turnings beta_1, beta_2 and in-plane axes f_1, f_2."""
+    out = []
+    for t, sign in ((t_s, -1.0), (t_e, 1.0)):
+        cos = np.clip(u @ t, -1.0, 1.0)
+        beta = np.arccos(cos)
+        side = t - cos[..., None] * u
+        length = np.linalg.norm(side, axis=-1, keepdims=True)
+        axis = sign * side / np.where(length > 0.0, length, 1.0)
+        h, _ = half_ends(beta, n, method)
+        out.append((h.real[..., None] * (sign * u) + h.imag[..., None] * axis, beta, axis))
+    return out
+
+
+def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, method) -> Iterator[HalfSplit]:
+    """The space JOINT split (blend_pieces.py, in space): two planar halves, each in the
+    plane of T_J and its end tangent, meeting at J with curvature 0 (so G2 in space for any
+    two planes) and |kappa| falling to 0 at J and rising after it.  With unit chord d:
+        d = l_2 H_2(T_J) - l_1 H_1(T_J),   l_1, l_2 > 0,
+    so d . (H_1 x H_2) = 0: sign changes on a grid of T_J (polar angle from d, azimuth),
+    narrowed in the azimuth by multisection; the most balanced l_1 / l_2 first."""
+    e2 = perpendicular(d)
+    e3 = np.cross(d, e2)
+    polar = (np.arange(JOINT_POLAR) + 0.5) * np.pi / JOINT_POLAR
+    step = 2.0 * np.pi / JOINT_AZIMUTH
+    azimuth = np.arange(JOINT_AZIMUTH) * step
+
+    def tangents(p: FloatArray, a: FloatArray) -> FloatArray:
+        p, a = np.broadcast_arrays(p, a)
+        return (np.cos(p)[..., None] * d + (np.sin(p) * np.cos(a))[..., None] * e2
+                + (np.sin(p) * np.sin(a))[..., None] * e3)
+
+    def residual(u: FloatArray) -> FloatArray:
+        (h1, _, _), (h2, _, _) = _space_halves(u, t_s, t_e, n, method)
+        cross = np.cross(h1, h2)
+        return (cross @ d) / np.maximum(np.linalg.norm(cross, axis=-1), np.finfo(float).tiny)
+
+    value = residual(tangents(polar[:, None], azimuth[None, :]))
+    following = np.roll(value, -1, axis=1)
+    rows, cols = np.nonzero((np.sign(value) != np.sign(following)) & (np.abs(value - following) < 1.0))
+    if rows.size == 0:
+        return
+    p, lo, width = polar[rows], azimuth[cols], np.full(rows.size, step)
+    positive = value[rows, cols] > 0.0
+    sections = np.arange(JOINT_SECTIONS + 1) / JOINT_SECTIONS
+    for _ in range(JOINT_STEPS):
+        points = lo[:, None] + width[:, None] * sections
+        same = (residual(tangents(p[:, None], points)) > 0.0) == positive[:, None]
+        first = np.clip(np.argmin(same, axis=1) - 1, 0, JOINT_SECTIONS - 1)
+        lo, width = points[np.arange(lo.size), first], width / JOINT_SECTIONS
+    u = tangents(p, lo + 0.5 * width)
+    (h1, b1, f1), (h2, b2, f2) = _space_halves(u, t_s, t_e, n, method)
+    matrix = np.stack([-h1, h2], axis=-1)
+    gram = np.einsum("kij,kil->kjl", matrix, matrix)
+    rhs = np.einsum("kij,i->kj", matrix, d)
+    det = gram[:, 0, 0] * gram[:, 1, 1] - gram[:, 0, 1] ** 2
+    safe = np.where(det > 0.0, det, np.nan)
+    l1 = (gram[:, 1, 1] * rhs[:, 0] - gram[:, 0, 1] * rhs[:, 1]) / safe
+    l2 = (gram[:, 0, 0] * rhs[:, 1] - gram[:, 0, 1] * rhs[:, 0]) / safe
+    error = np.linalg.norm(l2[:, None] * h2 - l1[:, None] * h1 - d, axis=-1)
+    good = (l1 > 0.0) & (l2 > 0.0) & (error <= JOINT_RESIDUAL)
+    order = [k for k in np.argsort(np.abs(np.log(np.where(good, l1 / np.where(good, l2, 1.0), 1.0))))
+             if good[k]]
+    for k in order:
+        joint = -l1[k] * h1[k]
+        polygons = []
+        for beta, edge, axis, direction in ((b1[k], l1[k], f1[k], -u[k]), (b2[k], l2[k], f2[k], u[k])):
+            half = half_polygon_signed(beta, n, method)
+            polygons.append(joint + edge * (half.real[:, None] * direction + half.imag[:, None] * axis))
+        yield HalfSplit(Kind.JOINT, n, (-float(b1[k]), float(b2[k])), (float(l1[k]), float(l2[k])), joint,
+                        (polygons[0][::-1], polygons[1]))
+
+
 def blend_3d(
     ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *, method: MethodLike = BEZIER,
     polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
@@ -135,8 +221,15 @@ def blend_3d(
         return meets_ends(blend, p_s, t_s, p_e, t_e)
 
     def split() -> Optional[Blend]:
-        """Coplanar data (gamma = 0): the planar two-half split in their plane."""
+        """Coplanar data (gamma = 0): the planar splits in their plane; else the space
+        joint split (space_joint_splits), n rising through sizes."""
         if elevation != 0.0:
+            for n in sizes:
+                for candidate in space_joint_splits(t_s, t_e, e1, n, method):
+                    blend = split_record(candidate, method, lambda z: p_s + length * z, squared_curvature_numerator,
+                                         (p_s, p_e), float(np.arccos(np.clip(t_s @ t_e, -1.0, 1.0))), elevation, normal)
+                    if blend is not None and meets(blend):
+                        return blend
             return None
         a_s, a_e = float(np.angle(planar_s)), float(np.angle(planar_e))
 
@@ -144,7 +237,7 @@ def blend_3d(
             return p_s + length * (as_xy(z) @ frame[:2])
 
         def build(candidate: HalfSplit) -> Optional[Blend]:
-            return split_record(candidate, method, place, squared_curvature_numerator, length,
+            return split_record(candidate, method, place, squared_curvature_numerator, (p_s, p_e),
                                 a_e - a_s, elevation, normal)
 
         return split_search(a_s, a_e, sizes, method, build, meets)
