@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from freecad_euler.core import blend_3d, hermite_2d, solve_hermite
+from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, solve_hermite
 
 BATCH = 10_000
 SINGLE_CALLS = 300
@@ -111,6 +111,43 @@ def rows() -> list[dict]:
         {"benchmark": f"blend: share of the batch solved at n={N}", "value": solved, "unit": "", "target": None,
          "ok": None},
     ]
+    return out + g1_rows()
+
+
+#: Random G1 data per loop of the any-data G1 rows (tangents uniform on the circle / sphere).
+G1_CASES = 40
+#: Arc-like planar data (no single Euler curve: two halves, the corner split).
+ARC = ([0.0, 0.0], [np.cos(0.8), np.sin(0.8)], [1.0, 0.0], [np.cos(0.8), -np.sin(0.8)])
+
+
+def g1_rows() -> list[dict]:
+    """Time per G1 solve on any data (one curve or two pieces): a single call on arc-like
+    data (the corner split), and the mean over a loop of G1_CASES random planar / space
+    data, with the share solved and the share that took two pieces."""
+    rng = np.random.default_rng(5)
+    data = {dim: [tuple(v / (np.linalg.norm(v) if k in (1, 3) else 1.0) for k, v in enumerate(rng.normal(size=(4, dim))))
+                  for _ in range(G1_CASES)] for dim in (2, 3)}
+    out = [{"benchmark": "blend G1: hermite_2d on arc-like data (two halves), single call", "unit": "us",
+            "value": best_of(lambda: hermite_2d(*ARC), 3) * 1e6, "target": None, "ok": None}]
+    for dim, solver in ((2, hermite_2d), (3, blend_3d)):
+        for method in ("bezier", "bspline"):
+            results = []
+
+            def loop():
+                results.clear()
+                for case in data[dim]:
+                    try:
+                        results.append(len(solver(*case, method=method).segments))
+                    except EulerFilletError:
+                        results.append(0)
+
+            seconds = best_of(loop, 1) / G1_CASES
+            solved = sum(1 for r in results if r) / G1_CASES
+            split = sum(1 for r in results if r > 1) / G1_CASES
+            name = f"blend G1: {solver.__name__} {method}, per solve in a loop of {G1_CASES} random data"
+            out += [{"benchmark": name, "value": seconds * 1e3, "unit": "ms", "target": None, "ok": None},
+                    {"benchmark": f"blend G1: {solver.__name__} {method}, share solved / share in two pieces",
+                     "value": solved, "unit": f"/{split:.2f}", "target": 1.0, "ok": solved >= 1.0}]
     return out
 
 

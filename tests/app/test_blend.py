@@ -108,3 +108,26 @@ def test_saved_document_round_trip(tmp_path):
         assert "Invalid" not in restored.State
         assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
         assert restored.Degree == degree
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_two_piece_blend_is_one_wire_of_g2_joined_edges(doc, method):
+    """Data no single Euler curve meets: the core joins two pieces G2; the feature's shape
+    is one wire of one edge per piece, exact at the ends and G2 at the joint."""
+    a = doc.addObject("Part::Feature", "A")
+    a.Shape = Part.LineSegment(V(0, 0, 0) - unit(V(1, 2, 1)) * 3, V(0, 0, 0)).toShape()
+    b = doc.addObject("Part::Feature", "B")
+    b.Shape = Part.LineSegment(V(4, 0, 0), V(4, 0, 0) + unit(V(-1, 2, -1)) * 3).toShape()
+    doc.recompute()
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), method=method)
+    edges = blend.Shape.Edges
+    assert len(blend.Shape.Wires) == 1 and len(edges) == 2
+    p0, t0, _, t_joint = ends(edges[0])
+    joint, t_next, p1, t1 = ends(edges[1])
+    assert (p0 - V(0, 0, 0)).Length <= 1e-12 * 4 and (p1 - V(4, 0, 0)).Length <= 1e-12 * 4
+    assert angle(t0, unit(V(1, 2, 1))) <= ANGLE_TOL and angle(t1, unit(V(-1, 2, -1))) <= ANGLE_TOL
+    assert (edges[0].Vertexes[-1].Point - joint).Length <= 1e-12
+    assert angle(t_joint, t_next) <= 1e-9
+    first, last = edges[0].ParameterRange[1], edges[1].ParameterRange[0]
+    assert abs(edges[0].curvatureAt(first) - edges[1].curvatureAt(last)) * 4 <= 1e-7
+    assert blend.PolygonSize >= 4

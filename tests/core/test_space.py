@@ -62,9 +62,17 @@ def test_random_data_give_exact_blends_or_an_error(data, method):
     if blend is None:
         return
     check_blend(blend, ps, ts, pe, te)
-    xy, _ = plane_coordinates(blend, ps, pe)
-    spread, second = euler_polygon_errors(xy)
-    assert spread <= 1e-12 and second <= 1e-12
+    if blend.kind == "single":
+        xy, _ = plane_coordinates(blend, ps, pe)
+        spread, second = euler_polygon_errors(xy)
+        assert spread <= 1e-12 and second <= 1e-12
+        return
+    for piece in blend.pieces:  # two pieces: each a planar Euler polygon in its own plane
+        local = piece.polygon - piece.polygon.mean(axis=0)
+        _, sigma, axes = np.linalg.svd(local)
+        assert sigma[2] <= 1e-12 * sigma[0]
+        spread, second = euler_polygon_errors(local @ axes[:2].T)
+        assert spread <= 1e-10 and second <= 1e-10
 
 
 def test_middle_plane_makes_equal_angles():
