@@ -1,12 +1,13 @@
-"""G1 blends of two Euler halves joined G2, for the data no single Euler curve solves.
+"""G1 blends of two Euler pieces joined G2, for the data no single Euler curve solves.
 
-Why a single Euler curve fails (docs/blend_table.md, 400 random planar cases each): the
-chord equation of hermite.py has a principal root for almost every datum and some n, but
-for tangents against the chord (|a_S| or |a_E| > 90 deg from the chord) the principal
-polygon's end turning angles stay large (theta_1 or theta_(n-1) of 30 ... 55 deg at
-n = 20: the curve curls back at an end) and its Bézier / B-spline curvature is not
-monotone below n = 25 ... 60 or not at all; near-symmetric (arc-like) data need a constant
-curvature an Euler polygon with dtheta != 0 cannot give.  Two halves solve both.
+Why a single Euler curve fails (measured on random data, scripts/blend_table.py): the chord
+equation of hermite.py has a principal root for almost every datum and some n <= 20; what
+fails is the exact curvature test.  (1) Near-symmetric, arc-like data need an almost
+constant curvature, which a polygon with dtheta != 0 cannot give monotonically; (2) with a
+tangent against the chord (|a_S| or |a_E| > 90 deg) the principal polygon curls at an end
+(theta_1 or theta_(n-1) of 30 ... 55 deg even at n = 20) and its Bézier / B-spline
+curvature is not monotone below n = 25 ... 60, or at all; (3) in space, the middle-plane
+lift of such a polygon adds extrema of |kappa|.  Two pieces, each turning less, solve most.
 
 A half (half.py) of signed turning beta is the canonical polygon of a corner half fillet
 (theta_1 = 0, method.half_polygon(2|beta|, n), conjugated for beta < 0), unit edge, from
@@ -15,18 +16,23 @@ sign(beta) kappa_u(beta) / l at the end (method §2.3, kappa_max_unit), where th
 has turned by beta; h(beta) is its end point minus its start point.  Working in the chord
 frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
 
-* corner (Kind CORNER): a half from P_S turning beta_1 and a half from P_E backwards
+* corner (Kind.CORNER): a half from P_S turning beta_1 and a half from P_E backwards
   turning beta_2, beta_1 + beta_2 = Theta, meeting at J with the curvature's one extremum:
-          1 - l_2 exp(i a_E) h(-beta_2) = J = l_1 exp(i a_S) h(beta_1),
+      1 - l_2 exp(i a_E) h(-beta_2) = J = l_1 exp(i a_S) h(beta_1),
   two real equations linear in (l_1, l_2) for each beta_1, and the G2 condition
       f(beta_1) = kappa_u(beta_1) / l_1 - kappa_u(beta_2) / l_2 = 0,
   solved by bracketing and bisection; l_1, l_2 > 0.  This is the (asymmetric) corner
-  fillet at the virtual corner C where the tangent lines meet.
-* joint (Kind JOINT): both halves start at J with curvature 0 and tangent angle x:
+  fillet at the virtual corner C where the tangent lines meet; with halves of one shape
+  family it exists only for setback ratios near 1 (as for clothoid pairs).
+* joint (Kind.JOINT): both halves start at J with curvature 0 and tangent angle x:
       1 = exp(i x) (l_2 h(a_E - x) + l_1 h(a_S - x)),
   x is chosen where l_1 = l_2 = l (the sum points along the chord: a root in x), which
-  also covers point-symmetric data, where the two terms are parallel.  The curvature is monotone (an inflection at
-  J, beta_1 beta_2 < 0) or has its one extremum, 0, at J.
+  also covers point-symmetric data, where the two terms are parallel.  The curvature is
+  monotone (an inflection at J, beta_1 beta_2 < 0) or has its one extremum, 0, at J.  In
+  space (space.space_joint_splits) each half lies in the plane of T_J and its end tangent.
+* spirals (Kind.SPIRALS, hermite.spiral_splits): the principal Euler curves of the
+  sub-problems P_S T_S -> J T_J and J T_J -> P_E T_E, with T_J bisected to equal
+  curvatures at J.
 
 Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
 at most one interior extremum by the exact Bernstein test (chain_extrema), end contract
@@ -44,7 +50,7 @@ from numpy.typing import NDArray
 
 from .bezier import bernstein_signs
 from .method import EulerMethod
-from .monotone import curvature_derivative_numerator, half_is_monotone
+from .monotone import half_is_monotone
 from .segments import Segment
 
 FloatArray = NDArray[np.float64]
@@ -250,11 +256,6 @@ def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[in
             return None
         sequence += signs
     return sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
-
-
-def planar_extrema(segments_pieces: Sequence[FloatArray]) -> Optional[int]:
-    """chain_extrema of the signed curvature (N of monotone.py) of planar Bézier pieces."""
-    return chain_extrema(segments_pieces, curvature_derivative_numerator)
 
 
 def joint_errors(segments: Sequence[Segment]) -> tuple[float, float, float]:

@@ -30,7 +30,6 @@ from numpy.typing import ArrayLike, NDArray
 from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
 from .blend_pieces import HalfSplit, Kind, half_ends, half_polygon_signed
 from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
-from .errors import EulerFilletError
 from .hermite import (
     Blend,
     PlanarPolygon,

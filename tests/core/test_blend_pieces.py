@@ -12,7 +12,7 @@ from blend_checks import check_blend, euler_polygon_errors
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
-SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 NAMES = [m.name for m in METHODS]
 KINDS = ["random", "collinear", "opposite", "s-curve", "mirrored", "nearly reversed", "convex"]
 
@@ -52,7 +52,7 @@ def guaranteed(kind, data, method):
     tangents' intersection), U-turns across the chord, and planar arc-like data whose halves
     turn at most half_limit(20) (a turn of up to 311 deg Bézier, 351 deg B-spline)."""
     ps, ts, pe, te = data
-    if kind in ("collinear", "convex", "opposite"):
+    if kind == "collinear" or (kind in ("convex", "opposite") and len(ps) == 2):
         return True
     if kind == "mirrored" and len(ps) == 2:
         c = unit(pe - ps)
@@ -81,25 +81,16 @@ def check_pieces(blend, data):
 
 
 @SETTINGS
-@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES))
-def test_planar_blends_meet_the_contract(seed, kind, exponent, method):
-    data = g1_data(np.random.default_rng(seed), 2, kind, 10.0**exponent)
+@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES),
+       st.sampled_from([2, 3]))
+def test_blends_meet_the_contract(seed, kind, exponent, method, dim):
+    """Planar (hermite_2d) and space (blend_3d) data of every kind, chords 1e-6 ... 1e6:
+    each blend returned meets the contract; a refusal only outside guaranteed()."""
+    data = g1_data(np.random.default_rng(seed), dim, kind, 10.0**exponent)
     try:
-        blend = hermite_2d(*data, method=method)
+        blend = (hermite_2d if dim == 2 else blend_3d)(*data, method=method)
     except EulerFilletError as exc:
         assert not guaranteed(kind, data, method), exc
-        return
-    check_pieces(blend, data)
-
-
-@SETTINGS
-@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES))
-def test_space_blends_meet_the_contract(seed, kind, exponent, method):
-    data = g1_data(np.random.default_rng(seed), 3, kind, 10.0**exponent)
-    try:
-        blend = blend_3d(*data, method=method)
-    except EulerFilletError as exc:
-        assert kind != "collinear", exc
         return
     check_pieces(blend, data)
 

@@ -227,4 +227,4 @@ def test_blends_meet_their_contract_or_refuse():
     total = sum(v for (kind, what), v in counts.items() if what == "total")
     solved = sum(v for (kind, what), v in counts.items() if what == "solved")
     assert counts["both along", "solved"] == counts["both along", "total"] > 0
-    assert 0.2 * total <= solved < total
+    assert 0.6 * total <= solved <= total
