@@ -95,10 +95,11 @@ def test_blends_meet_the_contract(seed, kind, exponent, method, dim):
     check_pieces(blend, data)
 
 
-#: Measured shares solved of SHARE_CASES random data (seeded, tangents uniform on the
-#: circle / sphere), floors a change must not fall below; the bar of issue 11 is 1.0.
+#: Cases solved of SHARE_CASES random data (seeded, tangents uniform on the circle /
+#: sphere), as measured (35, 39, 33, 39 of 40; one Euler curve alone: 12, 14, 15, 13):
+#: floors a change must not fall below.  The bar of issue 11 is all 40, not reached yet.
 SHARE_CASES = 40
-SHARE_FLOORS = {(2, "bezier"): 0.6, (2, "bspline"): 0.7, (3, "bezier"): 0.3, (3, "bspline"): 0.2}
+SHARE_FLOORS = {(2, "bezier"): 35 / 40, (2, "bspline"): 39 / 40, (3, "bezier"): 33 / 40, (3, "bspline"): 39 / 40}
 
 
 @pytest.mark.parametrize("dim, method", sorted(SHARE_FLOORS))
