@@ -52,6 +52,7 @@ from .bezier import bernstein_signs
 from .method import EulerMethod
 from .monotone import half_is_monotone
 from .segments import Segment
+from .vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -268,8 +269,7 @@ def joint_errors(segments: Sequence[Segment]) -> tuple[float, float, float]:
         _, db1, db2 = (v[0] for v in b.derivatives([b.domain[0]], 2))
         gap = max(gap, float(np.linalg.norm(a.end - b.start)))
         ua, ub = da1 / np.linalg.norm(da1), db1 / np.linalg.norm(db1)
-        angle = max(angle, float(np.arctan2(np.linalg.norm(np.cross(ua, ub)) if len(ua) == 3 else abs(np.cross(ua, ub)),
-                                            ua @ ub)))
+        angle = max(angle, angle_between(ua, ub))
         ka = (da2 - (da2 @ ua) * ua) / (da1 @ da1)
         kb = (db2 - (db2 @ ub) * ub) / (db1 @ db1)
         jump = max(jump, float(np.linalg.norm(ka - kb)))
