@@ -28,6 +28,11 @@ dtheta = 0, so only the nearest root on either side of 0 can win.  Roots are bra
 a grid around 0 and refined by safeguarded Halley steps; everything is vectorised over the
 data.  Compare the G1 Hermite clothoid fit, whose angle psi(s) = a_S + Theta s - A s(1 - s)
 is the continuous counterpart.
+
+Where no n <= max_polygon_size passes the exact test, hermite_2d joins two Euler pieces G2
+(blend_pieces.py: the corner and joint splits of two halves; here spiral_splits: two
+principal solutions of this equation on the sub-chords P_S J and J P_E, with the tangent
+at J chosen so that the curvatures agree there).
 """
 from __future__ import annotations
 
