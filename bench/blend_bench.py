@@ -147,7 +147,7 @@ def g1_rows() -> list[dict]:
             name = f"blend G1: {solver.__name__} {method}, per solve in a loop of {G1_CASES} random data"
             out += [{"benchmark": name, "value": seconds * 1e3, "unit": "ms", "target": None, "ok": None},
                     {"benchmark": f"blend G1: {solver.__name__} {method}, share solved / share in two pieces",
-                     "value": solved, "unit": f"/{split:.2f}", "target": 1.0, "ok": solved >= 1.0}]
+                     "value": solved, "unit": f"/{split:.2f}", "target": "all (1.0)", "ok": solved >= 1.0}]
     return out
 
 
