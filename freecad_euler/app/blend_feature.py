@@ -1,13 +1,13 @@
 """The parametric ``EulerBlend`` feature: an Euler blend from the end of one edge to the
 start of another, as one ``Part.BSplineCurve`` edge.
 
-Continuity "G1": core.blend_3d (middle-plane method).  Continuity "G2": core.hermite_g2 in
-the plane of the data, with each edge's signed curvature at its end: in the plane of unit
-normal n, k = (P' x P'') . n / |P'|^3 along the edge's parameter (edge_geometry's numpy
-evaluation of lines, arcs, ellipses, B-splines), negated where the blend travels the edge
-against its parameter (a reversed edge, ReverseA / ReverseB: P' changes sign, P'' not).
-The three Bézier pieces of a G2 Euler Bézier blend become one B-spline of degree n with
-interior knots of multiplicity n (the same curve; G2 at the joints)."""
+Continuity "G1": core.blend_3d (middle-plane method; one Euler curve, or two pieces joined
+G2 where no single one passes).  Continuity "G2": core.hermite_g2 in the plane of the data,
+with each edge's signed curvature at its end: in the plane of unit normal n,
+k = (P' x P'') . n / |P'|^3 along the edge's parameter (edge_geometry's numpy evaluation of
+lines, arcs, ellipses, B-splines), negated where the blend travels the edge against its
+parameter (a reversed edge, ReverseA / ReverseB: P' changes sign, P'' not).  Several pieces
+become one B-spline (part_curves.joined_curve: the same curves, G2 at the joints)."""
 
 import math
 
@@ -20,10 +20,9 @@ from freecad_euler.app.feature_proxy import PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
 from freecad_euler.app.edge_geometry import EdgeCurve
-from freecad_euler.app.part_curves import segment_curve, to_vectors
+from freecad_euler.app.part_curves import joined_curve
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_g2
-from freecad_euler.core.bezier import elevate_degree
 from freecad_euler.core.checks import check_chord
 
 CONTINUITY_VALUES = ["G1", "G2"]
@@ -135,22 +134,6 @@ def planar_g2(edge_a, edge_b, reverse_a, reverse_b, key, limit):
     result.polygon = origin + result.polygon @ frame
     result.segments[0].poles[0], result.segments[-1].poles[-1] = ps, pe
     return result
-
-
-def joined_curve(segments):
-    """Segments joined end to end -> one ``Part.BSplineCurve``: a single segment as it is,
-    Bézier pieces raised to the highest degree n, joined with interior knots of
-    multiplicity n (the same curve)."""
-    if len(segments) == 1:
-        return segment_curve(segments[0])
-    degree = max(int(s.degree) for s in segments)
-    pieces = [elevate_degree(s.poles, degree) for s in segments]
-    poles = np.concatenate([pieces[0]] + [p[1:] for p in pieces[1:]])
-    count = len(segments)
-    mults = [degree + 1] + [degree] * (count - 1) + [degree + 1]
-    curve = Part.BSplineCurve()
-    curve.buildFromPolesMultsKnots(to_vectors(poles), mults, [float(k) for k in range(count + 1)], False, degree)
-    return curve
 
 
 def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,

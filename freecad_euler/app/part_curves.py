@@ -61,6 +61,31 @@ def segment_curve(segment):
     return curve
 
 
+def joined_curve(segments):
+    """Segments joined end to end -> one ``Part.BSplineCurve`` (the same curves): each raised
+    to the highest degree p, their knot vectors laid one after the other, each joint a knot
+    of multiplicity p (C0 in the parameter; the pieces' own G2 at the joint is kept)."""
+    curves = [segment_curve(segment) for segment in segments]
+    curves = [c if isinstance(c, Part.BSplineCurve) else c.toBSpline() for c in curves]
+    if len(curves) == 1:
+        return curves[0]
+    degree = max(c.Degree for c in curves)
+    poles, knots, mults = [], [], []
+    for curve in curves:
+        curve.increaseDegree(degree)
+        own = curve.getKnots()
+        if not knots:
+            poles, knots, mults = curve.getPoles(), list(own), list(curve.getMultiplicities())
+            continue
+        mults[-1] = degree
+        poles += curve.getPoles()[1:]
+        knots += [knots[-1] + k - own[0] for k in own[1:]]
+        mults += list(curve.getMultiplicities()[1:])
+    joined = Part.BSplineCurve()
+    joined.buildFromPolesMultsKnots(poles, mults, knots, False, degree)
+    return joined
+
+
 def segments_to_edges(segments):
     """Core segment records -> list of ``Part.Edge`` in the same order."""
     return [segment_curve(segment).toShape() for segment in segments]

@@ -28,20 +28,42 @@ dtheta = 0, so only the nearest root on either side of 0 can win.  Roots are bra
 a grid around 0 and refined by safeguarded Halley steps; everything is vectorised over the
 data.  Compare the G1 Hermite clothoid fit, whose angle psi(s) = a_S + Theta s - A s(1 - s)
 is the continuous counterpart.
+
+Where no n <= max_polygon_size passes the exact test, hermite_2d joins two Euler pieces G2
+(blend_pieces.py: the corner and joint splits of two halves; here spiral_splits: two
+principal solutions of this equation on the sub-chords P_S J and J P_E, with the tangent
+at J chosen so that the curvatures agree there).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Callable, Optional
+from typing import Callable, Iterator, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .checks import MAX_TANGENT_ERROR, check_chord, check_max_polygon_size, check_polygon_size, check_tangent
+from .blend_pieces import (
+    MAX_CURVATURE_GAP,
+    HalfSplit,
+    Kind,
+    Piece,
+    chain_extrema,
+    euler_angles,
+    joint_errors,
+    split_candidates,
+)
+from .checks import (
+    MAX_TANGENT_ERROR,
+    check_chord,
+    check_max_polygon_size,
+    check_polygon_size,
+    check_reversal,
+    check_tangent,
+)
 from .errors import EulerFilletError
 from .method import BEZIER, EulerMethod, MethodLike, method_of
-from .monotone import polygon_is_monotone
+from .monotone import curvature_derivative_numerator, polygon_is_monotone
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
 from .segments import Segment
 from .vectors import angle_between
@@ -54,6 +76,19 @@ SCAN_PHASE = 0.5
 SCAN_STEPS = (8, 40)
 #: Safeguarded Halley iterations at most.
 REFINE_ITERATIONS = 60
+#: Joint grid of the two-spiral split, in the chord frame (P_S = 0, P_E = 1).
+SPIRAL_JOINTS = (np.linspace(-0.5, 1.5, 7), np.linspace(-1.0, 1.0, 7))
+#: Tangent angles at the joint tried by the two-spiral split (a full turn).
+SPIRAL_TANGENTS = 36
+#: Every SPIRAL_SIZE_STEP-th polygon size of the search is tried by the two-spiral split.
+SPIRAL_SIZE_STEP = 2
+#: Bracketed joints of the two-spiral split refined and tested per n, fairest first.
+SPIRAL_TRIES = 6
+#: Multisection steps on the joint's tangent angle, and subintervals per step (to rounding).
+SPIRAL_STEPS = 12
+SPIRAL_SECTIONS = 24
+#: Largest relative curvature mismatch |k_1 - k_2| / (|k_1| + |k_2|) accepted after bisection.
+SPIRAL_MATCH = 1e-9
 
 
 @dataclass(frozen=True)
@@ -181,13 +216,16 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int,
 
 @dataclass(slots=True)
 class Blend:
-    """A G1 Hermite Euler blend.
+    """A G1 Hermite Euler blend: one Euler curve, or two Euler halves joined G2
+    (blend_pieces.py).
 
-    method; polygon_size: the Euler polygon's n; degree: the curve's (n for Bézier, 3 for
-    the B-spline); segments: one Segment record; polygon: the Euler polygon P_0 ... P_n in
-    world coordinates ((n + 1, d)); edge: l; theta1, dtheta: the turning angles of the
-    planar polygon; turning: Theta (signed, from T_S to T_E in the plane); elevation: gamma
-    (space blends, 0 for planar data); normal: the middle plane's unit normal (space blends).
+    method; kind: Kind.SINGLE | CORNER | JOINT; pieces: one Piece record per Euler curve, in
+    path order (n, polygon, l, theta_1, dtheta of each); segments: their Segment records,
+    one per piece.  polygon_size: the largest n of the pieces; degree: the curve degree of
+    that n (n for Bézier, 3 for the B-spline); polygon, edge, theta1, dtheta: those of the
+    first piece (the whole blend's for a single curve); turning: Theta (signed, from T_S to
+    T_E in the plane, the total over the pieces); elevation: gamma (space blends, 0 for
+    planar data); normal: the middle plane's unit normal (space blends).
     """
 
     method: EulerMethod
@@ -201,6 +239,8 @@ class Blend:
     turning: float
     elevation: float = 0.0
     normal: Optional[FloatArray] = None
+    kind: Kind = Kind.SINGLE
+    pieces: tuple[Piece, ...] = ()
 
 
 @dataclass(slots=True)
@@ -260,17 +300,141 @@ def blend_record(
     curve, knots = method.clamped(poles)
     curve[0], curve[-1] = start, end
     return Blend(method, n, method.curve_degree(n), (method.segment(curve, knots),), poles, edge, solved.theta1,
-                 solved.dtheta, solved.turning, elevation, normal)
+                 solved.dtheta, solved.turning, elevation, normal, Kind.SINGLE,
+                 (Piece(n, poles, edge, solved.theta1, solved.dtheta),))
+
+
+def split_record(split: HalfSplit, method: EulerMethod, place: Callable[[np.ndarray], FloatArray],
+                 numerator: Callable[[FloatArray], FloatArray], ends: tuple[FloatArray, FloatArray],
+                 turning: float, elevation: float = 0.0, normal: Optional[FloatArray] = None) -> Optional[Blend]:
+    """The Blend of a two-piece split (blend_pieces.py), its chord-frame points (complex in
+    the plane, (k, 3) in space) placed by place(), the curve ends exactly ends = (P_S, P_E);
+    None unless it passes the whole-blend tests: the curvature derivative's
+    numerator (numerator(), on the Bézier pieces of both halves) changes sign at most once
+    (exact, blend_pieces.chain_extrema), and the joint is G2 (same point, tangents within
+    MAX_TANGENT_ERROR, curvature jump below MAX_CURVATURE_GAP / chord)."""
+    polygons = [place(z) for z in split.polygons]
+    bezier = [piece for polygon in polygons for piece in method.bezier_pieces(polygon)]
+    extrema = chain_extrema(bezier, numerator)
+    if extrema is None or extrema > 1:
+        return None
+    chord = float(np.linalg.norm(ends[1] - ends[0]))
+    ends = (ends[0], place(np.array([split.joint]))[0], ends[1])
+    segments, pieces = [], []
+    for k, polygon in enumerate(polygons):
+        curve, knots = method.clamped(polygon)
+        curve[0], curve[-1] = ends[k], ends[k + 1]
+        segments.append(method.segment(curve, knots))
+        pieces.append(Piece(split.n, polygon, *euler_angles(polygon)))
+    gap, angle, jump = joint_errors(segments)
+    if gap != 0.0 or angle > MAX_TANGENT_ERROR or jump * chord > MAX_CURVATURE_GAP:
+        return None
+    first = pieces[0]
+    return Blend(method, split.n, method.curve_degree(split.n), tuple(segments), first.polygon, first.edge,
+                 first.theta1, first.dtheta, turning, elevation, normal, split.kind, tuple(pieces))
+
+
+@dataclass(slots=True)
+class SpiralPieces:
+    """The principal Euler curves of size n on the sub-chords P_S J and J P_E (chord frame,
+    vectorised over joints J and tangent angles tau at J): each piece's unit polygon, the
+    placement scale (complex), its polygon's turning sum theta_i, the total absolute
+    turning sum |theta_i| of both (cost) and a solved mask; mismatch = (k_1(J) - k_2(J)) / (|k_1| + |k_2|), the G2 condition."""
+
+    polygons: tuple[NDArray[np.complex128], NDArray[np.complex128]]
+    scales: tuple[NDArray[np.complex128], NDArray[np.complex128]]
+    turnings: tuple[FloatArray, FloatArray]
+    mismatch: FloatArray
+    cost: FloatArray
+    ok: NDArray[np.bool_]
+
+
+def spiral_pieces(a_s: float, a_e: float, joint: NDArray[np.complex128], tau: FloatArray, n: int,
+                  method: EulerMethod) -> SpiralPieces:
+    """Solve both sub-problems (solve_hermite) for every joint J and tangent angle tau."""
+    joint, tau = np.broadcast_arrays(joint, tau)
+    polygons, scales, turnings, curvatures, costs = [], [], [], [], []
+    ok = np.ones(joint.shape, dtype=bool)
+    for origin, chord, start, end in ((0.0, joint, a_s, tau), (joint, 1.0 - joint, tau, a_e)):
+        direction = np.angle(chord)
+        theta1, dtheta, solved = solve_hermite(np.angle(np.exp(1j * (start - direction))),
+                                               np.angle(np.exp(1j * (end - direction))), n, method)
+        theta1, dtheta = np.where(solved, theta1, 0.0), np.where(solved, dtheta, 0.0)
+        last = theta1 + (n - 2) * dtheta
+        unit = polygon_from_directions(edge_directions(n, theta1, dtheta))
+        first, final = method.curve_ends(unit)
+        span = final - first
+        scale = chord / np.where(span != 0.0, span, 1.0)
+        ok &= solved & method.ends_forward(theta1, last) & (span != 0.0)
+        edge = np.abs(scale)
+        polygons.append(np.asarray(origin)[..., None] + scale[..., None] * (unit - first[..., None]))
+        scales.append(scale)
+        turnings.append((n - 1) * theta1 + 0.5 * (n - 1) * (n - 2) * dtheta)
+        curvatures.append((method.end_curvature_unit(theta1, n) / edge, method.end_curvature_unit(last, n) / edge))
+        steps = theta1[..., None] + dtheta[..., None] * np.arange(n - 1)
+        costs.append(np.abs(steps).sum(axis=-1))
+    k1, k2 = curvatures[0][1], curvatures[1][0]
+    mismatch = (k1 - k2) / np.maximum(np.abs(k1) + np.abs(k2), np.finfo(float).tiny)
+    return SpiralPieces(tuple(polygons), tuple(scales), tuple(turnings), mismatch, costs[0] + costs[1], ok)
+
+
+def spiral_splits(a_s: float, a_e: float, n: int, method: EulerMethod) -> Iterator[HalfSplit]:
+    """Two principal Euler curves of size n joined G2 at J (Kind.SPIRALS): on the grid of
+    joints SPIRAL_JOINTS and tangent angles tau at J, the sign changes of the curvature
+    mismatch along tau, fairest (least sum |theta_i|) first, narrowed in tau (multisection,
+    all brackets at once) to a G2 joint."""
+    x, y = np.meshgrid(*SPIRAL_JOINTS)
+    joints = (x + 1j * y).ravel()
+    joints = joints[(np.abs(joints) > 1e-9) & (np.abs(1.0 - joints) > 1e-9)]
+    step = 2.0 * np.pi / SPIRAL_TANGENTS
+    tau = np.arange(SPIRAL_TANGENTS) * step - np.pi
+    grid = spiral_pieces(a_s, a_e, joints[:, None], tau[None, :], n, method)
+    f, f_next = grid.mismatch, np.roll(grid.mismatch, -1, axis=1)
+    ok_next = np.roll(grid.ok, -1, axis=1)
+    change = grid.ok & ok_next & (np.sign(f) != np.sign(f_next)) & (np.abs(f - f_next) < 1.0)
+    rows, cols = np.nonzero(change)
+    order = np.argsort(grid.cost[rows, cols], kind="stable")[:SPIRAL_TRIES]
+    rows, cols = rows[order], cols[order]
+    joint, lo, width = joints[rows], tau[cols], np.full(len(rows), step)
+    positive = f[rows, cols] > 0.0
+    sections = np.arange(SPIRAL_SECTIONS + 1) / SPIRAL_SECTIONS
+    for _ in range(SPIRAL_STEPS):
+        # multisection: the first subinterval of each bracket where the mismatch changes sign
+        points = lo[:, None] + width[:, None] * sections
+        value = spiral_pieces(a_s, a_e, joint[:, None], points, n, method).mismatch
+        same = (value > 0.0) == positive[:, None]
+        first = np.argmin(same, axis=1) - 1
+        first = np.clip(first, 0, SPIRAL_SECTIONS - 1)
+        lo, width = points[np.arange(len(lo)), first], width / SPIRAL_SECTIONS
+    pieces = spiral_pieces(a_s, a_e, joint, lo + 0.5 * width, n, method)
+    for k in np.flatnonzero(pieces.ok & (np.abs(pieces.mismatch) <= SPIRAL_MATCH)):
+        yield HalfSplit(Kind.SPIRALS, n, (float(pieces.turnings[0][k]), float(pieces.turnings[1][k])),
+                        (float(np.abs(pieces.scales[0][k])), float(np.abs(pieces.scales[1][k]))), complex(joint[k]),
+                        (pieces.polygons[0][k], pieces.polygons[1][k]))
+
+
+def split_search(a_s: float, a_e: float, sizes: range, method: EulerMethod,
+                 build: Callable[[HalfSplit], Optional[Blend]], meets: Callable[[Blend], bool]) -> Optional[Blend]:
+    """The first split that build() accepts and that meets its end contract, or None: the
+    two-half splits (blend_pieces.split_candidates) with n rising through sizes, then the
+    two-spiral splits with every SPIRAL_SIZE_STEP-th n."""
+    for candidates, tried in ((split_candidates, sizes), (spiral_splits, sizes[::SPIRAL_SIZE_STEP])):
+        for n in tried:
+            for split in candidates(a_s, a_e, n, method):
+                blend = build(split)
+                if blend is not None and meets(blend):
+                    return blend
+    return None
 
 
 def meets_ends(blend: Blend, ps: FloatArray, ts: FloatArray, pe: FloatArray, te: FloatArray) -> bool:
     """The blend's contract at its ends: it starts at P_S and ends at P_E exactly, and its
     end tangents (P_1 - P_0 and P_m - P_(m-1) of its poles) are within MAX_TANGENT_ERROR
     of the unit tangents T_S and T_E."""
-    poles = blend.segments[0].poles
-    if not (np.array_equal(poles[0], ps) and np.array_equal(poles[-1], pe)):
+    first, last = blend.segments[0].poles, blend.segments[-1].poles
+    if not (np.array_equal(first[0], ps) and np.array_equal(last[-1], pe)):
         return False
-    error = max(angle_between(poles[1] - poles[0], ts), angle_between(poles[-1] - poles[-2], te))
+    error = max(angle_between(first[1] - first[0], ts), angle_between(last[-1] - last[-2], te))
     return bool(error <= MAX_TANGENT_ERROR)
 
 
@@ -281,10 +445,11 @@ def polygon_size_search(
     method: EulerMethod,
     sizes: range,
     test: str,
+    split: Callable[[], Optional[Blend]],
 ) -> Blend:
     """Algorithm 1's loop for blends: for n in sizes, the first solved polygon that
-    accept() turns into a Blend meeting its end contract wins; otherwise EulerFilletError
-    saying why."""
+    accept() turns into a Blend meeting its end contract wins; otherwise the two-half
+    split (split(), blend_pieces.py); otherwise EulerFilletError saying why."""
     unsolved = missed = 0
     for n in sizes:
         solved = planar(n)
@@ -297,12 +462,16 @@ def polygon_size_search(
         if meets(blend):
             return blend
         missed += 1
+    blend = split()
+    if blend is not None:
+        return blend
     which = f"with n = {sizes[0]}" if len(sizes) == 1 else f"up to n = {sizes[-1]}"
     ends = (f", {missed} miss the end tangents by more than {MAX_TANGENT_ERROR:g} rad (too short a chord "
             f"for the coordinates, or a tangent against the chord)") if missed else ""
     raise EulerFilletError(
         f"no {method.label} curve {which} meets the data: the chord equation has no principal root "
-        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}"
+        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}; no split into two Euler halves "
+        f"joined G2 passes either"
     )
 
 
@@ -320,9 +489,12 @@ def hermite_2d(
     """The planar G1 Hermite Euler spiral from P_S along T_S to P_E along T_E.
 
     The end points are exact, the end tangents within MAX_TANGENT_ERROR (checked before
-    returning), and the signed curvature is monotone (proved by the exact test); n runs
-    from 4 up to max_polygon_size (or is the fixed polygon_size) and the first n that
-    passes wins.  Raises EulerFilletError if none does.
+    returning).  One Euler curve with monotone signed curvature (proved by the exact test)
+    where one exists: n runs from 4 up to max_polygon_size (or is the fixed polygon_size)
+    and the first n that passes wins.  Otherwise two Euler halves of one n joined G2
+    (blend_pieces.py) whose signed curvature has at most one interior extremum (proved
+    exactly).  Raises EulerFilletError for T_S = -T_E along the chord (left and right
+    turns are mirror images, none is the blend) and if no n passes either way.
     """
     method = method_of(method)
     sizes = search_sizes(polygon_size, max_polygon_size)
@@ -330,11 +502,21 @@ def hermite_2d(
     t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
     zs, ze, zts, zte = (complex(*v) for v in (p_s, p_e, t_s, t_e))
 
+    chord = ze - zs
+    check_reversal(t_s, t_e, p_e - p_s)
+    a_s, a_e = float(np.angle(zts / chord)), float(np.angle(zte / chord))
+
     def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
         if not is_spiral(solved.unit, solved.dtheta, method):
             return None
         return blend_record(as_xy(solved.world), method, p_s, p_e, abs(solved.scale), solved)
 
-    return polygon_size_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept,
-                               lambda blend: meets_ends(blend, p_s, t_s, p_e, t_e), method, sizes,
-                               "the monotone-curvature test")
+    def build(split: HalfSplit) -> Optional[Blend]:
+        return split_record(split, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
+                            (p_s, p_e), a_e - a_s)
+
+    def meets(blend: Blend) -> bool:
+        return meets_ends(blend, p_s, t_s, p_e, t_e)
+
+    return polygon_size_search(lambda n: planar_polygon(zs, zts, ze, zte, n, method), accept, meets, method, sizes,
+                               "the monotone-curvature test", lambda: split_search(a_s, a_e, sizes, method, build, meets))

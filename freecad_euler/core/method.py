@@ -58,11 +58,11 @@ class EulerMethod:
 
     def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
         """kappa_max of the unit-edge half turning |alpha| / 2, at P_E (closed form)."""
-        raise NotImplementedError
+        return self.end_curvature_unit((n - 2) * self.dtheta(np.abs(np.asarray(alpha, dtype=float)), n), n)
 
     def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
-        """kappa l at an end of the curve on an equal-edge polygon (edge l, n edges per
-        piece) whose turning angle next to that end is theta."""
+        """Signed curvature times l at an end of the curve on a unit-edge Euler polygon whose
+        end turning angle (theta_1 or theta_(n-1)) is theta (§2.3)."""
         raise NotImplementedError
 
     def end_turning(self, u: ArrayLike, n: int) -> tuple[FloatArray, FloatArray]:
@@ -103,9 +103,9 @@ class EulerMethod:
         theta_1, eq. 7) and omega (the curve's end-point difference sum_i omega_i edge_i)."""
         raise NotImplementedError
 
-    def ends_forward(self, theta1: float, last: float) -> bool:
-        """Whether the curve's end derivatives point forwards along the polygon."""
-        return True
+    def ends_forward(self, theta1: ArrayLike, last: ArrayLike) -> NDArray[np.bool_]:
+        """Whether the curve's end derivatives point forwards along the polygon (vectorised)."""
+        return np.full(np.shape(theta1), True)
 
     def fillet_local(self, unit: ComplexArray, corner: FloatArray, alpha: FloatArray,
                      n: int) -> tuple[ComplexArray, Optional[FloatArray]]:
@@ -149,11 +149,6 @@ class EulerBezier(EulerMethod):
     def dtheta(self, alpha: ArrayLike, n: int) -> FloatArray:
         """Eq. 3: dtheta = alpha / ((n - 1)(n - 2))."""
         return np.asarray(alpha, dtype=float) / ((n - 1) * (n - 2))
-
-    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
-        """§2.3: kappa(1) = (n - 1)/n sin(theta_(n-1)) / l, theta_(n-1) = alpha / (n - 1)."""
-        alpha = np.abs(np.asarray(alpha, dtype=float))
-        return self.end_curvature_unit((n - 2) * self.dtheta(alpha, n), n)
 
     def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
         """kappa_0 l = (n - 1)/n |d_1 x d_2| / |d_1|^3 l = (n - 1)/n sin(theta_1) (edges d_1, d_2 of
@@ -229,12 +224,6 @@ class EulerBSpline(EulerMethod):
         """Eq. 12: dtheta = alpha / (n - 2)^2."""
         return np.asarray(alpha, dtype=float) / (n - 2) ** 2
 
-    def kappa_max_unit(self, alpha: ArrayLike, n: int) -> FloatArray:
-        """§2.3: kappa(n + 1) = sin(theta_(n-1)) / (l cos^3(theta_(n-1) / 2)) with
-        theta_(n-1) = alpha / (n - 2), from P' = (P_n - P_(n-2))/2, P'' = P_(n-2) - 2P_(n-1) + P_n."""
-        alpha = np.abs(np.asarray(alpha, dtype=float))
-        return self.end_curvature_unit((n - 2) * self.dtheta(alpha, n), n)
-
     def end_curvature_unit(self, theta: ArrayLike, n: int) -> FloatArray:
         """kappa l = sin(theta) / cos^3(theta / 2) = 2 t sqrt(1 + t^2), t = tan(theta / 2), from
         P' = (P_2 - P_0)/2, P'' = P_0 - 2 P_1 + P_2 at the start (eq. 9), alike at the end."""
@@ -290,9 +279,9 @@ class EulerBSpline(EulerMethod):
                 weights[row, : k + offset] += w / 6.0
         return nu, 0.5, weights[1] - weights[0]
 
-    def ends_forward(self, theta1: float, last: float) -> bool:
+    def ends_forward(self, theta1: ArrayLike, last: ArrayLike) -> NDArray[np.bool_]:
         """(P_2 - P_0)/2 and (P_n - P_(n-2))/2 point forwards: |theta_1|, |theta_(n-1)| < pi."""
-        return min(np.cos(0.5 * theta1), np.cos(0.5 * last)) > 0.0
+        return np.minimum(np.cos(0.5 * theta1), np.cos(0.5 * last)) > 0.0
 
     def fillet_local(self, unit, corner, alpha, n):
         """P_0 ... P_(n-1) and its mirror P_(n-2)' ... P_0' (P_(n-1) on the bisector), clamped."""
