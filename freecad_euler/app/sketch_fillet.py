@@ -15,10 +15,16 @@ feature keeps one single-span B-spline per half in its shape.)
 The joints are held through the control polygons: at each end that
 meets a line, the fillet's poles 1 and 2 carry construction circles (tied
 by the Sketcher's internal alignment, as its B-spline tool does) kept on
-that line.  Three collinear poles at a clamped end give the line's tangent
-and zero curvature, so the joints stay tangent and curvature-continuous
-(G2) through later dimension edits and drags; what an edit does not keep
-is the fillet's Euler shape inside (its free poles stay where they were).
+that line at their distances from the joint.  Three collinear poles at a
+clamped end give the line's tangent and zero curvature, so the joints stay
+tangent and curvature-continuous (G2) through later dimension edits and
+drags.  Each joint on a trimmed line is dimensioned from its corner (a
+construction segment along the line: its length the setback, a signed
+angle 0 to the line), so an edit moves the fillet's ends with the corner
+instead of letting the solver slide them along the lines, where a short
+line piece left between two fillets could collapse.  What an edit does not
+keep is the fillet's Euler shape inside (its free poles stay where they
+were).
 The same constraints hold on FreeCAD 0.20, 1.0 and 1.1 (0.20's endpoint
 "Tangent" to a B-spline turns conflicting after an edit, and no version
 has a curvature constraint).
@@ -69,13 +75,15 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: the pole circles that hold the joints)."""
+    and extent copies; control: the pole circles that hold the joints; setback: the
+    construction segments that dimension each joint on a trimmed line from its corner)."""
 
     result: object
     degrees: list
     fillet_geometry: list = field(default_factory=list)
     construction_geometry: list = field(default_factory=list)
     control_geometry: list = field(default_factory=list)
+    setback_geometry: list = field(default_factory=list)
 
 
 @dataclass
@@ -86,6 +94,7 @@ class _Corner:
     line_out: int
     pos_out: int
     segments: list
+    point: np.ndarray          # the corner vertex (x, y)
 
 
 def _snapshot(sketch):
@@ -155,7 +164,7 @@ def _corners(result, polyline, owners, forward):
         k_in, k_out = (vertex - 1) % m, vertex
         corners.append(_Corner(vertex, owners[k_in], END if forward[k_in] else START,
                                owners[k_out], START if forward[k_out] else END,
-                               by_corner[vertex]))
+                               by_corner[vertex], polyline.points[vertex, :2]))
     return corners
 
 
@@ -241,8 +250,9 @@ class _Plan:
         return lines
 
     def build(self):
-        """-> (trimmed geometry, fillet curves, extent copies, constraints,
-        {corner: fillet geometry index}, construction geometry indices)."""
+        """-> (trimmed geometry, fillet curves, extent copies and setback segments,
+        constraints, {corner: fillet geometry index}, construction geometry indices,
+        setback segment indices)."""
         geometry = self.geometry
         for (line, pos), point in self.moved.items():
             if line in self.trimmed:
@@ -278,8 +288,45 @@ class _Plan:
         constraints += self._extent_ties(extents)
         constraints += self._corner_relations(extents)
         constraints += self._fillet_joints(fillet_index)
+        first_setback = first_new + len(fillets) + len(extents)
+        setback_geometry, setback_constraints = self._setbacks(first_setback)
+        constraints += setback_constraints
         construction = sorted(self.consumed) + list(extents.values())
-        return geometry, fillets, extent_geometry, constraints, fillet_index, construction
+        setbacks = list(range(first_setback, first_setback + len(setback_geometry)))
+        return (geometry, fillets, extent_geometry + setback_geometry, constraints, fillet_index,
+                construction, setbacks)
+
+    def _setbacks(self, first):
+        """Dimension where each fillet meets a trimmed line: a construction segment from
+        the joint to the corner, along the line (a signed Angle 0 to the line: it points
+        the line's way, so the line piece left cannot flip past its fillets), its length
+        the setback.  The corner is the common end of the corner's segments (or, where the
+        other line is consumed, a point on it).  Joints on consumed lines, where two
+        fillets meet, stay free.  -> (segments, constraints)"""
+        segments, constraints = [], []
+        for corner in self.corners:
+            held = [(line, pos) for line, pos in ((corner.line_in, corner.pos_in),
+                                                  (corner.line_out, corner.pos_out))
+                    if line in self.trimmed]
+            corner_end = None
+            for line, pos in held:
+                index = first + len(segments)
+                joint = self._end_point(line, pos)
+                # along the line: the corner at the same end as the line's end at this corner
+                ends = (corner.point, joint) if pos == START else (joint, corner.point)
+                segments.append(Part.LineSegment(_vector(ends[0]), _vector(ends[1])))
+                constraints += [Sketcher.Constraint("Coincident", index, START + END - pos, line, pos),
+                                Sketcher.Constraint("Angle", line, index, 0.0),
+                                Sketcher.Constraint("Distance", index,
+                                                    float(np.linalg.norm(joint - corner.point)))]
+                if corner_end is None:
+                    corner_end = (index, pos)
+                else:
+                    constraints.append(Sketcher.Constraint("Coincident", *corner_end, index, pos))
+            if len(held) == 1:
+                other = corner.line_out if held[0][0] == corner.line_in else corner.line_in
+                constraints.append(Sketcher.Constraint("PointOnObject", *corner_end, other))
+        return segments, constraints
 
     def _extent_ties(self, extents):
         ties = []
@@ -337,15 +384,15 @@ class _Plan:
 
 
 def _apply(sketch, plan):
-    geometry, fillets, extents, constraints, fillet_index, construction = plan.build()
+    geometry, fillets, extras, constraints, fillet_index, construction, setbacks = plan.build()
     sketch.Constraints = []
-    sketch.Geometry = geometry + fillets + extents
-    for index in construction:
+    sketch.Geometry = geometry + fillets + extras
+    for index in construction + setbacks:
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
     control = _hold_joints(sketch, plan.joints) if plan.hold_joints else []
-    return fillet_index, construction, control
+    return fillet_index, construction, setbacks, control
 
 
 def _hold_joints(sketch, joints):
@@ -360,7 +407,7 @@ def _hold_joints(sketch, joints):
     added, constraints = [], []
     for geo, pos, line in joints:
         poles = geometry[geo].getPoles()
-        inner = (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
+        end, inner = (0, (1, 2)) if pos == START else (len(poles) - 1, (len(poles) - 2, len(poles) - 3))
         weights = geometry[geo].getWeights()
         for index in inner:
             circle = first + len(added)
@@ -368,7 +415,9 @@ def _hold_joints(sketch, joints):
             added.append(Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), weights[index]))
             constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
                                                 circle, MID, geo, index),
-                            Sketcher.Constraint("PointOnObject", circle, MID, line)]
+                            Sketcher.Constraint("PointOnObject", circle, MID, line),
+                            Sketcher.Constraint("Distance", circle, MID, geo, pos,
+                                                (poles[index] - poles[end]).Length)]
     sketch.addGeometry(added, True)
     sketch.addConstraint(constraints)
     return list(range(first, first + len(added)))
@@ -397,7 +446,8 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            fillet_index, construction, control = _apply(sketch, _Plan(sketch, corner_list, hold_joints))
+            fillet_index, construction, setbacks, control = _apply(
+                sketch, _Plan(sketch, corner_list, hold_joints))
             sketch.recompute()        # solves; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
@@ -407,5 +457,5 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
         raise
     ids = [fillet_index[vertex] for vertex in sorted(fillet_index)]
     degrees = [int(d) for d in per_corner(result.degrees)]
-    return SketchFillet(result, degrees, ids, construction, control)
+    return SketchFillet(result, degrees, ids, construction, control, setbacks)
 

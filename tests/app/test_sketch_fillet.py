@@ -259,8 +259,7 @@ def test_dimension_edits_keep_the_joints_g2(doc, console, method):
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
 def test_dragged_line_ends_keep_the_joints_g2(doc, hexagon_sketch, method):
     """Each joint dragged 1 mm across its line and 0.3 mm along it, away from its fillet,
-    in ten mouse moves as in the GUI.  (A joint dragged along its line towards the fillet
-    past the fillet's first pole folds the first control leg: see the README.)"""
+    in ten mouse moves as in the GUI."""
     freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
     for line in range(6):
         for pos, other in ((1, 2), (2, 1)):
@@ -272,6 +271,25 @@ def test_dragged_line_ends_keep_the_joints_g2(doc, hexagon_sketch, method):
     doc.recompute()
     assert "Invalid" not in hexagon_sketch.State
     assert tangent_gap(hexagon_sketch) <= 1e-9        # no pole crossed its joint: no cusp
+    assert curvature_gap(hexagon_sketch) <= 1e-7
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_joints_dragged_towards_their_fillets_keep_g2(doc, hexagon_sketch, method):
+    """Each joint dragged 1 mm along its line towards its fillet, past the fillet's first
+    control points: the joint's setback and its first two control legs are dimensioned,
+    so the corner and the fillet follow (the lines grow) and no control leg folds."""
+    freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
+    for line in range(6):
+        for pos, other in ((1, 2), (2, 1)):
+            start = hexagon_sketch.getPoint(line, pos)
+            along = start - hexagon_sketch.getPoint(line, other)
+            along.normalize()
+            move_point(hexagon_sketch, line, pos, start + along * 1.0, steps=10)
+    doc.recompute()
+    assert "Invalid" not in hexagon_sketch.State
+    assert min(hexagon_sketch.Geometry[i].length() for i in range(6)) > 6.5   # 6 before
+    assert tangent_gap(hexagon_sketch) <= 1e-9
     assert curvature_gap(hexagon_sketch) <= 1e-7
 
 
@@ -288,3 +306,98 @@ def test_coincident_joints_only(doc, console):
     assert_solver_clean(sketch, console)
     doc.recompute()
     assert tangent_gap(sketch) > 1e-3     # nothing holds the fillet ends along the lines
+
+
+def constrained_rectangle(doc, width=10.0, height=12.6):
+    """Issue 14 item 2's rectangle: Horizontal / Vertical lines, its first corner on the
+    origin (DistanceX / DistanceY) and its width and height dimensioned."""
+    points = [V(0, 0, 0), V(width, 0, 0), V(width, height, 0), V(0, height, 0)]
+    sketch = doc.addObject("Sketcher::SketchObject", "Rectangle")
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % 4]) for i in range(4)], False)
+    constraints = [Sketcher.Constraint("Coincident", i, 2, (i + 1) % 4, 1) for i in range(4)]
+    constraints += [Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Horizontal", 2),
+                    Sketcher.Constraint("Vertical", 1), Sketcher.Constraint("Vertical", 3),
+                    Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 0.0),
+                    Sketcher.Constraint("DistanceY", -1, 1, 0, 1, 0.0),
+                    Sketcher.Constraint("DistanceX", 0, 1, 0, 2, width),
+                    Sketcher.Constraint("DistanceY", 1, 1, 1, 2, height)]
+    sketch.addConstraint(constraints)
+    doc.recompute()
+    return sketch
+
+
+def dimension(sketch, kind, value):
+    return [i for i, c in enumerate(sketch.Constraints) if c.Type == kind and c.Value == value][0]
+
+
+def line_lengths(sketch):
+    return [sketch.Geometry[i].length() for i in range(4)]
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+@pytest.mark.parametrize("hold_joints, setback", [(True, 4.95), (False, 4.99)])
+def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, setback):
+    """Issue 14 item 2: 0.1 (0.02) of the horizontal lines left; height edits keep the
+    sketch solved, every line piece at its length and the joints G2."""
+    sketch = constrained_rectangle(doc)
+    done = freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=setback,
+                                       hold_joints=hold_joints)
+    assert len(done.setback_geometry) == 8 and all(sketch.getConstruction(i) for i in done.setback_geometry)
+    assert_solver_clean(sketch, console)
+    height = dimension(sketch, "DistanceY", 12.6)
+    for value in (12.978, 13.5, 11.0, 10.0):
+        sketch.setDatum(height, FreeCAD.Units.Quantity(f"{value} mm"))
+        assert_solver_clean(sketch, console)
+        doc.recompute()
+        assert "Invalid" not in sketch.State
+        expected = [10.0 - 2 * setback, value - 2 * setback] * 2
+        assert line_lengths(sketch) == pytest.approx(expected, abs=1e-9)
+        assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
+        if hold_joints:
+            assert tangent_gap(sketch) <= 1e-9
+            assert curvature_gap(sketch) <= 1e-7
+        else:
+            assert tangent_gap(sketch) > 1e-3     # the coincident joints turn into kinks
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_setbacks_are_dimensions(doc, console, method):
+    """Each joint on a trimmed line is dimensioned from its corner: editing that length
+    moves the joint along its line, and the joint stays G2."""
+    sketch = constrained_rectangle(doc)
+    done = freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=3.0)
+    setbacks = [i for i, c in enumerate(sketch.Constraints)
+                if c.Type == "Distance" and c.First in done.setback_geometry]
+    assert len(setbacks) == 8
+    assert [sketch.Constraints[i].Value for i in setbacks] == pytest.approx([3.0] * 8)
+    bottom_first = [i for i in setbacks if sketch.Geometry[sketch.Constraints[i].First].StartPoint.y < 1e-9
+                    and abs(sketch.Geometry[sketch.Constraints[i].First].EndPoint.y) < 1e-9]
+    assert len(bottom_first) == 2      # the bottom line's two joints
+    sketch.setDatum(bottom_first[0], FreeCAD.Units.Quantity("2 mm"))
+    assert_solver_clean(sketch, console)
+    doc.recompute()
+    assert sketch.Geometry[0].length() == pytest.approx(10.0 - 3.0 - 2.0, abs=1e-9)
+    assert line_lengths(sketch)[1:] == pytest.approx([6.6, 4.0, 6.6], abs=1e-9)
+    assert tangent_gap(sketch) <= 1e-9
+    assert curvature_gap(sketch) <= 1e-7
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+@pytest.mark.parametrize("kind, original", [("DistanceX", 10.0), ("DistanceY", 12.6)])
+def test_an_edit_that_leaves_no_line_is_a_solver_failure(doc, method, kind, original):
+    """Width or height 9.8 < two setbacks of 4.95: no line piece of positive length fits.
+    The Sketcher refuses the datum (the sketch unchanged), or its solver fails and the
+    sketch is Invalid; never a solved sketch with a line flipped past its fillets."""
+    sketch = constrained_rectangle(doc)
+    freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=4.95)
+    index = dimension(sketch, kind, original)
+    before = sketch_state(sketch)
+    try:
+        sketch.setDatum(index, FreeCAD.Units.Quantity("9.8 mm"))
+    except ValueError:
+        assert sketch_state(sketch) == before
+        assert sketch.solve() == 0
+        return
+    assert sketch.solve() != 0
+    doc.recompute()
+    assert "Invalid" in sketch.State
