@@ -1,5 +1,6 @@
 """App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire,
-CurvatureComb recompute vs the comb sampled with one OpenCASCADE call per sample.
+CurvatureComb recompute vs the comb sampled with one OpenCASCADE call per sample, the comb's
+Shape with one edge per tooth (before) vs one polyline edge of teeth per curved edge, make_comb.
 
 fillet_sketch is timed with its tangent joints (the default: control-polygon
 legs that the solver keeps tangent on edits) and with coincident joints only.
@@ -29,6 +30,7 @@ import Part  # noqa: E402
 import Sketcher  # noqa: E402
 
 import freecad_euler  # noqa: E402
+from freecad_euler.app.comb_feature import CombDrawing, comb_drawing  # noqa: E402
 
 SKETCH_CORNERS = 40
 POLYLINE_CORNERS = 1000
@@ -165,6 +167,21 @@ def occ_comb_shape(edges, samples):
     return Part.Compound(shapes)
 
 
+def tooth_edges_shape(drawing):
+    """The comb's shape as built before: one line edge per tooth, and each envelope from
+    poles, multiplicities and knots."""
+    shapes = []
+    for roots, tips, envelope in zip(drawing.roots, drawing.tips, drawing.envelopes):
+        shapes += list(map(Part.makeLine, map(tuple, roots.tolist()), map(tuple, tips.tolist())))
+        if len(envelope) > 1:
+            curve = Part.BSplineCurve()
+            count = len(envelope)
+            curve.buildFromPolesMultsKnots(list(map(FreeCAD.Vector, *envelope.T.tolist())),
+                                           [2] + [1] * (count - 2) + [2], list(range(count)), False, 1)
+            shapes.append(Part.Wire([curve.toShape()]))
+    return Part.Compound(shapes)
+
+
 def comb_seconds(samples_list=COMB_SAMPLES):
     """Best of COMB_REPEATS interleaved runs: CurvatureComb recompute and the OCC-per-sample
     baseline, on a hexagon's Euler Bezier fillet (12 curved edges); and make_comb."""
@@ -187,13 +204,22 @@ def comb_seconds(samples_list=COMB_SAMPLES):
             made = []
             def make():
                 made.append(freecad_euler.make_comb(fillet, samples=samples))
-            best = {"numpy": math.inf, "occ": math.inf, "make": math.inf}
+            drawing = comb_drawing(edges, samples=samples)
+            def tooth_edges():
+                tooth_edges_shape(drawing)
+            def polylines():
+                drawing.shape()
+            best = {"numpy": math.inf, "occ": math.inf, "make": math.inf, "tooth edges": math.inf,
+                    "polylines": math.inf}
             for _ in range(COMB_REPEATS):
-                for name, action in (("numpy", recompute), ("occ", baseline), ("make", make)):
+                for name, action in (("numpy", recompute), ("occ", baseline), ("make", make),
+                                     ("tooth edges", tooth_edges), ("polylines", polylines)):
                     best[name] = min(best[name], _timed(action))
                 doc.removeObject(made.pop().Name)
-            teeth = [sum(c.ShapeType == "Edge" for c in o.Shape.childShapes()) for o in (comb, holder)]
-            assert teeth[0] == teeth[1] and len(comb.Shape.Wires) == len(holder.Shape.Wires)
+            envelope_edges = {e.hashCode() for w in holder.Shape.Wires for e in w.Edges}
+            baseline_teeth = sum(e.hashCode() not in envelope_edges for e in holder.Shape.Edges)
+            assert CombDrawing.from_shape(comb.Shape).tooth_count == baseline_teeth
+            assert len(comb.Shape.Wires) == len(holder.Shape.Wires)
             result[samples] = best
             doc.removeObject(comb.Name)
         return result, sum(1 for e in edges if "BSpline" in type(e.Curve).__name__)
@@ -233,6 +259,10 @@ def rows():
             _row(f"  comb sampled by OCC per sample (before), {what}", best["occ"], "s", None, None),
             _row(f"  comb speed-up, numpy over OCC per sample, {samples:g} samples",
                  best["occ"] / best["numpy"], "x", None, None),
+            _row(f"comb Shape, one edge per tooth (before), {what}", best["tooth edges"], "s",
+                 None, None),
+            _row(f"comb Shape, one polyline edge of teeth per curved edge, {what}",
+                 best["polylines"], "s", None, None),
             _row(f"make_comb(samples={samples:g}), {curved} curved edges", best["make"], "s",
                  f"<= {MAKE_COMB_TARGET:g}" if samples == 10**4 else None,
                  best["make"] <= MAKE_COMB_TARGET if samples == 10**4 else None),

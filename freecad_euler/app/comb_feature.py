@@ -29,6 +29,40 @@ def _vectors(points):
     return list(map(FreeCAD.Vector, *np.asarray(points, dtype=float).T.tolist()))
 
 
+def _polyline_edge(points):
+    """A (k, 3) array, k >= 2 -> one edge: the degree-1 B-spline through the points
+    (uniform knots)."""
+    curve = Part.BSplineCurve()
+    curve.buildFromPoles(_vectors(points), False, 1)
+    return curve.toShape()
+
+
+def _polyline_points(edge):
+    """The corner points of a polyline edge: the poles of a degree-1 B-spline, else its ends."""
+    curve = edge.Curve
+    if isinstance(curve, Part.BSplineCurve) and curve.Degree == 1:
+        points = curve.getPoles()
+    else:
+        points = [v.Point for v in edge.Vertexes]
+    return np.array([tuple(p) for p in points], dtype=float)
+
+
+def teeth_polyline(roots, tips):
+    """The teeth of one edge as one polyline: r0 t0 t1 r1 r2 t2 t3 r3 ...  Each tooth, then
+    a step along the tips or along the curve to the next tooth, so that the polyline draws
+    the teeth, chords of the envelope and chords of the curve, and nothing else."""
+    pairs = np.stack([roots, tips], axis=1)
+    pairs[1::2] = pairs[1::2, ::-1]
+    return pairs.reshape(-1, 3)
+
+
+def polyline_teeth(points):
+    """Inverse of ``teeth_polyline``: (roots, tips)."""
+    pairs = np.array(points, dtype=float).reshape(-1, 2, 3)
+    pairs[1::2] = pairs[1::2, ::-1]
+    return pairs[:, 0], pairs[:, 1]
+
+
 @dataclass(frozen=True)
 class CombDrawing:
     """A comb as arrays in global coordinates: per curved edge, its teeth (roots and tips,
@@ -39,18 +73,43 @@ class CombDrawing:
     envelopes: list
 
     def shape(self):
-        """Teeth as line edges, each envelope as a wire of one degree-1 B-spline through the
-        tips, in one ``Part.Compound``."""
+        """One ``Part.Compound``: per curved edge with teeth, the teeth as one edge (the
+        degree-1 B-spline of ``teeth_polyline``; one OpenCASCADE edge per tooth would cost
+        a millisecond per hundred teeth) and the envelope as a wire of one degree-1
+        B-spline through the tips."""
         shapes = []
         for roots, tips, envelope in zip(self.roots, self.tips, self.envelopes):
-            shapes += list(map(Part.makeLine, map(tuple, roots.tolist()), map(tuple, tips.tolist())))
+            if len(roots):
+                shapes.append(_polyline_edge(teeth_polyline(roots, tips)))
             if len(envelope) > 1:
-                curve = Part.BSplineCurve()
-                count = len(envelope)
-                curve.buildFromPolesMultsKnots(_vectors(envelope), [2] + [1] * (count - 2) + [2],
-                                               list(range(count)), False, 1)
-                shapes.append(Part.Wire([curve.toShape()]))
+                shapes.append(Part.Wire([_polyline_edge(envelope)]))
         return Part.Compound(shapes)
+
+    @classmethod
+    def from_shape(cls, shape):
+        """The drawing read back from a comb's ``shape()`` (a comb restored from a file);
+        an edge of one segment is one tooth (as in the shapes of earlier versions, one
+        edge per tooth)."""
+        roots, tips, envelopes = [], [], []
+        for child in shape.childShapes() if not shape.isNull() else []:
+            if child.ShapeType == "Wire":
+                runs = [_polyline_points(e) for e in child.OrderedEdges]
+                envelopes.append(np.vstack([runs[0]] + [run[1:] for run in runs[1:]]))
+            elif child.ShapeType == "Edge":
+                root, tip = polyline_teeth(_polyline_points(child))
+                roots.append(root)
+                tips.append(tip)
+        return cls(roots, tips, envelopes)
+
+    def runs(self):
+        """(teeth, envelopes) as point runs to draw: per curved edge its teeth as a (k, 2, 3)
+        array (k runs of two points), and each envelope of more than one point."""
+        teeth = [np.stack([roots, tips], axis=1) for roots, tips in zip(self.roots, self.tips)]
+        return teeth, [e for e in self.envelopes if len(e) > 1]
+
+    @property
+    def tooth_count(self):
+        return sum(len(roots) for roots in self.roots)
 
 
 def check_comb_options(samples, scale):

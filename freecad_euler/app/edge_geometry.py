@@ -10,7 +10,8 @@ edge's ``Curve`` carries the placement of its shape):
   through homogeneous coordinates: with Q(u) = sum w_i P_i N_i(u) and
   w(u) = sum w_i N_i(u), P = Q / w, P' = (Q' - w' P) / w and
   P'' = (Q'' - 2 w' P' - w'' P) / w; a periodic B-spline in its
-  non-periodic form (the same curve);
+  non-periodic form (the same curve); a B-spline of one span on [k0, k1]
+  as the Bezier curve of its poles at t = (u - k0) / (k1 - k0);
 * any other curve through its B-spline form (``Curve.toBSpline``).
 
 From P' and P'': the unit tangent T = P' / |P'|, the curvature vector
@@ -68,17 +69,25 @@ class EdgeCurve:
                 curve = curve.toBSpline(self.first, self.last)
                 self._map = (curve.FirstParameter, curve.LastParameter)
             self._bspline(curve)
-            self._kind = "bspline"
 
     def _bspline(self, curve):
+        """A B-spline of one span (two knots, clamped as every non-periodic OpenCASCADE
+        B-spline) is evaluated as the Bezier curve of its poles on t = (u - k0) / (k1 - k0)."""
         self._period = None
+        self._kind = "bspline"
         if curve.isPeriodic():
             self._period = (curve.FirstParameter, curve.LastParameter - curve.FirstParameter)
             curve = curve.copy()
             curve.setNotPeriodic()
         self._degree = int(curve.Degree)
-        self._knots = np.repeat(curve.getKnots(), curve.getMultiplicities()).astype(float)
+        knots = curve.getKnots()
+        self._knots = np.repeat(knots, curve.getMultiplicities()).astype(float)
         self._homogeneous = _homogeneous(curve.getPoles(), curve.getWeights())
+        if self._period is None and len(knots) == 2:
+            lo, hi = self._map or (self.first, self.last)
+            k0, k1 = knots
+            self._map = ((lo - k0) / (k1 - k0), (hi - k0) / (k1 - k0))
+            self._kind = "bezier"
 
     def _curve_parameters(self, u):
         """Edge parameters -> parameters of the evaluated curve."""

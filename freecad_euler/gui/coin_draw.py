@@ -2,7 +2,6 @@
 
 import numpy as np
 
-import Part
 from pivy import coin
 
 from freecad_euler.app.polyline_source import is_line
@@ -112,32 +111,3 @@ def shape_polylines(shape, count=48):
     if shape is None or shape.isNull():
         return []
     return [edge_polyline(edge, count) for edge in shape.Edges]
-
-
-def _wire_points(wire):
-    """The corner points of a polyline wire: its vertices, or the poles of degree-1 B-splines."""
-    points = []
-    for edge in wire.OrderedEdges:
-        curve = edge.Curve
-        if isinstance(curve, Part.BSplineCurve) and curve.Degree == 1:
-            run = curve.getPoles()
-        else:
-            run = [v.Point for v in edge.Vertexes]
-        points += run[1:] if points else run
-    return points
-
-
-def comb_parts(comb_compound):
-    """A comb compound -> (teeth, envelopes), each a list of point lists."""
-    teeth, envelopes = [], []
-    if comb_compound is None or comb_compound.isNull():
-        return teeth, envelopes
-    for child in comb_compound.childShapes():
-        if child.ShapeType == "Edge":
-            teeth.append([v.Point for v in child.Vertexes])
-        elif child.ShapeType == "Wire":
-            envelopes.append(_wire_points(child))
-        else:
-            for edge in child.Edges:
-                teeth.append([v.Point for v in edge.Vertexes])
-    return teeth, envelopes

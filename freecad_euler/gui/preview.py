@@ -33,10 +33,10 @@ class Preview:
         nodes = [coin_draw.polylines_node(coin_draw.shape_polylines(shape), PREVIEW_COLOR,
                                           PREVIEW_WIDTH, name="EulerFilletPreview")]
         if comb:
-            from freecad_euler.app.comb_feature import comb_shape
+            from freecad_euler.app.comb_feature import comb_drawing
             from freecad_euler.app.edge_geometry import curvature_maxima
 
-            teeth, envelope = coin_draw.comb_parts(comb_shape(shape.Edges, scale=float(comb_scale)))
+            teeth, envelope = comb_drawing(shape.Edges, scale=float(comb_scale)).runs()
             nodes.append(coin_draw.polylines_node(teeth, TEETH_COLOR, LINE_WIDTH, overlay=True,
                                                   name="EulerFilletPreviewTeeth"))
             nodes.append(coin_draw.polylines_node(envelope, ENVELOPE_COLOR,

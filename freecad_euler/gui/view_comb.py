@@ -70,15 +70,12 @@ def radius_label(radius):
 
 
 def comb_runs(obj):
-    """(teeth, envelopes) of the comb as point lists: from the arrays of its last build, or
+    """(teeth, envelopes) of the comb as point runs: from the arrays of its last build, or
     read from its Shape (a comb restored from a file)."""
-    import numpy as np
+    from freecad_euler.app.comb_feature import CombDrawing
 
     drawing = obj.Proxy.last_drawing(obj)
-    if drawing is None:
-        return coin_draw.comb_parts(obj.Shape)
-    teeth = [np.stack([roots, tips], axis=1) for roots, tips in zip(drawing.roots, drawing.tips)]
-    return teeth, [e for e in drawing.envelopes if len(e) > 1]
+    return (drawing or CombDrawing.from_shape(obj.Shape)).runs()
 
 
 class ViewProviderCurvatureComb(PlainViewProvider):

@@ -1,19 +1,25 @@
 """Curvature combs: teeth along the normal with length curvature * scale, envelope through the tips."""
+import numpy as np
 import pytest
 
 import FreeCAD
 import Part
 
 import freecad_euler
-from freecad_euler.app.comb_feature import comb_shape
+from freecad_euler.app.comb_feature import CombDrawing, comb_shape
 from helpers import V, hexagon_sketch, is_line  # noqa: F401
 
 
 def split_comb(shape):
-    """A comb compound -> (teeth edges, envelope wires)."""
+    """A comb compound -> (teeth, one line edge each, read from the polyline edges that
+    hold them; envelope wires)."""
     wires = shape.Wires
     envelope_edges = {e.hashCode() for w in wires for e in w.Edges}
-    return [e for e in shape.Edges if e.hashCode() not in envelope_edges], wires
+    polylines = [e for e in shape.Edges if e.hashCode() not in envelope_edges]
+    drawing = CombDrawing.from_shape(Part.Compound(polylines))
+    teeth = [Part.makeLine(tuple(root), tuple(tip)) for roots, tips in zip(drawing.roots, drawing.tips)
+             for root, tip in zip(roots.tolist(), tips.tolist())]
+    return teeth, wires
 
 
 def teeth_and_envelopes(comb):
@@ -105,3 +111,25 @@ def test_comb_shape_of_plain_edges():
     for tooth in teeth:
         assert tooth.Length == pytest.approx(2.0, rel=1e-12)
         assert tooth.Vertexes[1].Point.Length == pytest.approx(6.0, rel=1e-12)
+
+
+def test_comb_shape_holds_one_polyline_of_teeth_per_curved_edge(doc, hexagon_sketch):
+    """The comb's Shape: per curved edge one edge through its teeth (r0 t0 t1 r1 r2 t2 ...)
+    and one envelope wire; read back, it gives the drawing it was built from, and a shape
+    of one edge per tooth (as saved by earlier versions) reads as the same teeth."""
+    _, comb = comb_of_fillet(doc, hexagon_sketch, samples=50, scale=2.0)
+    built = comb.Proxy.last_drawing(comb)
+    envelope_edges = {e.hashCode() for w in comb.Shape.Wires for e in w.Edges}
+    polylines = [e for e in comb.Shape.Edges if e.hashCode() not in envelope_edges]
+    assert len(polylines) == len(comb.Shape.Wires) == 12
+    assert built.tooth_count == sum(len(r) for r in built.roots) > 500
+    read = CombDrawing.from_shape(comb.Shape)
+    for field in ("roots", "tips", "envelopes"):
+        for ours, theirs in zip(getattr(read, field), getattr(built, field), strict=True):
+            assert np.abs(ours - theirs).max() < 1e-12
+    one_edge_per_tooth = Part.Compound(
+        [Part.makeLine(tuple(r), tuple(t)) for roots, tips in zip(built.roots, built.tips)
+         for r, t in zip(roots.tolist(), tips.tolist())] + comb.Shape.Wires)
+    old = CombDrawing.from_shape(one_edge_per_tooth)
+    assert old.tooth_count == built.tooth_count
+    assert np.abs(np.vstack(old.tips) - np.vstack(built.tips)).max() < 1e-12

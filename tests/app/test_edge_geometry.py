@@ -35,6 +35,15 @@ def rational_bezier():
     return curve
 
 
+def one_span_bspline_piece():
+    """A rational B-spline of one span on knots 2 .. 5 (evaluated as a Bezier curve), trimmed
+    to 2.5 .. 4.2."""
+    curve = Part.BSplineCurve()
+    curve.buildFromPolesMultsKnots([V(0, 0, 0), V(1, 3, 0), V(3, -1, 1), V(5, 2, 0), V(7, 0, 0)],
+                                   [5, 5], [2.0, 5.0], False, 4, [1, 2, 0.5, 1.5, 1])
+    return curve.toShape(2.5, 4.2)
+
+
 def offset_edge():
     basis = bspline([V(0, 0, 0), V(2, 3, 0), V(5, 3, 0), V(7, 0, 0)])
     return Part.OffsetCurve(basis, 0.5, V(0, 0, 1)).toShape()
@@ -63,6 +72,7 @@ EDGES = {
     "periodic bspline": lambda: bspline([V(0, 0, 0), V(4, 0, 0), V(5, 3, 0), V(1, 4, 1)],
                                         periodic=True),
     "rational bezier": rational_bezier,
+    "one-span bspline piece": one_span_bspline_piece,
     "offset curve": offset_edge,
 }
 

@@ -104,7 +104,7 @@ def test_make_fillet_with_comb_samples_each_curved_edge_once(doc, hexagon_sketch
     comb, = [o for o in fillet.InList if o.Proxy.Type == "CurvatureComb"]
     assert solver_calls["fillet"].calls == 1
     assert solver_calls["comb"].calls == len(curved_edges(fillet.Shape)) == 12
-    assert len(comb.Shape.Edges) > 100
+    assert comb_feature.CombDrawing.from_shape(comb.Shape).tooth_count > 100
     doc.recompute()
     assert solver_calls["comb"].calls == 12
 

@@ -5,6 +5,8 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
+from freecad_euler.app.comb_feature import CombDrawing
+
 from gui_helpers import (checked_corners, corner_items, document_state, euler_objects,
                          polyline_sketch, press, process_events, regular_polygon, run_command,
                          scene_nodes, select, set_combo, set_corners, set_fraction, set_length,
@@ -33,7 +35,7 @@ def test_bezier_command_ok_creates_fillet_and_comb_in_one_undo_step(doc, hexagon
     assert list(fillet.Degrees) == [4] * 6
     assert fillet.Shape.isClosed() and len(fillet.Shape.Edges) == 18
     assert comb.Source[0] is fillet
-    assert len(comb.Shape.Edges) > 100
+    assert CombDrawing.from_shape(comb.Shape).tooth_count > 100
     assert hexagon.ViewObject.Visibility is False
     assert type(fillet.ViewObject.Proxy).__name__ == "ViewProviderEulerFillet"
     assert type(comb.ViewObject.Proxy).__name__ == "ViewProviderCurvatureComb"
