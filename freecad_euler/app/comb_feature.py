@@ -173,6 +173,51 @@ def source_edges(source):
 PROPERTIES = {"samples": "Samples", "scale": "Scale", "reverse": "Reverse"}   # comb_shape keyword -> property
 
 
+def comb_options(obj):
+    """The ``comb_drawing`` keywords of a CurvatureComb, from its properties."""
+    return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
+
+
+def _edge_points(edge):
+    """Start, middle (by parameter) and end of an edge."""
+    first, last = edge.FirstParameter, edge.LastParameter
+    return [edge.valueAt(u) for u in (first, 0.5 * (first + last), last)]
+
+
+def _same_edge(a, b, tolerance):
+    p, q = _edge_points(a), _edge_points(b)
+    return any(all((x - y).Length <= tolerance for x, y in zip(p, run)) for run in (q, q[::-1]))
+
+
+def _geometry_edge(sketch, index):
+    edge = sketch.Geometry[index].toShape()
+    edge.Placement = sketch.Placement
+    return edge
+
+
+def sketch_comb_geometry(comb):
+    """The geometry indices of the sketch a comb shows: all its normal (not construction)
+    geometry for a comb of the whole sketch, else the geometry of each named edge of the
+    sketch's Shape (matched by its ends and middle point; edges matching none are left out)."""
+    sketch, subs = split_base(linked(comb, "Source"))
+    normal = [i for i in range(len(sketch.Geometry)) if not sketch.getConstruction(i)]
+    if not subs:
+        return normal
+    tolerance = 1e-7 * max(sketch.Shape.BoundBox.DiagonalLength, 1.0)
+    indices = []
+    for edge in source_edges((sketch, subs)):
+        found = [i for i in normal if _same_edge(edge, _geometry_edge(sketch, i), tolerance)]
+        indices += found[:1]
+    return indices
+
+
+def sketch_edges(sketch, indices):
+    """Edges of the sketch's geometry ``indices`` as it stands now, placed like its Shape.
+    ``Geometry`` holds each solve of the Sketcher at once; the Shape only after the sketch's
+    next recompute."""
+    return [_geometry_edge(sketch, i) for i in indices if i < len(sketch.Geometry)]
+
+
 class CurvatureComb(PlainDataProxy):
     """Proxy of a curvature comb of another object's edges."""
 
@@ -187,8 +232,7 @@ class CurvatureComb(PlainDataProxy):
     )
 
     def build(self, obj):
-        return comb_drawing(source_edges(linked(obj, "Source")),
-                            **{key: getattr(obj, prop) for key, prop in PROPERTIES.items()})
+        return comb_drawing(source_edges(linked(obj, "Source")), **comb_options(obj))
 
     def store(self, obj, built):
         obj.Shape = built.shape()

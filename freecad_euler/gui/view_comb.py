@@ -5,7 +5,9 @@ mode "Comb") inside an ``SoAnnotation``, so that solids in front of the
 curve do not hide them; the curvature-extremum point of each fillet is
 marked with a dot.  Colours, line width and what is shown are view
 properties.  The drawing is rebuilt whenever the comb's Shape changes,
-i.e. whenever the comb (and with it the fillet it shows) recomputes.
+i.e. whenever the comb (and with it the fillet it shows) recomputes, and
+from a drawing of the source's current geometry that ``show_live`` hands
+it while the comb's sketch is in Sketcher edit mode (``sketch_comb``).
 """
 
 
@@ -109,7 +111,29 @@ class ViewProviderCurvatureComb(PlainViewProvider):
 
     def updateData(self, obj, prop):
         if prop in ("Shape", "Placement"):
+            if prop == "Shape":
+                self.live = None        # a recompute: the Shape is current again
             self.rebuild()
+
+    def show_live(self, drawing, edges):
+        """Draw ``drawing`` (a ``CombDrawing`` of ``edges``, the source's current edges)
+        instead of the comb's Shape, until the comb recomputes or ``end_live``."""
+        self.live = (drawing, edges)
+        self.rebuild()
+
+    def end_live(self):
+        self.live = None
+        self.rebuild()
+
+    def _drawn(self, obj):
+        """(teeth, envelopes, [(point, curvature) at the extrema]) to draw."""
+        from freecad_euler.app.edge_geometry import curvature_maxima
+
+        live = getattr(self, "live", None)
+        if live is not None:
+            drawing, edges = live
+            return (*drawing.runs(), curvature_maxima(edges))
+        return (*comb_runs(obj), extremum_points(obj))
 
     def onChanged(self, vobj, prop):
         if prop in VIEW_NAMES:
@@ -123,11 +147,10 @@ class ViewProviderCurvatureComb(PlainViewProvider):
             return
         root.removeAllChildren()
         obj = vobj.Object
-        shape = obj.Shape
-        if shape.isNull():
+        if obj.Shape.isNull() and getattr(self, "live", None) is None:
             return
         local = obj.Placement.inverse()
-        teeth, envelopes = comb_runs(obj)
+        teeth, envelopes, found = self._drawn(obj)
         to_local = lambda runs: coin_draw.transformed(runs, local)  # noqa: E731
         overlay = bool(vobj.Overlay)
         width = vobj.CombLineWidth
@@ -139,7 +162,6 @@ class ViewProviderCurvatureComb(PlainViewProvider):
                                                    width + ENVELOPE_EXTRA_WIDTH, overlay=overlay,
                                                    name="EulerCombEnvelope"))
         if vobj.ShowExtremum:
-            found = extremum_points(obj)
             marks = [local.multVec(p) for p, _ in found]
             if marks:
                 root.addChild(coin_draw.points_node(marks, vobj.ExtremumColor, vobj.ExtremumSize,
