@@ -7,27 +7,27 @@ constraints.  A Bezier-method fillet is written as its two degree-n
 halves joined into one clamped B-spline of degree n: the 2n + 1 poles of
 the halves (their shared pole once), knots 0, 1, 2 with multiplicities
 n + 1, n, n + 1.  The representation is exact; the knot at the join is C0
-by its multiplicity, the curve is G2 there by the halves' construction,
-and the poles next to the join are tied to nothing, so the solver leaves
-them, and the join's tangent, in place on edits.  (The EulerFillet
+by its multiplicity, the curve is G2 there by the halves' construction
+(and stays so on edits, see below).  (The EulerFillet
 feature keeps one single-span B-spline per half in its shape.)
 
-The joints are held through the control polygons: at each end that
-meets a line, the fillet's poles 1 and 2 carry construction circles (tied
-by the Sketcher's internal alignment, as its B-spline tool does) kept on
-that line at their distances from the joint.  Three collinear poles at a
-clamped end give the line's tangent and zero curvature, so the joints stay
-tangent and curvature-continuous (G2) through later dimension edits and
-drags.  Each joint on a trimmed line is dimensioned from its corner (a
-construction segment along the line: its length the setback, a signed
-angle 0 to the line), so an edit moves the fillet's ends with the corner
-instead of letting the solver slide them along the lines, where a short
-line piece left between two fillets could collapse.  What an edit does not
-keep is the fillet's Euler shape inside (its free poles stay where they
-were).
-The same constraints hold on FreeCAD 0.20, 1.0 and 1.1 (0.20's endpoint
-"Tangent" to a B-spline turns conflicting after an edit, and no version
-has a curvature constraint).
+Each fillet is held in its corner through its control polygon: every
+inner pole carries a construction circle (tied by the Sketcher's internal
+alignment, as its B-spline tool does) kept at its distances from the
+corner's two lines, and poles 1, 2 (and their mirror images) sit on the
+line the fillet leaves along; each joint on a trimmed line keeps its
+distance from the other line, with a construction segment along its line
+to the corner at a signed angle 0 so that the line piece between two
+fillets cannot flip past them.  Distances from two lines are affine
+coordinates of the corner, so an edit maps each fillet by the affine map of
+its corner (a translation when the corner keeps its angle); affine maps
+keep G2 continuity, so the joints stay tangent and curvature-continuous
+(three collinear poles at a clamped end: the line's tangent, zero
+curvature) and so does the join of Bezier halves.  What an edit that
+changes a corner's angle does not keep is the exact Euler shape.  The same
+constraints hold on FreeCAD 0.20, 1.0 and 1.1 (0.20's endpoint "Tangent" to
+a B-spline turns conflicting after an edit, and no version has a curvature
+constraint).  The holding constraints go into the Sketcher's virtual space.
 
 The sketch's other constraints stay valid:
 
@@ -68,6 +68,8 @@ TRANSACTION = "Euler fillet"
 #: the poles held on the lines (1, 2 and their mirror images) are not among the poles
 #: that set the curvature at the join of the halves (n - 2 ... n + 2).
 HELD_DEGREE = 5
+#: pole distances from a line below this fraction of the fillet's length are held on their side
+SIGNED_BELOW = 0.1
 
 
 @dataclass
@@ -75,8 +77,9 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: the pole circles that hold the joints; setback: the
-    construction segments that dimension each joint on a trimmed line from its corner)."""
+    and extent copies; control: the pole circles, and the segments that hold poles near
+    a line on their side; setback: the segment from each joint on a trimmed line along
+    the line to its corner)."""
 
     result: object
     degrees: list
@@ -290,6 +293,7 @@ class _Plan:
         constraints += self._fillet_joints(fillet_index)
         first_setback = first_new + len(fillets) + len(extents)
         setback_geometry, setback_constraints = self._setbacks(first_setback)
+        self.first_holding = len(constraints)
         constraints += setback_constraints
         construction = sorted(self.consumed) + list(extents.values())
         setbacks = list(range(first_setback, first_setback + len(setback_geometry)))
@@ -297,35 +301,29 @@ class _Plan:
                 construction, setbacks)
 
     def _setbacks(self, first):
-        """Dimension where each fillet meets a trimmed line: a construction segment from
-        the joint to the corner, along the line (a signed Angle 0 to the line: it points
-        the line's way, so the line piece left cannot flip past its fillets), its length
-        the setback.  The corner is the common end of the corner's segments (or, where the
-        other line is consumed, a point on it).  Joints on consumed lines, where two
-        fillets meet, stay free.  -> (segments, constraints)"""
+        """Hold where each fillet meets a trimmed line: the joint at its distance from the
+        corner's other line, and a construction segment from the joint along the line to
+        the other line, at a signed Angle 0 to the line (it points the line's way, so that
+        the line piece left between two fillets cannot flip past them: an edit that leaves
+        it no room fails in the solver).  Joints on consumed lines, where two fillets
+        meet, stay free.  -> (segments, constraints)"""
         segments, constraints = [], []
         for corner in self.corners:
-            held = [(line, pos) for line, pos in ((corner.line_in, corner.pos_in),
-                                                  (corner.line_out, corner.pos_out))
-                    if line in self.trimmed]
-            corner_end = None
-            for line, pos in held:
+            for line, pos, other in ((corner.line_in, corner.pos_in, corner.line_out),
+                                     (corner.line_out, corner.pos_out, corner.line_in)):
+                if line not in self.trimmed:
+                    continue
                 index = first + len(segments)
                 joint = self._end_point(line, pos)
                 # along the line: the corner at the same end as the line's end at this corner
                 ends = (corner.point, joint) if pos == START else (joint, corner.point)
                 segments.append(Part.LineSegment(_vector(ends[0]), _vector(ends[1])))
-                constraints += [Sketcher.Constraint("Coincident", index, START + END - pos, line, pos),
-                                Sketcher.Constraint("Angle", line, index, 0.0),
-                                Sketcher.Constraint("Distance", index,
-                                                    float(np.linalg.norm(joint - corner.point)))]
-                if corner_end is None:
-                    corner_end = (index, pos)
-                else:
-                    constraints.append(Sketcher.Constraint("Coincident", *corner_end, index, pos))
-            if len(held) == 1:
-                other = corner.line_out if held[0][0] == corner.line_in else corner.line_in
-                constraints.append(Sketcher.Constraint("PointOnObject", *corner_end, other))
+                constraints += [
+                    Sketcher.Constraint("Coincident", index, START + END - pos, line, pos),
+                    Sketcher.Constraint("PointOnObject", index, pos, other),
+                    Sketcher.Constraint("Angle", line, index, 0.0),
+                    Sketcher.Constraint("Distance", line, pos, other,
+                                        line_distance(joint, self.originals[other]))]
         return segments, constraints
 
     def _extent_ties(self, extents):
@@ -391,33 +389,87 @@ def _apply(sketch, plan):
         if not sketch.getConstruction(index):
             sketch.toggleConstruction(index)
     sketch.Constraints = constraints
-    control = _hold_joints(sketch, plan.joints) if plan.hold_joints else []
+    control = _hold_poles(sketch, plan.joints) if plan.hold_joints else []
+    # the holding constraints in the virtual space: dozens of datum labels would hide the sketch
+    sketch.setVirtualSpace(list(range(plan.first_holding, len(sketch.Constraints))), True)
     return fillet_index, construction, setbacks, control
 
 
-def _hold_joints(sketch, joints):
-    """G2 at the line joints: each fillet's first three poles (and its last three) on the
-    line it leaves along.  Pole 0 is the joint itself (coincident); poles 1 and 2 get a
-    construction circle tied to them by the Sketcher's internal alignment, as its
-    B-spline tool does, and a point-on-line constraint.  With the three poles collinear
-    along the line, the B-spline's end tangent is the line's and its end curvature is 0,
-    whatever the solver does to the rest of the sketch."""
+def line_distance(point, line):
+    """Distance of a point (x, y) from the infinite line through a ``Part.LineSegment``."""
+    a = np.array(tuple(line.StartPoint)[:2])
+    d = np.array(tuple(line.EndPoint)[:2]) - a
+    p = np.asarray(point, dtype=float)[:2] - a
+    return float(abs(d[0] * p[1] - d[1] * p[0]) / np.linalg.norm(d))
+
+
+def _foot(point, line):
+    """The foot of the perpendicular from a point onto a ``Part.LineSegment``'s line."""
+    a, b = line.StartPoint, line.EndPoint
+    d = b - a
+    return a + d * ((FreeCAD.Vector(point) - a).dot(d) / d.dot(d))
+
+
+def _offset_segment(point, line):
+    return Part.LineSegment(_foot(point, line), FreeCAD.Vector(point))
+
+
+def _signed_distance(segment, circle, line, line_geometry, point):
+    """A pole circle's centre at its distance from a line, on its side: a construction
+    segment from the line to the centre, at a signed Angle of +-90 degrees to the line and
+    of that length.  (The Sketcher's point-to-line Distance has no side, and the solver
+    may mirror a pole close to a line across it.)"""
+    d = line_geometry.EndPoint - line_geometry.StartPoint
+    offset = FreeCAD.Vector(point) - _foot(point, line_geometry)
+    side = 1.0 if d.x * offset.y - d.y * offset.x > 0 else -1.0
+    return [Sketcher.Constraint("Coincident", segment, END, circle, MID),
+            Sketcher.Constraint("PointOnObject", segment, START, line),
+            Sketcher.Constraint("Angle", line, segment, side * np.pi / 2),
+            Sketcher.Constraint("Distance", segment, offset.Length)]
+
+
+def _hold_poles(sketch, joints):
+    """Each fillet held in its corner by its control polygon.  Every inner pole gets a
+    construction circle tied to it by the Sketcher's internal alignment (as its B-spline
+    tool does) and keeps its distances from the corner's two lines; the poles 1, 2 next to
+    each end (and their mirror images) sit on the line the fillet leaves along.
+
+    Distances from two lines are affine coordinates of the corner: an edit moves each
+    fillet by the affine map that takes the old corner to the new one (a translation
+    with the corner when its angle stays), and affine maps keep G2 continuity, so the
+    fillet stays G2 inside (where Bezier halves meet) and, with three poles on each line,
+    at its joints: the line's tangent and zero curvature, whatever the solver does to
+    the rest of the sketch.  A distance below ``1e-9`` of the fillet's size is held as a
+    point on that line instead, one below ``SIGNED_BELOW`` of it on its side of the line
+    (``_signed_distance``).  -> indices of the added construction geometry."""
     geometry = sketch.Geometry
     first = len(geometry)
-    added, constraints = [], []
+    lines = {}
     for geo, pos, line in joints:
+        lines.setdefault(geo, {})[pos] = line
+    added, constraints = [], []
+    for geo, ends in lines.items():
         poles = geometry[geo].getPoles()
-        end, inner = (0, (1, 2)) if pos == START else (len(poles) - 1, (len(poles) - 2, len(poles) - 3))
         weights = geometry[geo].getWeights()
-        for index in inner:
+        count = len(poles)
+        on_line = {1: ends[START], 2: ends[START], count - 2: ends[END], count - 3: ends[END]}
+        size = geometry[geo].length()
+        for index in range(1, count - 1):
             circle = first + len(added)
             # the Sketcher ties a pole circle's radius to the pole's weight
             added.append(Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), weights[index]))
-            constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
-                                                circle, MID, geo, index),
-                            Sketcher.Constraint("PointOnObject", circle, MID, line),
-                            Sketcher.Constraint("Distance", circle, MID, geo, pos,
-                                                (poles[index] - poles[end]).Length)]
+            constraints.append(Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
+                                                   circle, MID, geo, index))
+            for line in (ends[START], ends[END]):
+                distance = line_distance(tuple(poles[index]), geometry[line])
+                if on_line.get(index) == line or distance <= 1e-9 * size:
+                    constraints.append(Sketcher.Constraint("PointOnObject", circle, MID, line))
+                elif distance >= SIGNED_BELOW * size:
+                    constraints.append(Sketcher.Constraint("Distance", circle, MID, line, distance))
+                else:
+                    offset = first + len(added)
+                    added.append(_offset_segment(poles[index], geometry[line]))
+                    constraints += _signed_distance(offset, circle, line, geometry[line], poles[index])
     sketch.addGeometry(added, True)
     sketch.addConstraint(constraints)
     return list(range(first, first + len(added)))

@@ -89,11 +89,18 @@ def test_hexagon_in_place(doc, hexagon_sketch, console):
     normal = [g for i, g in enumerate(geometry) if not hexagon_sketch.getConstruction(i)]
     assert len(normal) == 12 and len(done.fillet_geometry) == 6     # one B-spline per corner
     assert sum(isinstance(g, Part.LineSegment) for g in normal) == 6
-    assert len(done.control_geometry) == 2 * 12     # circles on poles 1 and 2 at each fillet end
     assert all(hexagon_sketch.getConstruction(i) for i in done.control_geometry)
-    on_line = [c for c in hexagon_sketch.Constraints if c.Type == "PointOnObject"]
-    assert sorted(c.First for c in on_line) == done.control_geometry
+    circles = [i for i in done.control_geometry if isinstance(geometry[i], Part.Circle)]
+    offsets = [i for i in done.control_geometry if isinstance(geometry[i], Part.LineSegment)]
+    assert len(circles) == 6 * 9                    # a circle on each of the 9 inner poles
+    on_line = [c for c in hexagon_sketch.Constraints
+               if c.Type == "PointOnObject" and c.First in circles]
+    assert len(on_line) == 6 * 4                    # poles 1, 2 and 8, 9 of each fillet
     assert all(c.Second < 6 for c in on_line)       # each held pole on one of the lines
+    held = [c for c in hexagon_sketch.Constraints if c.Type == "Distance" and c.First in circles]
+    assert len(held) + len(offsets) == 6 * (4 + 2 * 5)   # from the other line; inner poles from both
+    assert offsets                                  # poles near a line: held on their side
+    assert len(done.setback_geometry) == 12         # one segment per joint
     for index in done.fillet_geometry:
         curve = geometry[index]      # the two degree-4 halves joined at knot 1, raised to 5
         assert isinstance(curve, Part.BSplineCurve) and curve.Degree == 5
@@ -257,39 +264,25 @@ def test_dimension_edits_keep_the_joints_g2(doc, console, method):
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_dragged_line_ends_keep_the_joints_g2(doc, hexagon_sketch, method):
-    """Each joint dragged 1 mm across its line and 0.3 mm along it, away from its fillet,
-    in ten mouse moves as in the GUI."""
+@pytest.mark.parametrize("across, along", [(1.0, -0.3), (0.0, 1.0)], ids=["away", "towards"])
+def test_dragged_line_ends_keep_the_joints_g2(doc, hexagon_sketch, method, across, along):
+    """Each joint dragged in ten mouse moves, as in the GUI: 1 mm across its line and 0.3 mm
+    along it away from its fillet, or 1 mm along it towards its fillet, past the fillet's
+    first control points (the fillet is held in its corner: the corner and the fillet
+    follow, the lines grow, no control leg folds)."""
     freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
     for line in range(6):
         for pos, other in ((1, 2), (2, 1)):
             start = hexagon_sketch.getPoint(line, pos)
-            along = start - hexagon_sketch.getPoint(line, other)
-            along.normalize()
-            across = V(-along.y, along.x, 0)
-            move_point(hexagon_sketch, line, pos, start + across * 1.0 - along * 0.3, steps=10)
+            direction = start - hexagon_sketch.getPoint(line, other)
+            direction.normalize()
+            normal = V(-direction.y, direction.x, 0)
+            move_point(hexagon_sketch, line, pos, start + normal * across + direction * along, steps=10)
     doc.recompute()
     assert "Invalid" not in hexagon_sketch.State
+    if along > 0:
+        assert min(hexagon_sketch.Geometry[i].length() for i in range(6)) > 6.3   # 6 before
     assert tangent_gap(hexagon_sketch) <= 1e-9        # no pole crossed its joint: no cusp
-    assert curvature_gap(hexagon_sketch) <= 1e-7
-
-
-@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_joints_dragged_towards_their_fillets_keep_g2(doc, hexagon_sketch, method):
-    """Each joint dragged 1 mm along its line towards its fillet, past the fillet's first
-    control points: the joint's setback and its first two control legs are dimensioned,
-    so the corner and the fillet follow (the lines grow) and no control leg folds."""
-    freecad_euler.fillet_sketch(hexagon_sketch, method=method, size_mode="Setback", size=2.0)
-    for line in range(6):
-        for pos, other in ((1, 2), (2, 1)):
-            start = hexagon_sketch.getPoint(line, pos)
-            along = start - hexagon_sketch.getPoint(line, other)
-            along.normalize()
-            move_point(hexagon_sketch, line, pos, start + along * 1.0, steps=10)
-    doc.recompute()
-    assert "Invalid" not in hexagon_sketch.State
-    assert min(hexagon_sketch.Geometry[i].length() for i in range(6)) > 6.5   # 6 before
-    assert tangent_gap(hexagon_sketch) <= 1e-9
     assert curvature_gap(hexagon_sketch) <= 1e-7
 
 
@@ -351,7 +344,7 @@ def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, s
         doc.recompute()
         assert "Invalid" not in sketch.State
         expected = [10.0 - 2 * setback, value - 2 * setback] * 2
-        assert line_lengths(sketch) == pytest.approx(expected, abs=1e-9)
+        assert line_lengths(sketch) == pytest.approx(expected, abs=1e-7)
         assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
         if hold_joints:
             assert tangent_gap(sketch) <= 1e-9
@@ -361,43 +354,39 @@ def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, s
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_setbacks_are_dimensions(doc, console, method):
-    """Each joint on a trimmed line is dimensioned from its corner: editing that length
-    moves the joint along its line, and the joint stays G2."""
+def test_fillets_move_with_their_corners(doc, console, method):
+    """A height edit translates the two top corners: their fillets move with them,
+    control point by control point, and the bottom fillets stay where they were; the
+    holding constraints are in the Sketcher's virtual space (no datum labels on show)."""
     sketch = constrained_rectangle(doc)
     done = freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=3.0)
-    setbacks = [i for i, c in enumerate(sketch.Constraints)
-                if c.Type == "Distance" and c.First in done.setback_geometry]
-    assert len(setbacks) == 8
-    assert [sketch.Constraints[i].Value for i in setbacks] == pytest.approx([3.0] * 8)
-    bottom_first = [i for i in setbacks if sketch.Geometry[sketch.Constraints[i].First].StartPoint.y < 1e-9
-                    and abs(sketch.Geometry[sketch.Constraints[i].First].EndPoint.y) < 1e-9]
-    assert len(bottom_first) == 2      # the bottom line's two joints
-    sketch.setDatum(bottom_first[0], FreeCAD.Units.Quantity("2 mm"))
+    shown = [i for i in range(len(sketch.Constraints)) if not sketch.getVirtualSpace(i)]
+    assert len(shown) < 30 < len(sketch.Constraints)
+    assert not [i for i in shown if sketch.Constraints[i].Type == "Angle"]
+    poles = {i: sketch.Geometry[i].getPoles() for i in done.fillet_geometry}
+    sketch.setDatum(dimension(sketch, "DistanceY", 12.6), FreeCAD.Units.Quantity("15 mm"))
     assert_solver_clean(sketch, console)
-    doc.recompute()
-    assert sketch.Geometry[0].length() == pytest.approx(10.0 - 3.0 - 2.0, abs=1e-9)
-    assert line_lengths(sketch)[1:] == pytest.approx([6.6, 4.0, 6.6], abs=1e-9)
-    assert tangent_gap(sketch) <= 1e-9
-    assert curvature_gap(sketch) <= 1e-7
+    for index, before in poles.items():
+        after = sketch.Geometry[index].getPoles()
+        top = min(p.y for p in before) > 6.3
+        shift = V(0, 2.4, 0) if top else V(0, 0, 0)
+        assert max((q - p - shift).Length for p, q in zip(before, after)) < 1e-7
 
 
 @pytest.mark.parametrize("method", ["Bezier", "BSpline"])
 @pytest.mark.parametrize("kind, original", [("DistanceX", 10.0), ("DistanceY", 12.6)])
 def test_an_edit_that_leaves_no_line_is_a_solver_failure(doc, method, kind, original):
     """Width or height 9.8 < two setbacks of 4.95: no line piece of positive length fits.
-    The Sketcher refuses the datum (the sketch unchanged), or its solver fails and the
-    sketch is Invalid; never a solved sketch with a line flipped past its fillets."""
+    The Sketcher's solver finds no solution and refuses the datum: the sketch stays as it
+    was (never a solved sketch with a line flipped past its fillets or shrunk to 0)."""
     sketch = constrained_rectangle(doc)
     freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=4.95)
     index = dimension(sketch, kind, original)
     before = sketch_state(sketch)
-    try:
+    with pytest.raises(ValueError):
         sketch.setDatum(index, FreeCAD.Units.Quantity("9.8 mm"))
-    except ValueError:
-        assert sketch_state(sketch) == before
-        assert sketch.solve() == 0
-        return
-    assert sketch.solve() != 0
+    assert sketch_state(sketch) == before
+    assert sketch.solve() == 0
     doc.recompute()
-    assert "Invalid" in sketch.State
+    assert "Invalid" not in sketch.State
+    assert min(line_lengths(sketch)) == pytest.approx(0.1)

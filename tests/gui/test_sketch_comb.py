@@ -95,10 +95,11 @@ def test_comb_follows_dimension_edits_and_moves_in_sketch_edit(doc, method):
     assert (whole.Shape.hashCode(), one.Shape.hashCode()) == shapes, "no recompute of the combs"
     assert gap(drawn_teeth(one), expected_teeth(sketch, one, [shown])) < 1e-5
 
-    # a drag, as the Sketcher commits it at the mouse release
+    # a drag, as the Sketcher commits it at the mouse release (moveGeometry on FreeCAD 1.1)
     start = sketch.getPoint(1, 1)
+    move = "moveGeometry" if hasattr(sketch, "moveGeometry") else "movePoint"
     FreeCADGui.doCommand(f"App.getDocument('{doc.Name}').getObject('{sketch.Name}')"
-                         f".movePoint(1, 1, App.Vector({start.x + 2.0}, {start.y}, 0), 0)")
+                         f".{move}(1, 1, App.Vector({start.x + 2.0}, {start.y}, 0), 0)")
     process_events(0.2)
     assert sketch.getPoint(1, 1).x == pytest.approx(start.x + 2.0, abs=1e-6), "the edge moved"
     moved = drawn_teeth(whole)
