@@ -7,14 +7,13 @@ import os
 import numpy as np
 import pytest
 
-import FreeCAD
 import FreeCADGui
 import Part
 import Sketcher
 
 import freecad_euler
 from freecad_euler.app.comb_feature import comb_drawing, comb_options, sketch_edges
-from gui_helpers import V, process_events, scene_nodes
+from gui_helpers import V, process_events
 
 OUT = os.path.join(os.getcwd(), "out", "gui-screenshots")
 
