@@ -235,6 +235,8 @@ class _Plan:
             self.corner_of[(corner.line_out, corner.pos_out)] = corner
         self.consumed = self._consumed_lines()
         self.joints = []           # (fillet geometry, end, line it leaves along)
+        self.held = set()          # (line, end) held at its setback from the corner
+        self.held_ends = set()     # (fillet geometry, end) of those joints
         self.trimmed = {line for line, _ in self.moved} - self.consumed
         self._check_blocks(sketch)
 
@@ -316,6 +318,7 @@ class _Plan:
             constraints.append(c)
         constraints += self._extent_ties(extents)
         constraints += self._corner_relations(extents)
+        constraints += self._setbacks(extents)
         constraints += self._fillet_joints(fillet_index)
         construction = sorted(self.consumed) + list(extents.values())
         return geometry, fillets, extent_geometry, constraints, fillet_index, construction
@@ -354,6 +357,27 @@ class _Plan:
                 relations.append(Sketcher.Constraint("PointOnObject", b, corner.pos_out, corner.line_in))
         return relations
 
+    def _setbacks(self, extents):
+        """Each joint on a trimmed line held at its setback from the corner (a distance from
+        the corner point of an untrimmed stand-in, where the corner has one), so that a
+        dimension edit cannot slide the joints along their lines and shrink a short piece
+        of line between two fillets away."""
+        holds = []
+        for corner in self.corners:
+            stand_ins = [(self._stand_in(corner.line_in, extents), corner.pos_in),
+                         (self._stand_in(corner.line_out, extents), corner.pos_out)]
+            anchor = next(((geo, pos) for geo, pos in stand_ins if geo is not None), None)
+            if anchor is None:
+                continue
+            for line, pos in ((corner.line_in, corner.pos_in), (corner.line_out, corner.pos_out)):
+                if line in self.trimmed and (line, pos) not in self.cuts:
+                    original = self.originals[line]
+                    end = original.StartPoint if pos == START else original.EndPoint
+                    setback = float(np.linalg.norm(self._end_point(line, pos) - np.array(tuple(end)[:2])))
+                    holds.append(Sketcher.Constraint("Distance", line, pos, *anchor, setback))
+                    self.held.add((line, pos))
+        return holds
+
     def _fillet_joints(self, fillet_index):
         joints = []
         ends_on_line = {}
@@ -362,6 +386,8 @@ class _Plan:
             for line, pos, geo, geo_pos in ((corner.line_in, corner.pos_in, fillet, START),
                                             (corner.line_out, corner.pos_out, fillet, END)):
                 self.joints.append((geo, geo_pos, line))
+                if (line, pos) in self.held:
+                    self.held_ends.add((geo, geo_pos))
                 if line in self.consumed:
                     ends_on_line.setdefault(line, []).append((geo, geo_pos))
                 else:
@@ -389,17 +415,20 @@ def _apply(sketch, plan):
     sketch.Constraints = constraints
     on_curves = [joint for joint in plan.joints if (joint[2], START) in plan.cuts or (joint[2], END) in plan.cuts]
     on_lines = [joint for joint in plan.joints if joint not in on_curves]
-    control = _hold_joints(sketch, on_lines) + _hold_curve_joints(sketch, on_curves) if plan.hold_joints else []
+    control = (_hold_joints(sketch, on_lines, plan.held_ends) + _hold_curve_joints(sketch, on_curves)
+               if plan.hold_joints else [])
     return fillet_index, construction, control
 
 
-def _hold_joints(sketch, joints):
+def _hold_joints(sketch, joints, held=()):
     """G2 at the line joints: each fillet's first three poles (and its last three) on the
     line it leaves along.  Pole 0 is the joint itself (coincident); poles 1 and 2 get a
     construction circle tied to them by the Sketcher's internal alignment, as its
     B-spline tool does, and a point-on-line constraint.  With the three poles collinear
     along the line, the B-spline's end tangent is the line's and its end curvature is 0,
-    whatever the solver does to the rest of the sketch."""
+    whatever the solver does to the rest of the sketch.  At the ``held`` ends (joints held
+    at their setback) poles 1 and 2 also keep their distances from the joint, so that the
+    joint cannot pass them (a cusp) when an edit moves the corner."""
     geometry = sketch.Geometry
     first = len(geometry)
     added, constraints = [], []
@@ -414,6 +443,9 @@ def _hold_joints(sketch, joints):
             constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
                                                 circle, MID, geo, index),
                             Sketcher.Constraint("PointOnObject", circle, MID, line)]
+            if (geo, pos) in held:
+                leg = (poles[index] - (poles[0] if pos == START else poles[-1])).Length
+                constraints.append(Sketcher.Constraint("Distance", circle, MID, geo, pos, leg))
     sketch.addGeometry(added, True)
     sketch.addConstraint(constraints)
     return list(range(first, first + len(added)))

@@ -283,3 +283,59 @@ def test_coincident_joints_only(doc, console):
     assert_solver_clean(sketch, console)
     doc.recompute()
     assert tangent_gap(sketch) > 1e-3     # nothing holds the fillet ends along the lines
+
+
+def constrained_rectangle(doc, width=10.0, height=12.6):
+    """Issue 14 item 2's rectangle: Horizontal / Vertical lines, its first corner on the
+    origin (DistanceX / DistanceY) and its width and height dimensioned."""
+    points = [V(0, 0, 0), V(width, 0, 0), V(width, height, 0), V(0, height, 0)]
+    sketch = doc.addObject("Sketcher::SketchObject", "Rectangle")
+    sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % 4]) for i in range(4)], False)
+    constraints = [Sketcher.Constraint("Coincident", i, 2, (i + 1) % 4, 1) for i in range(4)]
+    constraints += [Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Horizontal", 2),
+                    Sketcher.Constraint("Vertical", 1), Sketcher.Constraint("Vertical", 3),
+                    Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 0.0),
+                    Sketcher.Constraint("DistanceY", -1, 1, 0, 1, 0.0),
+                    Sketcher.Constraint("DistanceX", 0, 1, 0, 2, width),
+                    Sketcher.Constraint("DistanceY", 1, 1, 1, 2, height)]
+    sketch.addConstraint(constraints)
+    doc.recompute()
+    return sketch
+
+
+def dimension(sketch, kind, value):
+    return [i for i, c in enumerate(sketch.Constraints) if c.Type == kind and c.Value == value][0]
+
+
+def line_lengths(sketch):
+    return [sketch.Geometry[i].length() for i in range(4)]
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+@pytest.mark.parametrize("hold_joints, setback", [(True, 4.95), (False, 4.99)])
+def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, setback):
+    """Issue 14 item 2: 0.1 (0.02) of the horizontal lines left; height edits keep the
+    sketch solved, the line pieces next to a dimensioned line at their lengths (the joints
+    at their setbacks), every piece of positive length, and the joints G2."""
+    sketch = constrained_rectangle(doc)
+    done = freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=setback,
+                                       hold_joints=hold_joints)
+    assert len([c for c in sketch.Constraints if c.Type == "Distance" and c.First < 4]) >= 6   # joints at their setbacks
+    assert_solver_clean(sketch, console)
+    height = dimension(sketch, "DistanceY", 12.6)
+    for value in (12.978, 13.5, 11.0, 10.0):
+        sketch.setDatum(height, FreeCAD.Units.Quantity(f"{value} mm"))
+        assert_solver_clean(sketch, console)
+        doc.recompute()
+        assert "Invalid" not in sketch.State
+        lengths = line_lengths(sketch)
+        # the top-left corner touches no dimensioned line: its joints are not held at their setbacks
+        assert lengths[:3] == pytest.approx([10.0 - 2 * setback, value - 2 * setback, 10.0 - 2 * setback],
+                                            abs=1e-7)
+        assert lengths[3] > 0.5
+        assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
+        if hold_joints:
+            assert tangent_gap(sketch) <= 1e-9
+            assert curvature_gap(sketch) <= 1e-7
+        else:
+            assert tangent_gap(sketch) > 1e-3     # the coincident joints turn into kinks
