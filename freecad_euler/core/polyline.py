@@ -245,7 +245,7 @@ def fillet_polyline(
         wanted, sizes, t_in, t_out, alpha, e2 = (x[turning] for x in (wanted, sizes, t_in, t_out, alpha, e2))
     idx = wanted
     checks.check_turning(alpha, idx)
-    pair = sizes.reshape(len(idx), -1)
+    pair = sizes.reshape(len(idx), -1) if len(idx) else np.zeros((0, 1))   # (L_in, L_out) or L per corner
     asym = pair[:, 0] != pair[:, -1]
     sym = np.flatnonzero(~asym)
     n = np.zeros(len(idx), dtype=int)

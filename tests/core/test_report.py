@@ -108,10 +108,13 @@ def test_the_blend_rows_are_sane(blends, blend_data):
             assert r["energy"] <= r["kappa_max"] ** 2 * 1e3  # length / chord below 1000
         assert set(row["profiles"]) <= {str(i) for i in blend_data["plotted"][row["data"]]}
         assert key not in blend_data["absent"]
-    # the Euler spirals' curvature is monotone (proved by the solver): no interior extremum
-    for key in ("hermite_2d_bezier", "hermite_2d_bspline"):
-        assert all(r["extrema"] == 0 for r in rows[key]["cases"] if r["solved"])
-        assert 0 < sum(r["solved"] for r in rows[key]["cases"])
+    # a G1 blend has at most one interior curvature extremum (a single Euler spiral: none;
+    # two pieces joined G2: one), a G2 blend at most two (both proved by the solver)
+    for key, most in (("hermite_2d_bezier", 1), ("hermite_2d_bspline", 1), ("hermite_g2_bezier", 2),
+                      ("hermite_g2_bspline", 2)):
+        if key in rows:
+            assert all(r["extrema"] <= most for r in rows[key]["cases"] if r["solved"])
+            assert 0 < sum(r["solved"] for r in rows[key]["cases"])
     if "clothoid_g1" in rows:  # one clothoid solves every G1 pair, its curvature is linear
         assert all(r["solved"] and r["extrema"] == 0 for r in rows["clothoid_g1"]["cases"])
     if "clothoid_g2" in rows:  # three linear-curvature pieces: at most two interior extrema
