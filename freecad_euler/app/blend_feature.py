@@ -16,7 +16,7 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked
+from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
                                               MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
 from freecad_euler.app.edge_geometry import EdgeCurve
@@ -165,22 +165,22 @@ class EulerBlend(PlainDataProxy):
     Type = "EulerBlend"
     GROUP = "Blend"
     INPUTS = (
-        ("App::PropertyLinkSubGlobal", "EdgeA", "Edge the blend leaves (from its end)", None),
-        ("App::PropertyLinkSubGlobal", "EdgeB", "Edge the blend joins (at its start)", None),
-        ("App::PropertyEnumeration", "Method", "Bezier: one Euler Bezier curve of degree n; "
-                                               "BSpline: one cubic Euler B-spline", METHOD_VALUES),
-        ("App::PropertyBool", "ReverseA", "Leave EdgeA from its start instead (flip its direction)", False),
-        ("App::PropertyBool", "ReverseB", "Join EdgeB at its end instead (flip its direction)", False),
-        ("App::PropertyIntegerConstraint", "MaxPolygonSize", "Largest Euler polygon size n tried",
+        ("App::PropertyLinkSubGlobal", "EdgeA", QT_TRANSLATE_NOOP("App::Property", "Edge the blend leaves (from its end)"), None),
+        ("App::PropertyLinkSubGlobal", "EdgeB", QT_TRANSLATE_NOOP("App::Property", "Edge the blend joins (at its start)"), None),
+        ("App::PropertyEnumeration", "Method", QT_TRANSLATE_NOOP("App::Property", "Bezier: one Euler Bezier curve of degree n; "
+                                               "BSpline: one cubic Euler B-spline"), METHOD_VALUES),
+        ("App::PropertyBool", "ReverseA", QT_TRANSLATE_NOOP("App::Property", "Leave EdgeA from its start instead (flip its direction)"), False),
+        ("App::PropertyBool", "ReverseB", QT_TRANSLATE_NOOP("App::Property", "Join EdgeB at its end instead (flip its direction)"), False),
+        ("App::PropertyIntegerConstraint", "MaxPolygonSize", QT_TRANSLATE_NOOP("App::Property", "Largest Euler polygon size n tried"),
          (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, 1)),
-        ("App::PropertyEnumeration", "Continuity", "G1: tangent continuous (space edges too); G2: "
-                                                   "curvature continuous too (edges in one plane)",
+        ("App::PropertyEnumeration", "Continuity", QT_TRANSLATE_NOOP("App::Property", "G1: tangent continuous (space edges too); G2: "
+                                                   "curvature continuous too (edges in one plane)"),
          CONTINUITY_VALUES),
     )
     OUTPUTS = (
-        ("App::PropertyInteger", "Degree", "Degree of the blend curve"),
-        ("App::PropertyInteger", "PolygonSize", "Euler polygon size n"),
-        ("App::PropertyAngle", "Elevation", "Angle of the end tangents with the middle plane"),
+        ("App::PropertyInteger", "Degree", QT_TRANSLATE_NOOP("App::Property", "Degree of the blend curve")),
+        ("App::PropertyInteger", "PolygonSize", QT_TRANSLATE_NOOP("App::Property", "Euler polygon size n")),
+        ("App::PropertyAngle", "Elevation", QT_TRANSLATE_NOOP("App::Property", "Angle of the end tangents with the middle plane")),
     )
     RENAMED = (("MaxDegree", "MaxPolygonSize"),)
 

@@ -10,7 +10,7 @@ import FreeCAD
 import Part
 
 from freecad_euler.app.edge_geometry import sample_edge
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked
+from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import whole_number
 from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
 from freecad_euler.core.checks import MAX_COORDINATE
@@ -224,11 +224,11 @@ class CurvatureComb(PlainDataProxy):
     Type = "CurvatureComb"
     GROUP = "Comb"
     INPUTS = (
-        ("App::PropertyLinkSubGlobal", "Source", "Object or edges whose curvature is shown", None),
-        ("App::PropertyIntegerConstraint", "Samples", "Teeth per curved edge",
+        ("App::PropertyLinkSubGlobal", "Source", QT_TRANSLATE_NOOP("App::Property", "Object or edges whose curvature is shown"), None),
+        ("App::PropertyIntegerConstraint", "Samples", QT_TRANSLATE_NOOP("App::Property", "Teeth per curved edge"),
          (DEFAULT_SAMPLES, MIN_SAMPLES, MAX_SAMPLES, 1)),
-        ("App::PropertyFloat", "Scale", "Tooth length per unit curvature (0 = automatic)", 0.0),
-        ("App::PropertyBool", "Reverse", "Draw the teeth towards the centre of curvature", False),
+        ("App::PropertyFloat", "Scale", QT_TRANSLATE_NOOP("App::Property", "Tooth length per unit curvature (0 = automatic)"), 0.0),
+        ("App::PropertyBool", "Reverse", QT_TRANSLATE_NOOP("App::Property", "Draw the teeth towards the centre of curvature"), False),
     )
 
     def build(self, obj):

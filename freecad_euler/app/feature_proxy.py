@@ -17,6 +17,10 @@ import FreeCAD
 from freecad_euler.app.containers import place
 from freecad_euler.core.errors import EulerFilletError
 
+#: Marks property descriptions for translation (FreeCAD's property view translates them
+#: in the "App::Property" context, as for its own properties).
+QT_TRANSLATE_NOOP = FreeCAD.Qt.QT_TRANSLATE_NOOP
+
 READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output: shown read-only, never touches
 
 NEW_OBJECT_HOOKS = []      # callables(obj) run for every new feature; filled by the Gui layer

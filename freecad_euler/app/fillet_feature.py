@@ -2,7 +2,7 @@
 
 import FreeCAD
 
-from freecad_euler.app.feature_proxy import PlainDataProxy, linked
+from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
                                               METHOD_VALUES, SIZE_MODES, aligned_corner_sizes, check_corner_sizes,
                                               check_corners, fillet_points, per_corner)
@@ -11,43 +11,43 @@ from freecad_euler.app.polyline_source import named_errors, object_label, read_p
 from freecad_euler.core.chain import CurvedPiece
 
 SIZE_DOCS = {
-    "Setback": "Distance from the corner to where the fillet leaves each edge",
-    "Deviation": "Distance from the corner to the fillet's midpoint on the bisector (next to a curve: "
-                 "to its curvature extremum)",
-    "EdgeFraction": "Fraction of each adjacent edge taken by the fillet (0 < f <= 0.5 shared)",
-    "MinRadius": "Smallest radius of curvature of each fillet",
+    "Setback": QT_TRANSLATE_NOOP("App::Property", "Distance from the corner to where the fillet leaves each edge"),
+    "Deviation": QT_TRANSLATE_NOOP("App::Property", "Distance from the corner to the fillet's midpoint on the bisector (next to a curve: "
+                 "to its curvature extremum)"),
+    "EdgeFraction": QT_TRANSLATE_NOOP("App::Property", "Fraction of each adjacent edge taken by the fillet (0 < f <= 0.5 shared)"),
+    "MinRadius": QT_TRANSLATE_NOOP("App::Property", "Smallest radius of curvature of each fillet"),
 }
 
 INPUTS = (
-    ("App::PropertyLinkSubGlobal", "Base", "Polyline to round: sketch, Draft Wire or Part feature, "
-                                     "optionally with the vertices/edges to round", None),
-    ("App::PropertyEnumeration", "Method", "Bezier: two Euler Bezier halves per corner; "
-                                           "BSpline: one cubic Euler B-spline per corner", METHOD_VALUES),
-    ("App::PropertyEnumeration", "SizeMode", "How Size is measured", list(SIZE_MODES)),
+    ("App::PropertyLinkSubGlobal", "Base", QT_TRANSLATE_NOOP("App::Property", "Polyline to round: sketch, Draft Wire or Part feature, "
+                                     "optionally with the vertices/edges to round"), None),
+    ("App::PropertyEnumeration", "Method", QT_TRANSLATE_NOOP("App::Property", "Bezier: two Euler Bezier halves per corner; "
+                                           "BSpline: one cubic Euler B-spline per corner"), METHOD_VALUES),
+    ("App::PropertyEnumeration", "SizeMode", QT_TRANSLATE_NOOP("App::Property", "How Size is measured"), list(SIZE_MODES)),
     ("App::PropertyFloat", "Size", SIZE_DOCS["Setback"], 1.0),
-    ("App::PropertyIntegerList", "Corners", "Vertex indices to round (empty = all)", None),
-    ("App::PropertyFloatList", "CornerSizes", "Size per entry of Corners, measured as SizeMode says "
-                                              "(0 = the common Size; empty = all common)", None),
-    ("App::PropertyFloatList", "CornerSizesOut", "Setback on the outgoing edge per entry of Corners "
-                                                 "(0 = the same as in: symmetric; Setback mode only)", None),
-    ("App::PropertyIntegerConstraint", "PolygonSize", "Euler polygon size n: 0 = the smallest with "
-                                                      "monotone curvature, else a fixed n",
+    ("App::PropertyIntegerList", "Corners", QT_TRANSLATE_NOOP("App::Property", "Vertex indices to round (empty = all)"), None),
+    ("App::PropertyFloatList", "CornerSizes", QT_TRANSLATE_NOOP("App::Property", "Size per entry of Corners, measured as SizeMode says "
+                                              "(0 = the common Size; empty = all common)"), None),
+    ("App::PropertyFloatList", "CornerSizesOut", QT_TRANSLATE_NOOP("App::Property", "Setback on the outgoing edge per entry of Corners "
+                                                 "(0 = the same as in: symmetric; Setback mode only)"), None),
+    ("App::PropertyIntegerConstraint", "PolygonSize", QT_TRANSLATE_NOOP("App::Property", "Euler polygon size n: 0 = the smallest with "
+                                                      "monotone curvature, else a fixed n"),
      (0, 0, MAX_POLYGON_SIZE, 1)),
-    ("App::PropertyIntegerConstraint", "MaxPolygonSize", "Largest Euler polygon size n tried by the "
-                                                         "automatic choice",
+    ("App::PropertyIntegerConstraint", "MaxPolygonSize", QT_TRANSLATE_NOOP("App::Property", "Largest Euler polygon size n tried by the "
+                                                         "automatic choice"),
      (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, 1)),
 )
 
 OUTPUTS = (
-    ("App::PropertyIntegerList", "RoundedCorners", "Vertex index of each rounded corner"),
-    ("App::PropertyIntegerList", "Degrees", "Degree of the fillet curves per rounded corner"),
-    ("App::PropertyIntegerList", "PolygonSizes", "Euler polygon size n per rounded corner"),
-    ("App::PropertyIntegerList", "PolygonSizesOut", "Euler polygon size n of the second half per rounded "
-                                                    "corner (differs from PolygonSizes only where asymmetric)"),
-    ("App::PropertyFloatList", "MaxCurvature", "Largest curvature of each fillet"),
-    ("App::PropertyFloatList", "MinRadii", "Smallest radius of curvature of each fillet "
-                                           "(1 / MaxCurvature), in mm"),
-    ("App::PropertyIntegerList", "SkippedCorners", "Nearly straight vertices and tangent joints left unrounded"),
+    ("App::PropertyIntegerList", "RoundedCorners", QT_TRANSLATE_NOOP("App::Property", "Vertex index of each rounded corner")),
+    ("App::PropertyIntegerList", "Degrees", QT_TRANSLATE_NOOP("App::Property", "Degree of the fillet curves per rounded corner")),
+    ("App::PropertyIntegerList", "PolygonSizes", QT_TRANSLATE_NOOP("App::Property", "Euler polygon size n per rounded corner")),
+    ("App::PropertyIntegerList", "PolygonSizesOut", QT_TRANSLATE_NOOP("App::Property", "Euler polygon size n of the second half per rounded "
+                                                    "corner (differs from PolygonSizes only where asymmetric)")),
+    ("App::PropertyFloatList", "MaxCurvature", QT_TRANSLATE_NOOP("App::Property", "Largest curvature of each fillet")),
+    ("App::PropertyFloatList", "MinRadii", QT_TRANSLATE_NOOP("App::Property", "Smallest radius of curvature of each fillet "
+                                           "(1 / MaxCurvature), in mm")),
+    ("App::PropertyIntegerList", "SkippedCorners", QT_TRANSLATE_NOOP("App::Property", "Nearly straight vertices and tangent joints left unrounded")),
 )
 
 
