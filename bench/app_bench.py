@@ -81,15 +81,15 @@ def native_fillet_seconds(corners, radius):
         FreeCAD.closeDocument(doc.Name)
 
 
-def euler_sketch_seconds(corners, setback, hold_joints=True):
-    """Median of REPEATS runs of fillet_sketch at every corner (``hold_joints`` as given)."""
+def euler_sketch_seconds(corners, setback, hold_joints=True, method="Bezier"):
+    """Median of REPEATS runs of fillet_sketch at every corner (``hold_joints``, ``method`` as given)."""
     times = []
     for _ in range(REPEATS):
         doc = FreeCAD.newDocument("EulerSketch")
         try:
             sketch = star_sketch(doc, corners)
             times.append(_timed(lambda: freecad_euler.fillet_sketch(
-                sketch, size_mode="Setback", size=setback, hold_joints=hold_joints)))
+                sketch, method=method, size_mode="Setback", size=setback, hold_joints=hold_joints)))
             assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
         finally:
             FreeCAD.closeDocument(doc.Name)
@@ -234,14 +234,15 @@ def _row(benchmark, value, unit, target, ok):
 def rows():
     native = native_fillet_seconds(SKETCH_CORNERS, radius=3.0)
     table = [_row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", None, None)]
-    for hold_joints, joints in ((True, "held G2 joints"), (False, "coincident joints")):
-        euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0, hold_joints=hold_joints)
-        speedup = native / euler
-        table += [
-            _row(f"fillet_sketch, {SKETCH_CORNERS} corners, {joints}", euler, "s", None, None),
-            _row(f"fillet_sketch ({joints}) speed-up over the arc fillet", speedup, "x",
-                 f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
-        ]
+    for method in ("Bezier", "BSpline"):
+        for hold_joints, joints in ((True, "held G2 joints"), (False, "coincident joints")):
+            euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0, hold_joints=hold_joints, method=method)
+            speedup = native / euler
+            table += [
+                _row(f"fillet_sketch {method}, {SKETCH_CORNERS} corners, {joints}", euler, "s", None, None),
+                _row(f"fillet_sketch {method} ({joints}) speed-up over the arc fillet", speedup, "x",
+                     f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
+            ]
     best = recompute_and_floor_seconds(POLYLINE_CORNERS)
     floor = best.pop("floor")
     table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", None, None))
