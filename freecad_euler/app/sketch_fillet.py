@@ -301,6 +301,8 @@ class _Plan:
                 extent_lines |= lines
             else:
                 kept.append(c)
+        if extent_lines:
+            extent_lines |= self._unanchored_corner_lines(extent_lines)
         first_new = len(geometry)
         fillets, fillet_index = [], {}
         for corner in self.corners:
@@ -322,6 +324,23 @@ class _Plan:
         constraints += self._fillet_joints(fillet_index)
         construction = sorted(self.consumed) + list(extents.values())
         return geometry, fillets, extent_geometry, constraints, fillet_index, construction
+
+    def _unanchored_corner_lines(self, extent_lines):
+        """In a sketch whose dimensions keep construction copies of some lines: one line of
+        each corner that would have no untrimmed stand-in, so that every corner's joints can
+        be held at their setbacks (a corner left free lets an edit slide its joints past
+        the fillet's first control points)."""
+        lines = set()
+        for corner in self.corners:
+            sides = (corner.line_in, corner.line_out)
+            if any(line in extent_lines | lines or line in self.consumed for line in sides):
+                continue
+            line = next((line for line in sides if line in self.trimmed and (line, START) not in self.cuts
+                         and (line, END) not in self.cuts and isinstance(self.originals[line], Part.LineSegment)),
+                        None)
+            if line is not None:
+                lines.add(line)
+        return lines
 
     def _extent_ties(self, extents):
         ties = []

@@ -315,12 +315,12 @@ def line_lengths(sketch):
 @pytest.mark.parametrize("hold_joints, setback", [(True, 4.95), (False, 4.99)])
 def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, setback):
     """Issue 14 item 2: 0.1 (0.02) of the horizontal lines left; height edits keep the
-    sketch solved, the line pieces next to a dimensioned line at their lengths (the joints
-    at their setbacks), every piece of positive length, and the joints G2."""
+    sketch solved, every line piece at its length (the joints at their setbacks) and the
+    joints G2."""
     sketch = constrained_rectangle(doc)
     done = freecad_euler.fillet_sketch(sketch, method=method, size_mode="Setback", size=setback,
                                        hold_joints=hold_joints)
-    assert len([c for c in sketch.Constraints if c.Type == "Distance" and c.First < 4]) >= 6   # joints at their setbacks
+    assert len([c for c in sketch.Constraints if c.Type == "Distance" and c.First < 4]) == 8   # joints at their setbacks
     assert_solver_clean(sketch, console)
     height = dimension(sketch, "DistanceY", 12.6)
     for value in (12.978, 13.5, 11.0, 10.0):
@@ -328,11 +328,8 @@ def test_height_edits_keep_little_line_left(doc, console, method, hold_joints, s
         assert_solver_clean(sketch, console)
         doc.recompute()
         assert "Invalid" not in sketch.State
-        lengths = line_lengths(sketch)
-        # the top-left corner touches no dimensioned line: its joints are not held at their setbacks
-        assert lengths[:3] == pytest.approx([10.0 - 2 * setback, value - 2 * setback, 10.0 - 2 * setback],
-                                            abs=1e-7)
-        assert lengths[3] > 0.5
+        expected = [10.0 - 2 * setback, value - 2 * setback] * 2
+        assert line_lengths(sketch) == pytest.approx(expected, abs=1e-7)
         assert len(sketch.Shape.Wires) == 1 and sketch.Shape.Wires[0].isClosed()
         if hold_joints:
             assert tangent_gap(sketch) <= 1e-9
