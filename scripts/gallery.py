@@ -191,11 +191,14 @@ def mixed_profile() -> Example:
     sketch.addConstraint([Sketcher.Constraint("Tangent" if i in (0, 1) else "Coincident", i, 2, (i + 1) % 6, 1)
                           for i in range(6)])
     doc.recompute()
-    fillet = make_fillet(sketch, method="Bezier", size_mode="Setback", size=2.0, comb=False)
+    # a size per corner: 3 at the bottom corner, an asymmetric (1.5, 2.2) line-line corner,
+    # 1.5 and 2 (the common size) where the lines meet the arched top
+    fillet = make_fillet(sketch, method="Bezier", size_mode="Setback", size=2.0, corners=[0, 3, 4, 5],
+                         corner_sizes=[3.0, (1.5, 2.2), 1.5, 0.0], comb=False)
     comb = make_comb(fillet)
     doc.recompute()
-    return Example("mixed_profile", "Lines and arcs: line-line and line-arc corners rounded (Euler Bézier), "
-                   "tangent joints left, arcs kept", doc, [sketch], [fillet], [comb], method=fillet.Method,
+    return Example("mixed_profile", "Lines and arcs: line-line and line-arc corners rounded (Euler Bézier) with "
+                   "a size per corner (one asymmetric), tangent joints left, arcs kept", doc, [sketch], [fillet], [comb], method=fillet.Method,
                    polygon_sizes=list(fillet.PolygonSizes), max_curvature=list(fillet.MaxCurvature))
 
 
