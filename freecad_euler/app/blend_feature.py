@@ -14,7 +14,6 @@ import math
 import numpy as np
 
 import FreeCAD
-import Part
 
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,

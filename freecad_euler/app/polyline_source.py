@@ -247,6 +247,9 @@ def _path_curves(shape, points, closed, label):
                       if k < count and (k + 1) % len(points) == (b if forward else a) and k not in curves]
         if index == 0:
             candidates = [c for c in candidates if c[0] == 0] or candidates
+        if not candidates:
+            raise EulerFilletError(f"{label}: Edge{index + 1} ({type(edge.Curve).__name__}) does not join "
+                                   "the chain's vertices end to end")
         k, forward = candidates[0]
         curves[k] = PathCurve(edge, forward)
     return curves

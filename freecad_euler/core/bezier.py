@@ -70,18 +70,6 @@ def bezier_derivatives(poles: ArrayLike, t: ArrayLike, order: int = 2) -> list[F
     return out
 
 
-def elevate_degree(poles: ArrayLike, degree: int) -> FloatArray:
-    """The same Bézier curve with degree raised to degree (>= its own): each step
-    Q_i = i/(n+1) P_(i-1) + (1 - i/(n+1)) P_i, i = 0 ... n + 1."""
-    poles = np.asarray(poles, dtype=float)
-    while len(poles) - 1 < degree:
-        n = len(poles) - 1
-        w = (np.arange(n + 2) / (n + 1))[:, None]
-        padded = np.concatenate([poles[:1], poles, poles[-1:]])
-        poles = w * padded[:-1] + (1.0 - w) * padded[1:]
-    return poles
-
-
 def split_bezier(coefs: FloatArray, s: float = 0.5) -> tuple[FloatArray, FloatArray]:
     """de Casteljau subdivision at s along the last-but-one axis (or last for 1-D)."""
     work = np.array(coefs, dtype=float)

@@ -32,6 +32,7 @@ from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
 from .polyline import MEET_TOLERANCE, FilletResult, fillet_polyline
 from .segments import Segment, SegmentKind
+from .vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 
@@ -123,11 +124,6 @@ class ChainResult:
         self.skipped += [vertex[v] for v in result.skipped]
 
 
-def _turn(t_in: FloatArray, t_out: FloatArray) -> float:
-    """Unsigned angle between two unit tangents."""
-    return float(np.arctan2(abs(t_in[0] * t_out[1] - t_in[1] * t_out[0]), float(t_in @ t_out)))
-
-
 def _sizes_by_corner(value: object, wanted: list[int], order: list[int], vertex_count: int, what: str) -> dict:
     """A scalar, one value per vertex or one per listed corner -> {corner: value}."""
     if np.ndim(value) == 0:
@@ -184,7 +180,7 @@ def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_c
     MEET_TOLERANCE) is left out, the fillets then meet."""
     for end, edge, at in ((0, run[0], 0), (-1, run[-1], 1)):
         cut = trims[edge, at]
-        if not cut:
+        if not cut or not pieces:      # nothing to cut, or the start's cut consumed the run's one line
             continue
         piece = pieces[end]
         poles = piece.poles.copy()
@@ -223,7 +219,7 @@ def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, e
         return size * min(lengths), None
     if size_kind == "setback":
         return size, None
-    shape = half_shape(np.array([max(_turn(*_tangents(pts, curves, c, edge_count)), checks.STRAIGHT_TOLERANCE)]),
+    shape = half_shape(np.array([max(angle_between(*_tangents(pts, curves, c, edge_count)), checks.STRAIGHT_TOLERANCE)]),
                        FIRST_POLYGON_SIZE, BEZIER)
     per_size = float(shape.setback[0] / (shape.deviation[0] if size_kind == "deviation" else 1.0 / shape.curvature[0]))
 
@@ -304,7 +300,7 @@ def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed
     found = []
     for v in range(0 if closed else 1, edge_count if closed else len(pts) - 1):
         if {(v - 1) % edge_count, v % edge_count} & set(curves) and \
-                _turn(*_tangents(pts, curves, v, edge_count)) < TANGENT_TOLERANCE:
+                angle_between(*_tangents(pts, curves, v, edge_count)) < TANGENT_TOLERANCE:
             found.append(v)
     return found
 

@@ -33,6 +33,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .bezier import elevate_degree
 from .checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
 from .errors import EulerFilletError
 from .half import choose_n
@@ -69,15 +70,6 @@ class CurvedCorner:
     degree: int
     split: Optional[tuple[float, float]]
     max_curvature: float
-
-
-def elevate(poles: FloatArray, degree: int) -> FloatArray:
-    """Bézier poles raised to ``degree`` (exact): b'_i = i/(m+1) b_(i-1) + (1 - i/(m+1)) b_i."""
-    while len(poles) - 1 < degree:
-        m = len(poles) - 1
-        i = np.arange(1, m + 1)[:, None] / (m + 1)
-        poles = np.vstack([poles[:1], i * poles[:-1] + (1.0 - i) * poles[1:], poles[-1:]])
-    return poles
 
 
 def _cross(a: FloatArray, b: FloatArray) -> float:
@@ -260,8 +252,8 @@ def curved_corner(
             return p_s + _as_xy(z * zts)
 
         degree = max(n, MIN_DEGREE)
-        half1 = set_start_curvature(elevate(world(first), degree), ks)
-        half2 = set_end_curvature(elevate(world(second), degree), ke)
+        half1 = set_start_curvature(elevate_degree(world(first), degree), ks)
+        half2 = set_end_curvature(elevate_degree(world(second), degree), ke)
         half1[0], half2[-1] = p_s, p_e
         half2[0] = half1[-1]
         segments = (Segment(SegmentKind.BEZIER, degree, half1), Segment(SegmentKind.BEZIER, degree, half2))

@@ -513,7 +513,7 @@ def hermite_2d(
 
     def build(split: HalfSplit) -> Optional[Blend]:
         return split_record(split, method, lambda z: as_xy(zs + chord * z), curvature_derivative_numerator,
-                            (p_s, p_e), a_e - a_s)
+                            (p_s, p_e), float(sum(split.beta)))    # the pieces' total turning (Theta or Theta -+ 2 pi)
 
     def meets(blend: Blend) -> bool:
         return meets_ends(blend, p_s, t_s, p_e, t_e)

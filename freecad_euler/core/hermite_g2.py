@@ -366,6 +366,7 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     segments = method.g2_segments(world, terms.sizes)
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
-    curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([1.0, edge, edge, 1.0])
+    chord = abs(chord_vector)     # datum holds k_S chord and k_E chord; x holds kappa_a l, kappa_b l
+    curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([chord, edge, edge, chord])
     return G2Blend(method, terms.sizes, terms.ratio, segments, world, edge, tuple(float(v) for v in g),
                    tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)

@@ -6,6 +6,7 @@ import pytest
 import FreeCAD
 
 import freecad_euler
+from freecad_euler.app.fillet_feature import stored_corner_sizes
 from freecad_euler.core.errors import EulerFilletError
 from helpers import (curvature_samples, extremum_count, fillets_of, is_line, joint_gaps, polyline_sketch,  # noqa: F401
                      reopened, vertex_points)
@@ -89,6 +90,8 @@ def test_feature_recomputes_with_edited_sizes(doc, square):
     fillet.CornerSizes = [1.0]
     doc.recompute()
     assert "Invalid" in fillet.State
+    with pytest.raises(EulerFilletError, match="CornerSizes: 1 values for 2 entries of Corners"):
+        stored_corner_sizes(fillet)
 
 
 def test_saved_and_reopened(tmp_path):

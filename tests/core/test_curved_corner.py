@@ -5,7 +5,8 @@ import pytest
 
 from freecad_euler.core import EulerFilletError
 from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
-from freecad_euler.core.curved_corner import curved_corner, elevate, set_start_curvature
+from freecad_euler.core.bezier import elevate_degree
+from freecad_euler.core.curved_corner import curved_corner, set_start_curvature
 from freecad_euler.core.segments import Segment, SegmentKind
 
 
@@ -94,7 +95,7 @@ def test_near_reversal_is_refused():
 
 def test_elevation_and_curvature_move_are_exact():
     poles = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.5], [3.0, 2.0]])
-    raised = elevate(poles, 6)
+    raised = elevate_degree(poles, 6)
     t = np.linspace(0, 1, 7)
     assert np.allclose(Segment(SegmentKind.BEZIER, 6, raised).points(t), Segment(SegmentKind.BEZIER, 3, poles).points(t),
                        atol=1e-14)
