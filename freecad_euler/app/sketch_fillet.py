@@ -19,9 +19,14 @@ that line.  Three collinear poles at a clamped end give the line's tangent
 and zero curvature, so the joints stay tangent and curvature-continuous
 (G2) through later dimension edits and drags; what an edit does not keep
 is the fillet's Euler shape inside (its free poles stay where they were).
-The same constraints hold on FreeCAD 0.20, 1.0 and 1.1 (0.20's endpoint
-"Tangent" to a B-spline turns conflicting after an edit, and no version
-has a curvature constraint).
+At an end on an arc, a construction leg from the joint to pole 1 is tied
+tangent to the arc and keeps its length, and pole 2 keeps its distance
+from the leg: the end curvature c h / |P1 - P0|^2 stays the arc's while
+the arc's radius stays (see ``_hold_curve_joints``).  At an end on a
+B-spline the joint is kept on the line through the neighbour's and the
+fillet's first inner poles (G1).  The same constraints hold on FreeCAD
+0.20, 1.0 and 1.1 (0.20's endpoint "Tangent" to a B-spline turns
+conflicting after an edit, and no version has a curvature constraint).
 
 The sketch's other constraints stay valid:
 
@@ -439,6 +444,23 @@ def _apply(sketch, plan):
     return fillet_index, construction, control
 
 
+def _pole_circle(curve, geo, index, circle):
+    """A construction circle on pole ``index`` of B-spline ``curve`` (sketch geometry ``geo``)
+    and its internal alignment, as the Sketcher's B-spline tool ties them (its radius is
+    the pole's weight); ``circle`` is the index the circle will get."""
+    return (Part.Circle(curve.getPoles()[index], FreeCAD.Vector(0, 0, 1), curve.getWeights()[index]),
+            Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint", circle, MID, geo, index))
+
+
+def _add_control(sketch, added, constraints):
+    """Add construction ``added`` and ``constraints`` in one call each -> the new indices."""
+    first = len(sketch.Geometry)
+    if added:
+        sketch.addGeometry(added, True)
+        sketch.addConstraint(constraints)
+    return list(range(first, first + len(added)))
+
+
 def _hold_joints(sketch, joints, held=()):
     """G2 at the line joints: each fillet's first three poles (and its last three) on the
     line it leaves along.  Pole 0 is the joint itself (coincident); poles 1 and 2 get a
@@ -454,53 +476,86 @@ def _hold_joints(sketch, joints, held=()):
     for geo, pos, line in joints:
         poles = geometry[geo].getPoles()
         inner = (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
-        weights = geometry[geo].getWeights()
         for index in inner:
             circle = first + len(added)
-            # the Sketcher ties a pole circle's radius to the pole's weight
-            added.append(Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), weights[index]))
-            constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint",
-                                                circle, MID, geo, index),
-                            Sketcher.Constraint("PointOnObject", circle, MID, line)]
+            shape, alignment = _pole_circle(geometry[geo], geo, index, circle)
+            added.append(shape)
+            constraints += [alignment, Sketcher.Constraint("PointOnObject", circle, MID, line)]
             if (geo, pos) in held:
                 leg = (poles[index] - (poles[0] if pos == START else poles[-1])).Length
                 constraints.append(Sketcher.Constraint("Distance", circle, MID, geo, pos, leg))
-    sketch.addGeometry(added, True)
-    sketch.addConstraint(constraints)
-    return list(range(first, first + len(added)))
+    return _add_control(sketch, added, constraints)
 
 
 #: Curves a construction line can be tied tangent to (edge to edge) on every FreeCAD version.
 TANGENT_CURVES = (Part.ArcOfCircle, Part.ArcOfEllipse)
 
 
+def _end_legs(poles, pos):
+    """(pole 1, pole 2) indices next to fillet end ``pos``, or None where the other end
+    holds pole 2 too (fewer than 6 poles)."""
+    if len(poles) < 6:
+        return None
+    return (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
+
+
 def _hold_curve_joints(sketch, joints):
-    """G1 at the joints on arcs (of circles or ellipses): the fillet's pole next to the
-    joint carries a pole circle, and a construction line from the joint to it is tied
-    tangent to the arc, so the fillet leaves along the arc's tangent through later edits.
-    (Its end curvature, set to the arc's, has no Sketcher constraint to hold it; a joint on
-    a B-spline is held by its coincidence only.)"""
+    """The joints on curved neighbours.
+
+    On an arc (of a circle or an ellipse), G2: the fillet's poles 1 and 2 carry pole
+    circles; a construction leg from the joint P0 to pole P1 is tied tangent to the arc
+    (G1) and keeps its length |P1 - P0|, and P2 keeps its distance h from the leg's line.
+    At a clamped end of degree p whose first knots are a = u_0 = ... = u_p < u_{p+1} <=
+    u_{p+2}, C'(a) = p (P1 - P0) / (u_{p+1} - a) and the end curvature is
+
+        kappa_0 = c h / |P1 - P0|^2,  c = (p - 1) / p * (u_{p+1} - a) / (u_{p+2} - a),
+
+    c = (p - 1) / p for the Bezier method's joined halves (knots 0, 1, 2 of multiplicities
+    p + 1, p, p + 1) and 1 / 3 for the B-spline method's uniform cubic.  The two distances
+    fix kappa_0 at the arc's curvature as written, whatever the edit does to the rest of
+    the sketch, while the arc's radius (a circle's; on an ellipse, the joint's place on it)
+    stays.
+
+    On a B-spline neighbour, G1: the neighbour's pole next to the joint and the fillet's
+    pole 1 carry pole circles, joined by a construction line that the joint is kept on
+    (a clamped B-spline leaves its end along its first control leg)."""
     geometry = sketch.Geometry
     first = len(geometry)
     added, constraints = [], []
     for geo, pos, curve in joints:
-        if not isinstance(geometry[curve], TANGENT_CURVES):
-            continue
+        neighbour = geometry[curve]
         poles = geometry[geo].getPoles()
-        index = 1 if pos == START else len(poles) - 2
-        circle, line = first + len(added), first + len(added) + 1
+        legs = _end_legs(poles, pos)
         joint = poles[0] if pos == START else poles[-1]
         end = min((START, END), key=lambda p: (sketch.getPoint(curve, p) - joint).Length)
-        added += [Part.Circle(poles[index], FreeCAD.Vector(0, 0, 1), geometry[geo].getWeights()[index]),
-                  Part.LineSegment(joint, poles[index])]
-        # the end-to-end tangency (an angle condition) also puts the line's start on the joint
-        constraints += [Sketcher.Constraint("InternalAlignment:Sketcher::BSplineControlPoint", circle, MID, geo, index),
-                        Sketcher.Constraint("Coincident", line, END, circle, MID),
-                        Sketcher.Constraint("Tangent", line, START, curve, end)]
-    if added:
-        sketch.addGeometry(added, True)
-        sketch.addConstraint(constraints)
-    return list(range(first, first + len(added)))
+        index = 1 if pos == START else len(poles) - 2
+        circle = first + len(added)
+        if isinstance(neighbour, TANGENT_CURVES):
+            line = circle + 1
+            shape, alignment = _pole_circle(geometry[geo], geo, index, circle)
+            added += [shape, Part.LineSegment(joint, poles[index])]
+            # the end-to-end tangency (an angle condition) also puts the line's start on the joint
+            constraints += [alignment, Sketcher.Constraint("Coincident", line, END, circle, MID),
+                            Sketcher.Constraint("Tangent", line, START, curve, end)]
+            if legs is None:
+                continue
+            leg = poles[legs[0]] - joint
+            height = abs(leg.cross(poles[legs[1]] - joint).z) / leg.Length
+            shape, alignment = _pole_circle(geometry[geo], geo, legs[1], line + 1)
+            added.append(shape)
+            constraints += [alignment, Sketcher.Constraint("Distance", line, leg.Length),
+                            Sketcher.Constraint("Distance", line + 1, MID, line, height)]
+        elif isinstance(neighbour, Part.BSplineCurve) and not neighbour.isPeriodic():
+            other = 1 if end == START else neighbour.NbPoles - 2
+            line = circle + 2
+            fillet_circle, fillet_alignment = _pole_circle(geometry[geo], geo, index, circle)
+            curve_circle, curve_alignment = _pole_circle(neighbour, curve, other, circle + 1)
+            added += [fillet_circle, curve_circle, Part.LineSegment(neighbour.getPoles()[other], poles[index])]
+            constraints += [fillet_alignment, curve_alignment,
+                            Sketcher.Constraint("Coincident", line, START, circle + 1, MID),
+                            Sketcher.Constraint("Coincident", line, END, circle, MID),
+                            Sketcher.Constraint("PointOnObject", geo, pos, line)]
+    return _add_control(sketch, added, constraints)
 
 
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
