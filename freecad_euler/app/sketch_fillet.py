@@ -499,6 +499,35 @@ def _end_legs(poles, pos):
     return (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
 
 
+def end_curvature_factor(curve, pos):
+    """c of kappa_0 = c h / |P1 - P0|^2 at end ``pos`` of clamped B-spline ``curve``:
+    (p - 1) / p * (u_{p+1} - a) / (u_{p+2} - a) at the start (a = u_p), mirrored at the end."""
+    p = curve.Degree
+    full = [k for k, m in zip(curve.getKnots(), curve.getMultiplicities()) for _ in range(m)]
+    if pos == END:
+        full = [-k for k in reversed(full)]
+    return (p - 1) / p * (full[p + 1] - full[p]) / (full[p + 2] - full[p])
+
+
+def _radius_following(curve, pos, joint, leg, arc, first):
+    """Construction lines A (joint -> Y), B (Y -> the arc's centre O), C (Y -> pole 2, to be
+    kept parallel to the leg) that keep the height of pole 2 over the leg at
+    |P1 - P0|^2 / (c R): with |A| = g = |P1 - P0| / sqrt(c) and A perpendicular to B, Y lies
+    on the circle over the diameter P0 O, and its height over the tangent is g^2 / R
+    (Euclid's leg theorem).  Y is put behind the joint so that C never shrinks to a point.
+    -> (lines, the constraints among them; ``first`` is A's index)."""
+    g = leg.Length / np.sqrt(end_curvature_factor(curve, pos))
+    normal = arc.Center - joint
+    radius = normal.Length
+    height = g * g / radius
+    y = joint + normal * (height / radius) - leg * (np.sqrt(max(g * g - height * height, 0.0)) / leg.Length)
+    pole = curve.getPoles()[2 if pos == START else curve.NbPoles - 3]
+    a, b, c = first, first + 1, first + 2
+    return ([Part.LineSegment(joint, y), Part.LineSegment(y, arc.Center), Part.LineSegment(y, pole)],
+            [Sketcher.Constraint("Distance", a, float(g)), Sketcher.Constraint("Coincident", b, START, a, END),
+             Sketcher.Constraint("Perpendicular", a, b), Sketcher.Constraint("Coincident", c, START, a, END)])
+
+
 def _hold_curve_joints(sketch, joints):
     """The joints on curved neighbours.
 
@@ -540,11 +569,19 @@ def _hold_curve_joints(sketch, joints):
             if legs is None:
                 continue
             leg = poles[legs[0]] - joint
-            height = abs(leg.cross(poles[legs[1]] - joint).z) / leg.Length
             shape, alignment = _pole_circle(geometry[geo], geo, legs[1], line + 1)
             added.append(shape)
-            constraints += [alignment, Sketcher.Constraint("Distance", line, leg.Length),
-                            Sketcher.Constraint("Distance", line + 1, MID, line, height)]
+            constraints += [alignment, Sketcher.Constraint("Distance", line, leg.Length)]
+            if isinstance(neighbour, Part.ArcOfCircle):
+                pieces, ties = _radius_following(geometry[geo], pos, joint, leg, neighbour, line + 2)
+                added += pieces
+                constraints += ties + [Sketcher.Constraint("Coincident", line + 2, START, geo, pos),
+                                       Sketcher.Constraint("Coincident", line + 4, END, line + 1, MID),
+                                       Sketcher.Constraint("Parallel", line + 4, line),
+                                       Sketcher.Constraint("Coincident", line + 3, END, curve, MID)]
+            else:
+                height = abs(leg.cross(poles[legs[1]] - joint).z) / leg.Length
+                constraints.append(Sketcher.Constraint("Distance", line + 1, MID, line, height))
         elif isinstance(neighbour, Part.BSplineCurve) and not neighbour.isPeriodic():
             other = 1 if end == START else neighbour.NbPoles - 2
             line = circle + 2

@@ -330,16 +330,17 @@ def fillet_joints(wire):
 
 
 @pytest.mark.parametrize("method", METHODS)
-def test_dimension_edits_keep_the_arc_joints_tangent(doc, console, method):
+def test_radius_edits_keep_the_arc_joints_g2(doc, console, method):
     """A half disc with its radius and its centre's place dimensioned: after each edit of the
-    radius the sketch solves, every fillet joint stays tangent, the joints on the line stay
-    curvature-continuous (the arc joints' curvature is not held by a constraint)."""
+    radius the sketch solves and every fillet joint stays tangent and curvature-continuous,
+    the arc joints too (their poles 1 and 2 follow the radius: see _hold_curve_joints)."""
     sketch = profile_sketch(doc, half_disc())
     sketch.addConstraint([Sketcher.Constraint("Radius", 1, 5.0), Sketcher.Constraint("Coincident", 1, 3, -1, 1),
                           Sketcher.Constraint("PointOnObject", 0, 1, -1)])
     assert sketch.solve() == 0
     done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
-    assert len(done.control_geometry) == 2 * 2 + 2 * 2     # line joints: 2 pole circles; arc joints: circle + line
+    # line joints: 2 pole circles; arc joints: 2 pole circles, the tangent leg and 3 lines to the centre
+    assert len(done.control_geometry) == 2 * 2 + 2 * 6
     solved_wire(doc, sketch, console)
     radius = [c.Type for c in sketch.Constraints].index("Radius")
     for value in (5.5, 6.0, 4.5):
@@ -348,9 +349,9 @@ def test_dimension_edits_keep_the_arc_joints_tangent(doc, console, method):
         arcs = [e for e in wire.Edges if isinstance(e.Curve, Part.Circle)]
         assert len(arcs) == 1 and arcs[0].Curve.Radius == pytest.approx(value)
         joints = fillet_joints(wire)
-        assert len(joints) == 4
+        assert len(joints) == 4 and sum(not g[2] for g in joints) == 2
         assert max(g[0] for g in joints) <= 1e-9
-        assert max(g[1] for g in joints if g[2]) <= 1e-7
+        assert max(g[1] for g in joints) <= 1e-7
 
 
 def ellipse_and_bspline():
@@ -424,7 +425,7 @@ def test_every_size_mode_next_to_arcs(doc, size_mode, size):
 def test_constraints_on_the_arcs_stay_valid(doc, console):
     """A lens whose arcs are Equal, one with a Radius, its corner points dimensioned: after
     fillet_sketch the sketch solves clean; the arcs keep their circle through a radius edit
-    and the fillets stay tangent to them."""
+    and the fillets stay G2 to them."""
     sketch = profile_sketch(doc, lens())
     sketch.addConstraint([Sketcher.Constraint("Equal", 0, 1), Sketcher.Constraint("Radius", 0, 10.0),
                           Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 6.0),
@@ -439,7 +440,8 @@ def test_constraints_on_the_arcs_stay_valid(doc, console):
         wire = solved_wire(doc, sketch, console)
         arcs = [e for e in wire.Edges if isinstance(e.Curve, Part.Circle)]
         assert len(arcs) == 2 and [a.Curve.Radius for a in arcs] == pytest.approx([value, value])
-        assert max(g[0] for g in fillet_joints(wire)) <= 1e-9
+        joints = fillet_joints(wire)
+        assert max(g[0] for g in joints) <= 1e-9 and max(g[1] for g in joints) <= 1e-7   # G2 at the arc joints
 
 
 def test_a_wire_with_a_reversed_arc_edge(doc):
