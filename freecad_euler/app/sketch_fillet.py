@@ -367,17 +367,23 @@ class _Plan:
             return extents[line]
         return line if line in self.consumed else None
 
+    def _reaches_corner(self, geo):
+        """Whether (the extension of) ``geo`` passes through its corners: lines, circles and
+        ellipses do; a trimmed B-spline ends short of them."""
+        return not isinstance(self.originals[geo], Part.BSplineCurve)
+
     def _corner_relations(self, extents):
-        """Keep each corner point of an extent copy or consumed line on the other line."""
+        """Keep each corner point of an extent copy or consumed line on the other line (or
+        circle, ellipse; next to a B-spline the copy's corner end is left free)."""
         relations = []
         for corner in self.corners:
             a = self._stand_in(corner.line_in, extents)
             b = self._stand_in(corner.line_out, extents)
             if a is not None and b is not None:
                 relations.append(Sketcher.Constraint("Coincident", a, corner.pos_in, b, corner.pos_out))
-            elif a is not None:
+            elif a is not None and self._reaches_corner(corner.line_out):
                 relations.append(Sketcher.Constraint("PointOnObject", a, corner.pos_in, corner.line_out))
-            elif b is not None:
+            elif b is not None and self._reaches_corner(corner.line_in):
                 relations.append(Sketcher.Constraint("PointOnObject", b, corner.pos_out, corner.line_in))
         return relations
 
