@@ -14,10 +14,9 @@ import Sketcher
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 import freecad_euler
-from freecad_euler.app.sketch_fillet import sketch_state
 from helpers import V, console, edge_ends  # noqa: F401
 from test_mixed_chain import METHODS, arc, ellipse_and_bspline, fillet_joints, lens, profile_sketch, solved_wire
-from test_sketch_fillet import dimension
+from test_sketch_fillet import assert_edits_solved, dimension, edit_dimension
 
 SETBACK = 1.0
 #: The measured G2 bar at every fillet joint: tangent gap (rad) and |delta kappa| * fillet size.
@@ -225,12 +224,7 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
                         or new["Radius"] < new["DistanceY"] / 2 * (1 + ROOM)):
                     counts["no room, not drawn"] += 1
                     continue
-                before = sketch_state(sketch)
-                try:
-                    sketch.setDatum(dimension(sketch, kind, size[kind]), FreeCAD.Units.Quantity(f"{value} mm"))
-                except ValueError:
-                    assert sketch_state(sketch) == before
-                    counts["refused"] += 1
+                if not edit_dimension(sketch, kind, size[kind], value, counts):
                     continue
                 size = new
                 assert_g2_at_every_joint(doc, sketch, console, 2)
@@ -240,5 +234,4 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
             FreeCAD.closeDocument(doc.Name)
 
     run()
-    assert counts["solved"] >= 30, counts
-    assert counts["refused"] <= counts["solved"] // 10, counts
+    assert_edits_solved(counts)

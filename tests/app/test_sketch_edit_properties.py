@@ -13,8 +13,8 @@ import FreeCAD
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 import freecad_euler
-from freecad_euler.app.sketch_fillet import sketch_state
-from test_sketch_fillet import constrained_rectangle, curvature_gap, dimension, line_lengths, tangent_gap
+from test_sketch_fillet import (assert_edits_solved, constrained_rectangle, curvature_gap, edit_dimension, line_lengths,
+                                tangent_gap)
 
 EDIT_SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
 #: Smallest piece of line an edit leaves, relative to the setback.
@@ -44,12 +44,7 @@ def test_dimension_edits_after_fillet_sketch_keep_the_contract():
                 if value < 2 * setback * (1 + ROOM):
                     counts["no room, not drawn"] += 1
                     continue
-                before = sketch_state(sketch)
-                try:
-                    sketch.setDatum(dimension(sketch, kind, size[kind]), FreeCAD.Units.Quantity(f"{value} mm"))
-                except ValueError:
-                    assert sketch_state(sketch) == before
-                    counts["refused"] += 1
+                if not edit_dimension(sketch, kind, size[kind], value, counts):
                     continue
                 size[kind] = value
                 assert sketch.solve() == 0
@@ -69,5 +64,4 @@ def test_dimension_edits_after_fillet_sketch_keep_the_contract():
             FreeCAD.closeDocument(doc.Name)
 
     run()
-    assert counts["solved"] >= 30, counts
-    assert counts["refused"] <= counts["solved"] // 10, counts
+    assert_edits_solved(counts)

@@ -307,6 +307,25 @@ def dimension(sketch, kind, value):
     return [i for i, c in enumerate(sketch.Constraints) if c.Type == kind and c.Value == value][0]
 
 
+def edit_dimension(sketch, kind, old, new, counts):
+    """Set the ``kind`` dimension of value ``old`` to ``new``: True if the Sketcher takes it;
+    where it refuses (ValueError) the sketch must be as it was, and the refusal is counted."""
+    before = sketch_state(sketch)
+    try:
+        sketch.setDatum(dimension(sketch, kind, old), FreeCAD.Units.Quantity(f"{new} mm"))
+    except ValueError:
+        assert sketch_state(sketch) == before
+        counts["refused"] += 1
+        return False
+    return True
+
+
+def assert_edits_solved(counts, solved=30):
+    """A property test's tally of edits: at least ``solved`` solved, at most one in ten refused."""
+    assert counts["solved"] >= solved, counts
+    assert counts["refused"] <= counts["solved"] // 10, counts
+
+
 def line_lengths(sketch):
     return [sketch.Geometry[i].length() for i in range(4)]
 
