@@ -20,9 +20,10 @@ and zero curvature, so the joints stay tangent and curvature-continuous
 (G2) through later dimension edits and drags; what an edit does not keep
 is the fillet's Euler shape inside (its free poles stay where they were).
 At an end on an arc, a construction leg from the joint to pole 1 is tied
-tangent to the arc and keeps its length, and pole 2 keeps its distance
-from the leg: the end curvature c h / |P1 - P0|^2 stays the arc's while
-the arc's radius stays (see ``_hold_curve_joints``).  At an end on a
+tangent to the arc and keeps its length, and pole 2's height h over the
+leg is held so that the end curvature c h / |P1 - P0|^2 is the arc's: on
+a circle through construction lines to its centre that make h follow the
+radius, on an ellipse at its written value (see ``_hold_curve_joints``).  At an end on a
 B-spline the joint is kept on the line through the neighbour's and the
 fillet's first inner poles (G1).  The same constraints hold on FreeCAD
 0.20, 1.0 and 1.1 (0.20's endpoint "Tangent" to a B-spline turns
@@ -497,14 +498,6 @@ def _hold_joints(sketch, joints, held=()):
 TANGENT_CURVES = (Part.ArcOfCircle, Part.ArcOfEllipse)
 
 
-def _end_legs(poles, pos):
-    """(pole 1, pole 2) indices next to fillet end ``pos``, or None where the other end
-    holds pole 2 too (fewer than 6 poles)."""
-    if len(poles) < 6:
-        return None
-    return (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
-
-
 def end_curvature_factor(curve, pos):
     """c of kappa_0 = c h / |P1 - P0|^2 at end ``pos`` of clamped B-spline ``curve``:
     (p - 1) / p * (u_{p+1} - a) / (u_{p+2} - a) at the start (a = u_p), mirrored at the end."""
@@ -515,41 +508,59 @@ def end_curvature_factor(curve, pos):
     return (p - 1) / p * (full[p + 1] - full[p]) / (full[p + 2] - full[p])
 
 
-def _radius_following(curve, pos, joint, leg, arc, first):
-    """Construction lines A (joint -> Y), B (Y -> the arc's centre O), C (Y -> pole 2, to be
-    kept parallel to the leg) that keep the height of pole 2 over the leg at
-    |P1 - P0|^2 / (c R): with |A| = g = |P1 - P0| / sqrt(c) and A perpendicular to B, Y lies
-    on the circle over the diameter P0 O, and its height over the tangent is g^2 / R
-    (Euclid's leg theorem).  Y is put behind the joint so that C never shrinks to a point.
-    -> (lines, the constraints among them; ``first`` is A's index)."""
+def _radius_following(fillet, pos, arc, joint, leg_line, pole_circle, first):
+    """Construction lines A (joint P0 -> Y), B (Y -> the arc's centre O) and C (Y -> pole 2)
+    with |A| = g = |P1 - P0| / sqrt(c), A perpendicular to B and C parallel to the leg:
+    Y lies on the circle over the diameter P0 O at g from P0, so its height over the
+    tangent is g^2 / R (Euclid's leg theorem), and C gives pole 2 that height,
+    h = |P1 - P0|^2 / (c R), the one with kappa_0 = 1 / R.  Y is put behind the joint so
+    that C never shrinks to a point.  ``first`` is A's index -> (lines, constraints)."""
+    curve = fillet.geometry
+    poles = curve.getPoles()
+    pole_1, pole_2 = (poles[1], poles[2]) if pos == START else (poles[-2], poles[-3])
+    leg = pole_1 - joint
     g = leg.Length / np.sqrt(end_curvature_factor(curve, pos))
-    normal = arc.Center - joint
-    radius = normal.Length
-    height = g * g / radius
-    y = joint + normal * (height / radius) - leg * (np.sqrt(max(g * g - height * height, 0.0)) / leg.Length)
-    pole = curve.getPoles()[2 if pos == START else curve.NbPoles - 3]
+    normal = arc.geometry.Center - joint
+    height = g * g / normal.Length
+    y = joint + normal * (height / normal.Length) - leg * (np.sqrt(max(g * g - height * height, 0.0)) / leg.Length)
     a, b, c = first, first + 1, first + 2
-    return ([Part.LineSegment(joint, y), Part.LineSegment(y, arc.Center), Part.LineSegment(y, pole)],
-            [Sketcher.Constraint("Distance", a, float(g)), Sketcher.Constraint("Coincident", b, START, a, END),
-             Sketcher.Constraint("Perpendicular", a, b), Sketcher.Constraint("Coincident", c, START, a, END)])
+    lines = [Part.LineSegment(joint, y), Part.LineSegment(y, arc.geometry.Center), Part.LineSegment(y, pole_2)]
+    return lines, [Sketcher.Constraint("Coincident", a, START, fillet.index, pos),
+                   Sketcher.Constraint("Distance", a, float(g)),
+                   Sketcher.Constraint("Coincident", b, START, a, END),
+                   Sketcher.Constraint("Coincident", b, END, arc.index, MID),
+                   Sketcher.Constraint("Perpendicular", a, b),
+                   Sketcher.Constraint("Coincident", c, START, a, END),
+                   Sketcher.Constraint("Coincident", c, END, pole_circle, MID),
+                   Sketcher.Constraint("Parallel", c, leg_line)]
+
+
+@dataclass
+class _Geo:
+    """A sketch geometry and its index."""
+
+    index: int
+    geometry: object
 
 
 def _hold_curve_joints(sketch, joints):
     """The joints on curved neighbours.
 
-    On an arc (of a circle or an ellipse), G2: the fillet's poles 1 and 2 carry pole
-    circles; a construction leg from the joint P0 to pole P1 is tied tangent to the arc
-    (G1) and keeps its length |P1 - P0|, and P2 keeps its distance h from the leg's line.
-    At a clamped end of degree p whose first knots are a = u_0 = ... = u_p < u_{p+1} <=
-    u_{p+2}, C'(a) = p (P1 - P0) / (u_{p+1} - a) and the end curvature is
+    On an arc (of a circle or an ellipse): the fillet's poles 1 and 2 carry pole circles;
+    a construction leg from the joint P0 to pole P1 is tied tangent to the arc (G1) and
+    keeps its length |P1 - P0|.  At a clamped end of degree p whose first knots are
+    a = u_0 = ... = u_p < u_{p+1} <= u_{p+2}, C'(a) = p (P1 - P0) / (u_{p+1} - a) and the
+    end curvature is
 
         kappa_0 = c h / |P1 - P0|^2,  c = (p - 1) / p * (u_{p+1} - a) / (u_{p+2} - a),
 
-    c = (p - 1) / p for the Bezier method's joined halves (knots 0, 1, 2 of multiplicities
-    p + 1, p, p + 1) and 1 / 3 for the B-spline method's uniform cubic.  The two distances
-    fix kappa_0 at the arc's curvature as written, whatever the edit does to the rest of
-    the sketch, while the arc's radius (a circle's; on an ellipse, the joint's place on it)
-    stays.
+    with h the height of P2 over the leg: c = (p - 1) / p for the Bezier method's joined
+    halves (knots 0, 1, 2 of multiplicities p + 1, p, p + 1), 1 / 3 for the B-spline
+    method's cubic (uniform knots at its ends).  On a circle h follows the radius,
+    h = |P1 - P0|^2 / (c R) (``_radius_following``), so the joint stays G2 through any edit
+    the construction can follow; on an ellipse h is fixed, which keeps kappa_0 as written
+    (the ellipse's while it and the joint's place on it stay).  A fillet of fewer than 6
+    poles (pole 2 also held by its other end) gets the G1 leg only.
 
     On a B-spline neighbour, G1: the neighbour's pole next to the joint and the fillet's
     pole 1 carry pole circles, joined by a construction line that the joint is kept on
@@ -558,42 +569,39 @@ def _hold_curve_joints(sketch, joints):
     first = len(geometry)
     added, constraints = [], []
     for geo, pos, curve in joints:
-        neighbour = geometry[curve]
-        poles = geometry[geo].getPoles()
-        legs = _end_legs(poles, pos)
+        fillet, neighbour = _Geo(geo, geometry[geo]), _Geo(curve, geometry[curve])
+        poles = fillet.geometry.getPoles()
         joint = poles[0] if pos == START else poles[-1]
         end = min((START, END), key=lambda p: (sketch.getPoint(curve, p) - joint).Length)
-        index = 1 if pos == START else len(poles) - 2
+        index_1, index_2 = (1, 2) if pos == START else (len(poles) - 2, len(poles) - 3)
         circle = first + len(added)
-        if isinstance(neighbour, TANGENT_CURVES):
+        if isinstance(neighbour.geometry, TANGENT_CURVES):
             line = circle + 1
-            shape, alignment = _pole_circle(geometry[geo], geo, index, circle)
-            added += [shape, Part.LineSegment(joint, poles[index])]
+            shape, alignment = _pole_circle(fillet.geometry, geo, index_1, circle)
+            added += [shape, Part.LineSegment(joint, poles[index_1])]
             # the end-to-end tangency (an angle condition) also puts the line's start on the joint
             constraints += [alignment, Sketcher.Constraint("Coincident", line, END, circle, MID),
                             Sketcher.Constraint("Tangent", line, START, curve, end)]
-            if legs is None:
+            if len(poles) < 6:
                 continue
-            leg = poles[legs[0]] - joint
-            shape, alignment = _pole_circle(geometry[geo], geo, legs[1], line + 1)
+            leg = poles[index_1] - joint
+            pole_circle = line + 1
+            shape, alignment = _pole_circle(fillet.geometry, geo, index_2, pole_circle)
             added.append(shape)
             constraints += [alignment, Sketcher.Constraint("Distance", line, leg.Length)]
-            if isinstance(neighbour, Part.ArcOfCircle):
-                pieces, ties = _radius_following(geometry[geo], pos, joint, leg, neighbour, line + 2)
-                added += pieces
-                constraints += ties + [Sketcher.Constraint("Coincident", line + 2, START, geo, pos),
-                                       Sketcher.Constraint("Coincident", line + 4, END, line + 1, MID),
-                                       Sketcher.Constraint("Parallel", line + 4, line),
-                                       Sketcher.Constraint("Coincident", line + 3, END, curve, MID)]
+            if isinstance(neighbour.geometry, Part.ArcOfCircle):
+                lines, ties = _radius_following(fillet, pos, neighbour, joint, line, pole_circle, pole_circle + 1)
+                added += lines
+                constraints += ties
             else:
-                height = abs(leg.cross(poles[legs[1]] - joint).z) / leg.Length
-                constraints.append(Sketcher.Constraint("Distance", line + 1, MID, line, height))
-        elif isinstance(neighbour, Part.BSplineCurve) and not neighbour.isPeriodic():
-            other = 1 if end == START else neighbour.NbPoles - 2
+                height = abs(leg.cross(poles[index_2] - joint).z) / leg.Length
+                constraints.append(Sketcher.Constraint("Distance", pole_circle, MID, line, height))
+        elif isinstance(neighbour.geometry, Part.BSplineCurve) and not neighbour.geometry.isPeriodic():
+            other = 1 if end == START else neighbour.geometry.NbPoles - 2
             line = circle + 2
-            fillet_circle, fillet_alignment = _pole_circle(geometry[geo], geo, index, circle)
-            curve_circle, curve_alignment = _pole_circle(neighbour, curve, other, circle + 1)
-            added += [fillet_circle, curve_circle, Part.LineSegment(neighbour.getPoles()[other], poles[index])]
+            fillet_circle, fillet_alignment = _pole_circle(fillet.geometry, geo, index_1, circle)
+            curve_circle, curve_alignment = _pole_circle(neighbour.geometry, curve, other, circle + 1)
+            added += [fillet_circle, curve_circle, Part.LineSegment(neighbour.geometry.getPoles()[other], poles[index_1])]
             constraints += [fillet_alignment, curve_alignment,
                             Sketcher.Constraint("Coincident", line, START, circle + 1, MID),
                             Sketcher.Constraint("Coincident", line, END, circle, MID),
