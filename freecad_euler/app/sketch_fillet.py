@@ -77,8 +77,8 @@ class SketchFillet:
     """What ``fillet_sketch`` wrote: the core result, the degree per rounded corner and
     the new geometry indices (fillet: one B-spline per rounded corner, in corner order --
     for the Bezier method its two halves joined at knot 1; construction: consumed lines
-    and extent copies; control: the pole circles (and, on arcs, tangent lines) that hold
-    the joints)."""
+    and extent copies; control: the pole circles and, on curved neighbours, the construction
+    lines that hold the joints)."""
 
     result: object
     degrees: list
