@@ -1,5 +1,5 @@
 """fillet_sketch on dimensioned sketches that mix lines and arcs (issue 10 item 3): the joints on
-arcs stay G2 -- measured on the sketch's own geometry -- after fillet_sketch and after edits of
+arcs (convex and concave) stay G2 -- measured on the sketch's own geometry -- after fillet_sketch and after edits of
 line lengths, corner positions and arc radii, each moving a corner by a fraction of the
 setback; the sketch solves with no redundant, conflicting or malformed constraints.  Joints on
 a B-spline neighbour stay tangent (G1)."""
@@ -85,6 +85,20 @@ def arched_window(doc):
         Sketcher.Constraint("Radius", 2, radius)])
 
 
+def sagging_top(doc, radius=8.0):
+    """A 10 x 6 rectangle whose top side is an arc sagging into it (its centre above): two
+    line-arc corners at a concave arc, its lines and radius dimensioned."""
+    rise = math.sqrt(radius * radius - 25)
+    half = math.atan2(rise, 5)
+    geometry = [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), Part.LineSegment(V(10, 0, 0), V(10, 6, 0)),
+                arc((5, 6 + rise), radius, math.pi + half, 2 * math.pi - half), Part.LineSegment(V(0, 6, 0), V(0, 0, 0))]
+    return dimensioned(doc, geometry, [
+        Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Vertical", 1), Sketcher.Constraint("Vertical", 3),
+        Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 0.0), Sketcher.Constraint("DistanceY", -1, 1, 0, 1, 0.0),
+        Sketcher.Constraint("DistanceX", 0, 1, 0, 2, 10.0), Sketcher.Constraint("DistanceY", 1, 1, 1, 2, 6.0),
+        Sketcher.Constraint("Radius", 2, radius)])
+
+
 def dimensioned_lens(doc):
     """Two Equal arcs of radius 10 through (-6, 0) and (6, 0) (two arc-arc corners), the corners
     on the x axis at dimensioned places."""
@@ -103,6 +117,8 @@ SHAPES = {
                                 ("DistanceY", 3.0, 2.6), ("Radius", 6.0, 6.5)]),
     "arched_window": (arched_window, 2, [("DistanceX", 10.0, 10.4), ("DistanceY", 5.0, 4.7),
                                          ("Radius", math.hypot(5, 5), 7.4)]),
+    "sagging_top": (sagging_top, 2, [("Radius", 8.0, 8.5), ("DistanceX", 10.0, 10.4), ("Radius", 8.5, 7.0),
+                                     ("DistanceY", 6.0, 5.6)]),
     "lens": (dimensioned_lens, 4, [("DistanceX", 6.0, 6.3), ("DistanceX", 6.0, 5.6), ("Radius", 10.0, 10.5)]),
 }
 
