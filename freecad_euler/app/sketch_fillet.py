@@ -601,7 +601,8 @@ def _hold_curve_joints(sketch, joints):
             line = circle + 2
             fillet_circle, fillet_alignment = _pole_circle(fillet.geometry, geo, index_1, circle)
             curve_circle, curve_alignment = _pole_circle(neighbour.geometry, curve, other, circle + 1)
-            added += [fillet_circle, curve_circle, Part.LineSegment(neighbour.geometry.getPoles()[other], poles[index_1])]
+            leg = Part.LineSegment(neighbour.geometry.getPoles()[other], poles[index_1])
+            added += [fillet_circle, curve_circle, leg]
             constraints += [fillet_alignment, curve_alignment,
                             Sketcher.Constraint("Coincident", line, START, circle + 1, MID),
                             Sketcher.Constraint("Coincident", line, END, circle, MID),

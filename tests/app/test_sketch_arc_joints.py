@@ -1,8 +1,8 @@
 """fillet_sketch on dimensioned sketches that mix lines and arcs (issue 10 item 3): the joints on
-arcs (convex and concave) stay G2 -- measured on the sketch's own geometry -- after fillet_sketch and after edits of
-line lengths, corner positions and arc radii, each moving a corner by a fraction of the
-setback; the sketch solves with no redundant, conflicting or malformed constraints.  Joints on
-a B-spline neighbour stay tangent (G1)."""
+arcs (convex and concave) stay G2 -- measured on the sketch's own geometry -- after
+fillet_sketch and after edits of line lengths, corner positions and arc radii, each moving a
+corner by a fraction of the setback; the sketch solves with no redundant, conflicting or
+malformed constraints.  Joints on a B-spline neighbour stay tangent (G1)."""
 import math
 from collections import Counter
 
@@ -63,7 +63,8 @@ def cornered_slot(doc):
                 Part.LineSegment(V(10, 3, 0), V(12, 0, 0)), Part.LineSegment(V(12, 0, 0), V(20, 0, 0)),
                 side_arc(20.0, 10.0, 6.0, True)]
     return dimensioned(doc, geometry, [
-        Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Horizontal", 2), Sketcher.Constraint("Horizontal", 5),
+        Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Horizontal", 2),
+        Sketcher.Constraint("Horizontal", 5),
         Sketcher.Constraint("DistanceX", -1, 1, 2, 1, 0.0), Sketcher.Constraint("DistanceY", -1, 1, 2, 1, 0.0),
         Sketcher.Constraint("DistanceX", 2, 1, 0, 2, 0.0), Sketcher.Constraint("DistanceX", 0, 2, 0, 1, 20.0),
         Sketcher.Constraint("DistanceX", 2, 1, 2, 2, 8.0), Sketcher.Constraint("DistanceX", 5, 1, 5, 2, 8.0),
@@ -91,7 +92,8 @@ def sagging_top(doc, radius=8.0):
     rise = math.sqrt(radius * radius - 25)
     half = math.atan2(rise, 5)
     geometry = [Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), Part.LineSegment(V(10, 0, 0), V(10, 6, 0)),
-                arc((5, 6 + rise), radius, math.pi + half, 2 * math.pi - half), Part.LineSegment(V(0, 6, 0), V(0, 0, 0))]
+                arc((5, 6 + rise), radius, math.pi + half, 2 * math.pi - half),
+                Part.LineSegment(V(0, 6, 0), V(0, 0, 0))]
     return dimensioned(doc, geometry, [
         Sketcher.Constraint("Horizontal", 0), Sketcher.Constraint("Vertical", 1), Sketcher.Constraint("Vertical", 3),
         Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 0.0), Sketcher.Constraint("DistanceY", -1, 1, 0, 1, 0.0),
