@@ -137,15 +137,16 @@ def _sizes_by_corner(value: object, wanted: list[int], order: list[int], vertex_
                            f"corner ({len(order)}), got {len(values)}")
 
 
-def _symmetric_size(value: object, corner: int) -> object:
-    """A corner next to a curve takes one size: an (L_in, L_out) pair only if L_in = L_out."""
+def _curved_size(value: object, corner: int, size_kind: str) -> object:
+    """A corner next to a curve takes one size, or in the setback mode an (L_in, L_out)
+    pair of arc lengths along the incoming and the outgoing neighbour."""
     if np.ndim(value) == 0:
         return value
-    inner, outer = checks.as_vector(value, f"corner {corner}: setback pair", 2)
-    if inner != outer:
-        raise EulerFilletError(f"corner {corner}: setbacks ({inner:g}, {outer:g}) differ; (L_in, L_out) pairs "
-                               "are for corners between two lines, a corner next to a curve takes one setback")
-    return inner
+    if size_kind != "setback":
+        raise EulerFilletError(f"corner {corner}: {size_kind}: expected one number; only setback takes "
+                               "(L_in, L_out) pairs")
+    pair = checks.as_vector(value, f"corner {corner}: setback pair", 2)
+    return tuple(checks.positive_sizes(pair, [corner, corner], "setback").tolist())
 
 
 def _line_runs(curved: set[int], edge_count: int, closed: bool) -> list[list[int]]:
@@ -204,28 +205,32 @@ def _edge_length(pts: FloatArray, curves: Mapping[int, CurvedEdge], k: int) -> f
 
 
 def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
-                    size: float, solve) -> tuple[float, Optional[CurvedCorner]]:
-    """The setback of corner c next to a curved edge (the arc length from the corner along
-    each neighbour) and, where finding it needed one, the fillet there: fraction = of the
-    shorter neighbour; deviation = distance from the corner to the fillet's join (its
-    curvature extremum); min_radius = 1 / the fillet's largest curvature.  The last two are
+                    size: object, solve) -> tuple[tuple[float, float], Optional[CurvedCorner]]:
+    """The setbacks (L_in, L_out) of corner c next to a curved edge (the arc lengths from the
+    corner along the incoming and the outgoing neighbour) and, where finding them needed
+    one, the fillet there: setback = the size or its (L_in, L_out) pair; fraction = of the
+    shorter neighbour; deviation = distance from the corner to the fillet's curvature
+    extremum (CurvedCorner.extremum: the halves' join, or the cubic's extremum);
+    min_radius = 1 / the fillet's largest curvature; the last three symmetric.  The last two are
     solved for by secant steps on log L from the line-line corner's ratio (§2.1: L_S / L_E
     and L_S kappa_max of the symmetric corner of the same turning); ``solve(L)`` is the
     fillet at setback L."""
     lengths = [_edge_length(pts, curves, k) for k in ((c - 1) % edge_count, c % edge_count)]
+    if isinstance(size, tuple):
+        return size, None
     upper = 0.5 if size_kind == "fraction" else checks.MAX_COORDINATE
     size = float(checks.positive_sizes([size], [c], size_kind, upper)[0])
     if size_kind == "fraction":
-        return size * min(lengths), None
+        return (size * min(lengths),) * 2, None
     if size_kind == "setback":
-        return size, None
+        return (size, size), None
     shape = half_shape(np.array([max(angle_between(*_tangents(pts, curves, c, edge_count)), checks.STRAIGHT_TOLERANCE)]),
                        FIRST_POLYGON_SIZE, BEZIER)
     per_size = float(shape.setback[0] / (shape.deviation[0] if size_kind == "deviation" else 1.0 / shape.curvature[0]))
 
     def measure(corner: CurvedCorner) -> float:
         if size_kind == "deviation":
-            return float(np.linalg.norm(corner.segments[0].poles[-1] - pts[c]))
+            return float(np.linalg.norm(corner.extremum - pts[c]))
         return 1.0 / corner.max_curvature
 
     longest = SETBACK_REACH * min(lengths)
@@ -234,13 +239,13 @@ def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, e
     unreachable = f"corner {c}: no setback along the neighbours gives the {size_kind} {size:.6g}"
     for _ in range(SIZE_STEPS):
         try:
-            corner = solve(guesses[-1])
+            corner = solve((guesses[-1], guesses[-1]))
         except EulerFilletError as exc:
             reason = str(exc).removeprefix(f"corner {c}: ")
             raise EulerFilletError(f"{unreachable}: at setback {guesses[-1]:.6g}, {reason}") from exc
         values.append(np.log(measure(corner) / size))
         if abs(values[-1]) <= SIZE_TOLERANCE:
-            return guesses[-1], corner
+            return (guesses[-1], guesses[-1]), corner
         if len(values) == 1 or values[-1] == values[-2]:
             step = -values[-1]
         else:
@@ -266,7 +271,7 @@ def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: Float
     for k in np.flatnonzero(trims.sum(axis=1)).tolist():
         length = _edge_length(pts, curves, k)
         what = "curved edge" if k in curves else "line"
-        c = k if trims[k, 0] else (k + 1) % count
+        c = k if trims[k, 0] >= trims[k, 1] else (k + 1) % count
         if trims[k].max() > length * (1.0 + MEET_TOLERANCE):
             raise EulerFilletError(f"corner {c}: setback {trims[k].max():.6g} is longer than the neighbouring "
                                    f"{what} {k}-{(k + 1) % count} of length {length:.6g}")
@@ -274,22 +279,32 @@ def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: Float
             raise EulerFilletError(_overlap(k, trims[k], length, what, count))
 
 
-def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, setback: float,
-                   method: EulerMethod, polygon_size: Optional[int], max_polygon_size: int) -> CurvedCorner:
-    """The fillet at corner c next to a curved edge, from the neighbours' states at the setback."""
+def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int,
+                   setbacks: tuple[float, float], method: EulerMethod, polygon_size: Optional[int],
+                   max_polygon_size: int) -> CurvedCorner:
+    """The fillet at corner c next to a curved edge, from the neighbours' states at the
+    setbacks (L_in, L_out); an unequal pair no fillet reaches is refused naming both."""
     k_in, k_out = (c - 1) % edge_count, c % edge_count
+    setback_in, setback_out = setbacks
     if k_in in curves:
-        p_s, t_s, k_s = curves[k_in].frame(curves[k_in].length - setback)
+        p_s, t_s, k_s = curves[k_in].frame(curves[k_in].length - setback_in)
     else:
         t_s = (pts[c] - pts[k_in]) / _edge_length(pts, curves, k_in)
-        p_s, k_s = pts[c] - setback * t_s, 0.0
+        p_s, k_s = pts[c] - setback_in * t_s, 0.0
     if k_out in curves:
-        p_e, t_e, k_e = curves[k_out].frame(setback)
+        p_e, t_e, k_e = curves[k_out].frame(setback_out)
     else:
         t_e = (pts[(c + 1) % len(pts)] - pts[c]) / _edge_length(pts, curves, k_out)
-        p_e, k_e = pts[c] + setback * t_e, 0.0
-    return corner_next_to_curves(p_s, t_s, k_s, p_e, t_e, k_e, method=method, label=c, polygon_size=polygon_size,
-                                 max_polygon_size=max_polygon_size)
+        p_e, k_e = pts[c] + setback_out * t_e, 0.0
+    try:
+        return corner_next_to_curves(p_s, t_s, k_s, p_e, t_e, k_e, method=method, label=c,
+                                     polygon_size=polygon_size, max_polygon_size=max_polygon_size)
+    except EulerFilletError as exc:
+        if setback_in == setback_out:
+            raise
+        reason = str(exc).removeprefix(f"corner {c}: ")
+        raise EulerFilletError(f"corner {c}: setbacks (L_in, L_out) = ({setback_in:.6g}, {setback_out:.6g}), "
+                               f"ratio L_out/L_in = {setback_out / setback_in:.6g}, cannot be met: {reason}") from exc
 
 
 def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed: bool) -> list[int]:
@@ -362,21 +377,22 @@ def fillet_chain(
     trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
     fillets = {}
     for c in at_angle:
-        by_corner[c] = _symmetric_size(by_corner[c], c)
+        by_corner[c] = _curved_size(by_corner[c], c, size_kind)
     for c in at_angle:
-        def solve(setback: float, c: int = c) -> CurvedCorner:
-            return _curved_fillet(pts, curves, c, edge_count, setback, method, polygon_size, max_polygon_size)
+        def solve(setbacks: tuple[float, float], c: int = c) -> CurvedCorner:
+            return _curved_fillet(pts, curves, c, edge_count, setbacks, method, polygon_size, max_polygon_size)
 
-        setback, fillets[c] = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c], solve)
-        trims[(c - 1) % edge_count, 1] = trims[c % edge_count, 0] = result.setbacks[c] = setback
+        setbacks, fillets[c] = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c], solve)
+        trims[(c - 1) % edge_count, 1], trims[c % edge_count, 0] = setbacks
+        result.setbacks[c], result.setbacks_out[c] = setbacks
     _check_trims(pts, curves, trims)
     for c in at_angle:
         if fillets[c] is None:
-            fillets[c] = _curved_fillet(pts, curves, c, edge_count, result.setbacks[c], method, polygon_size,
-                                        max_polygon_size)
+            fillets[c] = _curved_fillet(pts, curves, c, edge_count, (result.setbacks[c], result.setbacks_out[c]),
+                                        method, polygon_size, max_polygon_size)
         corner = fillets[c]
         result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size
-        result.polygon_sizes_out[c], result.setbacks_out[c] = corner.polygon_size, result.setbacks[c]
+        result.polygon_sizes_out[c] = corner.polygon_size
         result.max_curvature[c] = corner.max_curvature
     pieces: list[Piece] = []
     runs = _line_runs(curved, edge_count, closed)

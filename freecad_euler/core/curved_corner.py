@@ -51,9 +51,8 @@ MIN_DEGREE = 5
 SPLIT_GRID = np.linspace(0.0, 1.0, 241)[1:-1]
 #: Regula falsi (Illinois) steps at most refining the root of (C2).
 REFINE_STEPS = 100
-#: Samples and golden-section steps locating the largest |curvature| of a B-spline fillet.
+#: Samples locating the largest |curvature| of a B-spline fillet before it is bisected.
 PEAK_SAMPLES = 2001
-GOLDEN_STEPS = 80
 #: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
 FIXED_POINT_STEPS = 60
 SETTLED = 1e-13
@@ -63,13 +62,16 @@ SETTLED = 1e-13
 class CurvedCorner:
     """A fillet next to curved edges: its pieces in path order (two Bézier halves, or one
     cubic B-spline from hermite_g2), the Euler polygon size n, the curve degree d, the
-    halves' turnings beta_1 and beta_2 (None for the B-spline), and the largest |curvature|."""
+    halves' turnings beta_1 and beta_2 (None for the B-spline), the largest |curvature| and
+    the point where the curvature has it, the fillet's one extremum (the halves' join, or
+    the cubic's point found by curvature_extremum)."""
 
     segments: tuple[Segment, ...]
     polygon_size: int
     degree: int
     split: Optional[tuple[float, float]]
     max_curvature: float
+    extremum: FloatArray
 
 
 def _cross(a: FloatArray, b: FloatArray) -> float:
@@ -259,7 +261,7 @@ def curved_corner(
         segments = (Segment(SegmentKind.BEZIER, degree, half1), Segment(SegmentKind.BEZIER, degree, half2))
         if is_fair(segments, sign):
             peak = float(np.abs(segments[0].curvature(np.array([1.0])))[0])
-            return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), peak)
+            return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), peak, half1[-1].copy())
     if not reached:
         raise EulerFilletError(
             f"corner {label}: no two Euler halves join G2 between the fillet's ends on the neighbours; the "
@@ -269,23 +271,40 @@ def curved_corner(
         f"curvature extremum) up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size")
 
 
-def peak_curvature(segment: Segment) -> float:
-    """The largest |curvature| of a segment: the best of PEAK_SAMPLES samples, refined by
-    golden-section search between its neighbours (the peak of a one-extremum fillet)."""
+def _rising(segment: Segment, t: FloatArray) -> NDArray[np.bool_]:
+    """Whether |kappa| rises at t: sign(P' x P'') N(t) > 0, N = (P' x P^(3)) |P'|^2 -
+    3 (P' x P'')(P' . P''), the numerator of d kappa / dt (the polynomial of
+    monotone.curvature_derivative_numerator, §2.4)."""
+    _, d1, d2, d3 = segment.derivatives(t, 3)
+    c12 = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
+    c13 = d1[:, 0] * d3[:, 1] - d1[:, 1] * d3[:, 0]
+    numerator = c13 * np.einsum("ij,ij->i", d1, d1) - 3.0 * c12 * np.einsum("ij,ij->i", d1, d2)
+    return np.sign(c12) * numerator > 0.0
+
+
+def curvature_extremum(segment: Segment) -> tuple[float, float]:
+    """(t*, |kappa(t*)|) of the largest |curvature| of a one-extremum segment: the best of
+    PEAK_SAMPLES samples, then bisection between its neighbours on where |kappa| stops
+    rising (_rising), down to the float resolution of t (at a knot of a cubic B-spline,
+    where d kappa / dt jumps, the knot itself)."""
     lo, hi = segment.domain
     t = np.linspace(lo, hi, PEAK_SAMPLES)
     k = np.abs(segment.curvature(t))
     i = int(np.argmax(k))
     a, b = t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)]
-    ratio = (np.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(GOLDEN_STEPS):
-        c, d = b - ratio * (b - a), a + ratio * (b - a)
-        kc, kd = np.abs(segment.curvature(np.array([c, d])))
-        if kc >= kd:
-            b = d
+    if not (_rising(segment, np.array([a]))[0] and not _rising(segment, np.array([b]))[0]):
+        return float(t[i]), float(k[i])          # the largest |curvature| at an end of the domain
+    while True:
+        mid = 0.5 * (a + b)
+        if not a < mid < b:
+            break
+        if _rising(segment, np.array([mid]))[0]:
+            a = mid
         else:
-            a = c
-    return float(max(k[i], np.abs(segment.curvature(np.array([0.5 * (a + b)])))[0]))
+            b = mid
+    peak = np.abs(segment.curvature(np.array([a, b])))
+    best = int(np.argmax(peak))
+    return float((a, b)[best]), float(peak[best])
 
 
 def corner_next_to_curves(
@@ -305,6 +324,8 @@ def corner_next_to_curves(
             blend = None
         if blend is not None and blend.extrema == 1:
             (segment,) = blend.segments
-            return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak_curvature(segment))
+            t, peak = curvature_extremum(segment)
+            return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak,
+                                segment.points(np.array([t]))[0])
     return curved_corner(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,
                          max_polygon_size=max_polygon_size)

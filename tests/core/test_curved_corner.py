@@ -198,7 +198,7 @@ def test_deviation_and_min_radius_next_to_curves_are_met(kind, size):
 
 @pytest.mark.parametrize("radius, side", [(5.0, 1.0), (2.0, -1.0), (1.5, -1.0)])
 def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
-    from freecad_euler.core.curved_corner import corner_next_to_curves, peak_curvature
+    from freecad_euler.core.curved_corner import corner_next_to_curves, curvature_extremum
 
     data = line_then_arc(radius, side)
     corner = corner_next_to_curves(*data, method="bspline")
@@ -211,7 +211,7 @@ def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
     assert extrema([segment]) == 1
     sampled = np.abs(segment.curvature(segment.parameters(20001))).max()
     assert corner.max_curvature == pytest.approx(sampled, rel=1e-6) and corner.max_curvature >= sampled
-    assert peak_curvature(segment) == corner.max_curvature
+    assert curvature_extremum(segment)[1] == corner.max_curvature
 
 
 def test_fillets_next_to_curves_may_meet_exactly():
