@@ -13,9 +13,8 @@ from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, chec
                                             source_edges)
 from freecad_euler.app.curvature_profile import curvature_profile
 from freecad_euler.app.feature_proxy import adding
-from freecad_euler.app.fillet_feature import EulerFillet, build_fillet, corner_size_properties
-from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, check_options, check_polygon_sizes,
-                                              method_of)
+from freecad_euler.app.fillet_feature import EulerFillet, corner_size_properties, fillet_input, round_base
+from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_polygon_sizes, method_of
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 
@@ -30,12 +29,16 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
     ``base`` is a sketch, a Draft Wire, a Part feature with a polyline shape
     or ``(object, ["Vertex3", "Edge5", ...])``; ``polygon_size`` 0 (or None) picks the
     Euler polygon size n per corner, up to ``max_polygon_size``.  ``corner_sizes``: one per
-    entry of ``corners``, a number (0 = the common ``size``) or, in the Setback mode, an
-    ``(in, out)`` pair of setbacks on the incoming and outgoing edge (an asymmetric corner).
+    entry of ``corners`` (no corners listed: one per corner picked by ``base``'s sub-elements,
+    in vertex order), a number (0 = the common ``size``) or, in the Setback mode, an
+    ``(in, out)`` pair of setbacks on the incoming and outgoing edge (an asymmetric corner;
+    next to an arc or curve, arc lengths along it).
     """
     link = split_base(base)
-    options = check_options(method, size_mode, size, corners, polygon_size, max_polygon_size, corner_sizes)
-    built = build_fillet(link, **options)
+    polyline, options = fillet_input(link, method=method, size_mode=size_mode, size=size, corners=corners,
+                                     polygon_size=polygon_size, max_polygon_size=max_polygon_size,
+                                     corner_sizes=corner_sizes)
+    built = round_base(link, polyline, options)
     sizes, sizes_out = corner_size_properties(options["corner_sizes"])
     with adding(link[0].Document, name) as add:
         fillet = add(name, EulerFillet, built, container, Base=link, Method=options["method"],

@@ -4,8 +4,8 @@ import FreeCAD
 
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
-                                              METHOD_VALUES, SIZE_MODES, aligned_corner_sizes, check_corner_sizes,
-                                              check_corners, fillet_points, per_corner)
+                                              METHOD_VALUES, SIZE_MODES, check_options, per_corner, round_checked,
+                                              size_corners)
 from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
 from freecad_euler.app.polyline_source import named_errors, object_label, read_polyline, split_base
 from freecad_euler.core.chain import CurvedPiece
@@ -27,9 +27,9 @@ INPUTS = (
     ("App::PropertyEnumeration", "SizeMode", QT_TRANSLATE_NOOP("App::Property", "How Size is measured"), list(SIZE_MODES)),
     ("App::PropertyFloat", "Size", SIZE_DOCS["Setback"], 1.0),
     ("App::PropertyIntegerList", "Corners", QT_TRANSLATE_NOOP("App::Property", "Vertex indices to round (empty = all)"), None),
-    ("App::PropertyFloatList", "CornerSizes", QT_TRANSLATE_NOOP("App::Property", "Size per entry of Corners, measured as SizeMode says "
-                                              "(0 = the common Size; empty = all common)"), None),
-    ("App::PropertyFloatList", "CornerSizesOut", QT_TRANSLATE_NOOP("App::Property", "Setback on the outgoing edge per entry of Corners "
+    ("App::PropertyFloatList", "CornerSizes", QT_TRANSLATE_NOOP("App::Property", "Size per entry of Corners (Corners empty: per corner "
+                                              "picked on Base), measured as SizeMode says (0 = the common Size; empty = all common)"), None),
+    ("App::PropertyFloatList", "CornerSizesOut", QT_TRANSLATE_NOOP("App::Property", "Setback on the outgoing edge per entry of CornerSizes "
                                                  "(0 = the same as in: symmetric; Setback mode only)"), None),
     ("App::PropertyIntegerConstraint", "PolygonSize", QT_TRANSLATE_NOOP("App::Property", "Euler polygon size n: 0 = the smallest with "
                                                       "monotone curvature, else a fixed n"),
@@ -61,10 +61,10 @@ def chain_wire(result, curves=None):
                           else segment_curve(piece).toShape() for piece in result.pieces])
 
 
-def rounded_wire(points, closed, placement, curves=None, **options):
-    """Round a chain's points (and curved edges ``curves``; ``fillet_points`` options) ->
-    (``Part.Wire`` placed at ``placement``, core result)."""
-    result = fillet_points(points, closed, curves, **options)
+def rounded_wire(points, closed, placement, curves, options, base_corners=()):
+    """Round a chain's points (and curved edges ``curves``; options checked by
+    ``check_options``, ``round_checked``) -> (``Part.Wire`` placed at ``placement``, core result)."""
+    result = round_checked(points, closed, curves, options, base_corners)
     wire = chain_wire(result, curves)
     wire.Placement = placement
     return wire, result
@@ -77,21 +77,29 @@ def report_tangent(label, picked, result):
                                      "there is no corner to round, it is left as it is\n")
 
 
-def build_fillet(base, *, corners=None, corner_sizes=None, **options):
-    """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result); ``options``
-    as ``fillet_options.check_options`` takes them, ``corners`` joined with the base's picks
-    (which take the common size)."""
+def fillet_input(base, **options):
+    """(``Polyline`` of the base, its options checked once by ``check_options``): ``options``
+    as ``check_options`` takes them, the per-corner sizes one per entry of ``corners`` or,
+    with no corners listed, one per corner picked by the base's sub-elements."""
     polyline = read_polyline(base)
-    corners = check_corners(corners)
-    pairs = check_corner_sizes(corner_sizes, corners, options.get("size_mode"))
-    picked = sorted(set(corners) | set(polyline.corners))
-    sizes = aligned_corner_sizes(corners, pairs, picked) if pairs else None
+    return polyline, check_options(**options, base_corners=polyline.corners)
+
+
+def round_base(base, polyline, options):
+    """The rounded wire of a base read as ``polyline`` with checked ``options`` (``fillet_input``)
+    -> (placed ``Part.Wire``, core result); ``corners`` joined with the base's picks."""
     label = object_label(split_base(base)[0])
     with named_errors(label):
-        built = rounded_wire(polyline.points, polyline.closed, polyline.placement, polyline.curves,
-                             corners=picked, corner_sizes=sizes, **options)
-    report_tangent(label, picked, built[1])
+        built = rounded_wire(polyline.points, polyline.closed, polyline.placement, polyline.curves, options,
+                             polyline.corners)
+    report_tangent(label, sorted(set(options["corners"]) | set(polyline.corners)), built[1])
     return built
+
+
+def build_fillet(base, **options):
+    """Compute the rounded wire of a base -> (placed ``Part.Wire``, core result); ``options``
+    as ``fillet_input`` takes them."""
+    return round_base(base, *fillet_input(base, **options))
 
 
 PROPERTIES = {"method": "Method", "size_mode": "SizeMode", "size": "Size", "corners": "Corners",
@@ -105,24 +113,27 @@ def corner_size_properties(pairs):
     return inner, outer
 
 
-def stored_corner_sizes(obj):
+def stored_corner_sizes(obj, base_corners=()):
     """The per-corner (in, out) pairs stored on a feature (CornerSizes / CornerSizesOut, either
-    empty = all 0; a document saved without them has none)."""
+    empty = all 0; a document saved without them has none), one per entry of Corners or, with
+    Corners empty, per corner picked on Base (``base_corners``)."""
     inner = list(getattr(obj, "CornerSizes", []) or [])
     outer = list(getattr(obj, "CornerSizesOut", []) or [])
     if not inner and not outer:
         return None
-    count = len(obj.Corners)
+    count = len(size_corners(obj.Corners, base_corners))
+    entries = "entries of Corners" if obj.Corners or not base_corners else "corners picked on Base"
     for name, values in (("CornerSizes", inner), ("CornerSizesOut", outer)):
         if values and len(values) != count:
-            raise EulerFilletError(f"{name}: {len(values)} values for {count} entries of Corners")
+            raise EulerFilletError(f"{name}: {len(values)} values for {count} {entries}")
     return list(zip(inner or [0.0] * count, outer or [0.0] * count))
 
 
-def feature_options(obj):
-    """The fillet options stored on a feature, as ``build_fillet`` keywords."""
+def feature_options(obj, base_corners=()):
+    """The fillet options stored on a feature, as ``check_options`` keywords (``base_corners``:
+    the corners picked on its Base)."""
     options = {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
-    options["corner_sizes"] = stored_corner_sizes(obj)
+    options["corner_sizes"] = stored_corner_sizes(obj, base_corners)
     return options
 
 
@@ -136,7 +147,10 @@ class EulerFillet(PlainDataProxy):
     RENAMED = (("Degree", "PolygonSize"), ("MaxDegree", "MaxPolygonSize"))
 
     def build(self, obj):
-        return build_fillet(linked(obj, "Base"), **feature_options(obj))
+        base = linked(obj, "Base")
+        polyline = read_polyline(base)
+        options = check_options(**feature_options(obj, polyline.corners), base_corners=polyline.corners)
+        return round_base(base, polyline, options)
 
     def store(self, obj, built):
         wire, result = built

@@ -90,6 +90,12 @@ def size_or_zero(value, what):
     return positive_number(value, what)
 
 
+def size_corners(corners, base_corners=()):
+    """The corners that per-corner sizes follow: ``corners`` when it lists any, else the
+    vertices picked by the base's sub-elements (``Polyline.corners``, sorted)."""
+    return list(corners) if corners else list(base_corners)
+
+
 def check_corner_sizes(corner_sizes, corners, size_mode):
     """Per-corner sizes, one per entry of ``corners``: each a number or an ``(in, out)`` pair
     (0 = the common size; out 0 = the same as in) -> list of ``(in, out)`` floats.  Pairs
@@ -123,10 +129,12 @@ def check_corner_sizes(corner_sizes, corners, size_mode):
 
 
 def check_options(method, size_mode, size, corners=None, polygon_size=0,
-                  max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, corner_sizes=None):
+                  max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, corner_sizes=None, base_corners=()):
     """The fillet options checked and normalised (method as its enumeration value, size a float,
-    corners a list, corner sizes a list of (in, out) pairs (see ``check_corner_sizes``), polygon
-    sizes ints, 0 = automatic); ``EulerFilletError`` names a bad one."""
+    corners a list, corner sizes a list of (in, out) pairs (see ``check_corner_sizes``), one per
+    entry of ``size_corners(corners, base_corners)``, polygon sizes ints, 0 = automatic);
+    ``EulerFilletError`` names a bad one.  The one check of an entry point's options: what
+    takes its result (``round_checked``) checks them no more."""
     entry = method_of(method)
     if size_mode not in SIZE_MODES:
         raise EulerFilletError(f"unknown size mode {size_mode!r}; use one of {sorted(SIZE_MODES)}")
@@ -134,7 +142,7 @@ def check_options(method, size_mode, size, corners=None, polygon_size=0,
     n, limit = check_polygon_sizes(polygon_size, max_polygon_size)
     corners = check_corners(corners)
     return dict(method=entry.value, size_mode=size_mode, size=size, corners=corners,
-                corner_sizes=check_corner_sizes(corner_sizes, corners, size_mode),
+                corner_sizes=check_corner_sizes(corner_sizes, size_corners(corners, base_corners), size_mode),
                 polygon_size=n, max_polygon_size=limit)
 
 
@@ -155,15 +163,23 @@ def corner_values(size, corner_sizes):
 
 def fillet_points(points, closed, curves=None, **options):
     """Run ``core.chain.fillet_chain`` (for a pure polyline: ``core.fillet_polyline``) with the
-    document-level options (see ``check_options``); ``curves``: {edge index: curved edge}."""
+    document-level options (checked by ``check_options``); ``curves``: {edge index: curved edge}."""
+    return round_checked(points, closed, curves, check_options(**options))
+
+
+def round_checked(points, closed, curves, options, base_corners=()):
+    """``fillet_points`` for options ``check_options`` returned (with the same ``base_corners``):
+    the corners listed and those picked on the base are rounded, each per-corner size going to
+    its entry of ``size_corners``."""
     from freecad_euler.core.chain import fillet_chain
 
-    options = check_options(**options)
     size, corners = options["size"], options["corners"]
-    if options["corner_sizes"]:
+    if base_corners or options["corner_sizes"]:
         # sorted, so that a list of every vertex reads the same as one value per vertex
-        corners = sorted(set(corners))
-        size = corner_values(size, aligned_corner_sizes(options["corners"], options["corner_sizes"], corners))
+        corners = sorted(set(corners) | set(base_corners))
+    if options["corner_sizes"]:
+        listed = size_corners(options["corners"], base_corners)
+        size = corner_values(size, aligned_corner_sizes(listed, options["corner_sizes"], corners))
     return fillet_chain(
         points,
         curves or {},

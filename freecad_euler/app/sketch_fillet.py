@@ -165,17 +165,17 @@ def _corners(result, polyline, owners, forward):
 
 def _curve_cuts(result, polyline, corners):
     """{(geometry, end): parameter} where a fillet next to a curved edge trims it: the
-    curve's parameter at the setback (arc length from the corner along it)."""
+    curve's parameter at the setback (arc length from the corner along it: L_in on the
+    incoming neighbour, L_out on the outgoing one)."""
     m = len(polyline.points)
     cuts = {}
     for corner in corners:
         k_in, k_out = (corner.vertex - 1) % m, corner.vertex
-        setback = result.setbacks[corner.vertex]
         if k_in in polyline.curves:
             curve = polyline.curves[k_in]
-            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - setback)
+            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - result.setbacks[corner.vertex])
         if k_out in polyline.curves:
-            cuts[(corner.line_out, corner.pos_out)] = polyline.curves[k_out].parameter(setback)
+            cuts[(corner.line_out, corner.pos_out)] = polyline.curves[k_out].parameter(result.setbacks_out[corner.vertex])
     return cuts
 
 

@@ -136,10 +136,13 @@ class FilletTaskPanel(TaskPanel):
         fillet = self.fillet
         if fillet is not None:
             from freecad_euler.app.fillet_feature import stored_corner_sizes
+            from freecad_euler.app.fillet_options import size_corners
 
             picked = set(fillet.Corners) | set(self.base_corners)
             combs = combs_of(fillet)
-            options["corner_sizes"] = dict(zip(fillet.Corners, stored_corner_sizes(fillet) or []))
+            # the stored sizes follow Corners, or with Corners empty the corners picked on Base
+            options["corner_sizes"] = dict(zip(size_corners(fillet.Corners, self.base_corners),
+                                               stored_corner_sizes(fillet, self.base_corners) or []))
             options.update(method=fillet.Method, size_mode=fillet.SizeMode,
                            corners=sorted(picked), max_polygon_size=fillet.MaxPolygonSize,
                            polygon_size=fillet.PolygonSize, comb=bool(combs),
@@ -391,9 +394,10 @@ class FilletTaskPanel(TaskPanel):
         if self.selectable_items() and not self.checked_corners():
             raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
         from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
+        from freecad_euler.app.fillet_options import check_options
 
         if self.in_sketch:
-            return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, **options)
+            return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, check_options(**options))
         return build_fillet((self.base, []), **options)
 
     def _show_result(self, result):
