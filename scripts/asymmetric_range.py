@@ -1,11 +1,16 @@
 """Write docs/asymmetric_range.md: the setback ratios L_out / L_in an asymmetric corner reaches.
 
 For each method and turning angle, the smallest and largest ratio over the pairs of polygon
-sizes (n_a, n_b) of eq. 23 within the default max_polygon_size, from
-freecad_euler.core.asymmetric.reachable_range (the range the solver accepts; a ratio outside
-is refused), once over all pairs and once over equal sizes n_a = n_b only.
+sizes (n_a, n_b) of eq. 23 within the default max_polygon_size (20) and within the largest
+one the code allows (MAX_POLYGON_SIZE, 60), from freecad_euler.core.asymmetric.reachable_range
+(the range the solver accepts at that max_polygon_size; a ratio outside is refused), once over
+all pairs and once over equal sizes n_a = n_b only.
 
-Run: /usr/bin/python3 scripts/asymmetric_range.py  (or `make report`).
+Run: /usr/bin/python3 scripts/asymmetric_range.py  (or `make report`).  It takes about 13 s of
+CPU (measured: 29 s wall on a shared 2-core machine; 3 s for the limit 20 alone), nearly all
+of it the exact monotonicity test's critical turnings of n = 21 ... 60, computed once per
+process (monotone.critical_turning is cached); the 3249 pairs up to 60 then take about 1 s
+per method.
 """
 from __future__ import annotations
 
@@ -18,7 +23,7 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from freecad_euler.core import DEFAULT_MAX_POLYGON_SIZE  # noqa: E402
+from freecad_euler.core import DEFAULT_MAX_POLYGON_SIZE, MAX_POLYGON_SIZE  # noqa: E402
 from freecad_euler.core.asymmetric import pair_range, reachable_range  # noqa: E402
 from freecad_euler.core.method import METHODS  # noqa: E402
 from freecad_euler.core.polygon import FIRST_POLYGON_SIZE  # noqa: E402
@@ -26,6 +31,8 @@ from freecad_euler.core.polygon import FIRST_POLYGON_SIZE  # noqa: E402
 OUTPUT = ROOT / "docs" / "asymmetric_range.md"
 #: Turning angles (degrees) of the table's rows.
 TURNINGS = (10, 20, 30, 45, 60, 75, 90, 105, 120, 135, 150, 160, 170, 175, 179)
+#: The max_polygon_size of the table's column pairs: the default and the largest allowed.
+LIMITS = (DEFAULT_MAX_POLYGON_SIZE, MAX_POLYGON_SIZE)
 
 
 def equal_sizes_range(alpha: np.ndarray, method, limit: int) -> tuple[np.ndarray, np.ndarray]:
@@ -42,9 +49,10 @@ def cell(low: float, high: float) -> str:
     return f"{low:.4f} – {high:.4f}" if np.isfinite(low) else "none"
 
 
-def markdown(limit: int = DEFAULT_MAX_POLYGON_SIZE) -> str:
+def markdown(limits: tuple[int, ...] = LIMITS) -> str:
     """The whole page."""
     alpha = np.radians(np.array(TURNINGS, dtype=float))
+    sizes = " and ".join(str(limit) for limit in limits)
     lines = [
         "# Reachable setback ratios of asymmetric corners",
         "",
@@ -53,26 +61,24 @@ def markdown(limit: int = DEFAULT_MAX_POLYGON_SIZE) -> str:
         "",
         "An asymmetric corner (method §2.5, eqs. 19–23) leaves the first edge L_in before the",
         "corner and joins the second L_out after it. The table gives the range of L_out / L_in",
-        f"that two Euler halves with polygon sizes up to max_polygon_size = {limit} reach, each",
-        "half proved monotone: over all pairs (n_a, n_b) of eq. 23, and over equal sizes",
-        "n_a = n_b only. `corner_fillet` / `fillet_polyline` refuse a ratio outside the first",
-        "range (the message gives the range). An end of a range where one half shrinks to",
+        f"that two Euler halves with polygon sizes up to max_polygon_size = {sizes} reach (the",
+        f"default and the largest the code allows), each half proved monotone: over all pairs",
+        "(n_a, n_b) of eq. 23, and over equal sizes n_a = n_b only. `corner_fillet` /",
+        "`fillet_polyline` refuse a ratio outside the range of the max_polygon_size in use (the",
+        "message gives that range). An end of a range where one half shrinks to",
         "nothing (its turning γ → 0) is a limit, approached but not reached: ratios very close",
         "to it need a half too small for floating point to resolve and are refused, naming the",
         "range (the tests solve every ratio up to 1e-3 of the range's width from either end).",
         "",
     ]
+    header = "| turning α | " + " | ".join(f"any (n_a, n_b) ≤ {limit} | n_a = n_b ≤ {limit}" for limit in limits) + " |"
     for method in METHODS:
-        low, high = reachable_range(alpha, method, limit)
-        eq_low, eq_high = equal_sizes_range(alpha, method, limit)
-        lines += [
-            f"## {method.label}",
-            "",
-            "| turning α | L_out / L_in, any (n_a, n_b) | L_out / L_in, n_a = n_b |",
-            "|---|---|---|",
-        ]
+        columns = []
+        for limit in limits:
+            columns += [reachable_range(alpha, method, limit), equal_sizes_range(alpha, method, limit)]
+        lines += [f"## {method.label}", "", "L_out / L_in:", "", header, "|---" * (1 + len(columns)) + "|"]
         for k, turning in enumerate(TURNINGS):
-            lines.append(f"| {turning}° | {cell(low[k], high[k])} | {cell(eq_low[k], eq_high[k])} |")
+            lines.append(f"| {turning}° | " + " | ".join(cell(low[k], high[k]) for low, high in columns) + " |")
         lines.append("")
     return "\n".join(lines)
 

@@ -95,11 +95,12 @@ def critical_angle(n: int, method: MethodLike) -> float:
     return _critical_angle(int(n), method_of(method), 0.0, np.pi)
 
 
+@lru_cache(maxsize=None)
 def critical_turning(n: int, method: MethodLike) -> float:
     """critical_angle with the accepted range followed on up to 2 pi: the half, turning half
     of it, may turn up to pi.  The halves of an asymmetric corner (§2.5, eq. 23) turn more
     than pi / 2.  Where the range ends below pi this is critical_angle itself; else the scan
-    goes on from pi."""
+    goes on from pi (cached per n and method)."""
     method = method_of(method)
     below = critical_angle(n, method)
     if below < np.pi - SCAN_STEP or not half_is_monotone(np.pi, n, method):
