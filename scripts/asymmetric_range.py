@@ -71,7 +71,8 @@ def markdown(limits: tuple[int, ...] = LIMITS) -> str:
         "range (the tests solve every ratio up to 1e-3 of the range's width from either end).",
         "",
     ]
-    header = "| turning α | " + " | ".join(f"any (n_a, n_b) ≤ {limit} | n_a = n_b ≤ {limit}" for limit in limits) + " |"
+    header = "| turning α | " + " | ".join(f"any (n_a, n_b) ≤ {limit} | n_a = n_b ≤ {limit}"
+                                          for limit in limits) + " |"
     for method in METHODS:
         columns = []
         for limit in limits:

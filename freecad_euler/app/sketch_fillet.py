@@ -175,7 +175,8 @@ def _curve_cuts(result, polyline, corners):
             curve = polyline.curves[k_in]
             cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - result.setbacks[corner.vertex])
         if k_out in polyline.curves:
-            cuts[(corner.line_out, corner.pos_out)] = polyline.curves[k_out].parameter(result.setbacks_out[corner.vertex])
+            curve = polyline.curves[k_out]
+            cuts[(corner.line_out, corner.pos_out)] = curve.parameter(result.setbacks_out[corner.vertex])
     return cuts
 
 

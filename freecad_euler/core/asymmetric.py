@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 from .bspline import clamp_uniform
 from .checks import check_resolved, first_true, resolution_floor
 from .errors import EulerFilletError
+from .halves import euler_half, join_lengths
 from .method import EulerMethod
 from .monotone import critical_turning
 from .placement import FilletPoles, to_world
@@ -35,19 +36,11 @@ ComplexArray = NDArray[np.complex128]
 SPLIT_STEPS = 60
 
 
-def half_chord(gamma: FloatArray, n: int, method: EulerMethod) -> tuple[ComplexArray, ComplexArray, FloatArray]:
-    """Unit-edge half turning gamma: its polygon from the curve start (complex, (K, n + 1)),
-    its chord c = P_E - P_S (eq. 5 / eq. 15) and its end curvature K = kappa_max_unit(2 gamma)."""
-    polygon = method.half_polygon(2.0 * gamma, n)
-    start, apex = method.curve_ends(polygon)
-    return polygon - start[..., None], apex - start, method.kappa_max_unit(2.0 * gamma, n)
-
-
 def pair_ratio(alpha: FloatArray, gamma_a: FloatArray, n_a: int, n_b: int, method: EulerMethod) -> FloatArray:
     """Eq. 22: rho = L_out / L_in = Im V / Im(conj(V) e^(i alpha)),
     V = K_a c_a + K_b e^(i alpha) conj(c_b)."""
-    _, c_a, k_a = half_chord(gamma_a, n_a, method)
-    _, c_b, k_b = half_chord(alpha - gamma_a, n_b, method)
+    _, c_a, k_a = euler_half(gamma_a, n_a, method)
+    _, c_b, k_b = euler_half(alpha - gamma_a, n_b, method)
     turn = np.exp(1j * alpha)
     v = k_a * c_a + k_b * turn * np.conj(c_b)
     return v.imag / (np.conj(v) * turn).imag
@@ -176,17 +169,14 @@ def asymmetric_local(alpha: FloatArray, gamma_a: FloatArray, setback_in: FloatAr
                      n_a: int, n_b: int, method: EulerMethod
                      ) -> tuple[ComplexArray, ComplexArray, FloatArray, FloatArray, FloatArray, ComplexArray]:
     """Both halves' polygons in the corner's local coordinate (origin P_S, real axis T_in,
-    world lengths, B = L_in): eq. 20 solved for (l_a, l_b) by Cramer's rule,
+    world lengths, B = L_in): eq. 20 solved for (l_a, l_b) (halves.join_lengths),
     l_a c_a + l_b e^(i alpha) conj(c_b) = L_in + L_out e^(i alpha); half b in path order.
     Returns the polygons, l_a, l_b, the curvature at J (K_a / l_a) and J."""
-    poly_a, c_a, k_a = half_chord(gamma_a, n_a, method)
-    poly_b, c_b, _ = half_chord(alpha - gamma_a, n_b, method)
+    poly_a, c_a, k_a = euler_half(gamma_a, n_a, method)
+    poly_b, c_b, _ = euler_half(alpha - gamma_a, n_b, method)
     turn = np.exp(1j * alpha)
-    v = turn * np.conj(c_b)
     w = setback_in + setback_out * turn
-    det = (np.conj(c_a) * v).imag
-    edge_a = (np.conj(w) * v).imag / det
-    edge_b = (np.conj(c_a) * w).imag / det
+    edge_a, edge_b = join_lengths(c_a, turn * np.conj(c_b), w)
     half_a = edge_a[:, None] * poly_a
     half_b = (w[:, None] - edge_b[:, None] * turn[:, None] * np.conj(poly_b))[:, ::-1]
     joint = edge_a * c_a

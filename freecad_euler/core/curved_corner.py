@@ -6,12 +6,13 @@ kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to
 
 1. Halves (the line-line corner's two halves, no longer mirror images): half k is an Euler
    Bézier half (Definition 1.1) turning beta_k with first turning angle theta_1 and edge
-   l_k (euler_half); half 1 starts at P_S along T_S, half 2 is run backwards from P_E along
-   -T_E (its mirror image).  In the frame P_S = 0, T_S = 1 the joins meet when
+   l_k (halves.euler_half, chord A); half 1 starts at P_S along T_S, half 2 is run
+   backwards from P_E along -T_E (its mirror image).  In the frame P_S = 0, T_S = 1 the
+   joins meet when
 
        l_1 A(beta_1) + l_2 T_E conj(A(beta_2)) = P_E,                       (C1)
 
-   two linear equations for (l_1, l_2); the tangents then meet (both turn to
+   two linear equations for (l_1, l_2) (halves.join_lengths); the tangents then meet (both turn to
    exp(i beta_1)), and the curvatures meet when K(beta_1) l_2 - K(beta_2) l_1 = 0 (C2), a
    root in beta_1 in (0, alpha) bracketed on a grid and refined by bisection.  The join is
    the fillet's one curvature extremum, as on the bisector of a line-line corner.
@@ -37,20 +38,17 @@ from .bezier import elevate_degree
 from .checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
 from .errors import EulerFilletError
 from .half import choose_n
+from .halves import euler_half, split_turning
 from .monotone import critical_angle, curvature_is_monotone
 from .hermite_g2 import hermite_g2
 from .method import BEZIER, BSPLINE, MethodLike, method_of
-from .polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
+from .polygon import DEFAULT_MAX_POLYGON_SIZE
 from .segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 
 #: Lowest degree the halves are written at: poles 2 and d - 2 must differ (step 2).
 MIN_DEGREE = 5
-#: Grid of beta_1 / alpha on which (C2) is bracketed.
-SPLIT_GRID = np.linspace(0.0, 1.0, 241)[1:-1]
-#: Regula falsi (Illinois) steps at most refining the root of (C2).
-REFINE_STEPS = 100
 #: Samples locating the largest |curvature| of a B-spline fillet before it is bisected.
 PEAK_SAMPLES = 2001
 #: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
@@ -95,80 +93,9 @@ def set_end_curvature(poles: FloatArray, kappa: float) -> FloatArray:
     return set_start_curvature(poles[::-1], -kappa)[::-1]
 
 
-def euler_half(beta: ArrayLike, theta1: float, n: int) -> tuple[NDArray[np.complex128], FloatArray]:
-    """Unit-edge Euler Bézier half from the origin along +x turning beta, first turning
-    angle theta_1 (Definition 1.1: theta_i = theta_1 + (i - 1) dtheta; the end tangent's
-    phi_(n-1) = (n - 1) theta_1 + (n - 1)(n - 2)/2 dtheta = beta fixes dtheta) ->
-    (polygon (..., n + 1), apex curvature (n - 1)/n sin(theta_(n-1)) per unit edge, §2.3)."""
-    dtheta = 2.0 * (np.asarray(beta, dtype=float) - (n - 1) * theta1) / ((n - 1) * (n - 2))
-    polygon = polygon_from_directions(edge_directions(n, theta1, dtheta))
-    return polygon, (n - 1) / n * np.sin(theta1 + (n - 2) * dtheta)
-
-
 def first_turning(kappa: float, edge: float, n: int) -> float:
     """theta_1 giving the end curvature kappa = (n - 1)/n sin(theta_1) / l (§2.3)."""
     return float(np.arcsin(np.clip(kappa * edge * n / (n - 1), -1.0, 1.0)))
-
-
-def _lengths(beta1: FloatArray, alpha: float, te: complex, pe: complex, n: int, theta: tuple[float, float]):
-    """(l_1, l_2, K_1, K_2) of (C1) for each beta_1 (the frame of P_S = 0, T_S = 1)."""
-    first, k1 = euler_half(beta1, theta[0], n)
-    second, k2 = euler_half(alpha - beta1, theta[1], n)
-    a1 = first[..., -1]
-    b2 = te * np.conj(second[..., -1])
-    det = a1.real * b2.imag - a1.imag * b2.real
-    l1 = (pe.real * b2.imag - pe.imag * b2.real) / det
-    l2 = (a1.real * pe.imag - a1.imag * pe.real) / det
-    return l1, l2, k1, k2
-
-
-def split_turning(alpha: float, te: complex, pe: complex, n: int,
-                  theta: tuple[float, float] = (0.0, 0.0)) -> Optional[tuple[float, float, float]]:
-    """The root (beta_1, l_1, l_2) of (C1)-(C2) with l_1, l_2 > 0 for the halves' first
-    turning angles ``theta``, or None."""
-    beta = alpha * SPLIT_GRID
-    l1, l2, k1, k2 = _lengths(beta, alpha, te, pe, n, theta)
-    valid = (l1 > 0) & (l2 > 0)
-    g = np.where(valid, k1 * l2 - k2 * l1, np.nan)
-    change = np.flatnonzero(valid[:-1] & valid[1:] & (np.sign(g[:-1]) != np.sign(g[1:])))
-    if len(change) == 0:
-        return None
-    best = change[np.argmin(np.abs(beta[change] - 0.5 * alpha))]      # the root nearest the bisector
-    beta1 = _refine(lambda b: _gap(b, alpha, te, pe, n, theta), beta[best], beta[best + 1], g[best], g[best + 1])
-    l1, l2, _, _ = _lengths(np.array([beta1]), alpha, te, pe, n, theta)
-    return beta1, float(l1[0]), float(l2[0])
-
-
-def _gap(beta1: float, alpha: float, te: complex, pe: complex, n: int, theta: tuple[float, float]) -> float:
-    """(C2)'s K_1 l_2 - K_2 l_1 at one beta_1."""
-    l1, l2, k1, k2 = _lengths(np.array([beta1]), alpha, te, pe, n, theta)
-    return float(k1[0] * l2[0] - k2[0] * l1[0])
-
-
-def _refine(g, lo: float, hi: float, g_lo: float, g_hi: float) -> float:
-    """A root of g in the bracket [lo, hi] (signs of g_lo, g_hi differ): regula falsi with the
-    Illinois step (the kept end's value halved when it is kept twice), until the bracket or
-    the step reaches the float resolution."""
-    side, mid = 0, lo
-    for _ in range(REFINE_STEPS):
-        previous = mid
-        mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-        if not lo < mid < hi:
-            mid = 0.5 * (lo + hi)
-        g_mid = g(mid)
-        if g_mid == 0.0 or hi - lo <= 4.0 * np.finfo(float).eps * hi or mid == previous:
-            return mid
-        if np.sign(g_mid) == np.sign(g_lo):
-            lo, g_lo = mid, g_mid
-            if side == -1:
-                g_hi *= 0.5
-            side = -1
-        else:
-            hi, g_hi = mid, g_mid
-            if side == 1:
-                g_lo *= 0.5
-            side = 1
-    return mid
 
 
 def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
@@ -179,7 +106,7 @@ def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
     theta = (0.0, 0.0)
     solved = None
     for _ in range(FIXED_POINT_STEPS):
-        solved = split_turning(alpha, te, pe, n, theta)
+        solved = split_turning(alpha, te, pe, n, BEZIER, theta)
         if solved is None:
             return None
         _, l1, l2 = solved
@@ -246,8 +173,8 @@ def curved_corner(
         beta1, l1, l2, theta = solved
         if 2.0 * max(beta1, alpha - beta1) > critical_angle(n, BEZIER) and not polygon_size:
             continue
-        first = l1 * euler_half(beta1, theta[0], n)[0]
-        second = z_e - l2 * w_te * np.conj(euler_half(alpha - beta1, theta[1], n)[0])[::-1]
+        first = l1 * euler_half(beta1, n, BEZIER, theta[0])[0]
+        second = z_e - l2 * w_te * np.conj(euler_half(alpha - beta1, n, BEZIER, theta[1])[0])[::-1]
 
         def world(z: NDArray[np.complex128]) -> FloatArray:
             z = z if sign > 0 else np.conj(z)

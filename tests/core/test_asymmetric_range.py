@@ -1,7 +1,6 @@
 """docs/asymmetric_range.md is what scripts/asymmetric_range.py writes from the code, and its
 ranges are the ones corner_fillet accepts and refuses."""
 import importlib
-import re
 import sys
 
 import numpy as np
