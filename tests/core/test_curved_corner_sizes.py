@@ -2,7 +2,6 @@
 (both methods), (L_in, L_out) setback pairs along the neighbours."""
 import numpy as np
 import pytest
-from scipy.optimize import minimize_scalar
 
 from freecad_euler.core import EulerFilletError
 from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
@@ -34,7 +33,7 @@ def fillet_of(result, vertex):
 
 def measured_extremum(pieces):
     """The point of the largest |curvature| along the fillet pieces, found on the result by
-    dense sampling and a bounded scalar search around the best sample."""
+    dense sampling and a golden-section search around the best sample."""
     best = None
     for segment in pieces:
         t = segment.parameters(20001)
@@ -43,11 +42,18 @@ def measured_extremum(pieces):
         if best is None or k[i] > best[0]:
             best = (k[i], segment, t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)])
     _, segment, a, b = best
-    found = minimize_scalar(lambda s: -abs(segment.curvature(np.array([s]))[0]), bounds=(a, b), method="bounded",
-                            options={"xatol": 1e-14 * max(1.0, abs(b))})
-    candidates = [found.x, a, b]
-    t_best = max(candidates, key=lambda s: abs(segment.curvature(np.array([s]))[0]))
-    return segment.points(np.array([t_best]))[0]
+
+    def size(s):
+        return abs(segment.curvature(np.array([s]))[0])
+
+    ratio = (np.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(100):
+        c, d = b - ratio * (b - a), a + ratio * (b - a)
+        if size(c) >= size(d):
+            b = d
+        else:
+            a = c
+    return segment.points(np.array([0.5 * (a + b)]))[0]
 
 
 @pytest.mark.parametrize("method", METHODS)
