@@ -7,7 +7,6 @@ import pytest
 
 import FreeCAD
 import Part
-import Sketcher
 
 import freecad_euler
 from freecad_euler.app import fillet_options
@@ -16,8 +15,9 @@ from freecad_euler.app.polyline_source import read_polyline
 from freecad_euler.core.errors import EulerFilletError
 from helpers import (V, curvature_samples, extremum_count, is_line, joint_gaps, polyline_sketch,
                      reopened, vertex_points)
+from test_corner_sizes import SQUARE, edges, line_ends
+from test_mixed_chain import half_disc, profile_sketch
 
-SQUARE = [V(x, y, 0) for x, y in [(0, 0), (40, 0), (40, 30), (0, 30)]]
 METHODS = ("Bezier", "BSpline")
 
 
@@ -27,15 +27,6 @@ def vertex_name(shape, x, y):
         if (vertex.Point - V(x, y, 0)).Length < 1e-9:
             return f"Vertex{i}"
     raise AssertionError(f"no vertex at {(x, y)}")
-
-
-def line_ends(shape):
-    return sorted(tuple(sorted(tuple(round(c, 9) + 0.0 for c in (v.Point.x, v.Point.y)) for v in e.Vertexes))
-                  for e in shape.Edges if is_line(e))
-
-
-def edges(*pairs):
-    return sorted(tuple(sorted((tuple(map(float, a)), tuple(map(float, b))))) for a, b in pairs)
 
 
 def assert_g2_with_one_extremum(wire, pieces, count):
@@ -120,22 +111,12 @@ def test_per_corner_sizes_are_checked_once(doc, square, monkeypatch):
     assert len(calls) == 3
 
 
-def half_disc_sketch(doc):
-    """The diameter (-5, 0) -> (5, 0) and the half circle back: two line-arc corners at 90 deg."""
-    sketch = doc.addObject("Sketcher::SketchObject", "HalfDisc")
-    sketch.addGeometry([Part.LineSegment(V(-5, 0, 0), V(5, 0, 0)),
-                        Part.ArcOfCircle(Part.Circle(V(0, 0, 0), V(0, 0, 1), 5.0), 0.0, math.pi)], False)
-    sketch.addConstraint([Sketcher.Constraint("Coincident", 0, 2, 1, 1), Sketcher.Constraint("Coincident", 1, 2, 0, 1)])
-    doc.recompute()
-    return sketch
-
-
 @pytest.mark.parametrize("method", METHODS)
 @pytest.mark.parametrize("entry", ("make_fillet", "fillet_sketch"))
 def test_setback_pairs_at_corners_next_to_an_arc(doc, method, entry):
     """(L_in, L_out) at line-arc corners: the line and the arc (still an arc of its circle)
     keep what the pairs leave of them, G2 at every fillet joint, one extremum per fillet."""
-    sketch = half_disc_sketch(doc)
+    sketch = profile_sketch(doc, half_disc())
     polyline = read_polyline(sketch)
     points = [V(float(p[0]), float(p[1]), 0) for p in polyline.points]
     pairs = {0: (1.0, 1.4), 1: (1.3, 0.9)}

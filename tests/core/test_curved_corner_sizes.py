@@ -6,14 +6,9 @@ import pytest
 from freecad_euler.core import EulerFilletError
 from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
 from freecad_euler.core.segments import Segment
+from test_curved_corner import d_chain, end_state, extrema
 
 METHODS = ["bezier", "bspline"]
-
-
-def d_chain():
-    """Half a disc: the diameter (-5, 0) -> (5, 0), then the half circle back (two line-arc
-    corners turning 90 deg)."""
-    return np.array([[-5.0, 0.0], [5.0, 0.0]]), {1: CircularArc((0.0, 0.0), 5.0, 0.0, np.pi)}
 
 
 def lens_chain():
@@ -72,19 +67,6 @@ def test_deviation_next_to_curves_is_to_the_curvature_extremum(method, chain, si
         assert distance == pytest.approx(size, rel=1e-7)
         # the fillet's end points are farther from the corner than its extremum
         assert np.linalg.norm(pieces[-1].poles[-1] - points[vertex]) > 1.05 * size
-
-
-def end_state(segment, t):
-    _, d1, _ = segment.derivatives(np.array([t]), 2)
-    return (segment.points(np.array([t]))[0], d1[0] / np.linalg.norm(d1[0]),
-            float(segment.curvature(np.array([t]))[0]))
-
-
-def extrema(segments, samples=4000):
-    kappa = np.concatenate([s.curvature(s.parameters(samples)) for s in segments])
-    steps = np.diff(kappa)
-    steps = steps[np.abs(steps) > 1e-9 * np.abs(kappa).max()]
-    return int(np.count_nonzero(np.diff(np.sign(steps))))
 
 
 def neighbour_state(points, curves, edge, s):
