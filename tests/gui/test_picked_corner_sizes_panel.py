@@ -1,6 +1,6 @@
 """Per-corner sizes of corners picked as sub-elements: the corner list of the fillet panel
-shows and edits them, for a fillet whose Base names its vertices and for a new fillet of
-vertices picked in the 3D view."""
+shows and edits them, for a fillet whose Base names its vertices (OK, saved, reopened in a
+fresh FreeCAD GUI) and for a new fillet of vertices picked in the 3D view."""
 import pytest
 
 import FreeCAD
@@ -9,7 +9,8 @@ from PySide import QtGui
 
 import freecad_euler
 from gui_helpers import (checked_corners, double_click_tree, euler_objects, polyline_sketch, press, process_events,
-                         run_command, select, set_combo, set_length, task_form, widget)
+                         reopen_in_fresh_gui, run_command, select, set_combo, set_length, task_form, widget)
+from test_corner_sizes_panel import REOPEN_BODY
 
 SQUARE = [FreeCAD.Vector(x, y, 0) for x, y in [(0, 0), (40, 0), (40, 30), (0, 30)]]
 SIZE, OUT = 1, 2   # the corner list's size columns
@@ -41,7 +42,7 @@ def picks(sketch):
     return [vertex_name(sketch.Shape, 0, 30), vertex_name(sketch.Shape, 40, 0)]
 
 
-def test_edit_panel_shows_and_edits_the_sizes_of_base_picks(doc):
+def test_edit_panel_shows_and_edits_the_sizes_of_base_picks(doc, tmp_path):
     sketch = polyline_sketch(doc, SQUARE)
     doc.recompute()
     fillet = freecad_euler.make_fillet((sketch, picks(sketch)), size=4.0, corner_sizes=[2.0, (3.0, 5.0)])
@@ -62,6 +63,14 @@ def test_edit_panel_shows_and_edits_the_sizes_of_base_picks(doc):
     assert "Invalid" not in fillet.State
     assert line_ends(fillet.Shape) == sorted([((0.0, 0.0), (37.5, 0.0)), ((40.0, 2.5), (40.0, 30.0)),
                                               ((3.0, 30.0), (40.0, 30.0)), ((0.0, 0.0), (0.0, 25.0))])
+    path = tmp_path / "picked_sizes.FCStd"
+    doc.saveAs(str(path))
+    result = reopen_in_fresh_gui(path, REOPEN_BODY, tmp_path, EULER_FILLET=fillet.Name)
+    assert "error" not in result, result
+    assert result["corners"] == [1, 3] and "Invalid" not in result["state"]
+    assert result["sizes"] == pytest.approx([2.5, 3.0]) and result["sizes_out"] == pytest.approx([0.0, 5.0])
+    assert [tuple(p) for p in result["vertices"]] == pytest.approx([tuple(v.Point) for v in fillet.Shape.Vertexes],
+                                                                   abs=1e-9)
 
 
 def test_new_fillet_of_picked_vertices_takes_their_sizes(doc, monkeypatch):
