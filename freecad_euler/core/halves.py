@@ -92,8 +92,9 @@ def split_turning(alpha: float, te: complex, pe: complex, n: int, method: EulerM
     l_2) of the same-point condition (join_lengths) and the same-curvature condition
     g(beta_1) = K_1 l_2 - K_2 l_1 = 0 with l_1, l_2 > 0, bracketed on SPLIT_GRID (the root
     nearest the bisector beta_1 = alpha / 2) and refined by regula falsi; None if there is none.
-    (blend_pieces' corner split is this in its chord frame: pe = exp(-i a_S), te =
-    exp(i (a_E - a_S)), theta = (0, 0).)"""
+    (blend_pieces.corner_split(a_S, a_E, Theta, n, method) is this with alpha = Theta,
+    pe = exp(-i a_S), te = exp(i (a_E - a_S)), theta = (0, 0): its chord frame turned by
+    -a_S; the same beta_1, l_1, l_2.)"""
     beta = alpha * SPLIT_GRID
     l1, l2, k1, k2 = _lengths(beta, alpha, te, pe, n, method, theta)
     valid = (l1 > 0) & (l2 > 0)
