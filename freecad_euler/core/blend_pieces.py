@@ -49,6 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .bezier import bernstein_signs
+from .euler_chain import chain_half, half_last_angle
 from .method import EulerMethod
 from .monotone import half_is_monotone
 from .segments import Segment
@@ -76,6 +77,7 @@ class Kind(StrEnum):
     CORNER = "corner"
     JOINT = "joint"
     SPIRALS = "spirals"
+    CHAIN = "chain"
 
 
 @dataclass(slots=True)
@@ -92,23 +94,35 @@ class Piece:
 
 @dataclass(slots=True)
 class HalfSplit:
-    """A solved two-piece split in the chord frame: kind, n, the pieces' signed turnings
-    (beta_1 from P_S, beta_2 to P_E), their edges (per chord), the joint J (complex) and
-    the pieces' Euler polygons in path order (complex, chord frame; split_polygons for
-    halves)."""
+    """A solved split in the chord frame: kind, n, the pieces' signed turnings (beta_1
+    from P_S, ..., beta_K to P_E), their edges (per chord), the (first) joint J (complex in
+    the plane, a 3-vector in space), the pieces' Euler polygons in path order (complex,
+    chord frame; split_polygons for halves) and all K - 1 joints in path order (joints;
+    (J,) for two pieces)."""
 
     kind: Kind
     n: int
-    beta: tuple[float, float]
-    edge: tuple[float, float]
+    beta: tuple[float, ...]
+    edge: tuple[float, ...]
     joint: complex
-    polygons: tuple[ComplexArray, ComplexArray] = ()
+    polygons: tuple[ComplexArray, ...] = ()
+    joints: tuple = ()
+
+    def __post_init__(self) -> None:
+        if not self.joints:
+            self.joints = (self.joint,)
 
 
-def half_ends(beta: FloatArray, n: int, method: EulerMethod) -> tuple[ComplexArray, FloatArray]:
+def half_ends(beta: FloatArray, n: int, method: EulerMethod, pieces: int = 1,
+              rate: float = 1.0) -> tuple[ComplexArray, FloatArray]:
     """h(beta) (end minus start of the unit-edge half) and kappa_u(beta) (its end curvature
-    times l, unsigned), vectorised over beta."""
+    times l, unsigned), vectorised over beta; pieces > 1: of the chain half
+    (euler_chain.chain_half, piece k stepping by rate^k dtheta)."""
     beta = np.asarray(beta, dtype=float)
+    if pieces > 1:
+        polygons = chain_half(beta, n, pieces, method, rate)
+        end = method.curve_ends(polygons[..., -1, :])[1]
+        return end, method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n)
     polygon = method.half_polygon(2.0 * np.abs(beta), n)
     start, end = method.curve_ends(polygon)
     h = end - start
@@ -120,6 +134,15 @@ def half_polygon_signed(beta: float, n: int, method: EulerMethod) -> ComplexArra
     polygon = method.half_polygon(2.0 * abs(beta), n)
     polygon = polygon - method.curve_ends(polygon)[0]
     return np.conj(polygon) if beta < 0.0 else polygon
+
+
+def half_polygons_signed(beta: float, n: int, method: EulerMethod, pieces: int = 1,
+                         rate: float = 1.0) -> ComplexArray:
+    """The unit-edge half (pieces = 1, half_polygon_signed) or chain half of signed turning
+    beta as (K, n + 1) polygons in path order, its curve starting at 0."""
+    if pieces == 1:
+        return half_polygon_signed(beta, n, method)[None, :]
+    return chain_half(beta, n, pieces, method, rate)
 
 
 def solve_pair(u: ComplexArray, v: ComplexArray) -> tuple[FloatArray, FloatArray]:

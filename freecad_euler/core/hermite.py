@@ -62,6 +62,7 @@ from .checks import (
     check_tangent,
 )
 from .errors import EulerFilletError
+from .euler_chain import chain_end_angles, chain_forms, chain_polygons, chain_turnings
 from .method import BEZIER, EulerMethod, MethodLike, method_of
 from .monotone import curvature_derivative_numerator, polygon_is_monotone
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
@@ -89,6 +90,8 @@ SPIRAL_STEPS = 12
 SPIRAL_SECTIONS = 24
 #: Largest relative curvature mismatch |k_1 - k_2| / (|k_1| + |k_2|) accepted after bisection.
 SPIRAL_MATCH = 1e-9
+#: Pieces per chain tried (euler_chain.py), after the one- and two-piece answers.
+CHAIN_PIECES = range(2, 9)
 
 
 @dataclass(frozen=True)
@@ -109,14 +112,24 @@ class HermiteTerms:
 
 
 @lru_cache(maxsize=None)
-def hermite_terms(n: int, method: EulerMethod) -> HermiteTerms:
-    """The constants of the reduced equation for an n-polygon (see the module docstring)."""
-    nu, sigma, omega = method.hermite_weights(n)
+def hermite_terms(n: int, method: EulerMethod, pieces: int = 1) -> HermiteTerms:
+    """The constants of the reduced equation for an n-polygon (see the module docstring),
+    or for a chain of `pieces` n-polygons (euler_chain.py: phi = A theta_1 + B dtheta over
+    its edges, the same elimination of theta_1; HermiteTerms.n is then the chain's number
+    of distinct turning angles plus one)."""
+    if pieces == 1:
+        nu, sigma, omega = method.hermite_weights(n)
+        k1 = float(nu.sum())
+        k2 = float(nu @ np.arange(n - 1))
+        alpha = edge_directions(n, 1.0 / k1, 0.0) - sigma / k1
+        rho = edge_directions(n, -k2 / k1, 1.0) + sigma * k2 / k1
+        return HermiteTerms(n, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
+    a, b, nu, sigma, omega = chain_forms(n, pieces, method)
     k1 = float(nu.sum())
-    k2 = float(nu @ np.arange(n - 1))
-    alpha = edge_directions(n, 1.0 / k1, 0.0) - sigma / k1
-    rho = edge_directions(n, -k2 / k1, 1.0) + sigma * k2 / k1
-    return HermiteTerms(n, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
+    k2 = float(nu @ np.arange(len(nu)))
+    alpha = (a - sigma) / k1
+    rho = b - (a - sigma) * k2 / k1
+    return HermiteTerms(len(nu) + 1, alpha, rho, k1, k2, sigma, omega, nu, SCAN_PHASE / np.abs(rho).max())
 
 
 def _base(a_s: FloatArray, turning: FloatArray, terms: HermiteTerms) -> FloatArray:
@@ -193,7 +206,12 @@ def solve_hermite(a_s: ArrayLike, a_e: ArrayLike, n: int,
     n = check_polygon_size(n)
     if n is None:
         raise EulerFilletError("polygon_size: solve_hermite needs a fixed polygon size")
-    terms = hermite_terms(n, method_of(method))
+    return solve_terms(a_s, a_e, hermite_terms(n, method_of(method)))
+
+
+def solve_terms(a_s: ArrayLike, a_e: ArrayLike,
+                terms: HermiteTerms) -> tuple[FloatArray, FloatArray, NDArray[np.bool_]]:
+    """The principal root of the reduced equation of terms (solve_hermite, or a chain's)."""
     a_s, a_e = np.broadcast_arrays(np.asarray(a_s, dtype=float), np.asarray(a_e, dtype=float))
     shape = a_s.shape
     a_s = a_s.ravel()
@@ -319,7 +337,7 @@ def split_record(split: HalfSplit, method: EulerMethod, place: Callable[[np.ndar
     if extrema is None or extrema > 1:
         return None
     chord = float(np.linalg.norm(ends[1] - ends[0]))
-    ends = (ends[0], place(np.array([split.joint]))[0], ends[1])
+    ends = (ends[0], *place(np.array(split.joints)), ends[1])
     segments, pieces = [], []
     for k, polygon in enumerate(polygons):
         curve, knots = method.clamped(polygon)
@@ -413,14 +431,46 @@ def spiral_splits(a_s: float, a_e: float, n: int, method: EulerMethod) -> Iterat
                         (pieces.polygons[0][k], pieces.polygons[1][k]))
 
 
+def chain_splits(a_s: float, a_e: float, n: int, pieces: int, method: EulerMethod) -> Iterator[HalfSplit]:
+    """Chains of `pieces` Euler polygons of size n (euler_chain.py, Kind.CHAIN): the
+    principal roots of the chain's reduced equation (solve_terms) for the turning
+    Theta = a_E - a_S and Theta -+ 2 pi, least total turning first, the chain placed by the
+    similarity taking its curve's ends to P_S = 0 and P_E = 1."""
+    turning = a_e - a_s
+    targets = np.array([a_e, a_s + turning - np.copysign(2.0 * np.pi, turning)])
+    theta1, dtheta, ok = solve_terms(np.full(2, a_s), targets, hermite_terms(n, method, pieces))
+    theta1, dtheta = np.where(ok, theta1, 0.0), np.where(ok, dtheta, 0.0)
+    first, last = chain_end_angles(n, pieces, theta1, dtheta)
+    ok &= method.ends_forward(first, last).all(axis=-1)
+    terms = hermite_terms(n, method, pieces)
+    cost = np.where(ok, total_turning(targets - a_s, dtheta, terms), np.inf)
+    for k in np.argsort(cost, kind="stable"):
+        if not ok[k]:
+            continue
+        units = chain_polygons(n, pieces, theta1[k], dtheta[k], method)
+        starts, ends = method.curve_ends(units)
+        span = ends[-1] - starts[0]
+        if span == 0.0:
+            continue
+        scale = 1.0 / span
+        polygons = tuple((units - starts[0]) * scale)
+        joints = tuple((ends[:-1] - starts[0]) * scale)
+        yield HalfSplit(Kind.CHAIN, n, tuple(float(b) for b in chain_turnings(n, pieces, theta1[k], dtheta[k], method)),
+                        (float(abs(scale)),) * pieces, complex(joints[0]), polygons, joints)
+
+
 def split_search(a_s: float, a_e: float, sizes: range, method: EulerMethod,
                  build: Callable[[HalfSplit], Optional[Blend]], meets: Callable[[Blend], bool]) -> Optional[Blend]:
     """The first split that build() accepts and that meets its end contract, or None: the
     two-half splits (blend_pieces.split_candidates) with n rising through sizes, then the
-    two-spiral splits with every SPIRAL_SIZE_STEP-th n."""
-    for candidates, tried in ((split_candidates, sizes), (spiral_splits, sizes[::SPIRAL_SIZE_STEP])):
+    two-spiral splits with every SPIRAL_SIZE_STEP-th n, then the chains of
+    CHAIN_PIECES pieces, fewest pieces first, n rising through sizes."""
+    searches = [(lambda n: split_candidates(a_s, a_e, n, method), sizes),
+                (lambda n: spiral_splits(a_s, a_e, n, method), sizes[::SPIRAL_SIZE_STEP])]
+    searches += [(lambda n, k=k: chain_splits(a_s, a_e, n, k, method), sizes) for k in CHAIN_PIECES]
+    for candidates, tried in searches:
         for n in tried:
-            for split in candidates(a_s, a_e, n, method):
+            for split in candidates(n):
                 blend = build(split)
                 if blend is not None and meets(blend):
                     return blend

@@ -28,8 +28,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
-from .blend_pieces import HalfSplit, Kind, half_ends, half_polygon_signed
+from .blend_pieces import HalfSplit, Kind, half_ends, half_polygons_signed
 from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
+from .euler_chain import chain_turnings, half_step
 from .hermite import (
     Blend,
     PlanarPolygon,
@@ -109,12 +110,17 @@ JOINT_STEPS = 12
 JOINT_SECTIONS = 24
 #: Relative residual of the chord equation accepted after multisection.
 JOINT_RESIDUAL = 1e-12
+#: (pieces, rate) of the chain halves the space joint split tries after single halves, in
+#: order: uniform chains, then chains whose later pieces step slower or faster (other shapes).
+CHAIN_HALVES = ((2, 1.0), (3, 1.0), (4, 1.0), (3, 0.5), (3, 2.0), (4, 0.7), (4, 1.4), (2, 0.25), (2, 4.0),
+                (6, 1.0), (8, 1.0))
 
 
-def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method) -> tuple:
+def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method, pieces: int, rate: float) -> tuple:
     """For joint tangents u (..., 3): the halves' unit-edge chords H_1 (reversed half from J
     along -u ending along -T_S) and H_2 (half from J along u ending along T_E), their
-    turnings beta_1, beta_2 and in-plane axes f_1, f_2."""
+    turnings beta_1, beta_2 and in-plane axes f_1, f_2; each half a chain half of `pieces`
+    pieces (euler_chain.py, piece k stepping by rate^k dtheta) for pieces > 1."""
     out = []
     for t, sign in ((t_s, -1.0), (t_e, 1.0)):
         cos = np.clip(u @ t, -1.0, 1.0)
@@ -122,18 +128,23 @@ def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, metho
         side = t - cos[..., None] * u
         length = np.linalg.norm(side, axis=-1, keepdims=True)
         axis = sign * side / np.where(length > 0.0, length, 1.0)
-        h, _ = half_ends(beta, n, method)
+        h, _ = half_ends(beta, n, method, pieces, rate)
         out.append((h.real[..., None] * (sign * u) + h.imag[..., None] * axis, beta, axis))
     return out
 
 
-def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, method) -> Iterator[HalfSplit]:
+def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, method,
+                       pieces: int = 1, rate: float = 1.0) -> Iterator[HalfSplit]:
     """The space JOINT split (blend_pieces.py, in space): two planar halves, each in the
     plane of T_J and its end tangent, meeting at J with curvature 0 (so G2 in space for any
     two planes) and |kappa| falling to 0 at J and rising after it.  With unit chord d:
         d = l_2 H_2(T_J) - l_1 H_1(T_J),   l_1, l_2 > 0,
     so d . (H_1 x H_2) = 0: sign changes on a grid of T_J (polar angle from d, azimuth),
-    narrowed in the azimuth by multisection; the most balanced l_1 / l_2 first."""
+    narrowed in the azimuth by multisection; the most balanced l_1 / l_2 first.  pieces > 1:
+    each half a chain half of that many Euler pieces joined G2 (euler_chain.py), which turns
+    up to about `pieces` times as far with the same per-vertex turning, piece k stepping its
+    turning angles by rate^k dtheta (rate != 1 changes the half's shape: a free parameter
+    of the joint equation)."""
     e2 = perpendicular(d)
     e3 = np.cross(d, e2)
     polar = (np.arange(JOINT_POLAR) + 0.5) * np.pi / JOINT_POLAR
@@ -146,7 +157,7 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
                 + (np.sin(p) * np.sin(a))[..., None] * e3)
 
     def residual(u: FloatArray) -> FloatArray:
-        (h1, _, _), (h2, _, _) = _space_halves(u, t_s, t_e, n, method)
+        (h1, _, _), (h2, _, _) = _space_halves(u, t_s, t_e, n, method, pieces, rate)
         cross = np.cross(h1, h2)
         return (cross @ d) / np.maximum(np.linalg.norm(cross, axis=-1), np.finfo(float).tiny)
 
@@ -164,7 +175,7 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
         first = np.clip(np.argmin(same, axis=1) - 1, 0, JOINT_SECTIONS - 1)
         lo, width = points[np.arange(lo.size), first], width / JOINT_SECTIONS
     u = tangents(p, lo + 0.5 * width)
-    (h1, b1, f1), (h2, b2, f2) = _space_halves(u, t_s, t_e, n, method)
+    (h1, b1, f1), (h2, b2, f2) = _space_halves(u, t_s, t_e, n, method, pieces, rate)
     matrix = np.stack([-h1, h2], axis=-1)
     gram = np.einsum("kij,kil->kjl", matrix, matrix)
     rhs = np.einsum("kij,i->kj", matrix, d)
@@ -178,12 +189,19 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
              if good[k]]
     for k in order:
         joint = -l1[k] * h1[k]
-        polygons = []
+        sides = []
         for beta, edge, axis, direction in ((b1[k], l1[k], f1[k], -u[k]), (b2[k], l2[k], f2[k], u[k])):
-            half = half_polygon_signed(beta, n, method)
-            polygons.append(joint + edge * (half.real[:, None] * direction + half.imag[:, None] * axis))
-        yield HalfSplit(Kind.JOINT, n, (-float(b1[k]), float(b2[k])), (float(l1[k]), float(l2[k])), joint,
-                        (polygons[0][::-1], polygons[1]))
+            half = half_polygons_signed(beta, n, method, pieces, rate)
+            inner = method.curve_ends(half)[1][:-1]
+            sides.append(([joint + edge * (z.real[:, None] * direction + z.imag[:, None] * axis) for z in half],
+                          [joint + edge * (z.real * direction + z.imag * axis) for z in inner]))
+        (first, first_joints), (second, second_joints) = sides
+        turnings = [chain_turnings(n, pieces, 0.0, beta * half_step(n, pieces, method, rate), method, rate)
+                    for beta in (b1[k], b2[k])]
+        yield HalfSplit(Kind.JOINT, n, tuple(-turnings[0][::-1]) + tuple(turnings[1]),
+                        (float(l1[k]),) * pieces + (float(l2[k]),) * pieces, joint,
+                        tuple(polygon[::-1] for polygon in first[::-1]) + tuple(second),
+                        tuple(first_joints[::-1]) + (joint,) + tuple(second_joints))
 
 
 def blend_3d(
@@ -221,14 +239,17 @@ def blend_3d(
 
     def split() -> Optional[Blend]:
         """Coplanar data (gamma = 0): the planar splits in their plane; else the space
-        joint split (space_joint_splits), n rising through sizes."""
+        joint split (space_joint_splits), n rising through sizes, its halves one Euler
+        piece each, then the chain halves of CHAIN_HALVES."""
         if elevation != 0.0:
-            for n in sizes:
-                for candidate in space_joint_splits(t_s, t_e, e1, n, method):
-                    blend = split_record(candidate, method, lambda z: p_s + length * z, squared_curvature_numerator,
-                                         (p_s, p_e), float(np.arccos(np.clip(t_s @ t_e, -1.0, 1.0))), elevation, normal)
-                    if blend is not None and meets(blend):
-                        return blend
+            for pieces, rate in ((1, 1.0), *CHAIN_HALVES):
+                for n in sizes:
+                    for candidate in space_joint_splits(t_s, t_e, e1, n, method, pieces, rate):
+                        blend = split_record(candidate, method, lambda z: p_s + length * z,
+                                             squared_curvature_numerator, (p_s, p_e),
+                                             float(np.arccos(np.clip(t_s @ t_e, -1.0, 1.0))), elevation, normal)
+                        if blend is not None and meets(blend):
+                            return blend
             return None
         a_s, a_e = float(np.angle(planar_s)), float(np.angle(planar_e))
 
