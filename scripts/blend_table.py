@@ -5,10 +5,12 @@ P_S = 0, P_E = (1, 0, 0); in the middle plane (z = 0) T_S and T_E make the angle
 -Theta/2 + delta and Theta/2 + delta with the chord, delta in ASYMMETRY (delta = 0: the
 symmetric, arc-like case); T_S rises and T_E falls by gamma.  A cell gives the share of the
 delta samples solved within max_polygon_size 20, the median Euler polygon size n of those and,
-marked "+2", how many of them are two Euler pieces joined G2.
+marked "+k", how many of them are k Euler pieces joined G2.
 Table 2: random G1 data (tangents uniform on the circle / sphere, seeded), both methods, 2D
-(hermite_2d) and 3D (blend_3d): share solved, median n, how many blends are one Euler curve
-or two pieces (by split kind), largest end-point and end-tangent errors.
+(hermite_2d) and 3D (blend_3d): share solved, median n, how many blends are one Euler curve,
+two, three or more pieces, how many of each split kind, largest end-point and end-tangent
+errors.  The slowest solve of each row is printed on stderr (it depends on the machine, so it
+is not in the table).
 
 Run: /usr/bin/python3 scripts/blend_table.py
 """
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 import os
 import sys
+import time
 from collections import Counter
 
 import numpy as np
@@ -37,7 +40,10 @@ KIND_NAMES = {
     Kind.CORNER: "two halves meeting at the curvature extremum (corner split)",
     Kind.JOINT: "two halves meeting at zero curvature (joint split)",
     Kind.SPIRALS: "two Euler spirals joined G2 (spiral split)",
+    Kind.CHAIN: "a chain of Euler pieces with one turning-angle sequence (chain split)",
 }
+#: Piece-count columns: 1, 2, 3 and PIECE_COLUMNS or more.
+PIECE_COLUMNS = 4
 
 
 def tangents(gamma: float, a_s: float, a_e: float) -> tuple[np.ndarray, np.ndarray]:
@@ -47,8 +53,14 @@ def tangents(gamma: float, a_s: float, a_e: float) -> tuple[np.ndarray, np.ndarr
     return ts, te
 
 
+def multi(counts: Counter) -> str:
+    """' (+k: m, ...)' for the m blends of k > 1 pieces, or ''."""
+    parts = [f"+{k}: {counts[k]}" for k in sorted(counts) if k > 1]
+    return f" ({', '.join(parts)})" if parts else ""
+
+
 def cell(method: str, gamma: float, turning: float) -> str:
-    ns, split = [], 0
+    ns, split = [], Counter()
     for delta in ASYMMETRY:
         ts, te = tangents(gamma, -turning / 2 + delta, turning / 2 + delta)
         try:
@@ -56,9 +68,9 @@ def cell(method: str, gamma: float, turning: float) -> str:
         except EulerFilletError:
             continue
         ns.append(blend.polygon_size)
-        split += len(blend.segments) > 1
+        split[len(blend.segments)] += 1
     share = len(ns) / len(ASYMMETRY)
-    return f"{share:.0%}" + (f" / {int(np.median(ns))}" if ns else "") + (f" (+2: {split})" if split else "")
+    return f"{share:.0%}" + (f" / {int(np.median(ns))}" if ns else "") + multi(split)
 
 
 def grid_table(method: str, label: str) -> list[str]:
@@ -78,27 +90,32 @@ def angle(u: np.ndarray, v: np.ndarray) -> float:
 def random_row(method: str, label: str, dim: int) -> str:
     rng = np.random.default_rng(2026 + dim)
     solver = hermite_2d if dim == 2 else blend_3d
-    solved, end_error, tangent_error, ns, kinds = 0, 0.0, 0.0, [], Counter()
+    solved, end_error, tangent_error, ns, kinds, counts, slowest = 0, 0.0, 0.0, [], Counter(), Counter(), 0.0
     for _ in range(RANDOM_CASES):
         ps, pe = rng.normal(size=(2, dim))
         ts, te = rng.normal(size=(2, dim))
         ts, te = ts / np.linalg.norm(ts), te / np.linalg.norm(te)
+        start = time.perf_counter()
         try:
             blend = solver(ps, ts, pe, te, method=method)
         except EulerFilletError:
             continue
+        slowest = max(slowest, time.perf_counter() - start)
         solved += 1
         ns.append(blend.polygon_size)
         kinds[blend.kind] += 1
+        counts[min(len(blend.segments), PIECE_COLUMNS)] += 1
         first, last = blend.segments[0], blend.segments[-1]
         p0, d0 = first.derivatives([first.domain[0]], 1)
         p1, d1 = last.derivatives([last.domain[1]], 1)
         chord = np.linalg.norm(pe - ps)
         end_error = max(end_error, np.linalg.norm(p0[0] - ps) / chord, np.linalg.norm(p1[0] - pe) / chord)
         tangent_error = max(tangent_error, angle(d0[0], ts), angle(d1[0], te))
-    pieces = " / ".join(str(kinds[kind]) for kind in Kind)
+    print(f"{dim}D {label}: slowest solve {slowest:.2f} s", file=sys.stderr)
+    splits = " / ".join(str(kinds[kind]) for kind in Kind)
+    pieces = " | ".join(str(counts[k]) for k in range(1, PIECE_COLUMNS + 1))
     return (f"| {dim}D | {label} | {solved / RANDOM_CASES:.1%} | {int(np.median(ns)) if ns else '-'} | {pieces} | "
-            f"{below(end_error, END_BOUND)} | {below(tangent_error, TANGENT_BOUND)} |")
+            f"{splits} | {below(end_error, END_BOUND)} | {below(tangent_error, TANGENT_BOUND)} |")
 
 
 #: Printed bounds of the rounding-level errors: fixed, well above what any numpy version
@@ -123,7 +140,7 @@ def main() -> None:
         "-Θ/2 + δ and Θ/2 + δ with the chord, δ = -40° ... 40° in 9 steps (δ = 0 is the "
         "symmetric, arc-like case); T_S rises and T_E falls by the elevation γ. Each cell: the "
         "share of the 9 cases solved within max_polygon_size 20, the median Euler polygon size n "
-        "(of the largest piece) and, as \"+2: k\", how many of them are two Euler pieces joined G2.",
+        "(of the largest piece) and, as \"+k: m\", how many of them are k Euler pieces joined G2.",
         "",
     ]
     for method, label in METHODS:
@@ -131,10 +148,12 @@ def main() -> None:
     lines += [
         f"### Random G1 data ({RANDOM_CASES} cases each, tangents uniform on the circle / sphere)",
         "",
-        "Pieces: how many blends are " + " / ".join(KIND_NAMES[kind] for kind in Kind) + ".",
+        "Pieces: how many blends are one Euler curve, two, three, four or more Euler pieces joined G2. "
+        "Splits: how many blends are " + " / ".join(KIND_NAMES[kind] for kind in Kind) + ".",
         "",
-        "| data | method | solved | median n | pieces | max end error / chord | max tangent error (rad) |",
-        "|---|---|---|---|---|---|---|",
+        "| data | method | solved | median n | one piece | two pieces | three pieces | four or more | splits | "
+        "max end error / chord | max tangent error (rad) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for dim in (2, 3):
         lines += [random_row(method, label, dim) for method, label in METHODS]

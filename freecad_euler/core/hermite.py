@@ -520,8 +520,8 @@ def polygon_size_search(
             f"for the coordinates, or a tangent against the chord)") if missed else ""
     raise EulerFilletError(
         f"no {method.label} curve {which} meets the data: the chord equation has no principal root "
-        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}; no split into two Euler halves "
-        f"joined G2 passes either"
+        f"for {unsolved} of {len(sizes)} n{ends}, the others fail {test}; no split into two or more Euler "
+        f"pieces joined G2 passes either"
     )
 
 

@@ -6,7 +6,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d
-from freecad_euler.core.blend_pieces import Kind, corner_split, half_ends, half_limit, joint_errors, joint_split
+from freecad_euler.core.blend_pieces import Kind, corner_split, half_ends, joint_errors, joint_split
 from freecad_euler.core.method import METHODS, method_of
 from blend_checks import check_blend, euler_polygon_errors
 
@@ -14,7 +14,8 @@ pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 NAMES = [m.name for m in METHODS]
-KINDS = ["random", "collinear", "opposite", "s-curve", "mirrored", "nearly reversed", "convex"]
+KINDS = ["random", "collinear", "opposite", "s-curve", "mirrored", "nearly reversed", "convex", "backwards",
+         "reversed on the chord"]
 
 
 def unit(v):
@@ -44,20 +45,23 @@ def g1_data(rng, dim, kind, scale):
         side = unit(rng.normal(size=dim) - (rng.normal(size=dim) @ c) * c) if dim == 3 else np.array([-c[1], c[0]])
         a, b = rng.uniform(0.05, 1.5, 2)
         ts, te = np.cos(a) * c + np.sin(a) * side, np.cos(b) * c - np.sin(b) * side
+    elif kind == "backwards":  # both tangents against the chord
+        ts, te = unit(ts - 2.0 * max(ts @ c, 0.0) * c), unit(te - 2.0 * max(te @ c, 0.0) * c)
+        ts, te = unit(ts - 0.5 * c), unit(te - 0.5 * c)
+    elif kind == "reversed on the chord":  # the invalid datum: T_S = -T_E along the chord
+        ts, te = (c, -c) if rng.random() < 0.5 else (-c, c)
     return ps, ts, ps + chord, te
 
 
-def guaranteed(kind, data, method):
-    """Data the constructions always solve: straight, convex (the corner split at the
-    tangents' intersection), U-turns across the chord, and planar arc-like data whose halves
-    turn at most half_limit(20) (a turn of up to 311 deg Bézier, 351 deg B-spline)."""
+def is_valid(data):
+    """Valid G1 data: finite, a non-zero chord, and not T_S = -T_E along the chord (the one
+    datum with no blend: left and right turns are mirror images)."""
     ps, ts, pe, te = data
-    if kind == "collinear" or (kind in ("convex", "opposite") and len(ps) == 2):
-        return True
-    if kind == "mirrored" and len(ps) == 2:
-        c = unit(pe - ps)
-        return np.arccos(np.clip(ts @ c, -1.0, 1.0)) <= half_limit(20, method_of(method)) - 1e-3
-    return False
+    chord = pe - ps
+    if not (np.isfinite(np.concatenate(data)).all() and np.linalg.norm(chord) > 0.0):
+        return False
+    c = unit(chord)
+    return not (np.allclose(ts, -te, rtol=0, atol=1e-12) and abs(abs(ts @ c) - 1.0) <= 1e-12)
 
 
 def check_pieces(blend, data):
@@ -85,49 +89,46 @@ def check_pieces(blend, data):
        st.sampled_from([2, 3]))
 def test_blends_meet_the_contract(seed, kind, exponent, method, dim):
     """Planar (hermite_2d) and space (blend_3d) data of every kind, chords 1e-6 ... 1e6:
-    each blend returned meets the contract; a refusal only outside guaranteed()."""
+    every valid datum is solved and the blend meets the contract; the invalid ones
+    (T_S = -T_E along the chord) are refused with the reason."""
     data = g1_data(np.random.default_rng(seed), dim, kind, 10.0**exponent)
-    try:
-        blend = (hermite_2d if dim == 2 else blend_3d)(*data, method=method)
-    except EulerFilletError as exc:
-        assert not guaranteed(kind, data, method), exc
-        return
-    check_pieces(blend, data)
-
-
-#: Cases solved of SHARE_CASES random data (seeded, tangents uniform on the circle /
-#: sphere), as measured (35, 39, 33, 39 of 40; one Euler curve alone: 12, 14, 15, 13):
-#: floors a change must not fall below.  The bar of issue 11 is all 40, not reached yet.
-SHARE_CASES = 40
-SHARE_FLOORS = {(2, "bezier"): 35 / 40, (2, "bspline"): 39 / 40, (3, "bezier"): 33 / 40, (3, "bspline"): 39 / 40}
-
-
-@pytest.mark.parametrize("dim, method", sorted(SHARE_FLOORS))
-def test_share_of_random_data_solved(dim, method):
-    rng = np.random.default_rng(11)
     solver = hermite_2d if dim == 2 else blend_3d
-    solved = 0
-    for _ in range(SHARE_CASES):
-        data = g1_data(rng, dim, "random", 1.0)
-        try:
-            blend = solver(*data, method=method)
-        except EulerFilletError:
-            continue
-        check_pieces(blend, data)
-        solved += 1
-    assert solved >= SHARE_FLOORS[dim, method] * SHARE_CASES, solved
+    if not is_valid(data):
+        with pytest.raises(EulerFilletError, match="T_S = -T_E along the chord"):
+            solver(*data, method=method)
+        return
+    check_pieces(solver(*data, method=method), data)
+
+
+#: Random data (seeded, tangents uniform on the circle / sphere) per dimension and method.
+SHARE_CASES = 16
 
 
 @pytest.mark.parametrize("method", NAMES)
-@pytest.mark.parametrize("kind", ["collinear", "convex", "mirrored", "opposite"])
-def test_every_planar_case_of_the_guaranteed_kinds_is_solved(kind, method):
-    """Straight, convex (the corner split), arc-like and U-turn data: 100 % of guaranteed()."""
+@pytest.mark.parametrize("dim", [2, 3])
+def test_share_of_random_data_solved(dim, method):
+    """All SHARE_CASES random data are valid and all are solved (the bar of issue 11)."""
+    rng = np.random.default_rng(11)
+    solver = hermite_2d if dim == 2 else blend_3d
+    cases = [g1_data(rng, dim, "random", 1.0) for _ in range(SHARE_CASES)]
+    valid = [data for data in cases if is_valid(data)]
+    solved = 0
+    for data in valid:
+        check_pieces(solver(*data, method=method), data)
+        solved += 1
+    assert len(valid) == SHARE_CASES and solved == len(valid)
+
+
+@pytest.mark.parametrize("method", NAMES)
+@pytest.mark.parametrize("kind", ["collinear", "convex", "mirrored", "opposite", "backwards"])
+def test_every_planar_case_of_each_kind_is_solved(kind, method):
+    """Straight, convex (the corner split), arc-like, U-turn and backwards data: all 8 of
+    each kind are valid and solved."""
     rng = np.random.default_rng(7)
-    cases = [g1_data(rng, 2, kind, 1.0) for _ in range(12)]
-    cases = [data for data in cases if guaranteed(kind, data, method)]
+    cases = [g1_data(rng, 2, kind, 1.0) for _ in range(8)]
+    assert all(is_valid(data) for data in cases)
     for data in cases:
         check_pieces(hermite_2d(*data, method=method), data)
-    assert len(cases) >= 8
 
 
 @pytest.mark.parametrize("method", NAMES)

@@ -165,12 +165,22 @@ def test_straight_data_give_a_straight_blend():
         (([0, 0, 0], [0, 0, 0], [1, 0, 0], [1, 0, 0]), "non-zero"),
         (([0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0]), "3 coordinates"),
         (([0, 0, 0], [1, 0, np.inf], [1, 0, 0], [1, 0, 0]), "not finite"),
-        (([0, 0, 0], [-1, 0, 0], [1, 0, 0], [-1, 0.01, 0]), "up to n = 20"),
     ],
 )
 def test_degenerate_data_raise_eulerfillet_error(args, message):
     with pytest.raises(EulerFilletError, match=message):
         blend_3d(*args)
+
+
+def test_both_tangents_backwards_need_a_chain_and_a_fixed_small_size_is_refused():
+    """Both tangents against the chord: no curve of polygon size 4 passes (refused with the
+    reason); the default search solves it with a chain of Euler pieces joined G2."""
+    args = ([0, 0, 0], [-1, 0, 0], [1, 0, 0], [-1, 0.01, 0])
+    with pytest.raises(EulerFilletError, match="with n = 4"):
+        blend_3d(*args, polygon_size=4)
+    blend = blend_3d(*args)
+    assert len(blend.pieces) >= 3
+    check_blend(blend, *(np.asarray(v, dtype=float) for v in args))
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -184,14 +194,10 @@ def test_any_magnitude_gives_the_same_shape(method):
         assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0, atol=1e-12)
 
 
-def test_tangents_pointing_away_give_a_blend_or_a_clear_error():
+def test_tangents_pointing_away_give_a_blend():
     for ts, te in (([-1, 0.2, 0.1], [-1, 0.1, -0.2]), ([-1, 0, 0.3], [1, 0, 0.3]), ([0, 1, 0], [0, 0, 1])):
-        try:
-            blend = blend_3d([0, 0, 0], unit(ts), [1, 0, 0], unit(te))
-        except EulerFilletError as exc:
-            assert "up to n = 20" in str(exc)
-        else:
-            check_blend(blend, [0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+        blend = blend_3d([0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+        check_blend(blend, [0, 0, 0], unit(ts), [1, 0, 0], unit(te))
 
 
 def test_single_extremum_test_is_exact_on_known_curves():
