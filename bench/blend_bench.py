@@ -188,17 +188,29 @@ def g2_rows() -> list[dict]:
 G1_CASES = 40
 #: Arc-like planar data (no single Euler curve: two halves, the corner split).
 ARC = ([0.0, 0.0], [np.cos(0.8), np.sin(0.8)], [1.0, 0.0], [np.cos(0.8), -np.sin(0.8)])
+#: Both tangents against the chord (no one- or two-piece blend): a chain of Euler pieces,
+#: in the plane and in space (chain halves of the space joint split).
+BACKWARDS = ([0.0, 0.0], [np.cos(2.7), np.sin(2.7)], [1.0, 0.0], [np.cos(3.07), np.sin(3.07)])
+BACKWARDS_3D = ([0.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [-0.99, 0.1, 0.1])
 
 
 def g1_rows() -> list[dict]:
-    """Time per G1 solve on any data (one curve or two pieces): a single call on arc-like
-    data (the corner split), and the mean over a loop of G1_CASES random planar / space
-    data, with the share solved and the share that took two pieces."""
+    """Time per G1 solve on any data (one curve or several pieces): single calls on
+    arc-like data (the corner split) and on backwards data (chains, the slow path), and the
+    mean over a loop of G1_CASES random planar / space data, with the share solved and the
+    shares that took two and three or more pieces."""
     rng = np.random.default_rng(5)
     data = {dim: [tuple(v / (np.linalg.norm(v) if k in (1, 3) else 1.0) for k, v in enumerate(rng.normal(size=(4, dim))))
                   for _ in range(G1_CASES)] for dim in (2, 3)}
     out = [{"benchmark": "blend G1: hermite_2d on arc-like data (two halves), single call", "unit": "us",
             "value": best_of(lambda: hermite_2d(*ARC), 3) * 1e6, "target": None, "ok": None}]
+    for solver, case, label in ((hermite_2d, BACKWARDS, "planar"), (blend_3d, BACKWARDS_3D, "space")):
+        for method in ("bezier", "bspline"):
+            pieces = []
+            seconds = best_of(lambda: pieces.append(len(solver(*case, method=method).segments)), 1)
+            out.append({"benchmark": f"blend G1: {solver.__name__} {method} on backwards {label} data "
+                                     f"({pieces[-1]} pieces), single call", "unit": "ms",
+                        "value": seconds * 1e3, "target": None, "ok": None})
     for dim, solver in ((2, hermite_2d), (3, blend_3d)):
         for method in ("bezier", "bspline"):
             results = []
@@ -213,11 +225,13 @@ def g1_rows() -> list[dict]:
 
             seconds = best_of(loop, 1) / G1_CASES
             solved = sum(1 for r in results if r) / G1_CASES
-            split = sum(1 for r in results if r > 1) / G1_CASES
+            split = sum(1 for r in results if r == 2) / G1_CASES
+            chains = sum(1 for r in results if r > 2) / G1_CASES
             name = f"blend G1: {solver.__name__} {method}, per solve in a loop of {G1_CASES} random data"
             out += [{"benchmark": name, "value": seconds * 1e3, "unit": "ms", "target": None, "ok": None},
-                    {"benchmark": f"blend G1: {solver.__name__} {method}, share solved / share in two pieces",
-                     "value": solved, "unit": f"/{split:.2f}", "target": "all (1.0)", "ok": solved >= 1.0}]
+                    {"benchmark": f"blend G1: {solver.__name__} {method}, share solved / in two / in three or "
+                                  f"more pieces", "value": solved, "unit": f"/{split:.2f}/{chains:.2f}",
+                     "target": "all (1.0)", "ok": solved >= 1.0}]
     return out
 
 
