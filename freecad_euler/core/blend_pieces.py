@@ -33,6 +33,13 @@ frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
 * spirals (Kind.SPIRALS, hermite.spiral_splits): the principal Euler curves of the
   sub-problems P_S T_S -> J T_J and J T_J -> P_E T_E, with T_J bisected to equal
   curvatures at J.
+* chain (Kind.CHAIN, hermite.chain_splits, euler_chain.py): what is left, measured on
+  the random data of scripts/blend_table.py (22 / 8 of 200 planar Bézier / B-spline data,
+  24 / 2 in space), has both tangents against the chord (|a_S|, |a_E| > 100 deg): the
+  joint split's halves would have to turn 160 ... 200 deg, more than half_limit(20)
+  (155.5 deg Bézier, 176.5 deg B-spline), and the corner split has no virtual corner.  K
+  Euler polygons with one arithmetic sequence of turning angles across the joints solve
+  them, monotone; in space the joint split's halves become chain halves (theta_1 = 0).
 
 Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
 at most one interior extremum by the exact Bernstein test (chain_extrema), end contract

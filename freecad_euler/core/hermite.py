@@ -32,7 +32,10 @@ is the continuous counterpart.
 Where no n <= max_polygon_size passes the exact test, hermite_2d joins two Euler pieces G2
 (blend_pieces.py: the corner and joint splits of two halves; here spiral_splits: two
 principal solutions of this equation on the sub-chords P_S J and J P_E, with the tangent
-at J chosen so that the curvatures agree there).
+at J chosen so that the curvatures agree there), and where none passes either, K = 2 ... 8
+Euler polygons chained G2 (euler_chain.py, chain_splits): the same reduced equation with
+the chain's edges, so a datum whose tangents point against the chord gets K curves of
+small per-vertex turning instead of one that curls at its ends.
 """
 from __future__ import annotations
 
@@ -234,10 +237,10 @@ def solve_terms(a_s: ArrayLike, a_e: ArrayLike,
 
 @dataclass(slots=True)
 class Blend:
-    """A G1 Hermite Euler blend: one Euler curve, or two Euler halves joined G2
-    (blend_pieces.py).
+    """A G1 Hermite Euler blend: one Euler curve, or two or more Euler pieces joined G2
+    (blend_pieces.py, euler_chain.py).
 
-    method; kind: Kind.SINGLE | CORNER | JOINT; pieces: one Piece record per Euler curve, in
+    method; kind: Kind.SINGLE | CORNER | JOINT | SPIRALS | CHAIN; pieces: one Piece record per Euler curve, in
     path order (n, polygon, l, theta_1, dtheta of each); segments: their Segment records,
     one per piece.  polygon_size: the largest n of the pieces; degree: the curve degree of
     that n (n for Bézier, 3 for the B-spline); polygon, edge, theta1, dtheta: those of the
@@ -541,10 +544,12 @@ def hermite_2d(
     The end points are exact, the end tangents within MAX_TANGENT_ERROR (checked before
     returning).  One Euler curve with monotone signed curvature (proved by the exact test)
     where one exists: n runs from 4 up to max_polygon_size (or is the fixed polygon_size)
-    and the first n that passes wins.  Otherwise two Euler halves of one n joined G2
-    (blend_pieces.py) whose signed curvature has at most one interior extremum (proved
+    and the first n that passes wins.  Otherwise two Euler pieces of one n joined G2
+    (blend_pieces.py, spiral_splits), else a chain of CHAIN_PIECES Euler pieces
+    (chain_splits), whose signed curvature has at most one interior extremum (proved
     exactly).  Raises EulerFilletError for T_S = -T_E along the chord (left and right
-    turns are mirror images, none is the blend) and if no n passes either way.
+    turns are mirror images, none is the blend) and if no n passes any way (only a fixed
+    polygon_size too small for the data is refused so).
     """
     method = method_of(method)
     sizes = search_sizes(polygon_size, max_polygon_size)

@@ -212,8 +212,10 @@ def blend_3d(
 
     End points exact, end tangents within MAX_TANGENT_ERROR of T_S and T_E (checked before
     returning), the unsigned curvature with a single extremum; coplanar data give a planar
-    curve in their plane.  Raises EulerFilletError for a zero-length chord, T_S = -T_E
-    along the chord, or when no n <= max_polygon_size (or the fixed polygon_size) passes.
+    curve in their plane.  Where no single curve passes: the planar splits and chains
+    (coplanar data), else the space joint split with single halves, then with the chain
+    halves of CHAIN_HALVES.  Raises EulerFilletError for a zero-length chord, T_S = -T_E
+    along the chord, or when nothing passes (a fixed polygon_size too small for the data).
     """
     method = method_of(method)
     sizes = search_sizes(polygon_size, max_polygon_size)
