@@ -267,3 +267,28 @@ def test_two_piece_blend_is_one_edge_g2_at_the_joint(doc, method):
     assert angle(curve.tangent(before)[0], curve.tangent(after)[0]) <= 1e-7
     assert abs(curve.curvature(before) - curve.curvature(after)) * 4 <= 1e-7
     assert blend.PolygonSize >= 4
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_chain_blend_is_one_edge_g2_at_every_joint(doc, method):
+    """Both tangents against the chord: the core chains three or more Euler pieces; the
+    feature's shape is one B-spline edge, a knot at each joint, G2 at every joint."""
+    ts, te = unit(V(-1, 0.5, 0)), unit(V(-1, 0.05, 0))
+    a = doc.addObject("Part::Feature", "A")
+    a.Shape = Part.LineSegment(V(0, 0, 0) - ts * 3, V(0, 0, 0)).toShape()
+    b = doc.addObject("Part::Feature", "B")
+    b.Shape = Part.LineSegment(V(4, 0, 0), V(4, 0, 0) + te * 3).toShape()
+    doc.recompute()
+    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), method=method)
+    edge, = blend.Shape.Edges
+    curve = edge.Curve
+    p0, t0, p1, t1 = ends(edge)
+    assert (p0 - V(0, 0, 0)).Length <= 1e-12 * 4 and (p1 - V(4, 0, 0)).Length <= 1e-12 * 4
+    assert angle(t0, ts) <= ANGLE_TOL and angle(t1, te) <= ANGLE_TOL
+    joints = [k for k, m in zip(curve.getKnots()[1:-1], curve.getMultiplicities()[1:-1]) if m == curve.Degree]
+    assert len(joints) >= 2
+    eps = 1e-9 * (curve.LastParameter - curve.FirstParameter)
+    for joint in joints:
+        before, after = joint - eps, joint + eps
+        assert angle(curve.tangent(before)[0], curve.tangent(after)[0]) <= 1e-7
+        assert abs(curve.curvature(before) - curve.curvature(after)) * 4 <= 1e-7
