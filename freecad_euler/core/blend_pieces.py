@@ -56,7 +56,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .bezier import bernstein_signs
-from .euler_chain import chain_half, half_last_angle
+from .euler_chain import chain_half, chain_half_end, half_last_angle
 from .method import EulerMethod
 from .monotone import half_is_monotone
 from .segments import Segment
@@ -127,9 +127,8 @@ def half_ends(beta: FloatArray, n: int, method: EulerMethod, pieces: int = 1,
     (euler_chain.chain_half, piece k stepping by rate^k dtheta)."""
     beta = np.asarray(beta, dtype=float)
     if pieces > 1:
-        polygons = chain_half(beta, n, pieces, method, rate)
-        end = method.curve_ends(polygons[..., -1, :])[1]
-        return end, method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n)
+        return (chain_half_end(beta, n, pieces, method, rate),
+                method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n))
     polygon = method.half_polygon(2.0 * np.abs(beta), n)
     start, end = method.curve_ends(polygon)
     h = end - start
@@ -279,9 +278,13 @@ def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[in
     """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
     joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
     exactly per piece (bezier.bernstein_signs); None if a piece is undecided."""
+    pieces = [np.asarray(poles, dtype=float) for poles in bezier_pieces]
+    if len({piece.shape for piece in pieces}) == 1:    # one degree: all pieces at once
+        coefficients = list(numerator(np.stack(pieces)))
+    else:
+        coefficients = [numerator(piece) for piece in pieces]
     sequence: list[int] = []
-    for poles in bezier_pieces:
-        coefs = numerator(np.asarray(poles, dtype=float))
+    for coefs in coefficients:
         signs = bernstein_signs(coefs, SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0)))
         if signs is None:
             return None

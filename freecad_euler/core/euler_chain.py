@@ -122,3 +122,20 @@ def chain_half(beta: ArrayLike, n: int, pieces: int, method: EulerMethod, rate: 
     stepping by rate^k dtheta."""
     step = half_step(n, pieces, method, rate)
     return chain_polygons(n, pieces, 0.0, np.asarray(beta, dtype=float) * step, method, rate)
+
+
+@lru_cache(maxsize=None)
+def half_forms(n: int, pieces: int, method: EulerMethod, rate: float = 1.0) -> tuple[FloatArray, FloatArray]:
+    """The chain half's edge directions per radian of turning (all K n edges) and the chord
+    weights omega of its edges."""
+    sigma = method.hermite_weights(n)[1]
+    directions = chain_directions(n, pieces, 0.0, half_step(n, pieces, method, rate), sigma, rate).ravel()
+    return directions, np.tile(method.hermite_weights(n)[2], pieces)
+
+
+def chain_half_end(beta: ArrayLike, n: int, pieces: int, method: EulerMethod, rate: float = 1.0) -> ComplexArray:
+    """h(beta) of the chain half: its curve's end minus start, sum_i omega_i exp(i phi_i)
+    over its edges (vectorised over beta, no polygon built)."""
+    directions, omega = half_forms(n, pieces, method, rate)
+    phi = np.asarray(beta, dtype=float)[..., None] * directions
+    return (np.cos(phi) @ omega) + 1j * (np.sin(phi) @ omega)

@@ -114,6 +114,8 @@ JOINT_RESIDUAL = 1e-12
 #: order: uniform chains, then chains whose later pieces step slower or faster (other shapes).
 CHAIN_HALVES = ((2, 1.0), (3, 1.0), (4, 1.0), (3, 0.5), (3, 2.0), (4, 0.7), (4, 1.4), (2, 0.25), (2, 4.0),
                 (6, 1.0), (8, 1.0))
+#: Every CHAIN_SIZE_STEP-th polygon size of the search is tried with chain halves.
+CHAIN_SIZE_STEP = 2
 
 
 def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method, pieces: int, rate: float) -> tuple:
@@ -242,10 +244,10 @@ def blend_3d(
     def split() -> Optional[Blend]:
         """Coplanar data (gamma = 0): the planar splits in their plane; else the space
         joint split (space_joint_splits), n rising through sizes, its halves one Euler
-        piece each, then the chain halves of CHAIN_HALVES."""
+        piece each, then the chain halves of CHAIN_HALVES with every CHAIN_SIZE_STEP-th n."""
         if elevation != 0.0:
             for pieces, rate in ((1, 1.0), *CHAIN_HALVES):
-                for n in sizes:
+                for n in (sizes if pieces == 1 else sizes[::CHAIN_SIZE_STEP]):
                     for candidate in space_joint_splits(t_s, t_e, e1, n, method, pieces, rate):
                         blend = split_record(candidate, method, lambda z: p_s + length * z,
                                              squared_curvature_numerator, (p_s, p_e),
