@@ -4,7 +4,6 @@ from __future__ import annotations
 import numpy as np
 
 from fillet_checks import angle_between
-from freecad_euler.core import EulerFilletError
 
 SAMPLES = 4001
 #: |kappa| steps below this times max |kappa| are sampling noise, not a change of direction.
@@ -79,13 +78,3 @@ def signed_extremum_count(kappa: np.ndarray) -> int:
     steps = np.diff(kappa)
     steps = steps[np.abs(steps) > NOISE * max(np.abs(kappa).max(), 1e-300)]
     return int(np.count_nonzero(np.sign(steps[1:]) != np.sign(steps[:-1])))
-
-
-def solve_or_none(solver, data, method):
-    """solver(*data, method=method), or None when it raises EulerFilletError (with a message);
-    any other exception propagates."""
-    try:
-        return solver(*data, method=method)
-    except EulerFilletError as exc:
-        assert str(exc)
-        return None

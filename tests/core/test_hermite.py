@@ -8,7 +8,7 @@ from freecad_euler.core import EulerFilletError, hermite_2d, solve_hermite
 from freecad_euler.core.half import half_shape
 from freecad_euler.core.hermite import hermite_terms, total_turning
 from freecad_euler.core.method import method_of
-from blend_checks import check_blend, solve_or_none, euler_polygon_errors, is_monotone
+from blend_checks import check_blend, euler_polygon_errors, is_monotone
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -46,11 +46,10 @@ def hermite_data(draw):
 
 @SETTINGS
 @given(hermite_data(), st.sampled_from(METHODS))
-def test_random_data_give_exact_spirals_or_an_error(data, method):
+def test_random_data_give_exact_spirals(data, method):
+    """Every datum is solved (none is T_S = -T_E along the chord) and meets the contract."""
     ps, ts, pe, te = data
-    blend = solve_or_none(hermite_2d, data, method)
-    if blend is None:
-        return
+    blend = hermite_2d(*data, method=method)
     figures = check_blend(blend, ps, ts, pe, te)
     if blend.kind == "single":
         assert is_monotone(figures["kappa"])

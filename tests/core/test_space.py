@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
 from freecad_euler.core.space import single_extremum
 from freecad_euler.core.bspline import uniform_bezier_spans
-from blend_checks import check_blend, solve_or_none, euler_polygon_errors
+from blend_checks import check_blend, euler_polygon_errors
 from fillet_checks import unit
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -56,18 +56,17 @@ def plane_coordinates(blend, ps, pe):
 
 @SETTINGS
 @given(space_data(), st.sampled_from(METHODS))
-def test_random_data_give_exact_blends_or_an_error(data, method):
+def test_random_data_give_exact_blends(data, method):
+    """Every datum is solved (none is T_S = -T_E along the chord) and meets the contract."""
     ps, ts, pe, te = data
-    blend = solve_or_none(blend_3d, data, method)
-    if blend is None:
-        return
+    blend = blend_3d(*data, method=method)
     check_blend(blend, ps, ts, pe, te)
     if blend.kind == "single":
         xy, _ = plane_coordinates(blend, ps, pe)
         spread, second = euler_polygon_errors(xy)
         assert spread <= 1e-12 and second <= 1e-12
         return
-    for piece in blend.pieces:  # two pieces: each a planar Euler polygon in its own plane
+    for piece in blend.pieces:  # several pieces: each a planar Euler polygon in its own plane
         local = piece.polygon - piece.polygon.mean(axis=0)
         _, sigma, axes = np.linalg.svd(local)
         assert sigma[2] <= 1e-12 * sigma[0]
