@@ -273,7 +273,8 @@ def test_two_piece_blend_is_one_edge_g2_at_the_joint(doc, method):
 def test_chain_blend_is_one_edge_g2_at_every_joint(doc, method):
     """Both tangents against the chord: the core chains three or more Euler pieces; the
     feature's shape is one B-spline edge, a knot at each joint, G2 at every joint."""
-    ts, te = unit(V(-1, 0.5, 0)), unit(V(-1, 0.05, 0))
+    ts = V(math.cos(math.radians(113.0)), math.sin(math.radians(113.0)), 0)
+    te = V(math.cos(math.radians(127.3)), math.sin(math.radians(127.3)), 0)
     a = doc.addObject("Part::Feature", "A")
     a.Shape = Part.LineSegment(V(0, 0, 0) - ts * 3, V(0, 0, 0)).toShape()
     b = doc.addObject("Part::Feature", "B")
