@@ -245,36 +245,10 @@ def test_continuity_is_saved_and_old_documents_get_g1(tmp_path):
         assert math.isclose(restored.Shape.Edges[0].Length, length, rel_tol=1e-12)
 
 
-@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_two_piece_blend_is_one_edge_g2_at_the_joint(doc, method):
-    """Data no single Euler curve meets: the core joins two pieces G2; the feature's shape
-    is one B-spline edge (a knot at the joint), exact at the ends and G2 at the joint."""
-    a = doc.addObject("Part::Feature", "A")
-    a.Shape = Part.LineSegment(V(0, 0, 0) - unit(V(1, 2, 1)) * 3, V(0, 0, 0)).toShape()
-    b = doc.addObject("Part::Feature", "B")
-    b.Shape = Part.LineSegment(V(4, 0, 0), V(4, 0, 0) + unit(V(-1, 2, -1)) * 3).toShape()
-    doc.recompute()
-    blend = freecad_euler.make_blend((a, "Edge1"), (b, "Edge1"), method=method)
-    edge, = blend.Shape.Edges
-    curve = edge.Curve
-    p0, t0, p1, t1 = ends(edge)
-    assert (p0 - V(0, 0, 0)).Length <= 1e-12 * 4 and (p1 - V(4, 0, 0)).Length <= 1e-12 * 4
-    assert angle(t0, unit(V(1, 2, 1))) <= ANGLE_TOL and angle(t1, unit(V(-1, 2, -1))) <= ANGLE_TOL
-    joints = [k for k, m in zip(curve.getKnots()[1:-1], curve.getMultiplicities()[1:-1]) if m == curve.Degree]
-    assert len(joints) == 1
-    eps = 1e-9 * (curve.LastParameter - curve.FirstParameter)
-    before, after = joints[0] - eps, joints[0] + eps
-    assert angle(curve.tangent(before)[0], curve.tangent(after)[0]) <= 1e-7
-    assert abs(curve.curvature(before) - curve.curvature(after)) * 4 <= 1e-7
-    assert blend.PolygonSize >= 4
-
-
-@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
-def test_chain_blend_is_one_edge_g2_at_every_joint(doc, method):
-    """Both tangents against the chord: the core chains three or more Euler pieces; the
-    feature's shape is one B-spline edge, a knot at each joint, G2 at every joint."""
-    ts = V(math.cos(math.radians(113.0)), math.sin(math.radians(113.0)), 0)
-    te = V(math.cos(math.radians(127.3)), math.sin(math.radians(127.3)), 0)
+def blend_joints(doc, ts, te, method):
+    """The EulerBlend from a line ending at the origin along ts to a line starting at
+    (4, 0, 0) along te: assert one edge, exact ends and tangents, G2 at every joint (a knot
+    of full multiplicity); return the blend and its joints."""
     a = doc.addObject("Part::Feature", "A")
     a.Shape = Part.LineSegment(V(0, 0, 0) - ts * 3, V(0, 0, 0)).toShape()
     b = doc.addObject("Part::Feature", "B")
@@ -287,9 +261,28 @@ def test_chain_blend_is_one_edge_g2_at_every_joint(doc, method):
     assert (p0 - V(0, 0, 0)).Length <= 1e-12 * 4 and (p1 - V(4, 0, 0)).Length <= 1e-12 * 4
     assert angle(t0, ts) <= ANGLE_TOL and angle(t1, te) <= ANGLE_TOL
     joints = [k for k, m in zip(curve.getKnots()[1:-1], curve.getMultiplicities()[1:-1]) if m == curve.Degree]
-    assert len(joints) >= 2
     eps = 1e-9 * (curve.LastParameter - curve.FirstParameter)
     for joint in joints:
         before, after = joint - eps, joint + eps
         assert angle(curve.tangent(before)[0], curve.tangent(after)[0]) <= 1e-7
         assert abs(curve.curvature(before) - curve.curvature(after)) * 4 <= 1e-7
+    return blend, joints
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_two_piece_blend_is_one_edge_g2_at_the_joint(doc, method):
+    """Data no single Euler curve meets: the core joins two pieces G2; the feature's shape
+    is one B-spline edge (a knot at the joint), exact at the ends and G2 at the joint."""
+    blend, joints = blend_joints(doc, unit(V(1, 2, 1)), unit(V(-1, 2, -1)), method)
+    assert len(joints) == 1
+    assert blend.PolygonSize >= 4
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_chain_blend_is_one_edge_g2_at_every_joint(doc, method):
+    """Both tangents against the chord: the core chains three or more Euler pieces; the
+    feature's shape is one B-spline edge, a knot at each joint, G2 at every joint."""
+    ts = V(math.cos(math.radians(113.0)), math.sin(math.radians(113.0)), 0)
+    te = V(math.cos(math.radians(127.3)), math.sin(math.radians(127.3)), 0)
+    _, joints = blend_joints(doc, ts, te, method)
+    assert len(joints) >= 2
