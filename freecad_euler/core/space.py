@@ -116,17 +116,22 @@ CHAIN_HALVES = ((2, 1.0), (3, 1.0), (4, 1.0), (3, 0.5), (3, 2.0), (4, 0.7), (4, 
                 (6, 1.0), (8, 1.0))
 #: Every CHAIN_SIZE_STEP-th polygon size of the search is tried with chain halves.
 CHAIN_SIZE_STEP = 2
+#: Which halves turn the long way round (beyond pi), tried last with the uniform chain halves.
+LONG_WAYS = ((True, True), (True, False), (False, True))
 
 
-def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method, pieces: int, rate: float) -> tuple:
+def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, method, pieces: int, rate: float,
+                  long: tuple[bool, bool] = (False, False)) -> tuple:
     """For joint tangents u (..., 3): the halves' unit-edge chords H_1 (reversed half from J
     along -u ending along -T_S) and H_2 (half from J along u ending along T_E), their
-    turnings beta_1, beta_2 and in-plane axes f_1, f_2; each half a chain half of `pieces`
-    pieces (euler_chain.py, piece k stepping by rate^k dtheta) for pieces > 1."""
+    signed turnings beta_1, beta_2 (towards the in-plane axes f_1, f_2: the angle
+    acos(u . t) in [0, pi], or, the long way round, that angle - 2 pi, which ends along the
+    same tangent) and the axes; each half a chain half of `pieces` pieces (euler_chain.py,
+    piece k stepping by rate^k dtheta) for pieces > 1."""
     out = []
-    for t, sign in ((t_s, -1.0), (t_e, 1.0)):
+    for t, sign, way in ((t_s, -1.0, long[0]), (t_e, 1.0, long[1])):
         cos = np.clip(u @ t, -1.0, 1.0)
-        beta = np.arccos(cos)
+        beta = np.arccos(cos) - (2.0 * np.pi if way else 0.0)
         side = t - cos[..., None] * u
         length = np.linalg.norm(side, axis=-1, keepdims=True)
         axis = sign * side / np.where(length > 0.0, length, 1.0)
@@ -136,7 +141,8 @@ def _space_halves(u: FloatArray, t_s: FloatArray, t_e: FloatArray, n: int, metho
 
 
 def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, method,
-                       pieces: int = 1, rate: float = 1.0) -> Iterator[HalfSplit]:
+                       pieces: int = 1, rate: float = 1.0,
+                       long: tuple[bool, bool] = (False, False)) -> Iterator[HalfSplit]:
     """The space JOINT split (blend_pieces.py, in space): two planar halves, each in the
     plane of T_J and its end tangent, meeting at J with curvature 0 (so G2 in space for any
     two planes) and |kappa| falling to 0 at J and rising after it.  With unit chord d:
@@ -146,7 +152,8 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
     each half a chain half of that many Euler pieces joined G2 (euler_chain.py), which turns
     up to about `pieces` times as far with the same per-vertex turning, piece k stepping its
     turning angles by rate^k dtheta (rate != 1 changes the half's shape: a free parameter
-    of the joint equation)."""
+    of the joint equation); long: which halves turn the long way round (more than pi, for
+    tangents both against the chord; chain halves only)."""
     e2 = perpendicular(d)
     e3 = np.cross(d, e2)
     polar = (np.arange(JOINT_POLAR) + 0.5) * np.pi / JOINT_POLAR
@@ -159,7 +166,7 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
                 + (np.sin(p) * np.sin(a))[..., None] * e3)
 
     def residual(u: FloatArray) -> FloatArray:
-        (h1, _, _), (h2, _, _) = _space_halves(u, t_s, t_e, n, method, pieces, rate)
+        (h1, _, _), (h2, _, _) = _space_halves(u, t_s, t_e, n, method, pieces, rate, long)
         cross = np.cross(h1, h2)
         return (cross @ d) / np.maximum(np.linalg.norm(cross, axis=-1), np.finfo(float).tiny)
 
@@ -177,7 +184,7 @@ def space_joint_splits(t_s: FloatArray, t_e: FloatArray, d: FloatArray, n: int, 
         first = np.clip(np.argmin(same, axis=1) - 1, 0, JOINT_SECTIONS - 1)
         lo, width = points[np.arange(lo.size), first], width / JOINT_SECTIONS
     u = tangents(p, lo + 0.5 * width)
-    (h1, b1, f1), (h2, b2, f2) = _space_halves(u, t_s, t_e, n, method, pieces, rate)
+    (h1, b1, f1), (h2, b2, f2) = _space_halves(u, t_s, t_e, n, method, pieces, rate, long)
     matrix = np.stack([-h1, h2], axis=-1)
     gram = np.einsum("kij,kil->kjl", matrix, matrix)
     rhs = np.einsum("kij,i->kj", matrix, d)
@@ -244,11 +251,14 @@ def blend_3d(
     def split() -> Optional[Blend]:
         """Coplanar data (gamma = 0): the planar splits in their plane; else the space
         joint split (space_joint_splits), n rising through sizes, its halves one Euler
-        piece each, then the chain halves of CHAIN_HALVES with every CHAIN_SIZE_STEP-th n."""
+        piece each, then the chain halves of CHAIN_HALVES with every CHAIN_SIZE_STEP-th n,
+        then uniform chain halves turning the long way round (LONG_WAYS)."""
         if elevation != 0.0:
-            for pieces, rate in ((1, 1.0), *CHAIN_HALVES):
+            tries = [(1, 1.0, (False, False))] + [(k, rate, (False, False)) for k, rate in CHAIN_HALVES]
+            tries += [(k, 1.0, long) for long in LONG_WAYS for k, rate in CHAIN_HALVES if rate == 1.0]
+            for pieces, rate, long in tries:
                 for n in (sizes if pieces == 1 else sizes[::CHAIN_SIZE_STEP]):
-                    for candidate in space_joint_splits(t_s, t_e, e1, n, method, pieces, rate):
+                    for candidate in space_joint_splits(t_s, t_e, e1, n, method, pieces, rate, long):
                         blend = split_record(candidate, method, lambda z: p_s + length * z,
                                              squared_curvature_numerator, (p_s, p_e),
                                              float(np.arccos(np.clip(t_s @ t_e, -1.0, 1.0))), elevation, normal)

@@ -206,3 +206,14 @@ def test_single_extremum_test_is_exact_on_known_curves():
     assert not single_extremum(wiggle[None])
     spans = uniform_bezier_spans(wiggle, 3)
     assert not single_extremum(spans)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("skew", [1e-3, 0.1])
+def test_nearly_parallel_backwards_tangents_off_the_plane(method, skew):
+    """T_S and T_E both nearly against the chord and slightly out of one plane: each half of
+    the joint split turns more than pi (the long way round, chain halves)."""
+    ts, te = unit([-1.0, skew, 0.0]), unit([-1.0, 0.0, skew])
+    blend = blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method)
+    assert blend.elevation > 0.0 and len(blend.pieces) >= 4
+    check_blend(blend, [0, 0, 0], ts, [1, 0, 0], te)
