@@ -39,7 +39,9 @@ frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
   joint split's halves would have to turn 160 ... 200 deg, more than half_limit(20)
   (155.5 deg Bézier, 176.5 deg B-spline), and the corner split has no virtual corner.  K
   Euler polygons with one arithmetic sequence of turning angles across the joints solve
-  them, monotone; in space the joint split's halves become chain halves (theta_1 = 0).
+  them, monotone; in space the joint split's halves become chain halves (theta_1 = 0),
+  uniform, rate-stepped (2 of 400 random space data: no joint tangent fits uniform halves)
+  or turning the long way round (tangents both nearly against the chord, out of a plane).
 
 Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
 at most one interior extremum by the exact Bernstein test (chain_extrema), end contract
