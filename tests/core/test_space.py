@@ -69,7 +69,7 @@ def test_random_data_give_exact_blends(data, method):
     for piece in blend.pieces:  # several pieces: each a planar Euler polygon in its own plane
         local = piece.polygon - piece.polygon.mean(axis=0)
         _, sigma, axes = np.linalg.svd(local)
-        assert sigma[2] <= 1e-12 * sigma[0]
+        assert sigma[2] <= 1e-12 * max(sigma[0], np.linalg.norm(pe - ps))  # rounding at the chord's scale
         spread, second = euler_polygon_errors(local @ axes[:2].T)
         assert spread <= 1e-10 and second <= 1e-10
 
