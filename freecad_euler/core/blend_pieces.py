@@ -33,6 +33,15 @@ frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
 * spirals (Kind.SPIRALS, hermite.spiral_splits): the principal Euler curves of the
   sub-problems P_S T_S -> J T_J and J T_J -> P_E T_E, with T_J bisected to equal
   curvatures at J.
+* chain (Kind.CHAIN, hermite.chain_splits, euler_chain.py): what is left, measured on
+  the random data of scripts/blend_table.py (22 / 8 of 200 planar Bézier / B-spline data,
+  24 / 2 in space), has both tangents against the chord (|a_S|, |a_E| > 100 deg): the
+  joint split's halves would have to turn 160 ... 200 deg, more than half_limit(20)
+  (155.5 deg Bézier, 176.5 deg B-spline), and the corner split has no virtual corner.  K
+  Euler polygons with one arithmetic sequence of turning angles across the joints solve
+  them, monotone; in space the joint split's halves become chain halves (theta_1 = 0),
+  uniform, rate-stepped (2 of 400 random space data: no joint tangent fits uniform halves)
+  or turning the long way round (tangents both nearly against the chord, out of a plane).
 
 Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
 at most one interior extremum by the exact Bernstein test (chain_extrema), end contract
@@ -49,6 +58,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .bezier import bernstein_signs
+from .euler_chain import chain_half, chain_half_end, half_last_angle
 from .method import EulerMethod
 from .monotone import half_is_monotone
 from .segments import Segment
@@ -76,6 +86,7 @@ class Kind(StrEnum):
     CORNER = "corner"
     JOINT = "joint"
     SPIRALS = "spirals"
+    CHAIN = "chain"
 
 
 @dataclass(slots=True)
@@ -92,23 +103,34 @@ class Piece:
 
 @dataclass(slots=True)
 class HalfSplit:
-    """A solved two-piece split in the chord frame: kind, n, the pieces' signed turnings
-    (beta_1 from P_S, beta_2 to P_E), their edges (per chord), the joint J (complex) and
-    the pieces' Euler polygons in path order (complex, chord frame; split_polygons for
-    halves)."""
+    """A solved split in the chord frame: kind, n, the pieces' signed turnings (beta_1
+    from P_S, ..., beta_K to P_E), their edges (per chord), the (first) joint J (complex in
+    the plane, a 3-vector in space), the pieces' Euler polygons in path order (complex,
+    chord frame; split_polygons for halves) and all K - 1 joints in path order (joints;
+    (J,) for two pieces)."""
 
     kind: Kind
     n: int
-    beta: tuple[float, float]
-    edge: tuple[float, float]
+    beta: tuple[float, ...]
+    edge: tuple[float, ...]
     joint: complex
-    polygons: tuple[ComplexArray, ComplexArray] = ()
+    polygons: tuple[ComplexArray, ...] = ()
+    joints: tuple = ()
+
+    def __post_init__(self) -> None:
+        if not self.joints:
+            self.joints = (self.joint,)
 
 
-def half_ends(beta: FloatArray, n: int, method: EulerMethod) -> tuple[ComplexArray, FloatArray]:
+def half_ends(beta: FloatArray, n: int, method: EulerMethod, pieces: int = 1,
+              rate: float = 1.0) -> tuple[ComplexArray, FloatArray]:
     """h(beta) (end minus start of the unit-edge half) and kappa_u(beta) (its end curvature
-    times l, unsigned), vectorised over beta."""
+    times l, unsigned), vectorised over beta; pieces > 1: of the chain half
+    (euler_chain.chain_half, piece k stepping by rate^k dtheta)."""
     beta = np.asarray(beta, dtype=float)
+    if pieces > 1:
+        return (chain_half_end(beta, n, pieces, method, rate),
+                method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n))
     polygon = method.half_polygon(2.0 * np.abs(beta), n)
     start, end = method.curve_ends(polygon)
     h = end - start
@@ -120,6 +142,15 @@ def half_polygon_signed(beta: float, n: int, method: EulerMethod) -> ComplexArra
     polygon = method.half_polygon(2.0 * abs(beta), n)
     polygon = polygon - method.curve_ends(polygon)[0]
     return np.conj(polygon) if beta < 0.0 else polygon
+
+
+def half_polygons_signed(beta: float, n: int, method: EulerMethod, pieces: int = 1,
+                         rate: float = 1.0) -> ComplexArray:
+    """The unit-edge half (pieces = 1, half_polygon_signed) or chain half of signed turning
+    beta as (K, n + 1) polygons in path order, its curve starting at 0."""
+    if pieces == 1:
+        return half_polygon_signed(beta, n, method)[None, :]
+    return chain_half(beta, n, pieces, method, rate)
 
 
 def solve_pair(u: ComplexArray, v: ComplexArray) -> tuple[FloatArray, FloatArray]:
@@ -249,9 +280,13 @@ def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[in
     """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
     joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
     exactly per piece (bezier.bernstein_signs); None if a piece is undecided."""
+    pieces = [np.asarray(poles, dtype=float) for poles in bezier_pieces]
+    if len({piece.shape for piece in pieces}) == 1:    # one degree: all pieces at once
+        coefficients = list(numerator(np.stack(pieces)))
+    else:
+        coefficients = [numerator(piece) for piece in pieces]
     sequence: list[int] = []
-    for poles in bezier_pieces:
-        coefs = numerator(np.asarray(poles, dtype=float))
+    for coefs in coefficients:
         signs = bernstein_signs(coefs, SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0)))
         if signs is None:
             return None

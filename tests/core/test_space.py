@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
 from freecad_euler.core.space import single_extremum
 from freecad_euler.core.bspline import uniform_bezier_spans
-from blend_checks import check_blend, solve_or_none, euler_polygon_errors
+from blend_checks import check_blend, euler_polygon_errors
 from fillet_checks import unit
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -56,21 +56,20 @@ def plane_coordinates(blend, ps, pe):
 
 @SETTINGS
 @given(space_data(), st.sampled_from(METHODS))
-def test_random_data_give_exact_blends_or_an_error(data, method):
+def test_random_data_give_exact_blends(data, method):
+    """Every datum is solved (none is T_S = -T_E along the chord) and meets the contract."""
     ps, ts, pe, te = data
-    blend = solve_or_none(blend_3d, data, method)
-    if blend is None:
-        return
+    blend = blend_3d(*data, method=method)
     check_blend(blend, ps, ts, pe, te)
     if blend.kind == "single":
         xy, _ = plane_coordinates(blend, ps, pe)
         spread, second = euler_polygon_errors(xy)
         assert spread <= 1e-12 and second <= 1e-12
         return
-    for piece in blend.pieces:  # two pieces: each a planar Euler polygon in its own plane
+    for piece in blend.pieces:  # several pieces: each a planar Euler polygon in its own plane
         local = piece.polygon - piece.polygon.mean(axis=0)
         _, sigma, axes = np.linalg.svd(local)
-        assert sigma[2] <= 1e-12 * sigma[0]
+        assert sigma[2] <= 1e-12 * max(sigma[0], np.linalg.norm(pe - ps))  # rounding at the chord's scale
         spread, second = euler_polygon_errors(local @ axes[:2].T)
         assert spread <= 1e-10 and second <= 1e-10
 
@@ -165,12 +164,22 @@ def test_straight_data_give_a_straight_blend():
         (([0, 0, 0], [0, 0, 0], [1, 0, 0], [1, 0, 0]), "non-zero"),
         (([0, 0], [1, 0, 0], [1, 0, 0], [1, 0, 0]), "3 coordinates"),
         (([0, 0, 0], [1, 0, np.inf], [1, 0, 0], [1, 0, 0]), "not finite"),
-        (([0, 0, 0], [-1, 0, 0], [1, 0, 0], [-1, 0.01, 0]), "up to n = 20"),
     ],
 )
 def test_degenerate_data_raise_eulerfillet_error(args, message):
     with pytest.raises(EulerFilletError, match=message):
         blend_3d(*args)
+
+
+def test_both_tangents_backwards_need_a_chain_and_a_fixed_small_size_is_refused():
+    """Both tangents against the chord: no curve of polygon size 4 passes (refused with the
+    reason); the default search solves it with a chain of Euler pieces joined G2."""
+    args = ([0, 0, 0], [-1, 0, 0], [1, 0, 0], [-1, 0.01, 0])
+    with pytest.raises(EulerFilletError, match="with n = 4"):
+        blend_3d(*args, polygon_size=4)
+    blend = blend_3d(*args)
+    assert len(blend.pieces) >= 3
+    check_blend(blend, *(np.asarray(v, dtype=float) for v in args))
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -184,14 +193,10 @@ def test_any_magnitude_gives_the_same_shape(method):
         assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0, atol=1e-12)
 
 
-def test_tangents_pointing_away_give_a_blend_or_a_clear_error():
+def test_tangents_pointing_away_give_a_blend():
     for ts, te in (([-1, 0.2, 0.1], [-1, 0.1, -0.2]), ([-1, 0, 0.3], [1, 0, 0.3]), ([0, 1, 0], [0, 0, 1])):
-        try:
-            blend = blend_3d([0, 0, 0], unit(ts), [1, 0, 0], unit(te))
-        except EulerFilletError as exc:
-            assert "up to n = 20" in str(exc)
-        else:
-            check_blend(blend, [0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+        blend = blend_3d([0, 0, 0], unit(ts), [1, 0, 0], unit(te))
+        check_blend(blend, [0, 0, 0], unit(ts), [1, 0, 0], unit(te))
 
 
 def test_single_extremum_test_is_exact_on_known_curves():
@@ -201,3 +206,14 @@ def test_single_extremum_test_is_exact_on_known_curves():
     assert not single_extremum(wiggle[None])
     spans = uniform_bezier_spans(wiggle, 3)
     assert not single_extremum(spans)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("skew", [1e-3, 0.1])
+def test_nearly_parallel_backwards_tangents_off_the_plane(method, skew):
+    """T_S and T_E both nearly against the chord and slightly out of one plane: each half of
+    the joint split turns more than pi (the long way round, chain halves)."""
+    ts, te = unit([-1.0, skew, 0.0]), unit([-1.0, 0.0, skew])
+    blend = blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method)
+    assert blend.elevation > 0.0 and len(blend.pieces) >= 4
+    check_blend(blend, [0, 0, 0], ts, [1, 0, 0], te)
