@@ -303,7 +303,7 @@ def corner_next_to_curves(
                                max_polygon_size=max_polygon_size)
         except EulerFilletError:
             blend = None
-        if blend is not None and blend.extrema == 1:
+        if blend is not None and blend.extrema == 1 and len(blend.segments) == 1:
             (segment,) = blend.segments
             return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak_curvature(segment))
     return curved_corner(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,

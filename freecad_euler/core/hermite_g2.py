@@ -84,9 +84,11 @@ class G2Blend:
     """A planar G2 Hermite Euler blend.
 
     method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); ratio: rho, the
-    outer runs' edge over the middle's; segments: three Bézier pieces (degrees n_A, n_B,
-    n_C) or one cubic B-spline; polygon: the N + 1 poles in world coordinates (equal edges
-    within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
+    outer runs' edge over the middle's; joined: the layout (True: one curve on the whole
+    polygon; False: a curve per run); segments: the curves (three Bézier pieces of degrees
+    n_A, n_B, n_C, three cubic B-splines, or one cubic B-spline); polygon: the curves'
+    Euler polygons end to end in world coordinates (N + 1 poles for one curve, N + 3 for
+    three; equal edges within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
     theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
     joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
     T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
@@ -95,6 +97,7 @@ class G2Blend:
     method: EulerMethod
     sizes: tuple[int, int, int]
     ratio: float
+    joined: bool
     segments: tuple[Segment, ...]
     polygon: FloatArray
     edge: float
@@ -118,13 +121,16 @@ class G2Blend:
 
 @dataclass(frozen=True)
 class G2Terms:
-    """Per (sizes, ratio, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the
-    column of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)); the outer runs'
-    edges ratio l_A / l = l_C / l = rho, each edge's length over l ((N,)) and the chord
-    weights omega times them."""
+    """Per (sizes, ratio, layout, method): turning map M ((N - 1, 6), g2_map), phi = phi_0 +
+    Phi g with the column of theta_S including -sigma ((N, 6)), the turning weights nu of
+    Theta = nu g ((6,)); the outer runs' edge ratio l_A / l = l_C / l = rho, each edge's
+    length over l ((N,)) and the chord weights omega times them; curves: the edge ranges
+    [a, b) of the curves (one, or one per run)."""
 
     sizes: tuple[int, int, int]
     ratio: float
+    joined: bool
+    curves: tuple[tuple[int, int], ...]
     turning_map: FloatArray
     phi: FloatArray
     nu: FloatArray
@@ -134,16 +140,54 @@ class G2Terms:
 
 
 @lru_cache(maxsize=None)
-def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0) -> G2Terms:
-    """The constants of the G2 equations for runs of these sizes (module docstring)."""
-    matrix = method.g2_turning_map(sizes)
-    nu, sigma, omega = method.hermite_weights(sum(sizes))
+def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0,
+             joined: bool = False) -> G2Terms:
+    """The constants of the G2 equations for runs of these sizes and this layout (module
+    docstring): the total turning Theta = sum_k tau_k - sigma (theta_S + theta_E) (eq. 11
+    per curve, the joints' tau included), the chord weights omega of each curve (eqs. 9,
+    14) on its own edges."""
+    _, sigma, _ = method.hermite_weights(sum(sizes))
+    matrix = g2_map(tuple(sizes), joined, sigma)
+    cuts = np.concatenate([[0], np.cumsum(sizes)])
+    curves = ((0, int(cuts[-1])),) if joined else tuple((int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:]))
+    omega = np.concatenate([method.hermite_weights(b - a)[2] for a, b in curves])
+    nu = matrix.sum(axis=0)
+    nu[[0, 5]] -= sigma
     phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
     phi[:, 0] -= sigma
     lengths = np.repeat([ratio, 1.0, ratio], sizes)
-    for array in (phi, lengths):
+    for array in (phi, lengths, nu):
         array.setflags(write=False)
-    return G2Terms(sizes, ratio, matrix, phi, nu @ matrix, sigma, lengths, omega * lengths)
+    return G2Terms(sizes, ratio, joined, curves, matrix, phi, nu, sigma, lengths, omega * lengths)
+
+
+@lru_cache(maxsize=None)
+def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float) -> FloatArray:
+    """(N - 1, 6) matrix M, tau = M g: the turning angles at the vertices 1 ... N - 1 of the
+    N = n_A + n_B + n_C edges end to end, linear over each run from g = (theta_S, theta_a-,
+    theta_a+, theta_b-, theta_b+, theta_E).  joined (one curve on the whole polygon): the
+    runs meet at the joint vertices, which take the earlier run's value.  Else (a curve per
+    run): each run covers its curve's inner vertices, and between two curves the last edge
+    of one turns to the first of the next by -sigma (theta_- + theta_+): the first curve ends
+    along its last edge turned by -sigma theta_-, the next starts along its first edge turned
+    by sigma theta_+ (eq. 7), so the tangent is continuous (0 for Bézier pieces, whose
+    polygons share the joint vertex)."""
+    cuts = np.concatenate([[0], np.cumsum(sizes)])
+    edges = int(cuts[-1])
+    matrix = np.zeros((edges - 1, 6))
+    for j in range(3):
+        first, last = (max(cuts[j], 1), min(cuts[j + 1], edges - 1)) if joined else (cuts[j] + 1, cuts[j + 1] - 1)
+        run = np.arange(first, last + 1)
+        w = (run - first) / (last - first)
+        if joined and j > 0:
+            run, w = run[1:], w[1:]
+        matrix[run - 1, 2 * j] = 1.0 - w
+        matrix[run - 1, 2 * j + 1] = w
+    if not joined:
+        for joint, columns in zip(cuts[1:3], ([1, 2], [3, 4])):
+            matrix[joint - 1, columns] = -sigma
+    matrix.setflags(write=False)
+    return matrix
 
 
 def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
@@ -228,12 +272,20 @@ def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatA
     return x, solved
 
 
-def canonical_polygon(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod) -> NDArray[np.complex128]:
-    """The solved polygon (complex, N + 1 points) in the unit-chord frame, first pole at 0,
-    and g."""
+def canonical_polygons(x: FloatArray, datum: FloatArray, terms: G2Terms,
+                       method: EulerMethod) -> tuple[list[NDArray[np.complex128]], FloatArray]:
+    """The solved curves' polygons (complex) in the unit-chord frame, the first from 0, each
+    next one placed so that its curve starts where the previous curve ends (method.curve_ends;
+    Bézier pieces share the joint vertex exactly), and g."""
     g = turning_angles(x[None], datum[None], terms, method)[0][0]
-    phi = datum[0] + terms.phi @ g
-    return np.concatenate([[0.0], np.cumsum(x[0] * terms.lengths * np.exp(1j * phi))]), g
+    edges = x[0] * terms.lengths * np.exp(1j * (datum[0] + terms.phi @ g))
+    polygons: list[NDArray[np.complex128]] = []
+    for a, b in terms.curves:
+        polygon = np.concatenate([[0.0], np.cumsum(edges[a:b])])
+        if polygons:
+            polygon += method.curve_ends(polygons[-1])[1] - method.curve_ends(polygon)[0]
+        polygons.append(polygon)
+    return polygons, g
 
 
 def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
@@ -296,11 +348,12 @@ def hermite_g2(
     datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
     best: Optional[G2Blend] = None
     tried: list[str] = []
-    for sizes, ratio in run_sizes(search, method):
-        terms = g2_terms(sizes, method, ratio)
+    for sizes, ratio, joined in run_sizes(search, method):
+        terms = g2_terms(sizes, method, ratio, joined)
         x, ok = _path(datum[None], terms, method)
         blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
-        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} (outer edges x {ratio:g})"
+        layout = "one curve" if joined else "a curve per run"
+        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} ({layout}, outer edges x {ratio:g})"
         if not ok[0]:
             tried.append(f"{what}: the G2 equations unsolved")
         elif blend is None:
@@ -321,21 +374,22 @@ def hermite_g2(
     return best
 
 
-def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float]]:
-    """The run sizes and outer edge ratios tried, in order: for each polygon size n of the
-    search (an automatic search takes every n up to 6, then the even ones and its limit),
-    (outer, middle, ratio) of RUN_SHARES ((outer, middle) shares of n, at least
-    MIN_POLYGON_SIZE each, the outer runs alike); ratios other than 1 only for methods whose
-    runs are separate curves (method.g2_free_edges)."""
-    out: list[tuple[tuple[int, int, int], float]] = []
+def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float, bool]]:
+    """The run sizes, outer edge ratios and layouts tried, in order: for each layout of the
+    method (method.g2_layouts), each polygon size n of the search (an automatic search takes
+    every n up to 6, then the even ones and its limit), (outer, middle, ratio) of RUN_SHARES
+    ((outer, middle) shares of n, at least MIN_POLYGON_SIZE each, the outer runs alike);
+    ratios other than 1 only where the runs are curves of their own (joined False)."""
+    out: list[tuple[tuple[int, int, int], float, bool]] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
-    for n in sizes:
-        for outer_share, middle_share, ratio in RUN_SHARES:
-            if ratio != 1.0 and not method.g2_free_edges:
-                continue
-            outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
-            if ((outer, middle, outer), ratio) not in out:
-                out.append(((outer, middle, outer), ratio))
+    for joined in method.g2_layouts:
+        for n in sizes:
+            for outer_share, middle_share, ratio in RUN_SHARES:
+                if ratio != 1.0 and joined:
+                    continue
+                outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
+                if ((outer, middle, outer), ratio, joined) not in out:
+                    out.append(((outer, middle, outer), ratio, joined))
     return out
 
 
@@ -354,19 +408,22 @@ def profile_extrema(curvatures: tuple[float, float, float, float]) -> int:
 
 def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod, p_s: FloatArray,
               p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
-    """Place the solved polygon by the similarity taking the curve's ends to P_S and P_E
-    exactly, build the segments and count the extrema (None if unproved)."""
-    unit, g = canonical_polygon(x, datum, terms, method)
-    extrema = count_extrema(method.g2_pieces(as_xy(unit), terms.sizes))
+    """Place the solved polygons by the similarity taking the blend's ends to P_S and P_E
+    exactly, build the segments (joints shared exactly) and count the extrema (None if
+    unproved)."""
+    unit, g = canonical_polygons(x, datum, terms, method)
+    extrema = count_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))])
     if extrema is None:
         return None
-    start, end = method.curve_ends(unit)
+    start, end = method.curve_ends(unit[0])[0], method.curve_ends(unit[-1])[1]
     scale = chord_vector / (end - start)
-    world = as_xy(complex(*p_s) + scale * (unit - start))
-    segments = method.g2_segments(world, terms.sizes)
+    world = [as_xy(complex(*p_s) + scale * (polygon - start)) for polygon in unit]
+    segments = tuple(method.segment(*method.clamped(polygon)) for polygon in world)
+    for before, after in zip(segments[:-1], segments[1:]):
+        after.poles[0] = before.poles[-1]
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
     chord = abs(chord_vector)     # datum holds k_S chord and k_E chord; x holds kappa_a l, kappa_b l
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([chord, edge, edge, chord])
-    return G2Blend(method, terms.sizes, terms.ratio, segments, world, edge, tuple(float(v) for v in g),
+    return G2Blend(method, terms.sizes, terms.ratio, terms.joined, segments, np.concatenate(world), edge, tuple(float(v) for v in g),
                    tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)

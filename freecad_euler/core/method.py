@@ -31,8 +31,9 @@ class EulerMethod:
     """One Euler method.  name: "bezier" | "bspline" (method_of's key); title: the name
     FreeCAD features show ("Bezier" | "BSpline"); label: the name in text ("Euler Bézier");
     segment_kind; pieces: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
-    (clamped) poles per Euler polygon edge l; g2_free_edges: whether a G2 blend's three
-    runs are separate curves that may have edges of their own length."""
+    (clamped) poles per Euler polygon edge l; g2_layouts: the G2 blend layouts the method
+    offers, in the order tried (hermite_g2): True, one curve on the whole polygon, G2 by its
+    own continuity; False, one curve per run, each on its run's polygon, joined G2."""
 
     name: str
     title: str
@@ -40,7 +41,7 @@ class EulerMethod:
     segment_kind: SegmentKind
     pieces: int
     first_edge: float
-    g2_free_edges: bool
+    g2_layouts: tuple[bool, ...]
 
     def __repr__(self) -> str:
         return f"<Euler method {self.name}>"
@@ -68,21 +69,6 @@ class EulerMethod:
     def end_turning(self, u: ArrayLike, n: int) -> tuple[FloatArray, FloatArray]:
         """The inverse of end_curvature_unit: theta with kappa l = u, and d theta / d u
         (NaN where no turning angle gives u)."""
-        raise NotImplementedError
-
-    def g2_turning_map(self, sizes: tuple[int, int, int]) -> FloatArray:
-        """The (N - 1, 6) matrix taking g = (theta_S, theta_a-, theta_a+, theta_b-, theta_b+,
-        theta_E) to the turning angles of the G2 blend's polygon of N = sum(sizes) edges:
-        three linear runs (Euler polygons of the sizes) from theta_S to theta_a- (the turning
-        at the first joint seen from the first run), theta_a+ to theta_b-, theta_b+ to theta_E."""
-        raise NotImplementedError
-
-    def g2_pieces(self, polygon: FloatArray, sizes: tuple[int, int, int]) -> list[FloatArray]:
-        """The G2 blend on its polygon (N + 1 poles) as Bézier pieces in order, exactly."""
-        raise NotImplementedError
-
-    def g2_segments(self, polygon: FloatArray, sizes: tuple[int, int, int]) -> tuple[Segment, ...]:
-        """The Segment records of a G2 blend on its polygon (N + 1 poles)."""
         raise NotImplementedError
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
@@ -140,7 +126,7 @@ class EulerBezier(EulerMethod):
     label = "Euler Bézier"
     segment_kind = SegmentKind.BEZIER
     pieces = 2
-    g2_free_edges = True
+    g2_layouts = (False,)  # one Bézier of degree N is not G2 at the joints
     first_edge = 1.0
 
     def curve_degree(self, n: int) -> int:
@@ -162,19 +148,6 @@ class EulerBezier(EulerMethod):
         inside = np.abs(s) < 1.0
         theta = np.arcsin(np.where(inside, s, np.nan))
         return theta, n / ((n - 1) * np.cos(theta))
-
-    def g2_turning_map(self, sizes):
-        """Three Bezier pieces end to end, each piece's last edge along the next one's first
-        (turning 0 at the two joint vertices): runs of n_j - 1 angles."""
-        return g2_map(tuple(sizes), True)
-
-    def g2_pieces(self, polygon, sizes):
-        """P_0 ... P_(n_A), P_(n_A) ... P_(n_A + n_B), ... (the joints shared exactly)."""
-        cuts = np.concatenate([[0], np.cumsum(sizes)])
-        return [polygon[a: b + 1] for a, b in zip(cuts[:-1], cuts[1:])]
-
-    def g2_segments(self, polygon, sizes):
-        return tuple(self.segment(piece.copy(), None) for piece in self.g2_pieces(polygon, sizes))
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """P_S = P_0, P_E = P_n."""
@@ -214,7 +187,7 @@ class EulerBSpline(EulerMethod):
     label = "Euler B-spline"
     segment_kind = SegmentKind.BSPLINE
     pieces = 1
-    g2_free_edges = False
+    g2_layouts = (True, False)  # the C2 cubic on the whole polygon first, then one per run
     first_edge = 1.0 / 3.0  # clamped P_1 - P_0 = (P_2 - P_0) / 6 of the uniform poles
 
     def curve_degree(self, n: int) -> int:
@@ -236,20 +209,6 @@ class EulerBSpline(EulerMethod):
         u = np.asarray(u, dtype=float)
         t = u / np.sqrt(2.0 * (1.0 + np.hypot(1.0, u)))
         return 2.0 * np.arctan(t), 1.0 / (np.hypot(1.0, t) * (1.0 + 2.0 * t * t))
-
-    def g2_turning_map(self, sizes):
-        """One cubic B-spline on the whole polygon: its turning angles run linearly through the
-        vertices 1, n_A, n_A + n_B, N - 1 (end_turning is the same for every n, so
-        theta_a- = theta_a+; the curve is C2, so G2 everywhere)."""
-        return g2_map(tuple(sizes), False)
-
-    def g2_pieces(self, polygon, sizes):
-        return list(self.bezier_pieces(polygon))
-
-    def g2_segments(self, polygon, sizes):
-        """The one clamped cubic on the whole polygon (N + 1 uniform poles)."""
-        poles, knots = self.clamped(polygon)
-        return (self.segment(poles, knots),)
 
     def curve_ends(self, polygon: ComplexArray) -> tuple[ComplexArray, ComplexArray]:
         """Eqs. 9, 14: (P_0 + 4 P_1 + P_2) / 6 and (P_(n-2) + 4 P_(n-1) + P_n) / 6."""
@@ -295,27 +254,6 @@ class EulerBSpline(EulerMethod):
 
     def clamped(self, polygon):
         return clamp_uniform(polygon, 3)
-
-
-@lru_cache(maxsize=None)
-def g2_map(sizes: tuple[int, int, int], separate: bool) -> FloatArray:
-    """(N - 1, 6) linear interpolation of g (EulerMethod.g2_turning_map) over the vertices
-    1 ... N - 1 of N = n_A + n_B + n_C edges.  separate (Bezier pieces): the runs cover the
-    vertices inside each piece, the two joint vertices turn by 0; else (one B-spline) the
-    runs meet at the joint vertices, which take the earlier run's value."""
-    cuts = np.concatenate([[0], np.cumsum(sizes)])
-    edges = int(cuts[-1])
-    matrix = np.zeros((edges - 1, 6))
-    for j in range(3):
-        first, last = (cuts[j] + 1, cuts[j + 1] - 1) if separate else (max(cuts[j], 1), min(cuts[j + 1], edges - 1))
-        run = np.arange(first, last + 1)
-        w = (run - first) / (last - first)
-        if not separate and j > 0:
-            run, w = run[1:], w[1:]
-        matrix[run - 1, 2 * j] = 1.0 - w
-        matrix[run - 1, 2 * j + 1] = w
-    matrix.setflags(write=False)
-    return matrix
 
 
 @lru_cache(maxsize=None)
