@@ -246,24 +246,50 @@ def _newton(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod
     return x, done
 
 
-def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Solve the G2 equations for all data (K, 4) along the homotopy lambda: 0 -> 1 of
-    lambda (a_S, a_E, k_S, k_E), from the straight polygon; per datum adaptive steps."""
-    count = len(data)
-    unit = 1.0 / abs(terms.omega.sum())
-    x = np.tile([unit, 0.0, 0.0], (count, 1))
-    lam = np.zeros(count)
-    step = np.ones(count)
-    active = np.ones(count, dtype=bool)
+def _walk(x: FloatArray, start: FloatArray, end: FloatArray, terms: G2Terms,
+          method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Continue solutions x at the data start (K, 4) along start + lambda (end - start),
+    lambda: 0 -> 1, in adaptive steps per datum; returns the iterates and where lambda = 1
+    was reached."""
+    x = x.copy()
+    lam = np.zeros(len(x))
+    step = np.ones(len(x))
+    active = np.ones(len(x), dtype=bool)
     while active.any():
         idx = np.flatnonzero(active)
         target = np.minimum(lam[idx] + step[idx], 1.0)
-        trial, ok = _newton(x[idx].copy(), data[idx] * target[:, None], terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
+        data = start[idx] + (end[idx] - start[idx]) * target[:, None]
+        trial, ok = _newton(x[idx].copy(), data, terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
         x[idx[ok]] = trial[ok]
         lam[idx[ok]] = target[ok]
         step[idx] = np.where(ok, np.minimum(2.0 * step[idx], 1.0), 0.5 * step[idx])
         active = (lam < 1.0) & (step >= MIN_STEP)
-    solved = lam >= 1.0
+    return x, lam >= 1.0
+
+
+def arc_data(data: FloatArray) -> FloatArray:
+    """The circular-arc data of the same turning Theta = a_E - a_S on the unit chord:
+    a_S = -Theta / 2, a_E = Theta / 2, k_S = k_E = 2 sin(Theta / 2)."""
+    turn = data[:, 1] - data[:, 0]
+    k = 2.0 * np.sin(0.5 * turn)
+    return np.column_stack([-0.5 * turn, 0.5 * turn, k, k])
+
+
+def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Solve the G2 equations for all data (K, 4) by homotopy from the straight polygon (the
+    data 0): along lambda data, and where that stalls (a fold of the path), along the
+    circular arc of the same turning first (0 -> arc_data -> data); then Newton to the
+    final residual."""
+    straight = np.tile([1.0 / abs(terms.omega.sum()), 0.0, 0.0], (len(data), 1))
+    zero = np.zeros_like(data)
+    x, solved = _walk(straight, zero, data, terms, method)
+    retry = np.flatnonzero(~solved)
+    if len(retry):
+        arc = arc_data(data[retry])
+        on_arc, ok = _walk(straight[retry], zero[retry], arc, terms, method)
+        again, reached = _walk(on_arc[ok], arc[ok], data[retry[ok]], terms, method)
+        x[retry[ok]] = again
+        solved[retry[ok]] = reached
     if solved.any():
         keep = np.flatnonzero(solved)
         x[keep], ok = _newton(x[keep], data[keep], terms, method, STEP_ITERATIONS, FINAL_RESIDUAL)
