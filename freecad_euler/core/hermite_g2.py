@@ -1,40 +1,43 @@
 """Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
 
-The blend lives on one polygon of N = n_A + n_B + n_C edges whose turning angles run
-linearly in three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run
-and rho l in the outer runs; rho = 1 for the B-spline): theta_S -> theta_a-,
-theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g (EulerMethod.g2_turning_map).  Euler
-Bézier takes the three Bézier curves of degrees n_A, n_B, n_C on the runs, joined with a
-zero turning at the two joint vertices (so point and tangent agree); Euler B-spline takes
-one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run of
-edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
+The blend's N = n_A + n_B + n_C edges, end to end, have turning angles that run linearly in
+three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run and rho l in
+the outer runs): theta_S -> theta_a-, theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g
+(g2_map).  Two layouts (EulerMethod.g2_layouts): a curve per run, each on its run's own
+polygon and joined G2 to the next (Euler Bézier: Bézier curves of degrees n_A, n_B, n_C
+sharing the joint vertices; Euler B-spline: three clamped uniform cubics, the joint edge
+turned by -sigma (theta_- + theta_+) so the tangent is continuous), or one curve on the whole
+polygon (the uniform cubic B-spline, C2; rho = 1).  The curvature next to an end of a curve
+of edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
 
     Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
     B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
 
 and its inverse end_turning gives every turning angle from u: theta_S from k_S rho l,
 theta_E from k_E rho l (the end curvatures exact), theta_a- from rho u_a, theta_a+ from
-u_a = kappa_a l, alike at the second joint (so both pieces at a Bézier joint have the same
-curvature: G2).  In the
-frame of the unit chord along +x with a_S, a_E the angles from the chord to T_S, T_E
-(principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j (sigma
-of method.hermite_weights: the curve's start tangent is sigma theta_1 off the first edge),
-and the three unknowns x = (l, u_a, u_b) solve
+u_a = kappa_a l, alike at the second joint (so both curves at a joint have the same
+curvature: G2).  In the frame of the unit chord along +x with a_S, a_E the angles from the
+chord to T_S, T_E (principal), the edges point along phi_k = a_S - sigma theta_S +
+sum_(j<=k) tau_j (sigma of method.hermite_weights: a curve's start tangent is sigma theta_1
+off its first edge), and the three unknowns x = (l, u_a, u_b) solve
 
-    sum_i nu_i tau_i = a_E - a_S                 (the turning, eq. 11 over the polygon)
-    l sum_k omega_k r_k exp(i phi_k) = 1         (the curve's end minus start, eqs. 5, 15;
+    sum_k tau_k - sigma (theta_S + theta_E) = a_E - a_S     (the turning, eq. 11 per curve)
+    l sum_k omega_k r_k exp(i phi_k) = 1         (the blend's end minus start, eqs. 5, 15:
+                                                  omega of each curve on its own edges,
                                                   r_k = rho on the outer runs, 1 else)
 
-by Newton's method with the exact Jacobian along the homotopy that scales (a_S, a_E, k_S,
-k_E) from 0 (the straight polygon) to 1 in adaptive steps, vectorised over data.  It is
-the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
-solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
+by Newton's method with the exact Jacobian along a homotopy from the straight polygon in
+adaptive steps, vectorised over data: lambda (a_S, a_E, k_S, k_E), lambda 0 -> 1, and where
+that path folds, first to the circular arc of the same turning, then to the data (_path).
+It is the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
+solution is placed by the similarity that takes the blend's ends exactly to P_S and P_E.
 
-Curvature extrema: on every Bézier piece (method.g2_pieces; a B-spline's spans) the sign
-of dk/dt is that of N(t) of monotone.py, whose Bernstein sign sequence
-bezier.bernstein_signs proves; the sign changes along the blend are its interior
-curvature extrema, accepted up to MAX_EXTREMA (two: what three linear-curvature pieces
-have).  The run sizes are searched (run_sizes) for the fewest extrema.
+Curvature extrema: on every Bézier piece (method.bezier_pieces of each curve: the Bézier
+curve itself, a B-spline's spans) the sign of dk/dt is that of N(t) of monotone.py, whose
+Bernstein sign sequence bezier.bernstein_signs proves; the sign changes along the blend
+are its interior curvature extrema, accepted up to MAX_EXTREMA (two: what three
+linear-curvature pieces have).  The layouts and run sizes are searched (run_sizes) for
+the fewest extrema.
 """
 from __future__ import annotations
 

@@ -97,6 +97,39 @@ def test_every_returned_g2_blend_meets_the_contract(data, method):
         check_g2(blend, *data)
 
 
+#: Lists of drawn data per example, and the share of them a method solves at least: measured
+#: on these derandomised examples (4 x 4 drawn data per method: Bezier 16, B-spline 14 with
+#: Debian 12's hypothesis 6.67; the floors leave room for other versions' draws).  The bar is 100 %
+#: (test_share_solved_is_the_whole_bar); this floor is what the branch reaches.
+DRAWN = 4
+DRAWN_FLOOR = {"bezier": 0.75, "bspline": 0.5}
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_share_solved_over_random_and_degenerate_data(method):
+    """Random and degenerate data (g2_data: collinear, opposite, symmetric, mirrored,
+    s-curve, nearly reversed, k = 0 at one or both ends, chords 1e-6 ... 1e6, |k| chord <= 20):
+    every returned blend meets the contract, and the share solved is counted and asserted."""
+    counts = []
+
+    @settings(max_examples=4, deadline=None, derandomize=True, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(st.lists(g2_data(), min_size=DRAWN, max_size=DRAWN))
+    def run(drawn):
+        solved = 0
+        for data in drawn:
+            blend = solve(data, method)
+            if blend is not None:
+                check_g2(blend, *data)
+                solved += 1
+        counts.append(solved)
+
+    run()
+    assert len(counts) >= 4
+    share = sum(counts) / (DRAWN * len(counts))
+    assert share >= DRAWN_FLOOR[method], (counts, share)
+
+
 def seeded_data(count, kmax, seed):
     rng = np.random.default_rng(seed)
     for _ in range(count):
@@ -106,7 +139,7 @@ def seeded_data(count, kmax, seed):
 
 
 #: Measured shares on these seeded sets (8 cases each): the floor this branch reaches.
-SHARE_FLOOR = {("bspline", 2.0): 0.8, ("bezier", 2.0): 0.85, ("bspline", 20.0): 0.3, ("bezier", 20.0): 0.85}
+SHARE_FLOOR = {("bspline", 2.0): 0.875, ("bezier", 2.0): 1.0, ("bspline", 20.0): 0.5, ("bezier", 20.0): 1.0}
 
 
 @pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
