@@ -167,7 +167,7 @@ def g2_rows() -> list[dict]:
     rng = np.random.default_rng(0)
     data = np.column_stack([rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (G2_BATCH, 2)),
                             rng.uniform(-G2_CURVATURE, G2_CURVATURE, (G2_BATCH, 2))])
-    terms = g2_terms(G2_SIZES, BSPLINE)
+    terms = g2_terms(G2_SIZES, BSPLINE, 1.0, True)   # the one cubic on the whole polygon
     out = []
     for method in ("bezier", "bspline"):
         single = best_of(lambda: [hermite_g2(*args, method=method) for _ in range(G2_SINGLE_CALLS)], 3)
@@ -176,7 +176,7 @@ def g2_rows() -> list[dict]:
     solved = []
     batch = best_of(lambda: solved.append(_path(data, terms, BSPLINE)[1]), 3)
     out += [
-        {"benchmark": f"blend G2: Newton homotopy, B-spline runs {G2_SIZES}, per solve in a batch of {G2_BATCH}",
+        {"benchmark": f"blend G2: Newton homotopy, B-spline runs {G2_SIZES} (one cubic), per solve in a batch of {G2_BATCH}",
          "value": batch / G2_BATCH * 1e6, "unit": "us", "target": None, "ok": None},
         {"benchmark": f"blend G2: share of that batch solved (|k| chord <= {G2_CURVATURE:g}, before the "
                       f"extremum test)", "value": float(solved[-1].mean()), "unit": "", "target": None, "ok": None},
