@@ -77,9 +77,12 @@ SIGN_TOLERANCE = 1e-12
 #: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
 #: the middle's within a short stretch; a short middle run keeps a curvature hump
 #: (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple; outer runs of
-#: short edges (Bézier pieces only) turn little while the curvature changes a lot, so the
-#: middle piece is nearly the G1 Hermite curve of the data and high end curvatures are met.
-RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25), (1.0, 1.0, 0.1), (1.0, 1.0, 0.04))
+#: short edges (a curve per run only) turn little while the curvature changes a lot, so the
+#: middle curve is nearly the G1 Hermite curve of the data and high end curvatures are met;
+#: both at once (outer runs of MIN_POLYGON_SIZE short edges) where large turnings need a
+#: long middle run.
+RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25),
+              (1.0, 1.0, 0.1), (1.0, 1.0, 0.04), (0.0, 1.0, 0.25), (0.0, 1.0, 0.1))
 
 
 @dataclass(slots=True)
