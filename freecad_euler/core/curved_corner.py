@@ -249,7 +249,7 @@ def corner_next_to_curves(
                                max_polygon_size=max_polygon_size)
         except EulerFilletError:
             blend = None
-        if blend is not None and blend.extrema == 1:
+        if blend is not None and blend.extrema == 1 and len(blend.segments) == 1:
             (segment,) = blend.segments
             t, peak = curvature_extremum(segment)
             return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak,

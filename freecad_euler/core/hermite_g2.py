@@ -1,40 +1,43 @@
 """Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (issue 11, item 2).
 
-The blend lives on one polygon of N = n_A + n_B + n_C edges whose turning angles run
-linearly in three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run
-and rho l in the outer runs; rho = 1 for the B-spline): theta_S -> theta_a-,
-theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g (EulerMethod.g2_turning_map).  Euler
-Bézier takes the three Bézier curves of degrees n_A, n_B, n_C on the runs, joined with a
-zero turning at the two joint vertices (so point and tangent agree); Euler B-spline takes
-one uniform cubic on the whole polygon (C2).  The curvature next to an end of a run of
-edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
+The blend's N = n_A + n_B + n_C edges, end to end, have turning angles that run linearly in
+three runs (an Euler polygon each, Definition 1.1, of edge l in the middle run and rho l in
+the outer runs): theta_S -> theta_a-, theta_a+ -> theta_b-, theta_b+ -> theta_E, tau = M g
+(g2_map).  Two layouts (EulerMethod.g2_layouts): a curve per run, each on its run's own
+polygon and joined G2 to the next (Euler Bézier: Bézier curves of degrees n_A, n_B, n_C
+sharing the joint vertices; Euler B-spline: three clamped uniform cubics, the joint edge
+turned by -sigma (theta_- + theta_+) so the tangent is continuous), or one curve on the whole
+polygon (the uniform cubic B-spline, C2; rho = 1).  The curvature next to an end of a curve
+of edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
 
     Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
     B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
 
 and its inverse end_turning gives every turning angle from u: theta_S from k_S rho l,
 theta_E from k_E rho l (the end curvatures exact), theta_a- from rho u_a, theta_a+ from
-u_a = kappa_a l, alike at the second joint (so both pieces at a Bézier joint have the same
-curvature: G2).  In the
-frame of the unit chord along +x with a_S, a_E the angles from the chord to T_S, T_E
-(principal), the edges point along phi_k = a_S - sigma theta_S + sum_(j<=k) tau_j (sigma
-of method.hermite_weights: the curve's start tangent is sigma theta_1 off the first edge),
-and the three unknowns x = (l, u_a, u_b) solve
+u_a = kappa_a l, alike at the second joint (so both curves at a joint have the same
+curvature: G2).  In the frame of the unit chord along +x with a_S, a_E the angles from the
+chord to T_S, T_E (principal), the edges point along phi_k = a_S - sigma theta_S +
+sum_(j<=k) tau_j (sigma of method.hermite_weights: a curve's start tangent is sigma theta_1
+off its first edge), and the three unknowns x = (l, u_a, u_b) solve
 
-    sum_i nu_i tau_i = a_E - a_S                 (the turning, eq. 11 over the polygon)
-    l sum_k omega_k r_k exp(i phi_k) = 1         (the curve's end minus start, eqs. 5, 15;
+    sum_k tau_k - sigma (theta_S + theta_E) = a_E - a_S     (the turning, eq. 11 per curve)
+    l sum_k omega_k r_k exp(i phi_k) = 1         (the blend's end minus start, eqs. 5, 15:
+                                                  omega of each curve on its own edges,
                                                   r_k = rho on the outer runs, 1 else)
 
-by Newton's method with the exact Jacobian along the homotopy that scales (a_S, a_E, k_S,
-k_E) from 0 (the straight polygon) to 1 in adaptive steps, vectorised over data.  It is
-the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
-solution is placed by the similarity that takes the curve's ends exactly to P_S and P_E.
+by Newton's method with the exact Jacobian along a homotopy from the straight polygon in
+adaptive steps, vectorised over data: lambda (a_S, a_E, k_S, k_E), lambda 0 -> 1, and where
+that path folds, first to the circular arc of the same turning, then to the data (_path).
+It is the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
+solution is placed by the similarity that takes the blend's ends exactly to P_S and P_E.
 
-Curvature extrema: on every Bézier piece (method.g2_pieces; a B-spline's spans) the sign
-of dk/dt is that of N(t) of monotone.py, whose Bernstein sign sequence
-bezier.bernstein_signs proves; the sign changes along the blend are its interior
-curvature extrema, accepted up to MAX_EXTREMA (two: what three linear-curvature pieces
-have).  The run sizes are searched (run_sizes) for the fewest extrema.
+Curvature extrema: on every Bézier piece (method.bezier_pieces of each curve: the Bézier
+curve itself, a B-spline's spans) the sign of dk/dt is that of N(t) of monotone.py, whose
+Bernstein sign sequence bezier.bernstein_signs proves; the sign changes along the blend
+are its interior curvature extrema, accepted up to MAX_EXTREMA (two: what three
+linear-curvature pieces have).  The layouts and run sizes are searched (run_sizes) for
+the fewest extrema.
 """
 from __future__ import annotations
 
@@ -74,9 +77,12 @@ SIGN_TOLERANCE = 1e-12
 #: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
 #: the middle's within a short stretch; a short middle run keeps a curvature hump
 #: (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple; outer runs of
-#: short edges (Bézier pieces only) turn little while the curvature changes a lot, so the
-#: middle piece is nearly the G1 Hermite curve of the data and high end curvatures are met.
-RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25), (1.0, 1.0, 0.1), (1.0, 1.0, 0.04))
+#: short edges (a curve per run only) turn little while the curvature changes a lot, so the
+#: middle curve is nearly the G1 Hermite curve of the data and high end curvatures are met;
+#: both at once (outer runs of MIN_POLYGON_SIZE short edges) where large turnings need a
+#: long middle run.
+RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25),
+              (1.0, 1.0, 0.1), (1.0, 1.0, 0.04), (0.0, 1.0, 0.25), (0.0, 1.0, 0.1))
 
 
 @dataclass(slots=True)
@@ -84,9 +90,11 @@ class G2Blend:
     """A planar G2 Hermite Euler blend.
 
     method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); ratio: rho, the
-    outer runs' edge over the middle's; segments: three Bézier pieces (degrees n_A, n_B,
-    n_C) or one cubic B-spline; polygon: the N + 1 poles in world coordinates (equal edges
-    within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
+    outer runs' edge over the middle's; joined: the layout (True: one curve on the whole
+    polygon; False: a curve per run); segments: the curves (three Bézier pieces of degrees
+    n_A, n_B, n_C, three cubic B-splines, or one cubic B-spline); polygon: the curves'
+    Euler polygons end to end in world coordinates (N + 1 poles for one curve, N + 3 for
+    three; equal edges within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
     theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
     joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
     T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
@@ -95,6 +103,7 @@ class G2Blend:
     method: EulerMethod
     sizes: tuple[int, int, int]
     ratio: float
+    joined: bool
     segments: tuple[Segment, ...]
     polygon: FloatArray
     edge: float
@@ -118,13 +127,16 @@ class G2Blend:
 
 @dataclass(frozen=True)
 class G2Terms:
-    """Per (sizes, ratio, method): turning map M ((N - 1, 6)), phi = phi_0 + Phi g with the
-    column of theta_S including -sigma ((N, 6)), turning weights nu M ((6,)); the outer runs'
-    edges ratio l_A / l = l_C / l = rho, each edge's length over l ((N,)) and the chord
-    weights omega times them."""
+    """Per (sizes, ratio, layout, method): turning map M ((N - 1, 6), g2_map), phi = phi_0 +
+    Phi g with the column of theta_S including -sigma ((N, 6)), the turning weights nu of
+    Theta = nu g ((6,)); the outer runs' edge ratio l_A / l = l_C / l = rho, each edge's
+    length over l ((N,)) and the chord weights omega times them; curves: the edge ranges
+    [a, b) of the curves (one, or one per run)."""
 
     sizes: tuple[int, int, int]
     ratio: float
+    joined: bool
+    curves: tuple[tuple[int, int], ...]
     turning_map: FloatArray
     phi: FloatArray
     nu: FloatArray
@@ -134,16 +146,54 @@ class G2Terms:
 
 
 @lru_cache(maxsize=None)
-def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0) -> G2Terms:
-    """The constants of the G2 equations for runs of these sizes (module docstring)."""
-    matrix = method.g2_turning_map(sizes)
-    nu, sigma, omega = method.hermite_weights(sum(sizes))
+def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0,
+             joined: bool = False) -> G2Terms:
+    """The constants of the G2 equations for runs of these sizes and this layout (module
+    docstring): the total turning Theta = sum_k tau_k - sigma (theta_S + theta_E) (eq. 11
+    per curve, the joints' tau included), the chord weights omega of each curve (eqs. 9,
+    14) on its own edges."""
+    _, sigma, _ = method.hermite_weights(sum(sizes))
+    matrix = g2_map(tuple(sizes), joined, sigma)
+    cuts = np.concatenate([[0], np.cumsum(sizes)])
+    curves = ((0, int(cuts[-1])),) if joined else tuple((int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:]))
+    omega = np.concatenate([method.hermite_weights(b - a)[2] for a, b in curves])
+    nu = matrix.sum(axis=0)
+    nu[[0, 5]] -= sigma
     phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
     phi[:, 0] -= sigma
     lengths = np.repeat([ratio, 1.0, ratio], sizes)
-    for array in (phi, lengths):
+    for array in (phi, lengths, nu):
         array.setflags(write=False)
-    return G2Terms(sizes, ratio, matrix, phi, nu @ matrix, sigma, lengths, omega * lengths)
+    return G2Terms(sizes, ratio, joined, curves, matrix, phi, nu, sigma, lengths, omega * lengths)
+
+
+@lru_cache(maxsize=None)
+def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float) -> FloatArray:
+    """(N - 1, 6) matrix M, tau = M g: the turning angles at the vertices 1 ... N - 1 of the
+    N = n_A + n_B + n_C edges end to end, linear over each run from g = (theta_S, theta_a-,
+    theta_a+, theta_b-, theta_b+, theta_E).  joined (one curve on the whole polygon): the
+    runs meet at the joint vertices, which take the earlier run's value.  Else (a curve per
+    run): each run covers its curve's inner vertices, and between two curves the last edge
+    of one turns to the first of the next by -sigma (theta_- + theta_+): the first curve ends
+    along its last edge turned by -sigma theta_-, the next starts along its first edge turned
+    by sigma theta_+ (eq. 7), so the tangent is continuous (0 for Bézier pieces, whose
+    polygons share the joint vertex)."""
+    cuts = np.concatenate([[0], np.cumsum(sizes)])
+    edges = int(cuts[-1])
+    matrix = np.zeros((edges - 1, 6))
+    for j in range(3):
+        first, last = (max(cuts[j], 1), min(cuts[j + 1], edges - 1)) if joined else (cuts[j] + 1, cuts[j + 1] - 1)
+        run = np.arange(first, last + 1)
+        w = (run - first) / (last - first)
+        if joined and j > 0:
+            run, w = run[1:], w[1:]
+        matrix[run - 1, 2 * j] = 1.0 - w
+        matrix[run - 1, 2 * j + 1] = w
+    if not joined:
+        for joint, columns in zip(cuts[1:3], ([1, 2], [3, 4])):
+            matrix[joint - 1, columns] = -sigma
+    matrix.setflags(write=False)
+    return matrix
 
 
 def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
@@ -202,24 +252,50 @@ def _newton(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod
     return x, done
 
 
-def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Solve the G2 equations for all data (K, 4) along the homotopy lambda: 0 -> 1 of
-    lambda (a_S, a_E, k_S, k_E), from the straight polygon; per datum adaptive steps."""
-    count = len(data)
-    unit = 1.0 / abs(terms.omega.sum())
-    x = np.tile([unit, 0.0, 0.0], (count, 1))
-    lam = np.zeros(count)
-    step = np.ones(count)
-    active = np.ones(count, dtype=bool)
+def _walk(x: FloatArray, start: FloatArray, end: FloatArray, terms: G2Terms,
+          method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Continue solutions x at the data start (K, 4) along start + lambda (end - start),
+    lambda: 0 -> 1, in adaptive steps per datum; returns the iterates and where lambda = 1
+    was reached."""
+    x = x.copy()
+    lam = np.zeros(len(x))
+    step = np.ones(len(x))
+    active = np.ones(len(x), dtype=bool)
     while active.any():
         idx = np.flatnonzero(active)
         target = np.minimum(lam[idx] + step[idx], 1.0)
-        trial, ok = _newton(x[idx].copy(), data[idx] * target[:, None], terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
+        data = start[idx] + (end[idx] - start[idx]) * target[:, None]
+        trial, ok = _newton(x[idx].copy(), data, terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
         x[idx[ok]] = trial[ok]
         lam[idx[ok]] = target[ok]
         step[idx] = np.where(ok, np.minimum(2.0 * step[idx], 1.0), 0.5 * step[idx])
         active = (lam < 1.0) & (step >= MIN_STEP)
-    solved = lam >= 1.0
+    return x, lam >= 1.0
+
+
+def arc_data(data: FloatArray) -> FloatArray:
+    """The circular-arc data of the same turning Theta = a_E - a_S on the unit chord:
+    a_S = -Theta / 2, a_E = Theta / 2, k_S = k_E = 2 sin(Theta / 2)."""
+    turn = data[:, 1] - data[:, 0]
+    k = 2.0 * np.sin(0.5 * turn)
+    return np.column_stack([-0.5 * turn, 0.5 * turn, k, k])
+
+
+def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Solve the G2 equations for all data (K, 4) by homotopy from the straight polygon (the
+    data 0): along lambda data, and where that stalls (a fold of the path), along the
+    circular arc of the same turning first (0 -> arc_data -> data); then Newton to the
+    final residual."""
+    straight = np.tile([1.0 / abs(terms.omega.sum()), 0.0, 0.0], (len(data), 1))
+    zero = np.zeros_like(data)
+    x, solved = _walk(straight, zero, data, terms, method)
+    retry = np.flatnonzero(~solved)
+    if len(retry):
+        arc = arc_data(data[retry])
+        on_arc, ok = _walk(straight[retry], zero[retry], arc, terms, method)
+        again, reached = _walk(on_arc[ok], arc[ok], data[retry[ok]], terms, method)
+        x[retry[ok]] = again
+        solved[retry[ok]] = reached
     if solved.any():
         keep = np.flatnonzero(solved)
         x[keep], ok = _newton(x[keep], data[keep], terms, method, STEP_ITERATIONS, FINAL_RESIDUAL)
@@ -228,12 +304,20 @@ def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatA
     return x, solved
 
 
-def canonical_polygon(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod) -> NDArray[np.complex128]:
-    """The solved polygon (complex, N + 1 points) in the unit-chord frame, first pole at 0,
-    and g."""
+def canonical_polygons(x: FloatArray, datum: FloatArray, terms: G2Terms,
+                       method: EulerMethod) -> tuple[list[NDArray[np.complex128]], FloatArray]:
+    """The solved curves' polygons (complex) in the unit-chord frame, the first from 0, each
+    next one placed so that its curve starts where the previous curve ends (method.curve_ends;
+    Bézier pieces share the joint vertex exactly), and g."""
     g = turning_angles(x[None], datum[None], terms, method)[0][0]
-    phi = datum[0] + terms.phi @ g
-    return np.concatenate([[0.0], np.cumsum(x[0] * terms.lengths * np.exp(1j * phi))]), g
+    edges = x[0] * terms.lengths * np.exp(1j * (datum[0] + terms.phi @ g))
+    polygons: list[NDArray[np.complex128]] = []
+    for a, b in terms.curves:
+        polygon = np.concatenate([[0.0], np.cumsum(edges[a:b])])
+        if polygons:
+            polygon += method.curve_ends(polygons[-1])[1] - method.curve_ends(polygon)[0]
+        polygons.append(polygon)
+    return polygons, g
 
 
 def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
@@ -296,11 +380,12 @@ def hermite_g2(
     datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
     best: Optional[G2Blend] = None
     tried: list[str] = []
-    for sizes, ratio in run_sizes(search, method):
-        terms = g2_terms(sizes, method, ratio)
+    for sizes, ratio, joined in run_sizes(search, method):
+        terms = g2_terms(sizes, method, ratio, joined)
         x, ok = _path(datum[None], terms, method)
         blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
-        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} (outer edges x {ratio:g})"
+        layout = "one curve" if joined else "a curve per run"
+        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} ({layout}, outer edges x {ratio:g})"
         if not ok[0]:
             tried.append(f"{what}: the G2 equations unsolved")
         elif blend is None:
@@ -321,21 +406,22 @@ def hermite_g2(
     return best
 
 
-def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float]]:
-    """The run sizes and outer edge ratios tried, in order: for each polygon size n of the
-    search (an automatic search takes every n up to 6, then the even ones and its limit),
-    (outer, middle, ratio) of RUN_SHARES ((outer, middle) shares of n, at least
-    MIN_POLYGON_SIZE each, the outer runs alike); ratios other than 1 only for methods whose
-    runs are separate curves (method.g2_free_edges)."""
-    out: list[tuple[tuple[int, int, int], float]] = []
+def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float, bool]]:
+    """The run sizes, outer edge ratios and layouts tried, in order: for each layout of the
+    method (method.g2_layouts), each polygon size n of the search (an automatic search takes
+    every n up to 6, then the even ones and its limit), (outer, middle, ratio) of RUN_SHARES
+    ((outer, middle) shares of n, at least MIN_POLYGON_SIZE each, the outer runs alike);
+    ratios other than 1 only where the runs are curves of their own (joined False)."""
+    out: list[tuple[tuple[int, int, int], float, bool]] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
-    for n in sizes:
-        for outer_share, middle_share, ratio in RUN_SHARES:
-            if ratio != 1.0 and not method.g2_free_edges:
-                continue
-            outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
-            if ((outer, middle, outer), ratio) not in out:
-                out.append(((outer, middle, outer), ratio))
+    for joined in method.g2_layouts:
+        for n in sizes:
+            for outer_share, middle_share, ratio in RUN_SHARES:
+                if ratio != 1.0 and joined:
+                    continue
+                outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
+                if ((outer, middle, outer), ratio, joined) not in out:
+                    out.append(((outer, middle, outer), ratio, joined))
     return out
 
 
@@ -354,19 +440,22 @@ def profile_extrema(curvatures: tuple[float, float, float, float]) -> int:
 
 def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMethod, p_s: FloatArray,
               p_e: FloatArray, chord_vector: complex) -> Optional[G2Blend]:
-    """Place the solved polygon by the similarity taking the curve's ends to P_S and P_E
-    exactly, build the segments and count the extrema (None if unproved)."""
-    unit, g = canonical_polygon(x, datum, terms, method)
-    extrema = count_extrema(method.g2_pieces(as_xy(unit), terms.sizes))
+    """Place the solved polygons by the similarity taking the blend's ends to P_S and P_E
+    exactly, build the segments (joints shared exactly) and count the extrema (None if
+    unproved)."""
+    unit, g = canonical_polygons(x, datum, terms, method)
+    extrema = count_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))])
     if extrema is None:
         return None
-    start, end = method.curve_ends(unit)
+    start, end = method.curve_ends(unit[0])[0], method.curve_ends(unit[-1])[1]
     scale = chord_vector / (end - start)
-    world = as_xy(complex(*p_s) + scale * (unit - start))
-    segments = method.g2_segments(world, terms.sizes)
+    world = [as_xy(complex(*p_s) + scale * (polygon - start)) for polygon in unit]
+    segments = tuple(method.segment(*method.clamped(polygon)) for polygon in world)
+    for before, after in zip(segments[:-1], segments[1:]):
+        after.poles[0] = before.poles[-1]
     segments[0].poles[0], segments[-1].poles[-1] = p_s, p_e
     edge = float(x[0] * abs(scale))
     chord = abs(chord_vector)     # datum holds k_S chord and k_E chord; x holds kappa_a l, kappa_b l
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([chord, edge, edge, chord])
-    return G2Blend(method, terms.sizes, terms.ratio, segments, world, edge, tuple(float(v) for v in g),
+    return G2Blend(method, terms.sizes, terms.ratio, terms.joined, segments, np.concatenate(world), edge, tuple(float(v) for v in g),
                    tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)
