@@ -57,7 +57,7 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .bezier import bernstein_signs
+from .bezier import sign_changes
 from .euler_chain import chain_half, chain_half_end, half_last_angle
 from .method import EulerMethod
 from .monotone import half_is_monotone
@@ -71,8 +71,6 @@ ComplexArray = NDArray[np.complex128]
 SPLIT_GRID = 721
 #: Bisection steps on the free parameter (to rounding).
 BISECTION_STEPS = 80
-#: Bernstein coefficients below this times a piece's largest count as zero (rounding).
-SIGN_TOLERANCE = 1e-12
 #: Step (rad) of the scan for a half's largest monotone turning.
 HALF_STEP = np.radians(0.5)
 #: Largest curvature jump at a joint, times the chord.
@@ -279,19 +277,13 @@ def euler_angles(polygon: FloatArray) -> tuple[float, float, float]:
 def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[int]:
     """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
     joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
-    exactly per piece (bezier.bernstein_signs); None if a piece is undecided."""
+    exactly per piece (bezier.sign_changes); None if a piece is undecided."""
     pieces = [np.asarray(poles, dtype=float) for poles in bezier_pieces]
     if len({piece.shape for piece in pieces}) == 1:    # one degree: all pieces at once
         coefficients = list(numerator(np.stack(pieces)))
     else:
         coefficients = [numerator(piece) for piece in pieces]
-    sequence: list[int] = []
-    for coefs in coefficients:
-        signs = bernstein_signs(coefs, SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0)))
-        if signs is None:
-            return None
-        sequence += signs
-    return sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
+    return sign_changes(coefficients)
 
 
 def joint_errors(segments: Sequence[Segment]) -> tuple[float, float, float]:

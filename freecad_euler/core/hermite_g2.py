@@ -48,7 +48,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import bernstein_signs
+from .blend_pieces import chain_extrema
 from .checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
 from .errors import EulerFilletError
 from .hermite import search_sizes
@@ -70,9 +70,6 @@ FINAL_RESIDUAL = 1e-14
 #: Newton iterations per homotopy step, and the smallest step before giving up.
 STEP_ITERATIONS = 8
 MIN_STEP = 1.0 / 64.0
-#: Bernstein coefficients of N below this (relative to the largest) count as zero in the
-#: extremum count: rounding of a constant-curvature stretch, not a sign.
-SIGN_TOLERANCE = 1e-12
 #: Run configurations tried: (outer, middle) shares of the polygon size n and the outer
 #: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
 #: the middle's within a short stretch; a short middle run keeps a curvature hump
@@ -320,20 +317,6 @@ def canonical_polygons(x: FloatArray, datum: FloatArray, terms: G2Terms,
     return polygons, g
 
 
-def count_extrema(pieces: list[FloatArray]) -> Optional[int]:
-    """The number of interior curvature extrema of joined planar Bézier pieces (each
-    (m + 1, 2)) with continuous curvature, proved on the Bernstein form of N(t)
-    (monotone.py): the sign changes of dk/dt along them.  None if a sign is undecided."""
-    signs: list[int] = []
-    for row in (curvature_derivative_numerator(piece) for piece in pieces):
-        scale = np.abs(row).max()
-        piece = bernstein_signs(row / scale if scale > 0.0 else row, SIGN_TOLERANCE)
-        if piece is None:
-            return None
-        signs.extend(piece)
-    return int(np.count_nonzero(np.diff(np.asarray(signs)) != 0)) if signs else 0
-
-
 def check_curvature(value: object, what: str) -> float:
     """A finite signed curvature."""
     return float(as_vector(np.atleast_1d(value), what, 1, "a number")[0])
@@ -444,7 +427,8 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     exactly, build the segments (joints shared exactly) and count the extrema (None if
     unproved)."""
     unit, g = canonical_polygons(x, datum, terms, method)
-    extrema = count_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))])
+    extrema = chain_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))],
+                            curvature_derivative_numerator)
     if extrema is None:
         return None
     start, end = method.curve_ends(unit[0])[0], method.curve_ends(unit[-1])[1]

@@ -27,7 +27,7 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
+from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, sign_changes
 from .blend_pieces import HalfSplit, Kind, half_ends, half_polygons_signed
 from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
 from .euler_chain import chain_turnings, half_step
@@ -47,10 +47,6 @@ from .polygon import DEFAULT_MAX_POLYGON_SIZE, as_xy
 from .vectors import norm, perpendicular, unit_vector
 
 FloatArray = NDArray[np.float64]
-
-#: Bernstein coefficients of M below this times the largest count as zero (rounding).
-SIGN_TOLERANCE = 1e-12
-
 
 def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[FloatArray, float]:
     """Unit normal n of the middle plane (eq. 17), oriented so that the elevation
@@ -90,15 +86,8 @@ def single_extremum(bezier_pieces: FloatArray) -> bool:
     joined with continuous curvature, is monotone or has one extremum (M changes sign at
     most once)."""
     coefs = squared_curvature_numerator(bezier_pieces)
-    tol = SIGN_TOLERANCE * float(np.abs(coefs).max(initial=0.0))
-    sequence: list[int] = []
-    for piece in coefs:
-        signs = bernstein_signs(piece, tol)
-        if signs is None:
-            return False
-        sequence += signs
-    changes = sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
-    return changes <= 1
+    changes = sign_changes(coefs, scale=float(np.abs(coefs).max(initial=0.0)))
+    return changes is not None and changes <= 1
 
 
 #: Grid of the joint tangent T_J of the space joint split: polar angles from the chord
