@@ -59,6 +59,7 @@ from numpy.typing import NDArray
 
 from .bezier import sign_changes
 from .euler_chain import chain_half, chain_half_end, half_last_angle
+from .halves import join_lengths
 from .method import EulerMethod
 from .monotone import half_is_monotone
 from .segments import Segment
@@ -151,13 +152,6 @@ def half_polygons_signed(beta: float, n: int, method: EulerMethod, pieces: int =
     return chain_half(beta, n, pieces, method, rate)
 
 
-def solve_pair(u: ComplexArray, v: ComplexArray) -> tuple[FloatArray, FloatArray]:
-    """(l_1, l_2) with l_1 u + l_2 v = 1 (Cramer's rule on Re, Im), NaN where u || v."""
-    det = u.real * v.imag - u.imag * v.real
-    safe = np.where(det != 0.0, det, np.nan)
-    return v.imag / safe, -u.imag / safe
-
-
 def _bisect(fun, lo: float, hi: float, f_lo: float) -> float:
     """A root of fun in [lo, hi] with fun(lo) of sign f_lo (bisection to rounding)."""
     for _ in range(BISECTION_STEPS):
@@ -178,7 +172,7 @@ def _corner_lengths(beta1: FloatArray, a_s: float, a_e: float, turning: float, n
     beta2 = turning - beta1
     h1, k1 = half_ends(beta1, n, method)
     h2, k2 = half_ends(-beta2, n, method)
-    l1, l2 = solve_pair(np.exp(1j * a_s) * h1, np.exp(1j * a_e) * h2)
+    l1, l2 = join_lengths(np.exp(1j * a_s) * h1, np.exp(1j * a_e) * h2, 1.0)
     return l1, l2, k1 / l1 - k2 / l2, h1
 
 
