@@ -216,8 +216,9 @@ def comb_seconds(samples_list=COMB_SAMPLES):
                                      ("tooth edges", tooth_edges), ("polylines", polylines)):
                     best[name] = min(best[name], _timed(action))
                 doc.removeObject(made.pop().Name)
-            envelope_edges = {e.hashCode() for w in holder.Shape.Wires for e in w.Edges}
-            baseline_teeth = sum(e.hashCode() not in envelope_edges for e in holder.Shape.Edges)
+            # the baseline's edges are its envelopes' (in wires) and its teeth (hash codes
+            # collide among 10^5 edges on FreeCAD 1.x, so they are counted, not compared)
+            baseline_teeth = len(holder.Shape.Edges) - sum(len(w.Edges) for w in holder.Shape.Wires)
             assert CombDrawing.from_shape(comb.Shape).tooth_count == baseline_teeth
             assert len(comb.Shape.Wires) == len(holder.Shape.Wires)
             result[samples] = best
