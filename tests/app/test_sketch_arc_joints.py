@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 import freecad_euler
 from helpers import V, console, edge_ends  # noqa: F401
 from test_mixed_chain import METHODS, arc, ellipse_and_bspline, fillet_joints, lens, profile_sketch, solved_wire
-from test_sketch_fillet import assert_edits_solved, dimension, edit_dimension
+from test_sketch_fillet import assert_edits_solved, dimension, edit_dimension, edit_moves
 
 SETBACK = 1.0
 #: The measured G2 bar at every fillet joint: tangent gap (rad) and |delta kappa| * fillet size.
@@ -223,7 +223,7 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
     @EDIT_SETTINGS
     @given(st.floats(6.0, 30.0), st.floats(0.4, 1.5), st.floats(0.6, 2.0), st.floats(0.05, 0.25),
            st.sampled_from(METHODS),
-           st.lists(st.tuples(st.sampled_from(["width", "height", "radius"]), st.floats(-1.0, 1.0)),
+           st.lists(st.tuples(st.sampled_from(["width", "height", "radius"]), edit_moves()),
                     min_size=1, max_size=3))
     def run(width, aspect, bulge, fraction, method, edits):
         height = width * aspect

@@ -13,8 +13,8 @@ import FreeCAD
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 import freecad_euler
-from test_sketch_fillet import (assert_edits_solved, constrained_rectangle, curvature_gap, edit_dimension, line_lengths,
-                                tangent_gap)
+from test_sketch_fillet import (assert_edits_solved, constrained_rectangle, curvature_gap, edit_dimension, edit_moves,
+                                line_lengths, tangent_gap)
 
 EDIT_SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
 #: Smallest piece of line an edit leaves, relative to the setback.
@@ -28,7 +28,8 @@ def test_dimension_edits_after_fillet_sketch_keep_the_contract():
 
     @EDIT_SETTINGS
     @given(st.floats(4.0, 40.0), st.floats(0.5, 2.0), st.floats(0.1, 0.49), st.sampled_from(["Bezier", "BSpline"]),
-           st.booleans(), st.lists(st.tuples(st.booleans(), st.floats(-1.0, 1.0)), min_size=1, max_size=3))
+           st.booleans(), st.lists(st.tuples(st.booleans(), edit_moves()),
+                    min_size=1, max_size=3))
     def run(width, aspect, fraction, method, hold_joints, edits):
         height = width * aspect
         setback = fraction * min(width, height)

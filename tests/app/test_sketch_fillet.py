@@ -5,6 +5,7 @@ import pytest
 import FreeCAD
 import Part
 import Sketcher
+from hypothesis import strategies as st
 
 import freecad_euler
 from freecad_euler.app.sketch_fillet import sketch_state
@@ -318,6 +319,17 @@ def edit_dimension(sketch, kind, old, new, counts):
         counts["refused"] += 1
         return False
     return True
+
+
+#: Smallest edit the property tests draw, as a share of their largest: an edit of about
+#: 1e-5 of the setback is within the Sketcher's convergence tolerance (it may report the
+#: old geometry as solved), so its result cannot be measured to 1e-7.
+MIN_MOVE = 0.01
+
+
+def edit_moves():
+    """Signed edit sizes in [-1, -MIN_MOVE] and [MIN_MOVE, 1], times a test's largest move."""
+    return st.one_of(st.floats(-1.0, -MIN_MOVE), st.floats(MIN_MOVE, 1.0))
 
 
 def assert_edits_solved(counts, solved=30):
