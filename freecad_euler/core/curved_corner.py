@@ -40,7 +40,7 @@ from .errors import EulerFilletError
 from .half import choose_n
 from .halves import euler_half, split_turning
 from .monotone import critical_angle, curvature_is_monotone
-from .hermite_g2 import hermite_g2
+from .hermite_g2 import g2_one_cubic
 from .method import BEZIER, BSPLINE, MethodLike, method_of
 from .polygon import DEFAULT_MAX_POLYGON_SIZE
 from .segments import Segment, SegmentKind
@@ -240,16 +240,16 @@ def corner_next_to_curves(
     max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> CurvedCorner:
     """The fillet of a corner next to curved edges in the method's form: Euler Bézier, the two
-    halves of curved_corner; Euler B-spline, the one cubic of hermite_g2 (G2 Hermite on one
-    equal-edge polygon) where it has exactly one curvature extremum (proved there), else the
-    two Bézier halves."""
+    halves of curved_corner; Euler B-spline, the one cubic of hermite_g2.g2_one_cubic (G2
+    Hermite on one equal-edge polygon) where it has exactly one curvature extremum (proved
+    there), else the two Bézier halves."""
     if method_of(method) is BSPLINE:
         try:
-            blend = hermite_g2(ps, ts, ks, pe, te, ke, method=BSPLINE, polygon_size=polygon_size,
-                               max_polygon_size=max_polygon_size)
+            blend = g2_one_cubic(ps, ts, ks, pe, te, ke, polygon_size=polygon_size,
+                                 max_polygon_size=max_polygon_size)
         except EulerFilletError:
             blend = None
-        if blend is not None and blend.extrema == 1 and len(blend.segments) == 1:
+        if blend is not None and blend.extrema == 1:
             (segment,) = blend.segments
             t, peak = curvature_extremum(segment)
             return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak,

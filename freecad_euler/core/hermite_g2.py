@@ -7,7 +7,11 @@ the outer runs): theta_S -> theta_a-, theta_a+ -> theta_b-, theta_b+ -> theta_E,
 polygon and joined G2 to the next (Euler Bézier: Bézier curves of degrees n_A, n_B, n_C
 sharing the joint vertices; Euler B-spline: three clamped uniform cubics, the joint edge
 turned by -sigma (theta_- + theta_+) so the tangent is continuous), or one curve on the whole
-polygon (the uniform cubic B-spline, C2; rho = 1).  The curvature next to an end of a curve
+polygon (the uniform cubic B-spline, C2; rho = 1).  In the first layout a run may also be a
+chain of m_j Euler polygons of n_j edges each (euler_chain.py): the turning angles continue
+one linear sequence across the chain's joints, so the curves there meet G2 as at the run
+joints, and each polygon keeps at most max_polygon_size edges while the run turns m_j times
+less per vertex (where one polygon's curve ripples, or its end curvature cannot be met).  The curvature next to an end of a curve
 of edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
 
     Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
@@ -31,6 +35,9 @@ adaptive steps, vectorised over data: lambda (a_S, a_E, k_S, k_E), lambda 0 -> 1
 that path folds, first to the circular arc of the same turning, then to the data (_path).
 It is the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
 solution is placed by the similarity that takes the blend's ends exactly to P_S and P_E.
+The total turning is Theta = a_E - a_S with principal angles, or the other winding
+Theta - 2 pi sign(Theta) (windings): where both end curvatures turn against Theta, the blend
+that turns the other way round is the fair one.
 
 Curvature extrema: on every Bézier piece (method.bezier_pieces of each curve: the Bézier
 curve itself, a B-spline's spans) the sign of dk/dt is that of N(t) of monotone.py, whose
@@ -52,11 +59,11 @@ from .blend_pieces import chain_extrema
 from .checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
 from .errors import EulerFilletError
 from .hermite import search_sizes
-from .method import BEZIER, EulerMethod, MethodLike, method_of
+from .method import BEZIER, BSPLINE, EulerMethod, MethodLike, method_of
 from .monotone import curvature_derivative_numerator
 from .polygon import DEFAULT_MAX_POLYGON_SIZE, MIN_POLYGON_SIZE, as_xy
 from .segments import Segment
-from .vectors import angle_between, norm
+from .vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 
@@ -70,28 +77,38 @@ FINAL_RESIDUAL = 1e-14
 #: Newton iterations per homotopy step, and the smallest step before giving up.
 STEP_ITERATIONS = 8
 MIN_STEP = 1.0 / 64.0
-#: Run configurations tried: (outer, middle) shares of the polygon size n and the outer
+#: Run configurations tried: (first, middle, last) shares of the polygon size n and the outer
 #: runs' edge ratio rho = l_A / l = l_C / l.  Short outer runs take the end curvatures to
 #: the middle's within a short stretch; a short middle run keeps a curvature hump
 #: (0 -> kappa -> 0) from a flat stretch, where the Euler curves ripple; outer runs of
 #: short edges (a curve per run only) turn little while the curvature changes a lot, so the
 #: middle curve is nearly the G1 Hermite curve of the data and high end curvatures are met;
 #: both at once (outer runs of MIN_POLYGON_SIZE short edges) where large turnings need a
-#: long middle run.
-RUN_SHARES = ((0.25, 1.0, 1.0), (0.5, 1.0, 1.0), (1.0, 1.0, 1.0), (1.0, 0.25, 1.0), (1.0, 1.0, 0.25),
-              (1.0, 1.0, 0.1), (1.0, 1.0, 0.04), (0.0, 1.0, 0.25), (0.0, 1.0, 0.1))
+#: long middle run.  Last, runs of unequal sizes: on data symmetric about the chord's
+#: bisector, equal outer runs give kappa_a = kappa_b, a middle run of equal turning angles
+#: whose curve ripples; unequal ones make its curvature a ramp (a dip or hump at one joint).
+RUN_SHARES = ((0.25, 1.0, 0.25, 1.0), (0.5, 1.0, 0.5, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 0.25, 1.0, 1.0),
+              (1.0, 1.0, 1.0, 0.25), (1.0, 1.0, 1.0, 0.1), (1.0, 1.0, 1.0, 0.04), (0.0, 1.0, 0.0, 0.25),
+              (0.0, 1.0, 0.0, 0.1), (1.0, 1.0, 0.0, 1.0), (0.0, 1.0, 1.0, 1.0), (1.0, 0.5, 0.0, 1.0),
+              (0.5, 1.0, 0.0, 1.0))
+
+
+#: Pieces per run (outer, middle, outer) of the chained configurations, tried in this order
+#: after the single-piece ones.
+CHAIN_PIECES = ((1, 2, 1), (1, 3, 1), (2, 2, 2), (2, 4, 2), (3, 3, 3), (4, 4, 4))
 
 
 @dataclass(slots=True)
 class G2Blend:
     """A planar G2 Hermite Euler blend.
 
-    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); ratio: rho, the
-    outer runs' edge over the middle's; joined: the layout (True: one curve on the whole
-    polygon; False: a curve per run); segments: the curves (three Bézier pieces of degrees
-    n_A, n_B, n_C, three cubic B-splines, or one cubic B-spline); polygon: the curves'
-    Euler polygons end to end in world coordinates (N + 1 poles for one curve, N + 3 for
-    three; equal edges within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
+    method; sizes: the three Euler runs' polygon sizes (n_A, n_B, n_C); pieces: the Euler
+    polygons per run (m_A, m_B, m_C), chained (module docstring); ratio: rho, the outer runs'
+    edge over the middle's; joined: the layout (True: one curve on the whole polygon; False: a
+    curve per piece); segments: the curves (a Bézier curve of degree n_j per piece, a cubic
+    B-spline per piece, or one cubic B-spline); polygon: the curves' Euler polygons end to
+    end in world coordinates (N + 1 poles for one curve, N + m_A + m_B + m_C for a curve per
+    piece; equal edges within each run); edge: l, the middle run's; turnings: g = (theta_S, theta_a-,
     theta_a+, theta_b-, theta_b+, theta_E); curvatures: k_S, kappa_a, kappa_b, k_E (the
     joints' kappa = u / l of the solve, exact at Bézier joints); turning: Theta (from T_S to
     T_E); extrema: the proved number of interior curvature extrema.  polygon_size, degree
@@ -99,6 +116,7 @@ class G2Blend:
 
     method: EulerMethod
     sizes: tuple[int, int, int]
+    pieces: tuple[int, int, int]
     ratio: float
     joined: bool
     segments: tuple[Segment, ...]
@@ -131,6 +149,7 @@ class G2Terms:
     [a, b) of the curves (one, or one per run)."""
 
     sizes: tuple[int, int, int]
+    pieces: tuple[int, int, int]
     ratio: float
     joined: bool
     curves: tuple[tuple[int, int], ...]
@@ -144,51 +163,70 @@ class G2Terms:
 
 @lru_cache(maxsize=None)
 def g2_terms(sizes: tuple[int, int, int], method: EulerMethod, ratio: float = 1.0,
-             joined: bool = False) -> G2Terms:
-    """The constants of the G2 equations for runs of these sizes and this layout (module
-    docstring): the total turning Theta = sum_k tau_k - sigma (theta_S + theta_E) (eq. 11
-    per curve, the joints' tau included), the chord weights omega of each curve (eqs. 9,
-    14) on its own edges."""
-    _, sigma, _ = method.hermite_weights(sum(sizes))
-    matrix = g2_map(tuple(sizes), joined, sigma)
-    cuts = np.concatenate([[0], np.cumsum(sizes)])
-    curves = ((0, int(cuts[-1])),) if joined else tuple((int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:]))
+             joined: bool = False, pieces: tuple[int, int, int] = (1, 1, 1)) -> G2Terms:
+    """The constants of the G2 equations for runs of these sizes, pieces and this layout
+    (module docstring): the total turning Theta = sum_k tau_k - sigma (theta_S + theta_E)
+    (eq. 11 per curve, the joints' tau included), the chord weights omega of each curve
+    (eqs. 9, 14) on its own edges."""
+    sigma = method.hermite_weights(MIN_POLYGON_SIZE)[1]
+    matrix = g2_map(tuple(sizes), joined, sigma, tuple(pieces))
+    curve_sizes = [sum(sizes)] if joined else [n for n, m in zip(sizes, pieces) for _ in range(m)]
+    cuts = np.concatenate([[0], np.cumsum(curve_sizes)])
+    curves = tuple((int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:]))
     omega = np.concatenate([method.hermite_weights(b - a)[2] for a, b in curves])
     nu = matrix.sum(axis=0)
     nu[[0, 5]] -= sigma
     phi = np.vstack([np.zeros((1, 6)), np.cumsum(matrix, axis=0)])
     phi[:, 0] -= sigma
-    lengths = np.repeat([ratio, 1.0, ratio], sizes)
+    lengths = np.repeat([ratio, 1.0, ratio], [n * m for n, m in zip(sizes, pieces)])
     for array in (phi, lengths, nu):
         array.setflags(write=False)
-    return G2Terms(sizes, ratio, joined, curves, matrix, phi, nu, sigma, lengths, omega * lengths)
+    return G2Terms(sizes, pieces, ratio, joined, curves, matrix, phi, nu, sigma, lengths, omega * lengths)
 
 
 @lru_cache(maxsize=None)
-def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float) -> FloatArray:
+def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float,
+           pieces: tuple[int, int, int] = (1, 1, 1)) -> FloatArray:
     """(N - 1, 6) matrix M, tau = M g: the turning angles at the vertices 1 ... N - 1 of the
-    N = n_A + n_B + n_C edges end to end, linear over each run from g = (theta_S, theta_a-,
-    theta_a+, theta_b-, theta_b+, theta_E).  joined (one curve on the whole polygon): the
+    N edges end to end, linear over each run from g = (theta_S, theta_a-, theta_a+, theta_b-,
+    theta_b+, theta_E).  joined (one curve on the whole polygon, one piece per run): the
     runs meet at the joint vertices, which take the earlier run's value.  Else (a curve per
-    run): each run covers its curve's inner vertices, and between two curves the last edge
-    of one turns to the first of the next by -sigma (theta_- + theta_+): the first curve ends
-    along its last edge turned by -sigma theta_-, the next starts along its first edge turned
-    by sigma theta_+ (eq. 7), so the tangent is continuous (0 for Bézier pieces, whose
-    polygons share the joint vertex)."""
-    cuts = np.concatenate([[0], np.cumsum(sizes)])
-    edges = int(cuts[-1])
-    matrix = np.zeros((edges - 1, 6))
-    for j in range(3):
-        first, last = (max(cuts[j], 1), min(cuts[j + 1], edges - 1)) if joined else (cuts[j] + 1, cuts[j + 1] - 1)
-        run = np.arange(first, last + 1)
-        w = (run - first) / (last - first)
-        if joined and j > 0:
-            run, w = run[1:], w[1:]
-        matrix[run - 1, 2 * j] = 1.0 - w
-        matrix[run - 1, 2 * j + 1] = w
-    if not joined:
-        for joint, columns in zip(cuts[1:3], ([1, 2], [3, 4])):
-            matrix[joint - 1, columns] = -sigma
+    piece): run j is a chain of m_j = pieces[j] Euler polygons of n_j edges whose turning
+    angles continue one sequence (euler_chain.py): piece k's inner vertices i = 0 ... n_j - 2
+    take w = (k (n_j - 2) + i) / (m_j (n_j - 2)) of the way.  Between two curves the last
+    edge of one turns to the first of the next by -sigma (theta_- + theta_+): the first curve
+    ends along its last edge turned by -sigma theta_-, the next starts along its first edge
+    turned by sigma theta_+ (eq. 7), so the tangent is continuous (0 for Bézier pieces,
+    whose polygons share the joint vertex); within a run theta_- = theta_+."""
+    if joined:
+        cuts = np.concatenate([[0], np.cumsum(sizes)])
+        edges = int(cuts[-1])
+        matrix = np.zeros((edges - 1, 6))
+        for j in range(3):
+            first, last = max(cuts[j], 1), min(cuts[j + 1], edges - 1)
+            run = np.arange(first, last + 1)
+            w = (run - first) / (last - first)
+            if j > 0:
+                run, w = run[1:], w[1:]
+            matrix[run - 1, 2 * j] = 1.0 - w
+            matrix[run - 1, 2 * j + 1] = w
+        matrix.setflags(write=False)
+        return matrix
+    matrix = np.zeros((sum(m * n for m, n in zip(pieces, sizes)) - 1, 6))
+    start = 0
+    for j, (n, m) in enumerate(zip(sizes, pieces)):
+        for k in range(m):
+            w = (k * (n - 2) + np.arange(n - 1)) / (m * (n - 2))
+            rows = start + np.arange(n - 1)
+            matrix[rows, 2 * j] = 1.0 - w
+            matrix[rows, 2 * j + 1] = w
+            start += n
+            if start > len(matrix):
+                continue
+            if k + 1 < m:
+                matrix[start - 1, 2 * j:2 * j + 2] = -2.0 * sigma * np.array([1.0 - w[-1], w[-1]])
+            else:
+                matrix[start - 1, [2 * j + 1, 2 * j + 2]] = -sigma
     matrix.setflags(write=False)
     return matrix
 
@@ -348,63 +386,115 @@ def hermite_g2(
 
     End points exact, end tangents within MAX_TANGENT_ERROR, end curvatures within
     CURVATURE_TOLERANCE (|k| + 1/chord), G2 joints, at most MAX_EXTREMA interior curvature
-    extrema (proved); of the polygon sizes n (the fixed polygon_size, or FIRST_POLYGON_SIZE
-    ... max_polygon_size) the one with the fewest extrema wins, the smallest n on ties.
-    Raises EulerFilletError for invalid data or when no n passes.
+    extrema (proved).  The configurations are tried in groups (the principal winding's
+    single-piece runs, its chained runs, then the other winding's: windings, run_sizes);
+    the first group with a passing blend gives the one with the fewest extrema (the first
+    tried on ties).  Raises EulerFilletError for invalid data or when none passes.
     """
     method = method_of(method)
     search = search_sizes(polygon_size, max_polygon_size)
+    data = g2_datum(ps, ts, ks, pe, te, ke)
+    groups = [[(turned, entry) for entry in run_sizes(search, method, chained)]
+              for turned in windings(data[-1]) for chained in (False, True)]
+    return best_g2(method, search, data, groups)
+
+
+def g2_one_cubic(
+    ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLike, ke: float, *,
+    polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
+) -> G2Blend:
+    """hermite_g2's Euler B-spline blend of one layout only: the one uniform cubic on the
+    whole polygon (joined), principal winding; what a corner next to curves takes."""
+    search = search_sizes(polygon_size, max_polygon_size)
+    data = g2_datum(ps, ts, ks, pe, te, ke)
+    plan = [(data[-1], entry) for entry in run_sizes(search, BSPLINE) if entry[3]]
+    return best_g2(BSPLINE, search, data, [plan])
+
+
+G2Datum = tuple[FloatArray, FloatArray, float, FloatArray, FloatArray, float, complex, FloatArray]
+
+
+def g2_datum(ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLike, ke: float) -> G2Datum:
+    """The checked data (P_S, T_S, k_S, P_E, T_E, k_E), the chord as a complex number and the
+    datum (a_S, a_E, k_S chord, k_E chord) in the unit-chord frame (a_S, a_E principal)."""
     p_s, p_e = check_chord(ps, pe, 2)
     t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
     k_s, k_e = check_curvature(ks, "k_S"), check_curvature(ke, "k_E")
     chord_vector = complex(*(p_e - p_s))
-    chord = norm(p_e - p_s)
+    chord = abs(chord_vector)
     a_s, a_e = np.angle(complex(*t_s) / chord_vector), np.angle(complex(*t_e) / chord_vector)
-    datum = np.array([a_s, a_e, k_s * chord, k_e * chord])
+    return p_s, t_s, k_s, p_e, t_e, k_e, chord_vector, np.array([a_s, a_e, k_s * chord, k_e * chord])
+
+
+def best_g2(method: EulerMethod, search: range, data: G2Datum, groups) -> G2Blend:
+    """Solve the groups' configurations (turned datum, run_sizes entry) in order; the first
+    group with a passing blend gives the one with the fewest extrema, stopping at one whose
+    extrema are no more than its curvature profile's (profile_extrema)."""
+    p_s, t_s, k_s, p_e, t_e, k_e, chord_vector, datum = data
+    chord = abs(chord_vector)
     best: Optional[G2Blend] = None
     tried: list[str] = []
-    for sizes, ratio, joined in run_sizes(search, method):
-        terms = g2_terms(sizes, method, ratio, joined)
-        x, ok = _path(datum[None], terms, method)
-        blend = g2_record(x[0], datum, terms, method, p_s, p_e, chord_vector) if ok[0] else None
-        layout = "one curve" if joined else "a curve per run"
-        what = f"turning {np.degrees(datum[1] - datum[0]):.4g} deg, runs {sizes} ({layout}, outer edges x {ratio:g})"
-        if not ok[0]:
-            tried.append(f"{what}: the G2 equations unsolved")
-        elif blend is None:
-            tried.append(f"{what}: curvature extrema undecided")
-        elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
-            tried.append(f"{what}: misses the end conditions")
-        elif blend.extrema > MAX_EXTREMA:
-            tried.append(f"{what}: {blend.extrema} curvature extrema")
-        elif best is None or blend.extrema < best.extrema:
-            best = blend
-            if best.extrema <= profile_extrema(best.curvatures):
-                break
-    if best is None:
-        raise EulerFilletError(
-            f"no G2 {method.label} blend meets the data (k_S chord = {datum[2]:.6g}, k_E chord = "
-            f"{datum[3]:.6g}) {span(search)}: " + "; ".join(tried[-3:])
-        )
-    return best
+    for plan in groups:
+        for turned, (sizes, pieces, ratio, joined) in plan:
+            terms = g2_terms(sizes, method, ratio, joined, pieces)
+            x, ok = _path(turned[None], terms, method)
+            blend = g2_record(x[0], turned, terms, method, p_s, p_e, chord_vector) if ok[0] else None
+            layout = "one curve" if joined else "a curve per piece"
+            what = (f"turning {np.degrees(turned[1] - turned[0]):.4g} deg, runs {sizes} x {pieces} pieces "
+                    f"({layout}, outer edges x {ratio:g})")
+            if not ok[0]:
+                tried.append(f"{what}: the G2 equations unsolved")
+            elif blend is None:
+                tried.append(f"{what}: curvature extrema undecided")
+            elif not meets_g2_ends(blend.segments, p_s, t_s, k_s, p_e, t_e, k_e, chord):
+                tried.append(f"{what}: misses the end conditions")
+            elif blend.extrema > MAX_EXTREMA:
+                tried.append(f"{what}: {blend.extrema} curvature extrema")
+            elif best is None or blend.extrema < best.extrema:
+                best = blend
+                if best.extrema <= profile_extrema(best.curvatures):
+                    return best
+        if best is not None:
+            return best
+    raise EulerFilletError(
+        f"no G2 {method.label} blend meets the data (k_S chord = {datum[2]:.6g}, k_E chord = "
+        f"{datum[3]:.6g}) {span(search)}: " + "; ".join(tried[-3:])
+    )
 
 
-def run_sizes(search: range, method: EulerMethod) -> list[tuple[tuple[int, int, int], float, bool]]:
-    """The run sizes, outer edge ratios and layouts tried, in order: for each layout of the
-    method (method.g2_layouts), each polygon size n of the search (an automatic search takes
-    every n up to 6, then the even ones and its limit), (outer, middle, ratio) of RUN_SHARES
-    ((outer, middle) shares of n, at least MIN_POLYGON_SIZE each, the outer runs alike);
-    ratios other than 1 only where the runs are curves of their own (joined False)."""
-    out: list[tuple[tuple[int, int, int], float, bool]] = []
+def windings(datum: FloatArray) -> tuple[FloatArray, ...]:
+    """The datum (a_S, a_E, k_S chord, k_E chord) with the principal turning Theta = a_E - a_S
+    (|Theta| < 2 pi), then with the other winding Theta' = Theta - 2 pi sign(Theta), which
+    joins the same tangents turning the other way round, where an end curvature turns
+    that way (k Theta' > 0 at an end: where the curvatures turn against Theta, the fair
+    blend is often the other winding's; elsewhere it would be a loop)."""
+    turn = datum[1] - datum[0]
+    if turn == 0.0 or min(datum[2] * turn, datum[3] * turn) >= 0.0:
+        return (datum,)
+    other = datum.copy()
+    other[1] -= 2.0 * np.pi * np.sign(turn)
+    return datum, other
+
+
+def run_sizes(search: range, method: EulerMethod, chained: bool = False) -> list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]]:
+    """The run sizes, pieces per run, outer edge ratios and layouts tried, in order: for
+    each layout of the method (method.g2_layouts), each polygon size n of the search (an
+    automatic search takes every n up to 6, then the even ones and its limit), (outer,
+    middle, last, ratio) of RUN_SHARES (shares of n, at least MIN_POLYGON_SIZE each); ratios other than 1 only where the runs are curves of their
+    own (joined False).  Then, a curve per piece, runs of CHAIN_PIECES pieces at the search's
+    largest n (more vertices, each turning less, where single pieces ripple or fall short)."""
+    out: list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
-    for joined in method.g2_layouts:
-        for n in sizes:
-            for outer_share, middle_share, ratio in RUN_SHARES:
-                if ratio != 1.0 and joined:
-                    continue
-                outer, middle = (max(MIN_POLYGON_SIZE, int(round(share * n))) for share in (outer_share, middle_share))
-                if ((outer, middle, outer), ratio, joined) not in out:
-                    out.append(((outer, middle, outer), ratio, joined))
+    layouts = ([(False, search[-1], pieces) for pieces in CHAIN_PIECES] if chained
+               else [(joined, n, (1, 1, 1)) for joined in method.g2_layouts for n in sizes])
+    for joined, n, pieces in layouts:
+        for *shares, ratio in RUN_SHARES:
+            if ratio != 1.0 and joined:
+                continue
+            run = tuple(max(MIN_POLYGON_SIZE, int(round(share * n))) for share in shares)
+            entry = (run, pieces, ratio, joined)
+            if entry not in out:
+                out.append(entry)
     return out
 
 
@@ -441,5 +531,5 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     edge = float(x[0] * abs(scale))
     chord = abs(chord_vector)     # datum holds k_S chord and k_E chord; x holds kappa_a l, kappa_b l
     curvatures = (datum[2], x[1], x[2], datum[3]) / np.array([chord, edge, edge, chord])
-    return G2Blend(method, terms.sizes, terms.ratio, terms.joined, segments, np.concatenate(world), edge, tuple(float(v) for v in g),
+    return G2Blend(method, terms.sizes, terms.pieces, terms.ratio, terms.joined, segments, np.concatenate(world), edge, tuple(float(v) for v in g),
                    tuple(float(v) for v in curvatures), float(datum[1] - datum[0]), extrema)

@@ -7,7 +7,7 @@ import FreeCAD
 import Part
 
 import freecad_euler
-from freecad_euler.core import EulerFilletError
+from freecad_euler.core import EulerFilletError, hermite_g2
 from helpers import (V, curvature_samples, edge_ends, extremum_count, line, reopened,  # noqa: F401
                      skew_lines, unit)
 
@@ -186,6 +186,37 @@ def test_g2_blend_between_an_arc_and_a_bspline(doc, method):
     edge, = blend.Shape.Edges
     for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0]):
         assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+
+
+def travelled_arc(doc, point, tangent_deg, curvature, length, name, ending):
+    """A Part::Feature arc through three points, travelled with signed curvature along the
+    unit tangent at `point`, which is its end (ending) or its start."""
+    t = V(math.cos(math.radians(tangent_deg)), math.sin(math.radians(tangent_deg)), 0)
+    n = V(-t.y, t.x, 0)
+    at = [-length, -length / 2, 0.0] if ending else [0.0, length / 2, length]
+    points = [point + t * (math.sin(curvature * s) / curvature) + n * ((1 - math.cos(curvature * s)) / curvature)
+              for s in at]
+    feature = doc.addObject("Part::Feature", name)
+    feature.Shape = Part.Arc(*points).toShape()
+    return feature
+
+
+def test_g2_blend_of_chained_runs_is_g2_on_the_part_edges(doc):
+    """Arcs whose data need runs chained from several Euler polygons (core: more than two
+    extrema with one polygon per run): the blend edge is G2 at both joints, measured on the
+    Part edges, with at most two interior curvature extrema."""
+    a = travelled_arc(doc, V(0, 0, 0), -122.9, -1.383, 1.0, "ArcA", True)
+    b = travelled_arc(doc, V(10, 0, 0), 162.7, 0.041, 8.0, "ArcB", False)
+    doc.recompute()
+    ts, te = (a.Shape.Edges[0].tangentAt(a.Shape.Edges[0].LastParameter),
+              b.Shape.Edges[0].tangentAt(b.Shape.Edges[0].FirstParameter))
+    core = hermite_g2((0, 0), (ts.x, ts.y), -1.383, (10, 0), (te.x, te.y), 0.041, method="bspline")
+    assert max(core.pieces) > 1
+    blend = freecad_euler.make_blend(a, b, method="BSpline", continuity="G2")
+    edge, = blend.Shape.Edges
+    for point, tangent, kappa in g2_gaps(a.Shape.Edges[0], edge, b.Shape.Edges[0]):
+        assert point <= 1e-12 and tangent <= ANGLE_TOL and kappa <= 1e-7, (point, tangent, kappa)
+    assert extremum_count(signed_curvature(edge, 4001)) <= 2
 
 
 def test_g2_blend_from_a_line_to_an_ellipse(doc):

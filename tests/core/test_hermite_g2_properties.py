@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 from blend_checks import extremum_count, is_monotone
 from fillet_checks import angle_between
 from freecad_euler.core import EulerFilletError, MAX_TANGENT_ERROR, hermite_g2
-from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA
+from freecad_euler.core.euler_chain import angle_coefficients
+from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, g2_map
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -97,19 +98,15 @@ def test_every_returned_g2_blend_meets_the_contract(data, method):
         check_g2(blend, *data)
 
 
-#: Lists of drawn data per example, and the share of them a method solves at least: measured
-#: on these derandomised examples (4 x 4 drawn data per method: Bezier 16, B-spline 14 with
-#: Debian 12's hypothesis 6.67; the floors leave room for other versions' draws).  The bar is 100 %
-#: (test_share_solved_is_the_whole_bar); this floor is what the branch reaches.
+#: Lists of drawn data per example: every one must be solved (the bar: 100 %).
 DRAWN = 4
-DRAWN_FLOOR = {"bezier": 0.75, "bspline": 0.5}
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_share_solved_over_random_and_degenerate_data(method):
     """Random and degenerate data (g2_data: collinear, opposite, symmetric, mirrored,
     s-curve, nearly reversed, k = 0 at one or both ends, chords 1e-6 ... 1e6, |k| chord <= 20):
-    every returned blend meets the contract, and the share solved is counted and asserted."""
+    every one is solved and meets the contract; the solved count is asserted."""
     counts = []
 
     @settings(max_examples=4, deadline=None, derandomize=True, database=None,
@@ -126,8 +123,7 @@ def test_share_solved_over_random_and_degenerate_data(method):
 
     run()
     assert len(counts) >= 4
-    share = sum(counts) / (DRAWN * len(counts))
-    assert share >= DRAWN_FLOOR[method], (counts, share)
+    assert sum(counts) == DRAWN * len(counts), counts
 
 
 def seeded_data(count, kmax, seed):
@@ -138,30 +134,34 @@ def seeded_data(count, kmax, seed):
         yield np.zeros(2), direction(a), ks, np.array([1.0, 0.0]), direction(b), ke
 
 
-#: Measured shares on these seeded sets (8 cases each): the floor this branch reaches.
-SHARE_FLOOR = {("bspline", 2.0): 0.875, ("bezier", 2.0): 1.0, ("bspline", 20.0): 0.5, ("bezier", 20.0): 1.0}
-
-
-@pytest.mark.parametrize("method,kmax", sorted(SHARE_FLOOR))
-def test_share_solved(method, kmax):
-    data = list(seeded_data(8, kmax, 7))
+@pytest.mark.parametrize("method,kmax", [(m, k) for m in METHODS for k in (2.0, 20.0)])
+def test_every_seeded_datum_is_solved(method, kmax):
+    """Seeded random data (tangents uniform on the circle, |k| chord <= kmax): all solved,
+    each blend meeting the contract."""
+    data = list(seeded_data(8, kmax, 7)) + list(seeded_data(4, kmax, 11))
     solved = [(blend, d) for blend, d in ((solve(d, method), d) for d in data) if blend is not None]
     for blend, d in solved:
         check_g2(blend, *d)
-    share = len(solved) / len(data)
-    assert share >= SHARE_FLOOR[(method, kmax)], share
+    assert len(solved) == len(data)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 11 bar not reached: 100 % of data with |k| <= 20/chord")
 @pytest.mark.parametrize("method", METHODS)
-def test_share_solved_is_the_whole_bar(method):
-    data = list(seeded_data(4, 20.0, 11))
-    assert all(solve(d, method) is not None for d in data)
+@pytest.mark.parametrize("turn,off", [(20, -0.3), (80, 0.05), (160, -0.05), (240, 0.3), (240, -0.05)])
+def test_arc_like_symmetric_data_are_solved(method, turn, off):
+    """Data symmetric about the chord's bisector, turning `turn` degrees, both end curvatures
+    the circle's times 1 + off: equal outer runs give a middle run of equal turning angles
+    whose curve ripples, runs of unequal sizes solve it within the contract."""
+    half = np.radians(turn) / 2
+    k = 2 * np.sin(half) * (1 + off)
+    data = (np.zeros(2), direction(-half), k, np.array([1.0, 0.0]), direction(half), k)
+    blend = hermite_g2(*data, method=method)
+    check_g2(blend, *data)
+    assert blend.turning == pytest.approx(2 * half)
 
 
 @pytest.mark.xfail(strict=True, raises=EulerFilletError,
-                   reason="not reached: on constant-curvature data the Euler runs' curvature ripples "
-                          "(an extremum per piece or span), more than two extrema")
+                   reason="not reached: data on one circle; the blend would have to be the arc itself, and "
+                          "the Euler runs' curvature ripples about the circle's (an extremum per piece or span)")
 @pytest.mark.parametrize("method", METHODS)
 def test_a_circle_arc_is_met_with_its_own_curvature(method):
     """Data on one circle (k_S = k_E = 1/R, symmetric tangents): the blend keeps its
@@ -202,3 +202,54 @@ def test_monotone_data_give_a_monotone_blend():
     blend = hermite_g2(ps, (1.0, 0.0), 0.0, pe, direction(1.0), 2.0, method="bspline")
     kappa = check_g2(blend, ps, (1.0, 0.0), 0.0, pe, direction(1.0), 2.0)
     assert blend.extrema == 0 and is_monotone(kappa) and extremum_count(kappa) == 0
+
+
+def test_chained_runs_continue_one_turning_sequence():
+    """g2_map with runs of several pieces: each run's angles are the chain's of
+    euler_chain (theta_1 + c dtheta, the end angles repeated at the pieces' joints), a joint
+    inside a run turns by -2 sigma theta there, a joint between runs by -sigma (theta_- + theta_+)."""
+    sizes, pieces, sigma = (4, 5, 3), (2, 3, 1), 0.5
+    g = np.array([0.1, 0.4, -0.2, 0.3, 0.25, -0.05])
+    tau = g2_map(sizes, False, sigma, pieces) @ g
+    assert len(tau) == sum(n * m for n, m in zip(sizes, pieces)) - 1
+    start = 0
+    for j, (n, m) in enumerate(zip(sizes, pieces)):
+        theta = g[2 * j] + angle_coefficients(n, m, 1.0) * (g[2 * j + 1] - g[2 * j]) / (m * (n - 2))
+        for k in range(m):
+            assert np.allclose(tau[start:start + n - 1], theta[k], atol=1e-15)
+            start += n
+            if k + 1 < m:
+                assert tau[start - 1] == pytest.approx(-2 * sigma * theta[k, -1])
+            elif j < 2:
+                assert tau[start - 1] == pytest.approx(-sigma * (g[2 * j + 1] + g[2 * j + 2]))
+    assert start == len(tau) + 1
+
+
+def seeded_case(seed, index):
+    """Case `index` of seeded_data(..., 20, seed)."""
+    return list(seeded_data(index + 1, 20.0, seed))[index]
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_curvatures_against_the_turning_take_the_other_winding(method):
+    """T_S, T_E 220 deg apart (principal angles) with both end curvatures turning the other
+    way (k chord -12.3 and -16.7): no blend of the principal turning passes; the blend turns
+    -140 deg, the way of its end curvatures, and meets the contract."""
+    data = seeded_case(1, 13)
+    ps, ts, ks, pe, te, ke = data
+    principal = np.arctan2(te[1], te[0]) - np.arctan2(ts[1], ts[0])
+    assert np.degrees(principal) == pytest.approx(219.9, abs=0.1) and ks < 0 and ke < 0
+    blend = hermite_g2(*data, method=method)
+    check_g2(blend, *data)
+    assert blend.turning == pytest.approx(principal - 2 * np.pi)
+
+
+def test_a_run_of_chained_pieces_solves_where_single_pieces_ripple():
+    """A datum where every single-piece Euler B-spline blend has more than two curvature
+    extrema: runs chained from several polygons of at most max_polygon_size edges solve it,
+    each polygon at most 20 edges, G2 at every joint (check_g2)."""
+    data = seeded_case(1, 55)
+    blend = hermite_g2(*data, method="bspline")
+    check_g2(blend, *data)
+    assert max(blend.pieces) > 1 and blend.polygon_size <= 20
+    assert len(blend.segments) == sum(blend.pieces)
