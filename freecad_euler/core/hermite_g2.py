@@ -35,9 +35,10 @@ adaptive steps, vectorised over data: lambda (a_S, a_E, k_S, k_E), lambda 0 -> 1
 that path folds, first to the circular arc of the same turning, then to the data (_path).
 It is the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
 solution is placed by the similarity that takes the blend's ends exactly to P_S and P_E.
-The total turning is Theta = a_E - a_S with principal angles, or the other winding
-Theta - 2 pi sign(Theta) (windings): where both end curvatures turn against Theta, the blend
-that turns the other way round is the fair one.
+The total turning is Theta = a_E - a_S with principal angles, or where that fails, the other
+winding Theta - 2 pi sign(Theta) (windings) if it turns less or an end curvature turns its
+way (where the end curvatures turn against Theta, the blend that turns the other way round
+is the fair one).
 
 Curvature extrema: on every Bézier piece (method.bezier_pieces of each curve: the Bézier
 curve itself, a B-spline's spans) the sign of dk/dt is that of N(t) of monotone.py, whose
@@ -84,13 +85,14 @@ MIN_STEP = 1.0 / 64.0
 #: short edges (a curve per run only) turn little while the curvature changes a lot, so the
 #: middle curve is nearly the G1 Hermite curve of the data and high end curvatures are met;
 #: both at once (outer runs of MIN_POLYGON_SIZE short edges) where large turnings need a
-#: long middle run.  Last, runs of unequal sizes: on data symmetric about the chord's
-#: bisector, equal outer runs give kappa_a = kappa_b, a middle run of equal turning angles
-#: whose curve ripples; unequal ones make its curvature a ramp (a dip or hump at one joint).
+#: long middle run.
 RUN_SHARES = ((0.25, 1.0, 0.25, 1.0), (0.5, 1.0, 0.5, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 0.25, 1.0, 1.0),
               (1.0, 1.0, 1.0, 0.25), (1.0, 1.0, 1.0, 0.1), (1.0, 1.0, 1.0, 0.04), (0.0, 1.0, 0.0, 0.25),
-              (0.0, 1.0, 0.0, 0.1), (1.0, 1.0, 0.0, 1.0), (0.0, 1.0, 1.0, 1.0), (1.0, 0.5, 0.0, 1.0),
-              (0.5, 1.0, 0.0, 1.0))
+              (0.0, 1.0, 0.0, 0.1))
+#: Runs of unequal sizes, tried after RUN_SHARES: on data symmetric about the chord's
+#: bisector, equal outer runs give kappa_a = kappa_b, a middle run of equal turning angles
+#: whose curve ripples; unequal ones make its curvature a ramp (a dip or hump at one joint).
+UNEQUAL_SHARES = ((1.0, 1.0, 0.0, 1.0), (0.0, 1.0, 1.0, 1.0), (1.0, 0.5, 0.0, 1.0), (0.5, 1.0, 0.0, 1.0))
 
 
 #: Pieces per run (outer, middle, outer) of the chained configurations, tried in this order
@@ -387,15 +389,18 @@ def hermite_g2(
     End points exact, end tangents within MAX_TANGENT_ERROR, end curvatures within
     CURVATURE_TOLERANCE (|k| + 1/chord), G2 joints, at most MAX_EXTREMA interior curvature
     extrema (proved).  The configurations are tried in groups (the principal winding's
-    single-piece runs, its chained runs, then the other winding's: windings, run_sizes);
+    single-piece runs of RUN_SHARES, of UNEQUAL_SHARES, its chained runs of both, then the
+    other winding's: windings, run_sizes);
     the first group with a passing blend gives the one with the fewest extrema (the first
     tried on ties).  Raises EulerFilletError for invalid data or when none passes.
     """
     method = method_of(method)
     search = search_sizes(polygon_size, max_polygon_size)
     data = g2_datum(ps, ts, ks, pe, te, ke)
-    groups = [[(turned, entry) for entry in run_sizes(search, method, chained)]
-              for turned in windings(data[-1]) for chained in (False, True)]
+    groups = [[(turned, entry) for entry in run_sizes(search, method, shares, chained)]
+              for turned in windings(data[-1])
+              for shares, chained in ((RUN_SHARES, False), (UNEQUAL_SHARES, False),
+                                      (RUN_SHARES + UNEQUAL_SHARES, True))]
     return best_g2(method, search, data, groups)
 
 
@@ -407,7 +412,7 @@ def g2_one_cubic(
     whole polygon (joined), principal winding; what a corner next to curves takes."""
     search = search_sizes(polygon_size, max_polygon_size)
     data = g2_datum(ps, ts, ks, pe, te, ke)
-    plan = [(data[-1], entry) for entry in run_sizes(search, BSPLINE) if entry[3]]
+    plan = [(data[-1], entry) for entry in run_sizes(search, BSPLINE, RUN_SHARES) if entry[3]]
     return best_g2(BSPLINE, search, data, [plan])
 
 
@@ -458,40 +463,68 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum, groups) -> G2Blen
             return best
     raise EulerFilletError(
         f"no G2 {method.label} blend meets the data (k_S chord = {datum[2]:.6g}, k_E chord = "
-        f"{datum[3]:.6g}) {span(search)}: " + "; ".join(tried[-3:])
+        f"{datum[3]:.6g}) {span(search)}{circle_note(datum, chord)}: " + "; ".join(tried[-3:])
     )
+
+
+#: Data within this of one circle (circle_offset) are named so when no blend is found.
+NEAR_CIRCLE = 0.05
+
+
+def circle_offset(datum: FloatArray) -> float:
+    """How far the datum (a_S, a_E, k_S chord, k_E chord) is from data on one circle, whose
+    tangents are symmetric (a_S = -a_E) and whose curvature is k chord = 2 sin(Theta / 2):
+    the largest of |a_S + a_E| and |k chord - 2 sin(Theta / 2)| / max(2 |sin(Theta / 2)|, |k chord|)."""
+    arc = 2.0 * np.sin(0.5 * (datum[1] - datum[0]))
+    scale = max(abs(arc), abs(datum[2]), abs(datum[3]), 1e-300)
+    return float(max(abs(datum[0] + datum[1]), abs(datum[2] - arc) / scale, abs(datum[3] - arc) / scale))
+
+
+def circle_note(datum: FloatArray, chord: float) -> str:
+    """A refusal's words for data near one circle (circle_offset below NEAR_CIRCLE), else ''."""
+    offset = circle_offset(datum)
+    if offset >= NEAR_CIRCLE:
+        return ""
+    arc = 2.0 * np.sin(0.5 * (datum[1] - datum[0]))
+    radius = f"radius {chord / abs(arc):.6g}" if arc != 0.0 else "infinite radius"
+    return (f"; the data lie within {offset:.2g} of one circle ({radius}), whose arc of constant curvature "
+            f"is the fair blend, and about a near-constant curvature the Euler runs' curvature ripples "
+            f"(an extremum per piece)")
 
 
 def windings(datum: FloatArray) -> tuple[FloatArray, ...]:
     """The datum (a_S, a_E, k_S chord, k_E chord) with the principal turning Theta = a_E - a_S
     (|Theta| < 2 pi), then with the other winding Theta' = Theta - 2 pi sign(Theta), which
-    joins the same tangents turning the other way round, where an end curvature turns
-    that way (k Theta' > 0 at an end: where the curvatures turn against Theta, the fair
-    blend is often the other winding's; elsewhere it would be a loop)."""
+    joins the same tangents turning the other way round, where that turns less (|Theta| >
+    pi) or an end curvature turns that way (k Theta < 0 at an end: the fair blend is then
+    often the other winding's; elsewhere it would be a loop)."""
     turn = datum[1] - datum[0]
-    if turn == 0.0 or min(datum[2] * turn, datum[3] * turn) >= 0.0:
+    if turn == 0.0 or (abs(turn) <= np.pi and min(datum[2] * turn, datum[3] * turn) >= 0.0):
         return (datum,)
     other = datum.copy()
     other[1] -= 2.0 * np.pi * np.sign(turn)
     return datum, other
 
 
-def run_sizes(search: range, method: EulerMethod, chained: bool = False) -> list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]]:
+def run_sizes(search: range, method: EulerMethod, shares: tuple[tuple[float, ...], ...],
+              chained: bool = False) -> list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]]:
     """The run sizes, pieces per run, outer edge ratios and layouts tried, in order: for
     each layout of the method (method.g2_layouts), each polygon size n of the search (an
-    automatic search takes every n up to 6, then the even ones and its limit), (outer,
-    middle, last, ratio) of RUN_SHARES (shares of n, at least MIN_POLYGON_SIZE each); ratios other than 1 only where the runs are curves of their
-    own (joined False).  Then, a curve per piece, runs of CHAIN_PIECES pieces at the search's
-    largest n (more vertices, each turning less, where single pieces ripple or fall short)."""
+    automatic search takes every n up to 6, then the even ones and its limit), (first,
+    middle, last, ratio) of the shares (RUN_SHARES, UNEQUAL_SHARES: shares of n, at least
+    MIN_POLYGON_SIZE each); ratios other than 1 only where the runs are curves of their own
+    (joined False).  chained: instead, a curve per piece, runs of CHAIN_PIECES pieces at
+    the search's largest n (more vertices, each turning less, where single pieces ripple or
+    fall short)."""
     out: list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
     layouts = ([(False, search[-1], pieces) for pieces in CHAIN_PIECES] if chained
                else [(joined, n, (1, 1, 1)) for joined in method.g2_layouts for n in sizes])
     for joined, n, pieces in layouts:
-        for *shares, ratio in RUN_SHARES:
+        for *share, ratio in shares:
             if ratio != 1.0 and joined:
                 continue
-            run = tuple(max(MIN_POLYGON_SIZE, int(round(share * n))) for share in shares)
+            run = tuple(max(MIN_POLYGON_SIZE, int(round(part * n))) for part in share)
             entry = (run, pieces, ratio, joined)
             if entry not in out:
                 out.append(entry)

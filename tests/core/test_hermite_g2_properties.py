@@ -253,3 +253,11 @@ def test_a_run_of_chained_pieces_solves_where_single_pieces_ripple():
     check_g2(blend, *data)
     assert max(blend.pieces) > 1 and blend.polygon_size <= 20
     assert len(blend.segments) == sum(blend.pieces)
+
+
+def test_a_refusal_near_one_circle_names_the_circle():
+    """Data on one circle (the limit the README states): the refusal says so, with its radius."""
+    r, a = 2.0, np.radians(40)
+    ps, pe = r * np.array([np.cos(-a), np.sin(-a)]), r * np.array([np.cos(a), np.sin(a)])
+    with pytest.raises(EulerFilletError, match=r"of one circle \(radius 2\)"):
+        hermite_g2(ps, direction(-a + np.pi / 2), 1 / r, pe, direction(a + np.pi / 2), 1 / r)
