@@ -154,6 +154,11 @@ G2_SIZES = (4, 16, 4)
 G2_BATCH = 1_000
 G2_SINGLE_CALLS = 20
 G2_CURVATURE = 2.0     # |k| chord of the batch, drawn uniformly in +-G2_CURVATURE
+#: Hard G2 data (angles from the chord to T_S, T_E in degrees; k_S, k_E chord) and the method:
+#: end curvatures against the principal turning (the other winding), a datum whose
+#: single-polygon B-spline runs ripple (chained runs).
+G2_HARD = (("other winding", (-111.0, 108.9, -12.35, -16.74), "bezier"),
+           ("chained runs", (-122.9, 162.7, -13.83, 0.41), "bspline"))
 
 
 def g2_rows() -> list[dict]:
@@ -173,6 +178,13 @@ def g2_rows() -> list[dict]:
         single = best_of(lambda: [hermite_g2(*args, method=method) for _ in range(G2_SINGLE_CALLS)], 3)
         out.append({"benchmark": f"blend G2: hermite_g2 {method}, run-size search + exact test, single call",
                     "value": single / G2_SINGLE_CALLS * 1e6, "unit": "us", "target": None, "ok": None})
+    for what, (a_deg, b_deg, k_s, k_e), method in G2_HARD:
+        a_s, a_e = np.radians(a_deg), np.radians(b_deg)
+        hard = ([0, 0], [np.cos(a_s), np.sin(a_s)], k_s, [1, 0], [np.cos(a_e), np.sin(a_e)], k_e)
+        blend = hermite_g2(*hard, method=method)
+        once = best_of(lambda: hermite_g2(*hard, method=method), 1)
+        out.append({"benchmark": f"blend G2: hermite_g2 {method}, {what} (runs {blend.sizes} x {blend.pieces} "
+                                 f"pieces), single call", "value": once * 1e3, "unit": "ms", "target": None, "ok": None})
     solved = []
     batch = best_of(lambda: solved.append(_path(data, terms, BSPLINE)[1]), 3)
     out += [
