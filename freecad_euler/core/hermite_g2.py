@@ -11,8 +11,9 @@ polygon (the uniform cubic B-spline, C2; rho = 1).  In the first layout a run ma
 chain of m_j Euler polygons of n_j edges each (euler_chain.py): the turning angles continue
 one linear sequence across the chain's joints, so the curves there meet G2 as at the run
 joints, and each polygon keeps at most max_polygon_size edges while the run turns m_j times
-less per vertex (where one polygon's curve ripples, or its end curvature cannot be met).  The curvature next to an end of a curve
-of edge l_j is kappa l_j = u = EulerMethod.end_curvature_unit(theta, n)
+less per vertex (where one polygon's curve ripples, or its end curvature cannot be met).
+The curvature next to an end of a curve of edge l_j is kappa l_j = u =
+EulerMethod.end_curvature_unit(theta, n)
 
     Bézier:    u = (n - 1)/n sin(theta)     (kappa_0 = (n - 1)/n |d_1 x d_2| / |d_1|^3)
     B-spline:  u = sin(theta) / cos^3(theta / 2)   (from eq. 9's P', P'')
@@ -95,8 +96,8 @@ RUN_SHARES = ((0.25, 1.0, 0.25, 1.0), (0.5, 1.0, 0.5, 1.0), (1.0, 1.0, 1.0, 1.0)
 UNEQUAL_SHARES = ((1.0, 1.0, 0.0, 1.0), (0.0, 1.0, 1.0, 1.0), (1.0, 0.5, 0.0, 1.0), (0.5, 1.0, 0.0, 1.0))
 
 
-#: Pieces per run (outer, middle, outer) of the chained configurations, tried in this order
-#: after the single-piece ones.
+#: Euler polygons per run (first, middle, last) of the chained configurations, in the order
+#: tried (after the single-piece ones).
 CHAIN_PIECES = ((1, 2, 1), (1, 3, 1), (2, 2, 2), (2, 4, 2), (3, 3, 3), (4, 4, 4))
 
 
@@ -144,11 +145,11 @@ class G2Blend:
 
 @dataclass(frozen=True)
 class G2Terms:
-    """Per (sizes, ratio, layout, method): turning map M ((N - 1, 6), g2_map), phi = phi_0 +
+    """Per (sizes, pieces, ratio, layout, method): turning map M ((N - 1, 6), g2_map), phi = phi_0 +
     Phi g with the column of theta_S including -sigma ((N, 6)), the turning weights nu of
     Theta = nu g ((6,)); the outer runs' edge ratio l_A / l = l_C / l = rho, each edge's
     length over l ((N,)) and the chord weights omega times them; curves: the edge ranges
-    [a, b) of the curves (one, or one per run)."""
+    [a, b) of the curves (one, or one per piece)."""
 
     sizes: tuple[int, int, int]
     pieces: tuple[int, int, int]
@@ -223,11 +224,9 @@ def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float,
             matrix[rows, 2 * j] = 1.0 - w
             matrix[rows, 2 * j + 1] = w
             start += n
-            if start > len(matrix):
-                continue
-            if k + 1 < m:
+            if k + 1 < m:                     # the joint vertex inside the run
                 matrix[start - 1, 2 * j:2 * j + 2] = -2.0 * sigma * np.array([1.0 - w[-1], w[-1]])
-            else:
+            elif j < 2:                       # the joint vertex between runs j and j + 1
                 matrix[start - 1, [2 * j + 1, 2 * j + 2]] = -sigma
     matrix.setflags(write=False)
     return matrix
@@ -390,9 +389,8 @@ def hermite_g2(
     CURVATURE_TOLERANCE (|k| + 1/chord), G2 joints, at most MAX_EXTREMA interior curvature
     extrema (proved).  The configurations are tried in groups (the principal winding's
     single-piece runs of RUN_SHARES, of UNEQUAL_SHARES, its chained runs of both, then the
-    other winding's: windings, run_sizes);
-    the first group with a passing blend gives the one with the fewest extrema (the first
-    tried on ties).  Raises EulerFilletError for invalid data or when none passes.
+    other winding's: windings, run_sizes); the first group with a passing blend gives the
+    one with the fewest extrema (the first tried on ties).  Raises EulerFilletError for invalid data or when none passes.
     """
     method = method_of(method)
     search = search_sizes(polygon_size, max_polygon_size)
@@ -431,7 +429,11 @@ def g2_datum(ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLi
     return p_s, t_s, k_s, p_e, t_e, k_e, chord_vector, np.array([a_s, a_e, k_s * chord, k_e * chord])
 
 
-def best_g2(method: EulerMethod, search: range, data: G2Datum, groups) -> G2Blend:
+RunEntry = tuple[tuple[int, int, int], tuple[int, int, int], float, bool]
+
+
+def best_g2(method: EulerMethod, search: range, data: G2Datum,
+            groups: list[list[tuple[FloatArray, RunEntry]]]) -> G2Blend:
     """Solve the groups' configurations (turned datum, run_sizes entry) in order; the first
     group with a passing blend gives the one with the fewest extrema, stopping at one whose
     extrema are no more than its curvature profile's (profile_extrema)."""
@@ -507,7 +509,7 @@ def windings(datum: FloatArray) -> tuple[FloatArray, ...]:
 
 
 def run_sizes(search: range, method: EulerMethod, shares: tuple[tuple[float, ...], ...],
-              chained: bool = False) -> list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]]:
+              chained: bool = False) -> list[RunEntry]:
     """The run sizes, pieces per run, outer edge ratios and layouts tried, in order: for
     each layout of the method (method.g2_layouts), each polygon size n of the search (an
     automatic search takes every n up to 6, then the even ones and its limit), (first,
@@ -516,7 +518,7 @@ def run_sizes(search: range, method: EulerMethod, shares: tuple[tuple[float, ...
     (joined False).  chained: instead, a curve per piece, runs of CHAIN_PIECES pieces at
     the search's largest n (more vertices, each turning less, where single pieces ripple or
     fall short)."""
-    out: list[tuple[tuple[int, int, int], tuple[int, int, int], float, bool]] = []
+    out: list[RunEntry] = []
     sizes = [n for n in search if n <= 6 or n % 2 == 0 or n == search[-1]]
     layouts = ([(False, search[-1], pieces) for pieces in CHAIN_PIECES] if chained
                else [(joined, n, (1, 1, 1)) for joined in method.g2_layouts for n in sizes])
