@@ -165,14 +165,14 @@ def g2_rows() -> list[dict]:
     """Time per G2 solve: hermite_g2 single calls (run-size search, exact extremum proof) and
     the batched Newton homotopy of the G2 equations at fixed run sizes, with its share solved."""
     from freecad_euler.core import BSPLINE, hermite_g2
-    from freecad_euler.core.hermite_g2 import _path, g2_terms
+    from freecad_euler.core.hermite_g2 import _path, g2_terms, stack_terms
 
     a, b, ks, ke = G2_SINGLE
     args = ([0, 0], [np.cos(a), np.sin(a)], ks, [1, 0], [np.cos(b), np.sin(b)], ke)
     rng = np.random.default_rng(0)
     data = np.column_stack([rng.uniform(-ANGLE_RANGE, ANGLE_RANGE, (G2_BATCH, 2)),
                             rng.uniform(-G2_CURVATURE, G2_CURVATURE, (G2_BATCH, 2))])
-    terms = g2_terms(G2_SIZES, BSPLINE, 1.0, True)   # the one cubic on the whole polygon
+    stack = stack_terms([g2_terms(G2_SIZES, BSPLINE, 1.0, True)] * G2_BATCH)   # the one cubic on the whole polygon
     out = []
     for method in ("bezier", "bspline"):
         single = best_of(lambda: [hermite_g2(*args, method=method) for _ in range(G2_SINGLE_CALLS)], 3)
@@ -186,7 +186,7 @@ def g2_rows() -> list[dict]:
         out.append({"benchmark": f"blend G2: hermite_g2 {method}, {what} (runs {blend.sizes} x {blend.pieces} "
                                  f"pieces), single call", "value": once * 1e3, "unit": "ms", "target": None, "ok": None})
     solved = []
-    batch = best_of(lambda: solved.append(_path(data, terms, BSPLINE)[1]), 3)
+    batch = best_of(lambda: solved.append(_path(data, stack, BSPLINE)[1]), 3)
     out += [
         {"benchmark": f"blend G2: Newton homotopy, B-spline runs {G2_SIZES} (one cubic), per solve in a batch of {G2_BATCH}",
          "value": batch / G2_BATCH * 1e6, "unit": "us", "target": None, "ok": None},

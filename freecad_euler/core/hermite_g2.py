@@ -232,13 +232,43 @@ def g2_map(sizes: tuple[int, int, int], joined: bool, sigma: float,
     return matrix
 
 
-def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
+@dataclass(frozen=True)
+class G2Stack:
+    """The G2 equations' terms of several configurations, a row each (so that one homotopy
+    solves them all at once): sizes (K, 3), ratio (K,), phi (K, N, 6), nu (K, 6) and omega
+    (K, N) of G2Terms, padded to the longest polygon with edges of chord weight 0."""
+
+    sizes: NDArray[np.int_]
+    ratio: FloatArray
+    phi: FloatArray
+    nu: FloatArray
+    omega: FloatArray
+
+    def take(self, rows: NDArray[np.int_]) -> "G2Stack":
+        """The rows' terms."""
+        return G2Stack(self.sizes[rows], self.ratio[rows], self.phi[rows], self.nu[rows], self.omega[rows])
+
+
+def stack_terms(configurations: list[G2Terms]) -> G2Stack:
+    """G2Stack of the configurations, in order."""
+    edges = max(len(terms.omega) for terms in configurations)
+    phi = np.zeros((len(configurations), edges, 6))
+    omega = np.zeros((len(configurations), edges))
+    for row, terms in enumerate(configurations):
+        phi[row, :len(terms.omega)] = terms.phi
+        omega[row, :len(terms.omega)] = terms.omega
+    return G2Stack(np.array([terms.sizes for terms in configurations]),
+                   np.array([terms.ratio for terms in configurations]), phi,
+                   np.array([terms.nu for terms in configurations]), omega)
+
+
+def turning_angles(x: FloatArray, data: FloatArray, stack: G2Stack,
                    method: EulerMethod) -> tuple[FloatArray, FloatArray]:
     """g (K, 6) at x = (l, u_a, u_b) (u = kappa l at the joints) and dg/dx (K, 6, 3): the
     end angles from k_S l and k_E l, the joint angles of each run from u_a, u_b."""
     l = x[:, 0]
-    n_a, n_b, n_c = terms.sizes
-    rho = terms.ratio
+    n_a, n_b, n_c = stack.sizes.T
+    rho = stack.ratio
     columns = [(data[:, 2] * l * rho, n_a, 0, data[:, 2] * rho), (x[:, 1] * rho, n_a, 1, rho),
                (x[:, 1], n_b, 1, 1.0), (x[:, 2], n_b, 2, 1.0), (x[:, 2] * rho, n_c, 2, rho),
                (data[:, 3] * l * rho, n_c, 0, data[:, 3] * rho)]
@@ -250,29 +280,30 @@ def turning_angles(x: FloatArray, data: FloatArray, terms: G2Terms,
     return g, dg
 
 
-def _residual(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod):
+def _residual(x: FloatArray, data: FloatArray, stack: G2Stack, method: EulerMethod):
     """Residuals (K, 3) of (turning, Re, Im of the chord equation) and their Jacobian (K, 3, 3)
-    at x = (l, u_a, u_b) for data (a_S, a_E, k_S, k_E) (K, 4), unit chord."""
+    at x = (l, u_a, u_b) for data (a_S, a_E, k_S, k_E) (K, 4), unit chord, row k solving
+    the equations of the stack's row k."""
     l = x[:, 0]
-    g, dg = turning_angles(x, data, terms, method)
-    e = np.exp(1j * (data[:, :1] + g @ terms.phi.T))
-    chord = e @ terms.omega
-    dchord = (1j * l[:, None] * ((e * terms.omega) @ terms.phi))[:, None, :] @ dg
-    dchord = dchord[:, 0]
+    g, dg = turning_angles(x, data, stack, method)
+    e = np.exp(1j * (data[:, :1] + np.einsum("knj,kj->kn", stack.phi, g)))
+    weighted = e * stack.omega
+    chord = weighted.sum(axis=1)
+    dchord = np.einsum("kj,kjv->kv", 1j * l[:, None] * np.einsum("kn,knj->kj", weighted, stack.phi), dg)
     dchord[:, 0] += chord
-    turn = g @ terms.nu
+    turn = np.einsum("kj,kj->k", g, stack.nu)
     residual = np.stack([turn - (data[:, 1] - data[:, 0]), (l * chord).real - 1.0, (l * chord).imag], axis=-1)
-    jac = np.stack([terms.nu @ dg, dchord.real, dchord.imag], axis=1)
+    jac = np.stack([np.einsum("kj,kjv->kv", stack.nu, dg), dchord.real, dchord.imag], axis=1)
     return residual, jac
 
 
-def _newton(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod,
+def _newton(x: FloatArray, data: FloatArray, stack: G2Stack, method: EulerMethod,
             iterations: int, tol: float) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Newton steps on all data at once; returns the iterates and where max |r| <= tol."""
+    """Newton steps on all rows at once; returns the iterates and where max |r| <= tol."""
     done = np.zeros(len(x), dtype=bool)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for _ in range(iterations):
-            r, jac = _residual(x, data, terms, method)
+            r, jac = _residual(x, data, stack, method)
             size = np.abs(r).max(axis=-1)
             done = size <= tol
             bad = ~np.isfinite(size) | ~np.isfinite(jac).all(axis=(1, 2))
@@ -288,10 +319,10 @@ def _newton(x: FloatArray, data: FloatArray, terms: G2Terms, method: EulerMethod
     return x, done
 
 
-def _walk(x: FloatArray, start: FloatArray, end: FloatArray, terms: G2Terms,
+def _walk(x: FloatArray, start: FloatArray, end: FloatArray, stack: G2Stack,
           method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
     """Continue solutions x at the data start (K, 4) along start + lambda (end - start),
-    lambda: 0 -> 1, in adaptive steps per datum; returns the iterates and where lambda = 1
+    lambda: 0 -> 1, in adaptive steps per row; returns the iterates and where lambda = 1
     was reached."""
     x = x.copy()
     lam = np.zeros(len(x))
@@ -301,7 +332,7 @@ def _walk(x: FloatArray, start: FloatArray, end: FloatArray, terms: G2Terms,
         idx = np.flatnonzero(active)
         target = np.minimum(lam[idx] + step[idx], 1.0)
         data = start[idx] + (end[idx] - start[idx]) * target[:, None]
-        trial, ok = _newton(x[idx].copy(), data, terms, method, STEP_ITERATIONS, PATH_RESIDUAL)
+        trial, ok = _newton(x[idx].copy(), data, stack.take(idx), method, STEP_ITERATIONS, PATH_RESIDUAL)
         x[idx[ok]] = trial[ok]
         lam[idx[ok]] = target[ok]
         step[idx] = np.where(ok, np.minimum(2.0 * step[idx], 1.0), 0.5 * step[idx])
@@ -317,25 +348,26 @@ def arc_data(data: FloatArray) -> FloatArray:
     return np.column_stack([-0.5 * turn, 0.5 * turn, k, k])
 
 
-def _path(data: FloatArray, terms: G2Terms, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Solve the G2 equations for all data (K, 4) by homotopy from the straight polygon (the
-    data 0): along lambda data, and where that stalls (a fold of the path), along the
-    circular arc of the same turning first (0 -> arc_data -> data); then Newton to the
-    final residual."""
-    straight = np.tile([1.0 / abs(terms.omega.sum()), 0.0, 0.0], (len(data), 1))
+def _path(data: FloatArray, stack: G2Stack, method: EulerMethod) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Solve the G2 equations of every row (datum (K, 4), the stack's row of terms) by homotopy
+    from the straight polygon (the data 0): along lambda data, and where that stalls (a fold
+    of the path), along the circular arc of the same turning first (0 -> arc_data -> data);
+    then Newton to the final residual."""
+    straight = np.zeros((len(data), 3))
+    straight[:, 0] = 1.0 / np.abs(stack.omega.sum(axis=1))
     zero = np.zeros_like(data)
-    x, solved = _walk(straight, zero, data, terms, method)
+    x, solved = _walk(straight, zero, data, stack, method)
     retry = np.flatnonzero(~solved)
     if len(retry):
         arc = arc_data(data[retry])
-        on_arc, ok = _walk(straight[retry], zero[retry], arc, terms, method)
-        again, reached = _walk(on_arc[ok], arc[ok], data[retry[ok]], terms, method)
+        on_arc, ok = _walk(straight[retry], zero[retry], arc, stack.take(retry), method)
+        again, reached = _walk(on_arc[ok], arc[ok], data[retry[ok]], stack.take(retry[ok]), method)
         x[retry[ok]] = again
         solved[retry[ok]] = reached
     if solved.any():
         keep = np.flatnonzero(solved)
-        x[keep], ok = _newton(x[keep], data[keep], terms, method, STEP_ITERATIONS, FINAL_RESIDUAL)
-        residual = np.abs(_residual(x[keep], data[keep], terms, method)[0]).max(axis=-1)
+        x[keep], ok = _newton(x[keep], data[keep], stack.take(keep), method, STEP_ITERATIONS, FINAL_RESIDUAL)
+        residual = np.abs(_residual(x[keep], data[keep], stack.take(keep), method)[0]).max(axis=-1)
         solved[keep] = ok | (residual <= 1e2 * FINAL_RESIDUAL)
     return x, solved
 
@@ -345,7 +377,7 @@ def canonical_polygons(x: FloatArray, datum: FloatArray, terms: G2Terms,
     """The solved curves' polygons (complex) in the unit-chord frame, the first from 0, each
     next one placed so that its curve starts where the previous curve ends (method.curve_ends;
     Bézier pieces share the joint vertex exactly), and g."""
-    g = turning_angles(x[None], datum[None], terms, method)[0][0]
+    g = turning_angles(x[None], datum[None], stack_terms([terms]), method)[0][0]
     edges = x[0] * terms.lengths * np.exp(1j * (datum[0] + terms.phi @ g))
     polygons: list[NDArray[np.complex128]] = []
     for a, b in terms.curves:
@@ -442,14 +474,13 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum,
     best: Optional[G2Blend] = None
     tried: list[str] = []
     for plan in groups:
-        for turned, (sizes, pieces, ratio, joined) in plan:
+        for turned, (sizes, pieces, ratio, joined), x, ok in solved_plan(plan, method):
             terms = g2_terms(sizes, method, ratio, joined, pieces)
-            x, ok = _path(turned[None], terms, method)
-            blend = g2_record(x[0], turned, terms, method, p_s, p_e, chord_vector) if ok[0] else None
+            blend = g2_record(x, turned, terms, method, p_s, p_e, chord_vector) if ok else None
             layout = "one curve" if joined else "a curve per piece"
             what = (f"turning {np.degrees(turned[1] - turned[0]):.4g} deg, runs {sizes} x {pieces} pieces "
                     f"({layout}, outer edges x {ratio:g})")
-            if not ok[0]:
+            if not ok:
                 tried.append(f"{what}: the G2 equations unsolved")
             elif blend is None:
                 tried.append(f"{what}: curvature extrema undecided")
@@ -467,6 +498,19 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum,
         f"no G2 {method.label} blend meets the data (k_S chord = {datum[2]:.6g}, k_E chord = "
         f"{datum[3]:.6g}) {span(search)}{circle_note(datum, chord)}: " + "; ".join(tried[-3:])
     )
+
+
+def solved_plan(plan: list[tuple[FloatArray, RunEntry]], method: EulerMethod):
+    """(turned datum, entry, x, solved) for the plan's configurations in order: the first
+    solved alone (where most data end), the others in one homotopy (_path over a G2Stack)."""
+    for chunk in (plan[:1], plan[1:]):
+        if not chunk:
+            continue
+        stack = stack_terms([g2_terms(sizes, method, ratio, joined, pieces)
+                             for _, (sizes, pieces, ratio, joined) in chunk])
+        x, ok = _path(np.array([turned for turned, _ in chunk]), stack, method)
+        for (turned, entry), row, solved in zip(chunk, x, ok):
+            yield turned, entry, row, bool(solved)
 
 
 #: Data within this of one circle (circle_offset) are named so when no blend is found.
