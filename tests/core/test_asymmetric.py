@@ -99,7 +99,7 @@ def check_asymmetric(pieces, a, b, c, setback_in, setback_out, n_a):
     # each half's |curvature| rises monotonically to the joint: proved by the exact test on the
     # signed curvature, half b run backwards from its line (which reverses its sign)
     if len(b) == 2:
-        clockwise = np.cross(t_in, t_out) < 0
+        clockwise = t_in[0] * t_out[1] - t_in[1] * t_out[0] < 0
         for half, mirrored in zip(halves, (clockwise, not clockwise)):
             flip = np.array([1.0, -1.0]) if mirrored else np.ones(2)
             assert curvature_is_monotone(np.array(half) * flip).all(), "a half fails the exact monotone test"
