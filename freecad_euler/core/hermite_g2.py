@@ -32,8 +32,9 @@ off its first edge), and the three unknowns x = (l, u_a, u_b) solve
                                                   r_k = rho on the outer runs, 1 else)
 
 by Newton's method with the exact Jacobian along a homotopy from the straight polygon in
-adaptive steps, vectorised over data: lambda (a_S, a_E, k_S, k_E), lambda 0 -> 1, and where
-that path folds, first to the circular arc of the same turning, then to the data (_path).
+adaptive steps, vectorised over data and configurations (a row each, G2Stack): lambda (a_S,
+a_E, k_S, k_E), lambda 0 -> 1, and where that path folds, first to the circular arc of the
+same turning, then to the data (_path).
 It is the discrete counterpart of three clothoid arcs (Bertolazzi-Frego's G2solve3arc).  The
 solution is placed by the similarity that takes the blend's ends exactly to P_S and P_E.
 The total turning is Theta = a_E - a_S with principal angles, or where that fails, the other
@@ -52,7 +53,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Optional
+from typing import Iterator, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -500,7 +501,8 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum,
     )
 
 
-def solved_plan(plan: list[tuple[FloatArray, RunEntry]], method: EulerMethod):
+def solved_plan(plan: list[tuple[FloatArray, RunEntry]],
+                method: EulerMethod) -> Iterator[tuple[FloatArray, RunEntry, FloatArray, bool]]:
     """(turned datum, entry, x, solved) for the plan's configurations in order: the first
     solved alone (where most data end), the others in one homotopy (_path over a G2Stack)."""
     for chunk in (plan[:1], plan[1:]):
