@@ -64,6 +64,17 @@ def display_decimals():
     return FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Units").GetInt("Decimals", 2)
 
 
+#: A size cell's text that the Size and Out columns show whole even while empty.
+SIZE_SAMPLE = "000.000 mm"
+
+
+def text_width(widget, text):
+    """Pixels the widget's font needs for text, with a cell's margins (Qt 5 and 6)."""
+    metrics = widget.fontMetrics()
+    advance = metrics.horizontalAdvance(text) if hasattr(metrics, "horizontalAdvance") else metrics.width(text)
+    return advance + 2 * metrics.averageCharWidth()
+
+
 def size_text(value, is_length):
     """A per-corner size cell: empty for 0 (the common size), a length with its unit or a number."""
     if not value:
@@ -220,6 +231,7 @@ class FilletTaskPanel(TaskPanel):
         header = self.corner_list.horizontalHeader()
         header.setStretchLastSection(False)
         header.setSectionResizeMode(CORNER_COLUMN, QtGui.QHeaderView.Stretch)
+        header.setMinimumSectionSize(text_width(self.corner_list, SIZE_SAMPLE))   # empty cells stay wide enough
         for column in (SIZE_COLUMN, OUT_COLUMN):
             header.setSectionResizeMode(column, QtGui.QHeaderView.ResizeToContents)
         picked = set(options["corners"])

@@ -104,6 +104,21 @@ def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monke
     assert [tuple(p) for p in result["vertices"]] == pytest.approx(expected, abs=1e-9)
 
 
+def test_empty_size_columns_are_wide_enough_for_a_size(doc):
+    """At the combo view's width, the Size and Out columns of the corner list, all empty (the
+    common size), are still wide enough to show a size such as "12.345 mm" whole."""
+    open_panel(doc, "EulerFillet_Bezier")
+    table = widget("cornerList", QtGui.QTableWidget)
+    assert all(table.item(row, column).text() == "" for row in range(4) for column in (SIZE, OUT))
+    metrics = table.fontMetrics()
+    advance = metrics.horizontalAdvance if hasattr(metrics, "horizontalAdvance") else metrics.width
+    needed = advance("12.345 mm")
+    assert table.columnWidth(SIZE) > needed and table.columnWidth(OUT) > needed, (
+        table.columnWidth(SIZE), table.columnWidth(OUT), needed)
+    assert table.columnWidth(0) > needed
+    press("Cancel")
+
+
 def preview_points():
     """The points of the live preview's wire drawing (Coin coordinates)."""
     from pivy import coin
