@@ -475,8 +475,7 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum,
     best: Optional[G2Blend] = None
     tried: list[str] = []
     for plan in groups:
-        for turned, (sizes, pieces, ratio, joined), x, ok in solved_plan(plan, method):
-            terms = g2_terms(sizes, method, ratio, joined, pieces)
+        for turned, (sizes, pieces, ratio, joined), terms, x, ok in solved_plan(plan, method):
             blend = g2_record(x, turned, terms, method, p_s, p_e, chord_vector) if ok else None
             layout = "one curve" if joined else "a curve per piece"
             what = (f"turning {np.degrees(turned[1] - turned[0]):.4g} deg, runs {sizes} x {pieces} pieces "
@@ -502,17 +501,18 @@ def best_g2(method: EulerMethod, search: range, data: G2Datum,
 
 
 def solved_plan(plan: list[tuple[FloatArray, RunEntry]],
-                method: EulerMethod) -> Iterator[tuple[FloatArray, RunEntry, FloatArray, bool]]:
-    """(turned datum, entry, x, solved) for the plan's configurations in order: the first
-    solved alone (where most data end), the others in one homotopy (_path over a G2Stack)."""
+                method: EulerMethod) -> Iterator[tuple[FloatArray, RunEntry, G2Terms, FloatArray, bool]]:
+    """(turned datum, entry, its G2Terms, x, solved) for the plan's configurations in order:
+    the first solved alone (where most data end), the others in one homotopy (_path over a
+    G2Stack)."""
     for chunk in (plan[:1], plan[1:]):
         if not chunk:
             continue
-        stack = stack_terms([g2_terms(sizes, method, ratio, joined, pieces)
-                             for _, (sizes, pieces, ratio, joined) in chunk])
-        x, ok = _path(np.array([turned for turned, _ in chunk]), stack, method)
-        for (turned, entry), row, solved in zip(chunk, x, ok):
-            yield turned, entry, row, bool(solved)
+        configurations = [g2_terms(sizes, method, ratio, joined, pieces)
+                          for _, (sizes, pieces, ratio, joined) in chunk]
+        x, ok = _path(np.array([turned for turned, _ in chunk]), stack_terms(configurations), method)
+        for (turned, entry), terms, row, solved in zip(chunk, configurations, x, ok):
+            yield turned, entry, terms, row, bool(solved)
 
 
 #: Data within this of one circle (circle_offset) are named so when no blend is found.
@@ -523,7 +523,7 @@ def circle_offset(datum: FloatArray) -> float:
     """How far the datum (a_S, a_E, k_S chord, k_E chord) is from data on one circle, whose
     tangents are symmetric (a_S = -a_E) and whose curvature is k chord = 2 sin(Theta / 2):
     the largest of |a_S + a_E| and |k chord - 2 sin(Theta / 2)| / max(2 |sin(Theta / 2)|, |k chord|)."""
-    arc = 2.0 * np.sin(0.5 * (datum[1] - datum[0]))
+    arc = float(arc_data(datum[None])[0, 2])
     scale = max(abs(arc), abs(datum[2]), abs(datum[3]), 1e-300)
     return float(max(abs(datum[0] + datum[1]), abs(datum[2] - arc) / scale, abs(datum[3] - arc) / scale))
 
@@ -533,7 +533,7 @@ def circle_note(datum: FloatArray, chord: float) -> str:
     offset = circle_offset(datum)
     if offset >= NEAR_CIRCLE:
         return ""
-    arc = 2.0 * np.sin(0.5 * (datum[1] - datum[0]))
+    arc = float(arc_data(datum[None])[0, 2])
     radius = f"radius {chord / abs(arc):.6g}" if arc != 0.0 else "infinite radius"
     return (f"; the data lie within {offset:.2g} of one circle ({radius}), whose arc of constant curvature "
             f"is the fair blend, and about a near-constant curvature the Euler runs' curvature ripples "
