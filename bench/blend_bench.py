@@ -165,7 +165,7 @@ def g2_rows() -> list[dict]:
     """Time per G2 solve: hermite_g2 single calls (run-size search, exact extremum proof) and
     the batched Newton homotopy of the G2 equations at fixed run sizes, with its share solved."""
     from freecad_euler.core import BSPLINE, hermite_g2
-    from freecad_euler.core.hermite_g2 import _path, g2_terms, stack_terms
+    from freecad_euler.core.blends.hermite_g2 import _path, g2_terms, stack_terms
 
     a, b, ks, ke = G2_SINGLE
     args = ([0, 0], [np.cos(a), np.sin(a)], ks, [1, 0], [np.cos(b), np.sin(b)], ke)

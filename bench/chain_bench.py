@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from core_bench import best, row
-from freecad_euler.core.chain import CircularArc, fillet_chain
-from freecad_euler.core.curved_corner import curved_corner
+from freecad_euler.core.fillets.path import CircularArc, fillet_chain
+from freecad_euler.core.fillets.curved_corner import curved_corner
 
 
 def line_then_arc(radius: float) -> tuple:

@@ -53,7 +53,7 @@ for folder in (ROOT, ROOT / "bench"):
 
 from blend_bench import pyclothoids_module  # noqa: E402
 from freecad_euler.core import EulerFilletError, curvature, hermite_2d  # noqa: E402
-from freecad_euler.core.measures import sampled  # noqa: E402
+from freecad_euler.report.measures import sampled  # noqa: E402
 
 FloatArray = NDArray[np.float64]
 

@@ -10,7 +10,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from freecad_euler.core import fillet_polyline  # noqa: E402
-from freecad_euler.core.continuity import joints  # noqa: E402
+from freecad_euler.core.curves.continuity import joints  # noqa: E402
 from freecad_euler.examples import pentagram_outline, regular_polygon  # noqa: E402
 
 EXAMPLES = [

@@ -20,7 +20,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 from freecad_euler.core import corner_fillet  # noqa: E402
-from freecad_euler.core.measures import curvature_profile  # noqa: E402
+from freecad_euler.report.measures import curvature_profile  # noqa: E402
 
 DOCS = os.path.join(ROOT, "docs")
 TURN = np.radians(100.0)

@@ -32,8 +32,8 @@ import FreeCAD
 import Part
 
 from freecad_euler.app.polyline_source import JOIN_TOLERANCE, is_line
-from freecad_euler.core.bezier import bezier_derivatives
-from freecad_euler.core.bspline import bspline_derivatives
+from freecad_euler.core.curves.bezier import bezier_derivatives
+from freecad_euler.core.curves.bspline import bspline_derivatives
 
 SAMPLES = 64              # samples per curved edge when looking for curvature maxima
 REFINE_STEPS = 40

@@ -8,7 +8,7 @@ from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_PO
                                               size_corners)
 from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
 from freecad_euler.app.polyline_source import named_errors, object_label, read_polyline, split_base
-from freecad_euler.core.chain import CurvedPiece
+from freecad_euler.core.fillets.path import CurvedPiece
 from freecad_euler.core.errors import EulerFilletError
 
 SIZE_DOCS = {

@@ -23,7 +23,7 @@ class Method:
     key: str
 
 
-METHODS = (Method(BEZIER.title, BEZIER.label, BEZIER.name), Method(BSPLINE.title, BSPLINE.label, BSPLINE.name))
+METHODS = (Method(BEZIER.value, BEZIER.label, BEZIER.name), Method(BSPLINE.value, BSPLINE.label, BSPLINE.name))
 METHOD_VALUES = [m.value for m in METHODS]
 
 SIZE_MODES = {
@@ -171,7 +171,7 @@ def round_checked(points, closed, curves, options, base_corners=()):
     """``fillet_points`` for options ``check_options`` returned (with the same ``base_corners``):
     the corners listed and those picked on the base are rounded, each per-corner size going to
     its entry of ``size_corners``."""
-    from freecad_euler.core.chain import fillet_chain
+    from freecad_euler.core.fillets.path import fillet_chain
 
     size, corners = options["size"], options["corners"]
     if base_corners or options["corner_sizes"]:

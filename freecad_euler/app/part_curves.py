@@ -17,7 +17,7 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.core.segments import SegmentKind
+from freecad_euler.core.curves.segments import SegmentKind
 
 
 def to_vectors(points):

@@ -58,9 +58,9 @@ from freecad_euler.app.fillet_feature import report_tangent
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_corners, fillet_points, per_corner
 from freecad_euler.app.part_curves import segment_curve, to_vectors
 from freecad_euler.app.polyline_source import empty_shape_message, named_errors, object_label, polyline_from_shape
-from freecad_euler.core.bezier import elevate_degree
+from freecad_euler.core.curves.bezier import elevate_degree
 from freecad_euler.core.errors import EulerFilletError
-from freecad_euler.core.segments import SegmentKind
+from freecad_euler.core.curves.segments import SegmentKind
 
 UNDEF = -2000           # Sketcher's GeoUndef
 START, END, MID = 1, 2, 3        # Sketcher point positions (MID: a circle's centre)

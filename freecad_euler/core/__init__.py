@@ -6,8 +6,8 @@ docs/method.md in the project: Definition 1.1 (Euler polygon), eqs. 2-6 (Bézier
 methods lives in method.py (EulerMethod, chosen once by method_of); input checks in
 checks.py.
 """
-from .bezier import bernstein_basis, bezier_derivative, bezier_derivatives, bezier_points
-from .bspline import (
+from .curves.bezier import bernstein_basis, bezier_derivative, bezier_derivatives, bezier_points
+from .curves.bspline import (
     bspline_basis,
     bspline_derivative,
     bspline_derivatives,
@@ -16,34 +16,25 @@ from .bspline import (
     insert_knot,
     uniform_knots,
 )
-from .clothoid import ClothoidCorner, clothoid_corner, fresnel
+from .curves.clothoid import ClothoidCorner, clothoid_corner, fresnel
 from .checks import MAX_TANGENT_ERROR, REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
-from .corner import CornerFillet, corner_fillet
-from .curvature import curvature, integrate
+from .fillets.corner import CornerFillet, corner_fillet
+from .curves.curvature import curvature, integrate
 from .errors import EulerFilletError
-from .hermite import Blend, hermite_2d, solve_hermite
-from .hermite_g2 import G2Blend, hermite_g2
-from .measures import (
-    ComparisonRow,
-    FilletMeasures,
-    arc_measures,
-    clothoid_measures,
-    compare_corner,
-    comparison,
-    measure_fillet,
-)
-from .monotone import critical_angle, curvature_is_monotone, half_is_monotone
-from .method import BEZIER, BSPLINE, METHODS, EulerMethod, half_polygon, max_curvature_unit, method_of
-from .polygon import (
+from .blends.hermite import Blend, hermite_2d, solve_hermite
+from .blends.hermite_g2 import G2Blend, hermite_g2
+from .fairness.monotone import critical_angle, curvature_is_monotone, half_is_monotone
+from .methods import BEZIER, BSPLINE, METHODS, EulerMethod, half_polygon, max_curvature_unit, method_of
+from .curves.polygon import (
     DEFAULT_MAX_POLYGON_SIZE,
     FIRST_POLYGON_SIZE,
     MAX_POLYGON_SIZE,
     MIN_POLYGON_SIZE,
     euler_polygon,
 )
-from .polyline import FilletResult, fillet_polyline
-from .segments import Segment, SegmentKind
-from .space import blend_3d, middle_plane
+from .fillets.polyline import FilletResult, fillet_polyline
+from .curves.segments import Segment, SegmentKind
+from .blends.space import blend_3d, middle_plane
 
 __all__ = [
     "BEZIER",
@@ -58,16 +49,13 @@ __all__ = [
     "REVERSAL_TOLERANCE",
     "STRAIGHT_TOLERANCE",
     "ClothoidCorner",
-    "ComparisonRow",
     "CornerFillet",
     "EulerFilletError",
     "EulerMethod",
-    "FilletMeasures",
     "FilletResult",
     "G2Blend",
     "Segment",
     "SegmentKind",
-    "arc_measures",
     "bernstein_basis",
     "bezier_derivative",
     "bezier_derivatives",
@@ -79,9 +67,6 @@ __all__ = [
     "bspline_points",
     "clamp_uniform",
     "clothoid_corner",
-    "clothoid_measures",
-    "compare_corner",
-    "comparison",
     "corner_fillet",
     "critical_angle",
     "curvature",
@@ -96,7 +81,6 @@ __all__ = [
     "insert_knot",
     "integrate",
     "max_curvature_unit",
-    "measure_fillet",
     "method_of",
     "middle_plane",
     "solve_hermite",

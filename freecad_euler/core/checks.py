@@ -18,8 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import EulerFilletError
-from .polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, MIN_POLYGON_SIZE
-from .vectors import unit_vector
+from .curves.polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, MIN_POLYGON_SIZE
+from .numerics.vectors import unit_vector
 
 FloatArray = NDArray[np.float64]
 

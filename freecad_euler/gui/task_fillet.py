@@ -123,7 +123,7 @@ class FilletTaskPanel(TaskPanel):
 
             polyline = read_polyline(fillet.Base if fillet is not None else self.base)
         self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
-        from freecad_euler.core.chain import tangent_vertices
+        from freecad_euler.core.fillets.path import tangent_vertices
 
         self.tangent = set(tangent_vertices(self.points, self.curves, self.closed))   # not selectable
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements

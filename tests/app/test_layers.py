@@ -73,7 +73,7 @@ def test_the_import_scan_sees_imports_inside_functions():
 @pytest.fixture
 def solver_calls(monkeypatch):
     """Counting wrappers of the fillet solver, the blend solver and the comb's edge sampling."""
-    from freecad_euler.core import chain
+    from freecad_euler.core.fillets import path as chain
 
     counters = {"fillet": Counter(chain.fillet_polyline),
                 "blend": Counter(blend_feature.blend_3d),

@@ -11,10 +11,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, corner_fillet, fillet_polyline
-from freecad_euler.core.asymmetric import pair_order, pair_ratio, reachable_range, split_interval
-from freecad_euler.core.bspline import insert_knot
-from freecad_euler.core.method import METHODS, method_of
-from freecad_euler.core.monotone import curvature_is_monotone
+from freecad_euler.core.fillets.asymmetric import pair_order, pair_ratio, reachable_range, split_interval
+from freecad_euler.core.curves.bspline import insert_knot
+from freecad_euler.core.methods import METHODS, method_of
+from freecad_euler.core.fairness.monotone import curvature_is_monotone
 from fillet_checks import angle_between, corner_pieces, unit
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")

@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d
-from freecad_euler.core.blend_pieces import Kind, corner_split, half_ends, joint_errors, joint_split
-from freecad_euler.core.method import METHODS, method_of
+from freecad_euler.core.blends.splits import Kind, corner_split, half_ends, joint_errors, joint_split
+from freecad_euler.core.methods import METHODS, method_of
 from blend_checks import check_blend, euler_polygon_errors
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")

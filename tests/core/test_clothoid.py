@@ -4,7 +4,7 @@ import pytest
 
 from fillet_checks import quadrature
 from freecad_euler.core import EulerFilletError, clothoid_corner, fresnel
-from freecad_euler.core.clothoid import SERIES_LIMIT
+from freecad_euler.core.curves.clothoid import SERIES_LIMIT
 
 
 def fresnel_by_quadrature(x):

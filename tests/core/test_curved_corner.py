@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import EulerFilletError
-from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
-from freecad_euler.core.bezier import elevate_degree
-from freecad_euler.core.curved_corner import curved_corner, set_start_curvature
-from freecad_euler.core.segments import Segment, SegmentKind
+from freecad_euler.core.fillets.path import CircularArc, CurvedPiece, fillet_chain
+from freecad_euler.core.curves.bezier import elevate_degree
+from freecad_euler.core.fillets.curved_corner import curved_corner, set_start_curvature
+from freecad_euler.core.curves.segments import Segment, SegmentKind
 
 
 def unit(v):
@@ -198,7 +198,7 @@ def test_deviation_and_min_radius_next_to_curves_are_met(kind, size):
 
 @pytest.mark.parametrize("radius, side", [(5.0, 1.0), (2.0, -1.0), (1.5, -1.0)])
 def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
-    from freecad_euler.core.curved_corner import corner_next_to_curves, curvature_extremum
+    from freecad_euler.core.fillets.curved_corner import corner_next_to_curves, curvature_extremum
 
     data = line_then_arc(radius, side)
     corner = corner_next_to_curves(*data, method="bspline")

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import EulerFilletError
-from freecad_euler.core.chain import CircularArc, CurvedPiece, fillet_chain
-from freecad_euler.core.segments import Segment
+from freecad_euler.core.fillets.path import CircularArc, CurvedPiece, fillet_chain
+from freecad_euler.core.curves.segments import Segment
 from test_curved_corner import d_chain, end_state, extrema
 
 METHODS = ["bezier", "bspline"]

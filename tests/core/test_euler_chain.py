@@ -3,8 +3,8 @@ chain's Hermite equation, G2 joints of the curves, and chain halves."""
 import numpy as np
 import pytest
 
-from freecad_euler.core.blend_pieces import chain_extrema, half_ends, joint_errors
-from freecad_euler.core.euler_chain import (
+from freecad_euler.core.blends.splits import chain_extrema, half_ends, joint_errors
+from freecad_euler.core.blends.euler_chain import (
     angle_coefficients,
     chain_directions,
     chain_forms,
@@ -12,10 +12,10 @@ from freecad_euler.core.euler_chain import (
     chain_polygons,
     chain_turnings,
 )
-from freecad_euler.core.hermite import hermite_terms, solve_terms
-from freecad_euler.core.method import METHODS
-from freecad_euler.core.monotone import curvature_derivative_numerator
-from freecad_euler.core.polygon import as_xy, edge_directions
+from freecad_euler.core.blends.hermite import hermite_terms, solve_terms
+from freecad_euler.core.methods import METHODS
+from freecad_euler.core.fairness.monotone import curvature_derivative_numerator
+from freecad_euler.core.curves.polygon import as_xy, edge_directions
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 

@@ -16,7 +16,7 @@ from freecad_euler.core import (
     insert_knot,
     uniform_knots,
 )
-from freecad_euler.core.bezier import bernstein_product, split_bezier
+from freecad_euler.core.curves.bezier import bernstein_product, split_bezier
 
 rng = np.random.default_rng(7)
 

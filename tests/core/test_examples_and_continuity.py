@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import Segment, fillet_polyline
-from freecad_euler.core.continuity import joints
+from freecad_euler.core.curves.continuity import joints
 from freecad_euler.examples import cam_profile, pentagram_outline, regular_polygon, slot, space_polyline
 
 

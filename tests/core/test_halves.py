@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from freecad_euler.core.halves import euler_half, join_lengths
-from freecad_euler.core.method import BEZIER, BSPLINE
-from freecad_euler.core.polygon import as_xy
+from freecad_euler.core.curves.halves import euler_half, join_lengths
+from freecad_euler.core.methods import BEZIER, BSPLINE
+from freecad_euler.core.curves.polygon import as_xy
 
 METHODS = [BEZIER, BSPLINE]
 

@@ -5,9 +5,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, hermite_2d, solve_hermite
-from freecad_euler.core.half import half_shape
-from freecad_euler.core.hermite import hermite_terms, total_turning
-from freecad_euler.core.method import method_of
+from freecad_euler.core.fillets.half import half_shape
+from freecad_euler.core.blends.hermite import hermite_terms, total_turning
+from freecad_euler.core.methods import method_of
 from blend_checks import check_blend, euler_polygon_errors, is_monotone
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")

@@ -8,8 +8,8 @@ from hypothesis import strategies as st
 from blend_checks import extremum_count, is_monotone
 from fillet_checks import angle_between
 from freecad_euler.core import EulerFilletError, MAX_TANGENT_ERROR, hermite_g2
-from freecad_euler.core.euler_chain import angle_coefficients
-from freecad_euler.core.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, g2_map
+from freecad_euler.core.blends.euler_chain import angle_coefficients
+from freecad_euler.core.blends.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, g2_map
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 

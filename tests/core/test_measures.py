@@ -7,12 +7,12 @@ from freecad_euler.core import (
     BEZIER,
     BSPLINE,
     Segment,
-    arc_measures,
     corner_fillet,
     fillet_polyline,
-    measure_fillet,
 )
-from freecad_euler.core.measures import (
+from freecad_euler.report.measures import (
+    arc_measures,
+    measure_fillet,
     bending_energy,
     curvature_extrema,
     curvature_profile,
@@ -22,8 +22,8 @@ from freecad_euler.core.measures import (
     max_curvature,
     path_length,
 )
-from freecad_euler.core.continuity import joints
-from freecad_euler.core.segments import SegmentKind
+from freecad_euler.core.curves.continuity import joints
+from freecad_euler.core.curves.segments import SegmentKind
 
 
 def parabola(lo=0.0, hi=1.0):

@@ -3,11 +3,11 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import critical_angle, curvature_is_monotone, half_is_monotone, half_polygon
-from freecad_euler.core.monotone import curvature_derivative_numerator, proves_nonnegative
-from freecad_euler.core.bezier import bezier_points
-from freecad_euler.core.bspline import uniform_bezier_spans
-from freecad_euler.core.polygon import as_xy
-from freecad_euler.core.segments import Segment
+from freecad_euler.core.fairness.monotone import curvature_derivative_numerator, proves_nonnegative
+from freecad_euler.core.curves.bezier import bezier_points
+from freecad_euler.core.curves.bspline import uniform_bezier_spans
+from freecad_euler.core.curves.polygon import as_xy
+from freecad_euler.core.curves.segments import Segment
 
 
 def sampled_curvature(poles, count=20001):

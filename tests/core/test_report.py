@@ -4,8 +4,9 @@ import importlib.util
 import numpy as np
 import pytest
 
-from freecad_euler.core import BEZIER, BSPLINE, compare_corner, critical_angle, fresnel, max_curvature_unit
-from freecad_euler.core.measures import LARGER_N, REPORT_ANGLES, comparison
+from freecad_euler.core import BEZIER, BSPLINE, critical_angle, fresnel, max_curvature_unit
+from freecad_euler.report.measures import compare_corner
+from freecad_euler.report.measures import LARGER_N, REPORT_ANGLES, comparison
 
 
 @pytest.fixture(scope="module")
@@ -166,7 +167,7 @@ def test_the_extremum_counter(blends):
 
 def test_the_measures_of_a_sampled_curve(blends):
     from freecad_euler.core import Segment
-    from freecad_euler.core.measures import bending_energy, max_curvature
+    from freecad_euler.report.measures import bending_energy, max_curvature
 
     poles = np.array([[0.0, 0.0], [0.3, 0.4], [0.9, -0.2], [1.0, 0.0]])
     segment = Segment("bezier", 3, poles)
@@ -188,7 +189,7 @@ def test_the_measures_of_a_sampled_curve(blends):
 
 def curvature_extrema_of(segment) -> int:
     """The core's count of strict curvature extrema (unsigned curvature, sign-free samples)."""
-    from freecad_euler.core.measures import curvature_extrema
+    from freecad_euler.report.measures import curvature_extrema
 
     return curvature_extrema([segment])
 

@@ -6,8 +6,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
-from freecad_euler.core.space import single_extremum
-from freecad_euler.core.bspline import uniform_bezier_spans
+from freecad_euler.core.blends.space import single_extremum
+from freecad_euler.core.curves.bspline import uniform_bezier_spans
 from blend_checks import check_blend, euler_polygon_errors
 from fillet_checks import unit
 

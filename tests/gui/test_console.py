@@ -13,7 +13,7 @@ import FreeCAD
 import FreeCADGui
 import Part
 
-from freecad_euler.core import chain
+from freecad_euler.core.fillets import path as chain
 from freecad_euler.app import blend_feature
 from gui_helpers import (V, euler_objects, polyline_sketch, press, process_events, regular_polygon,
                          run_command, select, set_combo, set_fraction, set_length, widget)

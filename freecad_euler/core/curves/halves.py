@@ -31,7 +31,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .method import EulerMethod
+from ..methods import EulerMethod
 from .polygon import edge_directions, polygon_from_directions
 
 FloatArray = NDArray[np.float64]

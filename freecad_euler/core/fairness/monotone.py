@@ -21,9 +21,9 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
-from .method import EulerMethod, MethodLike, method_of
-from .polygon import as_xy
+from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
+from ..methods import EulerMethod, MethodLike, method_of
+from ..curves.polygon import as_xy
 
 #: Coarse scan step (rad) before bisection for the critical angle.
 SCAN_STEP = np.radians(0.25)

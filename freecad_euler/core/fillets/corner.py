@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .asymmetric import asymmetric_fillets
-from .checks import (
+from ..checks import (
     as_points,
     check_lengths,
     check_max_polygon_size,
@@ -28,12 +28,12 @@ from .checks import (
     one_size,
     positive_sizes,
 )
-from .errors import EulerFilletError
+from ..errors import EulerFilletError
 from .half import choose_n, setback_from, shape_groups
-from .method import BEZIER, EulerMethod, MethodLike, method_of
+from ..methods import BEZIER, EulerMethod, MethodLike, method_of
 from .placement import FilletPoles, build_fillets, corner_frames
-from .polygon import DEFAULT_MAX_POLYGON_SIZE
-from .segments import Segment
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from ..curves.segments import Segment
 
 FloatArray = NDArray[np.float64]
 

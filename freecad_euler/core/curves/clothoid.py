@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import EulerFilletError
+from ..errors import EulerFilletError
 from .polygon import as_xy, bisector_mirror
 
 FloatArray = NDArray[np.float64]

@@ -26,11 +26,11 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .clothoid import clothoid_corner
-from .corner import corner_fillet
-from .curvature import curvature, integrate
-from .method import BEZIER, BSPLINE, EulerMethod
-from .segments import Segment
+from freecad_euler.core.curves.clothoid import clothoid_corner
+from freecad_euler.core.fillets.corner import corner_fillet
+from freecad_euler.core.curves.curvature import curvature, integrate
+from freecad_euler.core.methods import BEZIER, BSPLINE, EulerMethod
+from freecad_euler.core.curves.segments import Segment
 
 FloatArray = NDArray[np.float64]
 

@@ -28,8 +28,8 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .method import EulerMethod
-from .polygon import polygon_from_directions
+from ..methods import EulerMethod
+from ..curves.polygon import polygon_from_directions
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

@@ -12,11 +12,11 @@ from typing import Optional, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .checks import first_true
-from .errors import EulerFilletError
-from .method import EulerMethod
-from .monotone import critical_angle
-from .polygon import FIRST_POLYGON_SIZE
+from ..checks import first_true
+from ..errors import EulerFilletError
+from ..methods import EulerMethod
+from ..fairness.monotone import critical_angle
+from ..curves.polygon import FIRST_POLYGON_SIZE
 
 FloatArray = NDArray[np.float64]
 

@@ -58,15 +58,15 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .blend_pieces import chain_extrema
-from .checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
-from .errors import EulerFilletError
+from .splits import chain_extrema
+from ..checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
+from ..errors import EulerFilletError
 from .hermite import search_sizes
-from .method import BEZIER, BSPLINE, EulerMethod, MethodLike, method_of
-from .monotone import curvature_derivative_numerator
-from .polygon import DEFAULT_MAX_POLYGON_SIZE, MIN_POLYGON_SIZE, as_xy
-from .segments import Segment
-from .vectors import angle_between
+from ..methods import BEZIER, BSPLINE, EulerMethod, MethodLike, method_of
+from ..fairness.monotone import curvature_derivative_numerator
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, MIN_POLYGON_SIZE, as_xy
+from ..curves.segments import Segment
+from ..numerics.vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 

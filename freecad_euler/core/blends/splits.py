@@ -57,13 +57,13 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .bezier import sign_changes
+from ..curves.bezier import sign_changes
 from .euler_chain import chain_half, chain_half_end, half_last_angle
-from .halves import join_lengths
-from .method import EulerMethod
-from .monotone import half_is_monotone
-from .segments import Segment
-from .vectors import angle_between
+from ..curves.halves import join_lengths
+from ..methods import EulerMethod
+from ..fairness.monotone import half_is_monotone
+from ..curves.segments import Segment
+from ..numerics.vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

@@ -24,15 +24,15 @@ from typing import Mapping, Optional, Protocol, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import checks
+from .. import checks
 from .curved_corner import CurvedCorner, corner_next_to_curves
-from .errors import EulerFilletError
+from ..errors import EulerFilletError
 from .half import half_shape
-from .method import BEZIER, EulerMethod, MethodLike, method_of
-from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
+from ..methods import BEZIER, EulerMethod, MethodLike, method_of
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
 from .polyline import MEET_TOLERANCE, FilletResult, fillet_polyline
-from .segments import Segment, SegmentKind
-from .vectors import angle_between
+from ..curves.segments import Segment, SegmentKind
+from ..numerics.vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 

@@ -46,7 +46,7 @@ from typing import Callable, Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .blend_pieces import (
+from .splits import (
     MAX_CURVATURE_GAP,
     HalfSplit,
     Kind,
@@ -56,7 +56,7 @@ from .blend_pieces import (
     joint_errors,
     split_candidates,
 )
-from .checks import (
+from ..checks import (
     MAX_TANGENT_ERROR,
     check_chord,
     check_max_polygon_size,
@@ -64,13 +64,13 @@ from .checks import (
     check_reversal,
     check_tangent,
 )
-from .errors import EulerFilletError
+from ..errors import EulerFilletError
 from .euler_chain import chain_end_angles, chain_forms, chain_polygons, chain_turnings
-from .method import BEZIER, EulerMethod, MethodLike, method_of
-from .monotone import curvature_derivative_numerator, polygon_is_monotone
-from .polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
-from .segments import Segment
-from .vectors import angle_between
+from ..methods import BEZIER, EulerMethod, MethodLike, method_of
+from ..fairness.monotone import curvature_derivative_numerator, polygon_is_monotone
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, as_xy, edge_directions, polygon_from_directions
+from ..curves.segments import Segment
+from ..numerics.vectors import angle_between
 
 FloatArray = NDArray[np.float64]
 

@@ -34,16 +34,16 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import elevate_degree
-from .checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
-from .errors import EulerFilletError
+from ..curves.bezier import elevate_degree
+from ..checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
+from ..errors import EulerFilletError
 from .half import choose_n
-from .halves import euler_half, split_turning
-from .monotone import critical_angle, curvature_is_monotone
-from .hermite_g2 import g2_one_cubic
-from .method import BEZIER, BSPLINE, MethodLike, method_of
-from .polygon import DEFAULT_MAX_POLYGON_SIZE
-from .segments import Segment, SegmentKind
+from ..curves.halves import euler_half, split_turning
+from ..fairness.monotone import critical_angle, curvature_is_monotone
+from ..blends.hermite_g2 import g2_one_cubic
+from ..methods import BEZIER, BSPLINE, MethodLike, method_of
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from ..curves.segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 

@@ -18,26 +18,28 @@ from typing import Optional, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bspline import clamp_uniform, clamping_map, uniform_bezier_spans
-from .errors import EulerFilletError
-from .polygon import bisector_mirror, edge_directions, polygon_from_directions
-from .segments import Segment, SegmentKind
+from .curves.bspline import clamp_uniform, clamping_map, uniform_bezier_spans
+from .errors import InputError
+from .curves.polygon import bisector_mirror, edge_directions, polygon_from_directions
+from .curves.segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
 
 class EulerMethod:
-    """One Euler method.  name: "bezier" | "bspline" (method_of's key); title: the name
-    FreeCAD features show ("Bezier" | "BSpline"); label: the name in text ("Euler Bézier");
+    """One Euler method.  name: "bezier" | "bspline" (the core's key); value: the FreeCAD
+    features' Method enumeration value ("Bezier" | "BSpline"); label: the name in text
+    ("Euler Bézier"); description: what the method builds, in a sentence;
     segment_kind; pieces: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
     (clamped) poles per Euler polygon edge l; g2_layouts: the G2 blend layouts the method
     offers, in the order tried (hermite_g2): True, one curve on the whole polygon, G2 by its
     own continuity; False, one curve per run, each on its run's polygon, joined G2."""
 
     name: str
-    title: str
+    value: str
     label: str
+    description: str
     segment_kind: SegmentKind
     pieces: int
     first_edge: float
@@ -122,8 +124,9 @@ class EulerBezier(EulerMethod):
     """Euler Bézier (§2.1): the degree-n Bézier curve on the polygon; a fillet is two halves."""
 
     name = "bezier"
-    title = "Bezier"
+    value = "Bezier"
     label = "Euler Bézier"
+    description = "two Euler Bézier halves per corner, of the degree each corner needs"
     segment_kind = SegmentKind.BEZIER
     pieces = 2
     g2_layouts = (False,)  # one Bézier of degree N is not G2 at the joints
@@ -183,8 +186,9 @@ class EulerBSpline(EulerMethod):
     one cubic on the half polygon P_0 ... P_(n-1) and its mirror image (2n - 1 poles)."""
 
     name = "bspline"
-    title = "BSpline"
+    value = "BSpline"
     label = "Euler B-spline"
+    description = "one cubic Euler B-spline per corner"
     segment_kind = SegmentKind.BSPLINE
     pieces = 1
     g2_layouts = (True, False)  # the C2 cubic on the whole polygon first, then one per run
@@ -272,20 +276,21 @@ def bspline_lift_basis(n: int) -> FloatArray:
 BEZIER = EulerBezier()
 BSPLINE = EulerBSpline()
 METHODS = (BEZIER, BSPLINE)
+#: The FreeCAD features' Method enumeration values.
+METHOD_VALUES = [m.value for m in METHODS]
 MethodLike = Union[str, EulerMethod]
 
 
 def method_of(method: MethodLike) -> EulerMethod:
-    """The method object for "bezier" | "bspline" (any case, '-' and '_' ignored, so the
-    features' "Bezier" | "BSpline" too) or for a method object itself."""
+    """The method object for its key or enumeration value in any case ("bezier", "Bezier",
+    "bspline", "BSpline") or for a method object itself; InputError for anything else."""
     if isinstance(method, EulerMethod):
         return method
     if isinstance(method, str):
-        key = method.lower().replace("-", "").replace("_", "")
         for candidate in METHODS:
-            if key == candidate.name:
+            if method.lower() in (candidate.name, candidate.value.lower()):
                 return candidate
-    raise EulerFilletError(f"unknown method {method!r}: use 'bezier' or 'bspline'")
+    raise InputError(f"unknown method {method!r}; use one of {METHOD_VALUES}", argument="method")
 
 
 def max_curvature_unit(alpha: ArrayLike, n: int, method: MethodLike) -> FloatArray:

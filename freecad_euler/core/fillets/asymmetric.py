@@ -20,14 +20,14 @@ from typing import Optional, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .bspline import clamp_uniform
-from .checks import check_resolved, first_true, resolution_floor
-from .errors import EulerFilletError
-from .halves import euler_half, join_lengths
-from .method import EulerMethod
-from .monotone import critical_turning
+from ..curves.bspline import clamp_uniform
+from ..checks import check_resolved, first_true, resolution_floor
+from ..errors import EulerFilletError
+from ..curves.halves import euler_half, join_lengths
+from ..methods import EulerMethod
+from ..fairness.monotone import critical_turning
 from .placement import FilletPoles, to_world
-from .polygon import FIRST_POLYGON_SIZE, as_xy
+from ..curves.polygon import FIRST_POLYGON_SIZE, as_xy
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]

@@ -12,10 +12,10 @@ from typing import Optional, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .checks import check_resolved
+from ..checks import check_resolved
 from .half import HalfShape
-from .method import EulerMethod
-from .segments import Segment
+from ..methods import EulerMethod
+from ..curves.segments import Segment
 
 FloatArray = NDArray[np.float64]
 

@@ -27,9 +27,9 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, sign_changes
-from .blend_pieces import HalfSplit, Kind, half_ends, half_polygons_signed
-from .checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
+from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, sign_changes
+from .splits import HalfSplit, Kind, half_ends, half_polygons_signed
+from ..checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
 from .euler_chain import chain_turnings, half_step
 from .hermite import (
     Blend,
@@ -42,9 +42,9 @@ from .hermite import (
     split_record,
     split_search,
 )
-from .method import BEZIER, MethodLike, method_of
-from .polygon import DEFAULT_MAX_POLYGON_SIZE, as_xy
-from .vectors import norm, perpendicular, unit_vector
+from ..methods import BEZIER, MethodLike, method_of
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, as_xy
+from ..numerics.vectors import norm, perpendicular, unit_vector
 
 FloatArray = NDArray[np.float64]
 

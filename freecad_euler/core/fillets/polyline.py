@@ -14,15 +14,15 @@ from typing import Iterator, Optional, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import checks
+from .. import checks
 from .asymmetric import asymmetric_fillets
-from .checks import STRAIGHT_TOLERANCE, first_true
-from .errors import EulerFilletError
+from ..checks import STRAIGHT_TOLERANCE, first_true
+from ..errors import EulerFilletError
 from .half import choose_n, setback_from, shape_groups
-from .method import BEZIER, EulerMethod, MethodLike, method_of
+from ..methods import BEZIER, EulerMethod, MethodLike, method_of
 from .placement import build_fillets, corner_frames
-from .polygon import DEFAULT_MAX_POLYGON_SIZE
-from .segments import Segment, SegmentKind
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from ..curves.segments import Segment, SegmentKind
 
 FloatArray = NDArray[np.float64]
 Sizes = Union[float, Sequence[float], NDArray[np.float64], None]
