@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from core_bench import best, row
-from freecad_euler.core.fillets.path import CircularArc, fillet_chain
+from freecad_euler.core.fillets.path import CircularArc, fillet_path
 from freecad_euler.core.fillets.curved_corner import curved_corner
 
 
@@ -25,6 +25,6 @@ def rows() -> list[dict]:
         out.append(row(f"curved_corner, line-arc at 90 deg, radius {radius:g} (n = {n})", one * 1e3, "ms", 100.0))
     points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 5.0], [0.0, 5.0]])
     curves = {2: CircularArc((5.0, 0.0), np.hypot(5.0, 5.0), np.pi / 4, np.pi / 2)}
-    chain = best(lambda: fillet_chain(points, curves, closed=True, setback=1.0), 3, 3)
-    out.append(row("fillet_chain, arched window (2 line-line, 2 line-arc corners)", chain * 1e3, "ms", 200.0))
+    chain = best(lambda: fillet_path(points, curves, closed=True, setback=1.0), 3, 3)
+    out.append(row("fillet_path, arched window (2 line-line, 2 line-arc corners)", chain * 1e3, "ms", 200.0))
     return out

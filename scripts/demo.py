@@ -30,14 +30,14 @@ def report(title: str, points: np.ndarray, fraction: float, method: str) -> None
     print(f"\n{title} -- {method}")
     print(f"{'corner':>6} {'turn (deg)':>11} {'degree':>6} {'n':>3} {'gap':>9} {'tangent (rad)':>13} {'|dk|*size':>10}")
     all_joints = joints(result.segments, closed=True)
-    for v in sorted(result.degrees):
-        size = result.setbacks[v]
+    for v in sorted(result.column("degree")):
+        size = result.corners[v].setback
         mine = [j for j in all_joints if v in (j.left.corner, j.right.corner)]
         gap = max(j.gap for j in mine)
         tangent = max(j.tangent for j in mine)
         jump = max(j.curvature for j in mine) * size
         print(
-            f"{v:>6} {turning_angle(points, v):>11.3f} {result.degrees[v]:>6} {result.polygon_sizes[v]:>3} "
+            f"{v:>6} {turning_angle(points, v):>11.3f} {result.corners[v].degree:>6} {result.corners[v].polygon_size:>3} "
             f"{gap:>9.1e} {tangent:>13.1e} {jump:>10.1e}"
         )
 

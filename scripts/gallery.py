@@ -136,7 +136,6 @@ def padded_sketch() -> Example:
     import Sketcher
 
     from freecad_euler import fillet_sketch, make_comb
-    from freecad_euler.app.fillet_options import per_corner
 
     doc = FreeCAD.newDocument("padded_sketch")
     body = doc.addObject("PartDesign::Body", "Body")
@@ -162,7 +161,7 @@ def padded_sketch() -> Example:
         raise RuntimeError("gallery: the padded sketch did not give a valid solid")
     return Example("padded_sketch", "Sketch rounded in place (Euler B-spline), then padded into a solid",
                    doc, [], [sketch], [comb], solid=pad, method="BSpline",
-                   polygon_sizes=per_corner(rounded.polygon_sizes), max_curvature=per_corner(rounded.max_curvature))
+                   polygon_sizes=rounded.column("polygon_size"), max_curvature=rounded.column("max_curvature"))
 
 
 def mixed_profile() -> Example:

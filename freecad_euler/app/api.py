@@ -13,8 +13,10 @@ from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, chec
                                             source_edges)
 from freecad_euler.app.curvature_profile import curvature_profile
 from freecad_euler.app.feature_proxy import adding
-from freecad_euler.app.fillet_feature import EulerFillet, corner_size_properties, fillet_input, round_base
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_polygon_sizes, method_of
+from freecad_euler.app.fillet_feature import EulerFillet, build_fillet, fillet_input
+from freecad_euler.core.checks import check_max_polygon_size
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.methods import method_of
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 
@@ -24,27 +26,70 @@ __all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
                 polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, comb=True, container=None,
                 name="EulerFillet"):
-    """Add a parametric G2 fillet of a polyline; returns the ``Part::FeaturePython``.
+    """Add a parametric G2 fillet of a profile's corners; returns the ``Part::FeaturePython``.
 
-    ``base`` is a sketch, a Draft Wire, a Part feature with a polyline shape
-    or ``(object, ["Vertex3", "Edge5", ...])``; ``polygon_size`` 0 (or None) picks the
-    Euler polygon size n per corner, up to ``max_polygon_size``.  ``corner_sizes``: one per
-    entry of ``corners`` (no corners listed: one per corner picked by ``base``'s sub-elements,
-    in vertex order), a number (0 = the common ``size``) or, in the Setback mode, an
-    ``(in, out)`` pair of setbacks on the incoming and outgoing edge (an asymmetric corner;
-    next to an arc or curve, arc lengths along it).
+    Parameters
+    ----------
+    base : object or (object, list of str)
+        A sketch (every wire of it: outer profile and holes, open wires too; construction
+        geometry ignored, circles kept as they are), a Draft Wire, a face or a Part feature,
+        or ``(object, ["Vertex3", "Edge5", ...])`` to round only the corners at those
+        vertices (an edge: both its ends).
+    method : {"Bezier", "BSpline"}
+        Euler Bézier (two halves per corner, of the degree each corner needs) or Euler
+        B-spline (one cubic per corner).
+    size_mode : {"Setback", "Deviation", "EdgeFraction", "MinRadius"}
+        How ``size`` is measured (``core.sizes.SizeKind``).
+    size : float
+        The common size of the corners.
+    corners : list of int or str, optional
+        The corners to round: numbers (across the wires, as ``RoundedCorners`` reports them)
+        or vertex names (``"Vertex7"``).  Default: every corner (or those picked on ``base``);
+        a corner no fillet of that size fits is then left sharp and reported
+        (``RefusedCorners``), while a corner asked for that cannot be rounded refuses the call.
+    corner_sizes : list, optional
+        One entry per entry of ``corners`` (none listed: per corner picked on ``base``, in
+        vertex order): a number or, in the Setback mode, an ``(in, out)`` pair of setbacks on
+        the incoming and outgoing edge (an asymmetric corner; next to an arc or curve, arc
+        lengths along it).  0 (in either slot) is the common ``size``.
+    polygon_size : int
+        The Euler polygon size n; 0 picks the smallest passing n per corner, up to
+        ``max_polygon_size`` (4 to 60).
+    comb : bool
+        Also add a CurvatureComb of the fillet.
+    container : App::Part or PartDesign::Body, optional
+        Where the fillet goes (in a Body: beside it, with a SubShapeBinder in it).
+
+    Returns
+    -------
+    Part::FeaturePython
+        The EulerFillet; its shape is the rounded wire (a compound of wires for a profile of
+        several).
+
+    Raises
+    ------
+    InputError, NoSolutionError
+        (``ValueError``s) naming the argument or the corner; the document is left as it was.
+
+    Examples
+    --------
+    >>> import FreeCAD, Part, freecad_euler
+    >>> doc = FreeCAD.newDocument("MakeFilletExample")
+    >>> square = doc.addObject("Part::Feature", "Square")
+    >>> square.Shape = Part.makePolygon([FreeCAD.Vector(*p) for p in
+    ...                                  ((0, 0, 0), (10, 0, 0), (10, 10, 0), (0, 10, 0), (0, 0, 0))])
+    >>> fillet = freecad_euler.make_fillet(square, size=2.0, comb=False)
+    >>> list(fillet.RoundedCorners), list(fillet.Degrees)
+    ([0, 1, 2, 3], [5, 5, 5, 5])
+    >>> FreeCAD.closeDocument(doc.Name)
     """
     link = split_base(base)
-    polyline, options = fillet_input(link, method=method, size_mode=size_mode, size=size, corners=corners,
-                                     polygon_size=polygon_size, max_polygon_size=max_polygon_size,
-                                     corner_sizes=corner_sizes)
-    built = round_base(link, polyline, options)
-    sizes, sizes_out = corner_size_properties(options["corner_sizes"])
+    profile, options = fillet_input(link, method=method, size_mode=size_mode, size=size, corners=corners,
+                                    polygon_size=polygon_size, max_polygon_size=max_polygon_size,
+                                    corner_sizes=corner_sizes)
+    built = build_fillet(profile, options)
     with adding(link[0].Document, name) as add:
-        fillet = add(name, EulerFillet, built, container, Base=link, Method=options["method"],
-                     SizeMode=options["size_mode"], Size=options["size"], Corners=options["corners"],
-                     CornerSizes=sizes, CornerSizesOut=sizes_out,
-                     PolygonSize=options["polygon_size"], MaxPolygonSize=options["max_polygon_size"])
+        fillet = add(name, EulerFillet, built, container, Base=link, **options.properties())
         if comb:
             comb_built, comb_properties = _comb((fillet, []))
             add("CurvatureComb", CurvatureComb, comb_built, container, bind=False, **comb_properties)
@@ -75,7 +120,7 @@ def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=Fa
     """
     links = [split_base(edge) for edge in (edge_a, edge_b)]
     method = method_of(method).value
-    _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
+    limit = check_max_polygon_size(max_polygon_size)
     continuity = check_continuity(continuity)
     built = build_blend(*links, method=method, reverse_a=reverse_a, reverse_b=reverse_b,
                         max_polygon_size=limit, continuity=continuity)

@@ -16,8 +16,9 @@ import numpy as np
 import FreeCAD
 
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
-from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE,
-                                              MAX_POLYGON_SIZE, METHOD_VALUES, check_polygon_sizes, method_of)
+from freecad_euler.core.checks import check_max_polygon_size
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE
+from freecad_euler.core.methods import METHOD_VALUES, method_of
 from freecad_euler.app.edge_geometry import EdgeCurve
 from freecad_euler.app.part_curves import joined_curve
 from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
@@ -138,8 +139,8 @@ def planar_g2(edge_a, edge_b, reverse_a, reverse_b, key, limit):
 def build_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
                 max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, continuity="G1"):
     """The blend edge and the core's result, from two links (see ``pick_edge``)."""
-    key = method_of(method).key
-    _, limit = check_polygon_sizes(max_polygon_size=max_polygon_size)
+    key = method_of(method).name
+    limit = check_max_polygon_size(max_polygon_size)
     continuity = check_continuity(continuity)
     edges = pick_edge(edge_a, "EdgeA"), pick_edge(edge_b, "EdgeB")
     if continuity == "G2":

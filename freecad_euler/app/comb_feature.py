@@ -11,10 +11,10 @@ import Part
 
 from freecad_euler.app.edge_geometry import sample_edge
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
-from freecad_euler.app.fillet_options import whole_number
+from freecad_euler.core.checks import integer_in
 from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
 from freecad_euler.core.checks import MAX_COORDINATE
-from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.errors import EulerFilletError, InputError
 
 DEFAULT_SAMPLES = 64
 MIN_SAMPLES = 2
@@ -114,9 +114,9 @@ class CombDrawing:
 
 def check_comb_options(samples, scale):
     """(samples, scale) as (int in MIN_SAMPLES..MAX_SAMPLES, finite float); else ``EulerFilletError``."""
-    samples = whole_number(samples, "samples", MIN_SAMPLES, MAX_SAMPLES)
+    samples = integer_in(samples, "samples", MIN_SAMPLES, MAX_SAMPLES)
     if not isinstance(scale, numbers.Real) or isinstance(scale, bool) or not math.isfinite(scale):
-        raise EulerFilletError(f"scale must be a finite number (0 = automatic), got {scale!r}")
+        raise InputError(f"scale must be a finite number (0 = automatic), got {scale!r}", argument="scale")
     return samples, float(scale)
 
 
@@ -136,7 +136,7 @@ def comb_drawing(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     sampled = [sample_edge(edge, samples) for edge in curved]
     kmax = max((float(s.curvature.max()) for s in sampled), default=0.0)
     if kmax * scale > MAX_TOOTH:
-        raise EulerFilletError(f"scale {scale:g} makes teeth {kmax * scale:.3g} long; "
+        raise InputError(f"scale {scale:g} makes teeth {kmax * scale:.3g} long; "
                                f"the longest tooth must stay below {MAX_TOOTH:g}")
     if scale <= 0:
         size = Part.Compound(list(edges)).BoundBox.DiagonalLength if edges else 0.0

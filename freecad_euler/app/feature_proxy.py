@@ -15,7 +15,7 @@ from contextlib import contextmanager
 import FreeCAD
 
 from freecad_euler.app.containers import place
-from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.errors import EulerFilletError, InputError
 
 #: Marks property descriptions for translation (FreeCAD's property view translates them
 #: in the "App::Property" context, as for its own properties).
@@ -96,7 +96,7 @@ def adding(doc, name):
     ``container`` (see ``containers.place``; ``bind``: bound in a PartDesign Body) and
     gets what the GUI adds (``NEW_OBJECT_HOOKS``)."""
     if not isinstance(name, str) or not name:
-        raise EulerFilletError(f"name must be a non-empty string, got {name!r}")
+        raise InputError(f"name must be a non-empty string, got {name!r}", argument="name")
     before = {obj.Name for obj in doc.Objects}
     placed = []
 
@@ -128,7 +128,7 @@ def linked(obj, name):
     """The value of link property ``name``; ``EulerFilletError`` if it is not set."""
     value = getattr(obj, name)
     if value is None:
-        raise EulerFilletError(f"no {name} is set")
+        raise InputError(f"no {name} is set", argument=name)
     return value
 
 
@@ -138,7 +138,9 @@ class PlainDataProxy:
     Subclasses set ``Type``, ``GROUP``, ``INPUTS`` and ``OUTPUTS`` and define
     ``build(obj)`` (the result of the object's properties; raises ``ValueError``)
     and ``store(obj, built)`` (that result written into the object); ``RENAMED`` lists
-    ``(old, new)`` input names of documents saved by older versions.
+    ``(old, new)`` input names of documents saved by older versions.  ``VERSION`` is saved
+    with the proxy; a document saved by an older version (no version: 1) is given to
+    ``migrate(obj, version)`` when it is opened.
     """
 
     Type = ""
@@ -146,10 +148,12 @@ class PlainDataProxy:
     INPUTS = ()
     OUTPUTS = ()
     RENAMED = ()
+    VERSION = 1
 
     def __init__(self, obj):
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         obj.Proxy = self
+        self.saved_version = self.VERSION
 
     def execute(self, obj):
         built = self.__dict__.pop("prebuilt", None)
@@ -163,12 +167,21 @@ class PlainDataProxy:
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         for name, value in migrated.items():
             setattr(obj, name, value)
+        version = getattr(self, "saved_version", 1)
+        if version < self.VERSION:
+            self.migrate(obj, version)
+        self.saved_version = self.VERSION
+
+    def migrate(self, obj, version):
+        """Bring the properties of a document saved at ``version`` up to date (nothing to do here)."""
 
     def dumps(self):
-        return {"Type": self.Type}
+        return {"Type": self.Type, "Version": getattr(self, "saved_version", self.VERSION)}
 
     def loads(self, state):
-        self.Type = (state or {}).get("Type", type(self).Type)
+        state = state or {}
+        self.Type = state.get("Type", type(self).Type)
+        self.saved_version = int(state.get("Version", 1))
 
     def __getstate__(self):
         return self.dumps()

@@ -47,7 +47,7 @@ def curve_data(segment):
         return degree, [0.0, 1.0], [degree + 1, degree + 1]
     if segment.kind == SegmentKind.BSPLINE:
         return (degree, *knots_and_mults(segment.knots))
-    raise ValueError(f"unknown segment kind {segment.kind!r}")
+    raise TypeError(f"unknown segment kind {segment.kind!r}")
 
 
 def segment_curve(segment):

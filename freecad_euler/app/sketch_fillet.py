@@ -54,12 +54,16 @@ import Part
 import Sketcher
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_feature import report_tangent
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_corners, fillet_points, per_corner
+from freecad_euler.app.errors import SketchRejectedError
+from freecad_euler.app.fillet_feature import report
+from freecad_euler.app.fillet_options import fillet_options
 from freecad_euler.app.part_curves import segment_curve, to_vectors
-from freecad_euler.app.polyline_source import empty_shape_message, named_errors, object_label, polyline_from_shape
+from freecad_euler.app.polyline_source import empty_shape_message, object_label
+from freecad_euler.app.profile import profile_from_shape
+from freecad_euler.app.profile_fillet import round_profile
 from freecad_euler.core.curves.bezier import elevate_degree
-from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.errors import InputError, NoSolutionError
 from freecad_euler.core.curves.segments import SegmentKind
 
 UNDEF = -2000           # Sketcher's GeoUndef
@@ -95,6 +99,9 @@ class _Corner:
     line_out: int
     pos_out: int
     segments: list
+    wire: object = None
+    edge_in: int = 0
+    edge_out: int = 0
 
 
 def _snapshot(sketch):
@@ -123,66 +130,78 @@ def _midpoint(edge):
     return np.array(tuple(edge.valueAt(edge.getParameterByLength(0.5 * edge.Length))))[:2]
 
 
-def _polyline_lines(sketch):
-    """Sketch -> (chain, owner geometry per edge, True where the geometry runs along the
-    edge).  The chain's edges are the sketch's normal geometry: lines, arcs, ellipse arcs,
-    B-splines; each edge's owner is the geometry with the same midpoint."""
+def _sketch_profile(sketch):
+    """Sketch -> (profile, owner geometry per edge of each wire, True where the geometry runs
+    along the edge).  The profile's edges are the sketch's normal geometry: lines, arcs,
+    ellipse arcs, B-splines, circles; each edge's owner is the geometry with the same midpoint."""
     label = object_label(sketch)
     geometry = sketch.Geometry
-    lines = [index for index, geo in enumerate(geometry)
-             if not (sketch.getConstruction(index) or isinstance(geo, Part.Point))]
-    if not lines:
-        raise EulerFilletError(empty_shape_message(sketch, label))
-    shapes = [geometry[i].toShape() for i in lines]
-    polyline = polyline_from_shape(Part.Compound(shapes), label)
-    pts = polyline.points[:, :2]
-    count = len(lines)
-    edge_ends = np.roll(pts, -1, axis=0)[:count]
-    mids = np.array([polyline.curves[k].frame(0.5 * polyline.curves[k].length)[0] if k in polyline.curves
-                     else 0.5 * (pts[k] + edge_ends[k]) for k in range(count)])
-    gaps = np.linalg.norm(mids[:, None, :] - np.array([_midpoint(e) for e in shapes])[None, :, :], axis=2)
-    owner_local = np.argmin(gaps, axis=1)
-    starts = np.array([tuple(shapes[i].valueAt(shapes[i].FirstParameter))[:2] for i in owner_local])
-    ends = np.array([tuple(shapes[i].valueAt(shapes[i].LastParameter))[:2] for i in owner_local])
-    forward = (np.linalg.norm(starts - pts[:count], axis=1) <= np.linalg.norm(ends - pts[:count], axis=1))
-    owners = [lines[i] for i in owner_local.tolist()]
-    return polyline, owners, forward.tolist()
+    normal = [index for index, geo in enumerate(geometry)
+              if not (sketch.getConstruction(index) or isinstance(geo, Part.Point))]
+    if not normal:
+        raise InputError(empty_shape_message(sketch, label), argument="sketch")
+    shapes = [geometry[i].toShape() for i in normal]
+    profile = profile_from_shape(Part.Compound(shapes), label)
+    midpoints = np.array([_midpoint(e) for e in shapes])
+    owners, forward = [], []
+    for wire in profile.wires:
+        if wire.loop is not None:
+            owners.append([normal[int(np.argmin(np.linalg.norm(midpoints - _midpoint(wire.loop), axis=1)))]])
+            forward.append([True])
+            continue
+        pts = wire.points[:, :2]
+        count = len(pts) if wire.closed else len(pts) - 1
+        edge_ends = np.roll(pts, -1, axis=0)[:count]
+        mids = np.array([wire.curves[k].frame(0.5 * wire.curves[k].length)[0] if k in wire.curves
+                         else 0.5 * (pts[k] + edge_ends[k]) for k in range(count)])
+        gaps = np.linalg.norm(mids[:, None, :] - midpoints[None, :, :], axis=2)
+        owner_local = np.argmin(gaps, axis=1)
+        starts = np.array([tuple(shapes[i].valueAt(shapes[i].FirstParameter))[:2] for i in owner_local])
+        ends = np.array([tuple(shapes[i].valueAt(shapes[i].LastParameter))[:2] for i in owner_local])
+        runs = np.linalg.norm(starts - pts[:count], axis=1) <= np.linalg.norm(ends - pts[:count], axis=1)
+        owners.append([normal[i] for i in owner_local.tolist()])
+        forward.append(runs.tolist())
+    return profile, owners, forward
 
 
-def sketch_polyline(sketch):
-    """The sketch's ``Polyline``, its vertices numbered as ``fillet_sketch`` numbers the corners."""
-    return _polyline_lines(sketch)[0]
+def sketch_profile(sketch):
+    """The sketch's ``Profile``, its corners numbered as ``fillet_sketch`` numbers them."""
+    return _sketch_profile(sketch)[0]
 
 
-def _corners(result, polyline, owners, forward):
-    m = len(polyline.points)
-    by_corner = {}
-    for segment in result.segments:
-        if segment.corner is not None:
-            by_corner.setdefault(segment.corner, []).append(segment)
+def _corners(result, owners, forward):
+    """The rounded corners of every wire, with the geometry and end each of its edges is."""
     corners = []
-    for vertex in sorted(by_corner):
-        k_in, k_out = (vertex - 1) % m, vertex
-        corners.append(_Corner(vertex, owners[k_in], END if forward[k_in] else START,
-                               owners[k_out], START if forward[k_out] else END,
-                               by_corner[vertex]))
+    for wire, path, wire_owners, wire_forward in zip(result.profile.wires, result.paths, owners, forward):
+        if path is None:
+            continue
+        m = len(wire.points)
+        by_corner = {}
+        for segment in path.segments:
+            if getattr(segment, "kind", None) is not None and segment.corner is not None:
+                by_corner.setdefault(segment.corner, []).append(segment)
+        for vertex in sorted(by_corner):
+            k_in, k_out = (vertex - 1) % m, vertex
+            corners.append(_Corner(wire.first + vertex, wire_owners[k_in], END if wire_forward[k_in] else START,
+                                   wire_owners[k_out], START if wire_forward[k_out] else END,
+                                   by_corner[vertex], wire, k_in, k_out))
     return corners
 
 
-def _curve_cuts(result, polyline, corners):
+def _curve_cuts(result, corners):
     """{(geometry, end): parameter} where a fillet next to a curved edge trims it: the
     curve's parameter at the setback (arc length from the corner along it: L_in on the
     incoming neighbour, L_out on the outgoing one)."""
-    m = len(polyline.points)
     cuts = {}
     for corner in corners:
-        k_in, k_out = (corner.vertex - 1) % m, corner.vertex
-        if k_in in polyline.curves:
-            curve = polyline.curves[k_in]
-            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - result.setbacks[corner.vertex])
-        if k_out in polyline.curves:
-            curve = polyline.curves[k_out]
-            cuts[(corner.line_out, corner.pos_out)] = curve.parameter(result.setbacks_out[corner.vertex])
+        record = result.corners[corner.vertex]
+        curves = corner.wire.curves
+        if corner.edge_in in curves:
+            curve = curves[corner.edge_in]
+            cuts[(corner.line_in, corner.pos_in)] = curve.parameter(curve.length - record.setback)
+        if corner.edge_out in curves:
+            curve = curves[corner.edge_out]
+            cuts[(corner.line_out, corner.pos_out)] = curve.parameter(record.setback_out)
     return cuts
 
 
@@ -213,7 +232,7 @@ def corner_curve(segments):
         return segment_curve(segments[0])
     first, second = segments
     if first.kind != SegmentKind.BEZIER or second.kind != SegmentKind.BEZIER:
-        raise ValueError("a corner of two segments must be two Bezier halves")
+        raise TypeError("a corner of two segments must be two Bezier halves")
     n = int(max(first.degree, second.degree))   # an asymmetric corner's lower half is elevated to n
     poles = to_vectors(np.vstack([elevate_degree(first.poles, n), elevate_degree(second.poles, n)[1:]]))
     curve = Part.BSplineCurve()
@@ -265,8 +284,8 @@ class _Plan:
     def _check_blocks(self, sketch):
         for constraint in self.constraints:
             if constraint.Type == "Block" and constraint.First in self.trimmed | self.consumed:
-                raise EulerFilletError(
-                    f"{object_label(sketch)}: line {constraint.First} is blocked and cannot be trimmed")
+                raise SketchRejectedError(f"line {constraint.First} is blocked and cannot be trimmed",
+                                          context=object_label(sketch))
 
     def _is_corner_joint(self, c):
         if c.Type != "Coincident":
@@ -613,40 +632,68 @@ def _hold_curve_joints(sketch, joints):
 
 def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
                   polygon_size=0, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, hold_joints=True):
-    """Round the corners of a polyline sketch in place with G2 Euler fillets.
+    """Round the corners of a sketch in place with G2 Euler fillets, like the Sketcher's own fillet.
 
-    ``corner_sizes`` as in ``make_fillet`` (one per entry of ``corners``: a number, or an
-    ``(in, out)`` pair of setbacks).  ``hold_joints=False`` joins the fillets by coincidence only, without the
-    pole constraints that keep the joints tangent and curvature-continuous
-    when the sketch is edited (a smaller system for the solver).
-    Returns a ``SketchFillet``.  Raises ``EulerFilletError`` (a ``ValueError``)
-    for a sketch that is not one polyline or sizes that do not fit; the
-    sketch is then left exactly as it was.
+    Parameters
+    ----------
+    sketch : Sketcher::SketchObject
+        Every wire of its normal geometry is rounded (construction geometry is ignored,
+        circles are kept as they are).
+    method, size_mode, size, corners, corner_sizes, polygon_size, max_polygon_size
+        As in ``make_fillet`` (corners numbered across the wires, or named ``"Vertex7"`` by
+        the sketch's shape).
+    hold_joints : bool
+        Hold the joints G2 through later edits with constraints on the fillets' poles
+        (False: coincident joints only, a smaller system for the solver).
+
+    Returns
+    -------
+    SketchFillet
+
+    Raises
+    ------
+    InputError, NoSolutionError
+        For a sketch that has nothing to round or sizes that do not fit; the sketch is then
+        left exactly as it was.
+
+    Examples
+    --------
+    >>> import FreeCAD, Part, Sketcher, freecad_euler
+    >>> doc = FreeCAD.newDocument("FilletSketchExample")
+    >>> sketch = doc.addObject("Sketcher::SketchObject", "Sketch")
+    >>> corners = [FreeCAD.Vector(*p) for p in ((0, 0, 0), (20, 0, 0), (20, 12, 0), (0, 12, 0))]
+    >>> lines = [Part.LineSegment(a, b) for a, b in zip(corners, corners[1:] + corners[:1])]
+    >>> _ = sketch.addGeometry(lines)
+    >>> _ = sketch.addConstraint([Sketcher.Constraint("Coincident", i, 2, (i + 1) % 4, 1) for i in range(4)])
+    >>> done = freecad_euler.fillet_sketch(sketch, size=2.0)
+    >>> len(done.fillet_geometry), done.degrees
+    (4, [5, 5, 5, 5])
+    >>> FreeCAD.closeDocument(doc.Name)
     """
     if getattr(sketch, "TypeId", None) != "Sketcher::SketchObject":
-        raise EulerFilletError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch")
-    polyline, owners, forward = _polyline_lines(sketch)
-    with named_errors(object_label(sketch)):
-        result = fillet_points(polyline.points, polyline.closed, polyline.curves, method=method,
-                               size_mode=size_mode, size=size, corners=corners, corner_sizes=corner_sizes,
-                               polygon_size=polygon_size, max_polygon_size=max_polygon_size)
-    report_tangent(object_label(sketch), check_corners(corners), result)
-    corner_list = _corners(result, polyline, owners, forward)
+        raise InputError(f"{object_label(sketch)}: not a sketch; fillet_sketch rounds a Sketcher sketch",
+                         argument="sketch")
+    profile, owners, forward = _sketch_profile(sketch)
+    options = fillet_options(method=method, size_mode=size_mode, size=size, corners=corners,
+                             corner_sizes=corner_sizes, polygon_size=polygon_size, max_polygon_size=max_polygon_size)
+    result = round_profile(profile, options)
+    report(profile.label, result)
+    corner_list = _corners(result, owners, forward)
     if not corner_list:
-        raise EulerFilletError(f"{object_label(sketch)}: no corner to round (all nearly straight or tangent)")
+        raise NoSolutionError("no corner to round (all nearly straight, tangent or refused)",
+                              context=object_label(sketch))
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            plan = _Plan(sketch, corner_list, hold_joints, _curve_cuts(result, polyline, corner_list))
+            plan = _Plan(sketch, corner_list, hold_joints, _curve_cuts(result, corner_list))
             fillet_index, construction, control = _apply(sketch, plan)
             sketch.recompute()        # solves; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
-                raise EulerFilletError(f"{object_label(sketch)}: the sketch solver rejected the fillets")
+                raise SketchRejectedError("the sketch solver rejected the fillets", context=object_label(sketch))
     except Exception:
         if sketch_state(sketch) != state_of(*snapshot):
             _restore(sketch, snapshot)
         raise
     ids = [fillet_index[vertex] for vertex in sorted(fillet_index)]
-    degrees = [int(d) for d in per_corner(result.degrees)]
+    degrees = [int(result.corners[vertex].degree) for vertex in sorted(fillet_index)]
     return SketchFillet(result, degrees, ids, construction, control)
-

@@ -20,11 +20,12 @@ from .curves.clothoid import ClothoidCorner, clothoid_corner, fresnel
 from .checks import MAX_TANGENT_ERROR, REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
 from .fillets.corner import CornerFillet, corner_fillet
 from .curves.curvature import curvature, integrate
-from .errors import EulerFilletError
+from .errors import EulerFilletError, InputError, NoSolutionError
 from .blends.hermite import Blend, hermite_2d, solve_hermite
 from .blends.hermite_g2 import G2Blend, hermite_g2
 from .fairness.monotone import critical_angle, curvature_is_monotone, half_is_monotone
-from .methods import BEZIER, BSPLINE, METHODS, EulerMethod, half_polygon, max_curvature_unit, method_of
+from .methods import BEZIER, BSPLINE, METHOD_VALUES, METHODS, EulerMethod, half_polygon, max_curvature_unit, method_of
+from .sizes import SIZE_KINDS, SIZE_MODE_VALUES, SizeKind, size_kind_of
 from .curves.polygon import (
     DEFAULT_MAX_POLYGON_SIZE,
     FIRST_POLYGON_SIZE,
@@ -32,7 +33,9 @@ from .curves.polygon import (
     MIN_POLYGON_SIZE,
     euler_polygon,
 )
-from .fillets.polyline import FilletResult, fillet_polyline
+from .fillets.edges import CircularArc, CurvedEdge, CurveStretch
+from .fillets.path import CornerRecord, CornerStatus, RoundedPath, fillet_path
+from .fillets.polyline import fillet_polyline
 from .curves.segments import Segment, SegmentKind
 from .blends.space import blend_3d, middle_plane
 
@@ -52,7 +55,20 @@ __all__ = [
     "CornerFillet",
     "EulerFilletError",
     "EulerMethod",
-    "FilletResult",
+    "RoundedPath",
+    "CornerRecord",
+    "CornerStatus",
+    "CircularArc",
+    "CurvedEdge",
+    "CurveStretch",
+    "InputError",
+    "NoSolutionError",
+    "METHOD_VALUES",
+    "SIZE_KINDS",
+    "SIZE_MODE_VALUES",
+    "SizeKind",
+    "size_kind_of",
+    "fillet_path",
     "G2Blend",
     "Segment",
     "SegmentKind",

@@ -1,5 +1,6 @@
-"""Input checks of every core entry point: each refusal is an EulerFilletError naming the
-argument (or the corner) at fault.
+"""Input checks of every core entry point: each refusal is an InputError naming the
+argument (and the corner) at fault, or a NoSolutionError where valid data cannot be rounded
+(a corner too close to a reversal).
 
 Numbers are real numbers only: booleans, strings, complex values and None are refused,
 never converted.  Coordinates lie within +-MAX_COORDINATE; lengths (edges, sizes) are
@@ -10,14 +11,13 @@ tangent by less than MAX_TANGENT_ERROR.
 """
 from __future__ import annotations
 
-import math
 import numbers
 from typing import Callable, Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import EulerFilletError
+from .errors import InputError, NoSolutionError
 from .curves.polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, MIN_POLYGON_SIZE
 from .numerics.vectors import unit_vector
 
@@ -57,19 +57,19 @@ def is_real(value: object) -> bool:
 def real_array(values: ArrayLike, what: str, noun: str = "an array of numbers") -> FloatArray:
     """values as a float array, refusing anything but real numbers (no bool, str, complex)."""
     if isinstance(values, (str, bytes)):
-        raise EulerFilletError(f"{what}: not {noun}: got the string {values!r}")
+        raise InputError(f"{what}: not {noun}: got the string {values!r}", argument=what)
     try:
         array = np.asarray(values)
     except (TypeError, ValueError) as exc:
-        raise EulerFilletError(f"{what}: not {noun} ({exc})") from None
+        raise InputError(f"{what}: not {noun} ({exc})", argument=what) from None
     kind = array.dtype.kind
     if kind == "O":
         bad = next((v for v in array.reshape(-1) if not is_real(v)), None)
         if bad is not None:
-            raise EulerFilletError(f"{what}: not {noun}: got {bad!r}")
+            raise InputError(f"{what}: not {noun}: got {bad!r}", argument=what)
     elif kind not in "iuf":
         names = {"b": "booleans", "c": "complex numbers", "U": "strings", "S": "strings"}
-        raise EulerFilletError(f"{what}: not {noun}: got {names.get(kind, array.dtype.name)}")
+        raise InputError(f"{what}: not {noun}: got {names.get(kind, array.dtype.name)}", argument=what)
     return array.astype(float)
 
 
@@ -77,13 +77,13 @@ def as_points(points: ArrayLike, what: str) -> FloatArray:
     """A float (m, 2|3) array of finite points within +-MAX_COORDINATE."""
     array = real_array(points, what)
     if array.ndim != 2 or array.shape[1] not in (2, 3):
-        raise EulerFilletError(f"{what}: expected points of 2 or 3 coordinates, got shape {array.shape}")
+        raise InputError(f"{what}: expected points of 2 or 3 coordinates, got shape {array.shape}", argument=what)
     if not (np.abs(array) <= MAX_COORDINATE).all():
         k = first_true(~np.isfinite(array).all(axis=1))
         if k is not None:
-            raise EulerFilletError(f"{what}: point {k} is not finite (NaN or infinity)")
+            raise InputError(f"{what}: point {k} is not finite (NaN or infinity)", argument=what)
         k = first_true((np.abs(array) > MAX_COORDINATE).any(axis=1))
-        raise EulerFilletError(f"{what}: point {k} has a coordinate beyond +-{MAX_COORDINATE:g}")
+        raise InputError(f"{what}: point {k} has a coordinate beyond +-{MAX_COORDINATE:g}", argument=what)
     return array
 
 
@@ -91,9 +91,9 @@ def as_vector(value: ArrayLike, what: str, dim: int, noun: str = "an array of nu
     """One finite vector of dim coordinates (any magnitude)."""
     array = real_array(value, what, noun)
     if array.shape != (dim,):
-        raise EulerFilletError(f"{what}: expected {dim} coordinates, got shape {array.shape}")
+        raise InputError(f"{what}: expected {dim} coordinates, got shape {array.shape}", argument=what)
     if not np.isfinite(array).all():
-        raise EulerFilletError(f"{what}: not finite (NaN or infinity)")
+        raise InputError(f"{what}: not finite (NaN or infinity)", argument=what)
     return array
 
 
@@ -106,7 +106,7 @@ def check_tangent(value: ArrayLike, what: str, dim: int) -> FloatArray:
     """A finite, non-zero dim-vector, normalised."""
     v = as_vector(value, what, dim, "a vector of numbers")
     if not v.any():
-        raise EulerFilletError(f"{what}: a tangent must be a non-zero vector")
+        raise InputError(f"{what}: a tangent must be a non-zero vector", argument=what)
     return unit_vector(v)
 
 
@@ -117,10 +117,10 @@ def check_lengths(differences: FloatArray, name: Callable[[int], str], minimum: 
     if k is not None:
         length = float(np.abs(differences[k]).max())
         if length == 0.0:
-            raise EulerFilletError(f"{name(k)} has zero length")
-        raise EulerFilletError(
+            raise InputError(f"{name(k)} has zero length", argument="points")
+        raise InputError(
             f"{name(k)} is {length:.3g} long, below {minimum:.3g}: lengths that small lose precision in "
-            f"floating point"
+            f"floating point", argument="points"
         )
 
 
@@ -129,7 +129,7 @@ def check_chord(ps: ArrayLike, pe: ArrayLike, dim: int) -> tuple[FloatArray, Flo
     MIN_CHORD apart."""
     p_s, p_e = as_point(ps, "P_S", dim), as_point(pe, "P_E", dim)
     if np.array_equal(p_s, p_e):
-        raise EulerFilletError("P_S and P_E coincide: a blend needs a chord of non-zero length")
+        raise InputError("P_S and P_E coincide: a blend needs a chord of non-zero length", argument="P_E")
     check_lengths((p_e - p_s)[None], lambda _: "the chord P_S P_E", MIN_CHORD)
     return p_s, p_e
 
@@ -140,17 +140,15 @@ def positive_sizes(values: ArrayLike, labels: Sequence[int], what: str,
     sizes = real_array(values, what, "a number or a sequence of numbers").reshape(-1)
     k = first_true(~(np.isfinite(sizes) & (sizes > 0.0)))
     if k is not None:
-        raise EulerFilletError(f"corner {labels[k]}: {what} must be a finite number > 0, got {sizes[k]!r}")
+        raise InputError(f"{what} must be a finite number > 0, got {sizes[k]!r}", argument=what, corner=labels[k])
     k = first_true(sizes > upper)
     if k is not None:
         range_text = "in (0, 0.5]" if upper == 0.5 else f"at most {upper:g}"
-        raise EulerFilletError(f"corner {labels[k]}: {what} must be {range_text}, got {sizes[k]:g}")
+        raise InputError(f"{what} must be {range_text}, got {sizes[k]:g}", argument=what, corner=labels[k])
     k = first_true(sizes < MIN_LENGTH) if upper > 1.0 else None
     if k is not None:
-        raise EulerFilletError(
-            f"corner {labels[k]}: {what} {sizes[k]:.3g} is below {MIN_LENGTH:g}: sizes that small lose "
-            f"precision in floating point"
-        )
+        raise InputError(f"{what} {sizes[k]:.3g} is below {MIN_LENGTH:g}: sizes that small lose precision in "
+                         f"floating point", argument=what, corner=labels[k])
     return sizes
 
 
@@ -160,48 +158,41 @@ def one_size(sizes: dict[str, object]) -> tuple[str, object]:
     if len(given) != 1:
         names = ", ".join(sizes)
         found = ", ".join(k for k, _ in given) or "none"
-        raise EulerFilletError(f"give exactly one size argument of {names} (got {found})")
+        raise InputError(f"give exactly one size argument of {names} (got {found})", argument="size")
     return given[0]
 
 
-def integer(value: object, what: str) -> int:
-    """An integral real number (not a boolean) as an int."""
-    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
-        return int(value)
-    if not is_real(value) or not math.isfinite(value) or value != math.floor(value):
-        raise EulerFilletError(f"{what} must be a whole number, got {value!r}")
-    return int(value)
+def is_integer(value: object) -> bool:
+    """A Python or numpy integer, not a boolean (a float such as 5.0 is not one, as FreeCAD's
+    integer properties refuse it)."""
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+
+
+def integer_in(value: object, what: str, low: int, high: int, automatic: bool = False) -> int:
+    """An integer (``is_integer``) from low to high; with ``automatic``, also None or 0 (-> 0)."""
+    if automatic and (value is None or (is_integer(value) and value == 0)):
+        return 0
+    if not (is_integer(value) and low <= value <= high):  # type: ignore[operator]
+        allowed = f"{'0 (automatic) or ' if automatic else ''}a whole number from {low} to {high}"
+        raise InputError(f"{what} must be {allowed}, got {value!r}", argument=what)
+    return int(value)  # type: ignore[call-overload]
 
 
 def check_max_polygon_size(value: object) -> int:
     """The automatic choice's search limit, in [FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE]."""
-    limit = integer(value, "max_polygon_size")
-    if not FIRST_POLYGON_SIZE <= limit <= MAX_POLYGON_SIZE:
-        raise EulerFilletError(
-            f"max_polygon_size must be between {FIRST_POLYGON_SIZE} and {MAX_POLYGON_SIZE}, got {limit}"
-        )
-    return limit
+    return integer_in(value, "max_polygon_size", FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE)
 
 
 def check_polygon_size(value: object) -> Optional[int]:
     """A fixed polygon size in [MIN_POLYGON_SIZE, MAX_POLYGON_SIZE], or None (None or 0:
     automatic)."""
-    if value is None:
-        return None
-    fixed = integer(value, "polygon_size")
-    if fixed == 0:
-        return None
-    if not MIN_POLYGON_SIZE <= fixed <= MAX_POLYGON_SIZE:
-        raise EulerFilletError(
-            f"polygon_size must be 0 (automatic) or between {MIN_POLYGON_SIZE} and {MAX_POLYGON_SIZE}, got {fixed}"
-        )
-    return fixed
+    return integer_in(value, "polygon_size", MIN_POLYGON_SIZE, MAX_POLYGON_SIZE, automatic=True) or None
 
 
 def flag(value: object, what: str) -> bool:
     """A boolean argument: True or False only."""
     if not isinstance(value, (bool, np.bool_)):
-        raise EulerFilletError(f"{what} must be True or False, got {value!r}")
+        raise InputError(f"{what} must be True or False, got {value!r}", argument=what)
     return bool(value)
 
 
@@ -211,13 +202,11 @@ def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
         return
     k = first_true(alpha < STRAIGHT_TOLERANCE)
     if k is not None:
-        raise EulerFilletError(f"corner {labels[k]}: the edges are collinear, there is no corner to round")
+        raise InputError("the edges are collinear, there is no corner to round", argument="points", corner=labels[k])
     k = first_true(alpha > np.pi - REVERSAL_TOLERANCE)
     if k is not None:
-        raise EulerFilletError(
-            f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg is too close to a "
-            f"reversal (180 deg) to be rounded"
-        )
+        raise NoSolutionError(f"turning angle {np.degrees(alpha[k]):.6g} deg is too close to a reversal (180 deg) to "
+                              f"be rounded", corner=labels[k])
 
 
 def resolution_floor(magnitude: FloatArray) -> FloatArray:
@@ -232,11 +221,11 @@ def check_resolved(first_edge: FloatArray, magnitude: FloatArray, setback: Float
     floor = resolution_floor(magnitude)
     k = first_true(~(first_edge >= floor))
     if k is not None:
-        raise EulerFilletError(
-            f"corner {labels[k]}: setback {setback[k]:.3g} is too small for coordinates of magnitude "
+        raise InputError(
+            f"setback {setback[k]:.3g} is too small for coordinates of magnitude "
             f"{magnitude[k]:.3g}: its first pole edge {first_edge[k]:.3g} is below {floor[k]:.3g}, the "
-            f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent"
-        )
+            f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent", argument="setback",
+            corner=labels[k])
 
 
 
@@ -251,7 +240,7 @@ def check_reversal(ts: FloatArray, te: FloatArray, chord: FloatArray) -> None:
     s = ts + te
     side = ts - (ts @ c) * c
     if np.sqrt(s @ s) <= PARALLEL_TOLERANCE and np.sqrt(side @ side) <= PARALLEL_TOLERANCE:
-        raise EulerFilletError(
+        raise InputError(
             "T_S = -T_E along the chord: the blend would have to reverse on its own chord, "
-            "no plane and no turning sense is defined"
+            "no plane and no turning sense is defined", argument="T_E"
         )

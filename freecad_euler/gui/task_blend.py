@@ -6,7 +6,7 @@ from PySide import QtGui
 
 from freecad_euler.app.blend_feature import CONTINUITY_VALUES
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.gui import console
 from freecad_euler.gui.messages import CONTEXT, translate
 from freecad_euler.gui.selection import is_euler_feature

@@ -19,8 +19,8 @@ import FreeCADGui
 from PySide import QtCore, QtGui
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
-from freecad_euler.app.polyline_source import corners_at
+from freecad_euler.app.profile import corners_at
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.gui import console, selection
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 from freecad_euler.gui.task_panel import TaskPanel
@@ -47,16 +47,6 @@ def combs_of(fillet):
             if source is not None and source[0] is fillet:
                 combs.append(parent)
     return combs
-
-
-def _shortest_edge(points, closed):
-    import numpy as np
-
-    pts = np.asarray(points, dtype=float)
-    steps = np.diff(np.vstack([pts, pts[:1]]) if closed else pts, axis=0)
-    lengths = np.linalg.norm(steps, axis=1)
-    lengths = lengths[lengths > 0]
-    return float(lengths.min()) if len(lengths) else 1.0
 
 
 def display_decimals():
@@ -114,21 +104,19 @@ class FilletTaskPanel(TaskPanel):
         if self.base is None:
             raise ValueError("no polyline to round")
         super().__init__(self.base.Document)
+        from freecad_euler.app.profile import read_profile, tangent_corners
+
         if self.in_sketch:
-            from freecad_euler.app.sketch_fillet import sketch_polyline
+            from freecad_euler.app.sketch_fillet import sketch_profile
 
-            polyline = sketch_polyline(self.base)
+            self.profile = sketch_profile(self.base)
         else:
-            from freecad_euler.app.polyline_source import read_polyline
-
-            polyline = read_polyline(fillet.Base if fillet is not None else self.base)
-        self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
-        from freecad_euler.core.fillets.path import tangent_vertices
-
-        self.tangent = set(tangent_vertices(self.points, self.curves, self.closed))   # not selectable
-        self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
+            self.profile = read_profile(fillet.Base if fillet is not None else self.base)
+        self.profile.check_has_corners()
+        self.tangent = set(tangent_corners(self.profile))   # not selectable
+        self.base_corners = self.profile.picked    # named by the edited fillet's Base sub-elements
         if picked:
-            corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
+            corners = sorted({i for i in corners_at(picked, self.profile) if i is not None})
 
         options = self._initial_options(method, corners)
         self.form = self._build_form(options)
@@ -138,7 +126,7 @@ class FilletTaskPanel(TaskPanel):
 
     # -- initial values ------------------------------------------------------
     def _initial_options(self, method, corners):
-        shortest = _shortest_edge(self.points, self.closed)
+        shortest = self.profile.shortest_edge()
         values = {mode: 0.2 * shortest for mode in LENGTH_MODES}
         values["EdgeFraction"] = DEFAULT_FRACTION
         options = dict(method=method, size_mode="EdgeFraction", values=values,
@@ -146,14 +134,12 @@ class FilletTaskPanel(TaskPanel):
                        polygon_size=0, comb=not self.in_sketch, comb_scale=0.0)
         fillet = self.fillet
         if fillet is not None:
-            from freecad_euler.app.fillet_feature import stored_corner_sizes
-            from freecad_euler.app.fillet_options import size_corners
+            from freecad_euler.app.fillet_feature import corner_sizes_of
 
             picked = set(fillet.Corners) | set(self.base_corners)
             combs = combs_of(fillet)
             # the stored sizes follow Corners, or with Corners empty the corners picked on Base
-            options["corner_sizes"] = dict(zip(size_corners(fillet.Corners, self.base_corners),
-                                               stored_corner_sizes(fillet, self.base_corners) or []))
+            options["corner_sizes"] = corner_sizes_of(fillet, self.profile)
             options.update(method=fillet.Method, size_mode=fillet.SizeMode,
                            corners=sorted(picked), max_polygon_size=fillet.MaxPolygonSize,
                            polygon_size=fillet.PolygonSize, comb=bool(combs),
@@ -162,8 +148,7 @@ class FilletTaskPanel(TaskPanel):
         return options
 
     def interior_vertices(self):
-        count = len(self.points)
-        return list(range(count)) if self.closed else list(range(1, count - 1))
+        return self.profile.corners
 
     # -- the form ------------------------------------------------------------
     def _build_form(self, options):
@@ -174,9 +159,15 @@ class FilletTaskPanel(TaskPanel):
         grid = QtGui.QFormLayout()
         layout.addLayout(grid)
 
-        shape = translate(CONTEXT, "closed") if self.closed else translate(CONTEXT, "open")
-        label = QtGui.QLabel(translate(CONTEXT, "Polyline: <b>{}</b> ({} vertices, {})").format(
-            self.base.Label, len(self.points), shape))
+        wires = self.profile.wires
+        if len(wires) == 1:
+            shape = translate(CONTEXT, "closed") if wires[0].closed else translate(CONTEXT, "open")
+            text = translate(CONTEXT, "Polyline: <b>{}</b> ({} vertices, {})").format(
+                self.base.Label, len(wires[0].points), shape)
+        else:
+            text = translate(CONTEXT, "Profile: <b>{}</b> ({} wires, {} vertices)").format(
+                self.base.Label, len(wires), len(self.profile.names))
+        label = QtGui.QLabel(text)
         label.setObjectName("baseLabel")
         label.setWordWrap(True)
         grid.addRow(label)
@@ -297,7 +288,7 @@ class FilletTaskPanel(TaskPanel):
 
     def _corner_text(self, vertex, info):
         decimals = display_decimals()
-        x, y = (round(float(c), decimals) + 0.0 for c in self.points[vertex][:2])   # no "-0.00"
+        x, y = (round(float(c), decimals) + 0.0 for c in self.profile.point(vertex)[:2])   # no "-0.00"
         text = translate(CONTEXT, "Vertex {}").format(vertex) + f"  ({x:.{decimals}f}, {y:.{decimals}f})"
         return text + (f"  —  {info}" if info else "")
 
@@ -405,17 +396,18 @@ class FilletTaskPanel(TaskPanel):
         options = self.options()
         if self.selectable_items() and not self.checked_corners():
             raise ValueError(translate(CONTEXT, "no corner is selected; check at least one corner"))
-        from freecad_euler.app.fillet_feature import build_fillet, rounded_wire
-        from freecad_euler.app.fillet_options import check_options
+        from freecad_euler.app.fillet_feature import build_fillet
+        from freecad_euler.app.fillet_options import fillet_options
+        from freecad_euler.app.profile import read_profile
 
-        if self.in_sketch:
-            return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, check_options(**options))
-        return build_fillet((self.base, []), **options)
+        profile = self.profile if self.in_sketch else read_profile((self.base, []))
+        return build_fillet(profile, fillet_options(**options))
 
     def _show_result(self, result):
         """The degree (or polygon size) of each rounded corner, in the list and below it."""
-        degrees = dict(result.degrees) if result is not None else {}
-        sizes = dict(result.polygon_sizes) if result is not None else {}
+        rounded = [r for r in result.corners.values() if r.status == "rounded"] if result is not None else []
+        degrees = {r.vertex: r.degree for r in rounded}
+        sizes = {r.vertex: r.polygon_size for r in rounded}
         skipped = set(result.skipped) if result is not None else set()
         self.corner_list.blockSignals(True)
         for item in self.corner_items():
@@ -479,15 +471,12 @@ class FilletTaskPanel(TaskPanel):
 
     def _update_lines(self, options):
         from freecad_euler.app.comb_feature import PROPERTIES as COMB_PROPERTIES
-        from freecad_euler.app.fillet_feature import PROPERTIES, corner_size_properties
-        from freecad_euler.app.fillet_options import check_corner_sizes
+        from freecad_euler.app.fillet_options import fillet_options
 
         fillet = self.fillet
-        pairs = check_corner_sizes(options.pop("corner_sizes", None), options["corners"], options["size_mode"])
-        sizes, sizes_out = corner_size_properties(pairs)
+        properties = fillet_options(**options).properties()
         lines = console.assign(fillet, {"Base": (self.base, [])})
-        lines += console.assign(fillet, {PROPERTIES[key]: value for key, value in options.items()})
-        lines += console.assign(fillet, {"CornerSizes": sizes, "CornerSizesOut": sizes_out})
+        lines += console.assign(fillet, properties)
         combs = combs_of(fillet)
         if not self.comb.isChecked():
             return lines + [f"App.ActiveDocument.removeObject({console.literal(c.Name)})" for c in combs]

@@ -10,7 +10,8 @@ floating window while another workbench's task dialog is open.
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-from freecad_euler.app.fillet_options import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHODS
+from freecad_euler.core.curves.polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE
+from freecad_euler.core.methods import METHODS
 from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate

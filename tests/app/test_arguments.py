@@ -4,6 +4,7 @@ size, and a bad argument refused with ``EulerFilletError`` before anything chang
 import re
 import warnings
 
+import numpy as np
 import pytest
 
 import FreeCAD
@@ -11,10 +12,10 @@ import FreeCAD
 import freecad_euler
 from freecad_euler.app.comb_feature import MAX_SAMPLES, MIN_SAMPLES, CurvatureComb
 from freecad_euler.app.fillet_feature import EulerFillet
-from freecad_euler.app.fillet_options import (FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHOD_VALUES, METHODS,
-                                              MIN_POLYGON_SIZE)
-from freecad_euler.app.polyline_source import MATCH_TOLERANCE, corners_at
-from freecad_euler.core import BEZIER, BSPLINE, EulerFilletError
+from freecad_euler.app.profile import MATCH_TOLERANCE, Profile, ProfileWire, corners_at
+from freecad_euler.core import BEZIER, BSPLINE, EulerFilletError, InputError, NoSolutionError
+from freecad_euler.core.curves.polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, MIN_POLYGON_SIZE
+from freecad_euler.core.methods import METHOD_VALUES, METHODS
 from helpers import (V, document_state, hexagon_sketch, line, polyline_sketch,  # noqa: F401
                      regular_polygon, reopened, skew_lines)
 
@@ -31,7 +32,7 @@ def assert_refused(doc, call, message):
         warnings.simplefilter("error")
         with pytest.raises(EulerFilletError, match=re.escape(message)) as caught:
             call()
-    assert type(caught.value) is EulerFilletError
+    assert isinstance(caught.value, EulerFilletError)
     assert document_state(doc) == before
     assert list(doc.UndoNames) == undo
 
@@ -79,7 +80,7 @@ def test_corners_not_a_list(doc, hexagon_sketch):
     assert_refused(doc, lambda: freecad_euler.make_fillet(hexagon_sketch, size=1.0, corners=3), message)
     assert_refused(doc, lambda: freecad_euler.fillet_sketch(hexagon_sketch, size=1.0, corners=3), message)
     assert_refused(doc, lambda: freecad_euler.make_fillet(hexagon_sketch, size=1.0, corners=[1, "2"]),
-                   "corners must be vertex indices (whole numbers >= 0), got '2'")
+                   "corner indices must be integers or vertex names such as 'Vertex3', got '2'")
 
 
 def test_vertex_that_does_not_exist(doc, hexagon_sketch):
@@ -138,7 +139,7 @@ def test_objects_without_a_shape(doc, skew_lines):
 
 def test_method_table_is_shared_by_the_features():
     assert METHOD_VALUES == ["Bezier", "BSpline"]
-    assert [(m.value, m.key) for m in METHODS] == [("Bezier", BEZIER.name), ("BSpline", BSPLINE.name)]
+    assert [(m.value, m.name) for m in METHODS] == [("Bezier", BEZIER.name), ("BSpline", BSPLINE.name)]
     assert [m.label for m in METHODS] == ["Euler Bézier", "Euler B-spline"]
     for proxy in (EulerFillet, freecad_euler.app.blend_feature.EulerBlend):
         method = [row for row in proxy.INPUTS if row[1] == "Method"][0]
@@ -285,9 +286,11 @@ SQUARE = [(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)]
 def test_corners_at_matches_within_the_tolerance():
     near, far = 0.5 * MATCH_TOLERANCE * 10.0, 2.0 * MATCH_TOLERANCE * 10.0
     targets = [(10.0 + near, 0.0, 0.0), (10.0 + far, 0.0, 0.0), (0.0, 10.0, 0.0), (0.0, 0.0, 0.0)]
-    assert corners_at(targets, SQUARE, closed=True) == [1, None, 3, 0]
-    assert corners_at(targets, SQUARE, closed=False) == [1, None, None, None]   # ends of an open one
-    assert corners_at(targets, [], closed=True) == [None] * 4
+    names = [f"Vertex{i}" for i in range(1, 5)]
+    assert corners_at(targets, Profile([ProfileWire(np.array(SQUARE), True, {}, names)], None)) == [1, None, 3, 0]
+    assert corners_at(targets, Profile([ProfileWire(np.array(SQUARE), False, {}, names)], None)) == \
+        [1, None, None, None]   # ends of an open one
+    assert corners_at(targets, Profile([], None)) == [None] * 4
 
 
 def test_open_polyline_edge_picks_its_corner_and_an_end_vertex_is_refused(doc):
@@ -297,7 +300,7 @@ def test_open_polyline_edge_picks_its_corner_and_an_end_vertex_is_refused(doc):
     assert list(fillet.RoundedCorners) == [1]
     end = [f"Vertex{i}" for i, v in enumerate(sketch.Shape.Vertexes, 1) if (v.Point - points[0]).Length == 0][0]
     assert_refused(doc, lambda: freecad_euler.make_fillet((sketch, [end]), size=1.0),
-                   f"Open: {end} is not a corner of the polyline")
+                   f"Open: {end} is not a corner")
 
 
 def test_fillet_sketch_without_undo_leaves_no_transaction_open(doc, hexagon_sketch):

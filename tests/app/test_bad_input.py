@@ -69,10 +69,7 @@ def face_with_hole(doc):
 
 
 BAD_BASES = [
-    (short_arc, "corner 1: setback 1 is longer than the neighbouring curved edge 1-2"),
-    (reversing_bspline, "corner [01]: .*reversal"),
-    (two_triangles, "disconnected"),
-    (face_with_hole, "disconnected"),
+    (reversing_bspline, r"corner [01] \(Vertex\d\): .*reversal"),
     (branched, "branched|more than two edges"),
     (only_construction, "only construction geometry"),
     (empty, "empty"),
@@ -99,8 +96,35 @@ def test_make_fillet_rejects_bad_base(doc, make_base, message):
     assert document_state(doc) == before
 
 
-@pytest.mark.parametrize("make_base, message", [b for b in BAD_BASES if b[0] is not face_with_hole],
-                         ids=[b[0].__name__ for b in BAD_BASES if b[0] is not face_with_hole])
+@pytest.mark.parametrize("entry", ("make_fillet", "fillet_sketch"))
+def test_a_corner_no_fillet_fits_is_left_sharp_while_the_others_are_rounded(doc, console, entry):
+    """Rounding every corner: the one whose arc is shorter than the setback is reported and
+    left sharp; asked for by itself, it refuses the fillet, naming it and what would fit."""
+    sketch = short_arc(doc)
+    console()
+    done = getattr(freecad_euler, entry)(sketch, size_mode="Setback", size=1.0)
+    result = done.result if entry == "fillet_sketch" else done.Proxy
+    refused = list(done.RefusedCorners) if entry == "make_fillet" else sorted(done.result.refused)
+    rounded = list(done.RoundedCorners) if entry == "make_fillet" else done.result.rounded
+    assert refused == [1, 2] and rounded == [0], result    # the arc is too short for both its corners
+    printed = console()
+    assert re.search(r"Bad: corner 1 \(Vertex\d\): setback 1 is longer than the neighbouring curved edge 1-2 of "
+                     r"length 0\.\d+; a setback of at most 0\.\d+ fits -- left sharp", printed), printed
+    with pytest.raises(EulerFilletError, match=r"Bad: corner 1 \(Vertex\d\): setback 1 is longer than the "
+                                               r"neighbouring curved edge"):
+        getattr(freecad_euler, entry)(sketch, size_mode="Setback", size=1.0, corners=[1])
+
+
+@pytest.mark.parametrize("make_base, corners", [(two_triangles, 6), (face_with_hole, 8)])
+def test_every_wire_of_the_base_is_rounded(doc, make_base, corners):
+    base = make_base(doc)
+    fillet = freecad_euler.make_fillet(base, size_mode="Setback", size=1.0, comb=False)
+    assert list(fillet.RoundedCorners) == list(range(corners)) and list(fillet.RefusedCorners) == []
+    assert len(fillet.Shape.Wires) == 2 and all(w.isClosed() for w in fillet.Shape.Wires)
+    assert len(fillet.Shape.Edges) == 3 * corners
+
+
+@pytest.mark.parametrize("make_base, message", BAD_BASES, ids=[b[0].__name__ for b in BAD_BASES])
 def test_fillet_sketch_rejects_bad_sketch(doc, make_base, message):
     doc.UndoMode = 1
     sketch = make_base(doc)
@@ -139,12 +163,13 @@ def test_recompute_marks_the_feature_invalid(doc, hexagon_sketch):
     assert "Invalid" not in fillet.State
 
 
-def test_base_turning_bad_marks_the_feature_invalid(doc, hexagon_sketch):
+def test_a_circle_added_to_the_base_passes_through(doc, hexagon_sketch):
     fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0, comb=False)
     hexagon_sketch.addGeometry(Part.Circle(V(0, 0, 0), V(0, 0, 1), 2.0), False)
     doc.recompute()
-    assert "Invalid" in fillet.State
-    assert "disconnected" in fillet.getStatusString() or "Circle" in fillet.getStatusString()
+    assert "Invalid" not in fillet.State and list(fillet.RoundedCorners) == list(range(6))
+    circles = [e for e in fillet.Shape.Edges if isinstance(e.Curve, Part.Circle)]
+    assert len(fillet.Shape.Wires) == 2 and len(circles) == 1 and circles[0].Curve.Radius == pytest.approx(2.0)
 
 
 @pytest.mark.parametrize("undo_mode", [0, 1])
@@ -218,9 +243,7 @@ def fillet_of(sketch):
 
 
 BASE_EDITS = [
-    (corner_arc, "setback 12 is longer than the neighbouring"),
-    (corner_bspline, "reversal"),
-    (extra_triangle, "disconnected"),
+    (corner_arc, "setbacks 12 \\+ 12 overlap on the edge"),
     (all_construction, "only construction geometry"),
     (emptied, "empty"),
     (size_too_large, "overlap"),
@@ -242,15 +265,26 @@ def test_recompute_of_a_broken_base_marks_the_feature_invalid(doc, hexagon_sketc
     assert [tuple(v.Point) for v in fillet.Shape.Vertexes] == good     # the last good shape stays
 
 
-def test_recompute_of_a_holed_face_base_marks_the_feature_invalid(doc, console):
+@pytest.mark.parametrize("edit, rounded", [(extra_triangle, 9), (corner_bspline, 4)],
+                         ids=["extra_triangle", "corner_bspline"])
+def test_recompute_after_a_base_edit_rounds_what_fits(doc, hexagon_sketch, console, edit, rounded):
+    """A wire added to the base is rounded too; a corner that no longer fits is left sharp and said so."""
+    fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="Setback", size=1.0)
+    console()
+    edit(hexagon_sketch)
+    doc.recompute()
+    assert fillet.isValid() and len(fillet.RoundedCorners) == rounded
+    if rounded < 6:
+        assert re.search(r"Hexagon: corner \d \(Vertex\d\): .*reversal.* -- left sharp", console())
+
+
+def test_recompute_of_a_holed_face_base_rounds_the_hole(doc):
     base = doc.addObject("Part::Feature", "Square")
     base.Shape = Part.makePolygon(regular_polygon(4) + [regular_polygon(4)[0]])
     fillet = freecad_euler.make_fillet(base, size_mode="Setback", size=1.0, comb=False)
-    console()
     base.Shape = face_with_hole(doc).Shape
     doc.recompute()
-    assert not fillet.isValid()
-    assert f"{fillet.Label}: Square: the edges form 2 disconnected" in console()
+    assert fillet.isValid() and list(fillet.RoundedCorners) == list(range(8))
 
 
 def tight_hook(doc):
@@ -267,9 +301,10 @@ def test_no_fair_fillet_next_to_a_tight_arc(doc, entry):
     sketch = tight_hook(doc)
     before, sketch_before = document_state(doc), sketch_state(sketch)
     make = getattr(freecad_euler, entry)
-    with pytest.raises(EulerFilletError, match="Bad: corner 1: .* leaves no fair fillet .* up to polygon size 8"):
+    with pytest.raises(EulerFilletError, match=r"Bad: corner 1 \(Vertex\d\): .* leaves no fair fillet .* up to polygon "
+                                               r"size 8"):
         make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=8)
     assert document_state(doc) == before and sketch_state(sketch) == sketch_before
     done = make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=9)
-    polygon_sizes = done.PolygonSizes if entry == "make_fillet" else list(done.result.polygon_sizes.values())
+    polygon_sizes = done.PolygonSizes if entry == "make_fillet" else done.result.column("polygon_size")
     assert list(polygon_sizes) == [9]

@@ -6,7 +6,6 @@ import pytest
 import FreeCAD
 
 import freecad_euler
-from freecad_euler.app.fillet_feature import stored_corner_sizes
 from freecad_euler.core.errors import EulerFilletError
 from helpers import (curvature_samples, extremum_count, fillets_of, is_line, joint_gaps, polyline_sketch,  # noqa: F401
                      reopened, vertex_points)
@@ -48,7 +47,7 @@ def test_pairs_and_numbers_per_corner(square, method):
     fillet = freecad_euler.make_fillet(square, method=method, size=4.0, corners=[0, 1, 2, 3],
                                        corner_sizes=[(3.0, 5.0), 0, 6.0, (0, 2.5)])
     assert list(fillet.CornerSizes) == [3.0, 0.0, 6.0, 0.0]
-    assert list(fillet.CornerSizesOut) == [5.0, 0.0, 0.0, 2.5]
+    assert list(fillet.CornerSizesOut) == [5.0, 0.0, 6.0, 2.5]     # a number x is (x, x); 0 the common size
     # corner 0 at (0, 0): in along 3-0 (from (0, 30)), out along 0-1; setbacks per edge
     assert line_ends(fillet.Shape) == edges(((5, 0), (36, 0)), ((40, 4), (40, 24)), ((34, 30), (4, 30)),
                                             ((0, 27.5), (0, 3)))
@@ -82,16 +81,16 @@ def test_feature_recomputes_with_edited_sizes(doc, square):
     fillet = freecad_euler.make_fillet(square, size=4.0, corners=[0, 2])
     before = vertex_points(fillet.Shape)
     fillet.CornerSizes = [0.0, 7.0]
-    fillet.CornerSizesOut = [6.0, 0.0]
+    fillet.CornerSizesOut = [6.0, 0.0]        # corner 0: (common 4, 6); corner 2: (7, common 4)
     doc.recompute()
     assert "Invalid" not in fillet.State
     assert vertex_points(fillet.Shape) != before
-    assert edges(((6, 0), (40, 0)))[0] in line_ends(fillet.Shape)   # corner 0: out 6, corner 1 not rounded
+    ends = line_ends(fillet.Shape)
+    assert edges(((6, 0), (40, 0)), ((40, 0), (40, 23)), ((36, 30), (0, 30)), ((0, 30), (0, 4))) == ends
     fillet.CornerSizes = [1.0]
     doc.recompute()
     assert "Invalid" in fillet.State
-    with pytest.raises(EulerFilletError, match="CornerSizes: 1 values for 2 entries of Corners"):
-        stored_corner_sizes(fillet)
+    assert "CornerSizes: 1 values for 2 corners" in fillet.getStatusString()
 
 
 def test_saved_and_reopened(tmp_path):
@@ -103,7 +102,7 @@ def test_saved_and_reopened(tmp_path):
     with reopened(doc, tmp_path, "corner_sizes.FCStd") as again:
         restored = again.getObject(name)
         assert list(restored.CornerSizes) == [3.0, 2.0, 0.0, 6.0]
-        assert list(restored.CornerSizesOut) == [5.0, 0.0, 0.0, 4.5]
+        assert list(restored.CornerSizesOut) == [5.0, 2.0, 0.0, 4.5]
         restored.touch()
         again.recompute()
         assert "Invalid" not in restored.State
@@ -129,12 +128,14 @@ def test_document_without_corner_sizes_restores(tmp_path):
 @pytest.mark.parametrize("kwargs, message", [
     (dict(corners=[0, 1], corner_sizes=[1.0]), "corner_sizes: 1 values for 2 corners"),
     (dict(corners=None, corner_sizes=[1.0]), "corner_sizes: 1 values for 0 corners"),
-    (dict(corners=[0, 1], corner_sizes=[1.0, -2.0]), "corner 1: size must be > 0"),
-    (dict(corners=[0, 1], corner_sizes=[1.0, (2.0, "x")]), "corner 1: out size must be a number"),
-    (dict(corners=[0, 1], corner_sizes=[1.0, (2.0, 3.0, 4.0)]), "corner 1: size must be a number or an"),
-    (dict(corners=[0, 0], corner_sizes=[1.0, 2.0]), "corner 0: listed twice"),
-    (dict(corners=[0], corner_sizes=[(1.0, 2.0)], size_mode="Deviation"), "corner 0: an \\(in, out\\) pair"),
-    (dict(corners=[0], corner_sizes=[(2.0, 9.0)]), "corner 0: setback ratio L_out/L_in = 4.5"),
+    (dict(corners=[0, 1], corner_sizes=[1.0, -2.0]), r"corner 1 \(Vertex2\): setback must be a finite number > 0"),
+    (dict(corners=[0, 1], corner_sizes=[1.0, (2.0, "x")]), r"corner 1 \(Vertex2\): setback: not a number"),
+    (dict(corners=[0, 1], corner_sizes=[1.0, (2.0, 3.0, 4.0)]),
+     r"corner 1 \(Vertex2\): setback: expected a number or an \(L_in, L_out\) pair"),
+    (dict(corners=[0, 0], corner_sizes=[1.0, 2.0]), r"corner 0 \(Vertex1\): listed twice"),
+    (dict(corners=[0], corner_sizes=[(1.0, 2.0)], size_mode="Deviation"),
+     r"corner 0 \(Vertex1\): deviation: expected one number; only setback takes \(L_in, L_out\) pairs"),
+    (dict(corners=[0], corner_sizes=[(2.0, 9.0)]), r"corner 0 \(Vertex1\): setback ratio L_out/L_in = 4.5"),
     (dict(corners=[0], corner_sizes="4"), "corner_sizes must be a list"),
 ])
 def test_bad_corner_sizes_leave_the_document_unchanged(doc, square, kwargs, message):
@@ -162,7 +163,7 @@ def test_fillet_sketch_with_corner_sizes(doc, method):
     done = freecad_euler.fillet_sketch(sketch, method=method, size=4.0, corners=[2, 0],
                                        corner_sizes=[(5.0, 4.48), 0])
     if method == "Bezier":   # halves of different degrees, joined into one B-spline in the sketch
-        assert (done.result.polygon_sizes[2], done.result.polygon_sizes_out[2]) == (5, 4)
+        assert (done.result.corners[2].polygon_size, done.result.corners[2].polygon_size_out) == (5, 4)
     doc.recompute()
     assert "Invalid" not in sketch.State
     assert sketch.solve() == 0

@@ -9,9 +9,8 @@ import FreeCAD
 import Part
 
 import freecad_euler
-from freecad_euler.app import fillet_options
-from freecad_euler.app.fillet_feature import stored_corner_sizes
-from freecad_euler.app.polyline_source import read_polyline
+from freecad_euler.app import profile_fillet
+from freecad_euler.app.profile import read_profile
 from freecad_euler.core.errors import EulerFilletError
 from helpers import (V, curvature_samples, extremum_count, is_line, joint_gaps, polyline_sketch,
                      reopened, vertex_points)
@@ -59,10 +58,10 @@ def test_sizes_follow_the_corners_picked_on_the_base(method, tmp_path):
     square = polyline_sketch(doc, SQUARE)
     # picked in the order (0, 30), (40, 0): the sizes follow the picked corners in vertex order
     picks = [vertex_name(square.Shape, 0, 30), vertex_name(square.Shape, 40, 0)]
-    assert read_polyline((square, picks)).corners == [1, 3]
+    assert read_profile((square, picks)).picked == [1, 3]
     fillet = freecad_euler.make_fillet((square, picks), method=method, size=4.0, corner_sizes=[2.0, (3.0, 5.0)])
     assert list(fillet.Corners) == [] and list(fillet.RoundedCorners) == [1, 3]
-    assert list(fillet.CornerSizes) == [2.0, 3.0] and list(fillet.CornerSizesOut) == [0.0, 5.0]
+    assert list(fillet.CornerSizes) == [2.0, 3.0] and list(fillet.CornerSizesOut) == [2.0, 5.0]
     # corner 1 at (40, 0): 2 on both edges; corner 3 at (0, 30): 3 on the top edge, 5 on the left one
     expected = edges(((0, 0), (38, 0)), ((40, 2), (40, 30)), ((40, 30), (3, 30)), ((0, 25), (0, 0)))
     assert line_ends(fillet.Shape) == expected
@@ -78,8 +77,7 @@ def test_sizes_follow_the_corners_picked_on_the_base(method, tmp_path):
         restored.CornerSizes = [1.0]
         again.recompute()
         assert "Invalid" in restored.State
-        with pytest.raises(EulerFilletError, match="CornerSizes: 1 values for 2 corners picked on Base"):
-            stored_corner_sizes(restored, [1, 3])
+        assert "CornerSizes: 1 values for 2 corners" in restored.getStatusString()
 
 
 def test_listed_corners_keep_their_sizes_beside_base_picks(doc, square):
@@ -98,15 +96,17 @@ def test_picked_corners_with_the_wrong_number_of_sizes(doc, square):
 
 
 def test_per_corner_sizes_are_checked_once(doc, square, monkeypatch):
+    """One make_fillet / fillet_sketch rounds (and so checks) its profile once."""
     calls = []
-    check = fillet_options.check_corner_sizes
-    monkeypatch.setattr(fillet_options, "check_corner_sizes", lambda *a: (calls.append(a), check(*a))[1])
+    rounding = profile_fillet.fillet_path
+    monkeypatch.setattr(profile_fillet, "fillet_path", lambda *a, **k: (calls.append(a), rounding(*a, **k))[1])
     freecad_euler.make_fillet((square, [vertex_name(square.Shape, 0, 30)]), size=4.0, corners=[0, 2],
                               corner_sizes=[(3.0, 5.0), 2.0])
     assert len(calls) == 1
     freecad_euler.fillet_sketch(polyline_sketch(doc, SQUARE, name="Other"), size=4.0, corners=[0], corner_sizes=[3.0])
     assert len(calls) == 2
-    with pytest.raises(EulerFilletError, match="corner 2: an \\(in, out\\) pair of sizes needs the size mode Setback"):
+    with pytest.raises(EulerFilletError, match="corner 2 \\(Vertex.*\\): deviation: expected one number; only setback "
+                                               "takes \\(L_in, L_out\\) pairs"):
         freecad_euler.make_fillet(square, size_mode="Deviation", size=1.0, corners=[2], corner_sizes=[(1.0, 2.0)])
     assert len(calls) == 3
 
@@ -117,7 +117,7 @@ def test_setback_pairs_at_corners_next_to_an_arc(doc, method, entry):
     """(L_in, L_out) at line-arc corners: the line and the arc (still an arc of its circle)
     keep what the pairs leave of them, G2 at every fillet joint, one extremum per fillet."""
     sketch = profile_sketch(doc, half_disc())
-    polyline = read_polyline(sketch)
+    polyline = read_profile(sketch).wires[0]
     points = [V(float(p[0]), float(p[1]), 0) for p in polyline.points]
     pairs = {0: (1.0, 1.4), 1: (1.3, 0.9)}
     options = dict(method=method, size=1.0, corners=[0, 1], corner_sizes=[pairs[0], pairs[1]])

@@ -73,12 +73,12 @@ def test_the_import_scan_sees_imports_inside_functions():
 @pytest.fixture
 def solver_calls(monkeypatch):
     """Counting wrappers of the fillet solver, the blend solver and the comb's edge sampling."""
-    from freecad_euler.core.fillets import path as chain
+    from freecad_euler.app import profile_fillet
 
-    counters = {"fillet": Counter(chain.fillet_polyline),
+    counters = {"fillet": Counter(profile_fillet.fillet_path),
                 "blend": Counter(blend_feature.blend_3d),
                 "comb": Counter(comb_feature.sample_edge)}
-    monkeypatch.setattr(chain, "fillet_polyline", counters["fillet"])
+    monkeypatch.setattr(profile_fillet, "fillet_path", counters["fillet"])
     monkeypatch.setattr(blend_feature, "blend_3d", counters["blend"])
     monkeypatch.setattr(comb_feature, "sample_edge", counters["comb"])
     return counters

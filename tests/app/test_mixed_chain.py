@@ -146,10 +146,10 @@ def test_a_picked_tangent_joint_is_left_and_reported(doc, console):
     sketch = profile_sketch(doc, d_shape())
     fillet = freecad_euler.make_fillet(sketch, size=1.0, corners=[0, 1])
     assert list(fillet.RoundedCorners) == [1] and list(fillet.SkippedCorners) == [0]
-    assert "Sketch: corner 0: the edges meet tangentially" in console()
+    assert "Sketch: corner 0 (Vertex1): the edges meet tangentially" in console()
     done = freecad_euler.fillet_sketch(sketch, size=1.0, corners=[0, 1])
-    assert sorted(done.result.degrees) == [1] and done.result.tangent == [0]
-    assert "Sketch: corner 0: the edges meet tangentially" in console()
+    assert done.result.rounded == [1] and done.result.tangent == [0]
+    assert "Sketch: corner 0 (Vertex1): the edges meet tangentially" in console()
 
 
 def test_an_open_sketch_chain_line_arc_line(doc, console):
@@ -161,7 +161,7 @@ def test_an_open_sketch_chain_line_arc_line(doc, console):
     sketch.addConstraint([Sketcher.Constraint("Coincident", 0, 2, 1, 2), Sketcher.Constraint("Coincident", 1, 1, 2, 1)])
     doc.recompute()
     done = freecad_euler.fillet_sketch(sketch, size=1.5)
-    assert sorted(done.result.degrees) == [1, 2]
+    assert done.result.rounded == [1, 2]
     assert sketch.solve() == 0
     printed = console().lower()
     assert not [word for word in SOLVER_COMPLAINTS if word in printed], printed
@@ -214,10 +214,10 @@ def test_fillet_sketch_keeps_the_arcs_and_solves(doc, console, shape, method):
     assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
 
 
-def test_a_chain_of_one_full_circle_is_refused(doc):
+def test_a_profile_of_one_full_circle_is_refused(doc):
     obj = doc.addObject("Part::Feature", "Circle")
     obj.Shape = Part.Wire([Part.Circle(V(0, 0, 0), V(0, 0, 1), 4.0).toShape()])
-    with pytest.raises(EulerFilletError, match="at least two edges"):
+    with pytest.raises(EulerFilletError, match="Circle: no corner to round: every wire is one edge"):
         freecad_euler.make_fillet(obj, size=1.0)
 
 

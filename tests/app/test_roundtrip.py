@@ -113,5 +113,5 @@ def test_proxies_keep_only_plain_data(doc, tmp_path, hexagon_sketch):
     saved = {(module, cls): json.loads(base64.b64decode(value))
              for value, module, cls in re.findall(
                  r'<Python value="([^"]*)" encoded="yes" module="([^"]*)" class="([^"]*)"', xml)}
-    assert saved == {("freecad_euler.app.fillet_feature", "EulerFillet"): {"Type": "EulerFillet"},
-                     ("freecad_euler.app.comb_feature", "CurvatureComb"): {"Type": "CurvatureComb"}}
+    assert saved == {("freecad_euler.app.fillet_feature", "EulerFillet"): {"Type": "EulerFillet", "Version": 2},
+                     ("freecad_euler.app.comb_feature", "CurvatureComb"): {"Type": "CurvatureComb", "Version": 1}}

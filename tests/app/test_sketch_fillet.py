@@ -187,7 +187,7 @@ def test_undo_restores_the_sketch(doc, hexagon_sketch):
 def test_selected_corners_only(doc):
     sketch = polyline_sketch(doc, star_polygon(5))
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=1.0, corners=[0, 3, 7])
-    assert sorted(done.result.degrees) == [0, 3, 7]
+    assert done.result.rounded == [0, 3, 7]
     assert len(done.fillet_geometry) == 3
     assert_sound_sketch(doc, sketch)
 
@@ -198,7 +198,7 @@ OPEN_POINTS = [V(0, 0, 0), V(10, 0, 0), V(10, 10, 0), V(20, 12, 0)]
 def test_open_polyline(doc):
     sketch = polyline_sketch(doc, OPEN_POINTS, closed=False)
     done = freecad_euler.fillet_sketch(sketch, size_mode="Setback", size=2.0)
-    assert sorted(done.result.degrees) == [1, 2]
+    assert done.result.rounded == [1, 2]
     assert len(done.fillet_geometry) == 2
     assert_sound_sketch(doc, sketch, closed=False)
     ends = sketch.Shape.Wires[0].OrderedVertexes

@@ -13,6 +13,7 @@ import freecad_euler
 from freecad_euler.app import fillet_feature
 
 APP = Path(fillet_feature.__file__).parent
+SIZES = APP.parent / "core" / "sizes.py"
 FEATURES = ("fillet_feature.py", "blend_feature.py", "comb_feature.py")
 
 
@@ -34,16 +35,26 @@ def is_marked(node):
 def test_property_descriptions_are_marked(name):
     docs = list(property_docs(APP / name))
     assert len(docs) >= 4
-    unmarked = [prop for prop, node in docs
-                if not is_marked(node) and not (isinstance(node, ast.Subscript) and node.value.id == "SIZE_DOCS")]
+    unmarked = [prop for prop, node in docs if not is_marked(node) and not is_size_description(node)]
     assert unmarked == []
 
 
-def test_size_docs_are_marked():
-    tree = ast.parse((APP / "fillet_feature.py").read_text())
+def is_size_description(node):
+    """``size_kind_of(...).description``: a size kind's description, marked in core/sizes.py."""
+    return isinstance(node, ast.Attribute) and node.attr == "description"
+
+
+def test_size_kind_texts_are_marked():
+    """The size kinds' panel labels ("EulerFillet") and property descriptions ("App::Property")
+    are QT_TRANSLATE_NOOP calls in core/sizes.py (the core's own no-op marker, found by lupdate)."""
+    tree = ast.parse(SIZES.read_text())
     table, = [n.value for n in ast.walk(tree) if isinstance(n, ast.Assign)
-              and any(getattr(t, "id", None) == "SIZE_DOCS" for t in n.targets)]
-    assert table.values and all(is_marked(v) for v in table.values)
+              and any(getattr(t, "id", None) == "_TEXTS" for t in n.targets)]
+    assert len(table.values) == 4
+    for row in table.values:
+        label, description = row.elts[1], row.elts[2]
+        assert is_marked(description)
+        assert getattr(label.func, "id", None) == "QT_TRANSLATE_NOOP" and label.args[0].value == "EulerFillet"
 
 
 def test_the_marks_leave_the_text_as_it_is(doc):
@@ -51,4 +62,4 @@ def test_the_marks_leave_the_text_as_it_is(doc):
     wire = doc.addObject("Part::Feature", "Wire")
     wire.Shape = Part.makePolygon([FreeCAD.Vector(*p) for p in ((0, 0, 0), (10, 0, 0), (10, 8, 0), (0, 0, 0))])
     fillet = freecad_euler.make_fillet(wire, size_mode="Setback", size=1.0)
-    assert fillet.getDocumentationOfProperty("Corners") == "Vertex indices to round (empty = all)"
+    assert fillet.getDocumentationOfProperty("Corners") == "Corner numbers to round, across the wires (empty = all)"

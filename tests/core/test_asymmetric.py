@@ -208,9 +208,9 @@ def test_polyline_with_a_pair_per_corner(method):
     result = fillet_polyline(pts, closed=True, setback=pairs, method=method)
     for v in range(4):
         pieces = corner_pieces(result, v)
-        check_asymmetric(pieces, pts[v - 1], pts[v], pts[(v + 1) % 4], *pairs[v], result.polygon_sizes[v])
-        assert result.setbacks[v] == pairs[v, 0] and result.setbacks_out[v] == pairs[v, 1]
-    assert result.polygon_sizes[2] == result.polygon_sizes_out[2]
+        check_asymmetric(pieces, pts[v - 1], pts[v], pts[(v + 1) % 4], *pairs[v], result.corners[v].polygon_size)
+        assert result.corners[v].setback == pairs[v, 0] and result.corners[v].setback_out == pairs[v, 1]
+    assert result.corners[2].polygon_size == result.corners[2].polygon_size_out
     # the straight pieces join the fillets: L_out of a corner and L_in of the next on each edge
     lines = [s for s in result.segments if s.kind == "line"]
     assert len(lines) == 4
@@ -223,9 +223,9 @@ def test_polyline_with_a_pair_per_corner(method):
 def test_pairs_per_listed_corner_and_per_vertex():
     pts = [[0, 0], [4, 0], [5, 3], [1, 4]]
     listed = fillet_polyline(pts, closed=True, corners=[3, 1], setback=[[0.9, 0.7], [0.8, 0.6]])
-    assert listed.setbacks == {1: 0.8, 3: 0.9} and listed.setbacks_out == {1: 0.6, 3: 0.7}
+    assert listed.column("setback") == {1: 0.8, 3: 0.9} and listed.column("setback_out") == {1: 0.6, 3: 0.7}
     every = fillet_polyline(pts, closed=False, setback=[[1, 1], [0.8, 0.6], [0.5, 0.7], [1, 1]])
-    assert every.setbacks == {1: 0.8, 2: 0.5} and every.setbacks_out == {1: 0.6, 2: 0.7}
+    assert every.column("setback") == {1: 0.8, 2: 0.5} and every.column("setback_out") == {1: 0.6, 2: 0.7}
 
 
 def test_overlap_uses_out_and_in_setbacks():
@@ -272,7 +272,7 @@ def test_bad_pairs_are_refused():
         fillet_polyline([[0, 0], [2, 0], [2, 2]], closed=False, setback=[[0.3, -0.2]])
     with pytest.raises(EulerFilletError, match="setback: expected one value"):
         fillet_polyline([[0, 0], [2, 0], [2, 2]], closed=False, setback=[[0.3, 0.2], [0.1, 0.1]])
-    with pytest.raises(EulerFilletError, match="only setback takes"):
+    with pytest.raises(EulerFilletError, match=r"corner 1: setback: expected a number or an \(L_in, L_out\) pair"):
         fillet_polyline([[0, 0], [2, 0], [2, 2]], closed=False, setback=[[0.3, 0.2, 0.1]])
 
 

@@ -5,7 +5,7 @@ import pytest
 
 from blend_checks import check_blend
 from fillet_checks import check_fillet, corner_pieces
-from freecad_euler.core import EulerFilletError, blend_3d, corner_fillet, fillet_polyline, hermite_2d
+from freecad_euler.core import InputError, EulerFilletError, blend_3d, corner_fillet, fillet_polyline, hermite_2d
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -59,8 +59,11 @@ def test_item5_bad_polygon_sizes_are_refused_everywhere(keyword, value):
             call(**{keyword: value})
 
 
-def test_item5_whole_float_polygon_sizes_are_taken():
-    assert fillet_polyline(L_SHAPE, closed=False, setback=0.1, polygon_size=9.0).polygon_sizes == {1: 9}
+def test_polygon_sizes_are_integers_floats_refused_as_the_features_refuse_them():
+    with pytest.raises(InputError, match="polygon_size must be a whole number, got 9.0") as caught:
+        fillet_polyline(L_SHAPE, closed=False, setback=0.1, polygon_size=9.0)
+    assert caught.value.argument == "polygon_size"
+    assert fillet_polyline(L_SHAPE, closed=False, setback=0.1, polygon_size=np.int64(9)).column("polygon_size") == {1: 9}
     assert corner_fillet(*L_SHAPE, setback=0.1, polygon_size=np.int64(0)).polygon_size == 5
 
 
@@ -97,4 +100,4 @@ def test_item7_subnormal_scale_coordinates_are_refused(scale):
 
 def test_item7_small_but_normal_scales_still_work():
     result = fillet_polyline(L_SHAPE * 1e-90, closed=False, fraction=0.3)
-    check_fillet(corner_pieces(result, 1), *(L_SHAPE * 1e-90), result.setbacks[1])
+    check_fillet(corner_pieces(result, 1), *(L_SHAPE * 1e-90), result.corners[1].setback)

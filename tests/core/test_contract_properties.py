@@ -48,7 +48,7 @@ def tangent_error(result, points, closed):
     """Largest angle between a fillet's end tangents and its edges."""
     m = len(points)
     worst = 0.0
-    for v in result.polygon_sizes:
+    for v in result.column("polygon_size"):
         pieces = corner_pieces(result, v)
         d0 = pieces[0].derivatives([pieces[0].domain[0]], 1)[1][0]
         d1 = pieces[-1].derivatives([pieces[-1].domain[1]], 1)[1][0]
@@ -64,9 +64,9 @@ def check_polyline(result, points, closed):
     segments = list(result.segments)
     for left, right in zip(segments, segments[1:] + (segments[:1] if closed else [])):
         assert np.array_equal(left.end, right.start)
-    for v in result.polygon_sizes:
+    for v in result.column("polygon_size"):
         check_fillet(corner_pieces(result, v), points[(v - 1) % m], points[v], points[(v + 1) % m],
-                     result.setbacks[v])
+                     result.corners[v].setback)
     assert tangent_error(result, points, closed) <= MAX_TANGENT_ERROR
 
 

@@ -1,10 +1,10 @@
 """Corners next to arcs: G2 at both ends and at the join, one curvature extremum; chains of
-lines and arcs rounded by fillet_chain."""
+lines and arcs rounded by fillet_path."""
 import numpy as np
 import pytest
 
 from freecad_euler.core import EulerFilletError
-from freecad_euler.core.fillets.path import CircularArc, CurvedPiece, fillet_chain
+from freecad_euler.core import CircularArc, CurveStretch, fillet_path
 from freecad_euler.core.curves.bezier import elevate_degree
 from freecad_euler.core.fillets.curved_corner import curved_corner, set_start_curvature
 from freecad_euler.core.curves.segments import Segment, SegmentKind
@@ -113,14 +113,14 @@ def d_chain():
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
 def test_chain_rounds_line_arc_corners_and_trims_the_arc(method):
     points, curves = d_chain()
-    result = fillet_chain(points, curves, closed=True, method=method, setback=1.0)
-    assert sorted(result.degrees) == [0, 1] and result.skipped == []
-    arcs = [p for p in result.pieces if isinstance(p, CurvedPiece)]
+    result = fillet_path(points, curves, closed=True, method=method, setback=1.0)
+    assert sorted(result.column("degree")) == [0, 1] and result.skipped == []
+    arcs = [p for p in result.segments if isinstance(p, CurveStretch)]
     assert len(arcs) == 1 and arcs[0].start == pytest.approx(1.0) and arcs[0].end == pytest.approx(5 * np.pi - 1)
-    lines = [p for p in result.pieces if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
+    lines = [p for p in result.segments if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
     assert len(lines) == 1 and np.allclose(lines[0].poles, [[-4.0, 0.0], [4.0, 0.0]])
     pieces = 2 if method == "bezier" else 1      # two Euler Bezier halves / one cubic B-spline
-    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    fillets = [p for p in result.segments if isinstance(p, Segment) and p.corner is not None]
     assert len(fillets) == 2 * pieces
     assert all(f.kind == ("bezier" if method == "bezier" else "bspline") for f in fillets)
     arc = curves[1]
@@ -139,8 +139,8 @@ def test_chain_rounds_line_arc_corners_and_trims_the_arc(method):
 def test_chain_mixes_line_line_and_curved_corners():
     points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])
     curves = {2: CircularArc((5.0, 10.0), 5.0, 0.0, np.pi)}       # a semicircular top from (10,10) to (0,10)
-    result = fillet_chain(points, curves, closed=True, setback=1.0)
-    assert sorted(result.degrees) == [0, 1]        # the line-line corners
+    result = fillet_path(points, curves, closed=True, setback=1.0)
+    assert sorted(result.column("degree")) == [0, 1]        # the line-line corners
     assert sorted(result.tangent) == [2, 3] and sorted(result.skipped) == [2, 3]
 
 
@@ -148,9 +148,9 @@ def test_setback_longer_than_the_arc_is_refused():
     points, _ = d_chain()
     short = {1: CircularArc((0.0, 0.0), 5.0, 0.0, np.pi)}
     with pytest.raises(EulerFilletError, match="corner 0: setback 20 is longer than the neighbouring line 0-1 of length 10"):
-        fillet_chain(points, short, closed=True, setback=20.0)
-    with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the line 0-1"):
-        fillet_chain(points, short, closed=True, setback=6.0)
+        fillet_path(points, short, closed=True, setback=20.0)
+    with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the edge 0-1"):
+        fillet_path(points, short, closed=True, setback=6.0)
 
 
 def test_open_chain_line_arc_line():
@@ -160,12 +160,12 @@ def test_open_chain_line_arc_line():
     curves = {1: CircularArc((15.0, -5.0), np.hypot(5, 5), 3 * np.pi / 4, -np.pi / 2)}
     assert np.allclose(curves[1].frame(0.0)[0], [10.0, 0.0]) and np.allclose(curves[1].frame(curves[1].length)[0],
                                                                           [20.0, 0.0])
-    result = fillet_chain(points, curves, closed=False, setback=1.5)
-    assert sorted(result.degrees) == [1, 2]
-    assert np.array_equal(result.pieces[0].poles[0], points[0])
-    assert np.array_equal(result.pieces[-1].poles[-1], points[-1])
+    result = fillet_path(points, curves, closed=False, setback=1.5)
+    assert sorted(result.column("degree")) == [1, 2]
+    assert np.array_equal(result.segments[0].poles[0], points[0])
+    assert np.array_equal(result.segments[-1].poles[-1], points[-1])
     with pytest.raises(EulerFilletError, match="corner 0: cannot be rounded"):
-        fillet_chain(points, curves, closed=False, setback=1.5, corners=[0])
+        fillet_path(points, curves, closed=False, setback=1.5, corners=[0])
 
 
 @pytest.mark.parametrize("sizes, message", [(dict(fraction=0.7), "corner 0: fraction must be in \\(0, 0.5\\]"),
@@ -174,24 +174,24 @@ def test_open_chain_line_arc_line():
 def test_sizes_next_to_curves_are_checked(sizes, message):
     points, curves = d_chain()
     with pytest.raises(EulerFilletError, match=message):
-        fillet_chain(points, curves, closed=True, **sizes)
+        fillet_path(points, curves, closed=True, **sizes)
 
 
 def test_fraction_next_to_curves_is_of_the_shorter_neighbour():
     points, curves = d_chain()
-    result = fillet_chain(points, curves, closed=True, fraction=0.25)
-    assert result.setbacks == pytest.approx({0: 2.5, 1: 2.5})      # a quarter of the 10 long diameter
+    result = fillet_path(points, curves, closed=True, fraction=0.25)
+    assert result.column("setback") == pytest.approx({0: 2.5, 1: 2.5})      # a quarter of the 10 long diameter
 
 
 @pytest.mark.parametrize("kind, size", [("min_radius", 0.7), ("deviation", 0.8)])
 def test_deviation_and_min_radius_next_to_curves_are_met(kind, size):
     points, curves = d_chain()
-    result = fillet_chain(points, curves, closed=True, **{kind: size})
-    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    result = fillet_path(points, curves, closed=True, **{kind: size})
+    fillets = [p for p in result.segments if isinstance(p, Segment) and p.corner is not None]
     for vertex in (0, 1):
         first = next(f for f in fillets if f.corner == vertex)
         if kind == "min_radius":
-            assert 1.0 / result.max_curvature[vertex] == pytest.approx(size, rel=1e-9)
+            assert 1.0 / result.corners[vertex].max_curvature == pytest.approx(size, rel=1e-9)
         else:
             assert np.linalg.norm(first.poles[-1] - points[vertex]) == pytest.approx(size, rel=1e-9)
 
@@ -220,10 +220,10 @@ def test_fillets_next_to_curves_may_meet_exactly():
     midpoint, no zero-length line is left there."""
     points = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 5.0], [0.0, 5.0]])
     curves = {2: CircularArc((5.0, 0.0), np.hypot(5.0, 5.0), np.pi / 4, np.pi / 2)}
-    result = fillet_chain(points, curves, closed=True, fraction=0.5)
-    assert result.setbacks == pytest.approx({0: 2.5, 1: 2.5, 2: 2.5, 3: 2.5})
-    lines = [p for p in result.pieces if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
+    result = fillet_path(points, curves, closed=True, fraction=0.5)
+    assert result.column("setback") == pytest.approx({0: 2.5, 1: 2.5, 2: 2.5, 3: 2.5})
+    lines = [p for p in result.segments if isinstance(p, Segment) and p.kind == SegmentKind.LINE]
     assert len(lines) == 1 and np.allclose(lines[0].poles, [[2.5, 0.0], [7.5, 0.0]])      # the bottom's middle
-    fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
+    fillets = [p for p in result.segments if isinstance(p, Segment) and p.corner is not None]
     for side in ([10.0, 2.5], [0.0, 2.5]):       # where the fillets meet on the sides
         assert sum(np.allclose(f.poles[0], side) or np.allclose(f.poles[-1], side) for f in fillets) == 2

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import EulerFilletError
-from freecad_euler.core.fillets.path import CircularArc, CurvedPiece, fillet_chain
+from freecad_euler.core import CircularArc, CurveStretch, fillet_path
 from freecad_euler.core.curves.segments import Segment
 from test_curved_corner import d_chain, end_state, extrema
 
@@ -23,7 +23,7 @@ CHAINS = {"line-arc": d_chain, "arc-arc": lens_chain}
 
 
 def fillet_of(result, vertex):
-    return [p for p in result.pieces if isinstance(p, Segment) and p.corner == vertex]
+    return [p for p in result.segments if isinstance(p, Segment) and p.corner == vertex]
 
 
 def measured_extremum(pieces):
@@ -56,8 +56,8 @@ def measured_extremum(pieces):
 @pytest.mark.parametrize("size", [0.4, 0.8])
 def test_deviation_next_to_curves_is_to_the_curvature_extremum(method, chain, size):
     points, curves = CHAINS[chain]()
-    result = fillet_chain(points, curves, closed=True, method=method, deviation=size)
-    assert sorted(result.degrees) == [0, 1]
+    result = fillet_path(points, curves, closed=True, method=method, deviation=size)
+    assert sorted(result.column("degree")) == [0, 1]
     for vertex in (0, 1):
         pieces = fillet_of(result, vertex)
         # Euler B-spline: one cubic of hermite_g2 next to the arc; two Bezier halves where that
@@ -92,10 +92,10 @@ def test_setback_pairs_next_to_curves(method, chain, pair):
     curvature extremum."""
     points, curves = CHAINS[chain]()
     lengths = {k: curves[k].length if k in curves else 10.0 for k in (0, 1)}
-    result = fillet_chain(points, curves, closed=True, method=method, setback=[pair, pair])
-    assert result.setbacks == pytest.approx({0: pair[0], 1: pair[0]})
-    assert result.setbacks_out == pytest.approx({0: pair[1], 1: pair[1]})
-    kept = {p.edge: (p.start, p.end) for p in result.pieces if isinstance(p, CurvedPiece)}
+    result = fillet_path(points, curves, closed=True, method=method, setback=[pair, pair])
+    assert result.column("setback") == pytest.approx({0: pair[0], 1: pair[0]})
+    assert result.column("setback_out") == pytest.approx({0: pair[1], 1: pair[1]})
+    kept = {p.edge: (p.start, p.end) for p in result.segments if isinstance(p, CurveStretch)}
     for edge, (start, end) in kept.items():
         assert start == pytest.approx(pair[1], rel=1e-12) and end == pytest.approx(lengths[edge] - pair[0], rel=1e-12)
     for vertex in (0, 1):
@@ -112,12 +112,12 @@ def test_unreachable_setback_pair_next_to_a_curve_is_refused(method):
     points, curves = d_chain()
     with pytest.raises(EulerFilletError, match=r"corner 1: setbacks \(L_in, L_out\) = \(0\.2, 4\), ratio L_out/L_in = "
                                                r"20, cannot be met"):
-        fillet_chain(points, curves, closed=True, method=method, setback=[(1.0, 1.0), (0.2, 4.0)])
+        fillet_path(points, curves, closed=True, method=method, setback=[(1.0, 1.0), (0.2, 4.0)])
 
 
 def test_setback_pairs_next_to_curves_are_setbacks_only():
     points, curves = d_chain()
     with pytest.raises(EulerFilletError, match="corner 0: deviation: expected one number; only setback takes"):
-        fillet_chain(points, curves, closed=True, deviation=[(1.0, 1.2), (1.0, 1.2)])
+        fillet_path(points, curves, closed=True, deviation=[(1.0, 1.2), (1.0, 1.2)])
     with pytest.raises(EulerFilletError, match="corner 0: setback must be a finite number > 0"):
-        fillet_chain(points, curves, closed=True, setback=[(-1.0, 1.2), (1.0, 1.2)])
+        fillet_path(points, curves, closed=True, setback=[(-1.0, 1.2), (1.0, 1.2)])

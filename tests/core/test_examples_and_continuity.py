@@ -34,6 +34,6 @@ def test_joints_measure_gaps_kinks_and_curvature_jumps():
 def test_rounded_examples_are_g2_at_every_joint(method):
     for points, closed in ((cam_profile(), True), (slot(), True), (space_polyline(), False)):
         result = fillet_polyline(points, closed=closed, method=method, fraction=0.4)
-        size = min(result.setbacks.values())
+        size = min(result.column("setback").values())
         for joint in joints(result.segments, closed):
             assert joint.gap == 0.0 and joint.tangent <= 1e-12 and joint.curvature * size <= 1e-9

@@ -101,7 +101,7 @@ def test_measures_do_not_depend_on_the_embedding(alpha, method):
 def test_polyline_joints_are_g2_and_a_kink_is_a_jump():
     square = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]])
     result = fillet_polyline(square, closed=True, setback=1.0)
-    kappa = max(result.max_curvature.values())
+    kappa = max(result.column("max_curvature").values())
     assert max(j.curvature for j in joints(result.segments, closed=True)) < 1e-9 * kappa
     line = Segment(SegmentKind.LINE, 1, np.array([[-1.0, 0.0], [0.0, 0.0]]))
     fillet = [parabola()]

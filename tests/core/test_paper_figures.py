@@ -25,16 +25,16 @@ def pentagram_outline(radius=1.0):
 def check_all(points, result):
     m = len(points)
     figures = []
-    for v in result.degrees:
+    for v in result.column("degree"):
         a, b, c = points[(v - 1) % m], points[v], points[(v + 1) % m]
-        figures.append(check_fillet(corner_pieces(result, v), a, b, c, result.setbacks[v]))
+        figures.append(check_fillet(corner_pieces(result, v), a, b, c, result.corners[v].setback))
     return figures
 
 
 def test_hexagon_trisection_bezier_is_six_degree_4_fillets():
     pts = regular_hexagon()
     result = fillet_polyline(pts, closed=True, fraction=1 / 3)
-    assert result.degrees == {v: 4 for v in range(6)}
+    assert result.column("degree") == {v: 4 for v in range(6)}
     assert [s.kind for s in result.segments].count("bezier") == 12
     assert [s.kind for s in result.segments].count("line") == 6
     check_all(pts, result)
@@ -43,7 +43,7 @@ def test_hexagon_trisection_bezier_is_six_degree_4_fillets():
 def test_pentagram_midpoints_bezier_is_degree_7_at_tips_and_4_inside():
     pts = pentagram_outline()
     result = fillet_polyline(pts, closed=True, fraction=0.5)
-    assert result.degrees == {v: (7 if v % 2 == 0 else 4) for v in range(10)}
+    assert result.column("degree") == {v: (7 if v % 2 == 0 else 4) for v in range(10)}
     # fillets meet at the edge midpoints: no straight piece is left
     assert all(s.kind == "bezier" for s in result.segments)
     check_all(pts, result)
@@ -52,11 +52,11 @@ def test_pentagram_midpoints_bezier_is_degree_7_at_tips_and_4_inside():
 @pytest.mark.parametrize("points, fraction", [(regular_hexagon(), 1 / 3), (pentagram_outline(), 0.5)])
 def test_bspline_figures_are_all_cubic(points, fraction):
     result = fillet_polyline(points, closed=True, fraction=fraction, method="bspline")
-    assert set(result.degrees.values()) == {3}
+    assert set(result.column("degree").values()) == {3}
     assert all(s.degree == 3 for s in result.segments if s.kind == "bspline")
     for seg in result.segments:
         if seg.kind == "bspline":
-            n = result.polygon_sizes[seg.corner]
+            n = result.corners[seg.corner].polygon_size
             assert len(seg.poles) == 2 * n - 1
     check_all(points, result)
 

@@ -20,12 +20,12 @@ def assert_connected(segments, closed):
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
 def test_open_polyline_rounds_interior_corners(method):
     result = fillet_polyline(ZIGZAG, closed=False, method=method, setback=0.4)
-    assert sorted(result.degrees) == [1, 2, 3]
+    assert sorted(result.column("degree")) == [1, 2, 3]
     segs = list(result.segments)
     assert segs[0].kind == "line" and np.array_equal(segs[0].start, ZIGZAG[0])
     assert segs[-1].kind == "line" and np.array_equal(segs[-1].end, ZIGZAG[-1])
     assert_connected(segs, closed=False)
-    for v in result.degrees:
+    for v in result.column("degree"):
         check_fillet(corner_pieces(result, v), ZIGZAG[v - 1], ZIGZAG[v], ZIGZAG[v + 1], 0.4)
 
 
@@ -42,12 +42,12 @@ def test_closed_path_starts_with_corner_0_and_ends_with_the_line_into_it():
 
 def test_corner_subset_and_sizes_per_vertex_or_per_corner():
     result = fillet_polyline(SQUARE, closed=True, setback=0.5, corners=[2, 0])
-    assert sorted(result.degrees) == [0, 2]
+    assert sorted(result.column("degree")) == [0, 2]
     assert_connected(result.segments, closed=True)
     per_vertex = fillet_polyline(SQUARE, closed=True, setback=[0.1, 0.2, 0.3, 0.4])
-    assert per_vertex.setbacks == pytest.approx({0: 0.1, 1: 0.2, 2: 0.3, 3: 0.4})
+    assert per_vertex.column("setback") == pytest.approx({0: 0.1, 1: 0.2, 2: 0.3, 3: 0.4})
     per_corner = fillet_polyline(SQUARE, closed=True, setback=[0.3, 0.1], corners=[2, 0])
-    assert per_corner.setbacks == pytest.approx({0: 0.1, 2: 0.3})
+    assert per_corner.column("setback") == pytest.approx({0: 0.1, 2: 0.3})
 
 
 def test_fraction_half_leaves_no_zero_length_line():
@@ -63,7 +63,7 @@ def test_nearly_straight_corners_are_left_and_reported():
     tiny = STRAIGHT_TOLERANCE / 10
     pts = np.array([[0, 0], [1, 0], [2, np.tan(tiny)], [2, 2]], dtype=float)
     result = fillet_polyline(pts, closed=False, setback=0.2)
-    assert result.skipped == [1] and sorted(result.degrees) == [2]
+    assert result.skipped == [1] and sorted(result.column("degree")) == [2]
     assert_connected(result.segments, closed=False)
 
 
@@ -71,16 +71,16 @@ def test_nearly_straight_corners_are_left_and_reported():
 def test_3d_polyline_is_g2_across_corners_in_different_planes(method):
     pts = np.array([[0, 0, 0], [2, 0, 0], [2, 2, 0], [2, 2, 2], [0, 3, 3], [-1, 0, 4]], dtype=float)
     result = fillet_polyline(pts, closed=False, method=method, fraction=0.5)
-    assert sorted(result.degrees) == [1, 2, 3, 4]
+    assert sorted(result.column("degree")) == [1, 2, 3, 4]
     assert_connected(result.segments, closed=False)
-    for v in result.degrees:
-        check_fillet(corner_pieces(result, v), pts[v - 1], pts[v], pts[v + 1], result.setbacks[v])
+    for v in result.column("degree"):
+        check_fillet(corner_pieces(result, v), pts[v - 1], pts[v], pts[v + 1], result.corners[v].setback)
     # consecutive fillets in different planes meet with zero curvature on both sides
     segs = list(result.segments)
     for left, right in zip(segs, segs[1:]):
         kl = left.curvature([left.domain[1]])[0]
         kr = right.curvature([right.domain[0]])[0]
-        assert abs(kl - kr) * result.setbacks[left.corner or right.corner] <= 1e-9
+        assert abs(kl - kr) * result.corners[left.corner or right.corner].setback <= 1e-9
 
 
 @pytest.mark.parametrize(

@@ -28,10 +28,10 @@ def check_path(points, result, closed):
     """Every fillet: fillet_checks.check_fillet, poles in its corner's plane; every joint: G2."""
     m = len(points)
     scale = np.abs(points).max()
-    for v in result.degrees:
+    for v in result.column("degree"):
         a, b, c = points[(v - 1) % m], points[v], points[(v + 1) % m]
         pieces = corner_pieces(result, v)
-        check_fillet(pieces, a, b, c, result.setbacks[v])
+        check_fillet(pieces, a, b, c, result.corners[v].setback)
         normal = corner_normal(a, b, c)
         for piece in pieces:
             assert np.abs((piece.poles - b) @ normal).max() <= 1e-12 * scale
@@ -44,7 +44,7 @@ def check_path(points, result, closed):
         assert angle_between(dl, dr) <= 1e-9
         kl = left.curvature([left.domain[1]])[0]
         kr = right.curvature([right.domain[0]])[0]
-        size = result.setbacks[left.corner if left.corner is not None else right.corner]
+        size = result.corners[left.corner if left.corner is not None else right.corner].setback
         assert abs(kl - kr) * size <= 1e-9
 
 
@@ -52,7 +52,7 @@ def check_path(points, result, closed):
 def test_open_helix_wire(method):
     pts = helix(12)
     result = fillet_polyline(pts, closed=False, method=method, fraction=0.4)
-    assert sorted(result.degrees) == list(range(1, 11))
+    assert sorted(result.column("degree")) == list(range(1, 11))
     normals = [corner_normal(pts[v - 1], pts[v], pts[v + 1]) for v in range(1, 11)]
     assert min(np.linalg.norm(np.cross(p, q)) for p, q in zip(normals, normals[1:])) > 0.1
     check_path(pts, result, closed=False)
@@ -63,7 +63,7 @@ def test_closed_skew_quadrilateral(method):
     """A closed wire whose four corners lie in four different planes; fillets meet exactly."""
     pts = np.array([[0, 0, 0], [4, 0, 1], [4, 4, 0], [0, 4, 1]], dtype=float)
     result = fillet_polyline(pts, closed=True, method=method, fraction=0.5)
-    assert sorted(result.degrees) == [0, 1, 2, 3]
+    assert sorted(result.column("degree")) == [0, 1, 2, 3]
     assert all(s.kind != "line" for s in result.segments)
     check_path(pts, result, closed=True)
 
@@ -75,7 +75,7 @@ def test_setback_and_min_radius_on_a_space_zigzag(method):
         result = fillet_polyline(pts, closed=False, method=method, **kwargs)
         check_path(pts, result, closed=False)
         if "min_radius" in kwargs:
-            for v, kappa in result.max_curvature.items():
+            for v, kappa in result.column("max_curvature").items():
                 assert 1.0 / abs(kappa) == pytest.approx(0.5, rel=1e-9)
 
 

@@ -57,8 +57,8 @@ def check_result(points, closed, result):
     pairs = zip(segs, segs[1:] + (segs[:1] if closed else []))
     for left, right in pairs:
         assert np.array_equal(left.end, right.start)
-    for v in result.degrees:
-        check_fillet(corner_pieces(result, v), points[(v - 1) % m], points[v], points[(v + 1) % m], result.setbacks[v])
+    for v in result.column("degree"):
+        check_fillet(corner_pieces(result, v), points[(v - 1) % m], points[v], points[(v + 1) % m], result.corners[v].setback)
 
 
 @SETTINGS

@@ -18,4 +18,4 @@ def test_core_example_in_readme_runs():
     namespace: dict = {}
     exec(compile(block, "README.md", "exec"), namespace)
     assert namespace["f"].degree == 5 and abs(namespace["f"].max_curvature - 0.4472) < 1e-4
-    assert set(namespace["r"].degrees.values()) == {3}
+    assert set(namespace["r"].column("degree").values()) == {3}

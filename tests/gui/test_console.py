@@ -13,7 +13,7 @@ import FreeCAD
 import FreeCADGui
 import Part
 
-from freecad_euler.core.fillets import path as chain
+from freecad_euler.app import profile_fillet
 from freecad_euler.app import blend_feature
 from gui_helpers import (V, euler_objects, polyline_sketch, press, process_events, regular_polygon,
                          run_command, select, set_combo, set_fraction, set_length, widget)
@@ -245,8 +245,8 @@ def test_fillet_panel_ok_solves_once(doc, hexagon, monkeypatch):
     select(hexagon)
     assert run_command("EulerFillet_Bezier")
     set_fraction(0.3)
-    counter = Counter(chain.fillet_polyline)           # the solver the App layer calls
-    monkeypatch.setattr(chain, "fillet_polyline", counter)
+    counter = Counter(profile_fillet.fillet_path)      # the solver the App layer calls
+    monkeypatch.setattr(profile_fillet, "fillet_path", counter)
     press("OK")
     assert len(euler_objects(doc, "EulerFillet")) == 1
     assert counter.calls == 1

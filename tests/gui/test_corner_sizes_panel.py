@@ -76,7 +76,7 @@ def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monke
     fillet, = euler_objects(doc, "EulerFillet")
     assert list(fillet.Corners) == [0, 1, 2, 3]
     assert list(fillet.CornerSizes) == pytest.approx([3.0, 0.0, 6.35, 0.0])
-    assert list(fillet.CornerSizesOut) == pytest.approx([5.0, 0.0, 0.0, 2.5])
+    assert list(fillet.CornerSizesOut) == pytest.approx([5.0, 0.0, 6.35, 2.5])    # 0: the common size
     assert line_ends(fillet.Shape) == sorted([((5.0, 0.0), (36.0, 0.0)), ((40.0, 4.0), (40.0, 23.65)),
                                               ((4.0, 30.0), (33.65, 30.0)), ((0.0, 3.0), (0.0, 27.5))])
     expected = vertices(fillet.Shape)
@@ -88,7 +88,7 @@ def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monke
     assert table.item(0, SIZE).text() == "3.0 mm" and table.item(0, OUT).text() == "5.0 mm"
     assert table.item(1, SIZE).text() == "" and table.item(2, SIZE).text() == "6.35 mm"
     press("OK")
-    assert any(line.endswith(".CornerSizesOut = [5.0, 0.0, 0.0, 2.5]") for line in lines), lines
+    assert any(line.endswith(".CornerSizesOut = [5.0, 0.0, 6.35, 2.5]") for line in lines), lines
     assert list(fillet.CornerSizes) == pytest.approx([3.0, 0.0, 6.35, 0.0])
     assert vertices(fillet.Shape) == pytest.approx(expected, abs=1e-12)
 
@@ -98,7 +98,7 @@ def test_corner_sizes_edited_in_the_panel_ok_saved_reopened(doc, tmp_path, monke
     assert "error" not in result, result
     assert result["corners"] == [0, 1, 2, 3]
     assert result["sizes"] == pytest.approx([3.0, 0.0, 6.35, 0.0])
-    assert result["sizes_out"] == pytest.approx([5.0, 0.0, 0.0, 2.5])
+    assert result["sizes_out"] == pytest.approx([5.0, 0.0, 6.35, 2.5])
     assert "Invalid" not in result["state"]
     assert result["view"] == "ViewProviderEulerFillet"
     assert [tuple(p) for p in result["vertices"]] == pytest.approx(expected, abs=1e-9)

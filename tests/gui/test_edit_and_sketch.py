@@ -165,7 +165,7 @@ def test_not_a_polyline_gives_a_readable_dialog(doc):
     assert run_command("EulerFillet_Bezier")
     box = messages.LAST_DIALOG
     assert box is not None and box.isVisible() and not box.isModal()
-    assert "disconnected" in box.text() and "Traceback" not in box.text()
+    assert "no corner to round" in box.text() and "Traceback" not in box.text()
     assert not FreeCADGui.Control.activeDialog()
     assert messages.close_last_dialog()
     assert not euler_objects(doc, "EulerFillet")
@@ -191,12 +191,13 @@ def test_commands_inactive_without_fitting_selection(doc, hexagon):
 def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
     fillet = freecad_euler.make_fillet(hexagon, size_mode="EdgeFraction", size=0.25, comb=False)
     doc.recompute()
-    hexagon.addGeometry(Part.Circle(V(0, 0, 0), V(0, 0, 1), 2.0), False)   # no longer a polyline
+    corner = hexagon.Geometry[0].StartPoint
+    hexagon.addGeometry(Part.LineSegment(V(0, 0, 0), corner), False)   # a branch at a corner: not a profile
     doc.recompute()
     FreeCADGui.ActiveDocument.setEdit(fillet.Name, 0)
     process_events()
     assert no_task_form() and FreeCADGui.ActiveDocument.getInEdit() is None
     box = messages.LAST_DIALOG
-    assert box is not None and box.isVisible() and "disconnected" in box.text()
+    assert box is not None and box.isVisible() and "more than two edges" in box.text()
     assert "Traceback" not in box.text()
     messages.close_last_dialog()

@@ -91,8 +91,8 @@ def test_selected_vertices_preselect_corners(doc, hexagon):
     assert sorted(fillet.RoundedCorners) == picked
     points = [tuple(hexagon.Shape.getElement(n).Point) for n in ("Vertex1", "Vertex4")]
     import numpy as np
-    from freecad_euler.app.polyline_source import read_polyline
-    poly = read_polyline(hexagon)
+    from freecad_euler.app.profile import read_profile
+    poly = read_profile(hexagon).wires[0]
     for vertex, point in zip(sorted(picked), sorted(points, key=lambda p: 0)):
         pass
     assert all(np.min(np.linalg.norm(poly.points - np.array(p)[:2], axis=1)) < 1e-9 for p in points)

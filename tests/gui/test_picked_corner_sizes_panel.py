@@ -59,7 +59,7 @@ def test_edit_panel_shows_and_edits_the_sizes_of_base_picks(doc, tmp_path):
     assert task_form() is None
     assert list(fillet.Corners) == [1, 3] and list(fillet.Base[1]) in ([], [""])
     assert list(fillet.CornerSizes) == pytest.approx([2.5, 3.0])
-    assert list(fillet.CornerSizesOut) == pytest.approx([0.0, 5.0])
+    assert list(fillet.CornerSizesOut) == pytest.approx([2.5, 5.0])
     assert "Invalid" not in fillet.State
     assert line_ends(fillet.Shape) == sorted([((0.0, 0.0), (37.5, 0.0)), ((40.0, 2.5), (40.0, 30.0)),
                                               ((3.0, 30.0), (40.0, 30.0)), ((0.0, 0.0), (0.0, 25.0))])
@@ -68,7 +68,7 @@ def test_edit_panel_shows_and_edits_the_sizes_of_base_picks(doc, tmp_path):
     result = reopen_in_fresh_gui(path, REOPEN_BODY, tmp_path, EULER_FILLET=fillet.Name)
     assert "error" not in result, result
     assert result["corners"] == [1, 3] and "Invalid" not in result["state"]
-    assert result["sizes"] == pytest.approx([2.5, 3.0]) and result["sizes_out"] == pytest.approx([0.0, 5.0])
+    assert result["sizes"] == pytest.approx([2.5, 3.0]) and result["sizes_out"] == pytest.approx([2.5, 5.0])
     assert [tuple(p) for p in result["vertices"]] == pytest.approx([tuple(v.Point) for v in fillet.Shape.Vertexes],
                                                                    abs=1e-9)
 
@@ -94,6 +94,6 @@ def test_new_fillet_of_picked_vertices_takes_their_sizes(doc, monkeypatch):
     fillet, = euler_objects(doc, "EulerFillet")
     assert list(fillet.RoundedCorners) == [1, 3]
     assert list(fillet.CornerSizes) == pytest.approx([2.0, 3.0])
-    assert list(fillet.CornerSizesOut) == pytest.approx([0.0, 5.0])
+    assert list(fillet.CornerSizesOut) == pytest.approx([2.0, 5.0])
     assert line_ends(fillet.Shape) == sorted([((0.0, 0.0), (38.0, 0.0)), ((40.0, 2.0), (40.0, 30.0)),
                                               ((3.0, 30.0), (40.0, 30.0)), ((0.0, 0.0), (0.0, 25.0))])

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import EulerFilletError
+from ..errors import InputError, NoSolutionError
 from .polygon import as_xy, bisector_mirror
 
 FloatArray = NDArray[np.float64]
@@ -66,7 +66,7 @@ def _fresnel_fraction(x: FloatArray) -> NDArray[np.complex128]:
         if np.all(np.abs(step - 1.0) < FRACTION_EPS):
             break
     else:
-        raise RuntimeError("fresnel: the continued fraction did not converge")
+        raise NoSolutionError(f"fresnel: the continued fraction did not converge in {FRACTION_ITERATIONS} steps")
     phase = np.exp(0.5j * np.pi * x * x)
     return (0.5 + 0.5j) * (1.0 - phase * (1.0 - 1.0j) * x * f)
 
@@ -125,9 +125,9 @@ def clothoid_corner(alpha: float, setback: float = 1.0) -> ClothoidCorner:
     """The exact symmetric clothoid fillet of a corner turning |alpha| (0 < |alpha| < pi)."""
     alpha = abs(float(alpha))
     if not 0.0 < alpha < np.pi:
-        raise EulerFilletError(f"clothoid: the turning angle must be in (0, pi), got {alpha!r}")
+        raise InputError(f"clothoid: the turning angle must be in (0, pi), got {alpha!r}", argument="alpha")
     if not (np.isfinite(setback) and setback > 0.0):
-        raise EulerFilletError(f"clothoid: the setback must be a finite number > 0, got {setback!r}")
+        raise InputError(f"clothoid: the setback must be a finite number > 0, got {setback!r}", argument="setback")
     t1 = np.sqrt(alpha / np.pi)
     c1, s1 = fresnel(t1)
     scale = setback / (float(c1) + float(s1) * np.tan(0.5 * alpha))

@@ -11,6 +11,8 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import InputError
+
 FloatArray = NDArray[np.float64]
 
 #: Smallest Euler polygon size n accepted for a fixed n.
@@ -74,7 +76,7 @@ def euler_polygon(
     P_0 = start, P_(k+1) = P_k + edge R(phi_k) T with T = direction / |direction|.
     """
     if n < 1:
-        raise ValueError("an Euler polygon needs n >= 1 edges")
+        raise InputError(f"an Euler polygon needs n >= 1 edges, got {n}", argument="n")
     t = np.asarray(direction, dtype=float)
     local = edge * polygon_from_directions(edge_directions(n, theta1, dtheta)) * complex(*t) / np.hypot(*t)
     return np.asarray(start, dtype=float) + as_xy(local)

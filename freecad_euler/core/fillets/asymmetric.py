@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from ..curves.bspline import clamp_uniform
 from ..checks import check_resolved, first_true, resolution_floor
-from ..errors import EulerFilletError
+from ..errors import NoSolutionError
 from ..curves.halves import euler_half, join_lengths
 from ..methods import EulerMethod
 from ..fairness.monotone import critical_turning
@@ -118,10 +118,9 @@ def choose_pairs(alpha: FloatArray, ratio: FloatArray, labels: Sequence[int], me
         sizes = f"polygon size {polygon_size}" if polygon_size is not None else f"polygon sizes up to {limit}"
         reach = (f"reachable: {low[0]:.4g} to {high[0]:.4g}" if np.isfinite(low[0])
                  else "no pair of halves reaches this turning")
-        raise EulerFilletError(
-            f"corner {labels[k]}: setback ratio L_out/L_in = {ratio[k]:.6g} cannot be met by an asymmetric G2 "
-            f"fillet at a turning of {np.degrees(alpha[k]):.6g} deg ({method.label}, {sizes}; {reach})"
-        )
+        raise NoSolutionError(
+            f"setback ratio L_out/L_in = {ratio[k]:.6g} cannot be met by an asymmetric G2 fillet at a turning of "
+            f"{np.degrees(alpha[k]):.6g} deg ({method.label}, {sizes}; {reach})", corner=labels[k])
     return n_a, n_b
 
 
@@ -146,11 +145,10 @@ def check_both_halves(first_edge: FloatArray, magnitude: FloatArray, alpha: Floa
     if k is None:
         return
     low, high = reachable_range(alpha[k : k + 1], method, limit, polygon_size)
-    raise EulerFilletError(
-        f"corner {labels[k]}: setback ratio L_out/L_in = {ratio[k]:.9g} is too near the end of the reachable "
-        f"range ({low[0]:.6g} to {high[0]:.6g}, {method.label}, polygon sizes ({n_a}, {n_b})): one half "
-        f"would be too small for floating point to resolve (first pole edge {first_edge[k]:.3g})"
-    )
+    raise NoSolutionError(
+        f"setback ratio L_out/L_in = {ratio[k]:.9g} is too near the end of the reachable range ({low[0]:.6g} to "
+        f"{high[0]:.6g}, {method.label}, polygon sizes ({n_a}, {n_b})): one half would be too small for floating "
+        f"point to resolve (first pole edge {first_edge[k]:.3g})", corner=labels[k])
 
 
 @dataclass(slots=True)

@@ -18,22 +18,13 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .asymmetric import asymmetric_fillets
-from ..checks import (
-    as_points,
-    check_lengths,
-    check_max_polygon_size,
-    check_polygon_size,
-    check_turning,
-    one_size,
-    positive_sizes,
-)
-from ..errors import EulerFilletError
-from .half import choose_n, setback_from, shape_groups
-from ..methods import BEZIER, EulerMethod, MethodLike, method_of
-from .placement import FilletPoles, build_fillets, corner_frames
+from ..checks import as_points, check_lengths, one_size
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment
+from ..errors import InputError
+from ..methods import BEZIER, MethodLike
+from .lines import line_corners
+from .request import fillet_request
 
 FloatArray = NDArray[np.float64]
 
@@ -81,69 +72,60 @@ def corner_fillet(
 ) -> CornerFillet:
     """Round the corner A-B-C with a G2 Euler fillet; exactly one size argument.
 
-    setback = L_S = |B P_S|, or a pair (L_in, L_out): the fillet leaves a-b L_in before B
-    and joins b-c L_out after B (asymmetric, §2.5, eqs. 19-23: two halves of their own sizes
-    meeting G2 at the curvature extremum; refused outside the reachable L_out / L_in);
-    deviation = L_E = |B P_E|; min_radius = the fillet's smallest radius of curvature.
-    polygon_size=None (or 0) takes the smallest n >= 4 passing the monotone curvature test
-    (up to max_polygon_size; for a pair, the first pair (n_a, n_b) of eq. 23); an int fixes
-    n (both halves).  The setback is not checked against the edge lengths: a, b, c only give
-    the directions (see fillet_polyline).
+    Parameters
+    ----------
+    a, b, c : array_like
+        The corner B and a point before and after it (2 or 3 coordinates); they give the
+        edges' directions only: the setback is not checked against the edges' lengths.
+    method : {"bezier", "bspline"} or EulerMethod
+    setback : float or (float, float)
+        L_S = |B P_S|, or a pair (L_in, L_out): the fillet leaves a-b L_in before B and joins
+        b-c L_out after B (asymmetric, §2.5, eqs. 19-23: two halves of their own sizes
+        meeting G2 at the curvature extremum; refused outside the reachable L_out / L_in).
+    deviation : float
+        L_E = |B P_E|.
+    min_radius : float
+        The fillet's smallest radius of curvature.
+    polygon_size : int, optional
+        A fixed n (both halves); None or 0: the smallest n >= 4 passing the monotone
+        curvature test (up to max_polygon_size; for a pair, the first pair (n_a, n_b) of eq. 23).
+
+    Examples
+    --------
+    >>> fillet = corner_fillet((0, 0), (10, 0), (10, 10), setback=2.0)
+    >>> fillet.polygon_size, len(fillet.segments), round(fillet.setback, 12)
+    (5, 2, 2.0)
     """
-    method = method_of(method)
-    limit = check_max_polygon_size(max_polygon_size)
-    fixed = check_polygon_size(polygon_size)
-    size_kind, value = one_size({"setback": setback, "deviation": deviation, "min_radius": min_radius})
     pts = as_points([a, b, c], "corner")
     if (pts[1:] == pts[:-1]).all(axis=1).any():
-        raise EulerFilletError("corner: repeated points, the corner has a zero-length edge")
+        raise InputError("repeated points, the corner has a zero-length edge", argument="points")
     check_lengths(np.diff(pts, axis=0), lambda k: f"corner: the edge {'ab'[k]}-{'bc'[k]}")
-    size = positive_sizes(value, [1], size_kind)
-    if size.size == 2 and size_kind == "setback" and size[0] != size[1]:
-        return _asymmetric_corner(pts, size, method, fixed, limit)
-    if size.size == 2 and size_kind == "setback":
-        size = size[:1]
-    if size.size != 1:
-        pair = " or an (L_in, L_out) pair" if size_kind == "setback" else " (only setback takes (L_in, L_out) pairs)"
-        raise EulerFilletError(f"{size_kind}: one value{pair} expected for a single corner, got {size.size}")
-    t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
-    check_turning(alpha, [1])
-    groups = shape_groups(alpha, choose_n(alpha, [1], method, fixed, limit), method)
-    setbacks = setback_from(groups, size_kind, size)
-    ((n, _, shape),) = groups
-    poles = build_fillets(pts[None, 1], t_in, t_out, e2, alpha, shape, setbacks, n, method, [1])
-    return _corner_result(pts, poles, n, n, float(sign[0] * alpha[0]), float(setbacks[0]), float(setbacks[0]),
-                          float(poles.edge[0]), method)
-
-
-def _asymmetric_corner(pts: FloatArray, setback: FloatArray, method: EulerMethod, fixed: Optional[int],
-                       limit: int) -> CornerFillet:
-    """corner_fillet for a setback pair L_in != L_out (§2.5, eqs. 19-23)."""
-    t_in, t_out, alpha, sign, e2 = corner_frames(pts[None, 0], pts[None, 1], pts[None, 2])
-    check_turning(alpha, [1])
-    (group,) = asymmetric_fillets(pts[None, 1], t_in, t_out, e2, alpha, setback[:1], setback[1:], method, fixed,
-                                  limit, [1])
-    return _corner_result(pts, group.poles, group.n_a, group.n_b, float(sign[0] * alpha[0]), float(setback[0]),
-                          float(setback[1]), float(group.edge_out[0]), method)
-
-
-def _corner_result(pts: FloatArray, poles: FilletPoles, n: int, n_out: int, alpha: float, setback: float,
-                   setback_out: float, edge_out: float, method: EulerMethod) -> CornerFillet:
-    """The CornerFillet record of the one fillet in poles."""
+    sizes = {"setback": setback, "deviation": deviation, "min_radius": min_radius}
+    name, value = one_size(sizes)
+    if np.ndim(value) == 1 and name != "setback":
+        raise InputError(f"{name}: one value expected for a single corner (only setback takes (L_in, L_out) pairs)",
+                         argument=name)
+    sizes[name] = [value]
+    request = fillet_request(3, False, method, sizes, polygon_size=polygon_size, max_polygon_size=max_polygon_size)
+    solved = line_corners(pts[None, 0], pts[None, 1], pts[None, 2], request.size_kind, request.sizes,
+                          np.full((1, 2), np.inf), request.method, request.polygon_size, request.max_polygon_size, [1])
+    ((_, poles),) = solved.groups
     segments = tuple(poles.segments(0, 1))
+    n, n_out = (int(v) for v in solved.polygon_sizes[0])
+    alpha = float(solved.alpha[0])
     return CornerFillet(
-        degree=method.curve_degree(max(n, n_out)),
+        degree=request.method.curve_degree(max(n, n_out)),
         polygon_size=n,
         polygon_size_out=n_out,
         segments=segments,
         alpha=alpha,
-        setback=setback,
-        setback_out=setback_out,
-        deviation=math.dist(poles.apex[0], pts[1]),
-        edge=float(poles.edge[0]),
-        edge_out=edge_out,
-        max_curvature=math.copysign(float(poles.kappa[0]), alpha),
+        setback=float(solved.setbacks[0, 0]),
+        setback_out=float(solved.setbacks[0, 1]),
+        deviation=math.dist(solved.apex[0], pts[1]),
+        edge=float(solved.edges[0, 0]),
+        edge_out=float(solved.edges[0, 1]),
+        max_curvature=math.copysign(float(solved.kappa[0]), alpha),
         start=segments[0].start,
-        apex=poles.apex[0],
+        apex=solved.apex[0],
         end=segments[-1].end,
     )

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..curves.bezier import elevate_degree
 from ..checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
-from ..errors import EulerFilletError
+from ..errors import EulerFilletError, NoSolutionError
 from .half import choose_n
 from ..curves.halves import euler_half, split_turning
 from ..fairness.monotone import critical_angle, curvature_is_monotone
@@ -153,8 +153,8 @@ def curved_corner(
     sign = 1.0 if alpha >= 0.0 else -1.0
     alpha = abs(alpha)
     if not STRAIGHT_TOLERANCE <= alpha <= np.pi - REVERSAL_TOLERANCE:
-        raise EulerFilletError(f"corner {label}: the fillet would turn by {np.degrees(alpha):.6g} deg between "
-                               "its ends on the neighbours: too close to a reversal or no turn to round")
+        raise NoSolutionError(f"the fillet would turn by {np.degrees(alpha):.6g} deg between its ends on the "
+                              "neighbours: too close to a reversal or no turn to round", corner=label)
 
     def canonical(z: complex) -> complex:
         w = z * rotation
@@ -190,12 +190,12 @@ def curved_corner(
             peak = float(np.abs(segments[0].curvature(np.array([1.0])))[0])
             return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), peak, half1[-1].copy())
     if not reached:
-        raise EulerFilletError(
-            f"corner {label}: no two Euler halves join G2 between the fillet's ends on the neighbours; the "
-            "setbacks along the tangents differ too much (make the sizes on the two neighbours closer)")
-    raise EulerFilletError(
-        f"corner {label}: the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one "
-        f"curvature extremum) up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size")
+        raise NoSolutionError(
+            "no two Euler halves join G2 between the fillet's ends on the neighbours; the setbacks along the "
+            "tangents differ too much (make the sizes on the two neighbours closer)", corner=label)
+    raise NoSolutionError(
+        f"the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one curvature extremum) "
+        f"up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size", corner=label)
 
 
 def _rising(segment: Segment, t: FloatArray) -> NDArray[np.bool_]:

@@ -13,8 +13,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..checks import first_true
-from ..errors import EulerFilletError
+from ..errors import NoSolutionError
 from ..methods import EulerMethod
+from ..sizes import SizeKind
 from ..fairness.monotone import critical_angle
 from ..curves.polygon import FIRST_POLYGON_SIZE
 
@@ -85,18 +86,18 @@ def choose_n(alpha: ArrayLike, labels: Sequence[int], method: EulerMethod, polyg
         n = smallest_passing_n(alpha, method, max_polygon_size)
         k = first_true(n == 0)
         if k is not None:
-            raise EulerFilletError(
-                f"corner {labels[k]}: turning angle {np.degrees(alpha[k]):.6g} deg needs a polygon size "
-                f"above the limit {max_polygon_size} for monotone curvature ({method.label})"
-            )
+            raise NoSolutionError(
+                f"turning angle {np.degrees(alpha[k]):.6g} deg needs a polygon size above the limit "
+                f"{max_polygon_size} for monotone curvature ({method.label}; a larger max_polygon_size rounds it)",
+                corner=labels[k])
         return n
     limit = critical_angle(polygon_size, method)
     k = first_true(alpha > limit)
     if k is not None:
-        raise EulerFilletError(
-            f"corner {labels[k]}: polygon size {polygon_size} fails the monotone-curvature test at turning "
-            f"angle {np.degrees(alpha[k]):.6g} deg ({method.label}; it passes up to {np.degrees(limit):.6g} deg)"
-        )
+        raise NoSolutionError(
+            f"polygon size {polygon_size} fails the monotone-curvature test at turning angle "
+            f"{np.degrees(alpha[k]):.6g} deg ({method.label}; it passes up to {np.degrees(limit):.6g} deg)",
+            corner=labels[k])
     return np.full(alpha.shape, polygon_size)
 
 
@@ -112,18 +113,18 @@ def shape_groups(alpha: FloatArray, n: NDArray[np.int_], method: EulerMethod) ->
     return groups
 
 
-def unit_edge(shape: HalfShape, size_kind: str, size: FloatArray) -> FloatArray:
+def unit_edge(shape: HalfShape, size_kind: SizeKind, size: FloatArray) -> FloatArray:
     """Euler polygon edge l from the size: L_S, L_E, or the smallest radius of curvature."""
-    if size_kind == "setback":
+    if size_kind is SizeKind.SETBACK:
         return size / shape.setback
-    if size_kind == "deviation":
+    if size_kind is SizeKind.DEVIATION:
         return size / shape.deviation
     return size * shape.curvature
 
 
-def setback_from(groups: ShapeGroups, size_kind: str, size: FloatArray) -> FloatArray:
+def setback_from(groups: ShapeGroups, size_kind: SizeKind, size: FloatArray) -> FloatArray:
     """L_S per corner for a size given as L_S, L_E or the smallest radius."""
-    if size_kind == "setback":
+    if size_kind is SizeKind.SETBACK:
         return np.asarray(size, dtype=float)
     setback = np.empty(len(size))
     for _, sel, shape in groups:

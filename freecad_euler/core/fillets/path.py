@@ -1,328 +1,240 @@
-"""Rounding the corners of a chain of straight and curved edges (2D).
+"""Rounding the corners of a path of lines and curved edges: the one rounding pipeline.
 
-A chain is its vertices P_0, P_1, ... and, per edge k from P_k to P_k+1, either a straight
-line (the chord) or a curved edge: anything with an arc length ``length`` and a
-``frame(s)`` giving point, unit tangent and signed curvature at arc length s from P_k
-(``CurvedEdge``; ``CircularArc`` is the exact one for arcs of circles).
+``fillet_path`` rounds an open or closed path (edges.py: vertices, straight edges, curved
+edges in the plane) in one way for every caller:
 
-* A corner between two lines is rounded by fillet_polyline's line-line engine: the chain
-  is cut into its maximal runs of lines, each an open polyline (or the whole chain a
-  closed one when it has no curved edge), with the chain's corners of that run.
-* A corner at which the two edges are already tangent (|turn| < TANGENT_TOLERANCE, a
-  slot's line-arc joints) is left as it is and listed in ``skipped`` and ``tangent``.
-* A corner next to a curved edge, at an angle, is rounded by
-  curved_corner.corner_next_to_curves (docs/method.md §3.3): its setback is an arc length
-  measured from the corner along each neighbour, and the neighbour is trimmed there (its
-  kept stretch is a ``CurvedPiece``).
+1. the request is checked once (request.fillet_request: method, corners, sizes);
+2. each corner is classified: between two lines (rounded all at once, lines.py), next to a
+   curved edge at an angle (next_to_curves.py), nearly straight (turning below
+   STRAIGHT_TOLERANCE) or a tangent joint next to a curve (below TANGENT_TOLERANCE): the last
+   two are left as they are;
+3. the setbacks trim every edge from both ends (a line keeps its middle piece, a curved
+   edge its CurveStretch), and setbacks that overlap on an edge are refused;
+4. the result is a RoundedPath: the segments in path order and a CornerRecord per corner.
+
+A corner that cannot be rounded refuses the whole call (NoSolutionError naming it) or, with
+``skip_refused``, is left sharp and recorded as REFUSED with its reason while the others are
+rounded.
 """
 from __future__ import annotations
 
-import dataclasses
+from collections.abc import Mapping as MappingABC
+from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass, field
-from typing import Mapping, Optional, Protocol, Sequence, Union
+from enum import Enum
+from functools import cached_property
+from typing import Iterator, Mapping, Optional, Sequence, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .. import checks
-from .curved_corner import CurvedCorner, corner_next_to_curves
-from ..errors import EulerFilletError
-from .half import half_shape
-from ..methods import BEZIER, EulerMethod, MethodLike, method_of
-from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
-from .polyline import MEET_TOLERANCE, FilletResult, fillet_polyline
+from ..checks import STRAIGHT_TOLERANCE
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment, SegmentKind
-from ..numerics.vectors import angle_between
+from ..errors import EulerFilletError, NoSolutionError
+from ..methods import BEZIER, EulerMethod, MethodLike
+from .curved_corner import CurvedCorner
+from .edges import CurvedEdge, CurveStretch, PathEdges
+from .lines import LineCorners, line_corners
+from .next_to_curves import fillet_at, is_tangent, setbacks_at
+from .request import FilletRequest, fillet_request
 
 FloatArray = NDArray[np.float64]
+PathSegment = Union[Segment, CurveStretch]
 
-#: Relative accuracy (of log size) and steps at most of the setback solved for a deviation
-#: or a smallest radius next to a curve; the farthest such a setback may reach along the
-#: shorter neighbour.
-SIZE_TOLERANCE = 1e-12
-SIZE_STEPS = 40
-SETBACK_REACH = 0.999
-#: Turning (rad) below which a corner next to a curved edge counts as tangent (a Sketcher
-#: tangency is solved to about 1e-10; a real corner turns by far more).
-TANGENT_TOLERANCE = 1e-6
+#: Relative tolerance on an edge length within which two setbacks "meet exactly".
+MEET_TOLERANCE = 1e-12
 
 
-class CurvedEdge(Protocol):
-    """A curved chain edge in path direction."""
+class CornerStatus(str, Enum):
+    """What became of a corner asked for."""
 
-    length: float
-
-    def frame(self, s: float) -> tuple[FloatArray, FloatArray, float]:
-        """(point, unit tangent, signed curvature) at arc length s in [0, length] from the start."""
-        ...
-
-
-@dataclass(frozen=True)
-class CircularArc:
-    """An arc of a circle in path direction: centre, radius r > 0, start angle phi_0 and
-    signed sweep (> 0 counter-clockwise).  At arc length s: phi = phi_0 + s / r * sign,
-    P = C + r (cos phi, sin phi), T = sign (-sin phi, cos phi), kappa = sign / r."""
-
-    center: tuple[float, float]
-    radius: float
-    start_angle: float
-    sweep: float
-
-    @property
-    def length(self) -> float:
-        return abs(self.sweep) * self.radius
-
-    def frame(self, s: float) -> tuple[FloatArray, FloatArray, float]:
-        sign = 1.0 if self.sweep > 0 else -1.0
-        phi = self.start_angle + sign * s / self.radius
-        c, d = np.cos(phi), np.sin(phi)
-        point = np.asarray(self.center, dtype=float) + self.radius * np.array([c, d])
-        return point, sign * np.array([-d, c]), sign / self.radius
+    ROUNDED = "rounded"
+    STRAIGHT = "straight"        # turning below STRAIGHT_TOLERANCE: left as it is
+    TANGENT = "tangent"          # next to a curve, the edges meet tangentially: left as it is
+    REFUSED = "refused"          # no fillet fits (skip_refused): left sharp, ``reason`` says why
 
 
-@dataclass(slots=True, eq=False)
-class CurvedPiece:
-    """The kept stretch [start, end] (arc lengths from the edge's start) of curved edge ``edge``."""
+@dataclass(frozen=True, slots=True)
+class CornerRecord:
+    """One corner of a rounded path.
 
-    edge: int
-    start: float
-    end: float
-    corner: Optional[int] = None
+    vertex; status; setback, setback_out: L_in and L_out (arc lengths along curved
+    neighbours); polygon_size, polygon_size_out: the Euler polygon sizes n of the halves from
+    the incoming and to the outgoing edge (equal when symmetric); degree: of the fillet's
+    curves; max_curvature: the largest curvature (unsigned); extremum: where it is (P_E on the
+    bisector, the halves' joint J, or the cubic's extremum); reason: why a REFUSED corner was
+    left sharp.  A corner that is not ROUNDED has 0 / NaN / None in the fillet fields.
+    """
+
+    vertex: int
+    status: CornerStatus
+    setback: float = 0.0
+    setback_out: float = 0.0
+    polygon_size: int = 0
+    polygon_size_out: int = 0
+    degree: int = 0
+    max_curvature: float = float("nan")
+    extremum: Optional[FloatArray] = None
+    reason: Optional[EulerFilletError] = None
 
 
-Piece = Union[Segment, CurvedPiece]
+class CornerTable(MappingABC):
+    """{vertex: CornerRecord} of every corner asked for, in vertex order, the records of the
+    line-line corners made from the solver's arrays as they are read."""
+
+    def __init__(self, method: EulerMethod, lines: Optional[tuple[NDArray[np.int_], LineCorners]],
+                 others: dict[int, CornerRecord]) -> None:
+        self._method = method
+        self._lines = lines
+        self._others = others
+        self._row = {} if lines is None else dict(zip(lines[0].tolist(), range(len(lines[0]))))
+        self._order = sorted(set(self._row) | set(others))
+
+    def __getitem__(self, vertex: int) -> CornerRecord:
+        if vertex in self._others:
+            return self._others[vertex]
+        row = self._row[vertex]
+        solved = self._lines[1]  # type: ignore[index]
+        n, n_out = (int(v) for v in solved.polygon_sizes[row])
+        return CornerRecord(vertex, CornerStatus.ROUNDED, float(solved.setbacks[row, 0]), float(solved.setbacks[row, 1]),
+                            n, n_out, self._method.curve_degree(max(n, n_out)), float(solved.kappa[row]),
+                            solved.apex[row])
+
+    def __iter__(self) -> Iterator[int]:
+        return iter(self._order)
+
+    def __len__(self) -> int:
+        return len(self._order)
 
 
 @dataclass(eq=False)
-class ChainResult:
-    """A rounded chain: its pieces in path order (fillet and line Segments, CurvedPieces)
-    and, per rounded corner (chain vertex), the same records as FilletResult; ``skipped``:
-    corners left as they are (nearly straight or tangent), ``tangent``: those whose edges
-    meet tangentially next to a curved edge."""
+class RoundedPath:
+    """A rounded path: ``segments`` in path order (fillet and line Segments, CurveStretches
+    of the curved edges; a closed path from corner 0's fillet to the piece back into it) and
+    ``corners``, a CornerRecord per corner asked for."""
 
     closed: bool
     method: EulerMethod
-    pieces: Sequence[Piece]
-    skipped: list[int]
-    tangent: list[int]
-    degrees: dict[int, int] = field(default_factory=dict)
-    polygon_sizes: dict[int, int] = field(default_factory=dict)
-    setbacks: dict[int, float] = field(default_factory=dict)
-    max_curvature: dict[int, float] = field(default_factory=dict)
-    polygon_sizes_out: dict[int, int] = field(default_factory=dict)
-    setbacks_out: dict[int, float] = field(default_factory=dict)
+    segments: Sequence[PathSegment] = field(repr=False)
+    corners: Mapping[int, CornerRecord] = field(repr=False)
+
+    def with_status(self, *statuses: CornerStatus) -> list[int]:
+        """The corners (vertices, in order) whose status is one of these."""
+        return [v for v, record in self.corners.items() if record.status in statuses]
 
     @property
-    def segments(self) -> Sequence[Piece]:
-        """The pieces (what FilletResult calls its segments)."""
-        return self.pieces
+    def rounded(self) -> list[int]:
+        """The rounded corners' vertices, in order."""
+        return self.with_status(CornerStatus.ROUNDED)
 
-    def add(self, result: FilletResult, vertex: Sequence[int]) -> None:
-        """Take over a line run's FilletResult, its local vertex v being chain vertex vertex[v]."""
-        for name in ("degrees", "polygon_sizes", "setbacks", "max_curvature", "polygon_sizes_out", "setbacks_out"):
-            getattr(self, name).update({vertex[v]: value for v, value in getattr(result, name).items()})
-        self.skipped += [vertex[v] for v in result.skipped]
+    @property
+    def skipped(self) -> list[int]:
+        """Corners left as they are: nearly straight, or tangent joints."""
+        return self.with_status(CornerStatus.STRAIGHT, CornerStatus.TANGENT)
 
+    @property
+    def tangent(self) -> list[int]:
+        """Corners next to a curved edge whose edges meet tangentially."""
+        return self.with_status(CornerStatus.TANGENT)
 
-def _sizes_by_corner(value: object, wanted: list[int], order: list[int], vertex_count: int, what: str) -> dict:
-    """A scalar, one value per vertex or one per listed corner -> {corner: value}."""
-    if np.ndim(value) == 0:
-        return {c: value for c in wanted}
-    values = list(value)  # type: ignore[arg-type]
-    if len(values) == vertex_count:
-        return {c: values[c] for c in wanted}
-    if len(values) == len(order):
-        return dict(zip(order, values))
-    raise EulerFilletError(f"{what}: expected one value, one per vertex ({vertex_count}) or one per rounded "
-                           f"corner ({len(order)}), got {len(values)}")
+    @property
+    def refused(self) -> dict[int, EulerFilletError]:
+        """{vertex: reason} of the corners left sharp (skip_refused)."""
+        return {v: r.reason for v, r in self.corners.items() if r.status is CornerStatus.REFUSED}  # type: ignore[misc]
 
-
-def _curved_size(value: object, corner: int, size_kind: str) -> object:
-    """A corner next to a curve takes one size, or in the setback mode an (L_in, L_out)
-    pair of arc lengths along the incoming and the outgoing neighbour."""
-    if np.ndim(value) == 0:
-        return value
-    if size_kind != "setback":
-        raise EulerFilletError(f"corner {corner}: {size_kind}: expected one number; only setback takes "
-                               "(L_in, L_out) pairs")
-    pair = checks.as_vector(value, f"corner {corner}: setback pair", 2)
-    return tuple(checks.positive_sizes(pair, [corner, corner], "setback").tolist())
+    def column(self, name: str) -> dict[int, object]:
+        """{vertex: that field of its record} over the rounded corners, e.g. column("setback")."""
+        return {v: getattr(r, name) for v, r in self.corners.items() if r.status is CornerStatus.ROUNDED}
 
 
-def _line_runs(curved: set[int], edge_count: int, closed: bool) -> list[list[int]]:
-    """Maximal runs of consecutive straight edges, in path order (a closed chain's runs
-    start after a curved edge)."""
-    order = list(range(edge_count))
-    if closed:
-        first = min(curved)
-        order = order[first + 1:] + order[: first + 1]
-    runs, run = [], []
-    for k in order:
-        if k in curved:
-            if run:
-                runs.append(run)
-            run = []
-        else:
-            run.append(k)
-    if run:
-        runs.append(run)
-    return runs
+class PathSegments(SequenceABC):
+    """The path's segments in order, made from the solver's results as they are read.
+
+    Position j is piece r of vertex v: its fillet's curves first, then what is kept of the
+    edge leaving v (if anything is).
+    """
+
+    def __init__(self, edges: PathEdges, trims: FloatArray, keep: NDArray[np.bool_], ends: FloatArray,
+                 lines: Optional[tuple[NDArray[np.int_], LineCorners]], curved: dict[int, CurvedCorner]) -> None:
+        self._edges = edges
+        self._trims = trims
+        self._keep = keep
+        self._ends = ends
+        self._lines = lines
+        self._curved = curved
+
+    @cached_property
+    def _index(self) -> tuple[list[int], list[int], NDArray[np.int_], NDArray[np.int_], NDArray[np.int_]]:
+        """Per position: vertex and piece; per vertex: fillet curve count, line group, row."""
+        m = self._edges.vertex_count
+        pieces = np.zeros(m, dtype=int)
+        group = np.full(m, -1)
+        row = np.zeros(m, dtype=int)
+        if self._lines is not None:
+            vertices, solved = self._lines
+            for g, (rows, poles) in enumerate(solved.groups):
+                pieces[vertices[rows]] = len(poles.pieces)
+                group[vertices[rows]] = g
+                row[vertices[rows]] = np.arange(len(rows))
+        for vertex, corner in self._curved.items():
+            pieces[vertex] = len(corner.segments)
+        counts = pieces.copy()
+        counts[: self._edges.edge_count] += self._keep
+        order = np.arange(self._edges.edge_count if self._edges.closed else m)
+        counts = counts[order]
+        starts = np.repeat(np.cumsum(counts) - counts, counts)
+        vertex = np.repeat(order, counts)
+        return vertex.tolist(), (np.arange(len(starts)) - starts).tolist(), pieces, group, row
+
+    def __len__(self) -> int:
+        return len(self._index[0])
+
+    def _make(self, j: int) -> PathSegment:
+        vertex, piece, pieces, group, row = self._index
+        v, r = vertex[j], piece[j]
+        if r < pieces[v]:
+            if v in self._curved:
+                source = self._curved[v].segments[r]
+                return Segment(source.kind, source.degree, source.poles, source.knots, v)
+            _, solved = self._lines  # type: ignore[misc]
+            return solved.groups[group[v]][1].segment(int(row[v]), r, v)
+        return self._edge_piece(v)
+
+    def _edge_piece(self, k: int) -> PathSegment:
+        """What is kept of edge k: a line between the trims, or the curved edge's stretch."""
+        if k in self._edges.curves:
+            start, cut = self._trims[k]
+            return CurveStretch(k, float(start), float(self._edges.lengths[k] - cut))
+        return Segment(SegmentKind.LINE, 1, self._ends[k].copy())
+
+    def __getitem__(self, j):
+        if isinstance(j, slice):
+            return [self._make(k) for k in range(*j.indices(len(self)))]
+        if j < 0:
+            j += len(self)
+        if not 0 <= j < len(self):
+            raise IndexError("segment index out of range")
+        return self._make(j)
+
+    def __iter__(self) -> Iterator[PathSegment]:
+        return (self._make(j) for j in range(len(self)))
 
 
-def _overlap(edge: int, trims: FloatArray, length: float, what: str, vertex_count: int) -> str:
-    a, b = edge, (edge + 1) % vertex_count
-    return (f"corner {a if trims[0] else b}: setbacks {trims[0]:.6g} + {trims[1]:.6g} overlap on the {what} "
-            f"{a}-{b} of length {length:.6g}")
-
-
-def _trim_run(pieces: list[Segment], run: list[int], trims: FloatArray, vertex_count: int) -> list[Segment]:
-    """A line run's pieces with its first and last line cut back by the setbacks of the
-    fillets next to curves at the run's ends; a line they consume exactly (within
-    MEET_TOLERANCE) is left out, the fillets then meet."""
-    for end, edge, at in ((0, run[0], 0), (-1, run[-1], 1)):
-        cut = trims[edge, at]
-        if not cut or not pieces:      # nothing to cut, or the start's cut consumed the run's one line
-            continue
-        piece = pieces[end]
-        poles = piece.poles.copy()
-        length = float(np.linalg.norm(poles[1] - poles[0]))
-        if piece.kind == SegmentKind.LINE and abs(cut - length) <= MEET_TOLERANCE * length:
-            pieces.pop(end)
-            continue
-        if piece.kind != SegmentKind.LINE or cut > length:
-            left = length if piece.kind == SegmentKind.LINE else 0.0
-            raise EulerFilletError(f"corner {(edge + at) % vertex_count}: setback {cut:.6g} is longer than what the "
-                                   f"other fillet leaves of the line {edge}-{(edge + 1) % vertex_count} "
-                                   f"({left:.6g})")
-        unit = (poles[1] - poles[0]) / length
-        poles[at] = poles[at] + (cut if at == 0 else -cut) * unit
-        pieces[end] = Segment(SegmentKind.LINE, 1, poles)
-    return pieces
-
-
-def _edge_length(pts: FloatArray, curves: Mapping[int, CurvedEdge], k: int) -> float:
-    return curves[k].length if k in curves else float(np.linalg.norm(pts[(k + 1) % len(pts)] - pts[k]))
-
-
-def _curved_setback(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int, size_kind: str,
-                    size: object, solve) -> tuple[tuple[float, float], Optional[CurvedCorner]]:
-    """The setbacks (L_in, L_out) of corner c next to a curved edge (the arc lengths from the
-    corner along the incoming and the outgoing neighbour) and, where finding them needed
-    one, the fillet there: setback = the size or its (L_in, L_out) pair; fraction = of the
-    shorter neighbour; deviation = distance from the corner to the fillet's curvature
-    extremum (CurvedCorner.extremum: the halves' join, or the cubic's extremum);
-    min_radius = 1 / the fillet's largest curvature; the last three symmetric.  The last two are
-    solved for by secant steps on log L from the line-line corner's ratio (§2.1: L_S / L_E
-    and L_S kappa_max of the symmetric corner of the same turning); ``solve(L)`` is the
-    fillet at setback L."""
-    lengths = [_edge_length(pts, curves, k) for k in ((c - 1) % edge_count, c % edge_count)]
-    if isinstance(size, tuple):
-        return size, None
-    upper = 0.5 if size_kind == "fraction" else checks.MAX_COORDINATE
-    size = float(checks.positive_sizes([size], [c], size_kind, upper)[0])
-    if size_kind == "fraction":
-        return (size * min(lengths),) * 2, None
-    if size_kind == "setback":
-        return (size, size), None
-    shape = half_shape(np.array([max(angle_between(*_tangents(pts, curves, c, edge_count)), checks.STRAIGHT_TOLERANCE)]),
-                       FIRST_POLYGON_SIZE, BEZIER)
-    per_size = float(shape.setback[0] / (shape.deviation[0] if size_kind == "deviation" else 1.0 / shape.curvature[0]))
-
-    def measure(corner: CurvedCorner) -> float:
-        if size_kind == "deviation":
-            return float(np.linalg.norm(corner.extremum - pts[c]))
-        return 1.0 / corner.max_curvature
-
-    longest = SETBACK_REACH * min(lengths)
-    guesses = [min(size * per_size, longest)]
-    values = []
-    unreachable = f"corner {c}: no setback along the neighbours gives the {size_kind} {size:.6g}"
-    for _ in range(SIZE_STEPS):
-        try:
-            corner = solve((guesses[-1], guesses[-1]))
-        except EulerFilletError as exc:
-            reason = str(exc).removeprefix(f"corner {c}: ")
-            raise EulerFilletError(f"{unreachable}: at setback {guesses[-1]:.6g}, {reason}") from exc
-        values.append(np.log(measure(corner) / size))
-        if abs(values[-1]) <= SIZE_TOLERANCE:
-            return (guesses[-1], guesses[-1]), corner
-        if len(values) == 1 or values[-1] == values[-2]:
-            step = -values[-1]
-        else:
-            step = -values[-1] * (np.log(guesses[-1]) - np.log(guesses[-2])) / (values[-1] - values[-2])
-        following = float(np.exp(np.log(guesses[-1]) + step))
-        if following >= longest and guesses[-1] >= longest:
-            break
-        guesses.append(min(following, longest))
-    raise EulerFilletError(f"{unreachable} (the neighbours are {lengths[0]:.6g} and {lengths[1]:.6g} long)")
-
-
-def _tangents(pts: FloatArray, curves: Mapping[int, CurvedEdge], v: int, edge_count: int) -> tuple[FloatArray, FloatArray]:
-    """Unit tangents of the edges into and out of vertex v."""
-    k_in, k_out = (v - 1) % edge_count, v % edge_count
-    t_in = curves[k_in].frame(curves[k_in].length)[1] if k_in in curves else pts[v] - pts[v - 1]
-    t_out = curves[k_out].frame(0.0)[1] if k_out in curves else pts[(v + 1) % len(pts)] - pts[v]
-    return t_in / np.linalg.norm(t_in), t_out / np.linalg.norm(t_out)
-
-
-def _check_trims(pts: FloatArray, curves: Mapping[int, CurvedEdge], trims: FloatArray) -> None:
-    """Refuse setbacks of fillets next to curves that do not fit on an edge."""
-    count = len(pts)
-    for k in np.flatnonzero(trims.sum(axis=1)).tolist():
-        length = _edge_length(pts, curves, k)
-        what = "curved edge" if k in curves else "line"
-        c = k if trims[k, 0] >= trims[k, 1] else (k + 1) % count
-        if trims[k].max() > length * (1.0 + MEET_TOLERANCE):
-            raise EulerFilletError(f"corner {c}: setback {trims[k].max():.6g} is longer than the neighbouring "
-                                   f"{what} {k}-{(k + 1) % count} of length {length:.6g}")
-        if trims[k].sum() > length * (1.0 + MEET_TOLERANCE):
-            raise EulerFilletError(_overlap(k, trims[k], length, what, count))
-
-
-def _curved_fillet(pts: FloatArray, curves: Mapping[int, CurvedEdge], c: int, edge_count: int,
-                   setbacks: tuple[float, float], method: EulerMethod, polygon_size: Optional[int],
-                   max_polygon_size: int) -> CurvedCorner:
-    """The fillet at corner c next to a curved edge, from the neighbours' states at the
-    setbacks (L_in, L_out); an unequal pair no fillet reaches is refused naming both."""
-    k_in, k_out = (c - 1) % edge_count, c % edge_count
-    setback_in, setback_out = setbacks
-    if k_in in curves:
-        p_s, t_s, k_s = curves[k_in].frame(curves[k_in].length - setback_in)
+def turning_angles(before: FloatArray, after: FloatArray) -> FloatArray:
+    """|alpha| between the edge vectors before and after each corner: atan2(|b x a|, b . a),
+    accurate at small angles (no normalisation needed)."""
+    dot = np.einsum("ij,ij->i", before, after)
+    if before.shape[1] == 2:
+        cross = np.abs(before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0])
     else:
-        t_s = (pts[c] - pts[k_in]) / _edge_length(pts, curves, k_in)
-        p_s, k_s = pts[c] - setback_in * t_s, 0.0
-    if k_out in curves:
-        p_e, t_e, k_e = curves[k_out].frame(setback_out)
-    else:
-        t_e = (pts[(c + 1) % len(pts)] - pts[c]) / _edge_length(pts, curves, k_out)
-        p_e, k_e = pts[c] + setback_out * t_e, 0.0
-    try:
-        return corner_next_to_curves(p_s, t_s, k_s, p_e, t_e, k_e, method=method, label=c,
-                                     polygon_size=polygon_size, max_polygon_size=max_polygon_size)
-    except EulerFilletError as exc:
-        if setback_in == setback_out:
-            raise
-        reason = str(exc).removeprefix(f"corner {c}: ")
-        raise EulerFilletError(f"corner {c}: setbacks (L_in, L_out) = ({setback_in:.6g}, {setback_out:.6g}), "
-                               f"ratio L_out/L_in = {setback_out / setback_in:.6g}, cannot be met: {reason}") from exc
+        cross = np.linalg.norm(np.cross(before, after), axis=1)
+    return np.arctan2(cross, dot)
 
 
-def tangent_vertices(points: ArrayLike, curves: Mapping[int, CurvedEdge], closed: bool) -> list[int]:
-    """The corners next to a curved edge at which the two edges meet tangentially (turning
-    less than TANGENT_TOLERANCE): joints with no corner to round."""
-    pts = np.asarray(points, dtype=float)
-    edge_count = len(pts) if closed else len(pts) - 1
-    found = []
-    for v in range(0 if closed else 1, edge_count if closed else len(pts) - 1):
-        if {(v - 1) % edge_count, v % edge_count} & set(curves) and \
-                angle_between(*_tangents(pts, curves, v, edge_count)) < TANGENT_TOLERANCE:
-            found.append(v)
-    return found
-
-
-def fillet_chain(
+def fillet_path(
     points: ArrayLike,
-    curves: Mapping[int, CurvedEdge],
+    curves: Optional[Mapping[int, CurvedEdge]] = None,
     *,
     closed: bool,
     method: MethodLike = BEZIER,
@@ -333,95 +245,253 @@ def fillet_chain(
     corners: Optional[Sequence[int]] = None,
     polygon_size: Optional[int] = None,
     max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
-) -> ChainResult:
-    """Round the corners of a chain of lines and curved edges; the options as fillet_polyline's.
+    skip_refused: bool = False,
+) -> RoundedPath:
+    """Round the corners of a path of lines and curved edges with G2 Euler fillets.
 
-    ``points``: the vertices (closed: m, edge m-1 back to P_0; open: m + 1 for m edges);
-    ``curves``: {edge index: CurvedEdge} (the other edges are straight).  Without curved
-    edges this is fillet_polyline itself.
+    Parameters
+    ----------
+    points : array_like, (m, 2) or (m, 3)
+        The vertices; a closed path may repeat its first point at the end.
+    curves : mapping, optional
+        {edge index: CurvedEdge}: the edges that are curved (edge k runs from vertex k to
+        k + 1; planar paths only).  The others are straight.
+    closed : bool
+        Whether the last vertex joins the first.
+    method : {"bezier", "bspline"} or EulerMethod
+        Euler Bézier (two halves of degree n per corner) or Euler B-spline (one cubic).
+    setback, deviation, fraction, min_radius : float or sequence
+        Exactly one: the size of every corner, or one per vertex, or one per entry of
+        ``corners`` (request.py).  setback = L_S, the distance from the corner to where the
+        fillet leaves each edge (an (L_in, L_out) pair: asymmetric, §2.5); deviation = L_E,
+        from the corner to the fillet; fraction = L_S / the shorter adjacent edge, in
+        (0, 0.5]; min_radius = the smallest radius of curvature.  Next to a curved edge,
+        setbacks are arc lengths along it and the deviation is measured to the fillet's
+        curvature extremum.
+    corners : sequence of int, optional
+        The vertices to round (default: all; an open path's end points cannot be).
+    polygon_size : int, optional
+        A fixed Euler polygon size n (None or 0: the smallest n >= 4 whose half passes the
+        exact monotone-curvature test, Algorithm 1, up to ``max_polygon_size``).
+    skip_refused : bool
+        Leave a corner no fillet fits sharp (recorded REFUSED with its reason) and round the
+        others, instead of refusing the call.
+
+    Returns
+    -------
+    RoundedPath
+
+    Raises
+    ------
+    InputError
+        Invalid arguments (named, with the corner where there is one).
+    NoSolutionError
+        A corner that cannot be rounded (without skip_refused): overlapping setbacks, a
+        turning too close to a reversal, a polygon size above the limit, a setback ratio out
+        of the reachable range.
+
+    Examples
+    --------
+    >>> square = [(0, 0), (10, 0), (10, 10), (0, 10)]
+    >>> path = fillet_path(square, closed=True, setback=2.0)
+    >>> path.rounded, path.corners[1].polygon_size, round(path.corners[1].setback, 9)
+    ([0, 1, 2, 3], 5, 2.0)
+    >>> [s.kind.value for s in path.segments][:3]
+    ['bezier', 'bezier', 'line']
     """
+    from .. import checks
+
     closed = checks.flag(closed, "closed")
-    method = method_of(method)
-    options = dict(method=method, polygon_size=polygon_size, max_polygon_size=max_polygon_size)
-    sizes = {"setback": setback, "deviation": deviation, "fraction": fraction, "min_radius": min_radius}
-    pts = checks.as_points(points, "chain")
-    if closed and len(pts) > 1 and np.array_equal(pts[0], pts[-1]):
-        pts = pts[:-1]
-    edge_count = len(pts) if closed else len(pts) - 1
-    curved = {int(k) for k in curves}
-    if not curved:
-        result = fillet_polyline(pts, closed=closed, corners=corners, **options, **sizes)
-        return ChainResult(closed, method, result.segments, list(result.skipped), [], dict(result.degrees),
-                           dict(result.polygon_sizes), dict(result.setbacks), dict(result.max_curvature),
-                           dict(result.polygon_sizes_out), dict(result.setbacks_out))
-    if pts.shape[1] != 2:
-        raise EulerFilletError("chain: a chain with curved edges must be planar (2D points)")
-    if edge_count < 2 or not curved <= set(range(edge_count)):
-        raise EulerFilletError(f"chain: {edge_count} edges, curved edges {sorted(curved)}; at least two "
-                               "edges are needed and the curved ones must be among them")
-    size_kind, value = checks.one_size(sizes)
-    vertex_count = len(pts)
-    first, stop = (0, vertex_count) if closed else (1, vertex_count - 1)
-    order = list(range(first, stop)) if corners is None else [int(c) for c in corners]
-    for c in order:
-        if not first <= c < stop:
-            raise EulerFilletError(f"corner {c}: cannot be rounded, it is an end point of the open chain "
-                                   f"or out of range 0..{vertex_count - 1}")
-    wanted = sorted(set(order))
-    by_corner = _sizes_by_corner(value, wanted, order, vertex_count, size_kind)
+    edges = PathEdges(points, curves, closed)
+    request = fillet_request(edges.vertex_count, closed, method,
+                             {"setback": setback, "deviation": deviation, "fraction": fraction,
+                              "min_radius": min_radius},
+                             corners=corners, polygon_size=polygon_size, max_polygon_size=max_polygon_size,
+                             skip_refused=skip_refused)
+    return _Rounding(edges, request).run()
 
-    joints = set(tangent_vertices(pts, curves, closed))
-    tangent = [c for c in wanted if c in joints]
-    at_angle = [c for c in wanted if {(c - 1) % edge_count, c % edge_count} & curved and c not in joints]
-    result = ChainResult(closed, method, [], list(tangent), list(tangent))
-    trims = np.zeros((edge_count, 2))       # per edge: arc length cut at its start, at its end
-    fillets = {}
-    for c in at_angle:
-        by_corner[c] = _curved_size(by_corner[c], c, size_kind)
-    for c in at_angle:
-        def solve(setbacks: tuple[float, float], c: int = c) -> CurvedCorner:
-            return _curved_fillet(pts, curves, c, edge_count, setbacks, method, polygon_size, max_polygon_size)
 
-        setbacks, fillets[c] = _curved_setback(pts, curves, c, edge_count, size_kind, by_corner[c], solve)
-        trims[(c - 1) % edge_count, 1], trims[c % edge_count, 0] = setbacks
-        result.setbacks[c], result.setbacks_out[c] = setbacks
-    _check_trims(pts, curves, trims)
-    for c in at_angle:
-        if fillets[c] is None:
-            fillets[c] = _curved_fillet(pts, curves, c, edge_count, (result.setbacks[c], result.setbacks_out[c]),
-                                        method, polygon_size, max_polygon_size)
-        corner = fillets[c]
-        result.degrees[c], result.polygon_sizes[c] = corner.degree, corner.polygon_size
-        result.polygon_sizes_out[c] = corner.polygon_size
-        result.max_curvature[c] = corner.max_curvature
-    pieces: list[Piece] = []
-    runs = _line_runs(curved, edge_count, closed)
-    run_of = {run[0]: run for run in runs}
-    start = min(curved) if closed else 0
-    k, covered = start, 0
-    while covered < edge_count:
-        if k in fillets:
-            pieces += [dataclasses.replace(s, corner=k) for s in fillets[k].segments]
-        if k in curved:
-            kept = (trims[k, 0], curves[k].length - trims[k, 1])
-            if kept[1] - kept[0] > MEET_TOLERANCE * curves[k].length:    # else the fillets meet on it
-                pieces.append(CurvedPiece(k, *kept))
-            k, covered = (k + 1) % edge_count, covered + 1
-            continue
-        run = run_of[k]
-        vertex = [(k + j) % vertex_count for j in range(len(run) + 1)]
-        local = [j for j, v in enumerate(vertex[1:-1], start=1) if v in by_corner and v not in tangent]
-        run_points = np.array([pts[v] for v in vertex])
-        if local:
-            run_sizes = {size_kind: [by_corner[vertex[j]] for j in local]}
-            rounded = fillet_polyline(run_points, closed=False, corners=local, **options, **run_sizes)
-            result.add(rounded, vertex)
-            run_pieces = [dataclasses.replace(s, corner=None if s.corner is None else vertex[s.corner])
-                          for s in rounded.segments]
-        else:
-            run_pieces = [Segment(SegmentKind.LINE, 1, run_points[j:j + 2].copy()) for j in range(len(run))]
-        pieces += _trim_run(run_pieces, run, trims, vertex_count)
-        k, covered = (run[-1] + 1) % edge_count, covered + len(run)
-    result.pieces = pieces
-    result.skipped.sort()
-    return result
+class _Rounding:
+    """The state of one fillet_path call: the corners' classification, solutions and trims."""
+
+    def __init__(self, edges: PathEdges, request: FilletRequest) -> None:
+        self.edges = edges
+        self.request = request
+        self.others: dict[int, CornerRecord] = {}
+        self.curved: dict[int, CurvedCorner] = {}
+        self.pending: list[int] = []          # corners next to curves whose setbacks are known
+        self.sizes = dict(zip(request.vertices.tolist(), map(tuple, request.sizes.tolist())))
+
+    def refuse(self, error: EulerFilletError) -> None:
+        """Record a corner's refusal (skip_refused), or raise it."""
+        if not self.request.skip_refused or not isinstance(error, NoSolutionError) or error.corner is None:
+            raise error
+        vertex = int(error.corner)  # type: ignore[call-overload]
+        self.others[vertex] = CornerRecord(vertex, CornerStatus.REFUSED, reason=error)
+        self.curved.pop(vertex, None)
+        if vertex in self.pending:
+            self.pending.remove(vertex)
+
+    def run(self) -> RoundedPath:
+        edges, vertices = self.edges, self.request.vertices
+        k_in, k_out = edges.edges_at(vertices)
+        both_lines = edges.straight[k_in] & edges.straight[k_out]
+        line_vertices = vertices[both_lines]
+        for vertex in vertices[~both_lines].tolist():
+            if is_tangent(edges, vertex):
+                self.others[vertex] = CornerRecord(vertex, CornerStatus.TANGENT)
+        lines = self.solve_lines(line_vertices)
+        self.curved_setbacks([v for v in vertices[~both_lines].tolist() if v not in self.others])
+        while True:
+            trims = self.trims(lines)
+            overlap = self.overlaps(trims)
+            if overlap is None and not self.solve_curved():
+                break
+            for error in overlap or ():
+                self.refuse(error)
+            if lines is not None:
+                kept = ~np.isin(lines[0], list(self.others))
+                lines = self.solve_lines(lines[0][kept]) if kept.any() else None
+        keep = trims.sum(axis=1) < edges.lengths * (1.0 - MEET_TOLERANCE)
+        ends = self.piece_ends(trims, keep, lines)
+        records = {**self.others, **{v: self.curved_record(v, c) for v, c in self.curved.items()}}
+        table = CornerTable(self.request.method, lines, records)
+        return RoundedPath(edges.closed, self.request.method,
+                           PathSegments(edges, trims, keep, ends, lines, self.curved), table)
+
+    def piece_ends(self, trims: FloatArray, keep: NDArray[np.bool_],
+                   lines: Optional[tuple[NDArray[np.int_], LineCorners]]) -> FloatArray:
+        """(E, 2, d): where what is kept of each straight edge starts and ends (P_k + cut_0 u,
+        P_(k+1) - cut_1 u; both at the first where nothing is kept); the fillets next to
+        lines are made to end exactly there."""
+        edges = self.edges
+        count, m = edges.edge_count, edges.vertex_count
+        unit = edges.chords / np.where(edges.straight, edges.lengths, 1.0)[:, None]
+        ends = np.empty((count, 2, edges.points.shape[1]))
+        ends[:, 0] = edges.points[:count] + trims[:, :1] * unit
+        ends[:, 1] = edges.points[(np.arange(count) + 1) % m] - trims[:, 1:] * unit
+        ends[~keep, 1] = ends[~keep, 0]
+        if lines is not None:
+            vertices, solved = lines
+            k_in, k_out = edges.edges_at(vertices)
+            for rows, poles in solved.groups:
+                poles.pieces[0][:, 0] = ends[k_in[rows], 1]
+                poles.pieces[-1][:, -1] = ends[k_out[rows], 0]
+        for vertex, corner in self.curved.items():
+            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
+            if edges.straight[k_in]:
+                corner.segments[0].poles[0] = ends[k_in, 1]
+            if edges.straight[k_out]:
+                corner.segments[-1].poles[-1] = ends[k_out, 0]
+        return ends
+
+    def solve_lines(self, vertices: NDArray[np.int_]) -> Optional[tuple[NDArray[np.int_], LineCorners]]:
+        """The line-line corners at ``vertices`` (those nearly straight left out), rounded at
+        once; refusals recorded (skip_refused) and the rest solved again."""
+        edges, request = self.edges, self.request
+        while True:
+            vertices = np.array([v for v in vertices.tolist() if v not in self.others], dtype=int)
+            if vertices.size == 0:
+                return None
+            m = edges.vertex_count
+            previous, corner, following = (edges.points[(vertices + d) % m] for d in (-1, 0, 1))
+            straight = turning_angles(corner - previous, following - corner) < STRAIGHT_TOLERANCE
+            for vertex in vertices[straight].tolist():
+                self.others[vertex] = CornerRecord(vertex, CornerStatus.STRAIGHT)
+            if straight.any():
+                continue
+            k_in, k_out = edges.edges_at(vertices)
+            sizes = self.request.sizes[np.searchsorted(self.request.vertices, vertices)]
+            try:
+                solved = line_corners(previous, corner, following, request.size_kind, sizes,
+                                      np.column_stack([edges.lengths[k_in], edges.lengths[k_out]]), request.method,
+                                      request.polygon_size, request.max_polygon_size, vertices.tolist())
+            except EulerFilletError as error:
+                self.refuse(error)
+                continue
+            return vertices, solved
+
+    def curved_setbacks(self, vertices: list[int]) -> None:
+        """The setbacks of the corners next to a curved edge (and their fillets, where finding
+        the setbacks needed them), one by one."""
+        request = self.request
+        for vertex in vertices:
+            try:
+                setbacks, corner = setbacks_at(self.edges, vertex, request.size_kind, self.sizes[vertex],
+                                               request.method, request.polygon_size, request.max_polygon_size)
+                self.check_fits(vertex, setbacks)
+            except EulerFilletError as error:
+                self.refuse(error)
+                continue
+            self.sizes[vertex] = setbacks
+            self.pending.append(vertex)
+            if corner is not None:
+                self.curved[vertex] = corner
+
+    def solve_curved(self) -> bool:
+        """The fillets of the corners next to a curved edge whose setbacks fit; whether one
+        was refused (skip_refused: the trims change)."""
+        request, refused = self.request, False
+        for vertex in self.pending:
+            if vertex in self.curved or vertex in self.others:
+                continue
+            try:
+                self.curved[vertex] = fillet_at(self.edges, vertex, self.sizes[vertex], request.method,
+                                                request.polygon_size, request.max_polygon_size)
+            except EulerFilletError as error:
+                self.refuse(error)
+                refused = True
+        self.pending = [v for v in self.pending if v in self.curved]
+        return refused
+
+    def check_fits(self, vertex: int, setbacks: tuple[float, float]) -> None:
+        """Refuse a setback longer than its neighbouring edge."""
+        for k, s in sorted(zip((int(k) for k in self.edges.edges_at(np.array(vertex))), setbacks)):
+            length = float(self.edges.lengths[k])
+            if s > length * (1.0 + MEET_TOLERANCE):
+                what = "line" if self.edges.straight[k] else "curved edge"
+                raise NoSolutionError(f"setback {s:.6g} is longer than the neighbouring {what} "
+                                      f"{k}-{(k + 1) % self.edges.vertex_count} of length {length:.6g}; a setback "
+                                      f"of at most {length:.6g} fits", corner=vertex)
+
+    def curved_record(self, vertex: int, corner: CurvedCorner) -> CornerRecord:
+        setback_in, setback_out = self.sizes[vertex]
+        return CornerRecord(vertex, CornerStatus.ROUNDED, float(setback_in), float(setback_out),
+                            corner.polygon_size, corner.polygon_size, corner.degree, float(corner.max_curvature),
+                            corner.extremum)
+
+    def trims(self, lines: Optional[tuple[NDArray[np.int_], LineCorners]]) -> FloatArray:
+        """Per edge: the length cut at its start (the fillet at its start vertex, L_out) and at
+        its end (the fillet at its end vertex, L_in)."""
+        edges = self.edges
+        trims = np.zeros((edges.edge_count, 2))
+        if lines is not None:
+            vertices, solved = lines
+            k_in, k_out = edges.edges_at(vertices)
+            trims[k_out, 0] = solved.setbacks[:, 1]
+            trims[k_in, 1] = solved.setbacks[:, 0]
+        for vertex in self.pending:
+            if vertex in self.others:
+                continue
+            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
+            trims[k_in, 1], trims[k_out, 0] = self.sizes[vertex][0], self.sizes[vertex][1]
+        return trims
+
+    def overlaps(self, trims: FloatArray) -> Optional[list[NoSolutionError]]:
+        """The refusals of setbacks that overlap on an edge (both corners of the edge), or None."""
+        edges = self.edges
+        used = trims.sum(axis=1)
+        over = np.flatnonzero(used > edges.lengths * (1.0 + MEET_TOLERANCE))
+        if over.size == 0:
+            return None
+        errors = []
+        m = edges.vertex_count
+        for k in over.tolist() if self.request.skip_refused else over[:1].tolist():
+            a, b = k, (k + 1) % m
+            what = "edge" if edges.straight[k] else "curved edge"
+            length = float(edges.lengths[k])
+            text = (f"setbacks {trims[k, 0]:.6g} + {trims[k, 1]:.6g} overlap on the {what} {a}-{b} of length "
+                    f"{length:.6g} (together at most {length:.6g} fit; or leave one of the corners out)")
+            ends = [v for v, cut in ((a, trims[k, 0]), (b, trims[k, 1])) if cut > 0.0]
+            errors += [NoSolutionError(text, corner=v) for v in ends[: None if self.request.skip_refused else 1]]
+        return errors

@@ -1,0 +1,317 @@
+"""Read a base object (sketch, Draft Wire, Part feature, face, selection) as a profile: its wires of edges.
+
+A profile is every wire of the base: a sketch's outer profile and its holes, closed and open
+wires, the outer and inner wires of a face.  Each wire is a path for the core
+(``core.fillets.path``): its vertices and, per edge between consecutive vertices, a straight
+line or a curved edge (arc, ellipse arc, B-spline: a ``PathCurve``).  A closed curve of one
+edge (a full circle or ellipse) has no corner: it passes through unchanged.  Construction
+geometry is not in a sketch's shape, so it is ignored.
+
+The corners are numbered across the wires: wire 0's vertices first, then wire 1's, ...; the
+wires in the order of their first edge in the base shape, each from the start of that edge
+along it (for one wire: the numbering of ``fillet_path`` on the base's first edge).  Each
+corner also has the name of the base shape's vertex it is (``Vertex3``), which the API and
+the selection use.
+
+Points and curves are in the base's own (local) coordinates, beside its placement, so that
+the fillet is built in the sketch plane and placed where the base is.  A wire with curved
+edges must lie in that plane.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional, Sequence
+
+import numpy as np
+
+import FreeCAD
+import Part
+
+from freecad_euler.app.edge_geometry import is_line
+from freecad_euler.app.path_curve import PathCurve
+from freecad_euler.app.polyline_source import (JOIN_TOLERANCE, empty_shape_message, object_label, shape_of,
+                                               split_base, sub_element)
+from freecad_euler.core.errors import InputError, NoSolutionError
+from freecad_euler.core.fillets.edges import PathEdges
+from freecad_euler.core.fillets.next_to_curves import is_tangent
+
+#: A point picks the profile vertex nearest to it within this fraction of the profile's size.
+MATCH_TOLERANCE = 1e-6
+#: Out-of-plane extent (relative to the profile's size) below which a profile is planar.
+PLANE_TOLERANCE = 1e-9
+
+
+@dataclass
+class ProfileWire:
+    """One wire of a profile: ``points`` (m, 2) if planar in the local XY plane, else (m, 3);
+    ``closed``; ``curves`` {edge index: PathCurve} (edge k runs from vertex k to k + 1);
+    ``names``: the base shape's vertex name of each vertex; ``first``: the profile number of
+    its vertex 0; ``loop``: a closed curve of one edge (no corner; kept as it is)."""
+
+    points: np.ndarray
+    closed: bool
+    curves: dict
+    names: list
+    first: int = 0
+    loop: Optional[Part.Edge] = None
+
+    @property
+    def corners(self) -> list[int]:
+        """The profile numbers of the vertices that can be corners."""
+        if self.loop is not None:
+            return []
+        local = range(len(self.points)) if self.closed else range(1, len(self.points) - 1)
+        return [self.first + v for v in local]
+
+
+@dataclass
+class Profile:
+    """Every wire of a base, its placement, the corners picked by sub-element names
+    (profile numbers, sorted) and the base's label."""
+
+    wires: list[ProfileWire]
+    placement: FreeCAD.Placement
+    picked: list[int] = field(default_factory=list)
+    label: str = ""
+
+    @property
+    def corners(self) -> list[int]:
+        return [c for wire in self.wires for c in wire.corners]
+
+    def check_has_corners(self) -> None:
+        """Refuse a profile with no corner at all (every wire one edge: lines, circles)."""
+        if not self.corners:
+            raise NoSolutionError("no corner to round: every wire is one edge, open or closed (a line, a circle)",
+                                  context=self.label)
+
+    @property
+    def names(self) -> list[str]:
+        """The vertex name of every profile number."""
+        return [name for wire in self.wires for name in wire.names]
+
+    def wire_of(self, corner: int) -> tuple[int, int]:
+        """(wire index, vertex in it) of a profile number."""
+        for index, wire in enumerate(self.wires):
+            if wire.first <= corner < wire.first + len(wire.points):
+                return index, corner - wire.first
+        raise InputError(f"there is no corner {corner} (the profile has {len(self.names)} vertices)",
+                         argument="corners", corner=corner)
+
+    def point(self, corner: int) -> np.ndarray:
+        """The local coordinates of a profile number's vertex."""
+        wire, vertex = self.wire_of(corner)
+        return self.wires[wire].points[vertex]
+
+    def shortest_edge(self) -> float:
+        """The length of the shortest edge between two vertices (chords of curved edges too)."""
+        lengths = []
+        for wire in self.wires:
+            if wire.loop is None:
+                steps = np.diff(np.vstack([wire.points, wire.points[:1]]) if wire.closed else wire.points, axis=0)
+                lengths += np.linalg.norm(steps, axis=1).tolist()
+        lengths = [x for x in lengths if x > 0.0]
+        return min(lengths) if lengths else 1.0
+
+    def corner_name(self, corner: int) -> str:
+        """How messages name a corner: its number and its vertex, ``5 (Vertex7)``."""
+        names = self.names
+        return f"{corner} ({names[corner]})" if 0 <= corner < len(names) else str(corner)
+
+
+def _to_local(points: np.ndarray, placement: FreeCAD.Placement) -> np.ndarray:
+    """Global (k, 3) points -> the shape's local frame."""
+    if placement.isIdentity():
+        return points
+    rows = np.array(placement.inverse().toMatrix().A, dtype=float).reshape(4, 4)
+    return points @ rows[:3, :3].T + rows[:3, 3]
+
+
+class EdgeIndex:
+    """The index of an edge in a list of edges: the same edge (``isSame``), or else the one
+    whose ends and midpoint coincide with it (wires made by connecting edges hold copies)."""
+
+    def __init__(self, edges: Sequence[Part.Edge]) -> None:
+        self.edges = list(edges)
+        self._by_hash: dict[int, list[int]] = {}
+        for k, edge in enumerate(self.edges):
+            self._by_hash.setdefault(edge.hashCode(), []).append(k)
+        self._keys = np.array([self._key(e) for e in self.edges]).reshape(len(self.edges), 9)
+
+    @staticmethod
+    def _key(edge: Part.Edge) -> list[float]:
+        mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
+        ends = sorted([tuple(edge.Vertexes[0].Point), tuple(edge.Vertexes[-1].Point)])
+        return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
+
+    def __call__(self, edge: Part.Edge) -> int:
+        for k in self._by_hash.get(edge.hashCode(), ()):
+            if self.edges[k].isSame(edge):
+                return k
+        return int(np.argmin(np.abs(self._keys - np.array(self._key(edge))).max(axis=1)))
+
+
+def _check_unbranched(edges: Sequence[Part.Edge], label: str) -> None:
+    """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through it)."""
+    ends = np.array([tuple(v.Point) for e in edges for v in (e.Vertexes[0], e.Vertexes[-1])])
+    span = max(float(np.ptp(ends, axis=0).max()), 1.0)
+    keys = np.round(ends / (JOIN_TOLERANCE * span)).astype(np.int64)
+    _, counts = np.unique(keys, axis=0, return_counts=True)
+    if counts.max() > 2:
+        raise InputError(f"{label}: a vertex joins more than two edges (the edges are branched); every wire must "
+                         "be one unbranched chain", argument="base")
+
+
+def _wires(shape: Part.Shape, label: str, index: EdgeIndex) -> list[Part.Wire]:
+    """The shape's edges as wires, each an unbranched chain, ordered by their first edge."""
+    edges = shape.Edges
+    _check_unbranched(edges, label)
+    wires = list(shape.Wires)
+    if sum(len(w.Edges) for w in wires) != len(edges):
+        wires = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
+    for wire in wires:
+        vertices = len(wire.Edges) if wire.isClosed() else len(wire.Edges) + 1
+        if len(wire.OrderedEdges) != len(wire.Edges) or len(wire.Vertexes) != vertices:
+            raise InputError(f"{label}: a vertex joins more than two edges; every wire must be one unbranched "
+                             "chain", argument="base")
+    return sorted(wires, key=lambda w: min(index(e) for e in w.Edges))
+
+
+def _ordered(wire: Part.Wire, index: EdgeIndex, placement: FreeCAD.Placement) -> tuple[np.ndarray, bool]:
+    """The wire's vertices (local), walked from the start of its first edge (in the base
+    shape's order) along that edge."""
+    closed = wire.isClosed()
+    points = _to_local(np.array([tuple(v.Point) for v in wire.OrderedVertexes], dtype=float), placement)
+    if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
+        points = points[:-1]
+    first = min(wire.Edges, key=index)
+    ends = _to_local(np.array([tuple(first.Vertexes[0].Point), tuple(first.Vertexes[-1].Point)]), placement)
+    start, end = (int(np.argmin(np.linalg.norm(points - e, axis=1))) for e in ends)
+    m = len(points)
+    forward = end == (start + 1) % m if closed else end == start + 1
+    if not forward:
+        points = points[::-1]
+        start = m - 1 - start
+    return (np.roll(points, -start, axis=0) if closed else points), closed
+
+
+def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.ndarray, closed: bool,
+            label: str) -> dict:
+    """{edge index: PathCurve} of the wire's curved edges (``local_edges``: the edges of the
+    shape's copy without placement, in the shape's order)."""
+    count = len(points) if closed else len(points) - 1
+    span = max(float(np.ptp(points, axis=0).max()), 1.0)
+    curves = {}
+    for edge in wire.Edges:
+        if is_line(edge):
+            continue
+        local = local_edges[index(edge)]
+        samples = np.array([tuple(p) for p in local.discretize(5)])
+        if points.shape[1] != 2 or np.abs(samples[:, 2]).max() > PLANE_TOLERANCE * span:
+            raise InputError(f"{label}: a curved edge ({type(edge.Curve).__name__}) is not in the plane of the "
+                             "profile; a wire with curves must be planar", argument="base")
+        a, b = (int(np.argmin(np.linalg.norm(points - end[:2], axis=1))) for end in samples[[0, -1]])
+        candidates = [(k, forward) for k, forward in ((a, True), (b, False))
+                      if k < count and (k + 1) % len(points) == (b if forward else a) and k not in curves]
+        if not candidates:
+            raise InputError(f"{label}: a curved edge ({type(edge.Curve).__name__}) does not join the wire's "
+                             "vertices end to end", argument="base")
+        k, forward = candidates[0]
+        curves[k] = PathCurve(local, forward)
+    return curves
+
+
+def _names(shape: Part.Shape, points: np.ndarray, placement: FreeCAD.Placement) -> list[str]:
+    """The base shape's vertex name (``VertexN``) at each local point."""
+    vertices = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
+    vertices = vertices[:, : points.shape[1]]
+    return [f"Vertex{int(np.argmin(np.linalg.norm(vertices - p, axis=1))) + 1}" for p in points]
+
+
+def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
+                       empty_message: Optional[str] = None) -> Profile:
+    """Shape -> ``Profile`` in its local frame (module docstring)."""
+    edges = [] if shape.isNull() else shape.Edges
+    if not edges:
+        raise InputError(empty_message or f"{label}: the base shape has no edges", argument="base")
+    placement = shape.Placement
+    local_shape = shape.copy()
+    local_shape.Placement = FreeCAD.Placement()
+    index = EdgeIndex(edges)
+    local_edges = local_shape.Edges
+    all_points = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
+    span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
+    planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    wires, first = [], 0
+    for wire in _wires(shape, label, index):
+        if len(wire.Edges) == 1 and wire.isClosed():
+            edge = local_edges[index(wire.Edges[0])]
+            start = np.array([tuple(edge.Vertexes[0].Point)])[:, : 2 if planar else 3]
+            wires.append(ProfileWire(start, True, {}, _names(shape, start, placement), first, edge))
+            first += 1
+            continue
+        points, closed = _ordered(wire, index, placement)
+        if planar:
+            points = points[:, :2]
+        straight = all(is_line(e) for e in wire.Edges)
+        curves = {} if straight else _curves(wire, local_edges, index, points, closed, label)
+        wires.append(ProfileWire(points, closed, curves, _names(shape, points, placement), first))
+        first += len(points)
+    profile = Profile(wires, placement, [], label)
+    profile.picked = _sub_corners(shape, subs, profile)
+    return profile
+
+
+def corners_at(targets: Sequence, profile: Profile) -> list[Optional[int]]:
+    """The corner (profile number) at each of the local ``targets``: the nearest vertex within
+    MATCH_TOLERANCE of the profile's size, None if there is none or it cannot be a corner."""
+    points = [np.pad(w.points, ((0, 0), (0, 3 - w.points.shape[1]))) for w in profile.wires]
+    if not points:
+        return [None for _ in targets]
+    pts = np.vstack(points)
+    reach = MATCH_TOLERANCE * (float(np.ptp(pts, axis=0).max()) or 1.0)
+    corners = set(profile.corners)
+    found = []
+    for target in targets:
+        gaps = np.linalg.norm(pts - np.array(tuple(target), dtype=float)[:3], axis=1)
+        index = int(np.argmin(gaps))
+        found.append(index if gaps[index] <= reach and index in corners else None)
+    return found
+
+
+def _sub_corners(shape: Part.Shape, subs: Sequence[str], profile: Profile) -> list[int]:
+    """Sub-element names -> sorted corners: a VertexN must be a corner, an EdgeN picks the
+    corners at its ends."""
+    picked: set[int] = set()
+    for name in subs:
+        element = sub_element(shape, name, profile.label)
+        local = _to_local(np.array([tuple(v.Point) for v in element.Vertexes]), shape.Placement)
+        found = corners_at(local, profile)
+        if name.startswith("Vertex") and found[0] is None:
+            raise InputError(f"{profile.label}: {name} is not a corner (an end point of an open wire, or a point "
+                             "on a closed curve, cannot be rounded)", argument="base")
+        picked.update(index for index in found if index is not None)
+    return sorted(picked)
+
+
+def tangent_corners(profile: Profile) -> list[int]:
+    """The corners next to a curved edge where the edges meet tangentially (the core's
+    TANGENT_TOLERANCE): joints with no corner to round, such as a slot's."""
+    found = []
+    for wire in profile.wires:
+        if wire.loop is not None or not wire.curves:
+            continue
+        edges = PathEdges(wire.points, wire.curves, wire.closed)
+        for corner in wire.corners:
+            vertex = corner - wire.first
+            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
+            if (k_in in wire.curves or k_out in wire.curves) and is_tangent(edges, vertex):
+                found.append(corner)
+    return found
+
+
+def read_profile(base: object) -> Profile:
+    """Base (object or ``(object, ["Vertex3", ...])``) -> ``Profile``."""
+    obj, subs = split_base(base)
+    label = object_label(obj)
+    shape = shape_of(obj, label, "a profile to fillet")
+    return profile_from_shape(shape, label, subs, empty_shape_message(obj, label))
