@@ -6,7 +6,8 @@
 #                  (Debian roots built once with debootstrap; see scripts/run_tests.sh)
 #   make test-local the three suites with this machine's FreeCAD only
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
-#   make demo      per-corner report, gallery documents and pictures, GUI screenshots
+#   make demo      per-corner report, gallery documents and pictures, GUI screenshots, into build/
+#   make pictures  regenerate the committed gallery (docs/gallery) and screenshots (docs/screenshots)
 #   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
 #   make report    run scripts/report.py (docs/comparison.md, docs/blend_table.md, README tables)
 #   make report-blend  measure docs/comparison_blend.json again (here and in the 1.0 root), then make report
@@ -60,7 +61,7 @@ print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
 export USER_MOD_DIR_PY
 
-.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench bench-local report report-blend pyclothoids clean
+.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo pictures bench bench-local report report-blend pyclothoids clean
 
 help:
 	@sed -n 's/^#   make /  make /p' $(lastword $(MAKEFILE_LIST))
@@ -132,8 +133,18 @@ define run_script
 	cd "$(ROOT)" && $(PYTHON) $(1)
 endef
 
+BUILD := $(ROOT)/build
+
+# The demo writes into build/ only (FreeCAD documents carry timestamps: regenerating the
+# committed ones is `make pictures`, on purpose).
 demo: setup install
 	$(call run_script,scripts/demo.py)
+	cd "$(ROOT)" && $(PYTHON) scripts/gallery.py "$(BUILD)/gallery"
+	cd "$(ROOT)" && EULER_SCREENSHOTS="$(BUILD)/screenshots" timeout --kill-after=20 $(GUI_TIMEOUT) \
+	  xvfb-run -a -s "-screen 0 1920x1200x24" $(FREECAD) "$(ROOT)/scripts/screenshots.py"
+	@echo "demo: wrote $(BUILD)/gallery and $(BUILD)/screenshots"
+
+pictures: setup install
 	$(call run_script,scripts/gallery.py)
 	cd "$(ROOT)" && timeout --kill-after=20 $(GUI_TIMEOUT) \
 	  xvfb-run -a -s "-screen 0 1920x1200x24" $(FREECAD) "$(ROOT)/scripts/screenshots.py"
@@ -152,7 +163,7 @@ report: setup install
 	$(call run_script,scripts/report.py)
 	$(call run_script,scripts/blend_table.py)
 	$(call run_script,scripts/asymmetric_range.py)
-	$(call run_script,scripts/readme_tables.py)
+	$(call run_script,scripts/docs_tables.py)
 
 pyclothoids:
 	$(call apt_install,python3-pip)
@@ -171,4 +182,4 @@ report-blend: setup setup-roots install pyclothoids
 
 clean:
 	find "$(ROOT)" -name __pycache__ -type d -prune -exec rm -rf {} +
-	rm -rf "$(ROOT)/out" "$(ROOT)/.pytest_cache" "$(ROOT)/.hypothesis"
+	rm -rf "$(ROOT)/out" "$(ROOT)/build" "$(ROOT)/.pytest_cache" "$(ROOT)/.hypothesis"

@@ -2,8 +2,8 @@
 # The test suites (core, App, GUI) on every FreeCAD version the project supports.
 #
 #   scripts/run_tests.sh local [SUITE...]
-#                                core, app and gui (or the ones named) with this
-#                                machine's FreeCAD
+#                                core, report, app and gui (or the ones named) with
+#                                this machine's FreeCAD
 #   scripts/run_tests.sh all     the same on the host (Debian 12: FreeCAD 0.20), then
 #                                inside the Debian roots of $FREECAD_ROOTS (trixie:
 #                                FreeCAD 1.0, sid: FreeCAD 1.1; scripts/freecad_root.sh
@@ -65,14 +65,14 @@ run_suite() {
 local_suites() {
   local results=$1; shift
   local suites=("$@")
-  [ ${#suites[@]} -ne 0 ] || suites=(core app gui)
+  [ ${#suites[@]} -ne 0 ] || suites=(core report app gui)
   : >"$results"
   for suite in "${suites[@]}"; do
     case "$suite" in
-      core|app) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
+      core|app|report) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
       gui) run_suite gui "$results" timeout --kill-after=20 "$GUI_TIMEOUT" \
              bash -c "$XVFB_RUN \"\$0\" \"\$1\"" "$FREECAD" "$ROOT/tests/gui/run_gui_tests.py" ;;
-      *) echo "unknown suite '$suite' (core, app or gui)" >&2; return 2 ;;
+      *) echo "unknown suite '$suite' (core, report, app or gui)" >&2; return 2 ;;
     esac
   done
   cat "$results"

@@ -31,7 +31,9 @@ def _root():
 
 
 ROOT = _root()
-OUT = os.path.join(ROOT, "docs", "screenshots")
+#: Where the pictures go: $EULER_SCREENSHOTS (make demo: build/screenshots), else docs/screenshots
+#: (make pictures, which regenerates the committed ones on purpose).
+OUT = os.environ.get("EULER_SCREENSHOTS") or os.path.join(ROOT, "docs", "screenshots")
 STARTUP_SETTLE = 3.0  # seconds of events before the first picture: FreeCAD 1.1 finishes its start-up
 
 

@@ -6,7 +6,7 @@ turning angles theta_i = theta_1 + (i - 1) dtheta.  Euler Bézier takes the degr
 curve on the polygon (a fillet is two mirrored halves); Euler B-spline takes the uniform
 cubic B-spline (a fillet is one cubic through both mirrored half polygons).  What differs:
 the half's step angle (eq. 3 / eq. 12), the curve's end points on its polygon (eqs. 9, 14),
-kappa_max in closed form (method §2.3), the pieces the exact curvature tests work on, the
+kappa_max in closed form (method §2.3), the Bézier spans the exact curvature tests work on, the
 lift of a space blend (§3.2), the Hermite chord weights (eqs. 7, 10-11), how a fillet's
 poles are assembled, the segment kind and the curve degree.
 """
@@ -31,7 +31,7 @@ class EulerMethod:
     """One Euler method.  name: "bezier" | "bspline" (the core's key); value: the FreeCAD
     features' Method enumeration value ("Bezier" | "BSpline"); label: the name in text
     ("Euler Bézier"); description: what the method builds, in a sentence;
-    segment_kind; pieces: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
+    segment_kind; fillet_curves: curves per corner fillet; first_edge: |P_1 - P_0| of the curve's
     (clamped) poles per Euler polygon edge l; g2_layouts: the G2 blend layouts the method
     offers, in the order tried (hermite_g2): True, one curve on the whole polygon, G2 by its
     own continuity; False, one curve per run, each on its run's polygon, joined G2."""
@@ -41,7 +41,7 @@ class EulerMethod:
     label: str
     description: str
     segment_kind: SegmentKind
-    pieces: int
+    fillet_curves: int
     first_edge: float
     g2_layouts: tuple[bool, ...]
 
@@ -77,8 +77,8 @@ class EulerMethod:
         """The curve's start and end points on its polygon (complex, along the last axis)."""
         raise NotImplementedError
 
-    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
-        """The curve on the polygons (..., n + 1, d) as Bézier pieces (..., k, m + 1, d),
+    def bezier_spans(self, polygon: ArrayLike) -> FloatArray:
+        """The curve on the polygons (..., n + 1, d) as Bézier spans (..., k, m + 1, d),
         exactly, joined with continuous curvature: what the exact tests work on."""
         raise NotImplementedError
 
@@ -103,7 +103,7 @@ class EulerMethod:
         raise NotImplementedError
 
     def fillet_pieces(self, world: FloatArray, n: int) -> tuple[FloatArray, ...]:
-        """The fillet poles (K, m, d) of fillet_local, placed, split into the pieces' poles."""
+        """The fillet poles (K, m, d) of fillet_local, placed, split into the poles of its curves."""
         raise NotImplementedError
 
     def clamped(self, polygon: FloatArray) -> tuple[FloatArray, Optional[FloatArray]]:
@@ -128,7 +128,7 @@ class EulerBezier(EulerMethod):
     label = "Euler Bézier"
     description = "two Euler Bézier halves per corner, of the degree each corner needs"
     segment_kind = SegmentKind.BEZIER
-    pieces = 2
+    fillet_curves = 2
     g2_layouts = (False,)  # one Bézier of degree N is not G2 at the joints
     first_edge = 1.0
 
@@ -156,7 +156,7 @@ class EulerBezier(EulerMethod):
         """P_S = P_0, P_E = P_n."""
         return polygon[..., 0], polygon[..., -1]
 
-    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
+    def bezier_spans(self, polygon: ArrayLike) -> FloatArray:
         return np.asarray(polygon, dtype=float)[..., None, :, :]
 
     def lift(self, n: int, edge: float, theta1: float, dtheta: float, elevation: float) -> FloatArray:
@@ -190,7 +190,7 @@ class EulerBSpline(EulerMethod):
     label = "Euler B-spline"
     description = "one cubic Euler B-spline per corner"
     segment_kind = SegmentKind.BSPLINE
-    pieces = 1
+    fillet_curves = 1
     g2_layouts = (True, False)  # the C2 cubic on the whole polygon first, then one per run
     first_edge = 1.0 / 3.0  # clamped P_1 - P_0 = (P_2 - P_0) / 6 of the uniform poles
 
@@ -220,7 +220,7 @@ class EulerBSpline(EulerMethod):
         end = (polygon[..., -3] + 4.0 * polygon[..., -2] + polygon[..., -1]) / 6.0
         return start, end
 
-    def bezier_pieces(self, polygon: ArrayLike) -> FloatArray:
+    def bezier_spans(self, polygon: ArrayLike) -> FloatArray:
         """Every cubic span of the uniform B-spline, converted exactly to Bézier form."""
         return uniform_bezier_spans(polygon, 3)
 

@@ -108,7 +108,7 @@ def test_a_corner_no_fillet_fits_is_left_sharp_while_the_others_are_rounded(doc,
     rounded = list(done.RoundedCorners) if entry == "make_fillet" else done.result.rounded
     assert refused == [1, 2] and rounded == [0], result    # the arc is too short for both its corners
     printed = console()
-    assert re.search(r"Bad: corner 1 \(Vertex\d\): setback 1 is longer than the neighbouring curved edge 1-2 of "
+    assert re.search(r"Bad: corner 1 \(Vertex\d\): setback 1 is longer than the neighbouring curved edge after this corner, of "
                      r"length 0\.\d+; a setback of at most 0\.\d+ fits -- left sharp", printed), printed
     with pytest.raises(EulerFilletError, match=r"Bad: corner 1 \(Vertex\d\): setback 1 is longer than the "
                                                r"neighbouring curved edge"):

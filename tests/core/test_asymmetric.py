@@ -232,7 +232,7 @@ def test_overlap_uses_out_and_in_setbacks():
     pts = [[0, 0], [2, 0], [2, 2], [0, 2]]
     result = fillet_polyline(pts, closed=True, setback=[[0.9, 1.2], [0.8, 1.0], [0.9, 0.7], [0.8, 1.1]])
     assert [s.kind for s in result.segments].count("line") == 2  # edges 0-1 and 3-0 are used up exactly
-    with pytest.raises(EulerFilletError, match=r"corner 0: setbacks 1.3 \+ 0.8 overlap on the edge 0-1"):
+    with pytest.raises(EulerFilletError, match=r"corner 0: setbacks 1.3 \+ 0.8 overlap on the edge after this corner"):
         fillet_polyline(pts, closed=True, setback=[[0.9, 1.3], [0.8, 1.0], [0.9, 0.7], [0.8, 1.1]])
 
 

@@ -60,7 +60,7 @@ def test_item5_bad_polygon_sizes_are_refused_everywhere(keyword, value):
 
 
 def test_polygon_sizes_are_integers_floats_refused_as_the_features_refuse_them():
-    with pytest.raises(InputError, match="polygon_size must be a whole number, got 9.0") as caught:
+    with pytest.raises(InputError, match=r"polygon_size must be 0 \(automatic\) or a whole number from 3 to 60, got 9.0") as caught:
         fillet_polyline(L_SHAPE, closed=False, setback=0.1, polygon_size=9.0)
     assert caught.value.argument == "polygon_size"
     assert fillet_polyline(L_SHAPE, closed=False, setback=0.1, polygon_size=np.int64(9)).column("polygon_size") == {1: 9}

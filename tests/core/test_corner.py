@@ -95,7 +95,7 @@ def test_3d_corner_is_the_planar_fillet_in_its_plane(method):
         ({"setback": float("nan")}, "must be a finite number > 0"),
         ({"min_radius": float("inf")}, "must be a finite number > 0"),
         ({"setback": 1.0, "method": "arc"}, "unknown method"),
-        ({"setback": 1.0, "polygon_size": 2}, r"polygon_size must be 0 \(automatic\) or between"),
+        ({"setback": 1.0, "polygon_size": 2}, r"polygon_size must be 0 \(automatic\) or a whole number from 3 to 60"),
     ],
 )
 def test_bad_arguments(kwargs, message):

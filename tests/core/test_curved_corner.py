@@ -147,9 +147,9 @@ def test_chain_mixes_line_line_and_curved_corners():
 def test_setback_longer_than_the_arc_is_refused():
     points, _ = d_chain()
     short = {1: CircularArc((0.0, 0.0), 5.0, 0.0, np.pi)}
-    with pytest.raises(EulerFilletError, match="corner 0: setback 20 is longer than the neighbouring line 0-1 of length 10"):
+    with pytest.raises(EulerFilletError, match="corner 0: setback 20 is longer than the neighbouring line after this corner, of length 10"):
         fillet_path(points, short, closed=True, setback=20.0)
-    with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the edge 0-1"):
+    with pytest.raises(EulerFilletError, match="corner 0: setbacks 6 \\+ 6 overlap on the edge after this corner"):
         fillet_path(points, short, closed=True, setback=6.0)
 
 

@@ -75,7 +75,7 @@ def test_chain_root_meets_the_tangents(method):
     _, d1 = last.derivatives([last.domain[1]], 1)
     assert np.angle(complex(*d0[0])) == pytest.approx(a_s, abs=1e-10)
     assert np.angle(complex(*d1[0])) == pytest.approx(a_e, abs=1e-10)
-    bezier = [piece for polygon in as_xy(polygons) for piece in method.bezier_pieces(polygon)]
+    bezier = [piece for polygon in as_xy(polygons) for piece in method.bezier_spans(polygon)]
     assert chain_extrema(bezier, curvature_derivative_numerator) <= 1
 
 

@@ -87,7 +87,7 @@ def test_arbitrary_input_never_gives_nan_or_another_error(coords, dim, closed, m
     if result is not None:
         for s in result.segments:
             assert np.isfinite(s.poles).all()
-        assert all(np.isfinite(k) and k > 0 for k in result.max_curvature.values())
+        assert all(np.isfinite(k) and k > 0 for k in result.column("max_curvature").values())
 
 
 @SETTINGS

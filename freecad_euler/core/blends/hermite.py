@@ -335,7 +335,7 @@ def split_record(split: HalfSplit, method: EulerMethod, place: Callable[[np.ndar
     (exact, blend_pieces.chain_extrema), and the joint is G2 (same point, tangents within
     MAX_TANGENT_ERROR, curvature jump below MAX_CURVATURE_GAP / chord)."""
     polygons = [place(z) for z in split.polygons]
-    bezier = [piece for polygon in polygons for piece in method.bezier_pieces(polygon)]
+    bezier = [piece for polygon in polygons for piece in method.bezier_spans(polygon)]
     extrema = chain_extrema(bezier, numerator)
     if extrema is None or extrema > 1:
         return None

@@ -42,7 +42,7 @@ winding Theta - 2 pi sign(Theta) (windings) if it turns less or an end curvature
 way (where the end curvatures turn against Theta, the blend that turns the other way round
 is the fair one).
 
-Curvature extrema: on every Bézier piece (method.bezier_pieces of each curve: the Bézier
+Curvature extrema: on every Bézier piece (method.bezier_spans of each curve: the Bézier
 curve itself, a B-spline's spans) the sign of dk/dt is that of N(t) of monotone.py, whose
 Bernstein sign sequence bezier.bernstein_signs proves; the sign changes along the blend
 are its interior curvature extrema, accepted up to MAX_EXTREMA (two: what three
@@ -598,7 +598,7 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     exactly, build the segments (joints shared exactly) and count the extrema (None if
     unproved)."""
     unit, g = canonical_polygons(x, datum, terms, method)
-    extrema = chain_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))],
+    extrema = chain_extrema([piece for polygon in unit for piece in method.bezier_spans(as_xy(polygon))],
                             curvature_derivative_numerator)
     if extrema is None:
         return None

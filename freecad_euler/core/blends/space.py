@@ -81,11 +81,11 @@ def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
     return 2.0 * first - 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2))
 
 
-def single_extremum(bezier_pieces: FloatArray) -> bool:
+def single_extremum(bezier_spans: FloatArray) -> bool:
     """True only if the unsigned curvature of the chain of 3D Bézier pieces (k, m + 1, 3),
     joined with continuous curvature, is monotone or has one extremum (M changes sign at
     most once)."""
-    coefs = squared_curvature_numerator(bezier_pieces)
+    coefs = squared_curvature_numerator(bezier_spans)
     changes = sign_changes(coefs, scale=float(np.abs(coefs).max(initial=0.0)))
     return changes is not None and changes <= 1
 
@@ -230,7 +230,7 @@ def blend_3d(
     def accept(n: int, solved: PlanarPolygon) -> Optional[Blend]:
         edge = abs(solved.scale)  # in chord lengths: the test is scale-free
         local = np.column_stack([as_xy(solved.world), method.lift(n, edge, solved.theta1, solved.dtheta, elevation)])
-        if not single_extremum(method.bezier_pieces(local)):
+        if not single_extremum(method.bezier_spans(local)):
             return None
         return blend_record(p_s + length * (local @ frame), method, p_s, p_e, length * edge, solved, elevation, normal)
 

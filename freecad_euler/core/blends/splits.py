@@ -268,11 +268,11 @@ def euler_angles(polygon: FloatArray) -> tuple[float, float, float]:
     return float(lengths.mean()), float(theta[0]), float(theta[1] - theta[0]) if len(theta) > 1 else 0.0
 
 
-def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[int]:
+def chain_extrema(bezier_spans: Sequence[FloatArray], numerator) -> Optional[int]:
     """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
     joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
     exactly per piece (bezier.sign_changes); None if a piece is undecided."""
-    pieces = [np.asarray(poles, dtype=float) for poles in bezier_pieces]
+    pieces = [np.asarray(poles, dtype=float) for poles in bezier_spans]
     if len({piece.shape for piece in pieces}) == 1:    # one degree: all pieces at once
         coefficients = list(numerator(np.stack(pieces)))
     else:

@@ -69,9 +69,9 @@ def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
 
 def polygon_is_monotone(polygon: ArrayLike, method: EulerMethod) -> np.ndarray:
     """Exact test that the curve on the control polygons (..., n + 1, 2) has non-decreasing
-    signed curvature: on each of its Bézier pieces (method.bezier_pieces; a B-spline's spans
+    signed curvature: on each of its Bézier pieces (method.bezier_spans; a B-spline's spans
     join with continuous curvature, so span-wise monotone is monotone)."""
-    return curvature_is_monotone(method.bezier_pieces(polygon)).all(axis=-1)
+    return curvature_is_monotone(method.bezier_spans(polygon)).all(axis=-1)
 
 
 def half_is_monotone(alpha: ArrayLike, n: int, method: MethodLike) -> np.ndarray:

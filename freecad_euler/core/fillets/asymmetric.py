@@ -185,7 +185,7 @@ def join_poles(half_a: ComplexArray, half_b: ComplexArray,
                method: EulerMethod) -> tuple[ComplexArray, Optional[FloatArray]]:
     """The fillet's local poles: Bézier: both halves (n_a + 1, then n_b + 1 poles);
     B-spline: both clamped halves as one cubic with a triple knot at J (n_a + n_b + 1 poles)."""
-    if method.pieces == 2:
+    if method.fillet_curves == 2:
         return np.concatenate([half_a, half_b], axis=1), None
     first, knots_a = clamp_uniform(as_xy(half_a), 3)
     second, knots_b = clamp_uniform(as_xy(half_b), 3)
@@ -219,10 +219,10 @@ def asymmetric_fillets(corner: FloatArray, t_in: FloatArray, t_out: FloatArray, 
         world[:, 0] = p_start
         world[:, -1] = corner[rows] + l_out[:, None] * t_out[rows]
         apex = to_world(joint[:, None], p_start, t_in[rows], e2[rows], ones)[:, 0]
-        if method.pieces == 2:
+        if method.fillet_curves == 2:
             world[:, p + 1] = world[:, p]
-            pieces = (world[:, : p + 1], world[:, p + 1 :])
+            curves = (world[:, : p + 1], world[:, p + 1 :])
         else:
-            pieces = (world,)
-        groups.append(AsymmetricGroup(rows, p, q, FilletPoles(method, pieces, knots, edge_a, apex, kappa), edge_b))
+            curves = (world,)
+        groups.append(AsymmetricGroup(rows, p, q, FilletPoles(method, curves, knots, edge_a, apex, kappa), edge_b))
     return groups

@@ -58,7 +58,7 @@ SETTLED = 1e-13
 
 @dataclass(slots=True)
 class CurvedCorner:
-    """A fillet next to curved edges: its pieces in path order (two Bézier halves, or one
+    """A fillet next to curved edges: its curves in path order (two Bézier halves, or one
     cubic B-spline from hermite_g2), the Euler polygon size n, the curve degree d, the
     halves' turnings beta_1 and beta_2 (None for the B-spline), the largest |curvature| and
     the point where the curvature has it, the fillet's one extremum (the halves' join, or

@@ -8,7 +8,7 @@ edges in the plane) in one way for every caller:
    curved edge at an angle (next_to_curves.py), nearly straight (turning below
    STRAIGHT_TOLERANCE) or a tangent joint next to a curve (below TANGENT_TOLERANCE): the last
    two are left as they are;
-3. the setbacks trim every edge from both ends (a line keeps its middle piece, a curved
+3. the setbacks trim every edge from both ends (a line keeps its middle part, a curved
    edge its CurveStretch), and setbacks that overlap on an edge are refused;
 4. the result is a RoundedPath: the segments in path order and a CornerRecord per corner.
 
@@ -111,7 +111,7 @@ class CornerTable(MappingABC):
 @dataclass(eq=False)
 class RoundedPath:
     """A rounded path: ``segments`` in path order (fillet and line Segments, CurveStretches
-    of the curved edges; a closed path from corner 0's fillet to the piece back into it) and
+    of the curved edges; a closed path from corner 0's fillet to the segment back into it) and
     ``corners``, a CornerRecord per corner asked for."""
 
     closed: bool
@@ -151,7 +151,7 @@ class RoundedPath:
 class PathSegments(SequenceABC):
     """The path's segments in order, made from the solver's results as they are read.
 
-    Position j is piece r of vertex v: its fillet's curves first, then what is kept of the
+    Position j is segment r of vertex v: its fillet's curves first, then what is kept of the
     edge leaving v (if anything is).
     """
 
@@ -166,42 +166,42 @@ class PathSegments(SequenceABC):
 
     @cached_property
     def _index(self) -> tuple[list[int], list[int], NDArray[np.int_], NDArray[np.int_], NDArray[np.int_]]:
-        """Per position: vertex and piece; per vertex: fillet curve count, line group, row."""
+        """Per position: vertex and the segment's place at it; per vertex: fillet curve count, line group, row."""
         m = self._edges.vertex_count
-        pieces = np.zeros(m, dtype=int)
+        curves = np.zeros(m, dtype=int)
         group = np.full(m, -1)
         row = np.zeros(m, dtype=int)
         if self._lines is not None:
             vertices, solved = self._lines
             for g, (rows, poles) in enumerate(solved.groups):
-                pieces[vertices[rows]] = len(poles.pieces)
+                curves[vertices[rows]] = len(poles.curves)
                 group[vertices[rows]] = g
                 row[vertices[rows]] = np.arange(len(rows))
         for vertex, corner in self._curved.items():
-            pieces[vertex] = len(corner.segments)
-        counts = pieces.copy()
+            curves[vertex] = len(corner.segments)
+        counts = curves.copy()
         counts[: self._edges.edge_count] += self._keep
         order = np.arange(self._edges.edge_count if self._edges.closed else m)
         counts = counts[order]
         starts = np.repeat(np.cumsum(counts) - counts, counts)
         vertex = np.repeat(order, counts)
-        return vertex.tolist(), (np.arange(len(starts)) - starts).tolist(), pieces, group, row
+        return vertex.tolist(), (np.arange(len(starts)) - starts).tolist(), curves, group, row
 
     def __len__(self) -> int:
         return len(self._index[0])
 
     def _make(self, j: int) -> PathSegment:
-        vertex, piece, pieces, group, row = self._index
-        v, r = vertex[j], piece[j]
-        if r < pieces[v]:
+        vertex, place, curves, group, row = self._index
+        v, r = vertex[j], place[j]
+        if r < curves[v]:
             if v in self._curved:
                 source = self._curved[v].segments[r]
                 return Segment(source.kind, source.degree, source.poles, source.knots, v)
             _, solved = self._lines  # type: ignore[misc]
             return solved.groups[group[v]][1].segment(int(row[v]), r, v)
-        return self._edge_piece(v)
+        return self._kept(v)
 
-    def _edge_piece(self, k: int) -> PathSegment:
+    def _kept(self, k: int) -> PathSegment:
         """What is kept of edge k: a line between the trims, or the curved edge's stretch."""
         if k in self._edges.curves:
             start, cut = self._trims[k]
@@ -353,13 +353,13 @@ class _Rounding:
                 kept = ~np.isin(lines[0], list(self.others))
                 lines = self.solve_lines(lines[0][kept]) if kept.any() else None
         keep = trims.sum(axis=1) < edges.lengths * (1.0 - MEET_TOLERANCE)
-        ends = self.piece_ends(trims, keep, lines)
+        ends = self.kept_ends(trims, keep, lines)
         records = {**self.others, **{v: self.curved_record(v, c) for v, c in self.curved.items()}}
         table = CornerTable(self.request.method, lines, records)
         return RoundedPath(edges.closed, self.request.method,
                            PathSegments(edges, trims, keep, ends, lines, self.curved), table)
 
-    def piece_ends(self, trims: FloatArray, keep: NDArray[np.bool_],
+    def kept_ends(self, trims: FloatArray, keep: NDArray[np.bool_],
                    lines: Optional[tuple[NDArray[np.int_], LineCorners]]) -> FloatArray:
         """(E, 2, d): where what is kept of each straight edge starts and ends (P_k + cut_0 u,
         P_(k+1) - cut_1 u; both at the first where nothing is kept); the fillets next to
@@ -375,8 +375,8 @@ class _Rounding:
             vertices, solved = lines
             k_in, k_out = edges.edges_at(vertices)
             for rows, poles in solved.groups:
-                poles.pieces[0][:, 0] = ends[k_in[rows], 1]
-                poles.pieces[-1][:, -1] = ends[k_out[rows], 0]
+                poles.curves[0][:, 0] = ends[k_in[rows], 1]
+                poles.curves[-1][:, -1] = ends[k_out[rows], 0]
         for vertex, corner in self.curved.items():
             k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
             if edges.straight[k_in]:
@@ -450,9 +450,9 @@ class _Rounding:
             length = float(self.edges.lengths[k])
             if s > length * (1.0 + MEET_TOLERANCE):
                 what = "line" if self.edges.straight[k] else "curved edge"
-                raise NoSolutionError(f"setback {s:.6g} is longer than the neighbouring {what} "
-                                      f"{k}-{(k + 1) % self.edges.vertex_count} of length {length:.6g}; a setback "
-                                      f"of at most {length:.6g} fits", corner=vertex)
+                where = "before" if k == (vertex - 1) % self.edges.edge_count else "after"
+                raise NoSolutionError(f"setback {s:.6g} is longer than the neighbouring {what} {where} this corner, "
+                                      f"of length {length:.6g}; a setback of at most {length:.6g} fits", corner=vertex)
 
     def curved_record(self, vertex: int, corner: CurvedCorner) -> CornerRecord:
         setback_in, setback_out = self.sizes[vertex]
@@ -490,8 +490,11 @@ class _Rounding:
             a, b = k, (k + 1) % m
             what = "edge" if edges.straight[k] else "curved edge"
             length = float(edges.lengths[k])
-            text = (f"setbacks {trims[k, 0]:.6g} + {trims[k, 1]:.6g} overlap on the {what} {a}-{b} of length "
-                    f"{length:.6g} (together at most {length:.6g} fit; or leave one of the corners out)")
-            ends = [v for v, cut in ((a, trims[k, 0]), (b, trims[k, 1])) if cut > 0.0]
-            errors += [NoSolutionError(text, corner=v) for v in ends[: None if self.request.skip_refused else 1]]
+            ends = [(v, where) for v, cut, where in ((a, trims[k, 0], "after"), (b, trims[k, 1], "before"))
+                    if cut > 0.0]
+            for vertex, where in ends[: None if self.request.skip_refused else 1]:
+                errors.append(NoSolutionError(
+                    f"setbacks {trims[k, 0]:.6g} + {trims[k, 1]:.6g} overlap on the {what} {where} this corner, of "
+                    f"length {length:.6g} (together at most {length:.6g} fit; or leave one of the corners out)",
+                    corner=vertex))
         return errors

@@ -70,25 +70,25 @@ def to_world(local: NDArray[np.complex128], origin: FloatArray, t_in: FloatArray
 class FilletPoles:
     """World-space poles of a group of fillets of one n.
 
-    pieces: the poles of each piece of the fillets, (K, m, d) each (two Bézier halves of
+    curves: the poles of each curve of the fillets, (K, m, d) each (two Bézier halves of
     n + 1 poles, or one clamped cubic B-spline of 2n - 1 poles with knots); edge: l;
     apex: P_E; kappa: kappa_max (unsigned).
     """
 
     method: EulerMethod
-    pieces: tuple[FloatArray, ...]
+    curves: tuple[FloatArray, ...]
     knots: Optional[FloatArray]
     edge: FloatArray
     apex: FloatArray
     kappa: FloatArray
 
-    def segment(self, k: int, piece: int, corner: int) -> Segment:
-        """The Segment record of piece `piece` of fillet k."""
-        return self.method.segment(self.pieces[piece][k], self.knots, corner)
+    def segment(self, k: int, curve: int, corner: int) -> Segment:
+        """The Segment record of curve `curve` of fillet k."""
+        return self.method.segment(self.curves[curve][k], self.knots, corner)
 
     def segments(self, k: int, corner: int) -> list[Segment]:
         """The Segment records of fillet k, in path order."""
-        return [self.segment(k, piece, corner) for piece in range(len(self.pieces))]
+        return [self.segment(k, curve, corner) for curve in range(len(self.curves))]
 
 
 def build_fillets(

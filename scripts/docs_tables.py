@@ -1,10 +1,9 @@
-"""Regenerate the generated tables of README.md (between <!-- NAME:begin --> and <!-- NAME:end -->).
+"""Regenerate the generated tables of docs/user-guide.md (between <!-- NAME:begin --> and <!-- NAME:end -->).
 
-The degree table is computed here; the space-blend table is copied from
-docs/blend_table.md, which scripts/blend_table.py writes (both run by `make report`).
+The degree table is computed from the core's critical angles (`make report` runs this).
 
-    /usr/bin/python3 scripts/readme_tables.py           rewrite README.md
-    /usr/bin/python3 scripts/readme_tables.py --check   exit 1 if README.md is out of date
+    /usr/bin/python3 scripts/docs_tables.py           rewrite docs/user-guide.md
+    /usr/bin/python3 scripts/docs_tables.py --check   exit 1 if docs/user-guide.md is out of date
 """
 from __future__ import annotations
 
@@ -19,8 +18,7 @@ sys.path.insert(0, ROOT)
 
 from freecad_euler.core import REVERSAL_TOLERANCE, critical_angle  # noqa: E402
 
-README = os.path.join(ROOT, "README.md")
-BLEND_TABLE = os.path.join(ROOT, "docs", "blend_table.md")
+GUIDE = os.path.join(ROOT, "docs", "user-guide.md")
 
 
 def _angle(value: float) -> str:
@@ -40,40 +38,31 @@ def angle_table(first: int = 4, last: int = 20) -> str:
     return "\n".join(lines)
 
 
-def blend_table() -> str:
-    """The space-blend tables written by scripts/blend_table.py (docs/blend_table.md), below
-    its title."""
-    with open(BLEND_TABLE, encoding="utf-8") as f:
-        lines = f.read().splitlines()
-    start = next(i for i, line in enumerate(lines) if line.startswith("## ")) + 1
-    return "\n".join(lines[start:]).strip()
-
-
 def generated_sections() -> dict[str, str]:
-    """Every generated README section, by marker name."""
-    return {"angle-table": angle_table(), "blend-table": blend_table()}
+    """Every generated section of the user guide, by marker name."""
+    return {"angle-table": angle_table()}
 
 
 def render(text: str, sections: dict[str, str]) -> str:
-    """README text with each marked section replaced by its generated content."""
+    """The guide's text with each marked section replaced by its generated content."""
     for name, body in sections.items():
         pattern = re.compile(rf"(<!-- {name}:begin -->\n).*?(<!-- {name}:end -->)", re.S)
         if not pattern.search(text):
-            raise SystemExit(f"README.md has no <!-- {name}:begin --> ... <!-- {name}:end --> markers")
+            raise SystemExit(f"docs/user-guide.md has no <!-- {name}:begin --> ... <!-- {name}:end --> markers")
         text = pattern.sub(lambda m: m.group(1) + body + "\n" + m.group(2), text)
     return text
 
 
 def main(argv: list[str]) -> int:
-    with open(README, encoding="utf-8") as f:
+    with open(GUIDE, encoding="utf-8") as f:
         text = f.read()
     new = render(text, generated_sections())
     if "--check" in argv:
         if new != text:
-            print("README.md tables are out of date: run scripts/readme_tables.py")
+            print("docs/user-guide.md tables are out of date: run scripts/docs_tables.py")
             return 1
         return 0
-    with open(README, "w", encoding="utf-8") as f:
+    with open(GUIDE, "w", encoding="utf-8") as f:
         f.write(new)
     return 0
 
