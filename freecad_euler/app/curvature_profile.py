@@ -17,10 +17,11 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.app.comb_feature import source_edges
+from freecad_euler.app.comb_feature import MAX_SAMPLES, source_edges
 from freecad_euler.app.edge_geometry import EdgeCurve, arc_lengths, chains, sample_edge
 from freecad_euler.app.polyline_source import JOIN_TOLERANCE, is_line, object_label
-from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.checks import integer_in
+from freecad_euler.core.errors import InputError
 
 PROFILE_SAMPLES = 201       # samples per curved edge (a straight edge: its two ends)
 PLANE_TOLERANCE = 1e-9      # relative to the chain's size
@@ -68,23 +69,43 @@ class CurvatureProfile:
         return (1.0 - w) * self.points[i - 1] + w * self.points[i]
 
 
+SOURCES = "an object with a shape, (object, [\"Edge1\", ...]), a Part shape, or a list of these"
+
+
+def _has_shape(obj):
+    """Whether obj is a live document object (or anything) with a Shape; a deleted object is not."""
+    try:
+        return hasattr(obj, "Shape")
+    except ReferenceError:
+        return False
+
+
+def _shown(source):
+    """repr(source), or what it is when it cannot be shown (a deleted document object)."""
+    try:
+        return repr(source)
+    except ReferenceError:
+        return "a deleted object"
+
+
 def _is_link(source):
-    return (isinstance(source, tuple) and len(source) == 2 and hasattr(source[0], "Shape")
-            and (isinstance(source[1], str) or all(isinstance(n, str) for n in source[1])))
+    return isinstance(source, tuple) and len(source) == 2 and _has_shape(source[0])
 
 
-def profile_edges(source):
+def profile_edges(source, depth=0):
     """(edges, label, z axis) of an object, ``(object, ["Edge1", ...])``, a Part edge or
-    shape, or a list of any of these."""
+    shape, or a list of any of these (not nested further); InputError for anything else."""
     if isinstance(source, Part.Shape):
         return list(source.Edges), "the edges", np.array([0.0, 0.0, 1.0])
-    if hasattr(source, "Shape") or _is_link(source):
+    if _has_shape(source) or _is_link(source):
         obj = source[0] if _is_link(source) else source
         axis = obj.Placement.Rotation.multVec(FreeCAD.Vector(0, 0, 1))
         return source_edges(source), object_label(obj), np.array(tuple(axis))
-    parts = [profile_edges(item) for item in source]
+    if depth > 0 or isinstance(source, (str, bytes)) or not isinstance(source, (list, tuple)):
+        raise InputError(f"curvature profile: the source must be {SOURCES}, got {_shown(source)}", argument="source")
+    parts = [profile_edges(item, depth + 1) for item in source]
     if not parts:
-        raise EulerFilletError("curvature profile: no source given")
+        raise InputError("curvature profile: no source given", argument="source")
     return ([e for edges, _, _ in parts for e in edges], ", ".join(p[1] for p in parts), parts[0][2])
 
 
@@ -113,13 +134,14 @@ def curvature_profile(source, samples=PROFILE_SAMPLES):
     ``source``: an object (all its edges), ``(object, ["Edge1", ...])``, a Part edge or shape,
     or a list of these.  The edges must form one chain (open or closed).
     """
+    samples = integer_in(samples, "samples", 2, MAX_SAMPLES)
     edges, label, axis = profile_edges(source)
     if not edges:
-        raise EulerFilletError(f"{label}: no edges to show the curvature of")
+        raise InputError(f"{label}: no edges to show the curvature of", argument="source")
     found = chains(edges)
     if len(found) != 1:
-        raise EulerFilletError(f"{label}: the edges form {len(found)} separate chains; "
-                               "the curvature profile follows one chain")
+        raise InputError(f"{label}: the edges form {len(found)} separate chains; the curvature profile follows one "
+                         "chain", argument="source")
     closed, chain = found[0]
     rows = []
     for edge, forward in chain:

@@ -8,7 +8,7 @@ import FreeCAD
 import Part
 
 import freecad_euler
-from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.errors import EulerFilletError, InputError
 from helpers import (V, arc_fillet_polygon, hexagon_sketch, polyline_sketch,  # noqa: F401
                      regular_polygon, runs_above)
 
@@ -123,3 +123,25 @@ def test_min_radii_read_out_the_size_in_min_radius_mode(doc, hexagon_sketch):
     fillet = freecad_euler.make_fillet(hexagon_sketch, size_mode="MinRadius", size=1.5, comb=False)
     assert list(fillet.MinRadii) == pytest.approx([1.5] * 6, rel=1e-9)
     assert fillet.getEditorMode("MinRadii") == ["ReadOnly"]
+
+
+@pytest.mark.parametrize("source", [5, None, "Sketch", b"Sketch", 2.5, [[]], {"a": 1}], ids=repr)
+def test_a_source_that_is_not_one_is_an_input_error_naming_it(source):
+    with pytest.raises(InputError, match="curvature profile: the source must be an object with a shape") as caught:
+        freecad_euler.curvature_profile(source)
+    assert caught.value.argument == "source"
+
+
+def test_bad_sub_element_names_samples_and_a_deleted_object_are_input_errors(doc):
+    import Part
+
+    obj = doc.addObject("Part::Feature", "Line")
+    obj.Shape = Part.makeLine(FreeCAD.Vector(0, 0, 0), FreeCAD.Vector(1, 0, 0))
+    with pytest.raises(InputError, match="sub-element names are strings"):
+        freecad_euler.curvature_profile((obj, [1]))
+    for samples in ("x", 1, 10.5, True):
+        with pytest.raises(InputError, match="samples must be a whole number from 2 to"):
+            freecad_euler.curvature_profile(obj, samples=samples)
+    doc.removeObject(obj.Name)
+    with pytest.raises(InputError, match="the source must be"):
+        freecad_euler.curvature_profile(obj)

@@ -101,3 +101,20 @@ def test_item7_subnormal_scale_coordinates_are_refused(scale):
 def test_item7_small_but_normal_scales_still_work():
     result = fillet_polyline(L_SHAPE * 1e-90, closed=False, fraction=0.3)
     check_fillet(corner_pieces(result, 1), *(L_SHAPE * 1e-90), result.corners[1].setback)
+
+
+@pytest.mark.parametrize("out", [float("nan"), 0.0, -1.0, 1e300, "1", None], ids=repr)
+def test_a_bad_value_in_either_slot_of_a_setback_pair_is_an_input_error(out):
+    for pair in ((2.0, out), (out, 2.0)):
+        with pytest.raises(InputError, match="corner 1: setback") as caught:
+            corner_fillet((0, 0), (10, 0), (10, 10), setback=pair)
+        assert caught.value.argument == "setback" and caught.value.corner == 1
+
+
+def test_ragged_setback_rows_name_the_corner():
+    square = [(0, 0), (10, 0), (10, 10), (0, 10)]
+    with pytest.raises(InputError, match=r"corner 1: setback: expected a number or an \(L_in, L_out\) pair, got "
+                                         r"\[1\.0\]"):
+        fillet_polyline(square, closed=True, setback=[[1, 1.2], [1.0], [1, 1], [1, 1.1]])
+    mixed = fillet_polyline(square, closed=True, setback=[[1, 1.2], 1.0, (1, 1), [1, 1.1]])
+    assert [mixed.corners[v].setback_out for v in range(4)] == [1.2, 1.0, 1.0, 1.1]
