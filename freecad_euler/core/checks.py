@@ -140,7 +140,7 @@ def positive_sizes(values: ArrayLike, labels: Sequence[int], what: str,
     sizes = real_array(values, what, "a number or a sequence of numbers").reshape(-1)
     k = first_true(~(np.isfinite(sizes) & (sizes > 0.0)))
     if k is not None:
-        raise InputError(f"{what} must be a finite number > 0, got {sizes[k]!r}", argument=what, corner=labels[k])
+        raise InputError(f"{what} must be a finite number > 0, got {float(sizes[k])!r}", argument=what, corner=labels[k])
     k = first_true(sizes > upper)
     if k is not None:
         range_text = "in (0, 0.5]" if upper == 0.5 else f"at most {upper:g}"
