@@ -33,7 +33,10 @@ import Part
 
 from freecad_euler.core.curves.bezier import bezier_derivatives
 from freecad_euler.core.curves.bspline import bspline_derivatives
+from freecad_euler.core.curves.segments import SegmentKind
 
+#: How an EdgeCurve evaluates a circle or an ellipse (lines, Bézier and B-spline curves: SegmentKind).
+CONIC = "conic"
 #: Distance (mm) within which two edge ends join.
 JOIN_TOLERANCE = 1e-7
 SAMPLES = 64              # samples per curved edge when looking for curvature maxima
@@ -61,15 +64,15 @@ class EdgeCurve:
         self._map = None
         if is_line(edge):
             self._line = (_vector(edge.valueAt(self.first)), _vector(edge.valueAt(self.last)))
-            self._kind = "line"
+            self._kind = SegmentKind.LINE
         elif isinstance(curve, (Part.Circle, Part.Ellipse)):
             a, b = ((curve.Radius,) * 2 if isinstance(curve, Part.Circle)
                     else (curve.MajorRadius, curve.MinorRadius))
             self._conic = (_vector(curve.Center), a * _vector(curve.XAxis), b * _vector(curve.YAxis))
-            self._kind = "conic"
+            self._kind = CONIC
         elif isinstance(curve, Part.BezierCurve):
             self._homogeneous = _homogeneous(curve.getPoles(), curve.getWeights())
-            self._kind = "bezier"
+            self._kind = SegmentKind.BEZIER
         else:
             if not isinstance(curve, Part.BSplineCurve):
                 curve = curve.toBSpline(self.first, self.last)
@@ -80,7 +83,7 @@ class EdgeCurve:
         """A B-spline of one span (two knots, clamped as every non-periodic OpenCASCADE
         B-spline) is evaluated as the Bezier curve of its poles on t = (u - k0) / (k1 - k0)."""
         self._period = None
-        self._kind = "bspline"
+        self._kind = SegmentKind.BSPLINE
         if curve.isPeriodic():
             self._period = (curve.FirstParameter, curve.LastParameter - curve.FirstParameter)
             curve = curve.copy()
@@ -93,14 +96,14 @@ class EdgeCurve:
             lo, hi = self._map or (self.first, self.last)
             k0, k1 = knots
             self._map = ((lo - k0) / (k1 - k0), (hi - k0) / (k1 - k0))
-            self._kind = "bezier"
+            self._kind = SegmentKind.BEZIER
 
     def _curve_parameters(self, u):
         """Edge parameters -> parameters of the evaluated curve."""
         if self._map is not None:
             lo, hi = self._map
             u = lo + (u - self.first) * (hi - lo) / (self.last - self.first)
-        if self._kind == "bspline" and self._period is not None:
+        if self._kind is SegmentKind.BSPLINE and self._period is not None:
             start, period = self._period
             wrapped = start + np.mod(u - start, period)
             u = np.where((wrapped == start) & (u > start), start + period, wrapped)
@@ -109,16 +112,16 @@ class EdgeCurve:
     def derivatives(self, u):
         """(P, P', P'') at the edge parameters u, each (k, 3), derivatives by the edge parameter."""
         u = np.atleast_1d(np.asarray(u, dtype=float))
-        if self._kind == "line":
+        if self._kind is SegmentKind.LINE:
             a, b = self._line
             rate = (b - a) / (self.last - self.first)
             return a + (u - self.first)[:, None] * rate, np.tile(rate, (len(u), 1)), np.zeros((len(u), 3))
-        if self._kind == "conic":
+        if self._kind is CONIC:
             centre, x, y = self._conic
             c, s = np.cos(u)[:, None], np.sin(u)[:, None]
             return centre + c * x + s * y, -s * x + c * y, -c * x - s * y
         t = self._curve_parameters(u)
-        if self._kind == "bezier":
+        if self._kind is SegmentKind.BEZIER:
             q = bezier_derivatives(self._homogeneous, t, 2)
         else:
             q = bspline_derivatives(self._homogeneous, self._knots, self._degree, t, 2)

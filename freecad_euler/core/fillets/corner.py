@@ -23,6 +23,7 @@ from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment
 from ..errors import InputError
 from ..methods import BEZIER, MethodLike
+from ..sizes import SizeKind, size_kind_of
 from .lines import line_corners
 from .request import fillet_request
 
@@ -102,7 +103,7 @@ def corner_fillet(
     check_lengths(np.diff(pts, axis=0), lambda k: f"corner: the edge {'ab'[k]}-{'bc'[k]}")
     sizes = {"setback": setback, "deviation": deviation, "min_radius": min_radius}
     name, value = one_size(sizes)
-    if np.ndim(value) == 1 and name != "setback":
+    if np.ndim(value) == 1 and size_kind_of(name) is not SizeKind.SETBACK:
         raise InputError(f"{name}: one value expected for a single corner (only setback takes (L_in, L_out) pairs)",
                          argument=name)
     sizes[name] = [value]
