@@ -2,8 +2,6 @@
 
 import math
 
-from PySide import QtGui
-
 from freecad_euler.app.blend_feature import CONTINUITY_VALUES
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
@@ -31,39 +29,31 @@ class BlendTaskPanel(TaskPanel):
 
         self.edges = [split_base(link) for link in edges]
         super().__init__(self.edges[0][0].Document)
-        self.form = self._build_form(blend, method)
+        self._build_form(blend, method)
         if blend is not None:           # the edited blend is previewed instead
             self._hide([blend])
         self.update_preview()
 
     def _build_form(self, blend, method):
-        form = self._new_form(translate(CONTEXT, "Euler blend"), "EulerFillet_BlendFeature")
-        layout = QtGui.QFormLayout(form)
-        label = QtGui.QLabel(translate(CONTEXT, "From the end of <b>{}</b> to the start of <b>{}</b>").format(
-            _link_text(self.edges[0]), _link_text(self.edges[1])))
-        label.setObjectName("edgesLabel")
-        label.setWordWrap(True)
-        layout.addRow(label)
-        self.method = self._method_combo(blend.Method if blend else method)
-        layout.addRow(translate(CONTEXT, "Method"), self.method)
-        self.continuity = self._continuity_combo(blend.Continuity if blend else "G1")
-        layout.addRow(translate(CONTEXT, "Continuity"), self.continuity)
-        self.reverse_a = QtGui.QCheckBox(translate(CONTEXT, "Leave the first edge from its start"))
-        self.reverse_a.setObjectName("reverseACheck")
-        self.reverse_b = QtGui.QCheckBox(translate(CONTEXT, "Join the second edge at its end"))
-        self.reverse_b.setObjectName("reverseBCheck")
-        self.max_polygon_size = self._max_polygon_size_spin(DEFAULT_MAX_POLYGON_SIZE)
-        self.comb = self._comb_check(blend is None)
+        """The form of ``blend.ui`` with the edited blend's values (or the defaults), wired."""
+        form = self._load_form("blend", translate(CONTEXT, "Euler blend"), "EulerFillet_BlendFeature")
+        edges = translate(CONTEXT, "From the end of <b>{}</b> to the start of <b>{}</b>")
+        self._widget("edgesLabel").setText(edges.format(_link_text(self.edges[0]), _link_text(self.edges[1])))
+        self.method = self._widget("methodCombo")
+        self._fill_method_combo(self.method, blend.Method if blend else method)
+        self.continuity = self._widget("continuityCombo")
+        self._fill_continuity_combo(self.continuity, blend.Continuity if blend else "G1")
+        self.reverse_a = self._widget("reverseACheck")
+        self.reverse_b = self._widget("reverseBCheck")
+        self.max_polygon_size = self._widget("maxPolygonSizeSpin")
+        self._init_max_polygon_size(self.max_polygon_size,
+                                    blend.MaxPolygonSize if blend else DEFAULT_MAX_POLYGON_SIZE)
+        self.comb = self._widget("combCheck")
+        self.comb.setChecked(blend is None)
         if blend is not None:
             self.reverse_a.setChecked(bool(blend.ReverseA))
             self.reverse_b.setChecked(bool(blend.ReverseB))
-            self.max_polygon_size.setValue(int(blend.MaxPolygonSize))
             self.comb.setVisible(False)
-        layout.addRow(self.reverse_a)
-        layout.addRow(self.reverse_b)
-        layout.addRow(translate(CONTEXT, "Max polygon size"), self.max_polygon_size)
-        layout.addRow(self.comb)
-        self._add_status_labels(layout.addRow)
         for signal in (self.method.currentIndexChanged, self.continuity.currentIndexChanged, self.reverse_a.toggled,
                        self.reverse_b.toggled, self.max_polygon_size.valueChanged, self.comb.toggled):
             signal.connect(self._changed)
@@ -76,15 +66,13 @@ class BlendTaskPanel(TaskPanel):
                     continuity=self.continuity.itemData(self.continuity.currentIndex()))
 
     @staticmethod
-    def _continuity_combo(value):
-        combo = QtGui.QComboBox()
-        combo.setObjectName("continuityCombo")
+    def _fill_continuity_combo(combo, value):
+        """The continuities as the combo's items (text, enumeration value), ``value`` current."""
         labels = {"G1": translate(CONTEXT, "G1: tangents match (space edges too)"),
                   "G2": translate(CONTEXT, "G2: curvatures match too (edges in one plane)")}
         for entry in CONTINUITY_VALUES:
             combo.addItem(labels[entry], entry)
         combo.setCurrentIndex(max(combo.findData(value), 0))
-        return combo
 
     # -- computing and drawing -----------------------------------------------
     def compute(self):

@@ -131,7 +131,7 @@ class FilletTaskPanel(TaskPanel):
             corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})
 
         options = self._initial_options(method, corners)
-        self.form = self._build_form(options)
+        self._build_form(options)
         if self.fillet is not None:     # the edited fillet and its combs are previewed instead
             self._hide([self.fillet] + combs_of(self.fillet))
         self.update_preview()
@@ -167,71 +167,45 @@ class FilletTaskPanel(TaskPanel):
 
     # -- the form ------------------------------------------------------------
     def _build_form(self, options):
-        form = self._new_form(translate(CONTEXT, "Euler fillet in sketch") if self.in_sketch
-                              else translate(CONTEXT, "Euler fillet"),
-                              "EulerFillet_InSketch" if self.in_sketch else "EulerFillet_Feature")
-        layout = QtGui.QVBoxLayout(form)
-        grid = QtGui.QFormLayout()
-        layout.addLayout(grid)
-
+        """The form of ``fillet.ui`` with the initial ``options``, wired to the preview."""
+        form = self._load_form("fillet", translate(CONTEXT, "Euler fillet in sketch") if self.in_sketch
+                               else translate(CONTEXT, "Euler fillet"),
+                               "EulerFillet_InSketch" if self.in_sketch else "EulerFillet_Feature")
         shape = translate(CONTEXT, "closed") if self.closed else translate(CONTEXT, "open")
-        label = QtGui.QLabel(translate(CONTEXT, "Polyline: <b>{}</b> ({} vertices, {})").format(
+        self._widget("baseLabel").setText(translate(CONTEXT, "Polyline: <b>{}</b> ({} vertices, {})").format(
             self.base.Label, len(self.points), shape))
-        label.setObjectName("baseLabel")
-        label.setWordWrap(True)
-        grid.addRow(label)
-
-        self.method = self._method_combo(options["method"])
-        self.method.setToolTip(translate(CONTEXT, "Euler Bézier: two Bézier halves per corner, degree "
-                                         "chosen per corner; Euler B-spline: one cubic B-spline per corner"))
-        grid.addRow(translate(CONTEXT, "Method"), self.method)
-
-        self.size_mode = QtGui.QComboBox()
-        self.size_mode.setObjectName("sizeModeCombo")
+        self.method = self._widget("methodCombo")
+        self._fill_method_combo(self.method, options["method"])
+        self.size_mode = self._widget("sizeModeCombo")
         for value, text in SIZE_MODES:
             self.size_mode.addItem(translate(CONTEXT, text), value)
         self.size_mode.setCurrentIndex(max(self.size_mode.findData(options["size_mode"]), 0))
-        grid.addRow(translate(CONTEXT, "Size"), self.size_mode)
-
         self.values = dict(options["values"])
-        self.length = FreeCADGui.UiLoader().createWidget("Gui::QuantitySpinBox")
-        self.length.setObjectName("sizeLength")
-        self.length.setProperty("unit", "mm")
-        self.length.setProperty("minimum", 0.0)
-        self.length.setProperty("maximum", 1.0e9)
-        self.length.setToolTip(translate(CONTEXT, "Fillet size as a length (units allowed, e.g. 2 mm, 0.1 in)"))
-        self.fraction = QtGui.QDoubleSpinBox()
-        self.fraction.setObjectName("sizeFraction")
-        self.fraction.setDecimals(4)
-        self.fraction.setRange(0.0001, 1.0)
-        self.fraction.setSingleStep(0.05)
-        self.fraction.setToolTip(translate(CONTEXT, "Fraction of each adjacent edge taken by the "
-                                           "fillet (at most 0.5 where two fillets share an edge)"))
-        grid.addRow(translate(CONTEXT, "Value"), self.length)
-        grid.addRow(translate(CONTEXT, "Fraction"), self.fraction)
-        self._value_labels = (grid.labelForField(self.length), grid.labelForField(self.fraction))
-
-        self.max_polygon_size = self._max_polygon_size_spin(options["max_polygon_size"])
-        self.max_polygon_size.setToolTip(
-            translate(CONTEXT, "Largest Euler polygon size n tried when choosing n per corner"))
-        grid.addRow(translate(CONTEXT, "Max polygon size"), self.max_polygon_size)
+        self.length, self.fraction = self._widget("sizeLength"), self._widget("sizeFraction")
+        self._value_labels = (self._widget("sizeLengthLabel"), self._widget("sizeFractionLabel"))
+        self.max_polygon_size = self._widget("maxPolygonSizeSpin")
+        self._init_max_polygon_size(self.max_polygon_size, options["max_polygon_size"])
         self.polygon_size = int(options["polygon_size"])
+        self.corner_list = self._widget("cornerList")
+        self._fill_corner_list(options)
+        self.all_button, self.none_button = self._widget("allCornersButton"), self._widget("noCornersButton")
+        self.comb, self.comb_scale = self._widget("combCheck"), self._widget("combScale")
+        self.comb.setChecked(bool(options["comb"]) and not self.in_sketch)
+        self.comb_scale.setValue(float(options["comb_scale"]))
+        self._widget("combBox").setVisible(not self.in_sketch)
+        self._show_value_widget()
+        self._connect()
+        return form
 
-        corners_box = QtGui.QGroupBox(translate(CONTEXT, "Corners to round"))
-        corners_layout = QtGui.QVBoxLayout(corners_box)
+    def _fill_corner_list(self, options):
+        """One row per interior vertex: the checkable corner (a tangent joint listed, not
+        selectable), its size and its out size; the size columns keep room for a size."""
         vertices = self.interior_vertices()
-        self.corner_list = QtGui.QTableWidget(len(vertices), 3)
-        self.corner_list.setObjectName("cornerList")
-        self.corner_list.setHorizontalHeaderLabels([translate(CONTEXT, "Corner"), translate(CONTEXT, "Size"),
-                                                    translate(CONTEXT, "Out")])
-        self.corner_list.setToolTip(translate(CONTEXT, "Size: this corner's size (empty = the common size); "
-                                              "Out: its setback on the outgoing edge (Setback only; empty = "
-                                              "the same as Size, a symmetric corner)"))
-        self.corner_list.verticalHeader().setVisible(False)
-        header = self.corner_list.horizontalHeader()
-        header.setStretchLastSection(False)
+        table = self.corner_list
+        table.setRowCount(len(vertices))
+        header = table.horizontalHeader()
         header.setSectionResizeMode(CORNER_COLUMN, QtGui.QHeaderView.Stretch)
-        header.setMinimumSectionSize(text_width(self.corner_list, SIZE_SAMPLE))   # empty cells stay wide enough
+        header.setMinimumSectionSize(text_width(table, SIZE_SAMPLE))   # empty cells stay wide enough
         for column in (SIZE_COLUMN, OUT_COLUMN):
             header.setSectionResizeMode(column, QtGui.QHeaderView.ResizeToContents)
         picked = set(options["corners"])
@@ -246,43 +220,13 @@ class FilletTaskPanel(TaskPanel):
                 item.setFlags(QtCore.Qt.ItemIsEnabled | QtCore.Qt.ItemIsSelectable | QtCore.Qt.ItemIsUserCheckable)
                 item.setCheckState(QtCore.Qt.Checked if not picked or vertex in picked
                                    else QtCore.Qt.Unchecked)
-            self.corner_list.setItem(row, CORNER_COLUMN, item)
+            table.setItem(row, CORNER_COLUMN, item)
             inner, outer = options["corner_sizes"].get(vertex, (0.0, 0.0))
-            self.corner_list.setItem(row, SIZE_COLUMN, QtGui.QTableWidgetItem(size_text(inner, is_length)))
-            self.corner_list.setItem(row, OUT_COLUMN, QtGui.QTableWidgetItem(size_text(outer, True)))
-        self.corner_list.setMaximumHeight(200)
-        corners_layout.addWidget(self.corner_list)
-        buttons = QtGui.QHBoxLayout()
-        self.all_button = QtGui.QPushButton(translate(CONTEXT, "All"))
-        self.all_button.setObjectName("allCornersButton")
-        self.none_button = QtGui.QPushButton(translate(CONTEXT, "None"))
-        self.none_button.setObjectName("noCornersButton")
-        buttons.addWidget(self.all_button)
-        buttons.addWidget(self.none_button)
-        corners_layout.addLayout(buttons)
-        layout.addWidget(corners_box)
+            table.setItem(row, SIZE_COLUMN, QtGui.QTableWidgetItem(size_text(inner, is_length)))
+            table.setItem(row, OUT_COLUMN, QtGui.QTableWidgetItem(size_text(outer, True)))
 
-        comb_box = QtGui.QGroupBox(translate(CONTEXT, "Curvature comb"))
-        comb_layout = QtGui.QFormLayout(comb_box)
-        self.comb = self._comb_check(options["comb"])
-        self.comb_scale = QtGui.QDoubleSpinBox()
-        self.comb_scale.setObjectName("combScale")
-        self.comb_scale.setRange(0.0, 1.0e9)
-        self.comb_scale.setDecimals(3)
-        self.comb_scale.setSpecialValueText("automatic")
-        self.comb_scale.setValue(float(options["comb_scale"]))
-        self.comb_scale.setToolTip(translate(CONTEXT, "Tooth length per unit curvature (0 = automatic)"))
-        comb_layout.addRow(self.comb)
-        comb_layout.addRow(translate(CONTEXT, "Scale"), self.comb_scale)
-        layout.addWidget(comb_box)
-        if self.in_sketch:
-            self.comb.setChecked(False)
-            comb_box.setVisible(False)
-
-        self._add_status_labels(layout.addWidget)
-        layout.addStretch(1)
-
-        self._show_value_widget()
+    def _connect(self):
+        """Every field's change recomputes the preview."""
         self.method.currentIndexChanged.connect(self._changed)
         self.size_mode.currentIndexChanged.connect(self._mode_changed)
         QtCore.QObject.connect(self.length, QtCore.SIGNAL("valueChanged(double)"), self._length_changed)
@@ -293,7 +237,6 @@ class FilletTaskPanel(TaskPanel):
         self.none_button.clicked.connect(lambda: self._check_all(False))
         self.comb.toggled.connect(self._changed)
         self.comb_scale.valueChanged.connect(self._changed)
-        return form
 
     def _corner_text(self, vertex, info):
         decimals = display_decimals()

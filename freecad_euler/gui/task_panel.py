@@ -7,6 +7,8 @@ document as it was on Cancel.  It is shown in the task view, or in a
 floating window while another workbench's task dialog is open.
 """
 
+import os
+
 import FreeCADGui
 from PySide import QtCore, QtGui
 
@@ -16,13 +18,42 @@ from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 
 ERROR_STYLE = "color: #b00020;"
+#: The Qt Designer files of the task panels.
+UI_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                      "resources", "ui")
+#: The object name of every task panel's form (the GUI tests find the open panel by it).
+FORM_NAME = "EulerFilletTaskPanel"
+
+
+def ui_path(name):
+    """Absolute path of ``resources/ui/<name>.ui``."""
+    return os.path.join(UI_DIR, name + ".ui")
+
+
+def load_form(name):
+    """A task panel's form: the widgets of ``resources/ui/<name>.ui``, loaded by FreeCAD's
+    loader (``FreeCADGui.PySideUic.loadUi``, which also makes FreeCAD's own widgets such as
+    ``Gui::QuantitySpinBox``), in a frame made here.
+
+    The loader makes the widgets in C++, where PySide does not see the top one deleted: a
+    Python reference to it that outlives the panel (a script's, a test's) would be handed out
+    again, stale, for a new widget at the same address.  The frame is made in Python, as the
+    hand-made forms were: when it is deleted, PySide marks the wrappers of every widget in it
+    deleted.  The widgets are found by object name (``findChild``), not as the attributes the
+    loader adds to its form (it sets them only where the form's wrapper has none yet)."""
+    frame = QtGui.QWidget()
+    frame.setObjectName(FORM_NAME)
+    layout = QtGui.QVBoxLayout(frame)
+    layout.setContentsMargins(0, 0, 0, 0)
+    layout.addWidget(FreeCADGui.PySideUic.loadUi(ui_path(name)))
+    return frame
 
 
 class TaskPanel:
     """Preview, error line and OK / Cancel of a task panel.
 
-    A subclass builds ``self.form`` (the status lines with
-    ``_add_status_labels``) and provides:
+    A subclass loads ``self.form`` from its Qt Designer file (``_load_form``),
+    connects its widgets and provides:
 
     * ``compute()`` -> (shape, result) for the current options, raising on
       bad input;
@@ -41,51 +72,39 @@ class TaskPanel:
         self.dialog = None      # the FloatingTaskDialog showing the panel, if any
         self.closed_with = None
 
-    # -- building the form ---------------------------------------------------
-    @staticmethod
-    def _new_form(title, icon):
-        form = QtGui.QWidget()
-        form.setObjectName("EulerFilletTaskPanel")
+    # -- the form -----------------------------------------------------------
+    def _load_form(self, name, title, icon):
+        """``self.form``: the form of ``resources/ui/<name>.ui`` (``load_form``) with the window
+        title and icon, the result line and the (hidden, red) error line."""
+        form = load_form(name)
         form.setWindowTitle(title)
         form.setWindowIcon(QtGui.QIcon(icon_path(icon)))
+        self.form = form
+        self.result_label = self._widget("resultLabel")
+        self.error_label = self._widget("errorLabel")
+        self.error_label.setStyleSheet(ERROR_STYLE)
+        self.error_label.setVisible(False)
         return form
 
+    def _widget(self, name):
+        """The widget or layout of the form named ``name`` in its ``.ui`` file."""
+        found = self.form.findChild(QtCore.QObject, name)
+        if found is None:
+            raise LookupError(f"the task panel's form has no widget {name!r}")
+        return found
+
     @staticmethod
-    def _method_combo(method):
-        combo = QtGui.QComboBox()
-        combo.setObjectName("methodCombo")
+    def _fill_method_combo(combo, method):
+        """The methods as the combo's items (label, enumeration value), ``method`` current."""
         for entry in METHODS:
             combo.addItem(translate(CONTEXT, entry.label), entry.value)
         combo.setCurrentIndex(max(combo.findData(method), 0))
-        return combo
 
     @staticmethod
-    def _max_polygon_size_spin(value):
-        spin = QtGui.QSpinBox()
-        spin.setObjectName("maxPolygonSizeSpin")
+    def _init_max_polygon_size(spin, value):
+        """The range of polygon sizes the core tries, and ``value``."""
         spin.setRange(FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE)
         spin.setValue(int(value))
-        return spin
-
-    @staticmethod
-    def _comb_check(checked):
-        check = QtGui.QCheckBox(translate(CONTEXT, "Show a curvature comb"))
-        check.setObjectName("combCheck")
-        check.setChecked(bool(checked))
-        return check
-
-    def _add_status_labels(self, add):
-        """The result line and the (hidden) error line, added with ``add`` (addWidget or addRow)."""
-        self.result_label = QtGui.QLabel()
-        self.result_label.setObjectName("resultLabel")
-        self.result_label.setWordWrap(True)
-        add(self.result_label)
-        self.error_label = QtGui.QLabel()
-        self.error_label.setObjectName("errorLabel")
-        self.error_label.setWordWrap(True)
-        self.error_label.setStyleSheet(ERROR_STYLE)
-        self.error_label.setVisible(False)
-        add(self.error_label)
 
     # -- the preview ---------------------------------------------------------
     def _changed(self, *_):
