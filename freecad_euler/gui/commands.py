@@ -3,6 +3,7 @@
 import FreeCAD
 import FreeCADGui
 
+from freecad_euler.core.methods import BEZIER, BSPLINE
 from freecad_euler.gui import console, messages, selection
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
@@ -41,7 +42,7 @@ class FilletCommand:
         self.method = method
 
     RESOURCES = {
-        "Bezier": {
+        BEZIER: {
             "Pixmap": "EulerFillet_Bezier",
             "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Bezier", "Euler Bézier fillet"),
             "ToolTip": QT_TRANSLATE_NOOP(
@@ -52,7 +53,7 @@ class FilletCommand:
             "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Bezier",
                                            "Parametric G2 Euler Bézier fillet of the selected polyline"),
         },
-        "BSpline": {
+        BSPLINE: {
             "Pixmap": "EulerFillet_BSpline",
             "MenuText": QT_TRANSLATE_NOOP("EulerFillet_BSpline", "Euler B-spline fillet"),
             "ToolTip": QT_TRANSLATE_NOOP(
@@ -218,8 +219,8 @@ class CurvatureGraphCommand(CurveSelectionCommand):
 
 
 COMMAND_OBJECTS = {
-    "EulerFillet_Bezier": FilletCommand("Bezier"),
-    "EulerFillet_BSpline": FilletCommand("BSpline"),
+    "EulerFillet_Bezier": FilletCommand(BEZIER),
+    "EulerFillet_BSpline": FilletCommand(BSPLINE),
     "EulerFillet_InSketch": InSketchCommand(),
     "EulerFillet_Comb": CombCommand(),
     "EulerFillet_Blend": BlendCommand(),

@@ -4,7 +4,8 @@ import math
 
 from freecad_euler.app.blend_feature import CONTINUITY_VALUES
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.methods import BEZIER
 from freecad_euler.gui import console
 from freecad_euler.gui.messages import CONTEXT, translate
 from freecad_euler.gui.selection import is_euler_feature
@@ -19,7 +20,7 @@ def _link_text(link):
 class BlendTaskPanel(TaskPanel):
     """New blend from two edges, or the edit of an existing ``EulerBlend``."""
 
-    def __init__(self, *, edges=None, blend=None, method="Bezier"):
+    def __init__(self, *, edges=None, blend=None, method=BEZIER):
         self.blend = blend
         if blend is not None:
             edges = [blend.EdgeA, blend.EdgeB]
@@ -60,7 +61,7 @@ class BlendTaskPanel(TaskPanel):
         return form
 
     def options(self):
-        return dict(method=self.method.itemData(self.method.currentIndex()),
+        return dict(method=self.current_method().value,
                     reverse_a=self.reverse_a.isChecked(), reverse_b=self.reverse_b.isChecked(),
                     max_polygon_size=int(self.max_polygon_size.value()),
                     continuity=self.continuity.itemData(self.continuity.currentIndex()))

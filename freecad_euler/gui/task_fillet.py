@@ -18,20 +18,36 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
+from typing import NamedTuple
+
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.app.polyline_source import corners_at
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
+from freecad_euler.core.methods import BEZIER, BSPLINE
+from freecad_euler.core.sizes import SIZE_KINDS, SizeKind, size_kind_of
 from freecad_euler.gui import console, selection
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 from freecad_euler.gui.task_panel import TaskPanel
 
-SIZE_MODES = (
-    ("Setback", QT_TRANSLATE_NOOP("EulerFillet", "Setback: corner to fillet end")),
-    ("Deviation", QT_TRANSLATE_NOOP("EulerFillet", "Deviation: corner to fillet middle")),
-    ("EdgeFraction", QT_TRANSLATE_NOOP("EulerFillet", "Fraction of each edge")),
-    ("MinRadius", QT_TRANSLATE_NOOP("EulerFillet", "Minimum radius of curvature")),
-)
-LENGTH_MODES = ("Setback", "Deviation", "MinRadius")
+
+class CornerTexts(NamedTuple):
+    """How the panel describes a method's rounded corners: ``note`` after a corner in the
+    list, ``kind`` and ``value`` (the number per corner) in the result line; the fields are
+    the corner's curve degree and Euler polygon size n."""
+
+    note: str
+    kind: str
+    value: str
+
+
+#: The texts per method: an Euler Bézier fillet's degree is chosen per corner, an Euler
+#: B-spline fillet is always cubic, on a polygon of n chosen per corner.
+CORNER_TEXTS = {
+    BEZIER: CornerTexts(QT_TRANSLATE_NOOP("EulerFillet", "degree {degree}"),
+                        QT_TRANSLATE_NOOP("EulerFillet", "degrees"), "{degree}"),
+    BSPLINE: CornerTexts(QT_TRANSLATE_NOOP("EulerFillet", "cubic, n = {n}"),
+                         QT_TRANSLATE_NOOP("EulerFillet", "cubic, polygon sizes n"), "{n}"),
+}
 TANGENT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "tangent joint, left as is")
 DEFAULT_FRACTION = 0.25
 #: Columns of the corner list: the checkable corner, its size and its outgoing setback.
@@ -75,6 +91,12 @@ def text_width(widget, text):
     return advance + 2 * metrics.averageCharWidth()
 
 
+def takes_out_size(kind):
+    """Whether a corner's size of this kind may be a pair, its outgoing edge taking another
+    (the Out column): only a setback may."""
+    return kind is SizeKind.SETBACK
+
+
 def size_text(value, is_length):
     """A per-corner size cell: empty for 0 (the common size), a length with its unit or a number."""
     if not value:
@@ -102,7 +124,7 @@ def size_value(text, is_length, vertex):
 class FilletTaskPanel(TaskPanel):
     """The options form with its preview; ``accept`` / ``reject`` as FreeCAD expects."""
 
-    def __init__(self, *, base=None, fillet=None, corners=None, picked=(), method="Bezier",
+    def __init__(self, *, base=None, fillet=None, corners=None, picked=(), method=BEZIER,
                  in_sketch=False):
         """``corners``: vertex indices to round; ``picked``: points (in the base's frame) of
         the vertices picked in the view, matched to the polyline's corners."""
@@ -139,9 +161,8 @@ class FilletTaskPanel(TaskPanel):
     # -- initial values ------------------------------------------------------
     def _initial_options(self, method, corners):
         shortest = _shortest_edge(self.points, self.closed)
-        values = {mode: 0.2 * shortest for mode in LENGTH_MODES}
-        values["EdgeFraction"] = DEFAULT_FRACTION
-        options = dict(method=method, size_mode="EdgeFraction", values=values,
+        values = {kind: 0.2 * shortest if kind.is_length else DEFAULT_FRACTION for kind in SIZE_KINDS}
+        options = dict(method=method, size_mode=SizeKind.FRACTION, values=values,
                        corners=list(corners or []), corner_sizes={}, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE,
                        polygon_size=0, comb=not self.in_sketch, comb_scale=0.0)
         fillet = self.fillet
@@ -154,11 +175,11 @@ class FilletTaskPanel(TaskPanel):
             # the stored sizes follow Corners, or with Corners empty the corners picked on Base
             options["corner_sizes"] = dict(zip(size_corners(fillet.Corners, self.base_corners),
                                                stored_corner_sizes(fillet, self.base_corners) or []))
-            options.update(method=fillet.Method, size_mode=fillet.SizeMode,
+            options.update(method=fillet.Method, size_mode=size_kind_of(fillet.SizeMode),
                            corners=sorted(picked), max_polygon_size=fillet.MaxPolygonSize,
                            polygon_size=fillet.PolygonSize, comb=bool(combs),
                            comb_scale=combs[0].Scale if combs else 0.0)
-            values[fillet.SizeMode] = fillet.Size
+            values[options["size_mode"]] = fillet.Size
         return options
 
     def interior_vertices(self):
@@ -177,9 +198,9 @@ class FilletTaskPanel(TaskPanel):
         self.method = self._widget("methodCombo")
         self._fill_method_combo(self.method, options["method"])
         self.size_mode = self._widget("sizeModeCombo")
-        for value, text in SIZE_MODES:
-            self.size_mode.addItem(translate(CONTEXT, text), value)
-        self.size_mode.setCurrentIndex(max(self.size_mode.findData(options["size_mode"]), 0))
+        for kind in SIZE_KINDS:
+            self.size_mode.addItem(translate(CONTEXT, kind.label), kind.enum_value)
+        self.size_mode.setCurrentIndex(max(self.size_mode.findData(options["size_mode"].enum_value), 0))
         self.values = dict(options["values"])
         self.length, self.fraction = self._widget("sizeLength"), self._widget("sizeFraction")
         self._value_labels = (self._widget("sizeLengthLabel"), self._widget("sizeFractionLabel"))
@@ -209,7 +230,7 @@ class FilletTaskPanel(TaskPanel):
         for column in (SIZE_COLUMN, OUT_COLUMN):
             header.setSectionResizeMode(column, QtGui.QHeaderView.ResizeToContents)
         picked = set(options["corners"])
-        is_length = options["size_mode"] in LENGTH_MODES
+        is_length = options["size_mode"].is_length
         for row, vertex in enumerate(vertices):
             item = QtGui.QTableWidgetItem(self._corner_text(vertex, None))
             item.setData(QtCore.Qt.UserRole, vertex)
@@ -229,8 +250,8 @@ class FilletTaskPanel(TaskPanel):
         """Every field's change recomputes the preview."""
         self.method.currentIndexChanged.connect(self._changed)
         self.size_mode.currentIndexChanged.connect(self._mode_changed)
-        QtCore.QObject.connect(self.length, QtCore.SIGNAL("valueChanged(double)"), self._length_changed)
-        self.fraction.valueChanged.connect(self._fraction_changed)
+        QtCore.QObject.connect(self.length, QtCore.SIGNAL("valueChanged(double)"), self._size_changed)
+        self.fraction.valueChanged.connect(self._size_changed)
         self.max_polygon_size.valueChanged.connect(self._changed)
         self.corner_list.itemChanged.connect(self._changed)
         self.all_button.clicked.connect(lambda: self._check_all(True))
@@ -245,14 +266,14 @@ class FilletTaskPanel(TaskPanel):
         return text + (f"  —  {info}" if info else "")
 
     def _show_value_widget(self):
-        mode = self.current_size_mode()
-        is_length = mode in LENGTH_MODES
+        kind = self.current_size_kind()
+        is_length = kind.is_length
         self.length.blockSignals(True)
         self.fraction.blockSignals(True)
         if is_length:
-            self.length.setProperty("rawValue", float(self.values[mode]))
+            self.length.setProperty("rawValue", float(self.values[kind]))
         else:
-            self.fraction.setValue(float(self.values[mode]))
+            self.fraction.setValue(float(self.values[kind]))
         self.length.blockSignals(False)
         self.fraction.blockSignals(False)
         for widget, visible in ((self.length, is_length), (self.fraction, not is_length)):
@@ -260,17 +281,16 @@ class FilletTaskPanel(TaskPanel):
         for label, visible in zip(self._value_labels, (is_length, not is_length)):
             if label is not None:
                 label.setVisible(visible)
-        self.corner_list.setColumnHidden(OUT_COLUMN, mode != "Setback")
+        self.corner_list.setColumnHidden(OUT_COLUMN, not takes_out_size(kind))
 
     # -- current options -----------------------------------------------------
-    def current_method(self):
-        return self.method.itemData(self.method.currentIndex())
-
-    def current_size_mode(self):
-        return self.size_mode.itemData(self.size_mode.currentIndex())
+    def current_size_kind(self):
+        """The size kind chosen in the panel."""
+        return size_kind_of(self.size_mode.itemData(self.size_mode.currentIndex()))
 
     def current_size(self):
-        return float(self.values[self.current_size_mode()])
+        """The common size of the chosen kind."""
+        return float(self.values[self.current_size_kind()])
 
     def corner_items(self):
         """The corner column's items, one per interior vertex."""
@@ -286,15 +306,15 @@ class FilletTaskPanel(TaskPanel):
 
     def corner_sizes(self):
         """{vertex: (size, out size)} of the checked corners with a size of their own (0 = common)."""
-        mode = self.current_size_mode()
+        kind = self.current_size_kind()
         sizes = {}
         for row, item in enumerate(self.corner_items()):
             vertex = item.data(QtCore.Qt.UserRole)
             if vertex in self.tangent or item.checkState() != QtCore.Qt.Checked:
                 continue
-            inner = size_value(self.corner_list.item(row, SIZE_COLUMN).text(), mode in LENGTH_MODES, vertex)
+            inner = size_value(self.corner_list.item(row, SIZE_COLUMN).text(), kind.is_length, vertex)
             outer = (size_value(self.corner_list.item(row, OUT_COLUMN).text(), True, vertex)
-                     if mode == "Setback" else 0.0)
+                     if takes_out_size(kind) else 0.0)
             if inner or outer:
                 sizes[vertex] = (inner, outer)
         return sizes
@@ -307,7 +327,7 @@ class FilletTaskPanel(TaskPanel):
     def options(self):
         """The options of make_fillet / fillet_sketch; corner_sizes (one number, or an (in, out)
         pair, per entry of corners) only where a corner has a size of its own."""
-        options = dict(method=self.current_method(), size_mode=self.current_size_mode(),
+        options = dict(method=self.current_method().value, size_mode=self.current_size_kind().enum_value,
                        size=self.current_size(), corners=self.corners_option(),
                        polygon_size=self.polygon_size, max_polygon_size=int(self.max_polygon_size.value()))
         sizes = self.corner_sizes()
@@ -327,12 +347,9 @@ class FilletTaskPanel(TaskPanel):
         self._show_value_widget()
         self._changed()
 
-    def _length_changed(self, value):
-        self.values[self.current_size_mode()] = float(value)
-        self._changed()
-
-    def _fraction_changed(self, value):
-        self.values["EdgeFraction"] = float(value)
+    def _size_changed(self, value):
+        """The common size typed into the field of the chosen kind (length or fraction)."""
+        self.values[self.current_size_kind()] = float(value)
         self._changed()
 
     def _check_all(self, state):
@@ -360,13 +377,12 @@ class FilletTaskPanel(TaskPanel):
         degrees = dict(result.degrees) if result is not None else {}
         sizes = dict(result.polygon_sizes) if result is not None else {}
         skipped = set(result.skipped) if result is not None else set()
+        texts = CORNER_TEXTS[self.current_method()]
         self.corner_list.blockSignals(True)
         for item in self.corner_items():
             vertex = item.data(QtCore.Qt.UserRole)
             if vertex in degrees:
-                info = (translate(CONTEXT, "degree {}").format(degrees[vertex])
-                        if self.current_method() == "Bezier"
-                        else translate(CONTEXT, "cubic, n = {}").format(sizes[vertex]))
+                info = translate(CONTEXT, texts.note).format(degree=degrees[vertex], n=sizes[vertex])
             elif vertex in self.tangent:
                 info = translate(CONTEXT, TANGENT_TEXT)
             elif vertex in skipped:
@@ -378,13 +394,9 @@ class FilletTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        if self.current_method() == "Bezier":
-            kind, per_vertex = translate(CONTEXT, "degrees"), degrees
-        else:
-            kind, per_vertex = translate(CONTEXT, "cubic, polygon sizes n"), sizes
-        values = ", ".join(f"{v}: {x}" for v, x in sorted(per_vertex.items()))
+        values = ", ".join(f"{v}: " + texts.value.format(degree=degrees[v], n=sizes[v]) for v in sorted(degrees))
         self.result_label.setText(translate(CONTEXT, "{} corner(s) rounded; {} per corner: {}").format(
-            len(degrees), kind, values))
+            len(degrees), translate(CONTEXT, texts.kind), values))
 
     def _draw(self, wire):
         self.preview.show(wire, comb=self.comb.isChecked(), comb_scale=self._comb_scale())

@@ -12,10 +12,11 @@ import os
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-from freecad_euler.app.fillet_options import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE, METHODS
+from freecad_euler.core.curves.polygon import FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE
+from freecad_euler.core.methods import METHODS, method_of
 from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
-from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
+from freecad_euler.gui.messages import CONTEXT, translate
 
 ERROR_STYLE = "color: #b00020;"
 #: The Qt Designer files of the task panels.
@@ -95,10 +96,15 @@ class TaskPanel:
 
     @staticmethod
     def _fill_method_combo(combo, method):
-        """The methods as the combo's items (label, enumeration value), ``method`` current."""
+        """The methods as the combo's items (label, enumeration value), ``method`` (a method
+        object, its key or its enumeration value) current."""
         for entry in METHODS:
             combo.addItem(translate(CONTEXT, entry.label), entry.value)
-        combo.setCurrentIndex(max(combo.findData(method), 0))
+        combo.setCurrentIndex(max(combo.findData(method_of(method).value), 0))
+
+    def current_method(self):
+        """The method chosen in the panel's method combo (``self.method``)."""
+        return method_of(self.method.itemData(self.method.currentIndex()))
 
     @staticmethod
     def _init_max_polygon_size(spin, value):

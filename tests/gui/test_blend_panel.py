@@ -6,8 +6,8 @@ import FreeCADGui
 import Part
 from PySide import QtGui
 
-from freecad_euler.app.fillet_options import (DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE,
-                                              METHODS)
+from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE
+from freecad_euler.core.methods import METHODS
 
 from gui_helpers import (V, document_state, euler_objects, press, process_events, run_command,
                          scene_nodes, select, set_combo, task_form, widget)
