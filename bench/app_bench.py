@@ -140,7 +140,7 @@ def occ_comb_shape(edges, samples):
     """The baseline: the comb as built before the numpy evaluation, one OCC call per sample
     (valueAt, derivative1At, derivative2At) and one Part.LineSegment per tooth."""
     from freecad_euler.app.comb_feature import AUTO_SCALE_FRACTION
-    from freecad_euler.app.polyline_source import is_line
+    from freecad_euler.app.edge_geometry import is_line
 
     def curvature_vector(edge, u):
         d1, d2 = edge.derivative1At(u), edge.derivative2At(u)

@@ -207,7 +207,7 @@ EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, sp
 
 def edge_points(edge) -> np.ndarray:
     """Points along a Part edge: its ends for a straight edge, CURVE_POINTS otherwise."""
-    from freecad_euler.app.polyline_source import is_line
+    from freecad_euler.app.edge_geometry import is_line
 
     return np.array([tuple(p) for p in edge.discretize(Number=2 if is_line(edge) else CURVE_POINTS)])
 

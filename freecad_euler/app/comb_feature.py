@@ -9,10 +9,10 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.app.edge_geometry import sample_edge
+from freecad_euler.app.edge_geometry import is_line, sample_edge
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import whole_number
-from freecad_euler.app.polyline_source import is_line, object_label, shape_of, split_base, sub_element
+from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
 from freecad_euler.core.checks import MAX_COORDINATE
 from freecad_euler.core.errors import EulerFilletError
 

@@ -18,8 +18,8 @@ import FreeCAD
 import Part
 
 from freecad_euler.app.comb_feature import source_edges
-from freecad_euler.app.edge_geometry import EdgeCurve, arc_lengths, chains, sample_edge
-from freecad_euler.app.polyline_source import JOIN_TOLERANCE, is_line, object_label
+from freecad_euler.app.edge_geometry import JOIN_TOLERANCE, EdgeCurve, arc_lengths, chains, is_line, sample_edge
+from freecad_euler.app.polyline_source import object_label
 from freecad_euler.core.errors import EulerFilletError
 
 PROFILE_SAMPLES = 201       # samples per curved edge (a straight edge: its two ends)

@@ -31,15 +31,21 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.app.polyline_source import JOIN_TOLERANCE, is_line
 from freecad_euler.core.curves.bezier import bezier_derivatives
 from freecad_euler.core.curves.bspline import bspline_derivatives
 
+#: Distance below which two edge ends count as joined.
+JOIN_TOLERANCE = 1e-7
 SAMPLES = 64              # samples per curved edge when looking for curvature maxima
 REFINE_STEPS = 40
 FLAT_TOLERANCE = 1e-3     # relative variation below which curvature counts as constant
 GOLDEN = 0.6180339887498949
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(6)
+
+
+def is_line(edge):
+    """Whether an edge is straight (a line or a line segment)."""
+    return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 
 def _vector(v):

@@ -15,9 +15,10 @@ import numpy as np
 import FreeCAD
 import Part
 
+from freecad_euler.app.edge_geometry import JOIN_TOLERANCE, is_line
 from freecad_euler.core.errors import EulerFilletError
+from freecad_euler.core.fillets.path import tangent_vertices
 
-JOIN_TOLERANCE = 1e-7
 #: A point picks the polyline vertex nearest to it within this fraction of the polyline's size.
 MATCH_TOLERANCE = 1e-6
 #: Sub-element kind -> (the shape's list of them, their plural in messages).
@@ -147,11 +148,6 @@ def corners_at(targets, points, closed):
     return found
 
 
-def is_line(edge):
-    """Whether an edge is straight."""
-    return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
-
-
 def _single_wire(shape, label):
     """The one wire made of all the shape's edges, or a clear error."""
     edges = shape.Edges
@@ -278,6 +274,18 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     points = _start_at_first_edge(points, closed, edges[0], shape.Placement)
     curves = {} if straight else _path_curves(shape, points, closed, label)
     return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, closed, label), curves)
+
+
+def tangent_joints(polyline):
+    """The vertices of ``polyline`` where a curved edge meets its neighbour tangentially:
+    joints with no corner to round (``core.fillets.path.tangent_vertices``).
+
+    Returns
+    -------
+    list of int
+        The vertex indices, in order; none for a chain of lines.
+    """
+    return tangent_vertices(polyline.points, polyline.curves, polyline.closed)
 
 
 def read_polyline(base):

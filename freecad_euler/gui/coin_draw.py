@@ -4,7 +4,7 @@ import numpy as np
 
 from pivy import coin
 
-from freecad_euler.app.polyline_source import is_line
+from freecad_euler.app.edge_geometry import is_line
 
 
 def _unlit_node(color, style, shape, *, overlay, name):

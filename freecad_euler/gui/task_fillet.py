@@ -21,7 +21,7 @@ from PySide import QtCore, QtGui
 from typing import NamedTuple
 
 from freecad_euler.app.feature_proxy import transaction
-from freecad_euler.app.polyline_source import corners_at
+from freecad_euler.app.polyline_source import corners_at, tangent_joints
 from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.core.methods import BEZIER, BSPLINE
 from freecad_euler.core.sizes import SIZE_KINDS, SizeKind, size_kind_of
@@ -145,9 +145,7 @@ class FilletTaskPanel(TaskPanel):
 
             polyline = read_polyline(fillet.Base if fillet is not None else self.base)
         self.points, self.closed, self.curves = polyline.points, polyline.closed, polyline.curves
-        from freecad_euler.core.fillets.path import tangent_vertices
-
-        self.tangent = set(tangent_vertices(self.points, self.curves, self.closed))   # not selectable
+        self.tangent = set(tangent_joints(polyline))   # listed, not selectable
         self.base_corners = polyline.corners    # named by the edited fillet's Base sub-elements
         if picked:
             corners = sorted({i for i in corners_at(picked, self.points, self.closed) if i is not None})

@@ -475,3 +475,21 @@ def test_fillets_meeting_on_a_line_next_to_an_arc(doc, console, entry):
     assert wire.isClosed()
     assert_fillets_g2(wire, 4, meeting=2)
     assert_pad_valid(doc, wire)
+
+
+@pytest.mark.parametrize("shape", sorted(SHAPES))
+def test_tangent_joints_are_the_arc_ends(doc, shape):
+    """polyline_source.tangent_joints: the vertices where an arc meets a line tangentially
+    (what the fillet panel lists without a check box); none on a chain of lines."""
+    from freecad_euler.app.polyline_source import read_polyline, tangent_joints
+
+    build, _, tangent = SHAPES[shape]
+    polyline = read_polyline(profile_sketch(doc, build()))
+    joints = tangent_joints(polyline)
+    assert len(joints) == tangent and joints == sorted(joints)
+    arc_ends = [(round(p.x, 9), round(p.y, 9)) for g in build() if isinstance(g, Part.ArcOfCircle)
+                for p in (g.StartPoint, g.EndPoint)]
+    assert sorted((round(x, 9) + 0.0, round(y, 9) + 0.0) for x, y in polyline.points[joints]) == sorted(arc_ends)
+    lines = profile_wire(doc, [Part.LineSegment(V(0, 0, 0), V(4, 0, 0)), Part.LineSegment(V(4, 0, 0), V(4, 3, 0)),
+                               Part.LineSegment(V(4, 3, 0), V(0, 0, 0))], name="Triangle")
+    assert tangent_joints(read_polyline(lines)) == []
