@@ -43,7 +43,7 @@ GOLDEN = 0.6180339887498949
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(6)
 
 
-def is_line(edge):
+def is_line(edge: Part.Edge) -> bool:
     """Whether an edge is straight (a line or a line segment)."""
     return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 

@@ -276,7 +276,7 @@ def polyline_from_shape(shape, label, subs=(), empty_message=None):
     return Polyline(points, closed, shape.Placement, _sub_corners(shape, subs, points, closed, label), curves)
 
 
-def tangent_joints(polyline):
+def tangent_joints(polyline: Polyline) -> list[int]:
     """The vertices of ``polyline`` where a curved edge meets its neighbour tangentially:
     joints with no corner to round (``core.fillets.path.tangent_vertices``).
 

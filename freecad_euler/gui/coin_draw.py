@@ -1,13 +1,27 @@
 """Small Coin (pivy) builders shared by the view providers and the previews."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Iterable, Optional, Sequence, Union
+
 import numpy as np
 
 from pivy import coin
 
 from freecad_euler.app.edge_geometry import is_line
 
+if TYPE_CHECKING:
+    import FreeCAD
+    import Part
 
-def _unlit_node(color, style, shape, *, overlay, name):
+#: A run of 3D points: vectors, tuples or a (m, 3) array (a (k, m, 3) array is k runs).
+PointRun = Union[np.ndarray, Sequence[Sequence[float]]]
+#: An RGB colour, 0 to 1 (a fourth entry is ignored).
+Color = Sequence[float]
+
+
+def _unlit_node(color: Color, style: coin.SoNode, shape: coin.SoNode, *, overlay: bool,
+                name: str) -> tuple[coin.SoSeparator, coin.SoCoordinate3]:
     """A separator (an ``SoAnnotation`` if ``overlay``) drawing ``shape`` in one flat colour.
 
     Returns the node and its (empty) ``SoCoordinate3``.
@@ -25,7 +39,8 @@ def _unlit_node(color, style, shape, *, overlay, name):
     return root, coords
 
 
-def polylines_node(polylines, color, width, *, overlay=False, name=""):
+def polylines_node(polylines: Iterable[PointRun], color: Color, width: float, *, overlay: bool = False,
+                   name: str = "") -> coin.SoSeparator:
     """A separator drawing ``polylines`` (lists of 3D points) in one colour.
 
     ``overlay`` wraps it in an ``SoAnnotation`` so that it is drawn after,
@@ -39,20 +54,20 @@ def polylines_node(polylines, color, width, *, overlay=False, name=""):
     return root
 
 
-def as_array(run):
+def as_array(run: PointRun) -> np.ndarray:
     """A run of points (vectors, tuples or an array) -> float array; a (k, m, 3) array is k runs."""
     if isinstance(run, np.ndarray):
         return run
     return np.array([tuple(p)[:3] for p in run], dtype=float).reshape(-1, 3)
 
 
-def transformed(runs, placement):
+def transformed(runs: Iterable[PointRun], placement: FreeCAD.Placement) -> list[np.ndarray]:
     """Point runs mapped by ``placement`` (arrays, see ``as_array``)."""
     matrix = np.array(placement.toMatrix().A, dtype=float).reshape(4, 4)
     return [as_array(run) @ matrix[:3, :3].T + matrix[:3, 3] for run in runs]
 
 
-def set_polylines(coords, lines, polylines):
+def set_polylines(coords: coin.SoCoordinate3, lines: coin.SoLineSet, polylines: Iterable[PointRun]) -> None:
     """Fill ``coords`` and ``lines`` with the runs (see ``as_array``) of at least two points."""
     blocks = [as_array(run) for run in polylines]
     blocks = [block.reshape(-1, *block.shape[-2:]) for block in blocks
@@ -66,7 +81,8 @@ def set_polylines(coords, lines, polylines):
         lines.numVertices.setValues(0, len(counts), counts)
 
 
-def points_node(points, color, size, *, overlay=False, name=""):
+def points_node(points: Iterable[Sequence[float]], color: Color, size: float, *, overlay: bool = False,
+                name: str = "") -> coin.SoSeparator:
     """A separator drawing ``points`` as dots of ``size`` pixels."""
     style = coin.SoDrawStyle()
     style.pointSize = float(size)
@@ -79,7 +95,8 @@ def points_node(points, color, size, *, overlay=False, name=""):
     return root
 
 
-def labels_node(points, texts, color, *, name=""):
+def labels_node(points: Iterable[Sequence[float]], texts: Iterable[str], color: Color, *,
+                name: str = "") -> coin.SoAnnotation:
     """An overlay of screen-aligned texts, one beside each point."""
     root = coin.SoAnnotation()
     if name:
@@ -99,14 +116,14 @@ def labels_node(points, texts, color, *, name=""):
     return root
 
 
-def edge_polyline(edge, count=48):
+def edge_polyline(edge: Part.Edge, count: int = 48) -> list[FreeCAD.Vector]:
     """Points along an edge (straight edges: their two ends)."""
     if is_line(edge):
         return [edge.Vertexes[0].Point, edge.Vertexes[-1].Point]
     return edge.discretize(Number=max(int(count), 2))
 
 
-def shape_polylines(shape, count=48):
+def shape_polylines(shape: Optional[Part.Shape], count: int = 48) -> list[list[FreeCAD.Vector]]:
     """Every edge of a shape as a list of points."""
     if shape is None or shape.isNull():
         return []

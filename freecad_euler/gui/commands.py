@@ -1,5 +1,9 @@
 """The workbench's commands; ``COMMANDS`` is the toolbar / menu order used by InitGui."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Callable
+
 import FreeCAD
 import FreeCADGui
 
@@ -8,22 +12,27 @@ from freecad_euler.gui import console, messages, selection
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 
+if TYPE_CHECKING:
+    from freecad_euler.core.methods import EulerMethod
+    from freecad_euler.gui.task_panel import TaskPanel
+
 MAX_ACTIVE_EDGES = 5000     # IsActive looks at no more edges than this
 
 
-def _chain_edges(obj):
+def _chain_edges(obj: FreeCAD.DocumentObject) -> bool:
     """Whether an object has edges that can form a chain with corners: two or more (lines,
     arcs, curves; a full circle alone has no corner), and few enough for IsActive to look at."""
     return 2 <= len(obj.Shape.Edges) <= MAX_ACTIVE_EDGES
 
 
-def _task_dialog_open():
+def _task_dialog_open() -> bool:
+    """Whether a task dialog (or a floating Euler Fillet panel) is open."""
     from freecad_euler.gui.task_panel import floating_panel_open
 
     return bool(FreeCADGui.Control.activeDialog()) or floating_panel_open()
 
 
-def _open_panel(make_panel):
+def _open_panel(make_panel: Callable[[], TaskPanel]) -> None:
     """Show the task panel ``make_panel()`` builds; a failure to build it is shown as a message."""
     from freecad_euler.gui.task_panel import open_panel
 
@@ -38,7 +47,7 @@ def _open_panel(make_panel):
 class FilletCommand:
     """A parametric Euler fillet (Bezier or B-spline) of the selected polyline."""
 
-    def __init__(self, method):
+    def __init__(self, method: EulerMethod) -> None:
         self.method = method
 
     RESOURCES = {
@@ -66,19 +75,22 @@ class FilletCommand:
         },
     }
 
-    def GetResources(self):
+    def GetResources(self) -> dict[str, str]:
+        """The command's icon, menu text and tips (FreeCAD's command interface)."""
         resources = dict(self.RESOURCES[self.method])
         resources["Pixmap"] = icon_path(resources["Pixmap"])
         return resources
 
-    def IsActive(self):
+    def IsActive(self) -> bool:
+        """Active for one selected polyline (not in a sketch in edit) while no task dialog is open."""
         if FreeCAD.ActiveDocument is None or _task_dialog_open():
             return False
         target = selection.polyline_target()
         return target is not None and not target.in_edit and _chain_edges(target.obj)
 
     @messages.guarded
-    def Activated(self):
+    def Activated(self) -> None:
+        """Open the fillet panel on the selected polyline (its picked vertices preselected)."""
         target = selection.polyline_target()
         if target is None:
             messages.show_error(translate(CONTEXT, "Select one sketch, wire or polyline (or some of its vertices)."))
@@ -92,7 +104,8 @@ class FilletCommand:
 class InSketchCommand:
     """Write Euler fillets into a sketch, like the Sketcher's own fillet."""
 
-    def GetResources(self):
+    def GetResources(self) -> dict[str, str]:
+        """The command's icon, menu text and tips."""
         return {"Pixmap": icon_path("EulerFillet_InSketch"),
                 "MenuText": QT_TRANSLATE_NOOP("EulerFillet_InSketch", "Euler fillet in sketch"),
                 "ToolTip": QT_TRANSLATE_NOOP(
@@ -102,7 +115,8 @@ class InSketchCommand:
                 "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_InSketch",
                                                "G2 Euler fillets written into the sketch itself")}
 
-    def IsActive(self):
+    def IsActive(self) -> bool:
+        """Active for a selected sketch, or the sketch in edit mode, with no Euler panel open."""
         if FreeCAD.ActiveDocument is None:
             return False
         from freecad_euler.gui.task_panel import floating_panel_open
@@ -113,7 +127,8 @@ class InSketchCommand:
         return target.in_edit or not FreeCADGui.Control.activeDialog()
 
     @messages.guarded
-    def Activated(self):
+    def Activated(self) -> None:
+        """Open the in-sketch fillet panel (floating beside the Sketcher's panel in edit mode)."""
         target = selection.sketch_target()
         if target is None:
             messages.show_error(translate(CONTEXT, "Select a sketch, or vertices of the sketch being edited."))
@@ -127,14 +142,16 @@ class InSketchCommand:
 class CurveSelectionCommand:
     """Base of the commands on the selected edges or objects: active while there are some."""
 
-    def IsActive(self):
+    def IsActive(self) -> bool:
+        """Active while objects or edges with a curvature are selected."""
         return FreeCAD.ActiveDocument is not None and bool(selection.comb_targets())
 
 
 class CombCommand(CurveSelectionCommand):
     """A curvature comb of the selected edges or objects."""
 
-    def GetResources(self):
+    def GetResources(self) -> dict[str, str]:
+        """The command's icon, menu text and tips."""
         return {"Pixmap": icon_path("EulerFillet_Comb"),
                 "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Comb", "Curvature comb"),
                 "ToolTip": QT_TRANSLATE_NOOP("EulerFillet_Comb",
@@ -144,7 +161,8 @@ class CombCommand(CurveSelectionCommand):
                                                "Curvature comb of the selected edges or objects")}
 
     @messages.guarded
-    def Activated(self):
+    def Activated(self) -> None:
+        """A comb of each selected object or its selected edges, in one undo step."""
         from freecad_euler.app.feature_proxy import transaction
 
         targets = selection.comb_targets()
@@ -169,7 +187,8 @@ class CombCommand(CurveSelectionCommand):
 class BlendCommand:
     """A G1 Euler blend from the end of one picked edge to the start of another."""
 
-    def GetResources(self):
+    def GetResources(self) -> dict[str, str]:
+        """The command's icon, menu text and tips."""
         return {"Pixmap": icon_path("EulerFillet_Blend"),
                 "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Blend", "Euler blend"),
                 "ToolTip": QT_TRANSLATE_NOOP(
@@ -180,12 +199,14 @@ class BlendCommand:
                 "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Blend",
                                                "G1 Euler blend between two selected edges")}
 
-    def IsActive(self):
+    def IsActive(self) -> bool:
+        """Active for two picked edges while no task dialog is open."""
         return (FreeCAD.ActiveDocument is not None and not _task_dialog_open()
                 and selection.blend_edges() is not None)
 
     @messages.guarded
-    def Activated(self):
+    def Activated(self) -> None:
+        """Open the blend panel on the two picked edges."""
         links = selection.blend_edges()
         if links is None:
             messages.show_error(translate(CONTEXT, "Select two edges: the blend leaves the first and "
@@ -200,7 +221,8 @@ class CurvatureGraphCommand(CurveSelectionCommand):
     """A docked graph of curvature against arc length along the selected edges or object;
     it changes nothing in the document, so it calls the panel directly."""
 
-    def GetResources(self):
+    def GetResources(self) -> dict[str, str]:
+        """The command's icon, menu text and tips."""
         return {"Pixmap": icon_path("EulerFillet_CurvatureGraph"), "MenuText": "Curvature graph",
                 "ToolTip": ("Plot curvature (or radius of curvature) against arc length along the "
                             "selected edges or object in a docked panel; hovering the graph marks "
@@ -208,7 +230,8 @@ class CurvatureGraphCommand(CurveSelectionCommand):
                 "StatusTip": "Curvature graph of the selected edges or object"}
 
     @messages.guarded
-    def Activated(self):
+    def Activated(self) -> None:
+        """Open the curvature graph of the selection."""
         from freecad_euler.gui.curvature_graph import open_graph
 
         targets = selection.comb_targets()

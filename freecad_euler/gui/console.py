@@ -6,8 +6,11 @@ records it, and running the lines again on a copy of the document repeats
 the change.  Objects are named ``App.ActiveDocument.getObject("Name")``.
 """
 
+from __future__ import annotations
+
 import json
 import numbers
+from typing import Any, Iterable, Mapping
 
 import FreeCAD
 import FreeCADGui
@@ -19,12 +22,12 @@ class Name(str):
     """A name bound by an earlier console line (written as it is)."""
 
 
-def ref(obj):
+def ref(obj: FreeCAD.DocumentObject) -> str:
     """The console expression of a document object."""
     return f"App.ActiveDocument.getObject({literal(obj.Name)})"
 
 
-def literal(value):
+def literal(value: Any) -> str:
     """A Python literal of ``value`` that evaluates back to it exactly (floats by repr)."""
     if isinstance(value, Name):
         return str(value)
@@ -46,22 +49,23 @@ def literal(value):
     raise TypeError(f"no console literal for {value!r}")
 
 
-def call(function, *args, **keywords):
+def call(function: str, *args: Any, **keywords: Any) -> str:
     """``freecad_euler.function(args..., key=value...)`` as a console line."""
     parts = [literal(a) for a in args] + [f"{k}={literal(v)}" for k, v in keywords.items()]
     return f"{MODULE}.{function}({', '.join(parts)})"
 
 
-def assign(obj, properties):
+def assign(obj: FreeCAD.DocumentObject, properties: Mapping[str, Any]) -> list[str]:
     """Lines setting ``{property: value}`` on ``obj``."""
     return [f"{ref(obj)}.{name} = {literal(value)}" for name, value in properties.items()]
 
 
-def recompute():
+def recompute() -> str:
+    """The line recomputing the active document."""
     return "App.ActiveDocument.recompute()"
 
 
-def run(doc, lines):
+def run(doc: FreeCAD.Document, lines: Iterable[str]) -> None:
     """Run the lines (with ``freecad_euler`` imported) on ``doc``, made the active document."""
     FreeCADGui.addModule(MODULE)
     if FreeCAD.ActiveDocument is None or FreeCAD.ActiveDocument.Name != doc.Name:
@@ -70,14 +74,14 @@ def run(doc, lines):
         FreeCADGui.doCommand(line)
 
 
-def new_objects(doc, lines):
+def new_objects(doc: FreeCAD.Document, lines: Iterable[str]) -> list[FreeCAD.DocumentObject]:
     """Run the lines on ``doc``; returns the objects they added, in order."""
     before = {obj.Name for obj in doc.Objects}
     run(doc, lines)
     return [obj for obj in doc.Objects if obj.Name not in before]
 
 
-def container_keywords():
+def container_keywords() -> dict[str, FreeCAD.DocumentObject]:
     """``{"container": obj}`` for the active PartDesign Body or App::Part, else ``{}``."""
     gui_doc = FreeCADGui.ActiveDocument
     view = gui_doc.ActiveView if gui_doc is not None else None

@@ -10,8 +10,11 @@ document observer redraws the graph after each recompute of the source's
 document.  The panel changes nothing in the document.
 """
 
+from __future__ import annotations
+
 import csv
 import math
+from typing import TYPE_CHECKING, Callable, Optional, Sequence
 
 import numpy as np
 
@@ -26,6 +29,12 @@ except ImportError:         # FreeCAD 0.20's shim has the widgets in QtGui
 
 from freecad_euler.gui import coin_draw, messages
 
+if TYPE_CHECKING:
+    from freecad_euler.app.curvature_profile import CurvatureProfile
+
+#: What the graph plots: (object, [edge names]) per source.
+Sources = Sequence[tuple[FreeCAD.DocumentObject, Sequence[str]]]
+
 PANEL_NAME = "EulerCurvatureGraph"
 MARKER_NAME = "EulerCurvatureGraphMarker"
 MARKER_COLOR = (0.95, 0.45, 0.05)
@@ -38,19 +47,22 @@ RADIUS_CAP = 10.0                 # radius mode: plotted up to this many times t
 MODES = (("curvature", "Curvature"), ("radius", "Radius of curvature"))
 
 
-def _color(rgb):
+def _color(rgb: Sequence[int]) -> QtGui.QColor:
+    """A Qt colour of (r, g, b), 0 to 255."""
     return QtGui.QColor(*rgb)
 
 
-def length_text(value):
+def length_text(value: float) -> str:
+    """A length (mm) in the user's units."""
     return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Length).UserString
 
 
-def curvature_text(value):
+def curvature_text(value: float) -> str:
+    """A curvature (1/mm) in the user's units."""
     return FreeCAD.Units.Quantity(float(value), FreeCAD.Units.Unit(-1)).UserString
 
 
-def plotted_values(profile, mode):
+def plotted_values(profile: CurvatureProfile, mode: str) -> np.ndarray:
     """The y values of a mode: curvature, or radius 1/|kappa| capped at RADIUS_CAP times the
     smallest radius (infinite radii of straight pieces drawn at the cap)."""
     if mode == "curvature":
@@ -63,7 +75,9 @@ def plotted_values(profile, mode):
 class GraphWidget(QtWidgets.QWidget):
     """Plots a CurvatureProfile: y against arc length, joints dashed, a hover cursor."""
 
-    def __init__(self, on_hover, parent=None):
+    def __init__(self, on_hover: Callable[[Optional[float]], None],
+                 parent: Optional[QtWidgets.QWidget] = None) -> None:
+        """``on_hover(s)``: called with the arc length under the mouse (None when it leaves)."""
         super().__init__(parent)
         self.setObjectName("EulerCurvatureGraphPlot")
         self.setMinimumSize(360, 200)
@@ -73,34 +87,39 @@ class GraphWidget(QtWidgets.QWidget):
         self.cursor = None           # arc length of the hover cursor
         self.on_hover = on_hover
 
-    def set_profile(self, profile):
+    def set_profile(self, profile: Optional[CurvatureProfile]) -> None:
+        """Plot ``profile`` (None: an empty plot)."""
         self.profile = profile
         if self.cursor is not None and profile is not None:
             self.cursor = min(self.cursor, profile.length)
         self.update()
 
-    def set_mode(self, mode):
+    def set_mode(self, mode: str) -> None:
+        """Plot "curvature" or "radius" (of curvature)."""
         self.mode = mode
         self.update()
 
-    def values(self):
+    def values(self) -> np.ndarray:
+        """The plotted y values of the profile."""
         return plotted_values(self.profile, self.mode)
 
-    def frame(self, size=None):
+    def frame(self, size: Optional[QtCore.QSize] = None) -> QtCore.QRectF:
         """The plot's frame inside a picture of ``size`` (default: the widget's)."""
         size = size or self.size()
         left, top, right, bottom = MARGIN
         return QtCore.QRectF(left, top, max(size.width() - left - right, 1),
                              max(size.height() - top - bottom, 1))
 
-    def _ranges(self):
+    def _ranges(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """((s0, s1), (y0, y1)): the plotted ranges, zero always in view."""
         y = self.values()
         lo, hi = min(float(y.min()), 0.0), max(float(y.max()), 0.0)
         pad = 0.06 * (hi - lo) if hi > lo else 1.0
         below = lo < -1e-9 * (hi - lo)         # room below zero only for a real negative part
         return (0.0, max(self.profile.length, 1e-300)), (lo - pad if below else 0.0, hi + pad)
 
-    def to_pixels(self, s, y, size=None):
+    def to_pixels(self, s: Sequence[float], y: Sequence[float],
+                  size: Optional[QtCore.QSize] = None) -> tuple[np.ndarray, np.ndarray]:
         """Arc lengths and values -> pixel coordinates (arrays) in a picture of ``size``."""
         frame = self.frame(size)
         (s0, s1), (y0, y1) = self._ranges()
@@ -108,19 +127,20 @@ class GraphWidget(QtWidgets.QWidget):
         py = frame.bottom() - (np.asarray(y, dtype=float) - y0) / (y1 - y0) * frame.height()
         return px, py
 
-    def arc_length_at(self, x):
+    def arc_length_at(self, x: float) -> float:
         """The arc length under pixel column x (clipped to the chain)."""
         frame = self.frame()
         (s0, s1), _ = self._ranges()
         w = min(max((x - frame.left()) / frame.width(), 0.0), 1.0)
         return s0 + w * (s1 - s0)
 
-    def paintEvent(self, event):
+    def paintEvent(self, event: QtGui.QPaintEvent) -> None:
+        """Qt: draw the plot."""
         painter = QtGui.QPainter(self)
         self.paint(painter, self.size())
         painter.end()
 
-    def image(self, size=None):
+    def image(self, size: Optional[QtCore.QSize] = None) -> QtGui.QImage:
         """The plot drawn into a QImage of ``size`` (default: the widget's)."""
         size = size or self.size()
         image = QtGui.QImage(size, QtGui.QImage.Format.Format_RGB32)
@@ -129,7 +149,7 @@ class GraphWidget(QtWidgets.QWidget):
         painter.end()
         return image
 
-    def paint(self, painter, size):
+    def paint(self, painter: QtGui.QPainter, size: QtCore.QSize) -> None:
         """Draw the plot on ``painter`` over a picture of ``size``."""
         painter.fillRect(QtCore.QRect(QtCore.QPoint(0, 0), size), QtGui.QColor(255, 255, 255))
         if self.profile is None:
@@ -164,7 +184,8 @@ class GraphWidget(QtWidgets.QWidget):
             painter.setPen(QtGui.QPen(_color(CURSOR_COLOR), 1))
             painter.drawLine(QtCore.QPointF(x[0], frame.top()), QtCore.QPointF(x[0], frame.bottom()))
 
-    def mouseMoveEvent(self, event):
+    def mouseMoveEvent(self, event: QtGui.QMouseEvent) -> None:
+        """Qt: move the hover cursor, and the mark in the 3D view."""
         if self.profile is None:
             return
         position = event.position() if hasattr(event, "position") else event.pos()
@@ -172,7 +193,8 @@ class GraphWidget(QtWidgets.QWidget):
         self.update()
         self.on_hover(self.cursor)
 
-    def leaveEvent(self, event):
+    def leaveEvent(self, event: QtCore.QEvent) -> None:
+        """Qt: remove the hover cursor and the mark."""
         self.cursor = None
         self.update()
         self.on_hover(None)
@@ -181,14 +203,16 @@ class GraphWidget(QtWidgets.QWidget):
 class SourceObserver:
     """Document observer: redraws the panel after each recompute of its source's document."""
 
-    def __init__(self, panel):
+    def __init__(self, panel: CurvatureGraphPanel) -> None:
         self.panel = panel
 
-    def slotRecomputedDocument(self, doc):
+    def slotRecomputedDocument(self, doc: FreeCAD.Document) -> None:
+        """A recompute of the source's document redraws the graph."""
         if self.panel.document_name == doc.Name:
             self.panel.refresh()
 
-    def slotDeletedDocument(self, doc):
+    def slotDeletedDocument(self, doc: FreeCAD.Document) -> None:
+        """Closing the source's document closes the panel."""
         if self.panel.document_name == doc.Name:
             self.panel.close()
 
@@ -196,7 +220,7 @@ class SourceObserver:
 class CurvatureGraphPanel(QtWidgets.QDockWidget):
     """The docked curvature graph of one source (object, sub-element names)."""
 
-    def __init__(self, sources, parent=None):
+    def __init__(self, sources: Sources, parent: Optional[QtWidgets.QWidget] = None) -> None:
         super().__init__("Curvature graph", parent)
         self.setObjectName(PANEL_NAME)
         self.setAttribute(QtCore.Qt.WidgetAttribute.WA_DeleteOnClose, True)
@@ -230,10 +254,11 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
         FreeCAD.addDocumentObserver(self.observer)
         self.refresh()
 
-    def profile_source(self):
+    def profile_source(self) -> list:
+        """The sources as ``curvature_profile`` takes them (an object alone for all its edges)."""
         return [(obj, subs) if subs else obj for obj, subs in self.sources]
 
-    def refresh(self):
+    def refresh(self) -> None:
         """Recompute the profile from the source and redraw (an error is shown in the read-out)."""
         from freecad_euler.app.curvature_profile import curvature_profile
 
@@ -254,10 +279,11 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
                              f"{length_text(p.smallest_radius) if math.isfinite(p.smallest_radius) else '∞'}"
                              f" ({kind})")
 
-    def _mode_changed(self, index):
+    def _mode_changed(self, index: int) -> None:
+        """The mode combo's choice plotted."""
         self.graph.set_mode(self.mode_combo.itemData(index))
 
-    def mark(self, s):
+    def mark(self, s: Optional[float]) -> None:
         """Mark the point at arc length s in the 3D view (None: remove the mark)."""
         self._remove_marker()
         if s is None or self.profile is None:
@@ -271,19 +297,20 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
                                               overlay=True, name=MARKER_NAME))
         self._marker[0].addChild(self._marker[1])
 
-    def _remove_marker(self):
+    def _remove_marker(self) -> None:
+        """Remove the 3D view's mark, if any."""
         if self._marker is not None:
             scene, node = self._marker
             if scene.findChild(node) >= 0:
                 scene.removeChild(node)
             self._marker = None
 
-    def export_png(self, path):
+    def export_png(self, path: str) -> None:
         """The plot as a PNG picture of the size shown."""
         if not self.graph.image().save(path, "PNG"):
             raise OSError(f"cannot write {path}")
 
-    def export_csv(self, path):
+    def export_csv(self, path: str) -> None:
         """The plotted data: arc length, curvature, radius, point and whether a joint is there."""
         p = self.profile
         joints = set(np.round(p.joints, 12).tolist())
@@ -296,7 +323,8 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
                 writer.writerow([repr(s), repr(k), repr(radius), *map(repr, point),
                                  int(round(s, 12) in joints)])
 
-    def _ask(self, what, pattern, export):
+    def _ask(self, what: str, pattern: str, export: Callable[[str], None]) -> None:
+        """Ask for a file name (a file dialog) and ``export`` to it; a failure as a message."""
         path, _ = QtWidgets.QFileDialog.getSaveFileName(self, f"Export the curvature graph as {what}",
                                                         "", pattern)
         if path:
@@ -305,19 +333,22 @@ class CurvatureGraphPanel(QtWidgets.QDockWidget):
             except OSError as exc:
                 messages.show_error(str(exc))
 
-    def _ask_png(self):
+    def _ask_png(self) -> None:
+        """The PNG button."""
         self._ask("PNG", "PNG pictures (*.png)", self.export_png)
 
-    def _ask_csv(self):
+    def _ask_csv(self) -> None:
+        """The CSV button."""
         self._ask("CSV", "CSV files (*.csv)", self.export_csv)
 
-    def closeEvent(self, event):
+    def closeEvent(self, event: QtGui.QCloseEvent) -> None:
+        """Qt: remove the mark and the document observer."""
         self._remove_marker()
         FreeCAD.removeDocumentObserver(self.observer)
         super().closeEvent(event)
 
 
-def open_graph(sources):
+def open_graph(sources: Sources) -> CurvatureGraphPanel:
     """Open (or replace) the docked curvature graph of ``sources`` [(object, [edge names])]."""
     mw = FreeCADGui.getMainWindow()
     for old in mw.findChildren(QtWidgets.QDockWidget, PANEL_NAME):
@@ -328,7 +359,7 @@ def open_graph(sources):
     return panel
 
 
-def open_panel():
+def open_panel() -> Optional[CurvatureGraphPanel]:
     """The open curvature graph panel, or None."""
     for panel in FreeCADGui.getMainWindow().findChildren(QtWidgets.QDockWidget, PANEL_NAME):
         if panel.isVisible():

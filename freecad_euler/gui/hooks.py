@@ -1,7 +1,14 @@
 """What the GUI adds to every new object (registered in the App layer by ``freecad_euler.gui``)."""
 
+from __future__ import annotations
 
-def on_new_object(obj):
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import FreeCAD
+
+
+def on_new_object(obj: FreeCAD.DocumentObject) -> None:
     """Give a new EulerFillet / EulerBlend / CurvatureComb its view provider and default look.
 
     A fillet hides the polyline it was made from (it is shown again when the

@@ -1,8 +1,17 @@
 """Temporary Coin drawing of a result that is not in the document yet."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Iterable, Optional
+
 import FreeCADGui
 
 from freecad_euler.gui import coin_draw
+
+if TYPE_CHECKING:
+    import FreeCAD
+    import Part
+    from pivy import coin
 
 PREVIEW_COLOR = (0.95, 0.45, 0.05)
 PREVIEW_WIDTH = 3.0
@@ -11,17 +20,21 @@ PREVIEW_WIDTH = 3.0
 class Preview:
     """Draws a shape (and optionally its curvature comb) in a document's 3D view."""
 
-    def __init__(self, doc):
+    def __init__(self, doc: FreeCAD.Document) -> None:
         self.doc = doc
         self._scene = None
         self._nodes = []
 
-    def _view(self):
+    def _view(self) -> Optional[object]:
+        """The document's active 3D view (a View3DInventor), or None."""
         gui_doc = FreeCADGui.getDocument(self.doc.Name)
         view = gui_doc.ActiveView if gui_doc is not None else None
         return view if view is not None and hasattr(view, "getSceneGraph") else None
 
-    def show(self, shape, *, comb=False, comb_scale=0.0):
+    def show(self, shape: Part.Shape, *, comb: bool = False, comb_scale: float = 0.0) -> None:
+        """Draw ``shape`` (and its curvature comb: teeth, envelope and curvature maxima, with
+        ``comb_scale`` the tooth length per unit curvature, 0 = automatic) instead of what the
+        preview showed."""
         from freecad_euler.gui.view_comb import (ENVELOPE_COLOR, ENVELOPE_EXTRA_WIDTH, EXTREMUM_COLOR,
                                                  EXTREMUM_SIZE, LINE_WIDTH, TEETH_COLOR)
 
@@ -49,7 +62,8 @@ class Preview:
             self._scene.addChild(node)
         self._nodes = nodes
 
-    def clear(self):
+    def clear(self) -> None:
+        """Remove the preview's drawing from the scene."""
         if self._scene is not None:
             for node in self._nodes:
                 if self._scene.findChild(node) >= 0:
@@ -57,7 +71,7 @@ class Preview:
         self._nodes = []
 
 
-def hide_drawings(objects):
+def hide_drawings(objects: Iterable[FreeCAD.DocumentObject]) -> list[tuple[coin.SoSwitch, int]]:
     """Hide the objects' 3D drawings (Coin only, no document change); returns a restore token."""
     hidden = []
     for obj in objects:
@@ -68,6 +82,7 @@ def hide_drawings(objects):
     return hidden
 
 
-def restore_drawings(hidden):
+def restore_drawings(hidden: Iterable[tuple[coin.SoSwitch, int]]) -> None:
+    """Show again the drawings ``hide_drawings`` hid (its token)."""
     for switch, value in hidden:
         switch.whichChild = value

@@ -2,15 +2,21 @@
 
 Corners are identified by their position: each selected vertex (or both
 ends of a selected edge) is matched to the nearest vertex of the polyline
-the command works on (``polyline_source.corners_at``, the App layer's rule).  Shape sub-element names (``Vertex3`` of a sketch's
-shape, picked in the 3D view) and Sketcher names (``Vertex3`` = the
+the command works on (``polyline_source.corners_at``, the App layer's rule).
+Shape sub-element names (``Vertex3`` of a sketch's shape, picked in the 3D view) and Sketcher names (``Vertex3`` = the
 sketch's own vertex list, picked while the sketch is in edit mode) are
 both understood.
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Optional
 
 import FreeCADGui
+
+if TYPE_CHECKING:
+    import FreeCAD
 
 
 @dataclass
@@ -22,7 +28,7 @@ class Target:
     in_edit: bool = False           # a sketch picked while in Sketcher edit mode
 
 
-def edited_object():
+def edited_object() -> Optional[FreeCAD.DocumentObject]:
     """The object in edit mode in the active GUI document, or None."""
     gui_doc = FreeCADGui.ActiveDocument
     if gui_doc is None:
@@ -31,11 +37,13 @@ def edited_object():
     return vobj.Object if vobj is not None else None
 
 
-def is_sketch(obj):
+def is_sketch(obj: object) -> bool:
+    """Whether ``obj`` is a Sketcher sketch."""
     return getattr(obj, "TypeId", "") == "Sketcher::SketchObject"
 
 
-def has_edges(obj):
+def has_edges(obj: object) -> bool:
+    """Whether ``obj`` has a readable shape with at least one edge."""
     shape = getattr(obj, "Shape", None)
     try:
         return shape is not None and not shape.isNull() and len(shape.Edges) > 0
@@ -43,12 +51,14 @@ def has_edges(obj):
         return False
 
 
-def is_euler_feature(obj, type_name):
+def is_euler_feature(obj: object, type_name: str) -> bool:
+    """Whether ``obj`` is one of this workbench's features of the proxy type ``type_name``
+    ("EulerFillet", "EulerBlend", "CurvatureComb")."""
     proxy = getattr(obj, "Proxy", None)
     return getattr(proxy, "Type", None) == type_name
 
 
-def selected_targets():
+def selected_targets() -> list[Target]:
     """[Target] of the current selection (the edited sketch if nothing is selected)."""
     edited = edited_object()
     targets = []
@@ -61,7 +71,7 @@ def selected_targets():
     return targets
 
 
-def polyline_target():
+def polyline_target() -> Optional[Target]:
     """The single selected polyline object (sketch, wire, Part feature), or None."""
     targets = [t for t in selected_targets() if has_edges(t.obj)
                and not is_euler_feature(t.obj, "CurvatureComb")]
@@ -72,7 +82,7 @@ def polyline_target():
     return Target(targets[0].obj, subs, in_edit=any(t.in_edit for t in targets))
 
 
-def sketch_target():
+def sketch_target() -> Optional[Target]:
     """The selected sketch or the sketch in edit mode, or None."""
     target = polyline_target()
     if target is not None and is_sketch(target.obj):
@@ -83,7 +93,7 @@ def sketch_target():
     return None
 
 
-def comb_targets():
+def comb_targets() -> list[tuple[FreeCAD.DocumentObject, list[str]]]:
     """[(object, [edge names])] of every selected object with edges (no names = all edges)."""
     found = {}
     for target in selected_targets():
@@ -98,7 +108,7 @@ def comb_targets():
     return list(found.values())
 
 
-def sub_points(target):
+def sub_points(target: Target) -> list[FreeCAD.Vector]:
     """Local (object-frame) points of the vertices picked on ``target``."""
     obj = target.obj
     points = []
@@ -110,7 +120,8 @@ def sub_points(target):
     return points
 
 
-def _sketcher_points(sketch, name):
+def _sketcher_points(sketch: FreeCAD.DocumentObject, name: str) -> list[FreeCAD.Vector]:
+    """The points of a Sketcher sub-element name (a vertex, or an edge's two ends)."""
     if name.startswith("Vertex"):
         geo, pos = sketch.getGeoVertexIndex(int(name[6:]) - 1)
         return [sketch.getPoint(geo, pos)] if geo >= 0 else []
@@ -121,7 +132,8 @@ def _sketcher_points(sketch, name):
     return []
 
 
-def _shape_points(obj, name):
+def _shape_points(obj: FreeCAD.DocumentObject, name: str) -> list[FreeCAD.Vector]:
+    """The local points of a shape sub-element name (a vertex, or an edge's ends)."""
     shape = obj.Shape
     try:
         element = shape.getElement(name)
@@ -135,7 +147,7 @@ def _shape_points(obj, name):
     return []
 
 
-def blend_edges():
+def blend_edges() -> Optional[list[tuple[FreeCAD.DocumentObject, str]]]:
     """The two edges picked for a blend, in pick order: [(object, "EdgeN")], or None.
 
     An object with a single edge counts as that edge when picked whole.

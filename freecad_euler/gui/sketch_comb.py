@@ -18,6 +18,8 @@ Nothing is recomputed, no transaction is opened, the document is not touched.
 When the sketch leaves edit mode the combs draw their (recomputed) Shapes again.
 """
 
+from __future__ import annotations
+
 import FreeCAD
 import FreeCADGui
 
@@ -28,7 +30,7 @@ SKETCH_TYPE = "Sketcher::SketchObject"
 WATCHED = ("Geometry", "Placement")
 
 
-def combs_of(sketch):
+def combs_of(sketch: FreeCAD.DocumentObject) -> list[FreeCAD.DocumentObject]:
     """The CurvatureComb objects of the sketch's document whose source is the sketch."""
     from freecad_euler.gui.selection import is_euler_feature
 
@@ -40,7 +42,7 @@ class LiveSketchCombs:
     """App document observer of one sketch in edit: redraws its combs on each change of
     its geometry.  The geometry each comb shows is found once, when the edit starts."""
 
-    def __init__(self, sketch):
+    def __init__(self, sketch: FreeCAD.DocumentObject) -> None:
         self.sketch = sketch
         self.geometry = {}
         for comb in combs_of(sketch):
@@ -49,16 +51,19 @@ class LiveSketchCombs:
             except EulerFilletError:        # a broken source: the comb reports it itself
                 continue
 
-    def slotChangedObject(self, obj, prop):
+    def slotChangedObject(self, obj: FreeCAD.DocumentObject, prop: str) -> None:
+        """A change of the sketch's geometry or placement redraws its combs."""
         if obj is self.sketch and prop in WATCHED:
             self.redraw()
 
-    def combs(self):
+    def combs(self) -> list[tuple[FreeCAD.DocumentObject, list[int]]]:
+        """(comb, indices of the sketch geometry it shows) of the combs still in the document."""
         doc = self.sketch.Document
         return [(doc.getObject(name), indices) for name, indices in self.geometry.items()
                 if doc.getObject(name) is not None]
 
-    def redraw(self):
+    def redraw(self) -> None:
+        """Draw each comb from the sketch's current geometry (nothing is recomputed)."""
         for comb, indices in self.combs():
             edges = sketch_edges(self.sketch, indices)
             try:
@@ -67,12 +72,14 @@ class LiveSketchCombs:
                 continue
             comb.ViewObject.Proxy.show_live(drawing, edges)
 
-    def end(self):
+    def end(self) -> None:
+        """The combs draw their own Shapes again."""
         for comb, _ in self.combs():
             comb.ViewObject.Proxy.end_live()
 
 
-def _key(obj):
+def _key(obj: FreeCAD.DocumentObject) -> tuple[str, str]:
+    """(document name, object name): an object's key that outlives its Python wrapper."""
     return obj.Document.Name, obj.Name
 
 
@@ -80,10 +87,11 @@ class SketchEditWatcher:
     """Gui document observer: starts a ``LiveSketchCombs`` when a sketch enters edit mode
     and ends it when the sketch leaves."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.live = {}      # (document name, sketch name) -> LiveSketchCombs
 
-    def slotInEdit(self, vobj):
+    def slotInEdit(self, vobj: FreeCAD.ViewObject) -> None:
+        """A sketch with combs entering edit mode: watch its geometry."""
         sketch = vobj.Object
         if sketch.TypeId != SKETCH_TYPE or _key(sketch) in self.live:
             return
@@ -92,13 +100,15 @@ class SketchEditWatcher:
             FreeCAD.addDocumentObserver(observer)
             self.live[_key(sketch)] = observer
 
-    def slotResetEdit(self, vobj):
+    def slotResetEdit(self, vobj: FreeCAD.ViewObject) -> None:
+        """The sketch leaving edit mode: stop watching, its combs draw their Shapes again."""
         observer = self.live.pop(_key(vobj.Object), None)
         if observer is not None:
             FreeCAD.removeDocumentObserver(observer)
             observer.end()
 
-    def slotDeletedDocument(self, gui_document):
+    def slotDeletedDocument(self, gui_document: object) -> None:
+        """Stop watching the sketches of a closed document."""
         name = gui_document.Document.Name
         for key in [k for k in self.live if k[0] == name]:
             FreeCAD.removeDocumentObserver(self.live.pop(key))
@@ -107,7 +117,7 @@ class SketchEditWatcher:
 WATCHER = SketchEditWatcher()
 
 
-def install():
+def install() -> None:
     """Register the watcher with the GUI (once)."""
     if not getattr(WATCHER, "installed", False):
         FreeCADGui.addDocumentObserver(WATCHER)

@@ -1,6 +1,9 @@
 """Task panel of the Euler blend between two edges: method, continuity, flips, live preview."""
 
+from __future__ import annotations
+
 import math
+from typing import TYPE_CHECKING, Any, Optional, Sequence
 
 from freecad_euler.app.blend_feature import CONTINUITY_VALUES
 from freecad_euler.app.feature_proxy import transaction
@@ -11,8 +14,19 @@ from freecad_euler.gui.messages import CONTEXT, translate
 from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.task_panel import TaskPanel
 
+if TYPE_CHECKING:
+    import FreeCAD
+    import Part
+    from PySide import QtGui
 
-def _link_text(link):
+    from freecad_euler.core.methods import MethodLike
+
+#: An edge link: (object, [sub-element name]).
+Link = tuple["FreeCAD.DocumentObject", Sequence[str]]
+
+
+def _link_text(link: Link) -> str:
+    """"Label.Edge1" (the label alone for a whole object)."""
     obj, subs = link
     return f"{obj.Label}.{subs[0]}" if subs else obj.Label
 
@@ -20,7 +34,10 @@ def _link_text(link):
 class BlendTaskPanel(TaskPanel):
     """New blend from two edges, or the edit of an existing ``EulerBlend``."""
 
-    def __init__(self, *, edges=None, blend=None, method=BEZIER):
+    def __init__(self, *, edges: Optional[Sequence[object]] = None,
+                 blend: Optional[FreeCAD.DocumentObject] = None, method: MethodLike = BEZIER) -> None:
+        """A new blend of ``edges`` (two links, see ``polyline_source.split_base``), or the edit
+        of ``blend``."""
         self.blend = blend
         if blend is not None:
             edges = [blend.EdgeA, blend.EdgeB]
@@ -35,7 +52,7 @@ class BlendTaskPanel(TaskPanel):
             self._hide([blend])
         self.update_preview()
 
-    def _build_form(self, blend, method):
+    def _build_form(self, blend: Optional[FreeCAD.DocumentObject], method: MethodLike) -> QtGui.QWidget:
         """The form of ``blend.ui`` with the edited blend's values (or the defaults), wired."""
         form = self._load_form("blend", translate(CONTEXT, "Euler blend"), "EulerFillet_BlendFeature")
         edges = translate(CONTEXT, "From the end of <b>{}</b> to the start of <b>{}</b>")
@@ -60,14 +77,15 @@ class BlendTaskPanel(TaskPanel):
             signal.connect(self._changed)
         return form
 
-    def options(self):
+    def options(self) -> dict[str, Any]:
+        """The options of make_blend / build_blend, as the panel shows them."""
         return dict(method=self.current_method().value,
                     reverse_a=self.reverse_a.isChecked(), reverse_b=self.reverse_b.isChecked(),
                     max_polygon_size=int(self.max_polygon_size.value()),
                     continuity=self.continuity.itemData(self.continuity.currentIndex()))
 
     @staticmethod
-    def _fill_continuity_combo(combo, value):
+    def _fill_continuity_combo(combo: QtGui.QComboBox, value: str) -> None:
         """The continuities as the combo's items (text, enumeration value), ``value`` current."""
         labels = {"G1": translate(CONTEXT, "G1: tangents match (space edges too)"),
                   "G2": translate(CONTEXT, "G2: curvatures match too (edges in one plane)")}
@@ -76,13 +94,15 @@ class BlendTaskPanel(TaskPanel):
         combo.setCurrentIndex(max(combo.findData(value), 0))
 
     # -- computing and drawing -----------------------------------------------
-    def compute(self):
+    def compute(self) -> tuple[Part.Edge, Any]:
         """-> (Part.Edge, core result) for the current options; raises on bad input."""
         from freecad_euler.app.blend_feature import build_blend
 
         return build_blend(*self.edges, **self.options())
 
-    def _show_result(self, result):
+    def _show_result(self, result: Any) -> None:
+        """The blend's degree and polygon size (and what its continuity tells) below the form;
+        nothing after a failure (None)."""
         if result is None:
             self.result_label.setText("")
             return
@@ -93,11 +113,12 @@ class BlendTaskPanel(TaskPanel):
                 result.degree, result.polygon_size, result.extrema)
         self.result_label.setText(text)
 
-    def _draw(self, edge):
+    def _draw(self, edge: Part.Edge) -> None:
+        """Preview the blend (with its comb unless unchecked or an edit)."""
         self.preview.show(edge, comb=self.comb.isChecked() and self.comb.isVisible())
 
     # -- the document change -------------------------------------------------
-    def apply(self):
+    def apply(self) -> None:
         """Make the blend, or change the edited one, as one undo step, through console lines."""
         from freecad_euler.app.blend_feature import PROPERTIES
 

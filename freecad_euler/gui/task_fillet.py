@@ -14,11 +14,12 @@ was.  Errors are shown in the panel (and in the report view), never as a
 traceback.
 """
 
-import FreeCAD
-import FreeCADGui
-from PySide import QtCore, QtGui
+from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, Any, Iterable, NamedTuple, Optional, Sequence, Union
+
+import FreeCAD
+from PySide import QtCore, QtGui
 
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.app.polyline_source import corners_at, tangent_joints
@@ -28,6 +29,14 @@ from freecad_euler.core.sizes import SIZE_KINDS, SizeKind, size_kind_of
 from freecad_euler.gui import console, selection
 from freecad_euler.gui.messages import CONTEXT, QT_TRANSLATE_NOOP, translate
 from freecad_euler.gui.task_panel import TaskPanel
+
+if TYPE_CHECKING:
+    import Part
+
+    from freecad_euler.core.methods import MethodLike
+
+#: A corner_sizes entry: one size, or the (in, out) pair of an asymmetric setback.
+CornerSize = Union[float, tuple[float, float]]
 
 
 class CornerTexts(NamedTuple):
@@ -54,7 +63,7 @@ DEFAULT_FRACTION = 0.25
 CORNER_COLUMN, SIZE_COLUMN, OUT_COLUMN = range(3)
 
 
-def combs_of(fillet):
+def combs_of(fillet: FreeCAD.DocumentObject) -> list[FreeCAD.DocumentObject]:
     """The CurvatureComb objects that show ``fillet``."""
     combs = []
     for parent in fillet.InList:
@@ -65,7 +74,8 @@ def combs_of(fillet):
     return combs
 
 
-def _shortest_edge(points, closed):
+def _shortest_edge(points: Sequence[Sequence[float]], closed: bool) -> float:
+    """The length of the polyline's shortest edge of non-zero length (1 if none)."""
     import numpy as np
 
     pts = np.asarray(points, dtype=float)
@@ -75,7 +85,7 @@ def _shortest_edge(points, closed):
     return float(lengths.min()) if len(lengths) else 1.0
 
 
-def display_decimals():
+def display_decimals() -> int:
     """The number of decimals FreeCAD shows lengths with (Preferences, General, Units)."""
     return FreeCAD.ParamGet("User parameter:BaseApp/Preferences/Units").GetInt("Decimals", 2)
 
@@ -84,27 +94,27 @@ def display_decimals():
 SIZE_SAMPLE = "000.000 mm"
 
 
-def text_width(widget, text):
+def text_width(widget: QtGui.QWidget, text: str) -> int:
     """Pixels the widget's font needs for text, with a cell's margins (Qt 5 and 6)."""
     metrics = widget.fontMetrics()
     advance = metrics.horizontalAdvance(text) if hasattr(metrics, "horizontalAdvance") else metrics.width(text)
     return advance + 2 * metrics.averageCharWidth()
 
 
-def takes_out_size(kind):
+def takes_out_size(kind: SizeKind) -> bool:
     """Whether a corner's size of this kind may be a pair, its outgoing edge taking another
     (the Out column): only a setback may."""
     return kind is SizeKind.SETBACK
 
 
-def size_text(value, is_length):
+def size_text(value: float, is_length: bool) -> str:
     """A per-corner size cell: empty for 0 (the common size), a length with its unit or a number."""
     if not value:
         return ""
     return f"{float(value)!r} mm" if is_length else repr(float(value))   # exact: read back unchanged
 
 
-def size_value(text, is_length, vertex):
+def size_value(text: str, is_length: bool, vertex: int) -> float:
     """The number in a size cell (empty = 0): a length in mm (units allowed, a plain number is mm)
     or a plain number (fraction); ValueError naming the corner if it is neither."""
     text = text.strip()
@@ -124,10 +134,12 @@ def size_value(text, is_length, vertex):
 class FilletTaskPanel(TaskPanel):
     """The options form with its preview; ``accept`` / ``reject`` as FreeCAD expects."""
 
-    def __init__(self, *, base=None, fillet=None, corners=None, picked=(), method=BEZIER,
-                 in_sketch=False):
-        """``corners``: vertex indices to round; ``picked``: points (in the base's frame) of
-        the vertices picked in the view, matched to the polyline's corners."""
+    def __init__(self, *, base: Optional[FreeCAD.DocumentObject] = None,
+                 fillet: Optional[FreeCAD.DocumentObject] = None, corners: Optional[Sequence[int]] = None,
+                 picked: Iterable[FreeCAD.Vector] = (), method: MethodLike = BEZIER, in_sketch: bool = False) -> None:
+        """A new fillet of ``base`` (or fillets written into it, ``in_sketch``), or the edit of
+        ``fillet``.  ``corners``: vertex indices to round; ``picked``: points (in the base's
+        frame) of the vertices picked in the view, matched to the polyline's corners."""
         from freecad_euler.gui.view_fillet import base_object
 
         self.fillet = fillet
@@ -157,7 +169,9 @@ class FilletTaskPanel(TaskPanel):
         self.update_preview()
 
     # -- initial values ------------------------------------------------------
-    def _initial_options(self, method, corners):
+    def _initial_options(self, method: MethodLike, corners: Optional[Sequence[int]]) -> dict[str, Any]:
+        """The form's first values: the edited fillet's, or the defaults (a fraction of 0.25,
+        lengths a fifth of the shortest edge) for ``method`` and ``corners``."""
         shortest = _shortest_edge(self.points, self.closed)
         values = {kind: 0.2 * shortest if kind.is_length else DEFAULT_FRACTION for kind in SIZE_KINDS}
         options = dict(method=method, size_mode=SizeKind.FRACTION, values=values,
@@ -180,12 +194,13 @@ class FilletTaskPanel(TaskPanel):
             values[options["size_mode"]] = fillet.Size
         return options
 
-    def interior_vertices(self):
+    def interior_vertices(self) -> list[int]:
+        """The vertices that can be corners (an open polyline's ends cannot)."""
         count = len(self.points)
         return list(range(count)) if self.closed else list(range(1, count - 1))
 
     # -- the form ------------------------------------------------------------
-    def _build_form(self, options):
+    def _build_form(self, options: dict[str, Any]) -> QtGui.QWidget:
         """The form of ``fillet.ui`` with the initial ``options``, wired to the preview."""
         form = self._load_form("fillet", translate(CONTEXT, "Euler fillet in sketch") if self.in_sketch
                                else translate(CONTEXT, "Euler fillet"),
@@ -216,7 +231,7 @@ class FilletTaskPanel(TaskPanel):
         self._connect()
         return form
 
-    def _fill_corner_list(self, options):
+    def _fill_corner_list(self, options: dict[str, Any]) -> None:
         """One row per interior vertex: the checkable corner (a tangent joint listed, not
         selectable), its size and its out size; the size columns keep room for a size."""
         vertices = self.interior_vertices()
@@ -244,7 +259,7 @@ class FilletTaskPanel(TaskPanel):
             table.setItem(row, SIZE_COLUMN, QtGui.QTableWidgetItem(size_text(inner, is_length)))
             table.setItem(row, OUT_COLUMN, QtGui.QTableWidgetItem(size_text(outer, True)))
 
-    def _connect(self):
+    def _connect(self) -> None:
         """Every field's change recomputes the preview."""
         self.method.currentIndexChanged.connect(self._changed)
         self.size_mode.currentIndexChanged.connect(self._mode_changed)
@@ -257,13 +272,16 @@ class FilletTaskPanel(TaskPanel):
         self.comb.toggled.connect(self._changed)
         self.comb_scale.valueChanged.connect(self._changed)
 
-    def _corner_text(self, vertex, info):
+    def _corner_text(self, vertex: int, info: Optional[str]) -> str:
+        """A corner's cell text: "Vertex 2  (x, y)", then ``info`` if any."""
         decimals = display_decimals()
         x, y = (round(float(c), decimals) + 0.0 for c in self.points[vertex][:2])   # no "-0.00"
         text = translate(CONTEXT, "Vertex {}").format(vertex) + f"  ({x:.{decimals}f}, {y:.{decimals}f})"
         return text + (f"  —  {info}" if info else "")
 
-    def _show_value_widget(self):
+    def _show_value_widget(self) -> None:
+        """Show the length or the fraction field (and the Out column) for the chosen size kind,
+        with its value."""
         kind = self.current_size_kind()
         is_length = kind.is_length
         self.length.blockSignals(True)
@@ -282,27 +300,28 @@ class FilletTaskPanel(TaskPanel):
         self.corner_list.setColumnHidden(OUT_COLUMN, not takes_out_size(kind))
 
     # -- current options -----------------------------------------------------
-    def current_size_kind(self):
+    def current_size_kind(self) -> SizeKind:
         """The size kind chosen in the panel."""
         return size_kind_of(self.size_mode.itemData(self.size_mode.currentIndex()))
 
-    def current_size(self):
+    def current_size(self) -> float:
         """The common size of the chosen kind."""
         return float(self.values[self.current_size_kind()])
 
-    def corner_items(self):
+    def corner_items(self) -> list[QtGui.QTableWidgetItem]:
         """The corner column's items, one per interior vertex."""
         return [self.corner_list.item(row, CORNER_COLUMN) for row in range(self.corner_list.rowCount())]
 
-    def selectable_items(self):
+    def selectable_items(self) -> list[QtGui.QTableWidgetItem]:
         """The corner column's items that can be checked (tangent joints cannot)."""
         return [item for item in self.corner_items() if item.data(QtCore.Qt.UserRole) not in self.tangent]
 
-    def checked_corners(self):
+    def checked_corners(self) -> list[int]:
+        """The vertex indices of the checked corners."""
         return [item.data(QtCore.Qt.UserRole) for item in self.selectable_items()
                 if item.checkState() == QtCore.Qt.Checked]
 
-    def corner_sizes(self):
+    def corner_sizes(self) -> dict[int, tuple[float, float]]:
         """{vertex: (size, out size)} of the checked corners with a size of their own (0 = common)."""
         kind = self.current_size_kind()
         sizes = {}
@@ -317,12 +336,12 @@ class FilletTaskPanel(TaskPanel):
                 sizes[vertex] = (inner, outer)
         return sizes
 
-    def corners_option(self):
+    def corners_option(self) -> list[int]:
         """[] for all corners, else the checked vertex indices."""
         checked = self.checked_corners()
         return [] if len(checked) == len(self.selectable_items()) else checked
 
-    def options(self):
+    def options(self) -> dict[str, Any]:
         """The options of make_fillet / fillet_sketch; corner_sizes (one number, or an (in, out)
         pair, per entry of corners) only where a corner has a size of its own."""
         options = dict(method=self.current_method().value, size_mode=self.current_size_kind().enum_value,
@@ -336,21 +355,23 @@ class FilletTaskPanel(TaskPanel):
         return options
 
     @staticmethod
-    def _corner_size_literal(inner, outer):
+    def _corner_size_literal(inner: float, outer: float) -> CornerSize:
         """A corner_sizes entry: the number, or the (in, out) pair when the out size is given."""
         return (inner, outer) if outer else inner
 
     # -- reacting to the widgets ---------------------------------------------
-    def _mode_changed(self, *_):
+    def _mode_changed(self, *_: Any) -> None:
+        """Another size kind: its field and value, and a new preview."""
         self._show_value_widget()
         self._changed()
 
-    def _size_changed(self, value):
+    def _size_changed(self, value: float) -> None:
         """The common size typed into the field of the chosen kind (length or fraction)."""
         self.values[self.current_size_kind()] = float(value)
         self._changed()
 
-    def _check_all(self, state):
+    def _check_all(self, state: bool) -> None:
+        """Check (All) or uncheck (None) every selectable corner, then one new preview."""
         self.corner_list.blockSignals(True)
         for item in self.selectable_items():
             item.setCheckState(QtCore.Qt.Checked if state else QtCore.Qt.Unchecked)
@@ -358,7 +379,7 @@ class FilletTaskPanel(TaskPanel):
         self._changed()
 
     # -- computing and drawing -----------------------------------------------
-    def compute(self):
+    def compute(self) -> tuple[Part.Wire, Any]:
         """-> (placed Part.Wire, core result) for the current options; raises ValueError."""
         options = self.options()
         if self.selectable_items() and not self.checked_corners():
@@ -370,7 +391,7 @@ class FilletTaskPanel(TaskPanel):
             return rounded_wire(self.points, self.closed, self.base.Placement, self.curves, check_options(**options))
         return build_fillet((self.base, []), **options)
 
-    def _show_result(self, result):
+    def _show_result(self, result: Any) -> None:
         """The degree (or polygon size) of each rounded corner, in the list and below it."""
         degrees = dict(result.degrees) if result is not None else {}
         sizes = dict(result.polygon_sizes) if result is not None else {}
@@ -396,14 +417,16 @@ class FilletTaskPanel(TaskPanel):
         self.result_label.setText(translate(CONTEXT, "{} corner(s) rounded; {} per corner: {}").format(
             len(degrees), translate(CONTEXT, texts.kind), values))
 
-    def _draw(self, wire):
+    def _draw(self, wire: Part.Wire) -> None:
+        """Preview the rounded wire (and its comb if checked)."""
         self.preview.show(wire, comb=self.comb.isChecked(), comb_scale=self._comb_scale())
 
-    def _closes_by_reset_edit(self):
+    def _closes_by_reset_edit(self) -> bool:
+        """An edit (the fillet in edit mode) closes by leaving edit mode."""
         return self.fillet is not None
 
     # -- the document change -------------------------------------------------
-    def apply(self):
+    def apply(self) -> None:
         """Make the change in the document, as one undo step, through console lines."""
         options = self.options()
         if self.in_sketch:     # fillet_sketch is one undo step of its own
@@ -419,10 +442,12 @@ class FilletTaskPanel(TaskPanel):
         if self.fillet is None:
             self.fillet = next(o for o in added if selection.is_euler_feature(o, "EulerFillet"))
 
-    def _comb_scale(self):
+    def _comb_scale(self) -> float:
+        """The comb's tooth length per unit curvature (0 = automatic)."""
         return float(self.comb_scale.value())
 
-    def _create_lines(self, options):
+    def _create_lines(self, options: dict[str, Any]) -> list[str]:
+        """The console lines making the fillet (and its comb)."""
         where = console.container_keywords()
         lines = ["fillet = " + console.call("make_fillet", self.base, **options, comb=False, **where)]
         if self.comb.isChecked():
@@ -430,7 +455,9 @@ class FilletTaskPanel(TaskPanel):
                                       **where))
         return lines
 
-    def _update_lines(self, options):
+    def _update_lines(self, options: dict[str, Any]) -> list[str]:
+        """The console lines setting the edited fillet's properties (and adding, updating or
+        removing its combs)."""
         from freecad_euler.app.comb_feature import PROPERTIES as COMB_PROPERTIES
         from freecad_euler.app.fillet_feature import PROPERTIES, corner_size_properties
         from freecad_euler.app.fillet_options import check_corner_sizes

@@ -7,7 +7,10 @@ document as it was on Cancel.  It is shown in the task view, or in a
 floating window while another workbench's task dialog is open.
 """
 
+from __future__ import annotations
+
 import os
+from typing import TYPE_CHECKING, Any, Iterable, Optional
 
 import FreeCADGui
 from PySide import QtCore, QtGui
@@ -18,6 +21,11 @@ from freecad_euler.gui import messages, preview
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.messages import CONTEXT, translate
 
+if TYPE_CHECKING:
+    import FreeCAD
+
+    from freecad_euler.core.methods import EulerMethod, MethodLike
+
 ERROR_STYLE = "color: #b00020;"
 #: The Qt Designer files of the task panels.
 UI_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
@@ -26,12 +34,12 @@ UI_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.ab
 FORM_NAME = "EulerFilletTaskPanel"
 
 
-def ui_path(name):
+def ui_path(name: str) -> str:
     """Absolute path of ``resources/ui/<name>.ui``."""
     return os.path.join(UI_DIR, name + ".ui")
 
 
-def load_form(name):
+def load_form(name: str) -> QtGui.QWidget:
     """A task panel's form: the widgets of ``resources/ui/<name>.ui``, loaded by FreeCAD's
     loader (``FreeCADGui.PySideUic.loadUi``, which also makes FreeCAD's own widgets such as
     ``Gui::QuantitySpinBox``), in a frame made here.
@@ -63,7 +71,7 @@ class TaskPanel:
     * ``apply()``, the document change made by OK.
     """
 
-    def __init__(self, doc):
+    def __init__(self, doc: FreeCAD.Document) -> None:
         self.doc = doc
         self.preview = preview.Preview(doc)
         self.result = None
@@ -74,7 +82,7 @@ class TaskPanel:
         self.closed_with = None
 
     # -- the form -----------------------------------------------------------
-    def _load_form(self, name, title, icon):
+    def _load_form(self, name: str, title: str, icon: str) -> QtGui.QWidget:
         """``self.form``: the form of ``resources/ui/<name>.ui`` (``load_form``) with the window
         title and icon, the result line and the (hidden, red) error line."""
         form = load_form(name)
@@ -87,7 +95,7 @@ class TaskPanel:
         self.error_label.setVisible(False)
         return form
 
-    def _widget(self, name):
+    def _widget(self, name: str) -> QtCore.QObject:
         """The widget or layout of the form named ``name`` in its ``.ui`` file."""
         found = self.form.findChild(QtCore.QObject, name)
         if found is None:
@@ -95,28 +103,29 @@ class TaskPanel:
         return found
 
     @staticmethod
-    def _fill_method_combo(combo, method):
+    def _fill_method_combo(combo: QtGui.QComboBox, method: MethodLike) -> None:
         """The methods as the combo's items (label, enumeration value), ``method`` (a method
         object, its key or its enumeration value) current."""
         for entry in METHODS:
             combo.addItem(translate(CONTEXT, entry.label), entry.value)
         combo.setCurrentIndex(max(combo.findData(method_of(method).value), 0))
 
-    def current_method(self):
+    def current_method(self) -> EulerMethod:
         """The method chosen in the panel's method combo (``self.method``)."""
         return method_of(self.method.itemData(self.method.currentIndex()))
 
     @staticmethod
-    def _init_max_polygon_size(spin, value):
+    def _init_max_polygon_size(spin: QtGui.QSpinBox, value: int) -> None:
         """The range of polygon sizes the core tries, and ``value``."""
         spin.setRange(FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE)
         spin.setValue(int(value))
 
     # -- the preview ---------------------------------------------------------
-    def _changed(self, *_):
+    def _changed(self, *_: Any) -> None:
+        """A field changed: recompute the preview (a slot taking any signal's arguments)."""
         self.update_preview()
 
-    def update_preview(self):
+    def update_preview(self) -> bool:
         """Recompute for the current values and redraw the preview; False after a failure."""
         self.clear_preview()
         try:
@@ -132,10 +141,12 @@ class TaskPanel:
         self._draw(shape)
         return True
 
-    def clear_preview(self):
+    def clear_preview(self) -> None:
+        """Remove the preview's drawing."""
         self.preview.clear()
 
-    def _set_error(self, text):
+    def _set_error(self, text: str) -> None:
+        """Show ``text`` in the red error line (hidden when empty), in the report view once."""
         self.error = text
         self.error_label.setText(text)
         self.error_label.setVisible(bool(text))
@@ -143,19 +154,21 @@ class TaskPanel:
             messages.report_error(text)
         self._reported = text
 
-    def _hide(self, objects):
+    def _hide(self, objects: Iterable[FreeCAD.DocumentObject]) -> None:
         """While the panel is open, hide the objects' drawings (Coin only, no document change)."""
         self._hidden = preview.hide_drawings(objects)
 
-    def _restore_hidden(self):
+    def _restore_hidden(self) -> None:
+        """Show again what ``_hide`` hid."""
         preview.restore_drawings(self._hidden)
         self._hidden = []
 
     # -- FreeCAD task dialog interface ---------------------------------------
-    def getStandardButtons(self):
+    def getStandardButtons(self) -> QtGui.QDialogButtonBox.StandardButtons:
+        """OK and Cancel (FreeCAD's task dialog interface)."""
         return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # the flags, never int()
 
-    def accept(self):
+    def accept(self) -> bool:
         """Make the previewed change (``apply``); the preview is current, it is not computed again."""
         if self.result is None:
             messages.report_error(translate(CONTEXT, "nothing was changed: {}").format(self.error))
@@ -168,15 +181,18 @@ class TaskPanel:
         self._finish("accepted")
         return True
 
-    def reject(self):
+    def reject(self) -> bool:
+        """Close the panel; the document stays as it was."""
         self._finish("rejected")
         return True
 
-    def _closes_by_reset_edit(self):
+    def _closes_by_reset_edit(self) -> bool:
         """Whether the panel may be closed by leaving the document's edit mode."""
         return True
 
-    def _finish(self, how):
+    def _finish(self, how: str) -> None:
+        """Remove the preview, show what was hidden and close the panel (``how``: "accepted" or
+        "rejected", kept in ``closed_with``)."""
         self.clear_preview()
         self._restore_hidden()
         self.closed_with = how
@@ -196,7 +212,7 @@ class FloatingTaskDialog(QtGui.QDialog):
     """A non-modal window with a task panel and OK / Cancel, for use while a
     task dialog of another workbench (the Sketcher's edit mode) is open."""
 
-    def __init__(self, panel):
+    def __init__(self, panel: TaskPanel) -> None:
         super().__init__(FreeCADGui.getMainWindow())
         self.setObjectName("EulerFilletFloatingDialog")
         self.setWindowTitle(panel.form.windowTitle())
@@ -213,20 +229,21 @@ class FloatingTaskDialog(QtGui.QDialog):
         self.buttons.accepted.connect(panel.accept)
         self.buttons.rejected.connect(panel.reject)
 
-    def reject(self):       # Esc or the window's close button
+    def reject(self) -> None:
+        """Esc or the window's close button: the panel's Cancel."""
         if self.panel.dialog is self:
             self.panel.reject()
         else:
             super().reject()
 
 
-def floating_panel_open():
+def floating_panel_open() -> bool:
     """True while a floating Euler Fillet panel is shown."""
     return any(w.isVisible() for w in FreeCADGui.getMainWindow().findChildren(
         QtGui.QDialog, "EulerFilletFloatingDialog"))
 
 
-def open_panel(panel):
+def open_panel(panel: TaskPanel) -> Optional[FloatingTaskDialog]:
     """Show ``panel`` in the task view, or floating if another task dialog is open."""
     if FreeCADGui.Control.activeDialog():
         dialog = FloatingTaskDialog(panel)

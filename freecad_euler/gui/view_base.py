@@ -1,35 +1,47 @@
 """What the workbench's view providers share."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Optional
+
 import FreeCAD
 import FreeCADGui
+
+if TYPE_CHECKING:
+    from freecad_euler.gui.task_panel import TaskPanel
 
 
 class PlainViewProvider:
     """A view proxy that keeps only plain data: what is saved of it is its type name."""
 
-    def __init__(self, vobj):
+    def __init__(self, vobj: FreeCAD.ViewObject) -> None:
         vobj.Proxy = self
 
-    def attach(self, vobj):
+    def attach(self, vobj: FreeCAD.ViewObject) -> None:
+        """Keep the object and its view object (FreeCAD calls this on creation and restore)."""
         self.Object = vobj.Object
         self.ViewObject = vobj
 
-    def updateData(self, obj, prop):
+    def updateData(self, obj: FreeCAD.DocumentObject, prop: str) -> None:
+        """Nothing to do when a data property changes."""
         return None
 
-    def onChanged(self, vobj, prop):
+    def onChanged(self, vobj: FreeCAD.ViewObject, prop: str) -> None:
+        """Nothing to do when a view property changes."""
         return None
 
-    def dumps(self):
+    def dumps(self) -> dict[str, str]:
+        """What is saved of the proxy: its type name."""
         return {"Type": type(self).__name__}
 
-    def loads(self, state):
+    def loads(self, state: Any) -> None:
+        """Nothing to restore."""
         return None
 
-    def __getstate__(self):
+    def __getstate__(self) -> dict[str, str]:
         return self.dumps()
 
-    def __setstate__(self, state):
+    def __setstate__(self, state: Any) -> None:
         self.loads(state)
 
 
@@ -41,10 +53,13 @@ class TaskPanelEditing:
     the object's label.
     """
 
-    def task_panel(self, obj):
+    def task_panel(self, obj: FreeCAD.DocumentObject) -> TaskPanel:
+        """The task panel editing ``obj``."""
         raise NotImplementedError
 
-    def setEdit(self, vobj, mode=0):
+    def setEdit(self, vobj: FreeCAD.ViewObject, mode: int = 0) -> Optional[bool]:
+        """Edit mode 0: open the task panel (False, with a message, if it cannot be made);
+        None for the other modes, which FreeCAD handles."""
         if mode != 0:
             return None     # let FreeCAD handle transform and the other edit modes
         from freecad_euler.gui import messages
@@ -57,14 +72,16 @@ class TaskPanelEditing:
         FreeCADGui.Control.showDialog(panel)
         return True
 
-    def unsetEdit(self, vobj, mode=0):
+    def unsetEdit(self, vobj: FreeCAD.ViewObject, mode: int = 0) -> Optional[bool]:
+        """Leaving edit mode 0 closes the task panel."""
         if mode != 0:
             return None
         if FreeCADGui.Control.activeDialog():
             FreeCADGui.Control.closeDialog()
         return True
 
-    def doubleClicked(self, vobj):
+    def doubleClicked(self, vobj: FreeCAD.ViewObject) -> bool:
+        """Enter edit mode 0 (the task panel), unless another task dialog is open."""
         if FreeCADGui.Control.activeDialog():
             from freecad_euler.gui.messages import CONTEXT, translate
 

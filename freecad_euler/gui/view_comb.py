@@ -10,10 +10,19 @@ from a drawing of the source's current geometry that ``show_live`` hands
 it while the comb's sketch is in Sketcher edit mode (``sketch_comb``).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
 
 from freecad_euler.gui import coin_draw
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.view_base import PlainViewProvider
+
+if TYPE_CHECKING:
+    import FreeCAD
+    import Part
+
+    from freecad_euler.app.comb_feature import CombDrawing
 
 MODE = "Comb"
 TEETH_COLOR = (0.55, 0.78, 1.0)       # light blue
@@ -43,14 +52,15 @@ VIEW_PROPERTIES = (
 VIEW_NAMES = {spec[1] for spec in VIEW_PROPERTIES}
 
 
-def add_view_properties(vobj):
+def add_view_properties(vobj: FreeCAD.ViewObject) -> None:
+    """Add the comb's view properties (VIEW_PROPERTIES) that ``vobj`` lacks, at their defaults."""
     for type_name, name, doc, default in VIEW_PROPERTIES:
         if name not in vobj.PropertiesList:
             vobj.addProperty(type_name, name, "Comb display", doc)
             setattr(vobj, name, default)
 
 
-def extremum_points(obj):
+def extremum_points(obj: FreeCAD.DocumentObject) -> list[tuple[FreeCAD.Vector, float]]:
     """[(global point, curvature)] of largest curvature on the comb's source edges."""
     from freecad_euler.app.comb_feature import source_edges
     from freecad_euler.app.edge_geometry import curvature_maxima
@@ -64,14 +74,14 @@ def extremum_points(obj):
     return curvature_maxima(edges)
 
 
-def radius_label(radius):
+def radius_label(radius: float) -> str:
     """'R 2.50 mm': a radius with the user's units."""
     import FreeCAD
 
     return "R " + FreeCAD.Units.Quantity(float(radius), FreeCAD.Units.Length).UserString
 
 
-def comb_runs(obj):
+def comb_runs(obj: FreeCAD.DocumentObject) -> tuple[list, list]:
     """(teeth, envelopes) of the comb as point runs: from the arrays of its last build, or
     read from its Shape (a comb restored from a file)."""
     from freecad_euler.app.comb_feature import CombDrawing
@@ -83,11 +93,12 @@ def comb_runs(obj):
 class ViewProviderCurvatureComb(PlainViewProvider):
     """Draws a CurvatureComb as an overlay; keeps only plain data."""
 
-    def __init__(self, vobj):
+    def __init__(self, vobj: FreeCAD.ViewObject) -> None:
         add_view_properties(vobj)
         super().__init__(vobj)
 
-    def attach(self, vobj):
+    def attach(self, vobj: FreeCAD.ViewObject) -> None:
+        """Set up the comb's Coin root as display mode "Comb" and draw it."""
         from pivy import coin
 
         add_view_properties(vobj)
@@ -97,35 +108,41 @@ class ViewProviderCurvatureComb(PlainViewProvider):
         vobj.addDisplayMode(self.root, MODE)
         self.rebuild()
 
-    def getDisplayModes(self, vobj):
+    def getDisplayModes(self, vobj: FreeCAD.ViewObject) -> list[str]:
+        """The one display mode, "Comb"."""
         return [MODE]
 
-    def getDefaultDisplayMode(self):
+    def getDefaultDisplayMode(self) -> str:
+        """"Comb"."""
         return MODE
 
-    def setDisplayMode(self, mode):
+    def setDisplayMode(self, mode: str) -> str:
+        """Whatever is asked, "Comb"."""
         return MODE
 
-    def getIcon(self):
+    def getIcon(self) -> str:
+        """The tree icon's path."""
         return icon_path("EulerFillet_CombFeature")
 
-    def updateData(self, obj, prop):
+    def updateData(self, obj: FreeCAD.DocumentObject, prop: str) -> None:
+        """Draw again when the comb's Shape (a recompute) or Placement changes."""
         if prop in ("Shape", "Placement"):
             if prop == "Shape":
                 self.live = None        # a recompute: the Shape is current again
             self.rebuild()
 
-    def show_live(self, drawing, edges):
+    def show_live(self, drawing: CombDrawing, edges: list[Part.Edge]) -> None:
         """Draw ``drawing`` (a ``CombDrawing`` of ``edges``, the source's current edges)
         instead of the comb's Shape, until the comb recomputes or ``end_live``."""
         self.live = (drawing, edges)
         self.rebuild()
 
-    def end_live(self):
+    def end_live(self) -> None:
+        """Draw the comb's Shape again (the live drawing ends)."""
         self.live = None
         self.rebuild()
 
-    def _drawn(self, obj):
+    def _drawn(self, obj: FreeCAD.DocumentObject) -> tuple[list, list, list]:
         """(teeth, envelopes, [(point, curvature) at the extrema]) to draw."""
         from freecad_euler.app.edge_geometry import curvature_maxima
 
@@ -135,11 +152,12 @@ class ViewProviderCurvatureComb(PlainViewProvider):
             return (*drawing.runs(), curvature_maxima(edges))
         return (*comb_runs(obj), extremum_points(obj))
 
-    def onChanged(self, vobj, prop):
+    def onChanged(self, vobj: FreeCAD.ViewObject, prop: str) -> None:
+        """Draw again when a view property of the comb changes."""
         if prop in VIEW_NAMES:
             self.rebuild()
 
-    def rebuild(self):
+    def rebuild(self) -> None:
         """Replace the drawing by one of the current shape and view properties."""
         root = getattr(self, "root", None)
         vobj = getattr(self, "ViewObject", None)
@@ -171,5 +189,6 @@ class ViewProviderCurvatureComb(PlainViewProvider):
                 root.addChild(coin_draw.labels_node(marks, labels, vobj.ExtremumColor,
                                                     name="EulerCombRadii"))
 
-    def claimChildren(self):
+    def claimChildren(self) -> list:
+        """No children in the tree."""
         return []

@@ -6,15 +6,25 @@ polyline under the fillet in the tree, opens the task panel on double
 click or "Edit", and shows the base again when the fillet is deleted.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Optional
+
 from freecad_euler.gui.icons import icon_path
 from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
+
+if TYPE_CHECKING:
+    import FreeCAD
+    from PySide import QtGui
+
+    from freecad_euler.gui.task_fillet import FilletTaskPanel
 
 LINE_COLOR = (0.12, 0.12, 0.12)
 LINE_WIDTH = 3.0
 
 
-def style_new(vobj):
+def style_new(vobj: FreeCAD.ViewObject) -> None:
     """The look of a newly made fillet: dark, thick lines."""
     try:
         vobj.LineColor = LINE_COLOR
@@ -25,12 +35,12 @@ def style_new(vobj):
         pass
 
 
-def base_object(fillet):
+def base_object(fillet: FreeCAD.DocumentObject) -> Optional[FreeCAD.DocumentObject]:
     """The polyline object an EulerFillet rounds (its ``Base`` link), or None."""
     return fillet.Base[0] if fillet.Base else None
 
 
-def other_users(base, fillet):
+def other_users(base: FreeCAD.DocumentObject, fillet: FreeCAD.DocumentObject) -> list[FreeCAD.DocumentObject]:
     """Other EulerFillet objects that use ``base``."""
     return [parent for parent in base.InList
             if parent is not fillet and is_euler_feature(parent, "EulerFillet")]
@@ -39,19 +49,23 @@ def other_users(base, fillet):
 class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerFillet; keeps only plain data."""
 
-    def getIcon(self):
+    def getIcon(self) -> str:
+        """The tree icon's path."""
         return icon_path("EulerFillet_Feature")
 
-    def claimChildren(self):
+    def claimChildren(self) -> list[FreeCAD.DocumentObject]:
+        """The base polyline, shown under the fillet in the tree."""
         base = base_object(self.Object) if hasattr(self, "Object") else None
         return [base] if base is not None else []
 
-    def task_panel(self, obj):
+    def task_panel(self, obj: FreeCAD.DocumentObject) -> FilletTaskPanel:
+        """The fillet panel editing ``obj``."""
         from freecad_euler.gui.task_fillet import FilletTaskPanel
 
         return FilletTaskPanel(fillet=obj)
 
-    def setupContextMenu(self, vobj, menu):
+    def setupContextMenu(self, vobj: FreeCAD.ViewObject, menu: QtGui.QMenu) -> None:
+        """An "Edit Euler fillet" entry in the tree's context menu."""
         from PySide import QtGui
 
         from freecad_euler.gui.messages import CONTEXT, translate
@@ -61,7 +75,8 @@ class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
         action.triggered.connect(lambda: self.doubleClicked(vobj))
         menu.addAction(action)
 
-    def onDelete(self, vobj, subelements):
+    def onDelete(self, vobj: FreeCAD.ViewObject, subelements: list[str]) -> bool:
+        """Show the base again when the last fillet made from it is deleted; True: delete."""
         base = base_object(vobj.Object)
         if base is not None and getattr(base, "ViewObject", None) is not None \
                 and not other_users(base, vobj.Object):
