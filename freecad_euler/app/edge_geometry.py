@@ -46,8 +46,8 @@ GOLDEN = 0.6180339887498949
 _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(6)
 
 
-def is_line(edge):
-    """Whether an edge is straight (a line or line segment)."""
+def is_line(edge: Part.Edge) -> bool:
+    """Whether an edge is straight (a line or a line segment)."""
     return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 

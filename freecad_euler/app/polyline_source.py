@@ -5,7 +5,6 @@ two, ``shape_of`` and ``sub_element`` reach its shape and elements with errors t
 them.  Reading a base's wires is ``profile.read_profile``.
 """
 
-from freecad_euler.app.edge_geometry import JOIN_TOLERANCE, is_line  # noqa: F401  (re-exported)
 from freecad_euler.core.errors import InputError
 
 #: Sub-element kind -> (the shape's list of them, their plural in messages).

@@ -27,10 +27,9 @@ import numpy as np
 import FreeCAD
 import Part
 
-from freecad_euler.app.edge_geometry import is_line
+from freecad_euler.app.edge_geometry import JOIN_TOLERANCE, is_line
 from freecad_euler.app.path_curve import PathCurve
-from freecad_euler.app.polyline_source import (JOIN_TOLERANCE, empty_shape_message, object_label, shape_of,
-                                               split_base, sub_element)
+from freecad_euler.app.polyline_source import empty_shape_message, object_label, shape_of, split_base, sub_element
 from freecad_euler.core.errors import InputError, NoSolutionError
 from freecad_euler.core.fillets.edges import PathEdges
 from freecad_euler.core.fillets.next_to_curves import is_tangent

@@ -30,7 +30,8 @@ class SizeKind(str, Enum):
     The value is the core's keyword (``setback``, ``deviation``, ``fraction``,
     ``min_radius``); ``enum_value`` the App layer's ``SizeMode``; ``label`` the task panel's
     text; ``description`` the ``Size`` property's documentation; ``is_length`` whether the size
-    is a length (with a unit in the panel) rather than a ratio.
+    is a length (with a unit in the panel) rather than a ratio; ``takes_pairs`` whether a
+    corner may take an (in, out) pair of it.
     """
 
     SETBACK = "setback"
@@ -56,6 +57,11 @@ class SizeKind(str, Enum):
     @property
     def is_length(self) -> bool:
         return self is not SizeKind.FRACTION
+
+    @property
+    def takes_pairs(self) -> bool:
+        """Whether a corner's size of this kind may be an (in, out) pair: only a setback may."""
+        return self is SizeKind.SETBACK
 
 
 _TEXTS = {

@@ -120,7 +120,7 @@ def _size_pair(entry: object, kind: SizeKind, corner: int) -> tuple[float, float
         except InputError as error:
             raise error.at_corner(corner) from None
         return size, size
-    if kind is not SizeKind.SETBACK:
+    if not kind.takes_pairs:
         raise InputError(f"{kind}: expected one number; only setback takes (L_in, L_out) pairs", argument=str(kind),
                          corner=corner)
     if isinstance(entry, (str, bytes)) or np.shape(entry) != (2,):
@@ -140,7 +140,7 @@ def _fast_sizes(value: object, order: list[int], vertex_count: int, kind: SizeKi
     array = np.asarray(value) if isinstance(value, (numbers.Real, np.ndarray)) else None
     if array is None or array.dtype.kind not in "iuf" or isinstance(value, (bool, np.bool_)):
         return None
-    pairs = array.ndim == 2 and array.shape[1:] == (2,) and kind is SizeKind.SETBACK
+    pairs = array.ndim == 2 and array.shape[1:] == (2,) and kind.takes_pairs
     if array.ndim > (2 if pairs else 1):
         return None
     if array.ndim >= 1:
