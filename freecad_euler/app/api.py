@@ -8,6 +8,17 @@ raises ``EulerFilletError`` (a ``ValueError``) for bad input.  ``container`` is 
 App::Part or PartDesign Body the new feature goes into (see ``containers.place``).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Optional
+
+if TYPE_CHECKING:
+    import FreeCAD
+
+    from freecad_euler.app.comb_feature import CombDrawing
+    from freecad_euler.app.polyline_source import Base
+    from freecad_euler.core.methods import MethodLike
+
 from freecad_euler.app.blend_feature import EulerBlend, build_blend, check_continuity
 from freecad_euler.app.comb_feature import (DEFAULT_SAMPLES, CurvatureComb, check_comb_options, comb_drawing,
                                             source_edges)
@@ -96,8 +107,9 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
     return fillet
 
 
-def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, container=None,
-              name="CurvatureComb"):
+def make_comb(source: Base, *, samples: int = DEFAULT_SAMPLES, scale: float = 0.0, reverse: bool = False,
+              container: Optional[FreeCAD.DocumentObject] = None,
+              name: str = "CurvatureComb") -> FreeCAD.DocumentObject:
     """Add a parametric curvature comb of an object's (or some of its) edges.
 
     In a PartDesign Body the comb goes beside the body, unbound (it is a display aid).
@@ -108,9 +120,10 @@ def make_comb(source, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False, cont
         return add(name, CurvatureComb, built, container, bind=False, **properties)
 
 
-def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=False,
-               max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, continuity="G1", comb=False, container=None,
-               name="EulerBlend"):
+def make_blend(edge_a: Base, edge_b: Base, *, method: MethodLike = "Bezier", reverse_a: bool = False,
+               reverse_b: bool = False, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE, continuity: str = "G1",
+               comb: bool = False, container: Optional[FreeCAD.DocumentObject] = None,
+               name: str = "EulerBlend") -> FreeCAD.DocumentObject:
     """Add a parametric Euler blend from the end of ``edge_a`` to the start of ``edge_b``.
 
     Each edge is ``(object, "EdgeN")`` or a single-edge object; ``reverse_a`` leaves
@@ -134,7 +147,8 @@ def make_blend(edge_a, edge_b, *, method="Bezier", reverse_a=False, reverse_b=Fa
     return blend
 
 
-def _comb(link, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
+def _comb(link: Base, samples: int = DEFAULT_SAMPLES, scale: float = 0.0,
+          reverse: bool = False) -> tuple[CombDrawing, dict[str, Any]]:
     """A comb's shape, built once, and its properties (``EulerFilletError`` for bad input)."""
     samples, scale = check_comb_options(samples, scale)
     built = comb_drawing(source_edges(link), samples=samples, scale=scale, reverse=reverse)

@@ -1,8 +1,11 @@
 """Curvature combs of any Part edges, and the parametric ``CurvatureComb`` feature."""
 
+from __future__ import annotations
+
 import math
 import numbers
 from dataclasses import dataclass
+from typing import Any, Iterable, Optional, Sequence
 
 import numpy as np
 
@@ -11,10 +14,9 @@ import Part
 
 from freecad_euler.app.edge_geometry import is_line, sample_edge
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
-from freecad_euler.core.checks import integer_in
-from freecad_euler.app.polyline_source import object_label, shape_of, split_base, sub_element
-from freecad_euler.core.checks import MAX_COORDINATE
-from freecad_euler.core.errors import EulerFilletError, InputError
+from freecad_euler.app.polyline_source import Base, object_label, shape_of, split_base, sub_element
+from freecad_euler.core.checks import MAX_COORDINATE, integer_in
+from freecad_euler.core.errors import InputError
 
 DEFAULT_SAMPLES = 64
 MIN_SAMPLES = 2
@@ -24,12 +26,12 @@ AUTO_SCALE_FRACTION = 0.2   # automatic scale: longest tooth = 20 % of the sourc
 MIN_TOOTH = 2e-7            # shorter teeth cannot be edges (OpenCASCADE's confusion is 1e-7)
 
 
-def _vectors(points):
+def _vectors(points: np.ndarray) -> list[FreeCAD.Vector]:
     """(k, 3) array -> list of ``FreeCAD.Vector``."""
     return list(map(FreeCAD.Vector, *np.asarray(points, dtype=float).T.tolist()))
 
 
-def _polyline_edge(points):
+def _polyline_edge(points: np.ndarray) -> Part.Edge:
     """A (k, 3) array, k >= 2 -> one edge: the degree-1 B-spline through the points
     (uniform knots)."""
     curve = Part.BSplineCurve()
@@ -37,7 +39,7 @@ def _polyline_edge(points):
     return curve.toShape()
 
 
-def _polyline_points(edge):
+def _polyline_points(edge: Part.Edge) -> np.ndarray:
     """The corner points of a polyline edge: the poles of a degree-1 B-spline, else its ends."""
     curve = edge.Curve
     if isinstance(curve, Part.BSplineCurve) and curve.Degree == 1:
@@ -47,17 +49,30 @@ def _polyline_points(edge):
     return np.array([tuple(p) for p in points], dtype=float)
 
 
-def teeth_polyline(roots, tips):
-    """The teeth of one edge as one polyline: r0 t0 t1 r1 r2 t2 t3 r3 ...  Each tooth, then
-    a step along the tips or along the curve to the next tooth, so that the polyline draws
-    the teeth, chords of the envelope and chords of the curve, and nothing else."""
+def teeth_polyline(roots: np.ndarray, tips: np.ndarray) -> np.ndarray:
+    """The teeth of one edge as one polyline: r0 t0 t1 r1 r2 t2 t3 r3 ...
+
+    Each tooth, then a step along the tips or along the curve to the next tooth, so that
+    the polyline draws the teeth, chords of the envelope and chords of the curve, and
+    nothing else.
+
+    Parameters
+    ----------
+    roots, tips : ndarray, shape (k, 3)
+        The teeth's points on the curve and their tips.
+
+    Returns
+    -------
+    ndarray, shape (2k, 3)
+        The polyline's points (``polyline_teeth`` reads them back).
+    """
     pairs = np.stack([roots, tips], axis=1)
     pairs[1::2] = pairs[1::2, ::-1]
     return pairs.reshape(-1, 3)
 
 
-def polyline_teeth(points):
-    """Inverse of ``teeth_polyline``: (roots, tips)."""
+def polyline_teeth(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverse of ``teeth_polyline``: the (2k, 3) points -> (roots, tips), each (k, 3)."""
     pairs = np.array(points, dtype=float).reshape(-1, 2, 3)
     pairs[1::2] = pairs[1::2, ::-1]
     return pairs[:, 0], pairs[:, 1]
@@ -68,11 +83,11 @@ class CombDrawing:
     """A comb as arrays in global coordinates: per curved edge, its teeth (roots and tips,
     teeth shorter than MIN_TOOTH left out) and its envelope (the tips, repeats dropped)."""
 
-    roots: list
-    tips: list
-    envelopes: list
+    roots: list[np.ndarray]         # per curved edge, (k, 3)
+    tips: list[np.ndarray]          # per curved edge, (k, 3)
+    envelopes: list[np.ndarray]     # per curved edge, (m, 3)
 
-    def shape(self):
+    def shape(self) -> Part.Compound:
         """One ``Part.Compound``: per curved edge with teeth, the teeth as one edge (the
         degree-1 B-spline of ``teeth_polyline``; one OpenCASCADE edge per tooth would cost
         a millisecond per hundred teeth) and the envelope as a wire of one degree-1
@@ -86,7 +101,7 @@ class CombDrawing:
         return Part.Compound(shapes)
 
     @classmethod
-    def from_shape(cls, shape):
+    def from_shape(cls, shape: Part.Shape) -> CombDrawing:
         """The drawing read back from a comb's ``shape()`` (a comb restored from a file);
         an edge of one segment is one tooth (as in the shapes of earlier versions, one
         edge per tooth)."""
@@ -101,26 +116,45 @@ class CombDrawing:
                 tips.append(tip)
         return cls(roots, tips, envelopes)
 
-    def runs(self):
+    def runs(self) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """(teeth, envelopes) as point runs to draw: per curved edge its teeth as a (k, 2, 3)
         array (k runs of two points), and each envelope of more than one point."""
         teeth = [np.stack([roots, tips], axis=1) for roots, tips in zip(self.roots, self.tips)]
         return teeth, [e for e in self.envelopes if len(e) > 1]
 
     @property
-    def tooth_count(self):
+    def tooth_count(self) -> int:
+        """The number of teeth of all edges."""
         return sum(len(roots) for roots in self.roots)
 
 
-def check_comb_options(samples, scale):
-    """(samples, scale) as (int in MIN_SAMPLES..MAX_SAMPLES, finite float); else ``EulerFilletError``."""
+def check_comb_options(samples: int, scale: float) -> tuple[int, float]:
+    """The comb options, checked.
+
+    Parameters
+    ----------
+    samples : int
+        Teeth per curved edge, MIN_SAMPLES to MAX_SAMPLES.
+    scale : float
+        Tooth length per unit curvature, finite (0 or less: automatic).
+
+    Returns
+    -------
+    (int, float)
+
+    Raises
+    ------
+    InputError
+        Naming the argument that is not as above.
+    """
     samples = integer_in(samples, "samples", MIN_SAMPLES, MAX_SAMPLES)
     if not isinstance(scale, numbers.Real) or isinstance(scale, bool) or not math.isfinite(scale):
         raise InputError(f"scale must be a finite number (0 = automatic), got {scale!r}", argument="scale")
     return samples, float(scale)
 
 
-def comb_drawing(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
+def comb_drawing(edges: Sequence[Part.Edge], *, samples: int = DEFAULT_SAMPLES, scale: float = 0.0,
+                 reverse: bool = False) -> CombDrawing:
     """The comb of the curved edges as a ``CombDrawing``.
 
     Each curved edge is sampled at ``samples`` evenly spaced parameters (in
@@ -130,6 +164,27 @@ def comb_drawing(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     through its tooth tips.  Straight edges get no teeth.  ``scale <= 0``
     picks one from the geometry; a scale whose longest tooth passes MAX_TOOTH is
     refused (``EulerFilletError``), as are bad samples or scales.
+
+    Parameters
+    ----------
+    edges : sequence of Part.Edge
+        The edges in global coordinates (straight ones get no teeth).
+    samples : int
+        Teeth per curved edge (``check_comb_options``).
+    scale : float
+        Tooth length per unit curvature; 0 or less: the longest tooth is
+        AUTO_SCALE_FRACTION of the edges' bounding-box diagonal.
+    reverse : bool
+        Teeth towards the centre of curvature.
+
+    Returns
+    -------
+    CombDrawing
+
+    Raises
+    ------
+    InputError
+        For bad samples or scales, or teeth longer than MAX_TOOTH.
     """
     samples, scale = check_comb_options(samples, scale)
     curved = [edge for edge in edges if not is_line(edge)]
@@ -153,16 +208,33 @@ def comb_drawing(edges, *, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     return CombDrawing(roots, tips, envelopes)
 
 
-def comb_shape(edges, **options):
+def comb_shape(edges: Sequence[Part.Edge], **options: Any) -> Part.Compound:
     """Teeth and envelopes of the curved edges (``comb_drawing`` options), as one
     ``Part.Compound``."""
     return comb_drawing(edges, **options).shape()
 
 
-def source_edges(source):
-    """``obj`` or ``(obj, ["Edge2", ...])`` -> copies of the Part edges (all edges if none named);
-    copies, so that building the comb never marks the source's own edges as used (FreeCAD 1.x
-    saves that flag with the source's shape)."""
+def source_edges(source: Base) -> list[Part.Edge]:
+    """The edges of a comb's source, as copies.
+
+    Copies, so that building the comb never marks the source's own edges as used (FreeCAD
+    1.x saves that flag with the source's shape).
+
+    Parameters
+    ----------
+    source : object or (object, list of str)
+        ``obj`` (all its edges) or ``(obj, ["Edge2", ...])``.
+
+    Returns
+    -------
+    list of Part.Edge
+        In the order of the shape's edges, or of the names.
+
+    Raises
+    ------
+    InputError
+        For an object without a shape, or a name that is no edge of it.
+    """
     obj, subs = split_base(source)
     shape = shape_of(obj, object_label(obj), "a shape with edges").copy()
     if not subs:
@@ -173,29 +245,31 @@ def source_edges(source):
 PROPERTIES = {"samples": "Samples", "scale": "Scale", "reverse": "Reverse"}   # comb_shape keyword -> property
 
 
-def comb_options(obj):
+def comb_options(obj: FreeCAD.DocumentObject) -> dict[str, Any]:
     """The ``comb_drawing`` keywords of a CurvatureComb, from its properties."""
     return {key: getattr(obj, prop) for key, prop in PROPERTIES.items()}
 
 
-def _edge_points(edge):
+def _edge_points(edge: Part.Edge) -> list[FreeCAD.Vector]:
     """Start, middle (by parameter) and end of an edge."""
     first, last = edge.FirstParameter, edge.LastParameter
     return [edge.valueAt(u) for u in (first, 0.5 * (first + last), last)]
 
 
-def _same_edge(a, b, tolerance):
+def _same_edge(a: Part.Edge, b: Part.Edge, tolerance: float) -> bool:
+    """Whether two edges have the same ends and middle (either way round), within ``tolerance``."""
     p, q = _edge_points(a), _edge_points(b)
     return any(all((x - y).Length <= tolerance for x, y in zip(p, run)) for run in (q, q[::-1]))
 
 
-def _geometry_edge(sketch, index):
+def _geometry_edge(sketch: FreeCAD.DocumentObject, index: int) -> Part.Edge:
+    """The edge of the sketch's geometry ``index``, placed like the sketch's Shape."""
     edge = sketch.Geometry[index].toShape()
     edge.Placement = sketch.Placement
     return edge
 
 
-def sketch_comb_geometry(comb):
+def sketch_comb_geometry(comb: FreeCAD.DocumentObject) -> list[int]:
     """The geometry indices of the sketch a comb shows: all its normal (not construction)
     geometry for a comb of the whole sketch, else the geometry of each named edge of the
     sketch's Shape (matched by its ends and middle point; edges matching none are left out)."""
@@ -211,7 +285,7 @@ def sketch_comb_geometry(comb):
     return indices
 
 
-def sketch_edges(sketch, indices):
+def sketch_edges(sketch: FreeCAD.DocumentObject, indices: Iterable[int]) -> list[Part.Edge]:
     """Edges of the sketch's geometry ``indices`` as it stands now, placed like its Shape.
     ``Geometry`` holds each solve of the Sketcher at once; the Shape only after the sketch's
     next recompute."""
@@ -231,14 +305,16 @@ class CurvatureComb(PlainDataProxy):
         ("App::PropertyBool", "Reverse", QT_TRANSLATE_NOOP("App::Property", "Draw the teeth towards the centre of curvature"), False),
     )
 
-    def build(self, obj):
+    def build(self, obj: FreeCAD.DocumentObject) -> CombDrawing:
+        """The comb of the Source's edges with the comb's options."""
         return comb_drawing(source_edges(linked(obj, "Source")), **comb_options(obj))
 
-    def store(self, obj, built):
+    def store(self, obj: FreeCAD.DocumentObject, built: CombDrawing) -> None:
+        """The drawing as the comb's Shape, and kept (``last_drawing``)."""
         obj.Shape = built.shape()
         self.drawing = (built, obj.Shape.hashCode())
 
-    def last_drawing(self, obj):
+    def last_drawing(self, obj: FreeCAD.DocumentObject) -> Optional[CombDrawing]:
         """The ``CombDrawing`` of the comb's current Shape if this session built it, else None
         (a comb read from a file has only its Shape)."""
         drawing, shape_hash = getattr(self, "drawing", (None, None))

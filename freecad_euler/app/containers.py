@@ -15,19 +15,42 @@ padded sketch.  Made from objects outside, the binder maps it into the body
 (``Relative`` on).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Optional
+
+if TYPE_CHECKING:
+    import FreeCAD
+
 BODY = "PartDesign::Body"
 BINDER = "PartDesign::SubShapeBinder"
 
 
-def is_body(container):
+def is_body(container: Optional[FreeCAD.DocumentObject]) -> bool:
+    """Whether ``container`` is a PartDesign Body (None is not)."""
     return container is not None and container.isDerivedFrom(BODY)
 
 
-def place(obj, container, *, bind=True):
+def place(obj: FreeCAD.DocumentObject, container: Optional[FreeCAD.DocumentObject], *,
+          bind: bool = True) -> Optional[FreeCAD.DocumentObject]:
     """Put the new ``obj`` into ``container`` (None: leave it where it is).
 
     In a Body, ``obj`` goes beside it and, with ``bind``, a recomputed
-    SubShapeBinder of ``obj`` (named after it) into it; returns that binder, else None.
+    SubShapeBinder of ``obj`` (named after it) into it.
+
+    Parameters
+    ----------
+    obj : FreeCAD.DocumentObject
+        The new feature.
+    container : App::Part, PartDesign::Body or other group, optional
+        Where ``obj`` goes; None leaves it where it is.
+    bind : bool
+        In a Body, also bind ``obj`` with a SubShapeBinder (off for display aids such as combs).
+
+    Returns
+    -------
+    FreeCAD.DocumentObject or None
+        The new SubShapeBinder, if one was made.
     """
     if container is None:
         return None
@@ -47,6 +70,6 @@ def place(obj, container, *, bind=True):
     return binder
 
 
-def binders_of(obj):
+def binders_of(obj: FreeCAD.DocumentObject) -> list[FreeCAD.DocumentObject]:
     """The SubShapeBinders that bind ``obj``."""
     return [parent for parent in obj.InList if parent.isDerivedFrom(BINDER)]

@@ -24,9 +24,13 @@ signed curvature (P' x P'') . n / |P'|^3.  Arc length is the integral of
 set of edges (what the comb marks).
 """
 
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import Iterable, Optional, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 import FreeCAD
 import Part
@@ -51,14 +55,16 @@ def is_line(edge: Part.Edge) -> bool:
     return isinstance(edge.Curve, (Part.Line, Part.LineSegment))
 
 
-def _vector(v):
+def _vector(v: FreeCAD.Vector) -> np.ndarray:
     return np.array([v.x, v.y, v.z], dtype=float)
 
 
 class EdgeCurve:
     """A Part edge's curve, evaluated in numpy: ``derivatives(u)`` -> (P, P', P'') at u."""
 
-    def __init__(self, edge):
+    def __init__(self, edge: Part.Edge) -> None:
+        """Read ``edge``'s curve once: a line's ends, a conic's frame, or the homogeneous
+        poles (and knots) of a Bezier or B-spline curve (any other curve's B-spline form)."""
         self.first, self.last = float(edge.FirstParameter), float(edge.LastParameter)
         curve = edge.Curve
         self._map = None
@@ -79,7 +85,7 @@ class EdgeCurve:
                 self._map = (curve.FirstParameter, curve.LastParameter)
             self._bspline(curve)
 
-    def _bspline(self, curve):
+    def _bspline(self, curve: Part.BSplineCurve) -> None:
         """A B-spline of one span (two knots, clamped as every non-periodic OpenCASCADE
         B-spline) is evaluated as the Bezier curve of its poles on t = (u - k0) / (k1 - k0)."""
         self._period = None
@@ -98,7 +104,7 @@ class EdgeCurve:
             self._map = ((lo - k0) / (k1 - k0), (hi - k0) / (k1 - k0))
             self._kind = SegmentKind.BEZIER
 
-    def _curve_parameters(self, u):
+    def _curve_parameters(self, u: np.ndarray) -> np.ndarray:
         """Edge parameters -> parameters of the evaluated curve."""
         if self._map is not None:
             lo, hi = self._map
@@ -109,8 +115,19 @@ class EdgeCurve:
             u = np.where((wrapped == start) & (u > start), start + period, wrapped)
         return u
 
-    def derivatives(self, u):
-        """(P, P', P'') at the edge parameters u, each (k, 3), derivatives by the edge parameter."""
+    def derivatives(self, u: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(P, P', P'') at the edge parameters u (module docstring).
+
+        Parameters
+        ----------
+        u : float or array_like, shape (k,)
+            Edge parameters, within ``[first, last]``.
+
+        Returns
+        -------
+        (P, P', P'') : three ndarrays of shape (k, 3)
+            Global points and derivatives by the edge parameter.
+        """
         u = np.atleast_1d(np.asarray(u, dtype=float))
         if self._kind is SegmentKind.LINE:
             a, b = self._line
@@ -132,19 +149,19 @@ class EdgeCurve:
             derivs = (derivs[0], derivs[1] * rate, derivs[2] * rate * rate)
         return derivs
 
-    def parameters(self, count, forward=True):
+    def parameters(self, count: int, forward: bool = True) -> np.ndarray:
         """``count`` (>= 2) evenly spaced edge parameters, from the edge's start (or its end)."""
         u = np.linspace(self.first, self.last, max(int(count), 2))
         return u if forward else u[::-1]
 
 
-def _homogeneous(poles, weights):
+def _homogeneous(poles: Sequence[FreeCAD.Vector], weights: Sequence[float]) -> np.ndarray:
     """Poles and weights -> rows (w x, w y, w z, w)."""
     w = np.asarray(weights, dtype=float)[:, None]
     return np.hstack([np.array([tuple(p) for p in poles], dtype=float) * w, w])
 
 
-def _rational(q, q1, q2):
+def _rational(q: np.ndarray, q1: np.ndarray, q2: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Homogeneous (Q, w) and their derivatives -> (P, P', P'')."""
     w, w1, w2 = q[:, 3:], q1[:, 3:], q2[:, 3:]
     p = q[:, :3] / w
@@ -163,49 +180,81 @@ class EdgeSamples:
     d2: np.ndarray           # (k, 3) second derivative
 
     @property
-    def speed(self):
+    def speed(self) -> np.ndarray:
+        """|P'| at each sample."""
         return np.linalg.norm(self.d1, axis=1)
 
     @property
-    def tangents(self):
+    def tangents(self) -> np.ndarray:
         """Unit tangents along the travel (zero where the speed is zero)."""
         speed = self.speed[:, None]
         return np.divide(self.d1, speed, out=np.zeros_like(self.d1), where=speed > 0)
 
     @property
-    def curvature_vectors(self):
+    def curvature_vectors(self) -> np.ndarray:
         """kappa N = (P' x P'') x P' / |P'|^4: towards the centre, of length kappa."""
         speed2 = np.einsum("ij,ij->i", self.d1, self.d1)[:, None]
         vectors = np.cross(np.cross(self.d1, self.d2), self.d1)
         return np.divide(vectors, speed2 * speed2, out=np.zeros_like(vectors), where=speed2 > 0)
 
     @property
-    def curvature(self):
+    def curvature(self) -> np.ndarray:
         """Unsigned curvature kappa = |P' x P''| / |P'|^3."""
         return _per_speed_cubed(np.linalg.norm(np.cross(self.d1, self.d2), axis=1), self.speed)
 
-    def signed_curvature(self, normal):
+    def signed_curvature(self, normal: ArrayLike) -> np.ndarray:
         """Curvature signed in the plane of unit normal n: (P' x P'') . n / |P'|^3."""
         return _per_speed_cubed(np.cross(self.d1, self.d2) @ np.asarray(normal, dtype=float),
                                 self.speed)
 
 
-def _per_speed_cubed(values, speed):
+def _per_speed_cubed(values: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """values / |P'|^3 (zero where the speed is zero)."""
     cube = speed ** 3
     return np.divide(values, cube, out=np.zeros_like(values), where=cube > 0)
 
 
-def sample_edge(edge, count, forward=True, curve=None):
-    """``EdgeSamples`` of ``edge`` at ``count`` evenly spaced parameters (reversed if not
-    ``forward``: P' changes sign, P'' does not)."""
+def sample_edge(edge: Part.Edge, count: int, forward: bool = True,
+                curve: Optional[EdgeCurve] = None) -> EdgeSamples:
+    """``EdgeSamples`` of ``edge`` at ``count`` evenly spaced parameters.
+
+    Parameters
+    ----------
+    edge : Part.Edge
+    count : int
+        Number of samples (at least 2), the edge's ends included.
+    forward : bool
+        Sample from the edge's start; else from its end (P' changes sign, P'' does not).
+    curve : EdgeCurve, optional
+        ``edge``'s curve if already read (else read here).
+
+    Returns
+    -------
+    EdgeSamples
+    """
     curve = curve or EdgeCurve(edge)
     u = curve.parameters(count, forward)
     p, d1, d2 = curve.derivatives(u)
     return EdgeSamples(u, p, d1 if forward else -d1, d2)
 
 
-def arc_lengths(curve, u):
-    """Arc length from u[0] to each parameter of the increasing (or decreasing) array u."""
+def arc_lengths(curve: EdgeCurve, u: ArrayLike) -> np.ndarray:
+    """Arc length from u[0] to each parameter of the increasing (or decreasing) array u.
+
+    The integral of |P'| between consecutive parameters by 6-point Gauss-Legendre
+    quadrature, summed.
+
+    Parameters
+    ----------
+    curve : EdgeCurve
+    u : array_like, shape (k,)
+        Monotone edge parameters.
+
+    Returns
+    -------
+    ndarray, shape (k,)
+        Non-decreasing, starting at 0.
+    """
     u = np.asarray(u, dtype=float)
     a, b = u[:-1, None], u[1:, None]
     nodes = 0.5 * (a + b) + 0.5 * (b - a) * _GAUSS_NODES
@@ -214,18 +263,30 @@ def arc_lengths(curve, u):
     return np.concatenate([[0.0], np.cumsum(steps)])
 
 
-def edge_ends(edge):
+def edge_ends(edge: Part.Edge) -> tuple[FreeCAD.Vector, FreeCAD.Vector]:
+    """The points at the edge's first and last parameter (whatever its orientation)."""
     return edge.valueAt(edge.FirstParameter), edge.valueAt(edge.LastParameter)
 
 
-def _close(p, q):
+def _close(p: FreeCAD.Vector, q: FreeCAD.Vector) -> bool:
     return (p - q).Length <= JOIN_TOLERANCE
 
 
-def chains(edges):
+def chains(edges: Iterable[Part.Edge]) -> list[tuple[bool, list[tuple[Part.Edge, bool]]]]:
     """Edges -> [(closed, [(edge, forward)])] joined end to start, in travel order.
 
-    A chain starts with the first edge left over, along its orientation.
+    A chain starts with the first edge left over, along its orientation, and grows at
+    either end by any edge with an end within ``JOIN_TOLERANCE`` of it.
+
+    Parameters
+    ----------
+    edges : iterable of Part.Edge
+
+    Returns
+    -------
+    list of (bool, list of (Part.Edge, bool))
+        Per chain: whether it is closed (its ends meet) and its edges in travel order,
+        each with whether it is travelled from its first parameter to its last.
     """
     left = list(edges)
     ends = {id(e): edge_ends(e) for e in left}
@@ -258,14 +319,15 @@ def chains(edges):
     return result
 
 
-def edge_is_closed(edge):
+def edge_is_closed(edge: Part.Edge) -> bool:
+    """Whether the edge's ends meet (within ``JOIN_TOLERANCE``)."""
     start, end = edge_ends(edge)
     return _close(start, end)
 
 
-def _refine(curve, a, b):
+def _refine(curve: EdgeCurve, a: float, b: float) -> tuple[float, float]:
     """Golden-section search for the largest curvature between parameters a and b."""
-    def kappa(u):
+    def kappa(u: float) -> float:
         p, d1, d2 = curve.derivatives([u])
         return float(EdgeSamples(np.array([u]), p, d1, d2).curvature[0])
 
@@ -286,7 +348,7 @@ def _refine(curve, a, b):
     return u, kappa(u)
 
 
-def _local_maxima(values, closed, tolerance):
+def _local_maxima(values: Sequence[float], closed: bool, tolerance: float) -> list[int]:
     """Indices of local maxima (a plateau counts once, at its middle)."""
     n = len(values)
     found = []
@@ -306,7 +368,7 @@ def _local_maxima(values, closed, tolerance):
     return found
 
 
-def curvature_maxima(edges):
+def curvature_maxima(edges: Iterable[Part.Edge]) -> list[tuple[FreeCAD.Vector, float]]:
     """[(point, curvature)]: the largest-curvature point of each fillet on ``edges``.
 
     The curved edges are chained; along each chain the unsigned curvature is
@@ -315,6 +377,16 @@ def curvature_maxima(edges):
     inflection, a minimum).  A maximum inside an edge is refined by
     golden-section search; one at a joint is exact already.  Curves of
     (nearly) constant curvature, such as circles, give nothing.
+
+    Parameters
+    ----------
+    edges : iterable of Part.Edge
+        Straight edges are left out.
+
+    Returns
+    -------
+    list of (FreeCAD.Vector, float)
+        Per maximum, its global point and its curvature (1/mm).
     """
     marks = []
     for closed, chain in chains([e for e in edges if not is_line(e)]):

@@ -1,4 +1,6 @@
 """The App layer's own error: the Sketcher rejecting a change (core.errors holds the others)."""
+from __future__ import annotations
+
 from freecad_euler.core.errors import EulerFilletError
 
 

@@ -10,7 +10,10 @@ GUI (its view provider) is done by the hooks in ``NEW_OBJECT_HOOKS``, which
 the Gui layer registers when it is loaded (``freecad_euler.gui``).
 """
 
+from __future__ import annotations
+
 from contextlib import contextmanager
+from typing import Any, Callable, Iterator, Optional, Sequence
 
 import FreeCAD
 
@@ -23,15 +26,34 @@ QT_TRANSLATE_NOOP = FreeCAD.Qt.QT_TRANSLATE_NOOP
 
 READ_ONLY_OUTPUT = 1 | 8   # Prop_ReadOnly | Prop_Output: shown read-only, never touches
 
-NEW_OBJECT_HOOKS = []      # callables(obj) run for every new feature; filled by the Gui layer
+#: An input property: (type, name, description, default); an output: (type, name, description).
+PropertyInput = tuple[str, str, str, Any]
+PropertyOutput = tuple[str, str, str]
+#: ``adding``'s ``add(name, proxy_class, built, container=None, bind=True, **properties)``.
+AddFeature = Callable[..., FreeCAD.DocumentObject]
+
+#: Callables run with every new feature; filled by the Gui layer.
+NEW_OBJECT_HOOKS: list[Callable[[FreeCAD.DocumentObject], None]] = []
 
 
-def add_properties(obj, group, inputs, outputs=()):
+def add_properties(obj: FreeCAD.DocumentObject, group: str, inputs: Sequence[PropertyInput],
+                   outputs: Sequence[PropertyOutput] = ()) -> None:
     """Add the missing properties of ``inputs`` ``(type, name, doc, default)``
     and of read-only ``outputs`` ``(type, name, doc)``.
 
     A constrained integer's default is ``(value, minimum, maximum, step)``; its bounds are
     set again on an existing property (a saved document keeps only the value).
+
+    Parameters
+    ----------
+    obj : FreeCAD.DocumentObject
+    group : str
+        The property group of the inputs (outputs go into "Result").
+    inputs : sequence of (str, str, str, object)
+        Property type ("App::PropertyFloat"), name, description and default (None: the
+        type's own).
+    outputs : sequence of (str, str, str)
+        Property type, name and description of each read-only output.
     """
     for type_name, name, doc, default in inputs:
         if name not in obj.PropertiesList:
@@ -45,7 +67,7 @@ def add_properties(obj, group, inputs, outputs=()):
             obj.addProperty(type_name, name, "Result", doc, READ_ONLY_OUTPUT)
 
 
-def rename_properties(obj, renamed):
+def rename_properties(obj: FreeCAD.DocumentObject, renamed: Sequence[tuple[str, str]]) -> dict[str, Any]:
     """Properties saved under an old name ``(old, new)``: removed, their values -> {new: value}."""
     values = {}
     for old, new in renamed:
@@ -56,7 +78,7 @@ def rename_properties(obj, renamed):
 
 
 @contextmanager
-def transaction(doc, name):
+def transaction(doc: FreeCAD.Document, name: str) -> Iterator[None]:
     """The block's document changes as one undo step; an exception aborts them and is raised.
 
     With the document's undo off there is no step to make: opening one would leave FreeCAD's
@@ -76,7 +98,7 @@ def transaction(doc, name):
 
 
 @contextmanager
-def reported_errors(obj):
+def reported_errors(obj: FreeCAD.DocumentObject) -> Iterator[None]:
     """Print a ``ValueError`` to the report view, prefixed with the object's label, and re-raise
     it: the recompute then marks the feature invalid."""
     try:
@@ -87,20 +109,36 @@ def reported_errors(obj):
 
 
 @contextmanager
-def adding(doc, name):
+def adding(doc: FreeCAD.Document, name: str) -> Iterator[AddFeature]:
     """``add(name, proxy_class, built, container=None, bind=True, **properties)`` for the
     block: a new ``Part::FeaturePython`` with its proxy and properties, recomputed once
     (``built``, the proxy's ``build(obj)`` result already computed for these properties,
     is stored instead of built again); an invalid one is raised as ``EulerFilletError``.
     On any failure every object the block added is removed; on success each goes into its
     ``container`` (see ``containers.place``; ``bind``: bound in a PartDesign Body) and
-    gets what the GUI adds (``NEW_OBJECT_HOOKS``)."""
+    gets what the GUI adds (``NEW_OBJECT_HOOKS``).
+
+    Parameters
+    ----------
+    doc : FreeCAD.Document
+        Where the block adds its features.
+    name : str
+        The name of the feature the block is for, checked here (``InputError`` if it is not
+        a non-empty string).
+
+    Yields
+    ------
+    add : callable
+        ``add(...) -> FreeCAD.DocumentObject``, the new recomputed feature.
+    """
     if not isinstance(name, str) or not name:
         raise InputError(f"name must be a non-empty string, got {name!r}", argument="name")
     before = {obj.Name for obj in doc.Objects}
     placed = []
 
-    def add(name, proxy_class, built, container=None, bind=True, **properties):
+    def add(name: str, proxy_class: type[PlainDataProxy], built: Any,
+            container: Optional[FreeCAD.DocumentObject] = None, bind: bool = True,
+            **properties: Any) -> FreeCAD.DocumentObject:
         obj = doc.addObject("Part::FeaturePython", name)
         proxy = proxy_class(obj)
         for prop, value in properties.items():
@@ -124,7 +162,7 @@ def adding(doc, name):
             hook(obj)
 
 
-def linked(obj, name):
+def linked(obj: FreeCAD.DocumentObject, name: str) -> Any:
     """The value of link property ``name``; ``EulerFilletError`` if it is not set."""
     value = getattr(obj, name)
     if value is None:
@@ -150,19 +188,23 @@ class PlainDataProxy:
     RENAMED = ()
     VERSION = 1
 
-    def __init__(self, obj):
+    def __init__(self, obj: FreeCAD.DocumentObject) -> None:
+        """Give ``obj`` the properties of the tables and this proxy."""
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         obj.Proxy = self
         self.saved_version = self.VERSION
 
-    def execute(self, obj):
+    def execute(self, obj: FreeCAD.DocumentObject) -> None:
+        """FreeCAD's recompute: store the result built beforehand (``adding``), else build it
+        (a ``ValueError`` is reported and marks the feature invalid)."""
         built = self.__dict__.pop("prebuilt", None)
         if built is None:
             with reported_errors(obj):
                 built = self.build(obj)
         self.store(obj, built)
 
-    def onDocumentRestored(self, obj):
+    def onDocumentRestored(self, obj: FreeCAD.DocumentObject) -> None:
+        """After a document is opened: renamed and missing properties, then ``migrate``."""
         migrated = rename_properties(obj, self.RENAMED)
         add_properties(obj, self.GROUP, self.INPUTS, self.OUTPUTS)
         for name, value in migrated.items():
@@ -172,19 +214,21 @@ class PlainDataProxy:
             self.migrate(obj, version)
         self.saved_version = self.VERSION
 
-    def migrate(self, obj, version):
+    def migrate(self, obj: FreeCAD.DocumentObject, version: int) -> None:
         """Bring the properties of a document saved at ``version`` up to date (nothing to do here)."""
 
-    def dumps(self):
+    def dumps(self) -> dict[str, Any]:
+        """The proxy's saved state: its ``Type`` and version (plain data, no pickled objects)."""
         return {"Type": self.Type, "Version": getattr(self, "saved_version", self.VERSION)}
 
-    def loads(self, state):
+    def loads(self, state: Optional[dict[str, Any]]) -> None:
+        """Restore the state ``dumps`` saved (None or a missing version: version 1)."""
         state = state or {}
         self.Type = state.get("Type", type(self).Type)
         self.saved_version = int(state.get("Version", 1))
 
-    def __getstate__(self):
+    def __getstate__(self) -> dict[str, Any]:
         return self.dumps()
 
-    def __setstate__(self, state):
+    def __setstate__(self, state: Optional[dict[str, Any]]) -> None:
         self.loads(state)

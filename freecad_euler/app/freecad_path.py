@@ -7,6 +7,8 @@ modules (Draft, PartDesign, ...) in ``<resources>/Mod``.  ``FREECAD_LIB``
 names another lib folder.
 """
 
+from __future__ import annotations
+
 import os
 import sys
 
@@ -19,8 +21,20 @@ LIB_CANDIDATES = (
 RESOURCE_CANDIDATES = ("/usr/share/freecad", "/usr/lib/freecad")
 
 
-def find_lib():
-    """FreeCAD's lib folder (the one holding ``FreeCAD.so``); ``RuntimeError`` if there is none."""
+def find_lib() -> str:
+    """FreeCAD's lib folder: the one holding ``FreeCAD.so``.
+
+    Returns
+    -------
+    str
+        The real path of ``$FREECAD_LIB`` if it is set, else of the first of
+        ``LIB_CANDIDATES`` that holds ``FreeCAD.so``.
+
+    Raises
+    ------
+    RuntimeError
+        If no such folder is found.
+    """
     env = os.environ.get("FREECAD_LIB")
     candidates = (env,) if env else LIB_CANDIDATES
     for folder in candidates:
@@ -31,7 +45,7 @@ def find_lib():
         "run `make setup` or set FREECAD_LIB" % (candidates,))
 
 
-def add_bundled_modules():
+def add_bundled_modules() -> None:
     """Append the bundled modules' Python folders to ``sys.path``: the ``Mod`` folder (for
     packages such as PartDesign), each module folder in it (for modules such as Draft) and
     ``Ext``."""
@@ -46,9 +60,19 @@ def add_bundled_modules():
         return
 
 
-def add_freecad():
-    """Put FreeCAD's lib folder first on ``sys.path`` and the bundled modules after;
-    returns the lib folder (``RuntimeError`` if FreeCAD is not found)."""
+def add_freecad() -> str:
+    """Put FreeCAD's lib folder first on ``sys.path`` and the bundled modules after.
+
+    Returns
+    -------
+    str
+        The lib folder (``find_lib``).
+
+    Raises
+    ------
+    RuntimeError
+        If FreeCAD is not found.
+    """
     lib = find_lib()
     if lib not in sys.path:
         sys.path.insert(0, lib)

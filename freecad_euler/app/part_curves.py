@@ -12,15 +12,23 @@ in linear time (``Part.Wire(edges)`` is quadratic in the edge count).
 Numbers are written as hexadecimal floats, exact and quick to format.
 """
 
+from __future__ import annotations
+
+from typing import Iterable, Optional, Sequence, Union
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 import FreeCAD
 import Part
 
-from freecad_euler.core.curves.segments import SegmentKind
+from freecad_euler.core.curves.segments import Segment, SegmentKind
+
+#: What ``_curve_key`` groups curves by: (LINE,) or (BSPLINE, degree, pole count, knots, multiplicities).
+CurveKey = tuple
 
 
-def to_vectors(points):
+def to_vectors(points: ArrayLike) -> list[FreeCAD.Vector]:
     """(k, 2) or (k, 3) array -> list of ``FreeCAD.Vector`` (z = 0 for 2D)."""
     pts = np.asarray(points, dtype=float)
     if pts.shape[1] == 2:
@@ -28,8 +36,9 @@ def to_vectors(points):
     return [FreeCAD.Vector(x, y, z) for x, y, z in pts.tolist()]
 
 
-def knots_and_mults(full_knots):
-    """Full knot vector -> (distinct knots, multiplicities)."""
+def knots_and_mults(full_knots: ArrayLike) -> tuple[list[float], list[int]]:
+    """Full knot vector (each knot repeated by its multiplicity) -> (distinct knots,
+    multiplicities), as ``Part.BSplineCurve.buildFromPolesMultsKnots`` takes them."""
     values, mults = [], []
     for knot in np.asarray(full_knots, dtype=float).tolist():
         if values and knot == values[-1]:
@@ -40,8 +49,10 @@ def knots_and_mults(full_knots):
     return values, mults
 
 
-def curve_data(segment):
-    """(degree, distinct knots, multiplicities) of a curved segment."""
+def curve_data(segment: Segment) -> tuple[int, list[float], list[int]]:
+    """(degree, distinct knots, multiplicities) of a curved segment: a Bezier segment as the
+    single span [0, 1] with end knots of multiplicity n + 1, a B-spline by its own knots;
+    ``TypeError`` for any other kind."""
     degree = int(segment.degree)
     if segment.kind == SegmentKind.BEZIER:
         return degree, [0.0, 1.0], [degree + 1, degree + 1]
@@ -50,7 +61,7 @@ def curve_data(segment):
     raise TypeError(f"unknown segment kind {segment.kind!r}")
 
 
-def segment_curve(segment):
+def segment_curve(segment: Segment) -> Union[Part.LineSegment, Part.BSplineCurve]:
     """One core segment record -> ``Part.LineSegment`` or ``Part.BSplineCurve``."""
     poles = to_vectors(segment.poles)
     if segment.kind == SegmentKind.LINE:
@@ -61,7 +72,7 @@ def segment_curve(segment):
     return curve
 
 
-def joined_curve(segments):
+def joined_curve(segments: Sequence[Segment]) -> Part.BSplineCurve:
     """Segments joined end to end -> one ``Part.BSplineCurve`` (the same curves): each raised
     to the highest degree p, their knot vectors laid one after the other, each joint a knot
     of multiplicity p (C0 in the parameter; the pieces' own G2 at the joint is kept)."""
@@ -86,18 +97,29 @@ def joined_curve(segments):
     return joined
 
 
-def segments_to_edges(segments):
+def segments_to_edges(segments: Iterable[Segment]) -> list[Part.Edge]:
     """Core segment records -> list of ``Part.Edge`` in the same order."""
     return [segment_curve(segment).toShape() for segment in segments]
 
 
-def edges_to_wire(edges, group=16):
+def edges_to_wire(edges: Iterable[Part.Edge], group: int = 16) -> Part.Wire:
     """Ordered, end-to-end edges -> one ``Part.Wire``, in the same order.
 
     ``Part.Wire(edges)`` costs quadratic time in the edge count; joining
     small wires of ``group`` edges, then wires of those, is several times
     faster for long paths and keeps the order (so the vertex order is
     reproducible).
+
+    Parameters
+    ----------
+    edges : iterable of Part.Edge
+        Each edge starting where the previous one ends.
+    group : int
+        How many edges (then wires) are joined at a time.
+
+    Returns
+    -------
+    Part.Wire
     """
     shapes = list(edges)
     while len(shapes) > group:
@@ -105,24 +127,25 @@ def edges_to_wire(edges, group=16):
     return Part.Wire(shapes)
 
 
-def _point_template(dim, count):
+def _point_template(dim: int, count: int) -> str:
     """%-template of ``count`` points: "x y z" each, z = 0 for 2D points."""
     return " ".join(["%s %s 0" if dim == 2 else "%s %s %s"] * count)
 
 
-def _hex(values):
+def _hex(values: Iterable[float]) -> tuple[str, ...]:
     """Floats -> exact hexadecimal text (read back bit for bit by OpenCASCADE)."""
     return tuple(map(float.hex, values))
 
 
-def _curve_key(segment):
+def _curve_key(segment: Segment) -> CurveKey:
+    """The record shape a segment's BRep curve text depends on (see ``CurveKey``)."""
     if segment.kind == SegmentKind.LINE:
         return (SegmentKind.LINE,)
     degree, knots, mults = curve_data(segment)
     return (SegmentKind.BSPLINE, degree, len(segment.poles), tuple(knots), tuple(mults))
 
 
-def _curve_group(key, members, dim):
+def _curve_group(key: CurveKey, members: Sequence[Segment], dim: int) -> tuple[str, list[tuple[float, float]]]:
     """BRep text of curves sharing a shape of record, and their parameter ranges."""
     if key[0] == SegmentKind.LINE:
         starts = np.array([m.poles[0] for m in members])
@@ -139,12 +162,27 @@ def _curve_group(key, members, dim):
     return "\n".join([template] * len(members)) % _hex(values), [(knots[0], knots[-1])] * len(members)
 
 
-def segments_to_brep(segments, closed, tolerance=1e-7):
+def segments_to_brep(segments: Sequence[Segment], closed: bool, tolerance: float = 1e-7) -> str:
     """Core segment records -> BRep text of one wire whose edges share their vertices.
 
     Curves are grouped by record shape and each group is formatted at once.
     Shapes are written sub-shapes first (vertices, edges, then the wire) and
     referenced by their number counted from the end, as ``BRepTools`` does.
+
+    Parameters
+    ----------
+    segments : sequence of Segment
+        The path's segments end to end, all of one dimension (2D points get z = 0).
+    closed : bool
+        Whether the last segment ends at the first one's start (the wire then reuses
+        the first vertex).
+    tolerance : float
+        The vertices' and edges' tolerance written into the text.
+
+    Returns
+    -------
+    str
+        The text for ``Part.Shape.importBrepFromString``.
     """
     count = len(segments)
     dim = segments[0].poles.shape[1]
@@ -177,8 +215,23 @@ def segments_to_brep(segments, closed, tolerance=1e-7):
             f"TShapes {total}\n{vertex_text}\n{edge_text}\n{wire_text}\n\n+1 0\n")
 
 
-def segments_to_wire(segments, closed=None):
-    """Core segment records -> one ``Part.Wire`` (closed when its ends meet)."""
+def segments_to_wire(segments: Iterable[Segment], closed: Optional[bool] = None) -> Part.Shape:
+    """Core segment records -> one wire, through ``segments_to_brep``.
+
+    Parameters
+    ----------
+    segments : iterable of Segment
+        The path's segments end to end.
+    closed : bool, optional
+        Whether the wire is closed; None: when the last segment ends exactly at the first
+        one's start.
+
+    Returns
+    -------
+    Part.Shape
+        A shape of ``ShapeType`` "Wire" (read from the BRep text, or, if that reading does
+        not give the wire of the segments, ``edges_to_wire`` of their edges).
+    """
     segments = list(segments)
     if closed is None:
         closed = bool(np.array_equal(segments[0].poles[0], segments[-1].poles[-1]))
