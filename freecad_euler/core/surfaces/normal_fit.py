@@ -1,0 +1,117 @@
+"""The unit normal of a polynomial B-spline edge, fitted as a B-spline on one common knot
+vector, so that every row of the round swept along the edge is a B-spline on those knots.
+
+Along a curved outline edge P(u) the rows of the round are the offset curves
+Q_j(u) = P(u) + d_j N(u) + z_j z (``sweep``); N = J P' / |P'| is not polynomial, so the rows are
+not B-splines.  Fitting N once, as Ñ on a knot vector K on which P is exact (P's knots, refined
+by Boehm insertion), makes every row Q~_j = P + d_j Ñ + z_j z a B-spline on K at P's degree;
+the row's distance to the exact offset is |d_j| |Ñ - N| <= across |Ñ - N|, and the swept
+surface (its section basis sums to 1 and is >= 0) is within across max |Ñ - N| of the exact
+round everywhere.
+
+The fit interpolates N, N' and N'' at both ends exactly (the first and last three poles solve
+the two 3 x 3 triangular systems of a clamped B-spline's end derivatives) and takes the inner
+poles by least squares at p + 2 Gauss-Legendre points per span.  So two rounds meeting at an
+outline vertex have the same rows there, with the same first and second u-derivatives as the
+exact offsets: the seam between them is as continuous as the exact surfaces are (G2 where the
+outline is G2, ``outline``).  Each span whose largest error, sampled at 3p + 3 points, is above
+the tolerance is halved, until every span passes.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..curves.bspline import bspline_basis
+from ..errors import InputError, NoSolutionError
+from .splines import Spline, basis_derivatives
+
+FloatArray = NDArray[np.float64]
+
+#: The most spans a fitted normal may have before the fit is given up.
+MAX_SPANS = 4096
+
+
+@dataclass(slots=True, eq=False)
+class NormalFit:
+    """The edge's curve on the fitted knots (exact), the fitted normal Ñ on the same knots and
+    degree, and the largest |Ñ - N| sampled."""
+
+    curve: Spline
+    normal: Spline
+    error: float
+
+
+def unit_normal_derivatives(curve: Spline, t: NDArray) -> list[FloatArray]:
+    """[N, N', N''] of N = J v / |v| along a polynomial curve, v = P'(t), J (x, y) -> (-y, x):
+    T' = v'/s - v (v.v')/s^3,  T'' = v''/s - 2 v' (v.v')/s^3 - v (v'.v' + v.v'')/s^3 + 3 v (v.v')^2/s^5."""
+    _, v, dv, ddv = curve.derivatives(t, 3)
+    s = np.linalg.norm(v, axis=1)[:, None]
+    vdv = np.sum(v * dv, axis=1)[:, None]
+    tangent = v / s
+    d1 = dv / s - v * vdv / s ** 3
+    d2 = (ddv / s - 2.0 * dv * vdv / s ** 3 - v * (np.sum(dv * dv, axis=1)[:, None]
+                                                  + np.sum(v * ddv, axis=1)[:, None]) / s ** 3
+          + 3.0 * v * vdv ** 2 / s ** 5)
+    return [np.column_stack([-d[:, 1], d[:, 0]]) for d in (tangent, d1, d2)]
+
+
+def _end_poles(knots: FloatArray, degree: int, at: float, values: list[FloatArray], last: bool) -> FloatArray:
+    """The three end poles whose value, first and second derivative at the end ``at`` are
+    ``values`` (a lower-triangular 3 x 3 system in the poles of a clamped B-spline)."""
+    rows = np.vstack([d[0] for d in basis_derivatives(knots, degree, np.array([at]), 2)])
+    block = rows[:, -3:][:, ::-1] if last else rows[:, :3]
+    poles = np.linalg.solve(block, np.vstack(values))
+    return poles[::-1] if last else poles
+
+
+def fit_normal(curve: Spline, tolerance: float) -> NormalFit:
+    """Fit the unit normal of a polynomial clamped B-spline ``curve`` (degree >= 2) to within
+    ``tolerance`` (|Ñ - N|, dimensionless); see the module docstring.
+
+    >>> import numpy as np
+    >>> from freecad_euler.core.surfaces.splines import Spline
+    >>> quarter = Spline(3, np.array([0.0] * 4 + [1.0] * 4), np.array([[1, 0], [1, 0.55], [0.55, 1], [0, 1.0]]))
+    >>> fit = fit_normal(quarter, 1e-9)
+    >>> bool(fit.error <= 1e-9), fit.normal.degree, len(fit.normal.knots) == len(fit.curve.knots)
+    (True, 3, True)
+    """
+    degree = curve.degree
+    if curve.weights is not None or degree < 2:
+        raise InputError(f"a fitted normal needs a polynomial curve of degree >= 2, got degree {degree}"
+                         f"{' (rational)' if curve.weights is not None else ''}", argument="profile")
+    lo, hi = curve.domain
+    ends = [unit_normal_derivatives(curve, np.array([x])) for x in (lo, hi)]
+    fitted = curve
+    gauss = np.polynomial.legendre.leggauss(degree + 2)[0]
+    check = (np.arange(3 * degree + 3) + 0.5) / (3 * degree + 3)
+    while True:
+        if len(fitted.poles) < 6:
+            fitted = fitted.refined(_midpoints(fitted.breaks))
+            continue
+        knots = fitted.knots
+        start = _end_poles(knots, degree, lo, [e[0] for e in ends[0]], False)
+        end = _end_poles(knots, degree, hi, [e[0] for e in ends[1]], True)
+        breaks = fitted.breaks
+        a, b = breaks[:-1, None], breaks[1:, None]
+        t = (0.5 * (a + b) + 0.5 * (b - a) * gauss).ravel()
+        basis = bspline_basis(knots, degree, t)
+        target = unit_normal_derivatives(fitted, t)[0] - basis[:, :3] @ start - basis[:, -3:] @ end
+        inner = np.linalg.lstsq(basis[:, 3:-3], target, rcond=None)[0] if basis.shape[1] > 6 else np.zeros((0, 2))
+        normal = Spline(degree, knots, np.vstack([start, inner, end]))
+        probe = (a + (b - a) * check).ravel()
+        gaps = np.linalg.norm(normal.points(probe) - unit_normal_derivatives(fitted, probe)[0], axis=1)
+        per_span = gaps.reshape(len(breaks) - 1, -1).max(axis=1)
+        bad = per_span > tolerance
+        if not bad.any():
+            return NormalFit(fitted, normal, float(per_span.max()))
+        if len(breaks) - 1 + int(bad.sum()) > MAX_SPANS:
+            raise NoSolutionError(f"the normal of a curved edge could not be fitted within {tolerance:.3g} "
+                                  f"on {MAX_SPANS} spans (largest error {per_span.max():.3g})")
+        fitted = fitted.refined(0.5 * (breaks[:-1] + breaks[1:])[bad])
+
+
+def _midpoints(breaks: FloatArray) -> FloatArray:
+    return 0.5 * (breaks[:-1] + breaks[1:])

@@ -1,0 +1,152 @@
+"""B-spline curve and tensor-product surface records of the swept solids, with their evaluation.
+
+A ``Spline`` is a clamped B-spline curve of degree p, knots u_0 ... u_(m+p) (full vector, ends
+repeated p + 1 times), poles P_0 ... P_(m-1) and optional weights w_i (rational, NURBS):
+
+  C(t) = sum_i w_i P_i N_(i,p)(t) / sum_i w_i N_(i,p)(t).
+
+A ``Patch`` is the tensor product S(u, s) = sum_i sum_j w_ij P_ij N_i(u) M_j(s) / sum w_ij N_i M_j:
+poles (m_u, m_s, 3), weights (m_u, m_s) or None.  These are exactly what OpenCASCADE's
+``Geom_BSplineCurve`` / ``Geom_BSplineSurface`` hold, so the App layer writes them unchanged.
+Derivatives of a rational record are those of its homogeneous form, divided out by the
+quotient rule (``rational_derivatives``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..curves.bezier import elevate_degree
+from ..curves.bspline import bspline_derivatives, insert_knot
+
+FloatArray = NDArray[np.float64]
+
+
+def basis_derivatives(knots: FloatArray, degree: int, t: ArrayLike, order: int) -> list[FloatArray]:
+    """[N(t), N'(t), ..., N^(order)(t)]: the basis functions and their derivatives, each
+    (len(t), n_poles): the derivatives of the B-spline whose poles are the identity."""
+    n_poles = len(knots) - degree - 1
+    return bspline_derivatives(np.eye(n_poles), knots, degree, t, order)
+
+
+def rational_derivatives(homogeneous: Sequence[FloatArray]) -> list[FloatArray]:
+    """Derivatives of C = A / w from those of the homogeneous curve (A, w) (last column w),
+    up to order 2: C = A / w, C' = (A' - w' C) / w, C'' = (A'' - 2 w' C' - w'' C) / w."""
+    h = [np.asarray(d, dtype=float) for d in homogeneous]
+    w = [d[..., -1:] for d in h]
+    a = [d[..., :-1] for d in h]
+    out = [a[0] / w[0]]
+    if len(h) > 1:
+        out.append((a[1] - w[1] * out[0]) / w[0])
+    if len(h) > 2:
+        out.append((a[2] - 2.0 * w[1] * out[1] - w[2] * out[0]) / w[0])
+    return out
+
+
+@dataclass(slots=True, eq=False)
+class Spline:
+    """A clamped (possibly rational) B-spline curve; see the module docstring."""
+
+    degree: int
+    knots: FloatArray
+    poles: FloatArray
+    weights: Optional[FloatArray] = None
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        return float(self.knots[self.degree]), float(self.knots[-self.degree - 1])
+
+    @property
+    def breaks(self) -> FloatArray:
+        """The distinct knots: the ends of the polynomial (or rational) pieces."""
+        return np.unique(self.knots)
+
+    def homogeneous(self) -> FloatArray:
+        """Poles (w P, w) of the homogeneous form (weights 1 for a polynomial curve)."""
+        w = np.ones(len(self.poles)) if self.weights is None else self.weights
+        return np.hstack([self.poles * w[:, None], w[:, None]])
+
+    def derivatives(self, t: ArrayLike, order: int = 2) -> list[FloatArray]:
+        """[C(t), C'(t), ..., C^(order)(t)] (order <= 2 for a rational curve)."""
+        if self.weights is None:
+            return bspline_derivatives(self.poles, self.knots, self.degree, t, order)
+        return rational_derivatives(bspline_derivatives(self.homogeneous(), self.knots, self.degree, t, order))
+
+    def points(self, t: ArrayLike) -> FloatArray:
+        return self.derivatives(t, 0)[0]
+
+    def reversed(self) -> "Spline":
+        """The same curve run backwards on the same domain: t -> a + b - t."""
+        lo, hi = self.domain
+        weights = None if self.weights is None else self.weights[::-1].copy()
+        return Spline(self.degree, (lo + hi) - self.knots[::-1], self.poles[::-1].copy(), weights)
+
+    def refined(self, new_knots: ArrayLike) -> "Spline":
+        """The same curve with the knots ``new_knots`` inserted (Boehm, exact; polynomial or rational)."""
+        poles = self.homogeneous() if self.weights is not None else self.poles
+        knots = self.knots
+        for u in np.asarray(new_knots, dtype=float):
+            poles, knots = insert_knot(poles, knots, self.degree, float(u))
+        if self.weights is None:
+            return Spline(self.degree, knots, poles)
+        return Spline(self.degree, knots, poles[:, :-1] / poles[:, -1:], poles[:, -1].copy())
+
+
+def joined_bezier(pieces: Sequence[FloatArray]) -> Spline:
+    """Bézier pieces joined end to end (piece k on [k, k + 1]) -> one clamped B-spline: each
+    raised to the highest degree p (exact), a knot of multiplicity p at every joint (the pieces'
+    own continuity across a joint is kept: the curve is the same)."""
+    degree = max(len(p) - 1 for p in pieces)
+    raised = [elevate_degree(p, degree) for p in pieces]
+    poles = np.vstack([raised[0]] + [r[1:] for r in raised[1:]])
+    inner = np.repeat(np.arange(1, len(pieces), dtype=float), degree)
+    knots = np.concatenate([np.zeros(degree + 1), inner, np.full(degree + 1, float(len(pieces)))])
+    return Spline(degree, knots, poles)
+
+
+@dataclass(slots=True, eq=False)
+class Patch:
+    """A tensor-product (possibly rational) B-spline surface; see the module docstring."""
+
+    degree_u: int
+    knots_u: FloatArray
+    degree_s: int
+    knots_s: FloatArray
+    poles: FloatArray
+    weights: Optional[FloatArray] = None
+
+    @property
+    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        return ((float(self.knots_u[self.degree_u]), float(self.knots_u[-self.degree_u - 1])),
+                (float(self.knots_s[self.degree_s]), float(self.knots_s[-self.degree_s - 1])))
+
+    def derivatives(self, u: ArrayLike, s: ArrayLike, grid: bool = False) -> dict[str, FloatArray]:
+        """S and its partial derivatives up to order 2 at the pairs (u_k, s_k), or with ``grid``
+        on the grid u x s (rows u, flattened): {"S", "Su", "Ss", "Suu", "Sus", "Sss"}, each (k, 3)."""
+        u = np.atleast_1d(np.asarray(u, dtype=float))
+        s = np.atleast_1d(np.asarray(s, dtype=float))
+        bu = basis_derivatives(self.knots_u, self.degree_u, u, 2)
+        bs = basis_derivatives(self.knots_s, self.degree_s, s, 2)
+        w = np.ones(self.poles.shape[:2]) if self.weights is None else self.weights
+        h = np.concatenate([self.poles * w[..., None], w[..., None]], axis=-1)
+        rule = "ki,lj,ijd->kld" if grid else "ki,kj,ijd->kd"
+        terms = {(a, b): np.einsum(rule, bu[a], bs[b], h, optimize=True).reshape(-1, h.shape[-1])
+                 for a in range(3) for b in range(3) if a + b <= 2}
+        along_u = rational_derivatives([terms[0, 0], terms[1, 0], terms[2, 0]])
+        along_s = rational_derivatives([terms[0, 0], terms[0, 1], terms[0, 2]])
+        point = along_u[0]
+        wgt = [terms[0, 0][:, -1:], terms[1, 0][:, -1:], terms[0, 1][:, -1:], terms[1, 1][:, -1:]]
+        mixed = (terms[1, 1][:, :-1] - wgt[1] * along_s[1] - wgt[2] * along_u[1] - wgt[3] * point) / wgt[0]
+        return {"S": point, "Su": along_u[1], "Ss": along_s[1], "Suu": along_u[2], "Sus": mixed,
+                "Sss": along_s[2]}
+
+    def points(self, u: ArrayLike, s: ArrayLike) -> FloatArray:
+        return self.derivatives(u, s)["S"]
+
+    def row(self, j: int) -> Spline:
+        """The iso-curve s = const through pole row j when that row is a boundary row (j = 0 or -1)."""
+        weights = None if self.weights is None else self.weights[:, j].copy()
+        return Spline(self.degree_u, self.knots_u, self.poles[:, j].copy(), weights)
