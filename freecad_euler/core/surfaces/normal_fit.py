@@ -15,23 +15,28 @@ poles by least squares at p + 2 Gauss-Legendre points per span.  So two rounds m
 outline vertex have the same rows there, with the same first and second u-derivatives as the
 exact offsets: the seam between them is as continuous as the exact surfaces are (G2 where the
 outline is G2, ``outline``).  Each span whose largest error, sampled at 3p + 3 points, is above
-the tolerance is halved, until every span passes.
+the tolerance is split into as many equal spans as the fit's order of convergence asks for,
+until every span passes.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..curves.bspline import bspline_basis
 from ..errors import InputError, NoSolutionError
-from .splines import Spline, basis_derivatives
+from .splines import Spline, basis_derivatives, elevated
 
 FloatArray = NDArray[np.float64]
 
 #: The most spans a fitted normal may have before the fit is given up.
 MAX_SPANS = 4096
+#: The least degree of the fit: a cubic edge is raised (exactly) to it, since the fit's error
+#: falls with the (p + 1)-th power of the span, so that far fewer spans reach the tolerance.
+MIN_FIT_DEGREE = 5
 
 
 @dataclass(slots=True, eq=False)
@@ -67,7 +72,7 @@ def _end_poles(knots: FloatArray, degree: int, at: float, values: list[FloatArra
     return poles[::-1] if last else poles
 
 
-def fit_normal(curve: Spline, tolerance: float) -> NormalFit:
+def fit_normal(curve: Spline, tolerance: float, cache: Optional[dict] = None) -> NormalFit:
     """Fit the unit normal of a polynomial clamped B-spline ``curve`` (degree >= 2) to within
     ``tolerance`` (|Ñ - N|, dimensionless); see the module docstring.
 
@@ -76,15 +81,27 @@ def fit_normal(curve: Spline, tolerance: float) -> NormalFit:
     >>> quarter = Spline(3, np.array([0.0] * 4 + [1.0] * 4), np.array([[1, 0], [1, 0.55], [0.55, 1], [0, 1.0]]))
     >>> fit = fit_normal(quarter, 1e-9)
     >>> bool(fit.error <= 1e-9), fit.normal.degree, len(fit.normal.knots) == len(fit.curve.knots)
-    (True, 3, True)
+    (True, 5, True)
     """
-    degree = curve.degree
-    if curve.weights is not None or degree < 2:
-        raise InputError(f"a fitted normal needs a polynomial curve of degree >= 2, got degree {degree}"
+    if curve.weights is not None or curve.degree < 2:
+        raise InputError(f"a fitted normal needs a polynomial curve of degree >= 2, got degree {curve.degree}"
                          f"{' (rational)' if curve.weights is not None else ''}", argument="profile")
     lo, hi = curve.domain
     ends = [unit_normal_derivatives(curve, np.array([x])) for x in (lo, hi)]
-    fitted = curve
+    frame = _Frame(curve)
+    key = None if cache is None else frame.key(curve, tolerance)
+    if key is not None and key in cache:
+        return frame.placed(cache[key], curve, ends)
+    fit = _fit(curve, tolerance, ends)
+    if key is not None:
+        cache[key] = frame.canonical(fit)
+    return fit
+
+
+def _fit(curve: Spline, tolerance: float, ends: list) -> NormalFit:
+    lo, hi = curve.domain
+    fitted = elevated(curve, max(curve.degree, MIN_FIT_DEGREE), added=1)
+    degree = fitted.degree
     gauss = np.polynomial.legendre.leggauss(degree + 2)[0]
     check = (np.arange(3 * degree + 3) + 0.5) / (3 * degree + 3)
     while True:
@@ -107,10 +124,61 @@ def fit_normal(curve: Spline, tolerance: float) -> NormalFit:
         bad = per_span > tolerance
         if not bad.any():
             return NormalFit(fitted, normal, float(per_span.max()))
-        if len(breaks) - 1 + int(bad.sum()) > MAX_SPANS:
+        if len(breaks) - 1 + len(_split_points(breaks, per_span, tolerance, degree)) > MAX_SPANS:
             raise NoSolutionError(f"the normal of a curved edge could not be fitted within {tolerance:.3g} "
                                   f"on {MAX_SPANS} spans (largest error {per_span.max():.3g})")
-        fitted = fitted.refined(0.5 * (breaks[:-1] + breaks[1:])[bad])
+        fitted = fitted.refined(_split_points(breaks, per_span, tolerance, degree))
+
+
+class _Frame:
+    """The rigid motion putting a curve's first pole at the origin and its chord along +x: fits of
+    congruent curves (the equal corners of an outline, rounded alike) are computed once, in this
+    canonical frame, and moved back; the end poles of every moved fit are solved again from the
+    curve's own end derivatives, so that the ends are exact for each curve."""
+
+    def __init__(self, curve: Spline) -> None:
+        self.origin = curve.poles[0].copy()
+        chord = curve.poles[-1] - curve.poles[0]
+        if not np.any(chord):
+            chord = curve.poles[1] - curve.poles[0]
+        c, s = chord / np.linalg.norm(chord)
+        self.rotation = np.array([[c, -s], [s, c]])       # canonical -> world: R @ x
+
+    def key(self, curve: Spline, tolerance: float) -> tuple:
+        canon = (curve.poles - self.origin) @ self.rotation
+        scale = float(np.abs(canon).max())
+        knots = (curve.knots - curve.knots[0]) / (curve.knots[-1] - curve.knots[0])
+        return (curve.degree, float(tolerance), float(np.round(scale, 12)), float(np.round(curve.knots[-1] - curve.knots[0], 12)),
+                tuple(np.round(knots, 12)), tuple(np.round(canon / scale, 10).ravel()))
+
+    def canonical(self, fit: NormalFit) -> NormalFit:
+        shift = fit.curve.knots[0]
+        curve = Spline(fit.curve.degree, fit.curve.knots - shift, (fit.curve.poles - self.origin) @ self.rotation)
+        normal = Spline(fit.normal.degree, fit.normal.knots - shift, fit.normal.poles @ self.rotation)
+        return NormalFit(curve, normal, fit.error)
+
+    def placed(self, canon: NormalFit, curve: Spline, ends: list) -> NormalFit:
+        knots = canon.curve.knots + curve.knots[0]
+        poles = self.origin + canon.curve.poles @ self.rotation.T
+        poles[0], poles[-1] = curve.poles[0], curve.poles[-1]
+        normal = canon.normal.poles @ self.rotation.T
+        lo, hi = curve.domain
+        degree = canon.normal.degree
+        normal[:3] = _end_poles(knots, degree, lo, [e[0] for e in ends[0]], False)
+        normal[-3:] = _end_poles(knots, degree, hi, [e[0] for e in ends[1]], True)
+        return NormalFit(Spline(degree, knots, poles), Spline(degree, knots, normal), canon.error)
+
+
+def _split_points(breaks: FloatArray, errors: FloatArray, tolerance: float, degree: int) -> FloatArray:
+    """New knots splitting each span over the tolerance into k equal spans, k from the fit's
+    order of convergence: the error falls like h^(p+1), so k = ceil((error / tolerance)^(1/(p+1)))
+    (at least 2), with 20% to spare."""
+    points = []
+    for a, b, error in zip(breaks[:-1], breaks[1:], errors):
+        if error > tolerance:
+            k = max(2, int(np.ceil(1.2 * (error / tolerance) ** (1.0 / (degree + 1)))))
+            points.append(a + (b - a) * np.arange(1, k) / k)
+    return np.concatenate(points) if points else np.zeros(0)
 
 
 def _midpoints(breaks: FloatArray) -> FloatArray:

@@ -33,6 +33,8 @@ TANGENT_TOLERANCE = 1e-7
 GAP_TOLERANCE = 1e-7
 #: A joint is G2 when its curvature jump times the loop's size is at most this.
 CURVATURE_TOLERANCE = 1e-5
+#: The largest turning of one arc span (rad): longer arcs are split (``arc_edges``).
+MAX_ARC_SWEEP = 2.0 * math.pi / 3.0
 #: Curvature samples per polynomial piece when the largest curvature of a curve is searched.
 CURVATURE_SAMPLES = 64
 
@@ -96,34 +98,49 @@ def line_edge(start: ArrayLike, end: ArrayLike, label: str = "") -> OutlineEdge:
 
 def arc_spline(center: ArrayLike, radius: float, start_angle: float, sweep: float) -> Spline:
     """The arc of the circle (center, radius) from start_angle turning by sweep (signed, rad,
-    |sweep| <= 2 pi) as a rational quadratic B-spline, exactly: k = ceil(|sweep| / (pi/2)) pieces
-    of equal turning delta, middle poles at radius / cos(delta/2) with weight cos(delta/2),
-    double knots between the pieces; the parameter is the turned angle, on [0, |sweep|]."""
-    count = max(1, math.ceil(abs(sweep) / (0.5 * math.pi) - 1e-12))
-    delta = sweep / count
-    angles = start_angle + delta * np.arange(2 * count + 1) / 2.0
-    scale = np.ones(2 * count + 1)
-    scale[1::2] = 1.0 / math.cos(0.5 * delta)
+    0 < |sweep| <= MAX_ARC_SWEEP) as one rational quadratic span, exactly: the middle pole at
+    radius / cos(sweep/2) on the bisecting ray with weight cos(sweep/2); the parameter runs over
+    [0, |sweep|].  One span: a curve with inner knots of multiplicity 2 would be flagged C0."""
+    if not 0.0 < abs(sweep) <= MAX_ARC_SWEEP * (1.0 + 1e-12):
+        raise InputError(f"an arc span turns by 0 < |sweep| <= {MAX_ARC_SWEEP:.6g}, got {sweep!r}", argument="sweep")
+    half = 0.5 * sweep
+    angles = start_angle + np.array([0.0, half, sweep])
+    scale = np.array([1.0, 1.0 / math.cos(half), 1.0])
     poles = np.asarray(center, dtype=float) + radius * scale[:, None] * np.column_stack([np.cos(angles),
                                                                                          np.sin(angles)])
-    weights = np.ones(2 * count + 1)
-    weights[1::2] = math.cos(0.5 * delta)
-    step = abs(delta)
-    inner = np.repeat(step * np.arange(1, count), 2)
-    knots = np.concatenate([[0.0] * 3, inner, [step * count] * 3])
-    return Spline(2, knots, poles, weights)
+    knots = np.array([0.0] * 3 + [abs(sweep)] * 3)
+    return Spline(2, knots, poles, np.array([1.0, math.cos(half), 1.0]))
 
 
-def arc_edge(center: ArrayLike, radius: float, start_angle: float, sweep: float, label: str = "") -> OutlineEdge:
-    """An arc edge (see arc_spline): counter-clockwise for sweep > 0."""
-    curve = arc_spline(center, radius, start_angle, sweep)
-    return OutlineEdge(EdgeKind.ARC, curve, label, np.asarray(center, dtype=float), float(radius))
+def arc_edges(center: ArrayLike, radius: float, start_angle: float, sweep: float, label: str = "") -> list[OutlineEdge]:
+    """An arc (counter-clockwise for sweep > 0; |sweep| <= 2 pi) as edges of equal turning, each
+    one span of arc_spline (k = ceil(|sweep| / MAX_ARC_SWEEP) of them, all named ``label``)."""
+    count = max(1, math.ceil(abs(sweep) / MAX_ARC_SWEEP - 1e-12))
+    step = sweep / count
+    return [OutlineEdge(EdgeKind.ARC, arc_spline(center, radius, start_angle + k * step, step), label,
+                        np.asarray(center, dtype=float), float(radius)) for k in range(count)]
 
 
-def curve_edge(poles: ArrayLike, knots: ArrayLike, degree: int, label: str = "") -> OutlineEdge:
-    """A polynomial B-spline edge (clamped knots; a Bézier curve has knots [0]*(p+1) + [1]*(p+1))."""
-    return OutlineEdge(EdgeKind.CURVE, Spline(int(degree), np.asarray(knots, dtype=float),
-                                              np.asarray(poles, dtype=float)), label)
+def curve_edges(poles: ArrayLike, knots: ArrayLike, degree: int, label: str = "") -> list[OutlineEdge]:
+    """A polynomial B-spline edge (clamped knots; a Bézier curve has knots [0]*(p+1) + [1]*(p+1))
+    as edges split at its inner knots of full multiplicity p (C0 in the parameter, such as the
+    triple knot of an asymmetric Euler B-spline fillet): each piece is C1 or better inside, what
+    OpenCASCADE's checks and the normal fit need; the joints are checked as the loop's."""
+    curve = Spline(int(degree), np.asarray(knots, dtype=float), np.asarray(poles, dtype=float))
+    pieces = []
+    lo, hi = curve.domain
+    while True:
+        values, counts = np.unique(curve.knots, return_counts=True)
+        inner = [u for u, c in zip(values, counts) if lo < u < hi and c >= curve.degree]
+        if not inner:
+            break
+        p = curve.degree
+        k = int(np.searchsorted(curve.knots, inner[0], side="left")) - 1     # the joint's pole
+        pieces.append(Spline(p, np.append(curve.knots[:k + p + 1], inner[0]), curve.poles[:k + 1].copy()))
+        curve = Spline(p, np.insert(curve.knots[k + 1:], 0, inner[0]), curve.poles[k:].copy())
+        lo = inner[0]
+    pieces.append(curve)
+    return [OutlineEdge(EdgeKind.CURVE, piece, label) for piece in pieces]
 
 
 def segment_edges(segments: Sequence[object], label: str = "") -> list[OutlineEdge]:
@@ -135,9 +152,9 @@ def segment_edges(segments: Sequence[object], label: str = "") -> list[OutlineEd
             edges.append(line_edge(segment.poles[0], segment.poles[-1], name))
         elif segment.knots is None:
             degree = len(segment.poles) - 1
-            edges.append(curve_edge(segment.poles, [0.0] * (degree + 1) + [1.0] * (degree + 1), degree, name))
+            edges += curve_edges(segment.poles, [0.0] * (degree + 1) + [1.0] * (degree + 1), degree, name)
         else:
-            edges.append(curve_edge(segment.poles, segment.knots, segment.degree, name))
+            edges += curve_edges(segment.poles, segment.knots, segment.degree, name)
     return edges
 
 

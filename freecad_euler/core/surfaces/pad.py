@@ -66,11 +66,14 @@ class PadSurfaces:
     """All surfaces of a rounded pad (see the module docstring) and its exact volume (V1)."""
 
     loops: list[Loop]
+    sweeps: list[list[EdgeSweep]]
     length: float
     top: PadSide
     bottom: PadSide
     walls: list[list[Optional[Patch]]]
     fit_error: float
+    low: float
+    high: float
     volume: float
 
 
@@ -90,9 +93,9 @@ def rounded_pad(loops: Sequence[Loop], length: float, *, top: object = 0.0, bott
     the tightest convex curvature of an edge, 1 - kappa across < CONVEX_MARGIN (NoSolutionError
     naming the edge), and sizes the 2D corner refuses (its errors, within "top" / "bottom").
 
-    >>> from freecad_euler.core.surfaces.outline import arc_edge, outline_loop
+    >>> from freecad_euler.core.surfaces.outline import arc_edges, outline_loop
     >>> import math
-    >>> disc = outline_loop([arc_edge((0.0, 0.0), 10.0, 0.0, math.pi), arc_edge((0.0, 0.0), 10.0, math.pi, math.pi)])
+    >>> disc = outline_loop(arc_edges((0.0, 0.0), 10.0, 0.0, 2 * math.pi))
     >>> pad = rounded_pad([disc], 5.0, top=2.0, method="bezier")
     >>> bool(abs(pad.volume - (math.pi * 100 * 5 - pad.top.section.area * 20 * math.pi
     ...                         + pad.top.section.moment * 2 * math.pi)) < 1e-9)
@@ -118,14 +121,15 @@ def rounded_pad(loops: Sequence[Loop], length: float, *, top: object = 0.0, bott
     size = max(loop.size for loop in loops)
     _check_convex(loops, sizes)
     tolerance = FIT_TOLERANCE * size / across if across else FIT_TOLERANCE
-    sweeps = [[edge_sweep(edge, tolerance) for edge in loop.edges] for loop in loops]
+    cache: dict = {}
+    sweeps = [[edge_sweep(edge, tolerance, cache) for edge in loop.edges] for loop in loops]
     fit_error = across * max(s.error for row in sweeps for s in row)
     low, high = downs["bottom"], length - downs["top"]
     has_wall = high - low > 1e-12 * length
     walls = [[wall_patch(s, low, high) if has_wall else None for s in row] for row in sweeps]
     top_side = _side(sweeps, sections["top"], length, 1.0)
     bottom_side = _side(sweeps, sections["bottom"], 0.0, -1.0)
-    return PadSurfaces(list(loops), length, top_side, bottom_side, walls, fit_error,
+    return PadSurfaces(list(loops), sweeps, length, top_side, bottom_side, walls, fit_error, low, high,
                        pad_volume(loops, length, sections["top"], sections["bottom"]))
 
 

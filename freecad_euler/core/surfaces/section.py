@@ -13,7 +13,8 @@ the same turning: a number s is the symmetric fillet (across = down = s), a pair
 setbacks (L_in, L_out) are (down, across): A-B runs down the wall).
 
 Its pieces (two Bézier halves, or one cubic B-spline) are written as one clamped B-spline
-(``splines.joined_bezier``) with poles (d_j, e_j).  The first three poles lie on the wall
+(``splines.joined``) with poles (d_j, e_j), C1 in its parameter at the halves' joint
+(``splines.smooth_joints``).  The first three poles lie on the wall
 (d = 0) and the last three on the cap (e = 0): the curve's ends have zero curvature (§2.1:
 theta_1 = 0; §2.2: P_0, P_1, P_2 collinear, eq. 9), which is what makes the swept round G2 to
 the wall and the cap (``sweep``).
@@ -41,7 +42,7 @@ from ..curves.segments import SegmentKind
 from ..errors import InputError
 from ..fillets.corner import corner_fillet
 from ..methods import MethodLike, method_of
-from .splines import Spline, joined_bezier
+from .splines import Spline, bezier_spline, joined, smooth_joints
 
 FloatArray = NDArray[np.float64]
 SizeLike = Union[float, tuple[float, float]]
@@ -106,8 +107,9 @@ def round_section(method: MethodLike, across: float, down: float, *,
         (piece,) = pieces
         curve = Spline(piece.degree, np.asarray(piece.knots, dtype=float), np.array(piece.poles, dtype=float))
     else:
-        curve = joined_bezier([np.asarray(p.poles, dtype=float) for p in pieces])
+        curve = joined([bezier_spline(p.poles) for p in pieces])
     _snap_ends(curve.poles, across, down)
+    curve = smooth_joints(curve)
     area, moment = section_integrals(curve)
     return RoundSection(curve, float(across), float(down), fillet.polygon_size, fillet.polygon_size_out,
                         area, moment, 1.0 / abs(fillet.max_curvature))

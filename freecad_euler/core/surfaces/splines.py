@@ -19,8 +19,8 @@ from typing import Optional, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..curves.bezier import elevate_degree
-from ..curves.bspline import bspline_derivatives, insert_knot
+from ..curves.bspline import bspline_basis, bspline_derivatives, insert_knot
+from ..errors import InputError
 
 FloatArray = NDArray[np.float64]
 
@@ -95,16 +95,88 @@ class Spline:
         return Spline(self.degree, knots, poles[:, :-1] / poles[:, -1:], poles[:, -1].copy())
 
 
-def joined_bezier(pieces: Sequence[FloatArray]) -> Spline:
-    """Bézier pieces joined end to end (piece k on [k, k + 1]) -> one clamped B-spline: each
-    raised to the highest degree p (exact), a knot of multiplicity p at every joint (the pieces'
-    own continuity across a joint is kept: the curve is the same)."""
-    degree = max(len(p) - 1 for p in pieces)
-    raised = [elevate_degree(p, degree) for p in pieces]
-    poles = np.vstack([raised[0]] + [r[1:] for r in raised[1:]])
-    inner = np.repeat(np.arange(1, len(pieces), dtype=float), degree)
-    knots = np.concatenate([np.zeros(degree + 1), inner, np.full(degree + 1, float(len(pieces)))])
+def bezier_spline(poles: ArrayLike) -> Spline:
+    """A Bézier curve as the one-span clamped B-spline on [0, 1]."""
+    poles = np.asarray(poles, dtype=float)
+    degree = len(poles) - 1
+    return Spline(degree, np.array([0.0] * (degree + 1) + [1.0] * (degree + 1)), poles.copy())
+
+
+def elevated(curve: Spline, degree: int, added: int = 0) -> Spline:
+    """The polynomial curve at a degree p' >= p on its knots with every inner multiplicity m raised
+    to min(m + p' - p + added, p' - 1): the curve is C^(p-m) at the knot, so it lies in that space
+    (for added >= 0 and m <= p - 1) and the least-squares fit of its points at p' + 1
+    Gauss-Legendre nodes per span gives its poles there exactly, to rounding (the system is
+    consistent and of full rank).  ``added`` > 0 leaves room for curves one order less smooth
+    than this one on the same knots (``normal_fit``)."""
+    extra = degree - curve.degree
+    if extra == 0 and added == 0:
+        return curve
+    values, counts = np.unique(curve.knots, return_counts=True)
+    counts[1:-1] = np.minimum(counts[1:-1] + extra + added, degree - 1)
+    counts[[0, -1]] = degree + 1
+    knots = np.repeat(values, counts)
+    nodes = np.polynomial.legendre.leggauss(degree + 1)[0]
+    a, b = values[:-1, None], values[1:, None]
+    t = (0.5 * (a + b) + 0.5 * (b - a) * nodes).ravel()
+    poles = np.linalg.lstsq(bspline_basis(knots, degree, t), curve.points(t), rcond=None)[0]
+    poles[0], poles[-1] = curve.poles[0], curve.poles[-1]
     return Spline(degree, knots, poles)
+
+
+def joined(curves: Sequence[Spline]) -> Spline:
+    """Polynomial curves joined end to end -> one clamped B-spline: each raised to the highest
+    degree p (``elevated``; exact), laid one after the other in the parameter, each joint a knot of
+    multiplicity p (C0 in the parameter: the curve is the same; ``smooth_joints`` makes the
+    tangent-continuous joints C1)."""
+    degree = max(c.degree for c in curves)
+    raised = [c if c.degree == degree else elevated(c, degree) for c in curves]
+    knots = [raised[0].knots[:-1]]
+    poles = [raised[0].poles]
+    end = float(raised[0].knots[-1])
+    for curve in raised[1:]:
+        shifted = curve.knots - curve.knots[0] + end
+        knots.append(shifted[degree + 1:-1])
+        poles.append(curve.poles[1:])
+        end = float(shifted[-1])
+    knots.append([end])
+    return Spline(degree, np.concatenate(knots), np.vstack(poles))
+
+
+def smooth_joints(spline: Spline, tolerance: float = 1e-9) -> Spline:
+    """The same curve with every interior knot of full multiplicity p (a C0 joint in the
+    parameter) where the tangent directions meet within ``tolerance`` rad (a G1 joint) made
+    a knot of multiplicity p - 1 (C1): the knots after the joint are scaled about it so that the
+    one-sided derivatives p (P_k - P_(k-1)) / (u - u_left) and p (P_(k+1) - P_k) / (u_right - u)
+    are equal, which puts the joint pole P_k on the segment P_(k-1) P_(k+1) in the ratio of the
+    spans, and the knot is then removed once by dropping P_k (the inverse of Boehm's insertion,
+    which adds exactly that pole).  Polynomial curves only; OpenCASCADE's checks refuse
+    C0-flagged curves and surfaces."""
+    knots, poles, p = spline.knots.copy(), spline.poles.copy(), spline.degree
+    if spline.weights is not None or p < 2:
+        return spline
+    lo, hi = spline.domain
+    while True:
+        values, counts = np.unique(knots, return_counts=True)
+        inner = [(u, c) for u, c in zip(values, counts) if lo < u < hi and c >= p]
+        joint = next(((u, c) for u, c in inner if c == p), None)
+        if joint is None:
+            return Spline(p, knots, poles)
+        u = joint[0]
+        k = int(np.searchsorted(knots, u, side="left")) - 1    # pole k is the joint point
+        left, right = poles[k] - poles[k - 1], poles[k + 1] - poles[k]
+        lengths = float(np.linalg.norm(left) * np.linalg.norm(right))
+        sine = abs(float(left[0] * right[1] - left[1] * right[0])) / lengths if len(left) == 2 else \
+            float(np.linalg.norm(np.cross(left, right))) / lengths
+        if float(left @ right) <= 0.0 or sine > tolerance:
+            raise InputError(f"the curve has a sharp corner inside it (at its parameter {u!r}): round it first",
+                             argument="profile")
+        u_left, u_right = knots[k], knots[k + p + 1]
+        scale = float(np.linalg.norm(right) * (u - u_left) / (np.linalg.norm(left) * (u_right - u)))
+        knots = np.where(knots > u, u + (knots - u) * scale, knots)
+        hi = float(knots[-1])
+        poles = np.delete(poles, k, axis=0)
+        knots = np.delete(knots, k + 1)
 
 
 @dataclass(slots=True, eq=False)

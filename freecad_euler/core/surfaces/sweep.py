@@ -60,26 +60,42 @@ class EdgeSweep:
     normal: Optional[Spline] = None
     error: float = 0.0
 
-    def row(self, d: float, z: float) -> Spline:
-        """Q(u) = P(u) + d N(u) + z z, as a 3D spline on the base's knots (R1)."""
-        base = self.base
-        if self.edge.kind == EdgeKind.LINE:
+    def rows(self, d: NDArray, z: NDArray) -> FloatArray:
+        """The poles (m_u, len(d), 3) of the rows Q_j(u) = P(u) + d_j N(u) + z_j z on the base's
+        knots (R1), all at once."""
+        base, kind = self.base, self.edge.kind
+        d = np.asarray(d, dtype=float)
+        if kind == EdgeKind.LINE:
             normal = self.edge.frames(np.array(base.domain[:1]))[1][0]
-            planar = base.poles + d * normal
-        elif self.edge.kind == EdgeKind.ARC:
+            planar = base.poles[:, None, :] + d[None, :, None] * normal
+        elif kind == EdgeKind.ARC:
             kappa = float(self.edge.frames(np.array(base.domain[:1]))[2][0])
-            planar = self.edge.center + (1.0 - kappa * d) * (base.poles - self.edge.center)
+            center = self.edge.center
+            planar = center + (1.0 - kappa * d)[None, :, None] * (base.poles - center)[:, None, :]
         else:
-            planar = base.poles + d * self.normal.poles
-        poles = np.column_stack([planar, np.full(len(planar), float(z))])
-        return Spline(base.degree, base.knots, poles, base.weights)
+            planar = base.poles[:, None, :] + d[None, :, None] * self.normal.poles[:, None, :]
+        heights = np.broadcast_to(np.asarray(z, dtype=float), d.shape)
+        return np.concatenate([planar, np.broadcast_to(heights[None, :, None], planar.shape[:2] + (1,))], axis=2)
+
+    def row(self, d: float, z: float) -> Spline:
+        """One row Q(u) as a 3D spline on the base's knots."""
+        return Spline(self.base.degree, self.base.knots, self.rows(np.array([d]), np.array([z]))[:, 0],
+                      self.base.weights)
+
+    def section_at_start(self, section: RoundSection, corner: float, sense: float) -> Spline:
+        """The round's section standing at the edge's start, as a 3D curve: the poles Q_j(u_0).
+        The round along a line is its extrusion along the line, along an arc its revolution about
+        the circle's axis (R1)."""
+        poles = self.rows(section.curve.poles[:, 0], section.heights(corner, sense))[0]
+        return Spline(section.curve.degree, section.curve.knots, poles)
 
 
-def edge_sweep(edge: OutlineEdge, tolerance: float) -> EdgeSweep:
-    """The EdgeSweep of an edge; a curved edge's normal fitted within ``tolerance`` (|Ñ - N|)."""
+def edge_sweep(edge: OutlineEdge, tolerance: float, cache: Optional[dict] = None) -> EdgeSweep:
+    """The EdgeSweep of an edge; a curved edge's normal fitted within ``tolerance`` (|Ñ - N|),
+    once for congruent edges sharing the ``cache`` (``normal_fit.fit_normal``)."""
     if edge.kind != EdgeKind.CURVE:
         return EdgeSweep(edge, edge.curve)
-    fit = fit_normal(edge.curve, tolerance)
+    fit = fit_normal(edge.curve, tolerance, cache)
     return EdgeSweep(edge, fit.curve, fit.normal, fit.error)
 
 
@@ -87,16 +103,13 @@ def round_patch(sweep: EdgeSweep, section: RoundSection, corner: float, sense: f
     """The round along the edge (R1): u along the edge, s along the section from the wall to the
     cap; the cap at height ``corner``, sense +1 for a top round (the material below), -1 for a
     bottom round."""
-    heights = section.heights(corner, sense)
-    rows = [sweep.row(d, z) for d, z in zip(section.curve.poles[:, 0], heights)]
-    poles = np.stack([r.poles for r in rows], axis=1)
-    weights = None if sweep.base.weights is None else np.repeat(sweep.base.weights[:, None], len(rows), axis=1)
+    poles = sweep.rows(section.curve.poles[:, 0], section.heights(corner, sense))
+    weights = None if sweep.base.weights is None else np.repeat(sweep.base.weights[:, None], poles.shape[1], axis=1)
     return Patch(sweep.base.degree, sweep.base.knots, section.curve.degree, section.curve.knots, poles, weights)
 
 
 def wall_patch(sweep: EdgeSweep, low: float, high: float) -> Patch:
     """The wall: the edge extruded from z = low to z = high (degree 1 in s, s = z)."""
-    rows = [sweep.row(0.0, low), sweep.row(0.0, high)]
+    poles = sweep.rows(np.zeros(2), np.array([low, high]))
     weights = None if sweep.base.weights is None else np.repeat(sweep.base.weights[:, None], 2, axis=1)
-    return Patch(sweep.base.degree, sweep.base.knots, 1, np.array([low, low, high, high]),
-                 np.stack([r.poles for r in rows], axis=1), weights)
+    return Patch(sweep.base.degree, sweep.base.knots, 1, np.array([low, low, high, high]), poles, weights)

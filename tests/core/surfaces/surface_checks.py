@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from freecad_euler.core import fillet_polyline
-from freecad_euler.core.surfaces.outline import arc_edge, line_edge, oriented, outline_loop, segment_edges
+from freecad_euler.core.surfaces.outline import arc_edges, line_edge, oriented, outline_loop, segment_edges
 
 GAUSS = np.polynomial.legendre.leggauss(16)
 
@@ -22,14 +22,14 @@ def stadium(length=30.0, radius=8.0, outer=True, center=(0.0, 0.0)):
     """A line-arc slot: two lines, two half circles (G1 at the four seams)."""
     cx, cy = center
     edges = [line_edge((cx, cy - radius), (cx + length, cy - radius), "Edge1"),
-             arc_edge((cx + length, cy), radius, -0.5 * math.pi, math.pi, "Edge2"),
+             *arc_edges((cx + length, cy), radius, -0.5 * math.pi, math.pi, "Edge2"),
              line_edge((cx + length, cy + radius), (cx, cy + radius), "Edge3"),
-             arc_edge((cx, cy), radius, 0.5 * math.pi, math.pi, "Edge4")]
+             *arc_edges((cx, cy), radius, 0.5 * math.pi, math.pi, "Edge4")]
     return outline_loop(oriented(edges, outer), "slot")
 
 
 def circle(center, radius, outer):
-    edges = [arc_edge(center, radius, 0.0, math.pi, "Edge1"), arc_edge(center, radius, math.pi, math.pi, "Edge2")]
+    edges = arc_edges(center, radius, 0.0, 2 * math.pi, "Edge1")
     return outline_loop(oriented(edges, outer), "circle")
 
 

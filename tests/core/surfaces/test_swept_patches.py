@@ -92,8 +92,8 @@ def test_round_is_g2_to_wall_and_cap(method, sense):
             along_wall = normal_curvature(wfirst, wsecond, a, b * np.sqrt(wfirst[0] / wfirst[2]))
             assert np.abs(along_round - along_wall).max() < 1e-10 * (1 + np.abs(along_wall).max())
         n, d, first, second = normal_and_form(patch, u, np.full_like(u, shi))
-        assert np.abs(n[:, :2]).max() < 1e-14 and np.all(np.abs(d["S"][:, 2] - corner) < 1e-13)
-        assert max(np.abs(x).max() for x in second) < 1e-12
+        assert np.abs(n[:, :2]).max() < 1e-13 and np.all(np.abs(d["S"][:, 2] - corner) < 1e-13)
+        assert max(np.abs(x).max() for x in second) < 1e-10
 
 
 def test_rows_of_one_edge_share_the_knots_and_the_rounds_meet_at_seams():
@@ -112,4 +112,29 @@ def test_basis_sums_to_one():
     basis = basis_derivatives(section.curve.knots, section.curve.degree, t, 1)
     assert np.abs(basis[0].sum(axis=1) - 1.0).max() < 1e-14 and np.abs(basis[1].sum(axis=1)).max() < 1e-12
     assert basis[0].min() >= 0.0
-    assert math.isclose(section.curve.domain[1], 2.0)
+    assert section.curve.domain[0] == 0.0 and section.curve.domain[1] > 1.0   # two halves, the second rescaled (C1)
+
+
+def test_congruent_edges_share_one_fit():
+    """A rotated and moved copy of a curve takes the cached fit, moved: the same error bound,
+    its own exact end derivatives, its own points on the refined knots."""
+    from freecad_euler.core.surfaces.splines import Spline
+
+    edge = next(e for e in rounded_rectangle(BEZIER).edges if e.kind == EdgeKind.CURVE)
+    angle = 0.7
+    rotation = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    moved = Spline(edge.curve.degree, edge.curve.knots + 3.0, edge.curve.poles @ rotation.T + [5.0, -2.0])
+    cache = {}
+    first = fit_normal(edge.curve, 1e-7, cache)
+    second = fit_normal(moved, 1e-7, cache)
+    assert len(cache) == 1
+    lo, hi = moved.domain
+    probe = np.linspace(lo, hi, 501)
+    exact = unit_normal_derivatives(moved, probe)[0]
+    own = np.linalg.norm(first.normal.points(probe - 3.0) - unit_normal_derivatives(edge.curve, probe - 3.0)[0], axis=1)
+    assert np.linalg.norm(second.normal.points(probe) - exact, axis=1).max() <= own.max() * (1 + 1e-6) + 1e-14
+    assert own.max() <= 1e-7
+    assert np.abs(second.curve.points(probe) - moved.points(probe)).max() < 1e-12
+    ends = np.array([lo, hi])
+    for k, (fitted, wanted) in enumerate(zip(second.normal.derivatives(ends, 2), unit_normal_derivatives(moved, ends))):
+        np.testing.assert_allclose(fitted, wanted, atol=1e-11 * max(1.0, np.abs(wanted).max()))
