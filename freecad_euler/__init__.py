@@ -13,7 +13,8 @@ and ``import freecad_euler.core`` keep working without FreeCAD.
 
 __version__ = "0.1.0"
 
-_LAZY_API = ("make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile")
+_LAZY_API = ("make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile", "make_rounded_pad",
+             "edge_continuity")
 
 __all__ = ["__version__", *_LAZY_API]
 

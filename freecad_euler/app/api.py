@@ -17,8 +17,11 @@ from freecad_euler.app.fillet_feature import EulerFillet, corner_size_properties
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, check_polygon_sizes, method_of
 from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
+from freecad_euler.app import continuity as _continuity
+from freecad_euler.app.pad_feature import make_pad
 
-__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile"]
+__all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile", "make_rounded_pad",
+           "edge_continuity"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
@@ -94,3 +97,86 @@ def _comb(link, samples=DEFAULT_SAMPLES, scale=0.0, reverse=False):
     samples, scale = check_comb_options(samples, scale)
     built = comb_drawing(source_edges(link), samples=samples, scale=scale, reverse=reverse)
     return built, dict(Source=link, Samples=samples, Scale=scale, Reverse=bool(reverse))
+
+
+def make_rounded_pad(profile, *, length, top=0.0, bottom=0.0, method="Bezier", container=None, name="EulerPad"):
+    """Add a parametric pad of ``profile`` with G2 Euler rounds on its top and bottom outlines.
+
+    Parameters
+    ----------
+    profile : DocumentObject
+        A sketch (every wire: holes are rounded too), a feature whose shape is a closed planar
+        wire or face, or an ``EulerFillet`` (its rounded outline).  The outline must be
+        tangent-continuous: a sharp corner is refused, naming its vertex (round it first).
+    length : float
+        The pad's height along the profile's normal, > 0.
+    top, bottom : float or (float, float)
+        The round of the top / bottom outline: 0 for a sharp edge, a setback s (the Euler
+        fillet of the right angle between wall and cap with setback s on both), or a pair
+        (across, down): s across the cap and down the wall (asymmetric, within the reachable
+        range of the 2D corner).  ``down_top + down_bottom`` must not exceed ``length``, and
+        ``across`` must stay below the outline's tightest convex radius of curvature.
+    method : {"Bezier", "BSpline"}
+        The section: two Euler Bézier halves or one cubic Euler B-spline.
+    container : PartDesign Body or App::Part, optional
+        In a Body (also the Body of a profile inside one) the pad is an additive PartDesign
+        feature and becomes the Body's tip; elsewhere it is a ``Part::FeaturePython``.
+    name : str
+        The new object's name.
+
+    Returns
+    -------
+    DocumentObject
+        The ``EulerPad`` feature.  Its recompute checks the solid (``isValid``,
+        ``check(True)``); ``ExactVolume`` is the exact integral of the swept section.
+
+    Raises
+    ------
+    EulerFilletError
+        ``InputError`` for bad arguments (a sharp profile, rounds longer than the pad),
+        ``NoSolutionError`` for a round that does not fit; the document is left as it was.
+
+    Examples
+    --------
+    >>> import FreeCAD, Part, freecad_euler
+    >>> doc = FreeCAD.newDocument()
+    >>> square = doc.addObject("Part::Feature", "Square")
+    >>> square.Shape = Part.makePolygon([FreeCAD.Vector(x, y, 0) for x, y in
+    ...                                  [(0, 0), (40, 0), (40, 30), (0, 30), (0, 0)]])
+    >>> outline = freecad_euler.make_fillet(square, size=6.0, comb=False)
+    >>> pad = freecad_euler.make_rounded_pad(outline, length=10.0, top=2.0, bottom=1.0)
+    >>> pad.Shape.isValid(), abs(pad.Shape.Volume - pad.ExactVolume) < 1e-3 * pad.ExactVolume
+    (True, True)
+    """
+    return make_pad(profile, length=length, top=top, bottom=bottom, method=method, container=container, name=name)
+
+
+def edge_continuity(shape, **tolerances):
+    """The continuity across every edge of ``shape`` shared by two faces, measured from the faces.
+
+    Parameters
+    ----------
+    shape : Part.Shape or DocumentObject
+        Any solid or shell (an object: its ``Shape``), PartDesign's fillets included.
+    **tolerances
+        ``samples`` (9 points per edge), ``angle_tolerance`` (1e-7 rad),
+        ``curvature_tolerance`` (1e-5: the curvature jump times the shape's size),
+        ``gap_tolerance`` (1e-7 times the size).
+
+    Returns
+    -------
+    list of EdgeContinuity
+        Per edge: ``edge`` ("Edge5"), ``faces``, ``continuity`` ("G2", "G1", "G0" or "gap"),
+        ``gap``, ``angle`` (rad), ``jump_across`` and ``jump_along`` (the jumps of the normal
+        curvature across and along the edge, 1/mm).  See ``freecad_euler.app.continuity``.
+
+    Examples
+    --------
+    >>> import Part, freecad_euler
+    >>> box = Part.makeBox(10, 10, 10)
+    >>> rounded = box.makeFillet(2.0, [e for e in box.Edges if e.BoundBox.ZMin > 9.9])
+    >>> record = max(freecad_euler.edge_continuity(rounded), key=lambda r: r.jump_across)
+    >>> record.continuity, round(record.jump_across, 9)
+    ('G1', 0.5)
+    """
+    return _continuity.edge_continuity(getattr(shape, "Shape", shape), **tolerances)

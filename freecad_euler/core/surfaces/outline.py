@@ -50,13 +50,15 @@ class EdgeKind(StrEnum):
 @dataclass(slots=True, eq=False)
 class OutlineEdge:
     """One edge of a loop, in path direction: kind, its curve, its name in messages (the
-    profile's ``EdgeN``) and, for an arc, the circle's centre and radius."""
+    profile's ``EdgeN``), for an arc the circle's centre and radius, and the name of the vertex
+    at its end (the profile's ``VertexN``)."""
 
     kind: EdgeKind
     curve: Spline
     label: str = ""
     center: Optional[FloatArray] = None
     radius: float = 0.0
+    end_label: str = ""
 
     def frames(self, t: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
         """(points, unit normals N = J T, signed curvatures) at the parameters t."""
@@ -241,7 +243,7 @@ def outline_loop(edges: Sequence[OutlineEdge], name: str = "") -> Loop:
     """
     edges = list(edges)
     if not edges:
-        raise InputError(f"{name}: the loop has no edges", argument="profile")
+        raise InputError("the loop has no edges", argument="profile", context=name or None)
     points = np.vstack([e.curve.poles for e in edges])
     size = float(np.linalg.norm(np.ptp(points, axis=0)))
     joints = []
@@ -249,23 +251,27 @@ def outline_loop(edges: Sequence[OutlineEdge], name: str = "") -> Loop:
         after = edges[(k + 1) % len(edges)]
         p, n, kappa = edge.end_frames()
         q, m, lam = after.end_frames()
-        where = f"the vertex between {edge.label or f'edge {k}'} and {after.label or f'edge {(k + 1) % len(edges)}'}"
+        between = f"between {edge.label or f'edge {k}'} and {after.label or f'edge {(k + 1) % len(edges)}'}"
+        vertex = edge.end_label or f"vertex {(k + 1) % len(edges)}"
         gap = float(np.linalg.norm(p[1] - q[0]))
         if gap > GAP_TOLERANCE * size:
-            raise InputError(f"{name}: the outline is not closed at {where} (gap {gap:.3g})", argument="profile")
+            raise InputError(f"the outline is not closed {between} (gap {gap:.3g})", argument="profile",
+                             corner=vertex, context=name or None)
         turn = math.atan2(_cross(n[1], m[0]), float(n[1] @ m[0]))
         if abs(turn) > TANGENT_TOLERANCE:
-            raise InputError(f"{name}: the outline has a sharp corner at {where} (turning "
-                             f"{math.degrees(turn):.4g} deg): round it first (an Euler fillet, make_fillet), "
-                             "a rounded pad needs a tangent-continuous outline", argument="profile",
-                             corner=k + 1 if k + 1 < len(edges) else 0)
+            raise InputError(f"the outline has a sharp corner {between} (turning {math.degrees(turn):.4g} deg): "
+                             "round it first (an Euler fillet, make_fillet): a rounded pad needs a tangent-continuous "
+                             "outline", argument="profile", corner=vertex, context=name or None)
         joints.append(Continuity.G2 if abs(kappa[1] - lam[0]) * size <= CURVATURE_TOLERANCE else Continuity.G1)
     return Loop(edges, joints, signed_area(edges), size)
 
 
 def reversed_edges(edges: Sequence[OutlineEdge]) -> list[OutlineEdge]:
     """The loop run the other way: the edges in reverse order, each reversed."""
-    return [OutlineEdge(e.kind, e.curve.reversed(), e.label, e.center, e.radius) for e in reversed(edges)]
+    edges = list(edges)
+    ends = [e.end_label for e in edges]          # the vertex at the end of edge k-1 ends reversed edge k
+    return [OutlineEdge(e.kind, e.curve.reversed(), e.label, e.center, e.radius, ends[k - 1])
+            for k, e in reversed(list(enumerate(edges)))]
 
 
 def oriented(edges: Sequence[OutlineEdge], outer: bool) -> list[OutlineEdge]:

@@ -94,6 +94,17 @@ class Spline:
             return Spline(self.degree, knots, poles)
         return Spline(self.degree, knots, poles[:, :-1] / poles[:, -1:], poles[:, -1].copy())
 
+    def split(self, at: float) -> tuple["Spline", "Spline"]:
+        """The curve cut at the inner parameter ``at`` into two clamped curves (``at`` inserted to
+        multiplicity p + 1: the first k poles end the left piece, the rest start the right one)."""
+        p = self.degree
+        whole = self.refined([at] * (p + 1 - int(np.count_nonzero(self.knots == at))))
+        k = int(np.searchsorted(whole.knots, at, side="left"))
+        weights = (None, None) if whole.weights is None else (whole.weights[:k].copy(), whole.weights[k:].copy())
+        left = Spline(p, np.concatenate([whole.knots[:k], [at] * (p + 1)]), whole.poles[:k].copy(), weights[0])
+        right = Spline(p, np.concatenate([[at] * (p + 1), whole.knots[k + p + 1:]]), whole.poles[k:].copy(), weights[1])
+        return left, right
+
 
 def bezier_spline(poles: ArrayLike) -> Spline:
     """A Bézier curve as the one-span clamped B-spline on [0, 1]."""

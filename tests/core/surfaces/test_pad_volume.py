@@ -89,7 +89,8 @@ def test_sharp_outline_is_refused_naming_the_vertex():
               line_edge((10, 10), (0, 10), "Edge3"), line_edge((0, 10), (0, 0), "Edge4")]
     with pytest.raises(InputError) as info:
         outline_loop(square, "Sketch")
-    assert info.value.corner == 1 and "between Edge1 and Edge2" in str(info.value)
+    assert info.value.corner == "vertex 1" and "between Edge1 and Edge2" in str(info.value)
+    assert str(info.value).startswith("Sketch: corner vertex 1: the outline has a sharp corner")
     assert "round it first" in str(info.value)
 
 
