@@ -217,6 +217,112 @@ class CurvatureGraphCommand(CurveSelectionCommand):
         open_graph(targets)
 
 
+def _profile_target():
+    """The one selected object a rounded pad can pad: a closed planar outline (a sketch, closed
+    wires or faces, no solid), not in edit mode; else None."""
+    targets = selection.selected_targets()
+    if len(targets) != 1 or targets[0].in_edit:
+        return None
+    obj = targets[0].obj
+    shape = getattr(obj, "Shape", None)
+    try:
+        if shape is None or shape.isNull() or shape.Solids or not 1 <= len(shape.Edges) <= MAX_ACTIVE_EDGES:
+            return None
+        return obj if shape.Faces or all(w.isClosed() for w in shape.Wires) and shape.Wires else None
+    except Exception:      # a shape that cannot be read is no profile
+        return None
+
+
+def _solid_targets():
+    """The selected objects with faces (what the continuity check and the zebra view work on)."""
+    from freecad_euler.gui.zebra import has_faces
+
+    return [t.obj for t in selection.selected_targets() if has_faces(t.obj)]
+
+
+class RoundedPadCommand:
+    """A parametric pad of the selected profile with G2 Euler rounds on its top and bottom."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_Pad"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Pad", "Rounded pad"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_Pad",
+                    "Pad the selected sketch, closed wire, face or Euler fillet and round its top and bottom "
+                    "outlines with curvature-continuous (G2) Euler rounds. In an active PartDesign Body it is "
+                    "the Body's next feature. Opens a task panel with a live preview."),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Pad", "Pad with G2 rounded top and bottom outlines")}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and not _task_dialog_open() and _profile_target() is not None
+
+    @messages.guarded
+    def Activated(self):
+        profile = _profile_target()
+        if profile is None:
+            messages.show_error(translate(CONTEXT, "Select one closed planar profile: a sketch, a closed wire or "
+                                                   "face, or an Euler fillet."))
+            return
+        from freecad_euler.gui.task_pad import PadTaskPanel
+
+        _open_panel(lambda: PadTaskPanel(profile=profile))
+
+
+class ContinuityCommand:
+    """The continuity check of the selected solid: its edges coloured by class, with the figures."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_Continuity"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Continuity", "Continuity check"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_Continuity",
+                    "Colour the edges of the selected solid by the continuity of its faces across them "
+                    "(G2 curvature continuous, G1 tangent, G0 at an angle) and list the gap, the normals' "
+                    "angle and the jumps of the normal curvature per edge"),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Continuity",
+                                               "G0 / G1 / G2 continuity of the selected solid's edges")}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and not _task_dialog_open() and len(_solid_targets()) == 1
+
+    @messages.guarded
+    def Activated(self):
+        targets = _solid_targets()
+        if len(targets) != 1:
+            messages.show_error(translate(CONTEXT, "Select one solid (or shape with faces) to check."))
+            return
+        from freecad_euler.gui.continuity_view import ContinuityPanel
+
+        _open_panel(lambda: ContinuityPanel(targets[0]))
+
+
+class ZebraCommand:
+    """Reflection stripes on the selected shapes, on and off (no selection: all off)."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_Zebra"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_Zebra", "Zebra stripes"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_Zebra",
+                    "Show reflection stripes on the selected shapes, or take them off again (with nothing "
+                    "selected: off everywhere). Stripes bend smoothly across G2 edges, kink at G1 edges "
+                    "and break at G0 edges. The document is not changed."),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_Zebra", "Reflection stripes on and off")}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
+
+    @messages.guarded
+    def Activated(self):
+        from freecad_euler.gui import zebra
+
+        targets = _solid_targets()
+        if not targets:
+            zebra.switch_all_off()
+            return
+        zebra.toggle(targets)
+
+
 COMMAND_OBJECTS = {
     "EulerFillet_Bezier": FilletCommand("Bezier"),
     "EulerFillet_BSpline": FilletCommand("BSpline"),
@@ -224,6 +330,9 @@ COMMAND_OBJECTS = {
     "EulerFillet_Comb": CombCommand(),
     "EulerFillet_Blend": BlendCommand(),
     "EulerFillet_CurvatureGraph": CurvatureGraphCommand(),
+    "EulerFillet_Pad": RoundedPadCommand(),
+    "EulerFillet_Continuity": ContinuityCommand(),
+    "EulerFillet_Zebra": ZebraCommand(),
 }
 
 COMMANDS = list(COMMAND_OBJECTS)

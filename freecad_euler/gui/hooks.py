@@ -2,7 +2,7 @@
 
 
 def on_new_object(obj):
-    """Give a new EulerFillet / EulerBlend / CurvatureComb its view provider and default look.
+    """Give a new EulerFillet / EulerBlend / CurvatureComb / EulerPad its view provider and default look.
 
     A fillet hides the polyline it was made from (it is shown again when the
     fillet is deleted).  A feature bound into a PartDesign Body from objects
@@ -30,6 +30,11 @@ def on_new_object(obj):
         from freecad_euler.gui.view_comb import ViewProviderCurvatureComb
 
         ViewProviderCurvatureComb(vobj)
+    elif kind == "EulerPad":
+        from freecad_euler.gui.view_pad import ViewProviderEulerPad, hide_profile
+
+        ViewProviderEulerPad(vobj)
+        hide_profile(obj)
     from freecad_euler.app.containers import binders_of
 
     if any(not binder.Relative for binder in binders_of(obj)):

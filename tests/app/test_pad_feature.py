@@ -159,3 +159,26 @@ def test_bad_arguments(doc):
             freecad_euler.make_rounded_pad(outline, **arguments)
     with pytest.raises(InputError):
         freecad_euler.make_rounded_pad(Part.makeBox(1, 1, 1), length=1.0)
+
+
+def test_property_descriptions_are_marked_for_translation():
+    from pathlib import Path
+
+    from freecad_euler.app import pad_feature
+    from test_translations import is_marked, property_docs
+
+    docs = list(property_docs(Path(pad_feature.__file__)))
+    assert len(docs) == 10 and all(is_marked(node) for _, node in docs)
+
+
+def test_docstring_examples_run():
+    import doctest
+
+    from freecad_euler.app import api
+
+    finder = doctest.DocTestFinder()
+    runner = doctest.DocTestRunner()
+    for function in (api.make_rounded_pad, api.edge_continuity):
+        for test in finder.find(function, globs={}):
+            runner.run(test)
+    assert runner.failures == 0 and runner.tries >= 8
