@@ -202,7 +202,26 @@ def mixed_profile() -> Example:
                    polygon_sizes=list(fillet.PolygonSizes), max_curvature=list(fillet.MaxCurvature))
 
 
-EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch, mixed_profile)
+def rounded_pad() -> Example:
+    """A rectangle with Euler-filleted corners padded into a solid whose top and bottom outlines
+    are rounded by the Euler section too (EulerPad): G2 everywhere."""
+    import FreeCAD
+
+    from freecad_euler import make_fillet, make_rounded_pad
+
+    doc = FreeCAD.newDocument("rounded_pad")
+    rectangle = polyline_feature(doc, "Rectangle", [(0, 0), (40, 0), (40, 30), (0, 30)], closed=True)
+    outline = make_fillet(rectangle, method="Bezier", size=8.0)
+    pad = make_rounded_pad(outline, length=12.0, top=3.0, bottom=1.0)
+    doc.recompute()
+    combs = [o for o in doc.Objects if o.Name.startswith("CurvatureComb")]
+    return Example("rounded_pad", "Rounded pad (EulerPad): Euler-filleted outline, G2 Euler rounds on top and bottom",
+                   doc, [], [outline], combs, solid=pad, method="Bezier",
+                   polygon_sizes=list(outline.PolygonSizes), max_curvature=list(outline.MaxCurvature))
+
+
+EXAMPLES: tuple[Callable[[], Example], ...] = (hexagon, pentagram, slot, cam, space, padded_sketch, mixed_profile,
+                                               rounded_pad)
 
 
 def edge_points(edge) -> np.ndarray:

@@ -91,6 +91,13 @@ def _normal_curvature(su, sv, first, second, direction):
     return (a * a * l + 2 * a * b * m + b * b * n) / (a * a * e + 2 * a * b * f + b * b * g)
 
 
+def face_normal_curvature(face, u, v, direction):
+    """The normal curvature (1/mm) of a face at (u, v) in the tangent direction ``direction`` (a
+    3D vector; its part along the normal is ignored), signed with the face's outward normal."""
+    _, _, su, sv, first, second = _face_state(face, u, v)
+    return float(_normal_curvature(su, sv, first, second, np.asarray(direction, dtype=float)))
+
+
 def _classify(gap, angle, across, along, size, edge_tolerance, tolerances):
     angle_tol, curvature_tol, gap_tol = tolerances
     if gap > max(gap_tol * size, edge_tolerance):

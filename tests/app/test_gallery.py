@@ -6,7 +6,7 @@ import pytest
 
 import FreeCAD
 
-EXPECTED = ("hexagon", "pentagram", "slot", "cam", "space_polyline", "padded_sketch", "mixed_profile")
+EXPECTED = ("hexagon", "pentagram", "slot", "cam", "space_polyline", "padded_sketch", "mixed_profile", "rounded_pad")
 
 
 @pytest.fixture(scope="module")

@@ -86,7 +86,17 @@ def close_panel():
 
 
 def dark_and_light(image):
-    return len(color_mask(image, (0, 0, 0), tol=90)), len(color_mask(image, (0.8, 0.8, 0.8), tol=90))
+    """Pixels (every second one) of the stripes: dark (all channels below 50) and light (grey to
+    white shaded faces, 110 to 235: not the white background), whatever the faces' colour."""
+    image = image.convertToFormat(QtGui.QImage.Format_RGB32)
+    dark = light = 0
+    for y in range(0, image.height(), 2):
+        for x in range(0, image.width(), 2):
+            c = QtGui.QColor(image.pixel(x, y))
+            top = max(c.red(), c.green(), c.blue())
+            dark += top < 50
+            light += 110 <= top <= 235
+    return dark, light
 
 
 def test_zebra_on_and_off(two_solids, doc):
@@ -117,7 +127,7 @@ def test_zebra_on_and_off(two_solids, doc):
 
 def test_continuity_check_colours_the_edges(two_solids, doc):
     pad, fillet = two_solids
-    before = document_state(doc)
+    before = app_state(doc)
     select(fillet)
     assert run_command("EulerFillet_Continuity")
     table = widget("continuityTable", QtGui.QTableWidget)
@@ -142,4 +152,4 @@ def test_continuity_check_colours_the_edges(two_solids, doc):
     assert not color_mask(image, COLORS["G1"], tol=30) and not color_mask(image, COLORS["G0"], tol=30)
     close_panel()
     assert no_task_form() and task_form() is None
-    assert document_state(doc) == before
+    assert app_state(doc) == before
