@@ -7,7 +7,7 @@ The package is split in layers:
 * ``freecad_euler.gui``  -- commands, task panels and view providers.
 
 The scripting entry points (``make_fillet``, ``make_comb``, ``fillet_sketch``,
-``make_blend``, ``curvature_profile``) are re-exported here lazily, so that ``import freecad_euler``
+``make_blend``, ``curvature_profile``, ``make_rounded_pad``, ``edge_continuity``) are re-exported here lazily, so that ``import freecad_euler``
 and ``import freecad_euler.core`` keep working without FreeCAD.
 """
 

@@ -104,7 +104,7 @@ def across_profile(shape):
     return arc, kappa
 
 
-def figures(shape, exact=None):
+def figures(shape, exact=None, fit=0.0):
     """The measured figures of one solid."""
     records = edge_continuity(shape)
     counts = {name: sum(r.continuity == name for r in records) for name in ("G2", "G1", "G0", "gap")}
@@ -116,7 +116,7 @@ def figures(shape, exact=None):
     return dict(faces=len(shape.Faces), edges=len(records), counts=counts,
                 angle=max(r.angle for r in smooth), g1_jumps=(min(r.jump_across for r in g1), max(r.jump_across for r in g1))
                 if g1 else None, g2_jump=max(max(r.jump_across, r.jump_along) for r in g2) * size if g2 else 0.0,
-                volume=measured_volume(shape), exact=exact, arc=arc, kappa=kappa,
+                volume=measured_volume(shape), exact=exact, fit=fit, size=size, arc=arc, kappa=kappa,
                 kappa_ends=(kappa[0], kappa[-1]), kappa_max=kappa.max(), width=arc[-1])
 
 
@@ -153,7 +153,9 @@ def render(data):
     euler_curv = [f"| {names[m]} | {zero(d['kappa_ends'][0])} | {d['kappa_max']:.4g} | {zero(d['kappa_ends'][1])} | "
                   f"{d['width']:.4g} |" for m, d in euler.items()]
     euler_volumes = [f"- {names[m]}: {d['volume']:.8g} mm³ measured from the faces, {d['exact']:.8g} mm³ exact "
-                     f"(relative difference {relative(d['volume'], d['exact'])})." for m, d in euler.items()]
+                     f"(relative difference {relative(d['volume'], d['exact'])}); its rounds along the Euler corners "
+                     f"are within {d['fit']:.2g} mm ({d['fit'] / d['size']:.1g} × its size) of the exact sweep."
+                     for m, d in euler.items()]
     version = ".".join(FreeCAD.Version()[:3])
     text = [
         "# Rounded pads: PartDesign's fillet and the EulerPad",
@@ -217,7 +219,9 @@ def render(data):
         *euler_volumes,
         "",
         "The Euler section removes less than the circular arc of the same setback (it keeps closer to the",
-        "corner), so the EulerPad is the larger solid.",
+        "corner), so the EulerPad is the larger solid. OpenCASCADE's own `Shape.Volume` integrates every face with",
+        "a fixed number of points whatever its knots, and is off by up to about 1e-4 of the volume on faces of",
+        "many knot spans; `app.solid_measures.measured_volume` splits its Gauss-Legendre quadrature at the knots.",
         "",
     ]
     return "\n".join(text), euler_rows + euler_curv + euler_volumes
@@ -251,7 +255,7 @@ def measure():
     try:
         data = {"PartDesign": figures(fillet.Shape)}
         for method, pad in pads.items():
-            data[method] = figures(pad.Shape, pad.ExactVolume)
+            data[method] = figures(pad.Shape, pad.ExactVolume, pad.FitError)
         return data
     finally:
         FreeCAD.closeDocument(doc.Name)

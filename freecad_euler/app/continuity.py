@@ -116,10 +116,13 @@ def edge_continuity(shape, *, samples=SAMPLES, angle_tolerance=ANGLE_TOLERANCE,
     faces = shape.Faces
     edges = shape.Edges
     owners = {k: [] for k in range(len(edges))}
+    by_hash = {}
+    for k, edge in enumerate(edges):      # isSame shapes hash alike (their TShape and location)
+        by_hash.setdefault(edge.hashCode(), []).append(k)
     for index, face in enumerate(faces):
         for edge in face.Edges:
-            for k, candidate in enumerate(edges):
-                if candidate.isSame(edge):
+            for k in by_hash.get(edge.hashCode(), ()):
+                if edges[k].isSame(edge):
                     if index not in owners[k]:
                         owners[k].append(index)
                     break
@@ -149,9 +152,9 @@ def edge_continuity(shape, *, samples=SAMPLES, angle_tolerance=ANGLE_TOLERANCE,
                                      - _normal_curvature(su2, sv2, f2, s2, second_dir)))
             along = max(along, abs(_normal_curvature(su1, sv1, f1, s1, tangent)
                                    - _normal_curvature(su2, sv2, f2, s2, tangent)))
+        figures = [float(x) for x in (gap, angle, across, along)]
         results.append(EdgeContinuity(f"Edge{k + 1}", (f"Face{pair[0] + 1}", f"Face{pair[1] + 1}"),
-                                      _classify(gap, angle, across, along, size, edge.Tolerance, tolerances),
-                                      gap, angle, across, along))
+                                      _classify(*figures, size, edge.Tolerance, tolerances), *figures))
     return results
 
 
