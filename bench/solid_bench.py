@@ -8,8 +8,8 @@ fillets the top outline's edges with r = 1 mm.  Both are recomputed interleaved,
 ``REPEATS`` runs each (load from other processes affects both alike).  The EulerPad's recompute
 includes what every recompute of it does: building the faces, sewing them and checking the solid
 with ``isValid`` and ``check(True)`` (OpenCASCADE's argument analyser with its self-intersection
-test); the check alone is timed on the finished solid and given too, as is the PartDesign
-result's own ``check(True)`` (PartDesign does not run it).
+test); the check alone is timed on the finished solid, and the build without it, and so is the
+PartDesign result's own ``check(True)`` (PartDesign does not run it).
 
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 """
@@ -73,6 +73,20 @@ def partdesign_pair(doc, outline):
     return pad, fillet
 
 
+def unchecked_build(outline, method):
+    """What the EulerPad's recompute does before its check: read the profile, the core's surfaces,
+    the faces, sewing, the solid (``pad_feature.build_pad`` without ``solid_faces.check_solid``)."""
+    from freecad_euler.app.pad_profile import read_profile
+    from freecad_euler.app.solid_faces import SEWING_TOLERANCE, pad_faces
+    from freecad_euler.core.surfaces.pad import rounded_pad
+
+    profile = read_profile(outline)
+    surfaces = rounded_pad(profile.loops, LENGTH, top=TOP, method=method)
+    shell = Part.Compound(pad_faces(surfaces))
+    shell.sewShape(SEWING_TOLERANCE * max(loop.size for loop in surfaces.loops))
+    return Part.Solid(shell.Shells[0])
+
+
 def _timed(action):
     start = time.perf_counter()
     action()
@@ -88,7 +102,7 @@ def solid_seconds(method):
         pad = freecad_euler.make_rounded_pad(outline, length=LENGTH, top=TOP, method=method)
         pd_pad, pd_fillet = partdesign_pair(doc, outline)
         pd_ok = pd_fillet.Shape.isValid() and "Invalid" not in pd_fillet.State and len(pd_fillet.Shape.Solids) == 1
-        best = {"euler": math.inf, "partdesign": math.inf}
+        best = {"euler": math.inf, "partdesign": math.inf, "unchecked": math.inf}
 
         def euler():
             pad.touch()
@@ -101,6 +115,7 @@ def solid_seconds(method):
         for _ in range(REPEATS):
             best["euler"] = min(best["euler"], _timed(euler))
             best["partdesign"] = min(best["partdesign"], _timed(partdesign))
+            best["unchecked"] = min(best["unchecked"], _timed(lambda: unchecked_build(outline, method)))
         check = min(_timed(lambda: pad.Shape.check(True)) for _ in range(REPEATS))
         pd_check = _timed(lambda: pd_fillet.Shape.check(True)) if pd_ok else math.nan
         return best, check, pd_check, pd_ok, len(pad.Shape.Faces)
@@ -126,8 +141,10 @@ def rows():
             _row(f"  check(True) of PartDesign's result (not run by PartDesign)", pd_check, "s", None, None),
             _row(f"EulerPad speed-up over PartDesign Pad + Fillet, {method}", speedup, "x",
                  f">= {SPEEDUP_TARGET:g}", bool(pd_ok and speedup >= SPEEDUP_TARGET)),
-            _row(f"EulerPad speed-up without its check(True), {method}",
-                 best["partdesign"] / (best["euler"] - check) if pd_ok else math.nan, "x", None, None),
+            _row(f"  EulerPad build without the check (profile, surfaces, faces, sewing), {method}",
+                 best["unchecked"], "s", None, None),
+            _row(f"  speed-up of that build over PartDesign Pad + Fillet, {method}",
+                 best["partdesign"] / best["unchecked"] if pd_ok else math.nan, "x", None, None),
         ]
     return table
 

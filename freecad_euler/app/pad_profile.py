@@ -95,11 +95,21 @@ def _faces(local, label):
     return Part.makeFace(wires, "Part::FaceMakerBullseye").Faces
 
 
-def _element_name(element, elements, kind):
-    for k, candidate in enumerate(elements):
-        if candidate.isSame(element):
-            return f"{kind}{k + 1}"
-    return ""
+class _Names:
+    """The names ("Edge5", "Vertex6") of a shape's sub-shapes, found by hash (isSame shapes hash
+    alike: their TShape and location), in linear time."""
+
+    def __init__(self, elements, kind):
+        self.elements, self.kind = elements, kind
+        self.by_hash = {}
+        for k, element in enumerate(elements):
+            self.by_hash.setdefault(element.hashCode(), []).append(k)
+
+    def __call__(self, element):
+        for k in self.by_hash.get(element.hashCode(), ()):
+            if self.elements[k].isSame(element):
+                return f"{self.kind}{k + 1}"
+        return ""
 
 
 def _wire_edges(wire, shape, label):
@@ -107,6 +117,7 @@ def _wire_edges(wire, shape, label):
     (the profile's shape in the plane frame: its sub-shapes in the profile's order) names them."""
     ordered = wire.OrderedEdges
     ends = [(e.valueAt(e.FirstParameter), e.valueAt(e.LastParameter)) for e in ordered]
+    edge_name, vertex_name = _Names(shape.Edges, "Edge"), _Names(shape.Vertexes, "Vertex")
     edges = []
     previous = None
     for k, edge in enumerate(ordered):
@@ -118,9 +129,9 @@ def _wire_edges(wire, shape, label):
         else:
             forward = first.distanceToPoint(previous) <= last.distanceToPoint(previous)
         previous = last if forward else first
-        name = _element_name(edge, shape.Edges, "Edge")
+        name = edge_name(edge)
         end_vertex = edge.Vertexes[-1 if forward else 0] if edge.Vertexes else None
-        vertex = _element_name(end_vertex, shape.Vertexes, "Vertex") if end_vertex is not None else ""
+        vertex = vertex_name(end_vertex) if end_vertex is not None else ""
         pieces = _edge_pieces(edge, forward, name or f"edge {k + 1}", label)
         pieces[-1].end_label = vertex
         edges += pieces

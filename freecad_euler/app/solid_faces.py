@@ -123,10 +123,22 @@ def sew_solid(faces, size):
     if len(shells) != 1 or not shells[0].isClosed():
         raise NoSolutionError(f"the faces of the rounded pad do not close up ({len(shells)} shells)")
     solid = Part.Solid(shells[0])
-    if solid.Volume < 0.0:
+    if not _outward(solid):
         solid = Part.Solid(shells[0].reversed())
     check_solid(solid)
     return solid
+
+
+def _outward(solid):
+    """Whether the solid's faces face outwards: a horizontal plane face at the top of its bounding
+    box faces up then (the top cap of a pad); without one, the sign of its volume says."""
+    top = solid.BoundBox.ZMax
+    for face in solid.Faces:
+        box = face.BoundBox
+        if isinstance(face.Surface, Part.Plane) and box.ZMin > top - 1e-9 * max(1.0, abs(top)):
+            u0, u1, v0, v1 = face.ParameterRange
+            return face.normalAt(0.5 * (u0 + u1), 0.5 * (v0 + v1)).z > 0.0
+    return solid.Volume > 0.0
 
 
 def check_solid(solid):

@@ -21,6 +21,7 @@ until every span passes.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Optional
 
 import numpy as np
@@ -28,7 +29,7 @@ from numpy.typing import NDArray
 
 from ..curves.bspline import bspline_basis
 from ..errors import InputError, NoSolutionError
-from .splines import Spline, basis_derivatives, elevated
+from .splines import Spline, gauss_legendre, basis_derivatives, elevated
 
 FloatArray = NDArray[np.float64]
 
@@ -63,12 +64,32 @@ def unit_normal_derivatives(curve: Spline, t: NDArray) -> list[FloatArray]:
     return [np.column_stack([-d[:, 1], d[:, 0]]) for d in (tangent, d1, d2)]
 
 
-def _end_poles(knots: FloatArray, degree: int, at: float, values: list[FloatArray], last: bool) -> FloatArray:
-    """The three end poles whose value, first and second derivative at the end ``at`` are
-    ``values`` (a lower-triangular 3 x 3 system in the poles of a clamped B-spline)."""
+@lru_cache(maxsize=4096)
+def _end_block(local_knots: tuple, degree: int, last: bool) -> FloatArray:
+    """The 3 x 3 lower-triangular map from the three end poles to the value and the first two
+    derivatives at the end, from the knots near that end (measured from it: the same for every
+    curve whose knots there are alike)."""
+    knots = np.asarray(local_knots, dtype=float)
+    at = 0.0
     rows = np.vstack([d[0] for d in basis_derivatives(knots, degree, np.array([at]), 2)])
     block = rows[:, -3:][:, ::-1] if last else rows[:, :3]
-    poles = np.linalg.solve(block, np.vstack(values))
+    block.setflags(write=False)
+    return block
+
+
+def _end_poles(knots: FloatArray, degree: int, at: float, values: list[FloatArray], last: bool) -> FloatArray:
+    """The three end poles whose value, first and second derivative at the end ``at`` are
+    ``values`` (a lower-triangular 3 x 3 system in the poles of a clamped B-spline: the end's
+    value and derivatives depend on its first three poles and the knots next to it only)."""
+    # N_0 .. N_2 at the start depend on the knots t_0 .. t_(p+3) only: those, closed by p more copies of
+    # t_(p+3) into a clamped vector of their own (likewise at the end, mirrored)
+    near = (np.concatenate([np.full(degree, knots[-(degree + 4)]), knots[-(degree + 4):]]) if last
+            else np.concatenate([knots[:degree + 4], np.full(degree, knots[degree + 3])]))
+    block = _end_block(tuple(np.round(near - at, 15)), degree, last)
+    rhs = np.vstack(values)
+    poles = np.zeros_like(rhs)
+    for k in range(3):          # forward substitution: derivative k involves the first k + 1 poles
+        poles[k] = (rhs[k] - block[k, :k] @ poles[:k]) / block[k, k]
     return poles[::-1] if last else poles
 
 
@@ -88,7 +109,7 @@ def fit_normal(curve: Spline, tolerance: float, cache: Optional[dict] = None) ->
                          f"{' (rational)' if curve.weights is not None else ''}", argument="profile")
     lo, hi = curve.domain
     ends = [unit_normal_derivatives(curve, np.array([x])) for x in (lo, hi)]
-    frame = _Frame(curve)
+    frame = CongruenceFrame(curve)
     key = None if cache is None else frame.key(curve, tolerance)
     if key is not None and key in cache:
         return frame.placed(cache[key], curve, ends)
@@ -102,7 +123,7 @@ def _fit(curve: Spline, tolerance: float, ends: list) -> NormalFit:
     lo, hi = curve.domain
     fitted = elevated(curve, max(curve.degree, MIN_FIT_DEGREE), added=1)
     degree = fitted.degree
-    gauss = np.polynomial.legendre.leggauss(degree + 2)[0]
+    gauss = gauss_legendre(degree + 2)[0]
     check = (np.arange(3 * degree + 3) + 0.5) / (3 * degree + 3)
     while True:
         if len(fitted.poles) < 6:
@@ -130,7 +151,7 @@ def _fit(curve: Spline, tolerance: float, ends: list) -> NormalFit:
         fitted = fitted.refined(_split_points(breaks, per_span, tolerance, degree))
 
 
-class _Frame:
+class CongruenceFrame:
     """The rigid motion putting a curve's first pole at the origin and its chord along +x: fits of
     congruent curves (the equal corners of an outline, rounded alike) are computed once, in this
     canonical frame, and moved back; the end poles of every moved fit are solved again from the
@@ -144,7 +165,7 @@ class _Frame:
         c, s = chord / np.linalg.norm(chord)
         self.rotation = np.array([[c, -s], [s, c]])       # canonical -> world: R @ x
 
-    def key(self, curve: Spline, tolerance: float) -> tuple:
+    def key(self, curve: Spline, tolerance: float = 0.0) -> tuple:
         canon = (curve.poles - self.origin) @ self.rotation
         scale = float(np.abs(canon).max())
         knots = (curve.knots - curve.knots[0]) / (curve.knots[-1] - curve.knots[0])

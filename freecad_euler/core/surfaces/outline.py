@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InputError
-from .splines import Spline
+from .splines import Spline, gauss_legendre
 
 FloatArray = NDArray[np.float64]
 
@@ -187,7 +187,7 @@ class Loop:
     def length(self) -> float:
         """The perimeter: 24-point Gauss-Legendre per polynomial piece, on 8 sub-pieces each."""
         total = 0.0
-        nodes, weights = np.polynomial.legendre.leggauss(24)
+        nodes, weights = gauss_legendre(24)
         for edge in self.edges:
             breaks = edge.curve.breaks
             fine = np.concatenate([np.linspace(a, b, 9)[:-1] for a, b in zip(breaks[:-1], breaks[1:])]
@@ -213,7 +213,7 @@ def signed_area(edges: Sequence[OutlineEdge]) -> float:
             # x dy - y dx around the centre: r^2 dtheta, plus the centre's terms c x dP
             total += edge.radius ** 2 * sweep + _cross(c, p1 - p0)
             continue
-        nodes, weights = np.polynomial.legendre.leggauss(curve.degree + 1)
+        nodes, weights = gauss_legendre(curve.degree + 1)
         breaks = curve.breaks
         a, b = breaks[:-1, None], breaks[1:, None]
         t = (0.5 * (a + b) + 0.5 * (b - a) * nodes).ravel()

@@ -39,7 +39,8 @@ from ..checks import is_real
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..errors import EulerFilletError, InputError, NoSolutionError
 from ..methods import MethodLike, method_of
-from .outline import Loop
+from .normal_fit import CongruenceFrame
+from .outline import EdgeKind, Loop
 from .section import RoundSection, check_round_size, round_section
 from .splines import Patch, Spline
 from .sweep import EdgeSweep, edge_sweep, round_patch, wall_patch
@@ -134,12 +135,24 @@ def rounded_pad(loops: Sequence[Loop], length: float, *, top: object = 0.0, bott
 
 
 def _check_convex(loops: Sequence[Loop], sizes: dict) -> None:
+    """Refuse a round whose across does not fit an edge's largest convex curvature (the largest
+    curvature of congruent curves is found once: it does not change under rigid motions)."""
+    found: dict = {}
+
+    def largest(edge):
+        if edge.kind != EdgeKind.CURVE:
+            return edge.max_convex_curvature()
+        key = CongruenceFrame(edge.curve).key(edge.curve)
+        if key not in found:
+            found[key] = edge.max_convex_curvature()
+        return found[key]
+
     for name, size in sizes.items():
         if size is None:
             continue
         for k, loop in enumerate(loops):
             for index, edge in enumerate(loop.edges):
-                kappa = edge.max_convex_curvature()
+                kappa = largest(edge)
                 if 1.0 - kappa * size[0] < CONVEX_MARGIN:
                     label = edge.label or f"edge {index} of loop {k}"
                     raise NoSolutionError(

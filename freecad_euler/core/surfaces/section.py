@@ -42,7 +42,7 @@ from ..curves.segments import SegmentKind
 from ..errors import InputError
 from ..fillets.corner import corner_fillet
 from ..methods import MethodLike, method_of
-from .splines import Spline, bezier_spline, joined, smooth_joints
+from .splines import Spline, gauss_legendre, bezier_spline, joined, smooth_joints
 
 FloatArray = NDArray[np.float64]
 SizeLike = Union[float, tuple[float, float]]
@@ -128,7 +128,7 @@ def _snap_ends(poles: FloatArray, across: float, down: float) -> None:
 def section_integrals(curve: Spline) -> tuple[float, float]:
     """(A_sec, M) of the module docstring: exact Gauss-Legendre quadrature per piece (the
     integrands are polynomials of degree 3p - 1 at most)."""
-    nodes, weights = np.polynomial.legendre.leggauss(2 * curve.degree + 2)
+    nodes, weights = gauss_legendre(2 * curve.degree + 2)
     breaks = curve.breaks
     a, b = breaks[:-1, None], breaks[1:, None]
     t = (0.5 * (a + b) + 0.5 * (b - a) * nodes).ravel()

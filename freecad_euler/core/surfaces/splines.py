@@ -14,15 +14,26 @@ quotient rule (``rational_derivatives``).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..curves.bezier import bezier_derivatives
 from ..curves.bspline import bspline_basis, bspline_derivatives, insert_knot
 from ..errors import InputError
 
 FloatArray = NDArray[np.float64]
+
+
+@lru_cache(maxsize=None)
+def gauss_legendre(count: int) -> tuple[FloatArray, FloatArray]:
+    """Gauss-Legendre nodes and weights on [-1, 1] (computed once per count; read-only)."""
+    nodes, weights = np.polynomial.legendre.leggauss(count)
+    nodes.setflags(write=False)
+    weights.setflags(write=False)
+    return nodes, weights
 
 
 def basis_derivatives(knots: FloatArray, degree: int, t: ArrayLike, order: int) -> list[FloatArray]:
@@ -70,7 +81,13 @@ class Spline:
         return np.hstack([self.poles * w[:, None], w[:, None]])
 
     def derivatives(self, t: ArrayLike, order: int = 2) -> list[FloatArray]:
-        """[C(t), C'(t), ..., C^(order)(t)] (order <= 2 for a rational curve)."""
+        """[C(t), C'(t), ..., C^(order)(t)] (order <= 2 for a rational curve).  One polynomial
+        span is evaluated in Bernstein form (the same curve: the clamped knots of one span make
+        the poles its Bézier points), the derivatives scaled by the span's length."""
+        if self.weights is None and len(self.poles) == self.degree + 1:
+            lo, hi = self.domain
+            u = (np.atleast_1d(np.asarray(t, dtype=float)) - lo) / (hi - lo)
+            return [d / (hi - lo) ** k for k, d in enumerate(bezier_derivatives(self.poles, u, order))]
         if self.weights is None:
             return bspline_derivatives(self.poles, self.knots, self.degree, t, order)
         return rational_derivatives(bspline_derivatives(self.homogeneous(), self.knots, self.degree, t, order))
@@ -127,7 +144,7 @@ def elevated(curve: Spline, degree: int, added: int = 0) -> Spline:
     counts[1:-1] = np.minimum(counts[1:-1] + extra + added, degree - 1)
     counts[[0, -1]] = degree + 1
     knots = np.repeat(values, counts)
-    nodes = np.polynomial.legendre.leggauss(degree + 1)[0]
+    nodes = gauss_legendre(degree + 1)[0]
     a, b = values[:-1, None], values[1:, None]
     t = (0.5 * (a + b) + 0.5 * (b - a) * nodes).ravel()
     poles = np.linalg.lstsq(bspline_basis(knots, degree, t), curve.points(t), rcond=None)[0]
