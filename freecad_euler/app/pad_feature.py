@@ -18,7 +18,7 @@ import FreeCAD
 from freecad_euler.app.containers import is_body, place
 from freecad_euler.app.feature_proxy import NEW_OBJECT_HOOKS, QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import DEFAULT_MAX_POLYGON_SIZE, METHOD_VALUES, method_of
-from freecad_euler.app.pad_profile import profile_label, read_profile
+from freecad_euler.app.pad_profile import read_profile
 from freecad_euler.app.solid_faces import pad_solid
 from freecad_euler.core.errors import EulerFilletError, InputError
 from freecad_euler.core.surfaces.pad import check_length, rounded_pad
@@ -216,4 +216,4 @@ def make_pad(profile, *, length, top=0.0, bottom=0.0, method="Bezier", container
         return add(built, Profile=profile, **option_properties(options))
 
 
-__all__ = ["EulerPad", "make_pad", "build_pad", "check_pad_options", "profile_label"]
+__all__ = ["EulerPad", "make_pad", "build_pad", "check_pad_options"]

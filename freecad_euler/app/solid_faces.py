@@ -158,12 +158,11 @@ def pad_faces(surfaces):
     if surfaces.high > surfaces.low:
         faces += [wall_face(sweep, surfaces.low, surfaces.high) for row in surfaces.sweeps for sweep in row]
     for side, sense in ((surfaces.top, 1.0), (surfaces.bottom, -1.0)):
-        across = side.section.across if side.section is not None else 0.0
         for sweeps, rounds in zip(surfaces.sweeps, side.rounds):
             faces += [round_face(sweep, side.section, side.height, sense, patch)
                       for sweep, patch in zip(sweeps, rounds) if patch is not None]
-        faces.append(cap_face([[row_curve(sweep.edge.kind, sweep.row(across, side.height)).toShape()
-                                for sweep in sweeps] for sweeps in surfaces.sweeps]))
+        faces.append(cap_face([[row_curve(sweep.edge.kind, cap).toShape() for sweep, cap in zip(sweeps, caps)]
+                               for sweeps, caps in zip(surfaces.sweeps, side.caps)]))
     return faces
 
 

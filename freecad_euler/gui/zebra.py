@@ -150,7 +150,3 @@ def toggle(objects):
     if view is not None and hasattr(view, "redraw"):
         view.redraw()
     return state
-
-
-def striped_objects():
-    return sorted(_ACTIVE)

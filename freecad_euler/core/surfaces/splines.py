@@ -245,8 +245,3 @@ class Patch:
 
     def points(self, u: ArrayLike, s: ArrayLike) -> FloatArray:
         return self.derivatives(u, s)["S"]
-
-    def row(self, j: int) -> Spline:
-        """The iso-curve s = const through pole row j when that row is a boundary row (j = 0 or -1)."""
-        weights = None if self.weights is None else self.weights[:, j].copy()
-        return Spline(self.degree_u, self.knots_u, self.poles[:, j].copy(), weights)
