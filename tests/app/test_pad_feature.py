@@ -182,3 +182,20 @@ def test_docstring_examples_run():
         for test in finder.find(function, globs={}):
             runner.run(test)
     assert runner.failures == 0 and runner.tries >= 8
+
+
+def test_sketch_with_a_hole_rounds_the_hole_too(doc):
+    """A sketch's every wire is padded: the slot's outline and a circle inside it, both rounded."""
+    slot = slot_sketch(doc)
+    slot.addGeometry(Part.Circle(V(15, 0, 0), V(0, 0, 1), 3.0))
+    doc.recompute()
+    pad = freecad_euler.make_rounded_pad(slot, length=6.0, top=1.5, method="Bezier")
+    shape = pad.Shape
+    check_solid(shape)
+    assert relative_volume_error(shape, pad.ExactVolume) < 1e-6
+    hole = [f"Edge{k + 1}" for k, e in enumerate(shape.Edges)
+            if e.BoundBox.XMin > 10.0 and e.BoundBox.XMax < 20.0 and e.BoundBox.ZMax > 1e-9]
+    assert len(hole) >= 6
+    assert_all_g2(shape, hole)
+    inner_caps = [w for f in shape.Faces if len(f.Wires) == 2 for w in f.Wires]
+    assert inner_caps          # the top face has the hole's offset as its inner wire
