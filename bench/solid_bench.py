@@ -7,9 +7,9 @@ The profile is a 40-corner star (radii 30 and 25 mm) whose corners are rounded b
 fillets the top outline's edges with r = 1 mm.  Both are recomputed interleaved, best of
 ``REPEATS`` runs each (load from other processes affects both alike).  The EulerPad's recompute
 includes what every recompute of it does: building the faces, sewing them and checking the solid
-with ``isValid`` and ``check(True)`` (OpenCASCADE's argument analyser with its self-intersection
-test); the check alone is timed on the finished solid, and the build without it, and so is the
-PartDesign result's own ``check(True)`` (PartDesign does not run it).
+with ``isValid`` and BRepCheck; OpenCASCADE's argument analyser with its self-intersection test
+(``check(True)``, the pad's ``ThoroughCheck``) is timed apart on the finished solid, and so is the
+PartDesign result's own ``check(True)`` (PartDesign runs neither at a recompute).
 
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 """
@@ -135,7 +135,7 @@ def rows():
         speedup = best["partdesign"] / best["euler"] if pd_ok else math.nan
         table += [
             _row(f"EulerPad recompute (top round {TOP:g}), {what}, {faces} faces", best["euler"], "s", None, None),
-            _row(f"  of which check(True) of the solid", check, "s", None, None),
+            _row(f"  check(True) of the solid (ThoroughCheck, off by default)", check, "s", None, None),
             _row(f"PartDesign Pad + Fillet r = {TOP:g} recompute, {what}"
                  + ("" if pd_ok else " (fillet FAILED)"), best["partdesign"], "s", None, None),
             _row(f"  check(True) of PartDesign's result (not run by PartDesign)", pd_check, "s", None, None),

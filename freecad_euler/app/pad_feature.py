@@ -6,8 +6,9 @@ tip (``BaseFeature``) and makes it the tip; its ``AddSubShape`` is the rounded p
 ``Shape`` the base solid fused with it (no base: the pad itself), so later pads and pockets work
 on it as on a PartDesign Pad.  Elsewhere it is a ``Part::FeaturePython`` whose shape is the pad.
 
-Every recompute checks the rounded solid (``isValid`` and ``check(True)``) before it is stored;
-a failure is the feature's error, never a shape written silently.
+Every recompute checks the rounded solid (``isValid`` and OpenCASCADE's BRepCheck; with
+``ThoroughCheck`` also its argument analyser, ``check(True)``, which costs seconds on large
+profiles) before it is stored; a failure is the feature's error, never a shape written silently.
 """
 
 from contextlib import contextmanager
@@ -42,6 +43,9 @@ INPUTS = (
                                                          "face (0: a sharp edge)"), 0.0),
     ("App::PropertyLength", "BottomDown", QT_TRANSLATE_NOOP("App::Property", "Setback of the bottom round up the wall "
                                                              "(0: the same as Bottom)"), 0.0),
+    ("App::PropertyBool", "ThoroughCheck", QT_TRANSLATE_NOOP("App::Property", "Also run OpenCASCADE's argument "
+                                                "analyser (self-intersections, check(True)) at every recompute: "
+                                                "seconds on large profiles"), False),
 )
 
 OUTPUTS = (
@@ -81,14 +85,14 @@ def check_pad_options(*, length, top, bottom, method):
     return dict(length=length, method=method, **{name: size or 0.0 for name, size in sizes.items()})
 
 
-def build_pad(profile, *, length, top, bottom, method, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE):
+def build_pad(profile, *, length, top, bottom, method, max_polygon_size=DEFAULT_MAX_POLYGON_SIZE, thorough=False):
     """The ``PadBuild`` of a profile object for checked options; ``EulerFilletError`` (with the
     profile's label) when it cannot be padded."""
     loops = read_profile(profile)
     try:
         surfaces = rounded_pad(loops.loops, length, top=top, bottom=bottom, method=method,
                                max_polygon_size=max_polygon_size)
-        solid = pad_solid(surfaces)
+        solid = pad_solid(surfaces, thorough)
     except EulerFilletError as exc:
         raise exc.within(loops.label) from None
     solid.Placement = loops.frame
@@ -123,7 +127,8 @@ class EulerPad(PlainDataProxy):
 
     def build(self, obj):
         profile = linked(obj, "Profile")
-        return build_pad(profile, **check_pad_options(**feature_options(obj)))
+        return build_pad(profile, **check_pad_options(**feature_options(obj)),
+                         thorough=bool(getattr(obj, "ThoroughCheck", False)))
 
     def store(self, obj, built):
         solid = built.solid

@@ -12,9 +12,10 @@ edge to edge (the rows are shared exactly by construction); ``BRepBuilderAPI_Sew
 (``Shape.sewShape``) makes the coincident edges one, and the closed shell becomes the solid.
 There is no boolean operation, so no intersection of tangent faces.
 
-A solid is returned only if ``isValid()`` holds and ``check(True)`` (BRepCheck and the boolean
-argument analyser, self-intersections included) finds nothing; anything else is a
-``NoSolutionError`` saying what failed.
+A solid is returned only if ``isValid()`` holds and OpenCASCADE's BRepCheck (``check()``) finds
+nothing, and with ``thorough`` also its boolean argument analyser with the self-intersection test
+(``check(True)``: some 10 s on a 40-corner star, against 0.15 s for the rest; the tests run it on
+every solid they make); anything else is a ``NoSolutionError`` saying what failed.
 """
 
 import numpy as np
@@ -115,8 +116,9 @@ def cap_face(loops):
     return faces[0]
 
 
-def sew_solid(faces, size):
-    """Sew the faces into one closed shell and make it a solid (outward normals); checked."""
+def sew_solid(faces, size, thorough=False):
+    """Sew the faces into one closed shell and make it a solid (outward normals); checked
+    (``check_solid``)."""
     shell = Part.Compound(faces)
     shell.sewShape(SEWING_TOLERANCE * size)
     shells = shell.Shells
@@ -125,7 +127,7 @@ def sew_solid(faces, size):
     solid = Part.Solid(shells[0])
     if not _outward(solid):
         solid = Part.Solid(shells[0].reversed())
-    check_solid(solid)
+    check_solid(solid, thorough)
     return solid
 
 
@@ -141,12 +143,13 @@ def _outward(solid):
     return solid.Volume > 0.0
 
 
-def check_solid(solid):
-    """``isValid()`` and ``check(True)``; NoSolutionError with OpenCASCADE's findings otherwise."""
+def check_solid(solid, thorough=False):
+    """``isValid()`` and BRepCheck (``check()``), with ``thorough`` the argument analyser too
+    (``check(True)``); NoSolutionError with OpenCASCADE's findings otherwise."""
     if not solid.isValid():
         raise NoSolutionError("the rounded pad is not a valid solid (BRepCheck)")
     try:
-        solid.check(True)
+        solid.check(bool(thorough))
     except Exception as exc:        # Part.OCCError / ValueError with the analyser's report
         raise NoSolutionError(f"the rounded pad fails the shape check: {str(exc).strip()}") from None
     return solid
@@ -166,7 +169,7 @@ def pad_faces(surfaces):
     return faces
 
 
-def pad_solid(surfaces):
+def pad_solid(surfaces, thorough=False):
     """The checked solid of a core ``PadSurfaces`` (in the profile's plane frame)."""
     size = max(loop.size for loop in surfaces.loops)
-    return sew_solid(pad_faces(surfaces), max(size, surfaces.length))
+    return sew_solid(pad_faces(surfaces), max(size, surfaces.length), thorough)

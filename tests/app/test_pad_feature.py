@@ -168,7 +168,7 @@ def test_property_descriptions_are_marked_for_translation():
     from test_translations import is_marked, property_docs
 
     docs = list(property_docs(Path(pad_feature.__file__)))
-    assert len(docs) == 10 and all(is_marked(node) for _, node in docs)
+    assert len(docs) == 11 and all(is_marked(node) for _, node in docs)
 
 
 def test_docstring_examples_run():
@@ -199,3 +199,18 @@ def test_sketch_with_a_hole_rounds_the_hole_too(doc):
     assert_all_g2(shape, hole)
     inner_caps = [w for f in shape.Faces if len(f.Wires) == 2 for w in f.Wires]
     assert inner_caps          # the top face has the hole's offset as its inner wire
+
+
+def test_a_thorough_check_runs_the_argument_analyser_at_recompute(doc, monkeypatch):
+    """ThoroughCheck: every recompute also runs check(True) (off by default: seconds on large profiles)."""
+    from freecad_euler.app import solid_faces
+
+    calls = []
+    real = solid_faces.check_solid
+    monkeypatch.setattr(solid_faces, "check_solid", lambda solid, thorough=False: (calls.append(thorough),
+                                                                                   real(solid, thorough))[1])
+    pad = freecad_euler.make_rounded_pad(rounded_rectangle(doc), length=10.0, top=2.0)
+    assert calls == [False] and not pad.ThoroughCheck
+    pad.ThoroughCheck = True
+    doc.recompute()
+    assert calls == [False, True] and "Invalid" not in pad.State and pad.Shape.isValid()
