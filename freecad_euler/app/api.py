@@ -159,7 +159,8 @@ def _comb(link: Base, samples: int = DEFAULT_SAMPLES, scale: float = 0.0,
 
 
 def make_rounded_pad(profile, *, length, top=0.0, bottom=0.0, method="Bezier", container=None, name="EulerPad"):
-    """Add a parametric pad of ``profile`` with G2 Euler rounds on its top and bottom outlines.
+    """Add a parametric pad of ``profile`` with G2 Euler rounds on its top and bottom outlines
+    (the construction: docs/method.md §5).
 
     Parameters
     ----------
@@ -186,8 +187,9 @@ def make_rounded_pad(profile, *, length, top=0.0, bottom=0.0, method="Bezier", c
     Returns
     -------
     DocumentObject
-        The ``EulerPad`` feature.  Its recompute checks the solid (``isValid``,
-        ``check(True)``); ``ExactVolume`` is the exact integral of the swept section.
+        The ``EulerPad`` feature.  Its recompute checks the solid (``isValid`` and BRepCheck,
+        ``check()``; with its property ``ThoroughCheck`` also the argument analyser,
+        ``check(True)``); ``ExactVolume`` is the exact integral of the swept section (eq. 42).
 
     Raises
     ------
@@ -227,7 +229,8 @@ def edge_continuity(shape, **tolerances):
     list of EdgeContinuity
         Per edge: ``edge`` ("Edge5"), ``faces``, ``continuity`` ("G2", "G1", "G0" or "gap"),
         ``gap``, ``angle`` (rad), ``jump_across`` and ``jump_along`` (the jumps of the normal
-        curvature across and along the edge, 1/mm).  See ``freecad_euler.app.continuity``.
+        curvature across and along the edge, 1/mm).  See ``freecad_euler.app.continuity``
+        (docs/method.md §5.7).
 
     Examples
     --------

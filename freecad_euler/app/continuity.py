@@ -1,4 +1,4 @@
-"""The continuity of a solid across its edges, measured from its faces.
+"""The continuity of a solid across its edges, measured from its faces (docs/method.md §5.7).
 
 For every edge shared by two different faces, at ``samples`` points of the edge (at the middles
 of equal parameter steps, so never on a vertex), each face is evaluated at the point through its
@@ -7,7 +7,7 @@ second partial derivatives and the face's outward normal (``Face.normalAt``, whi
 face's orientation).  Per point and face:
 
 * the normal curvature in a tangent direction w = a S_u + b S_v is the ratio of the second and
-  first fundamental forms, (a^2 L + 2ab M + b^2 N) / (a^2 E + 2ab F + b^2 G), with L, M, N the
+  first fundamental forms (eq. 44), (a^2 L + 2ab M + b^2 N) / (a^2 E + 2ab F + b^2 G), with L, M, N the
   second derivatives dotted with the outward normal;
 * "along" is the edge's tangent t, "across" the direction c = n x t of the first face's normal
   n (projected on the second face's tangent plane for that face).

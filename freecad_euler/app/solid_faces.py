@@ -2,7 +2,7 @@
 
 A round along a line is the extrusion of the section (``Part.SurfaceOfExtrusion``), along an arc
 its revolution about the circle's axis (``Part.SurfaceOfRevolution``): exactly the round of
-``core.surfaces.sweep`` (R1), in OpenCASCADE's own analytic sweeps, which its checks and
+``core.surfaces.sweep`` (docs/method.md eqs. 33-34), in OpenCASCADE's own analytic sweeps, which its checks and
 intersections handle faster than the equal NURBS.  A round along a curve is its fitted ``Patch``
 as a ``Part.BSplineSurface`` with the same degrees, knots, poles and weights.  A wall is the
 outline edge extruded (a plane, a cylinder or an extrusion surface).  The caps are planar faces
@@ -87,7 +87,7 @@ def wall_face(sweep, low, high):
 
 def round_face(sweep, section, corner, sense, patch):
     """The round: along a line the extrusion of the section, along an arc its revolution about
-    the circle's axis (both exact, ``sweep`` R1), along a curve the fitted B-spline patch."""
+    the circle's axis (both exact, eqs. 33-34), along a curve the fitted B-spline patch (eq. 35)."""
     kind = sweep.edge.kind
     if kind == EdgeKind.CURVE:
         return patch_face(patch)

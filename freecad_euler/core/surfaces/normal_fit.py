@@ -1,22 +1,23 @@
 """The unit normal of a polynomial B-spline edge, fitted as a B-spline on one common knot
-vector, so that every row of the round swept along the edge is a B-spline on those knots.
+vector, so that every row of the round swept along the edge is a B-spline on those knots
+(method §5.3, eqs. 35-36).
 
 Along a curved outline edge P(u) the rows of the round are the offset curves
-Q_j(u) = P(u) + d_j N(u) + z_j z (``sweep``); N = J P' / |P'| is not polynomial, so the rows are
-not B-splines.  Fitting N once, as Ñ on a knot vector K on which P is exact (P's knots, refined
-by Boehm insertion), makes every row Q~_j = P + d_j Ñ + z_j z a B-spline on K at P's degree;
-the row's distance to the exact offset is |d_j| |Ñ - N| <= across |Ñ - N|, and the swept
-surface (its section basis sums to 1 and is >= 0) is within across max |Ñ - N| of the exact
-round everywhere.
+Q_j(u) = P(u) + d_j N(u) + z_j z (``sweep``, eq. 33); N = J P' / |P'| is not polynomial, so the
+rows are not B-splines.  Fitting N once, as Ñ on a knot vector K on which P is exact (P raised to
+degree >= MIN_FIT_DEGREE, its knots refined by Boehm insertion), makes every row
+Q~_j = P + d_j Ñ + z_j z a B-spline on K at that degree (eq. 35); the row's distance to the exact
+offset is |d_j| |Ñ - N| <= across |Ñ - N|, and the swept surface (its section basis sums to 1 and
+is >= 0) is within across max |Ñ - N| of the exact round everywhere (eq. 36).
 
 The fit interpolates N, N' and N'' at both ends exactly (the first and last three poles solve
 the two 3 x 3 triangular systems of a clamped B-spline's end derivatives) and takes the inner
 poles by least squares at p + 2 Gauss-Legendre points per span.  So two rounds meeting at an
 outline vertex have the same rows there, with the same first and second u-derivatives as the
 exact offsets: the seam between them is as continuous as the exact surfaces are (G2 where the
-outline is G2, ``outline``).  Each span whose largest error, sampled at 3p + 3 points, is above
-the tolerance is split into as many equal spans as the fit's order of convergence asks for,
-until every span passes.
+outline is G2, ``outline``; eq. 39).  Each span whose largest error, sampled at 3p + 3 points, is
+above the tolerance is split into as many equal spans as the fit's order of convergence asks for,
+until every span passes (eq. 36: the bound is that sampled maximum).
 """
 from __future__ import annotations
 
@@ -95,7 +96,7 @@ def _end_poles(knots: FloatArray, degree: int, at: float, values: list[FloatArra
 
 def fit_normal(curve: Spline, tolerance: float, cache: Optional[dict] = None) -> NormalFit:
     """Fit the unit normal of a polynomial clamped B-spline ``curve`` (degree >= 2) to within
-    ``tolerance`` (|Ñ - N|, dimensionless); see the module docstring.
+    ``tolerance`` (|Ñ - N|, dimensionless; eq. 36); see the module docstring.
 
     >>> import numpy as np
     >>> from freecad_euler.core.surfaces.splines import Spline

@@ -1,16 +1,17 @@
-"""The outline of a pad: closed planar loops of lines, circle arcs and polynomial B-splines.
+"""The outline of a pad: closed planar loops of lines, circle arcs and polynomial B-splines
+(method §5, the outline).
 
 Every loop runs with the material on its left: the outer loop counter-clockwise, a hole's
 loop clockwise.  The unit normal N = J T (T the unit tangent, J the quarter turn
 (x, y) -> (-y, x)) then points into the material everywhere, and the signed curvature kappa
-(positive turning left) is positive where the outline is convex.  Each edge is a ``Spline``
+(positive turning left) is positive where the outline is convex (eq. 29).  Each edge is a ``Spline``
 (``splines``) in path direction: a line is the degree-1 curve on its end points, an arc of a
 circle the rational quadratic of ``arc_spline`` (exact), any other edge a polynomial
 B-spline (the Euler fillets of an outline are: Bézier halves or cubic B-splines).
 
 ``outline_loop`` checks a loop: closed, and tangent at every joint (a sharp corner is
 refused, naming the vertex: the outline must be rounded first).  The continuity class of
-each joint (G1, or G2 where the curvatures meet) is what the pad's seams inherit.
+each joint (G1, or G2 where the curvatures meet) is what the pad's seams inherit (eq. 39).
 """
 from __future__ import annotations
 
@@ -72,10 +73,11 @@ class OutlineEdge:
         return self.frames(np.array(self.curve.domain))
 
     def max_convex_curvature(self) -> float:
-        """The largest signed curvature on the edge (0 if it is nowhere convex): exact for lines
-        and arcs; for curves the largest of CURVATURE_SAMPLES samples per piece, sampled again
-        CURVATURE_SAMPLES times between the neighbours of the largest, three times (the
-        curvature is smooth at its maximum, so the error falls with the square of the step)."""
+        """The largest signed curvature on the edge (0 if it is nowhere convex), for the bound
+        1 - kappa across > 0 of eq. 40: exact for lines and arcs; for curves the largest of
+        CURVATURE_SAMPLES samples per piece, then of CURVATURE_SAMPLES samples between the
+        neighbours of the largest, twice (the curvature is smooth at its maximum, so the error
+        falls with the square of the step)."""
         if self.kind == EdgeKind.LINE:
             return 0.0
         if self.kind == EdgeKind.ARC:
@@ -181,11 +183,12 @@ class Loop:
     @property
     def turning(self) -> float:
         """The loop's total turning, int kappa ds = 2 pi (outer loop) or -2 pi (a hole): the
-        tangent of a closed simple G1 curve turns once (Hopf's Umlaufsatz)."""
+        tangent of a closed simple G1 curve turns once (Hopf's Umlaufsatz; eq. 41)."""
         return math.copysign(2.0 * math.pi, self.area)
 
     def length(self) -> float:
-        """The perimeter: 24-point Gauss-Legendre per polynomial piece, on 8 sub-pieces each."""
+        """The perimeter Per of eq. 41: 24-point Gauss-Legendre per polynomial piece, on 8
+        sub-pieces each."""
         total = 0.0
         nodes, weights = gauss_legendre(24)
         for edge in self.edges:
@@ -200,8 +203,8 @@ class Loop:
 
 
 def signed_area(edges: Sequence[OutlineEdge]) -> float:
-    """1/2 of the closed integral of (x y' - y x') along the edges (Green's theorem): exact for
-    lines and polynomial curves (Gauss-Legendre of degree 2p - 1 integrands), and for arcs, whose
+    """1/2 of the closed integral of (x y' - y x') along the edges (Green's theorem; A of eq. 42):
+    exact for lines and polynomial curves (Gauss-Legendre of degree 2p - 1 integrands), and for arcs, whose
     integrand is constant along the circle's parameter angle (computed from the centre)."""
     total = 0.0
     for edge in edges:

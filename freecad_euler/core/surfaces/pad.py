@@ -1,5 +1,5 @@
 """A rounded pad: the surfaces of a profile padded by a length, its top and bottom outlines
-rounded by the Euler section, and its exact volume.
+rounded by the Euler section, and its exact volume (method §5, eqs. 40-42).
 
 The pad stands on the profile's plane z = 0 and reaches z = length.  A top round of size
 (across, down) leaves every wall ``down`` below the top and joins the top cap ``across`` inside
@@ -9,23 +9,23 @@ wall (from the bottom round's upper boundary to the top round's lower one), the 
 across), the holes' offsets its inner boundaries.
 
 **Exact volume (Pappus-Guldin along the outline).**  Let sigma be the arc length along a loop,
-T its unit tangent, N = J T into the material and kappa the signed curvature (T' = kappa N).  The
-map (sigma, d, z) -> P(sigma) + d N(sigma) + z z has the Jacobian
-|(T + d N') x N . z| = 1 - kappa d (N' = -kappa T), positive where the round fits
+T its unit tangent, N = J T into the material and kappa the signed curvature (T' = kappa N,
+eq. 29).  The map (sigma, d, z) -> P(sigma) + d N(sigma) + z z has the Jacobian
+|(T + d N') x N . z| = 1 - kappa d (N' = -kappa T; eq. 40), positive where the round fits
 (across kappa < 1).  A round removes, at every sigma, the region R of its section between the
-corner and the curve, so its removed volume is
+corner and the curve, so its removed volume is (eq. 41)
 
   int_loop int_R (1 - kappa d) dA dsigma = A_sec Per - M int_loop kappa dsigma,
 
-A_sec = |R|, M = int_R d dA (``section.section_integrals``), Per the loop's length; and
+A_sec = |R|, M = int_R d dA (``section.section_integrals``, eq. 43), Per the loop's length; and
 int kappa dsigma = 2 pi for the outer loop and -2 pi for a hole (``outline.Loop.turning``).  So
 
-  V = A L - sum_rounds sum_loops (A_sec Per - M turning),                       (V1)
+  V = A L - sum_rounds sum_loops (A_sec Per - M turning),                       (eq. 42)
 
 A the profile's area (holes subtracted).  The rounds of one side do not overlap each other (the
 map is one-to-one where 1 - kappa d > 0 and the offsets do not meet) and the two sides do not
-overlap when down_top + down_bottom <= L.  (V1) holds for the exact round; the fitted rows of a
-curved edge move the surface by at most ``fit_error``, which changes V by at most
+overlap when down_top + down_bottom <= L.  Eq. 42 holds for the exact round; the fitted rows of a
+curved edge move the surface by at most ``fit_error`` (eq. 36), which changes V by at most
 fit_error x (the round's area).
 """
 from __future__ import annotations
@@ -45,9 +45,9 @@ from .section import RoundSection, check_round_size, round_section
 from .splines import Patch, Spline
 from .sweep import EdgeSweep, edge_sweep, round_patch, wall_patch
 
-#: The fitted rows of curved edges are within this times the outline's size of the exact round.
+#: The fitted rows of curved edges are within this times the outline's size of the exact round (eq. 36).
 FIT_TOLERANCE = 1e-7
-#: A round must keep 1 - kappa across above this everywhere (at 0 the cap's outline has a cusp).
+#: A round must keep 1 - kappa across (eq. 40) above this everywhere (at 0 the cap's outline has a cusp).
 CONVEX_MARGIN = 1e-3
 
 
@@ -64,7 +64,7 @@ class PadSide:
 
 @dataclass(slots=True, eq=False)
 class PadSurfaces:
-    """All surfaces of a rounded pad (see the module docstring) and its exact volume (V1)."""
+    """All surfaces of a rounded pad (see the module docstring) and its exact volume (eq. 42)."""
 
     loops: list[Loop]
     sweeps: list[list[EdgeSweep]]
@@ -135,7 +135,7 @@ def rounded_pad(loops: Sequence[Loop], length: float, *, top: object = 0.0, bott
 
 
 def _check_convex(loops: Sequence[Loop], sizes: dict) -> None:
-    """Refuse a round whose across does not fit an edge's largest convex curvature (the largest
+    """Refuse a round whose across does not fit an edge's largest convex curvature (eq. 40; the largest
     curvature of congruent curves is found once: it does not change under rigid motions)."""
     found: dict = {}
 
@@ -172,7 +172,7 @@ def _side(sweeps: list[list[EdgeSweep]], section: Optional[RoundSection], height
 
 def pad_volume(loops: Sequence[Loop], length: float, top: Optional[RoundSection],
                bottom: Optional[RoundSection]) -> float:
-    """The exact volume (V1) of the module docstring."""
+    """The exact volume of the module docstring (eq. 42)."""
     area = sum(loop.area for loop in loops)
     removed = 0.0
     for section in (top, bottom):

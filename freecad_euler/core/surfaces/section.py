@@ -1,5 +1,5 @@
 """The cross-section of a rounded pad's edge: the 2D Euler fillet of the right angle between
-wall and cap (§2.1 / §2.2, asymmetric §2.5).
+wall and cap (§2.1 / §2.2, asymmetric §2.5; method §5.1, eqs. 30-31).
 
 The section lives in the plane (d, e) normal to an outline edge: d is the distance into the
 material from the wall, e the height measured from the cap (e <= 0 inside the material).  The
@@ -13,16 +13,16 @@ the same turning: a number s is the symmetric fillet (across = down = s), a pair
 setbacks (L_in, L_out) are (down, across): A-B runs down the wall).
 
 Its pieces (two Bézier halves, or one cubic B-spline) are written as one clamped B-spline
-(``splines.joined``) with poles (d_j, e_j), C1 in its parameter at the halves' joint
+(``splines.joined``) with poles (d_j, e_j) (eq. 30), C1 in its parameter at the halves' joint
 (``splines.smooth_joints``).  The first three poles lie on the wall
-(d = 0) and the last three on the cap (e = 0): the curve's ends have zero curvature (§2.1:
+(d = 0) and the last three on the cap (e = 0), eq. 31: the curve's ends have zero curvature (§2.1:
 theta_1 = 0; §2.2: P_0, P_1, P_2 collinear, eq. 9), which is what makes the swept round G2 to
-the wall and the cap (``sweep``).
+the wall and the cap (``sweep``, eqs. 37-38).
 
 The removed area and its first moment about the wall, the two numbers of the exact volume
-(``volume.pad_volume``), are integrals of polynomials along the section (Green's theorem over
+(``pad.pad_volume``, eq. 42), are integrals of polynomials along the section (Green's theorem over
 the region between the corner and the curve, whose legs along d = 0 and e = 0 contribute
-nothing):
+nothing), eq. 43:
 
   A_sec = 1/2 int (d e' - e d') dt,    M = int_R d dA = 1/2 int d^2 e' dt,
 
@@ -88,7 +88,7 @@ def check_round_size(value: object, what: str) -> Optional[tuple[float, float]]:
 
 def round_section(method: MethodLike, across: float, down: float, *,
                   max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE) -> RoundSection:
-    """The section of a round leaving the wall ``down`` below the cap and joining the cap
+    """The section (eq. 30) of a round leaving the wall ``down`` below the cap and joining the cap
     ``across`` inside the wall (both > 0; equal: the symmetric Euler fillet).
 
     >>> from freecad_euler.core import BEZIER
@@ -116,9 +116,9 @@ def round_section(method: MethodLike, across: float, down: float, *,
 
 
 def _snap_ends(poles: FloatArray, across: float, down: float) -> None:
-    """Put the three end poles exactly on the wall and the cap: they are collinear with the legs
-    up to the placement's rounding (the zero end curvature of §2.1 / §2.2), and exactly on them
-    the round's end rows are exactly the wall's and the cap's curves."""
+    """Put the three end poles exactly on the wall and the cap (eq. 31): they are collinear with
+    the legs up to the placement's rounding (the zero end curvature of §2.1 / §2.2), and exactly on
+    them the round's end rows are exactly the wall's and the cap's curves (eq. 37)."""
     poles[:3, 0] = 0.0
     poles[0, 1] = -down
     poles[-3:, 1] = 0.0
@@ -126,8 +126,8 @@ def _snap_ends(poles: FloatArray, across: float, down: float) -> None:
 
 
 def section_integrals(curve: Spline) -> tuple[float, float]:
-    """(A_sec, M) of the module docstring: exact Gauss-Legendre quadrature per piece (the
-    integrands are polynomials of degree 3p - 1 at most)."""
+    """(A_sec, M) of eq. 43: exact Gauss-Legendre quadrature per piece (the integrands are
+    polynomials of degree 3p - 1 at most)."""
     nodes, weights = gauss_legendre(2 * curve.degree + 2)
     breaks = curve.breaks
     a, b = breaks[:-1, None], breaks[1:, None]

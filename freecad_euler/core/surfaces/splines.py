@@ -136,7 +136,7 @@ def elevated(curve: Spline, degree: int, added: int = 0) -> Spline:
     (for added >= 0 and m <= p - 1) and the least-squares fit of its points at p' + 1
     Gauss-Legendre nodes per span gives its poles there exactly, to rounding (the system is
     consistent and of full rank).  ``added`` > 0 leaves room for curves one order less smooth
-    than this one on the same knots (``normal_fit``)."""
+    than this one on the same knots (``normal_fit``, method §5.3)."""
     extra = degree - curve.degree
     if extra == 0 and added == 0:
         return curve
@@ -179,7 +179,7 @@ def smooth_joints(spline: Spline, tolerance: float = 1e-9) -> Spline:
     are equal, which puts the joint pole P_k on the segment P_(k-1) P_(k+1) in the ratio of the
     spans, and the knot is then removed once by dropping P_k (the inverse of Boehm's insertion,
     which adds exactly that pole).  Polynomial curves only; OpenCASCADE's checks refuse
-    C0-flagged curves and surfaces."""
+    C0-flagged curves and surfaces (the section's joint, method §5.1)."""
     knots, poles, p = spline.knots.copy(), spline.poles.copy(), spline.degree
     if spline.weights is not None or p < 2:
         return spline

@@ -1,6 +1,6 @@
-"""Outlines and independent measures for the swept-surface tests: the exact round (R1 of
+"""Outlines and independent measures for the swept-surface tests: the exact round (method eq. 33 of
 ``sweep``) evaluated directly, normal curvatures of a patch, and a pad's volume by the
-divergence theorem over its faces (independent of the Pappus-Guldin formula V1)."""
+divergence theorem over its faces (independent of the Pappus-Guldin formula, eq. 42)."""
 import math
 
 import numpy as np
@@ -71,7 +71,7 @@ def divergence_volume(pad):
 
 
 def exact_round_points(edge, section, corner, sense, u, s):
-    """S(u, s) = P(u) + d(s) N(u) + z(s) z evaluated from the edge's own frames (R1)."""
+    """S(u, s) = P(u) + d(s) N(u) + z(s) z evaluated from the edge's own frames (eq. 32)."""
     p, n, _ = edge.frames(u)
     d, e = section.curve.points(s).T
     return np.column_stack([p + d[:, None] * n, corner + sense * e])

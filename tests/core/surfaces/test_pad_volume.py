@@ -1,4 +1,4 @@
-"""The exact volume V1 of a rounded pad (Pappus-Guldin along the outline), checked against the
+"""The exact volume (method eq. 42) of a rounded pad (Pappus-Guldin along the outline), checked against the
 divergence theorem over the pad's own faces, and the pad's refusals."""
 import math
 
@@ -18,7 +18,7 @@ SOLVED = {"count": 0}
 
 @pytest.mark.parametrize("method", [BEZIER, BSPLINE])
 def test_rounded_rectangle_volume(method):
-    """The bar's rounded rectangle: V1 and the faces' divergence integral agree within the
+    """The bar's rounded rectangle: eq. 42 and the faces' divergence integral agree within the
     fit's own bound (curved edges), far below the 1e-6 asked."""
     loop = rounded_rectangle(method)
     pad = rounded_pad([loop], 10.0, top=2.0, bottom=1.0, method=method)
@@ -30,7 +30,7 @@ def test_rounded_rectangle_volume(method):
 
 
 def test_slot_and_plate_with_holes_are_exact():
-    """Lines and arcs only: every face exact, V1 equal to the divergence integral to rounding;
+    """Lines and arcs only: every face exact, eq. 42 equal to the divergence integral to rounding;
     the holes' loops turn by -2 pi and add their moment."""
     outer = stadium(length=40.0, radius=15.0)
     holes = [circle((0.0, 0.0), 4.0, False), circle((40.0, 0.0), 5.0, False)]
@@ -50,7 +50,7 @@ def test_slot_and_plate_with_holes_are_exact():
        st.floats(8.0, 20.0))
 @settings(max_examples=30)
 def test_volume_formula_against_the_faces(method, across, ratio, bottom, length):
-    """Pappus-Guldin V1 == the divergence integral of the faces for asymmetric top rounds and
+    """Pappus-Guldin eq. 42 == the divergence integral of the faces for asymmetric top rounds and
     any bottom round on a line-arc slot (exact faces)."""
     try:
         pad = rounded_pad([stadium(radius=6.0)], length, top=(across, across * ratio), bottom=bottom, method=method)

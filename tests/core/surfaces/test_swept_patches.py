@@ -1,5 +1,5 @@
 """The round swept along lines, arcs and fitted curves: exact where the docstring of ``sweep``
-says so (R1), within the fit's stated error elsewhere, and G2 to the wall and to the cap."""
+says so (eqs. 33-34), within the fit's stated error elsewhere, and G2 to the wall and to the cap."""
 import math
 
 import numpy as np
