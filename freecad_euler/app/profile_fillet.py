@@ -108,9 +108,9 @@ def corner_numbers(corners: tuple, profile: Profile) -> list[int]:
     return found
 
 
-def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
-    """Round the profile's corners asked for (module docstring) with ``options``."""
-    profile.check_has_corners()
+def corner_sizes(profile: Profile, options: FilletOptions) -> tuple[list[int], dict[int, object]]:
+    """(the corners asked for, {corner: its own size entry, 0 resolved to the common size}):
+    the corners listed or picked, and the per-corner sizes they follow."""
     listed = corner_numbers(options.corners, profile)
     asked = sorted(set(listed) | set(profile.picked))
     follows = listed or profile.picked          # the corners per-corner sizes are given for
@@ -124,6 +124,13 @@ def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
         if per_corner.setdefault(corner, value) != value:
             raise InputError("listed twice in corners with different sizes", argument="corner_sizes",
                              corner=profile.corner_name(corner), context=profile.label)
+    return asked, per_corner
+
+
+def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
+    """Round the profile's corners asked for (module docstring) with ``options``."""
+    profile.check_has_corners()
+    asked, per_corner = corner_sizes(profile, options)
     paths: list[Optional[RoundedPath]] = []
     records: dict[int, CornerRecord] = {}
     for wire in profile.wires:
