@@ -140,14 +140,17 @@ class EdgeIndex:
     @staticmethod
     def _key(edge: Part.Edge) -> list[float]:
         mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
-        ends = sorted([tuple(edge.Vertexes[0].Point), tuple(edge.Vertexes[-1].Point)])
+        ends = [tuple(edge.Vertexes[0].Point), tuple(edge.Vertexes[-1].Point)]
         return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
         for k in self._by_hash.get(edge.hashCode(), ()):
             if self.edges[k].isSame(edge):
                 return k
-        return int(np.argmin(np.abs(self._keys - np.array(self._key(edge))).max(axis=1)))
+        key = np.array(self._key(edge))
+        swapped = key[[3, 4, 5, 0, 1, 2, 6, 7, 8]]      # the copy may run the other way
+        gaps = np.minimum(np.abs(self._keys - key).max(axis=1), np.abs(self._keys - swapped).max(axis=1))
+        return int(np.argmin(gaps))
 
 
 def _check_unbranched(edges: Sequence[Part.Edge], label: str) -> None:

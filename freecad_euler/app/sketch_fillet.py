@@ -198,6 +198,7 @@ class _Plan:
             for edge in (corner.edge_in, corner.edge_out):
                 if edge not in self.records.pieces and edge not in self.defining:
                     self.defining.append(edge)
+        self.defining.sort()
         for edge in self.defining:
             self.records.pieces[edge] = first + len(self.added)
             self.added.append(("piece", edge, _bare(geometry[edge])))

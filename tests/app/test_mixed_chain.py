@@ -333,14 +333,13 @@ def fillet_joints(wire):
 def test_radius_edits_keep_the_arc_joints_g2(doc, console, method):
     """A half disc with its radius and its centre's place dimensioned: after each edit of the
     radius the sketch solves and every fillet joint stays tangent and curvature-continuous,
-    the arc joints too (their poles 1 and 2 follow the radius: see _hold_curve_joints)."""
+    the arc joints too (the fillets are laid again from the edited arc: app/sketch_relay.py)."""
     sketch = profile_sketch(doc, half_disc())
     sketch.addConstraint([Sketcher.Constraint("Radius", 1, 5.0), Sketcher.Constraint("Coincident", 1, 3, -1, 1),
                           Sketcher.Constraint("PointOnObject", 0, 1, -1)])
     assert sketch.solve() == 0
     done = freecad_euler.fillet_sketch(sketch, method=method, size=1.0)
-    # line joints: 2 pole circles; arc joints: 2 pole circles, the tangent leg and 3 lines to the centre
-    assert len(done.control_geometry) == 2 * 2 + 2 * 6
+    assert done.construction_geometry == [0, 1] and len(done.piece_geometry) == 2     # the line and the arc
     solved_wire(doc, sketch, console)
     radius = [c.Type for c in sketch.Constraints].index("Radius")
     for value in (5.5, 6.0, 4.5):
@@ -470,7 +469,9 @@ def test_fillets_meeting_on_a_line_next_to_an_arc(doc, console, entry):
         assert sum(isinstance(e.Curve, (Part.Line, Part.LineSegment)) for e in wire.Edges) == 1
     else:
         done = freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=0.5)
-        assert sorted(done.construction_geometry) == [1, 3]      # the two side lines, consumed
+        consumed = [edge for edge, piece in zip(done.construction_geometry, done.piece_geometry)
+                    if sketch.getConstruction(piece)]
+        assert consumed == [1, 3]      # the two side lines' pieces, consumed
         wire = solved_wire(doc, sketch, console)
     assert wire.isClosed()
     assert_fillets_g2(wire, 4, meeting=2)

@@ -1,8 +1,8 @@
-"""fillet_sketch on dimensioned sketches that mix lines and arcs (issue 10 item 3): the joints on
-arcs (convex and concave) stay G2 -- measured on the sketch's own geometry -- after
-fillet_sketch and after edits of line lengths, corner positions and arc radii, each moving a
-corner by a fraction of the setback; the sketch solves with no redundant, conflicting or
-malformed constraints.  Joints on a B-spline neighbour stay tangent (G1)."""
+"""fillet_sketch on dimensioned sketches that mix lines, arcs, ellipse arcs and B-splines: after
+fillet_sketch and after edits of line lengths, corner positions and arc radii, every fillet is
+the fresh make_fillet's of its edited corner and every joint is G2 -- measured on the sketch's
+own geometry, on arcs (convex and concave), ellipse arcs and B-splines alike; the sketch solves
+with no redundant, conflicting or malformed constraints."""
 import math
 from collections import Counter
 
@@ -15,8 +15,8 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 import freecad_euler
 from helpers import V, console, edge_ends  # noqa: F401
+from sketch_checks import assert_edits_solved, dimension, edit_dimension, edit_moves, fillet_extrema, fresh_fillet_gap
 from test_mixed_chain import METHODS, arc, ellipse_and_bspline, fillet_joints, lens, profile_sketch, solved_wire
-from test_sketch_fillet import assert_edits_solved, dimension, edit_dimension, edit_moves
 
 SETBACK = 1.0
 #: The measured G2 bar at every fillet joint: tangent gap (rad) and |delta kappa| * fillet size.
@@ -130,13 +130,16 @@ def radii(sketch):
                   if isinstance(g, Part.ArcOfCircle) and not sketch.getConstruction(i))
 
 
-def assert_g2_at_every_joint(doc, sketch, console, arc_joints):
+def assert_g2_at_every_joint(doc, sketch, console, arc_joints, method, setback=SETBACK):
     """Solved clean; every fillet joint G2, measured on the sketch's edges; ``arc_joints`` of
-    them on arcs."""
+    them on arcs; every fillet the fresh make_fillet's of its corner, one curvature extremum."""
     joints = fillet_joints(solved_wire(doc, sketch, console))
     assert sum(not on_line for _, _, on_line in joints) == arc_joints
     assert max(gap for gap, _, _ in joints) <= TANGENT_GAP
     assert max(jump for _, jump, _ in joints) <= CURVATURE_GAP
+    gap, compared = fresh_fillet_gap(sketch, method=method, size=setback)
+    assert compared == len(joints) // 2 and gap <= 1e-9
+    assert set(fillet_extrema(sketch)) == {1}
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -145,22 +148,12 @@ def test_arc_joints_stay_g2_through_dimension_edits(doc, console, shape, method)
     build, arc_joints, edits = SHAPES[shape]
     sketch = build(doc)
     freecad_euler.fillet_sketch(sketch, method=method, size=SETBACK)
-    assert_g2_at_every_joint(doc, sketch, console, arc_joints)
+    assert_g2_at_every_joint(doc, sketch, console, arc_joints, method)
     for kind, before, after in edits:
         sketch.setDatum(dimension(sketch, kind, before), FreeCAD.Units.Quantity(f"{after} mm"))
-        assert_g2_at_every_joint(doc, sketch, console, arc_joints)
+        assert_g2_at_every_joint(doc, sketch, console, arc_joints, method)
         if kind == "Radius":
             assert all(r == pytest.approx(after, abs=1e-9) for r in radii(sketch)[-2:])
-
-
-@pytest.mark.parametrize("method", METHODS)
-def test_coincident_joints_on_arcs_break_on_edits(doc, console, method):
-    """The counter-check: with ``hold_joints=False`` the same edit leaves the arc joints kinked."""
-    sketch = cornered_d(doc)
-    freecad_euler.fillet_sketch(sketch, method=method, size=SETBACK, hold_joints=False)
-    sketch.setDatum(dimension(sketch, "Radius", 6.0), FreeCAD.Units.Quantity("6.4 mm"))
-    joints = fillet_joints(solved_wire(doc, sketch, console))
-    assert max(jump for _, jump, on_line in joints if not on_line) > 1e-3
 
 
 def dimensioned_curves(doc):
@@ -189,10 +182,10 @@ def curved_joints(wire):
 
 
 @pytest.mark.parametrize("method", METHODS)
-def test_joints_on_an_ellipse_and_a_bspline_stay_tangent(doc, console, method):
+def test_joints_on_an_ellipse_and_a_bspline_stay_g2(doc, console, method):
     """Line-line, line-ellipse, ellipse-B-spline and B-spline-line corners: G2 everywhere as
-    written; through edits of both line lengths the line joints stay G2 and the joints on the
-    ellipse and the B-spline stay tangent (their curvature is not held: README)."""
+    written and through edits of both line lengths (the fillets are laid again from the edited
+    ellipse and B-spline), each the fresh make_fillet's."""
     sketch = dimensioned_curves(doc)
     freecad_euler.fillet_sketch(sketch, method=method, size=0.8)
     joints = curved_joints(solved_wire(doc, sketch, console))
@@ -202,8 +195,9 @@ def test_joints_on_an_ellipse_and_a_bspline_stay_tangent(doc, console, method):
         sketch.setDatum(dimension(sketch, kind, before), FreeCAD.Units.Quantity(f"{after} mm"))
         joints = curved_joints(solved_wire(doc, sketch, console))
         assert len(joints) == 8
-        assert max(g for g, _, _ in joints) <= TANGENT_GAP
-        assert max(k for _, k, kind in joints if kind == "Line") <= CURVATURE_GAP
+        assert max(g for g, _, _ in joints) <= TANGENT_GAP and max(k for _, k, _ in joints) <= CURVATURE_GAP
+        gap, compared = fresh_fillet_gap(sketch, method=method, size=0.8)
+        assert compared == 4 and gap <= 1e-9
 
 
 EDIT_SETTINGS = settings(max_examples=40, deadline=None, suppress_health_check=list(HealthCheck))
@@ -217,7 +211,8 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
     """Random D shapes (width, height, the arc's radius), both methods, setbacks up to a quarter
     of the smaller side, then up to three edits of the width, height or radius, each by up to
     MOVE times the setback: every edit the Sketcher takes solves clean with every joint G2
-    (measured), the arc at its new radius; an edit the Sketcher refuses leaves the sketch as it was."""
+    (measured) and every fillet the fresh make_fillet's, the arc at its new radius; an edit the
+    Sketcher refuses leaves the sketch as it was."""
     counts = Counter()
 
     @EDIT_SETTINGS
@@ -233,7 +228,7 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
         try:
             sketch = cornered_d(doc, width, height, size["Radius"])
             freecad_euler.fillet_sketch(sketch, method=method, size=setback)
-            assert_g2_at_every_joint(doc, sketch, console, 2)
+            assert_g2_at_every_joint(doc, sketch, console, 2, method, setback)
             for what, move in edits:
                 kind = {"width": "DistanceX", "height": "DistanceY", "radius": "Radius"}[what]
                 value = size[kind] + move * MOVE * setback
@@ -245,7 +240,7 @@ def test_dimension_edits_of_d_shapes_keep_the_arc_joints_g2(console):
                 if not edit_dimension(sketch, kind, size[kind], value, counts):
                     continue
                 size = new
-                assert_g2_at_every_joint(doc, sketch, console, 2)
+                assert_g2_at_every_joint(doc, sketch, console, 2, method, setback)
                 assert radii(sketch)[-1] == pytest.approx(size["Radius"], abs=1e-9)
                 counts["solved"] += 1
         finally:
