@@ -38,6 +38,7 @@ from freecad_euler.app.part_curves import joined_curve
 from freecad_euler.app.polyline_source import empty_shape_message, object_label
 from freecad_euler.app.profile import MATCH_TOLERANCE, Profile, profile_from_shape
 from freecad_euler.app.profile_fillet import corner_sizes as sizes_of_corners, round_profile
+from freecad_euler.app.sketch_lay import LaidFillet
 from freecad_euler.app.sketch_records import (END, NAMES, START, FilletRecord, SketchRecords, read_records,
                                               remove_properties, write_records)
 from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
@@ -72,6 +73,7 @@ class _Corner:
     edge_out: int
     pos_out: int
     segments: list
+    setbacks: tuple = (0.0, 0.0)
 
 
 def state_of(facades, constraints):
@@ -170,8 +172,10 @@ def _corners(result, owners, forward) -> list[_Corner]:
                 by_corner.setdefault(segment.corner, []).append(segment)
         for vertex in sorted(by_corner):
             k_in, k_out = (vertex - 1) % m, vertex
+            record = result.corners[wire.first + vertex]
             corners.append(_Corner(wire.first + vertex, wire_owners[k_in], END if wire_forward[k_in] else START,
-                                   wire_owners[k_out], START if wire_forward[k_out] else END, by_corner[vertex]))
+                                   wire_owners[k_out], START if wire_forward[k_out] else END, by_corner[vertex],
+                                   (record.setback, record.setback_out)))
     return corners
 
 
@@ -186,38 +190,50 @@ def _bare(curve):
 class _Plan:
     """The complete change to a sketch, computed without touching it: the records after the
     call, the edges that become defining, and the pieces and fillet curves to add (curves as
-    first written; every solve lays them again)."""
+    first written; every solve lays them again).  They are added in path order (each corner's
+    fillet between the pieces of its edges): the Sketcher joins a sketch's edges into wires by
+    looking for the next edge from the start of the list, which is then at its start."""
 
     def __init__(self, sketch, records: SketchRecords, corners: list[_Corner], options, per_corner) -> None:
         geometry = sketch.Geometry
+        self.first = len(geometry)
         self.records = SketchRecords(list(records.fillets), dict(records.pieces))
+        at = {frozenset(f.ends): k for k, f in enumerate(self.records.fillets)}
         self.defining = []             # edges that become defining edges
         self.added = []                # (kind, key, curve): pieces (key: edge), fillets (key: corner)
-        first = len(geometry)
-        for corner in corners:
-            for edge in (corner.edge_in, corner.edge_out):
-                if edge not in self.records.pieces and edge not in self.defining:
-                    self.defining.append(edge)
-        self.defining.sort()
-        for edge in self.defining:
-            self.records.pieces[edge] = first + len(self.added)
-            self.added.append(("piece", edge, _bare(geometry[edge])))
         self.fillet_index = {}
+        self.setbacks = {}
         for corner in corners:
+            self._piece(corner.edge_in, geometry)
             entry = per_corner.get(corner.vertex, options.size)
             size, size_out = (entry if isinstance(entry, tuple) else (entry, entry))
             record = FilletRecord(corner.edge_in, corner.pos_in, corner.edge_out, corner.pos_out, -1,
                                   options.method.value, options.size_kind.enum_value, float(size), float(size_out),
                                   int(options.polygon_size or 0), int(options.max_polygon_size))
-            existing = self.records.at_corner(record.ends)
+            existing = at.get(frozenset(record.ends))
             if existing is not None:
-                self.records.fillets[existing] = replace(record, geometry=self.records.fillets[existing].geometry)
+                record = replace(record, geometry=self.records.fillets[existing].geometry)
+                self.records.fillets[existing] = record
             else:
-                self.records.fillets.append(replace(record, geometry=first + len(self.added)))
+                record = replace(record, geometry=self.first + len(self.added))
+                self.records.fillets.append(record)
                 self.added.append(("fillet", corner.vertex, joined_curve(corner.segments)))
-            self.fillet_index[corner.vertex] = next(f.geometry for f in self.records.fillets
-                                                    if set(f.ends) == set(record.ends))
-        self.first = first
+            self.fillet_index[corner.vertex] = record.geometry
+            self.setbacks[corner.vertex] = corner.setbacks
+            self._piece(corner.edge_out, geometry)
+
+    def known(self, corners: list[_Corner]) -> dict:
+        """{fillet index: LaidFillet} of the corners as the profile's rounding gave them (the
+        first laying takes them instead of rounding the corners again)."""
+        index = {f.geometry: k for k, f in enumerate(self.records.fillets)}
+        return {index[self.fillet_index[c.vertex]]: LaidFillet.of(c.segments, self.setbacks[c.vertex]) for c in corners}
+
+    def _piece(self, edge: int, geometry: list) -> None:
+        """Make ``edge`` a defining edge with a piece, unless it is one."""
+        if edge not in self.records.pieces:
+            self.defining.append(edge)
+            self.records.pieces[edge] = self.first + len(self.added)
+            self.added.append(("piece", edge, _bare(geometry[edge])))
 
 
 def _apply(sketch, plan: _Plan) -> None:
@@ -290,8 +306,8 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     >>> _ = sketch.addGeometry(lines)
     >>> _ = sketch.addConstraint([Sketcher.Constraint("Coincident", i, 2, (i + 1) % 4, 1) for i in range(4)])
     >>> done = freecad_euler.fillet_sketch(sketch, size=2.0)
-    >>> done.fillet_geometry, done.degrees, done.construction_geometry
-    ([8, 9, 10, 11], [5, 5, 5, 5], [0, 1, 2, 3])
+    >>> done.fillet_geometry, done.piece_geometry, done.degrees, done.construction_geometry
+    ([5, 7, 9, 11], [4, 6, 8, 10], [5, 5, 5, 5], [0, 1, 2, 3])
     >>> FreeCAD.closeDocument(doc.Name)
     """
     del hold_joints                 # no effect (docstring)
@@ -317,10 +333,9 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
         with transaction(sketch.Document, TRANSACTION):
             with relay.writing(sketch):
                 _apply(sketch, plan)
-            relay.relay(sketch, force=True)
-            solved = sketch.solve()
-            sketch.recompute()        # solves again and builds the shape; a failure marks the sketch invalid
-            if solved != 0 or "Invalid" in sketch.State:
+            relay.relay(sketch, force=True, known=plan.known(corner_list))
+            sketch.recompute()        # solves and builds the shape; a failure marks the sketch invalid
+            if "Invalid" in sketch.State:
                 raise SketchRejectedError("the sketch solver rejected the fillets", context=object_label(sketch))
     except Exception:
         with relay.writing(sketch):

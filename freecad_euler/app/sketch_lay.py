@@ -113,15 +113,36 @@ def chains_of(fillets: list[FilletRecord]) -> list[Chain]:
 
 
 @dataclass
+class LaidFillet:
+    """A corner's fillet along a path: its curve, its ends on the incoming and on the outgoing
+    edge, and its setbacks (L_in, L_out)."""
+
+    curve: object
+    start: np.ndarray
+    end: np.ndarray
+    setbacks: tuple[float, float]
+
+    @classmethod
+    def of(cls, segments: list, setbacks: tuple[float, float]) -> "LaidFillet":
+        """From the core's segments of the fillet (in path order)."""
+        return cls(joined_curve(segments), segments[0].poles[0][:2], segments[-1].poles[-1][:2], tuple(setbacks))
+
+    def reversed(self) -> "LaidFillet":
+        """The same fillet along the path run the other way."""
+        return LaidFillet(self.curve, self.end, self.start, self.setbacks[::-1])
+
+
+@dataclass
 class Laid:
     """What to lay: {geometry index: curve} (None: keep the curve as it is), the geometry to
-    show as construction (``hidden``), and per fillet not laid, why (``unrounded``: the
-    refusal, or None where its corner has nothing to round)."""
+    show as construction (``hidden``: the defining edges too), per fillet laid its
+    ``LaidFillet`` (along its record: from its incoming edge), and per fillet not laid, why
+    (``unrounded``: the refusal, or None where its corner has nothing to round)."""
 
     curves: dict[int, Optional[object]] = field(default_factory=dict)
     hidden: set[int] = field(default_factory=set)
+    fillets: dict[int, LaidFillet] = field(default_factory=dict)
     unrounded: dict[int, Optional[EulerFilletError]] = field(default_factory=dict)
-    corners: dict[int, object] = field(default_factory=dict)     # fillet index -> CornerRecord
 
 
 def trimmed_curve(geo, cuts: dict) -> object:
@@ -143,12 +164,11 @@ def _ends(geo, forward: bool) -> tuple[np.ndarray, np.ndarray]:
 
 
 class _ChainLaying:
-    """One chain: its path, its corners rounded per set of options, its pieces."""
+    """One chain: its path, its corners rounded per set of options (or as ``known``), its pieces."""
 
     def __init__(self, chain: Chain, geometry: list, fillets: list[FilletRecord], laid: Laid) -> None:
         self.chain, self.geometry, self.fillets, self.laid = chain, geometry, fillets, laid
-        self.segments: dict[int, list] = {}       # path vertex -> fillet segments
-        self.setbacks: dict[int, tuple[float, float]] = {}
+        self.at: dict[int, LaidFillet] = {}       # path vertex -> its fillet, along the path
         self.points, self.curves, self.meets = self.path()
 
     def path(self) -> tuple[np.ndarray, dict, list[bool]]:
@@ -164,19 +184,22 @@ class _ChainLaying:
                   if not isinstance(geometry[g], Part.LineSegment)}
         return points, curves, meets
 
-    def round(self) -> None:
-        points, curves, meets = self.points, self.curves, self.meets
+    def round(self, known: dict[int, LaidFillet]) -> None:
+        """Each corner's fillet: ``known`` (along its record), or rounded by the core."""
         groups: dict[tuple, list[tuple[int, int, bool]]] = {}
-        for j, ((k, reverse), joined) in enumerate(zip(self.chain.links, meets)):
+        for j, ((k, reverse), joined) in enumerate(zip(self.chain.links, self.meets)):
+            vertex = self.chain.vertex(j)
             if not joined:
                 self.laid.unrounded[k] = NoSolutionError("its edges no longer meet at the corner")
-                continue
-            groups.setdefault(self.fillets[k].group(), []).append((self.chain.vertex(j), k, reverse))
+            elif k in known:
+                self.at[vertex] = known[k].reversed() if reverse else known[k]
+            else:
+                groups.setdefault(self.fillets[k].group(), []).append((vertex, k, reverse))
         for (method, mode, polygon_size, max_polygon_size), members in groups.items():
             members.sort()        # in vertex order: sizes per corner then also read as sizes per vertex
             sizes = [self.fillets[k].size_entry(reverse) for _, k, reverse in members]
             try:
-                path = fillet_path(points, curves, closed=self.chain.closed, method=method_of(method),
+                path = fillet_path(self.points, self.curves, closed=self.chain.closed, method=method_of(method),
                                    corners=[v for v, _, _ in members], polygon_size=polygon_size or None,
                                    max_polygon_size=max_polygon_size, skip_refused=True,
                                    **{size_kind_of(mode).value: sizes})
@@ -184,7 +207,11 @@ class _ChainLaying:
                 self.laid.unrounded.update({k: error for _, k, _ in members})
                 continue
             self._take(path, members)
-        self._check_overlaps(points, curves)
+        self._check_overlaps()
+        for j, (k, reverse) in enumerate(self.chain.links):
+            fillet = self.at.get(self.chain.vertex(j))
+            if fillet is not None:
+                self.laid.fillets[k] = fillet.reversed() if reverse else fillet
 
     def _take(self, path, members) -> None:
         by_vertex: dict[int, list] = {}
@@ -194,70 +221,62 @@ class _ChainLaying:
         for vertex, k, _ in members:
             record = path.corners[vertex]
             if record.status is CornerStatus.ROUNDED:
-                self.segments[vertex] = by_vertex[vertex]
-                self.setbacks[vertex] = (record.setback, record.setback_out)
-                self.laid.corners[k] = record
+                self.at[vertex] = LaidFillet.of(by_vertex[vertex], (record.setback, record.setback_out))
             else:
                 self.laid.unrounded[k] = record.reason
 
-    def _edge_length(self, k: int, points: np.ndarray, curves: dict) -> float:
-        if k in curves:
-            return curves[k].length
-        return float(np.linalg.norm(points[(k + 1) % len(points)] - points[k]))
+    def _edge_length(self, k: int) -> float:
+        if k in self.curves:
+            return self.curves[k].length
+        return float(np.linalg.norm(self.points[(k + 1) % len(self.points)] - self.points[k]))
+
+    def _end_vertex(self, k: int) -> int:
+        return (k + 1) % len(self.chain.edges) if self.chain.closed else k + 1
 
     def _trims(self, k: int) -> tuple[float, float]:
         """The lengths the fillets at both ends of path edge k take from it."""
-        m = len(self.chain.edges)
-        start = self.setbacks.get(k, (0.0, 0.0))[1] if (self.chain.closed or k > 0) else 0.0
-        end_vertex = (k + 1) % m if self.chain.closed else k + 1
-        end = self.setbacks.get(end_vertex, (0.0, 0.0))[0]
-        return start, end
+        start, end = self.at.get(k), self.at.get(self._end_vertex(k))
+        return (start.setbacks[1] if start else 0.0), (end.setbacks[0] if end else 0.0)
 
-    def _check_overlaps(self, points: np.ndarray, curves: dict) -> None:
+    def _check_overlaps(self) -> None:
         """Fillets of different options on one edge that overlap: both refused."""
-        vertex_of = {self.chain.vertex(j): k for j, (k, _) in enumerate(self.chain.links)}
+        fillet_at = {self.chain.vertex(j): k for j, (k, _) in enumerate(self.chain.links)}
         for k in range(len(self.chain.edges)):
             start, end = self._trims(k)
-            length = self._edge_length(k, points, curves)
+            length = self._edge_length(k)
             if start + end > length * (1.0 + MEET_TOLERANCE):
-                vertices = [k, (k + 1) % len(points)]
-                for v in vertices:
-                    if v in self.setbacks:
-                        del self.setbacks[v], self.segments[v]
-                        fillet = vertex_of[v]
-                        self.laid.corners.pop(fillet, None)
-                        self.laid.unrounded[fillet] = NoSolutionError(
+                for vertex in (k, self._end_vertex(k)):
+                    if self.at.pop(vertex, None) is not None:
+                        self.laid.unrounded[fillet_at[vertex]] = NoSolutionError(
                             f"its setbacks and the neighbouring fillet's ({start:.6g} + {end:.6g}) overlap on an "
                             f"edge of length {length:.6g}")
 
     def lay(self, pieces: dict[int, int]) -> None:
-        points, curves = self.points, self.curves
-        vertex_of = {self.chain.vertex(j): k for j, (k, _) in enumerate(self.chain.links)}
-        for vertex, k in vertex_of.items():
-            if vertex in self.segments:
-                self.laid.curves[self.fillets[k].geometry] = joined_curve(self.segments[vertex])
+        for j, (k, _) in enumerate(self.chain.links):
+            fillet = self.at.get(self.chain.vertex(j))
+            if fillet is not None:
+                self.laid.curves[self.fillets[k].geometry] = fillet.curve
             else:
                 self.laid.hidden.add(self.fillets[k].geometry)
         for k, (geo, forward) in enumerate(zip(self.chain.edges, self.chain.forward)):
             if geo in pieces:
-                self._lay_piece(k, geo, forward, pieces[geo], points, curves)
+                self._lay_piece(k, geo, forward, pieces[geo])
 
-    def _lay_piece(self, k, geo, forward, piece, points, curves) -> None:
+    def _lay_piece(self, k: int, geo: int, forward: bool, piece: int) -> None:
         start, end = self._trims(k)
-        length = self._edge_length(k, points, curves)
         source = self.geometry[geo]
-        if start + end >= length * (1.0 - MEET_TOLERANCE):        # consumed by its fillets
+        if start + end >= self._edge_length(k) * (1.0 - MEET_TOLERANCE):        # consumed by its fillets
             self.laid.curves[piece] = source.copy()
             self.laid.hidden.add(piece)
             return
-        m = len(points)
-        if k not in curves:
-            a = self.segments[k][-1].poles[-1][:2] if k in self.segments else points[k]
-            b = self.segments[(k + 1) % m][0].poles[0][:2] if (k + 1) % m in self.segments else points[(k + 1) % m]
+        if k not in self.curves:
+            first, last = self.at.get(k), self.at.get(self._end_vertex(k))
+            a = first.end if first else self.points[k]
+            b = last.start if last else self.points[self._end_vertex(k) % len(self.points)]
             a, b = (a, b) if forward else (b, a)
             self.laid.curves[piece] = Part.LineSegment(_vector(a), _vector(b))
             return
-        curve = curves[k]
+        curve = self.curves[k]
         cuts = {}
         if start:
             cuts[START if forward else END] = curve.parameter(start)
@@ -280,8 +299,10 @@ def _valid(geometry: list, fillet: FilletRecord) -> bool:
             and {fillet.pos_in, fillet.pos_out} <= {START, END})
 
 
-def lay(geometry: list, records: SketchRecords) -> Laid:
-    """What the records lay on ``geometry`` (the sketch's geometry list, as the solver left it).
+def lay(geometry: list, records: SketchRecords, known: Optional[dict[int, LaidFillet]] = None) -> Laid:
+    """What the records lay on ``geometry`` (the sketch's geometry list, as the solver left it);
+    ``known``: {fillet index: LaidFillet} of fillets already rounded for these corners (by
+    ``fillet_sketch``, which rounded the profile to choose them), not rounded again.
 
     A fillet whose record no longer fits the geometry (an index out of range, or not an edge
     or a B-spline where one is recorded) is reported in ``unrounded`` and not laid."""
@@ -295,10 +316,11 @@ def lay(geometry: list, records: SketchRecords) -> Laid:
     fillets = [records.fillets[k] for k in usable]
     chained = set()
     pieces = {g: p for g, p in records.pieces.items() if 0 <= g < len(geometry) and 0 <= p < len(geometry)}
+    laid.hidden.update(pieces)                  # the defining edges are construction geometry
     for chain in chains_of(fillets):
         chain.links = [(usable[k], reverse) for k, reverse in chain.links]
         laying = _ChainLaying(chain, geometry, records.fillets, laid)
-        laying.round()
+        laying.round(known or {})
         laying.lay(pieces)
         chained.update(chain.edges)
     for geo, piece in pieces.items():            # a defining edge no fillet reaches: shown whole

@@ -47,19 +47,27 @@ def _key(sketch) -> tuple:
     return sketch.Document.Name, sketch.Name
 
 
+#: Decimals (mm, and the curves' own parameters) to which the corners are compared: a solve
+#: that leaves the geometry in place may still change its last bits (1e-15 relative), which
+#: must not make every solve lay the fillets again.
+KEY_DECIMALS = 10
+
+
 def _vector_key(vector) -> tuple:
-    return vector.x, vector.y, vector.z
+    return round(vector.x, KEY_DECIMALS), round(vector.y, KEY_DECIMALS), round(vector.z, KEY_DECIMALS)
 
 
 def geometry_key(geo) -> tuple:
-    """What a defining edge is, comparably: its type, parameter range, end points, and its
-    poles (a B-spline) or points along it (a conic arc: five points fix a conic)."""
+    """What a defining edge is, comparably (to KEY_DECIMALS): its type, parameter range, end
+    points, and its poles (a B-spline) or points along it (a conic arc: five points fix a conic)."""
     first, last = geo.FirstParameter, geo.LastParameter
     if hasattr(geo, "getPoles"):
-        inside = tuple(_vector_key(p) for p in geo.getPoles()) + tuple(geo.getKnots()) + tuple(geo.getWeights())
+        inside = (tuple(_vector_key(p) for p in geo.getPoles())
+                  + tuple(round(v, KEY_DECIMALS) for v in geo.getKnots() + geo.getWeights()))
     else:
         inside = tuple(_vector_key(geo.value(first + (last - first) * t)) for t in (0.25, 0.5, 0.75))
-    return (type(geo).__name__, first, last, _vector_key(geo.StartPoint), _vector_key(geo.EndPoint)) + inside
+    return ((type(geo).__name__, round(first, KEY_DECIMALS), round(last, KEY_DECIMALS), _vector_key(geo.StartPoint),
+             _vector_key(geo.EndPoint)) + inside)
 
 
 def _points_of(curve) -> list:
@@ -173,9 +181,10 @@ class SketchRelay:
     def writing(self, sketch):
         return _Busy(self, _key(sketch))
 
-    def relay(self, sketch, force: bool = False):
-        """Lay the sketch's fillets again if their corners or records changed -> the ``Laid``,
-        or None where nothing was to be done."""
+    def relay(self, sketch, force: bool = False, known=None):
+        """Lay the sketch's fillets again if their corners or records changed (``force``: in any
+        case; ``known``: fillets already rounded for these corners, see ``sketch_lay.lay``)
+        -> the ``Laid``, or None where nothing was to be done."""
         records = read_records(sketch)
         if not records.fillets:
             return None
@@ -190,7 +199,7 @@ class SketchRelay:
             return None
         from freecad_euler.app.sketch_lay import lay
 
-        laid = lay(geometry, records)
+        laid = lay(geometry, records, known)
         with self.writing(sketch):
             if write_laid(sketch, laid) and ("Recompute" in sketch.State or in_edit(sketch)):
                 sketch.solve()

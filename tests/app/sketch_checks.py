@@ -36,6 +36,12 @@ def shown_fillets(sketch, only=None):
             if not sketch.getConstruction(f.geometry) and (only is None or k in only)]
 
 
+def piece_lengths(sketch):
+    """The length of the piece of each defining edge, in edge order."""
+    pieces = read_records(sketch).pieces
+    return [sketch.Geometry[pieces[edge]].length() for edge in sorted(pieces)]
+
+
 def sharp_base(sketch, name="Sharp"):
     """A Part feature of the sketch's sharp profile (each in-sketch fillet's corner sharp)."""
     geometry = sketch.Geometry

@@ -10,6 +10,7 @@ import Part
 import Sketcher
 
 import freecad_euler
+from freecad_euler.app.sketch_records import read_records
 from freecad_euler.core.errors import EulerFilletError
 from helpers import (V, console, curvature_samples, edge_ends, extremum_count, max_vertex_gap,  # noqa: F401
                      pad_in_body, reopened, unit)
@@ -469,8 +470,8 @@ def test_fillets_meeting_on_a_line_next_to_an_arc(doc, console, entry):
         assert sum(isinstance(e.Curve, (Part.Line, Part.LineSegment)) for e in wire.Edges) == 1
     else:
         done = freecad_euler.fillet_sketch(sketch, size_mode="EdgeFraction", size=0.5)
-        consumed = [edge for edge, piece in zip(done.construction_geometry, done.piece_geometry)
-                    if sketch.getConstruction(piece)]
+        pieces = read_records(sketch).pieces
+        consumed = [edge for edge in done.construction_geometry if sketch.getConstruction(pieces[edge])]
         assert consumed == [1, 3]      # the two side lines' pieces, consumed
         wire = solved_wire(doc, sketch, console)
     assert wire.isClosed()

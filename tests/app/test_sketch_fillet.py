@@ -42,11 +42,14 @@ def test_hexagon_in_place(doc, hexagon_sketch, console):
     done = freecad_euler.fillet_sketch(hexagon_sketch, method="Bezier", size_mode="EdgeFraction", size=1 / 3)
     assert done.degrees == [4] * 6
     assert done.construction_geometry == list(range(6))       # the sharp lines, construction
-    assert done.piece_geometry == list(range(6, 12)) and done.fillet_geometry == list(range(12, 18))
+    # added in path order: line 5's piece, corner 0's fillet, line 0's piece, corner 1's fillet, ...
+    assert done.piece_geometry == [6, 8, 10, 12, 14, 16] and done.fillet_geometry == [7, 9, 11, 13, 15, 17]
     geometry = hexagon_sketch.Geometry
+    pieces = read_records(hexagon_sketch).pieces
+    assert pieces == {5: 6, 0: 8, 1: 10, 2: 12, 3: 14, 4: 16}
     assert all(hexagon_sketch.getConstruction(i) for i in range(6))
     assert not any(hexagon_sketch.getConstruction(i) for i in range(6, 18))
-    for line, piece in zip(geometry[:6], geometry[6:12]):     # the middle third of each line
+    for line, piece in ((geometry[edge], geometry[pieces[edge]]) for edge in range(6)):   # the middle thirds
         assert isinstance(piece, Part.LineSegment) and piece.length() == pytest.approx(10.0 / 3)
         assert (piece.StartPoint - line.StartPoint).Length == pytest.approx(10.0 / 3)
     for index in done.fillet_geometry:
@@ -61,7 +64,6 @@ def test_hexagon_in_place(doc, hexagon_sketch, console):
     assert all(hexagon_sketch.getVirtualSpace(i) for i in range(len(constraints), len(after)))
     records = read_records(hexagon_sketch)
     assert [f.geometry for f in records.fillets] == done.fillet_geometry
-    assert records.pieces == dict(zip(range(6), range(6, 12)))
     assert {(f.method, f.size_mode, f.size, f.size_out) for f in records.fillets} == {("Bezier", "EdgeFraction",
                                                                                        1 / 3, 1 / 3)}
     assert_sound_sketch(doc, hexagon_sketch)

@@ -13,7 +13,7 @@ from freecad_euler.app import sketch_relay
 from freecad_euler.app.sketch_records import read_records
 from helpers import V, console, move_point, polyline_sketch, reopened  # noqa: F401
 from sketch_checks import (assert_solver_clean, constrained_rectangle, dimension, fillet_extrema, fresh_fillet_gap,
-                           joint_bar, set_dimension)
+                           joint_bar, piece_lengths, set_dimension)
 
 METHODS = ("Bezier", "BSpline")
 
@@ -60,7 +60,7 @@ def test_a_small_edit_of_a_rectangle_keeps_one_extremum(doc, method):
     doc.recompute()
     assert fillet_extrema(sketch) == [1] * 4
     assert fresh_fillet_gap(sketch, method=method, size=2.4) == (0.0, 4)
-    assert [g.length() for g in sketch.Geometry[4:8]] == pytest.approx([20.3 - 4.8, 12 - 4.8] * 2, abs=1e-12)
+    assert piece_lengths(sketch) == pytest.approx([20.3 - 4.8, 12 - 4.8] * 2, abs=1e-12)
 
 
 def test_a_drag_released_lays_the_fillets_again(doc):
@@ -85,7 +85,7 @@ def test_undo_and_redo_of_an_edit(doc):
     doc.commitTransaction()
     doc.recompute()
     edited = [g.Content for g in sketch.Geometry]
-    assert sketch.Geometry[4].length() == pytest.approx(21.0 - 4.8)
+    assert piece_lengths(sketch)[0] == pytest.approx(21.0 - 4.8)
     doc.undo()
     doc.recompute()
     assert [g.Content for g in sketch.Geometry] == laid and list(doc.RedoNames) == ["Edit width"]
@@ -105,7 +105,7 @@ def test_saved_and_reopened_documents_keep_following(tmp_path):
         assert len(read_records(sketch).fillets) == 4
         set_dimension(sketch, dimension(sketch, "DistanceY", 12.0), 13.0)
         again.recompute()
-        assert sketch.Geometry[5].length() == pytest.approx(13.0 - 4.8)
+        assert piece_lengths(sketch)[1] == pytest.approx(13.0 - 4.8)
         assert fresh_fillet_gap(sketch, method="BSpline", size=2.4)[0] <= 1e-9
 
 
@@ -162,10 +162,8 @@ def test_corners_of_two_calls_with_other_options(doc):
     doc.recompute()
     assert fresh_fillet_gap(sketch, only=[0, 1], size=2.0, corners=[0, 1]) == (0.0, 2)
     assert fresh_fillet_gap(sketch, only=[2, 3], method="BSpline", size=3.0, corners=[2, 3]) == (0.0, 2)
-    records = read_records(sketch)
-    assert [f.method for f in records.fillets] == ["Bezier", "Bezier", "BSpline", "BSpline"]
-    lengths = [sketch.Geometry[records.pieces[edge]].length() for edge in range(4)]
-    assert lengths == pytest.approx([22 - 4, 12 - 5, 22 - 6, 12 - 5], abs=1e-12)
+    assert [f.method for f in read_records(sketch).fillets] == ["Bezier", "Bezier", "BSpline", "BSpline"]
+    assert piece_lengths(sketch) == pytest.approx([22 - 4, 12 - 5, 22 - 6, 12 - 5], abs=1e-12)
     assert fillet_extrema(sketch) == [1] * 4 and joint_bar(sketch)[0] <= 1e-9
 
 
