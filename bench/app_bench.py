@@ -1,9 +1,7 @@
-"""App-layer benchmarks: fillet_sketch vs the Sketcher's arc fillet, EulerFillet recompute vs Part.Wire,
-CurvatureComb recompute vs the comb sampled with one OpenCASCADE call per sample, the comb's
-Shape with one edge per tooth (before) vs one polyline edge of teeth per curved edge, make_comb.
-
-fillet_sketch is timed with its tangent joints (the default: control-polygon
-legs that the solver keeps tangent on edits) and with coincident joints only.
+"""App-layer benchmarks: EulerFillet recompute vs Part.Wire, CurvatureComb recompute vs the comb
+sampled with one OpenCASCADE call per sample, the comb's Shape with one edge per tooth (before) vs
+one polyline edge of teeth per curved edge, make_comb.  (fillet_sketch against the Sketcher's arc
+fillet: bench/sketch_bench.py, which takes the star sketch from here.)
 
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
 The recompute and its Part.Wire floor are timed interleaved, best of
@@ -34,7 +32,6 @@ from freecad_euler.app.comb_feature import CombDrawing, comb_drawing  # noqa: E4
 
 SKETCH_CORNERS = 40
 POLYLINE_CORNERS = 1000
-SPEEDUP_TARGET = 10.0
 RECOMPUTE_TARGET = 3.0
 REPEATS = 7
 COMB_SAMPLES = (10**2, 10**4)
@@ -49,9 +46,10 @@ def star_points(corners, outer=100.0, inner=80.0):
             for i in range(corners)]
 
 
-def star_sketch(doc, corners):
+def star_sketch(doc, corners, name="Star"):
+    """The closed star of ``corners`` line segments joined by coincident constraints, recomputed."""
     points = star_points(corners)
-    sketch = doc.addObject("Sketcher::SketchObject", "Star")
+    sketch = doc.addObject("Sketcher::SketchObject", name)
     sketch.addGeometry([Part.LineSegment(points[i], points[(i + 1) % corners])
                         for i in range(corners)], False)
     sketch.addConstraint([Sketcher.Constraint("Coincident", i, 2, (i + 1) % corners, 1)
@@ -64,36 +62,6 @@ def _timed(action):
     start = time.perf_counter()
     action()
     return time.perf_counter() - start
-
-
-def native_fillet_seconds(corners, radius):
-    """The Sketcher's own trimming arc fillet at every corner, one after the other."""
-    doc = FreeCAD.newDocument("NativeFillet")
-    try:
-        sketch = star_sketch(doc, corners)
-        def fillet_all():
-            for line in range(corners):
-                sketch.fillet(line, 2, radius, True)
-        seconds = _timed(fillet_all)
-        assert sketch.solve() == 0
-        return seconds
-    finally:
-        FreeCAD.closeDocument(doc.Name)
-
-
-def euler_sketch_seconds(corners, setback, hold_joints=True, method="Bezier"):
-    """Median of REPEATS runs of fillet_sketch at every corner (``hold_joints``, ``method`` as given)."""
-    times = []
-    for _ in range(REPEATS):
-        doc = FreeCAD.newDocument("EulerSketch")
-        try:
-            sketch = star_sketch(doc, corners)
-            times.append(_timed(lambda: freecad_euler.fillet_sketch(
-                sketch, method=method, size_mode="Setback", size=setback, hold_joints=hold_joints)))
-            assert sketch.solve() == 0 and len(sketch.Shape.Wires) == 1
-        finally:
-            FreeCAD.closeDocument(doc.Name)
-    return statistics.median(times)
 
 
 def wire_floor(corners):
@@ -233,17 +201,7 @@ def _row(benchmark, value, unit, target, ok):
 
 
 def rows():
-    native = native_fillet_seconds(SKETCH_CORNERS, radius=3.0)
-    table = [_row(f"Sketcher arc fillet, {SKETCH_CORNERS} corners", native, "s", None, None)]
-    for method in ("Bezier", "BSpline"):
-        for hold_joints, joints in ((True, "held G2 joints"), (False, "coincident joints")):
-            euler = euler_sketch_seconds(SKETCH_CORNERS, setback=3.0, hold_joints=hold_joints, method=method)
-            speedup = native / euler
-            table += [
-                _row(f"fillet_sketch {method}, {SKETCH_CORNERS} corners, {joints}", euler, "s", None, None),
-                _row(f"fillet_sketch {method} ({joints}) speed-up over the arc fillet", speedup, "x",
-                     f">= {SPEEDUP_TARGET:g}", speedup >= SPEEDUP_TARGET),
-            ]
+    table = []
     best = recompute_and_floor_seconds(POLYLINE_CORNERS)
     floor = best.pop("floor")
     table.append(_row(f"Part.Wire from {POLYLINE_CORNERS} line edges", floor, "s", None, None))

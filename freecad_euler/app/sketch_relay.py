@@ -126,6 +126,7 @@ class SketchRelay:
         self.laid: dict = {}            # sketch -> what the last laying was computed from
         self.before: dict = {}          # sketch -> (geometry count, {index: Sketcher id}) before a change
         self.refused: dict = {}         # sketch -> fillets reported as not laid
+        self.corners: dict = {}         # sketch -> {a corner's edges and options: its LaidFillet}, last laid
 
     @staticmethod
     def quiet(sketch) -> bool:
@@ -160,7 +161,7 @@ class SketchRelay:
         self.relay(obj)
 
     def slotDeletedDocument(self, doc) -> None:
-        for store in (self.laid, self.before, self.refused):
+        for store in (self.laid, self.before, self.refused, self.corners):
             for key in [k for k in store if k[0] == doc.Name]:
                 del store[key]
 
@@ -184,19 +185,28 @@ class SketchRelay:
     def relay(self, sketch, force: bool = False, known=None):
         """Lay the sketch's fillets again if their corners or records changed (``force``: in any
         case; ``known``: fillets already rounded for these corners, see ``sketch_lay.lay``)
-        -> the ``Laid``, or None where nothing was to be done."""
+        -> the ``Laid``, or None where nothing was to be done.
+
+        A fillet whose two edges and options are those of a fillet of the last laying (to
+        KEY_DECIMALS) is taken from it, not rounded again: an edit that moves some edges only
+        rounds the corners it moved."""
         records = read_records(sketch)
         if not records.fillets:
             return None
         geometry = sketch.Geometry
         edges = sorted({g for f in records.fillets for g in (f.edge_in, f.edge_out)} | set(records.pieces))
         try:
-            inputs = (records.key(), len(geometry), tuple(geometry_key(geometry[g]) for g in edges))
+            keys = {g: geometry_key(geometry[g]) for g in edges}
         except (IndexError, AttributeError):        # records that no longer fit: lay() says why
-            inputs = None
+            keys = None
         key = _key(sketch)
+        inputs = None if keys is None else (records.key(), len(geometry), tuple(keys.values()))
         if not force and inputs is not None and self.laid.get(key) == inputs:
             return None
+        corners = {} if keys is None else {k: (f.group(), f.ends, f.size, f.size_out, keys[f.edge_in], keys[f.edge_out])
+                                           for k, f in enumerate(records.fillets)}
+        cached = self.corners.get(key, {})
+        known = {**{k: cached[c] for k, c in corners.items() if c in cached}, **(known or {})}
         from freecad_euler.app.sketch_lay import lay
 
         laid = lay(geometry, records, known)
@@ -204,6 +214,7 @@ class SketchRelay:
             if write_laid(sketch, laid) and ("Recompute" in sketch.State or in_edit(sketch)):
                 sketch.solve()
         self.laid[key] = inputs
+        self.corners[key] = {corners[k]: fillet for k, fillet in laid.fillets.items() if k in corners}
         self.report(sketch, laid)
         return laid
 
