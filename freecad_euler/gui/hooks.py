@@ -1,4 +1,6 @@
-"""What the GUI adds to every new object (registered in the App layer by ``freecad_euler.gui``)."""
+"""What the GUI adds to the App layer (registered by ``freecad_euler.gui``): every new object's view
+provider, and whether a sketch is in Sketcher edit mode (``app.sketch_relay`` then keeps the
+Sketcher's solver copy of its geometry up to date with the laid fillets)."""
 
 
 def on_new_object(obj):
@@ -34,3 +36,12 @@ def on_new_object(obj):
 
     if any(not binder.Relative for binder in binders_of(obj)):
         vobj.Visibility = False
+
+
+def sketch_in_edit(sketch):
+    """Whether ``sketch`` is the object in edit mode in its GUI document."""
+    import FreeCADGui
+
+    gui_document = FreeCADGui.getDocument(sketch.Document.Name)
+    edited = gui_document.getInEdit() if gui_document is not None else None
+    return edited is not None and edited.Object is sketch

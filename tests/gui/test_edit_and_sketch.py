@@ -201,3 +201,60 @@ def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
     assert box is not None and box.isVisible() and "more than two edges" in box.text()
     assert "Traceback" not in box.text()
     messages.close_last_dialog()
+
+
+def test_in_sketch_fillets_follow_edits_in_sketcher_edit_mode(doc):
+    """A rounded rectangle in Sketcher edit mode: a datum edit (as the Sketcher's datum dialog
+    commits it) and a drag released (moveGeometry on 1.1, movePoint before) lay the fillets again,
+    exact, in the same undo step; Ctrl+Z brings the edit back whole.  A picture of the edited
+    sketch is kept in out/gui-screenshots/."""
+    import os
+
+    from freecad_euler.app import sketch_relay
+    from sketch_checks import constrained_rectangle, dimension, fresh_fillet_gap, piece_lengths
+
+    sketch = constrained_rectangle(doc, 20.0, 12.0)
+    freecad_euler.fillet_sketch(sketch, size=2.4)
+    doc.recompute()
+    FreeCADGui.ActiveDocument.setEdit(sketch.Name)
+    process_events(0.3)
+    assert sketch_relay.in_edit(sketch), "the relay knows the sketch is in edit mode"
+    width = dimension(sketch, "DistanceX", 20.0)
+    laid = [g.Content for g in sketch.Geometry]
+    doc.openTransaction("Modify sketch constraints")
+    FreeCADGui.doCommand(f"App.getDocument('{doc.Name}').getObject('{sketch.Name}')"
+                         f".setDatum({width}, App.Units.Quantity('23.0 mm'))")
+    doc.commitTransaction()
+    process_events(0.2)
+    assert piece_lengths(sketch) == pytest.approx([23.0 - 4.8, 12.0 - 4.8] * 2, abs=1e-9)
+    assert fresh_fillet_gap(sketch, size=2.4) == (0.0, 4)
+    start = sketch.getPoint(2, 1)
+    move = "moveGeometry" if hasattr(sketch, "moveGeometry") else "movePoint"
+    doc.openTransaction("Delete constraint")
+    sketch.delConstraint(dimension(sketch, "DistanceY", 12.0))        # the height is then free to drag
+    doc.commitTransaction()
+    doc.openTransaction("Drag point")
+    FreeCADGui.doCommand(f"App.getDocument('{doc.Name}').getObject('{sketch.Name}')"
+                         f".{move}(2, 1, App.Vector({start.x}, {start.y + 3.0}, 0), 0)")
+    doc.commitTransaction()
+    process_events(0.2)
+    assert sketch.getPoint(2, 1).y == pytest.approx(start.y + 3.0, abs=1e-6)
+    assert piece_lengths(sketch) == pytest.approx([23.0 - 4.8, 15.0 - 4.8] * 2, abs=1e-6)
+    assert fresh_fillet_gap(sketch, size=2.4)[0] <= 1e-9
+    out = os.path.join(os.getcwd(), "out", "gui-screenshots")
+    os.makedirs(out, exist_ok=True)
+    view = FreeCADGui.ActiveDocument.ActiveView
+    view.viewTop()
+    view.fitAll()
+    process_events(0.2)
+    picture = os.path.join(out, "in_sketch_fillets_edited.png")
+    view.saveImage(picture, 800, 600, "White")
+    assert os.path.getsize(picture) > 0
+    for _ in range(3):                            # the drag, the deleted height, the datum edit
+        doc.undo()
+    process_events(0.2)
+    doc.recompute()
+    assert [g.Content for g in sketch.Geometry] == laid
+    FreeCADGui.ActiveDocument.resetEdit()
+    process_events(0.2)
+    assert not sketch_relay.in_edit(sketch)
