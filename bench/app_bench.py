@@ -11,7 +11,6 @@ Run with ``/usr/bin/python3`` (FreeCAD's modules are put on ``sys.path`` by
 """
 import math
 import os
-import statistics
 import sys
 import time
 

@@ -14,7 +14,6 @@
 
 Run through ``bench/run.py``; ``rows()`` returns one dict per figure.
 """
-import math
 import statistics
 import time
 

@@ -155,10 +155,14 @@ class SketchRelay:
         if self.quiet(obj):
             self.laid.pop(key, None)        # laid again (or found unchanged) after the undo
             return
-        if prop == "Geometry" and before is not None and obj.GeometryCount < before[0]:
-            self.follow_deletion(obj, before[1])
-            return                          # laid at the next solve, once the constraints follow
-        self.relay(obj)
+        try:
+            if prop == "Geometry" and before is not None and obj.GeometryCount < before[0]:
+                self.follow_deletion(obj, before[1])
+                return                      # laid at the next solve, once the constraints follow
+            self.relay(obj)
+        except Exception as error:          # an observer must not raise into FreeCAD's notification
+            FreeCAD.Console.PrintError(f"{obj.Label}: the in-sketch Euler fillets were not laid again: "
+                                       f"{type(error).__name__}: {error}\n")
 
     def slotDeletedDocument(self, doc) -> None:
         for store in (self.laid, self.before, self.refused, self.corners):

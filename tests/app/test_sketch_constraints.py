@@ -7,7 +7,6 @@ import math
 
 import pytest
 
-import FreeCAD
 import Part
 import Sketcher
 
