@@ -237,14 +237,10 @@ class _Plan:
 
 
 def _apply(sketch, plan: _Plan) -> None:
-    """Write the plan: the defining edges to construction (one write that keeps every other
-    construction flag), the pieces and curves added in one call, their Block constraints in one
-    call (in the virtual space), the records; then the first laying."""
-    if plan.defining:
-        facades = sketch.GeometryFacadeList
-        for edge in plan.defining:
-            facades[edge].Construction = True
-        sketch.GeometryFacadeList = facades
+    """Write the plan: the pieces and curves added in one call, their Block constraints in one
+    call (in the virtual space), the records.  The first laying then trims the pieces and makes
+    the defining edges construction geometry, in one write that keeps every other geometry's
+    construction flag (``sketch_relay.write_laid``)."""
     if plan.added:
         sketch.addGeometry([curve for _, _, curve in plan.added], False)
         count = len(sketch.Constraints)
