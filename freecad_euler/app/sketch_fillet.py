@@ -221,12 +221,11 @@ class _Plan:
             self.fillet_index[corner.vertex] = record.geometry
             self.setbacks[corner.vertex] = corner.setbacks
             self._piece(corner.edge_out, geometry)
-
-    def known(self, corners: list[_Corner]) -> dict:
-        """{fillet index: LaidFillet} of the corners as the profile's rounding gave them (the
-        first laying takes them instead of rounding the corners again)."""
         index = {f.geometry: k for k, f in enumerate(self.records.fillets)}
-        return {index[self.fillet_index[c.vertex]]: LaidFillet.of(c.segments, self.setbacks[c.vertex]) for c in corners}
+        #: {fillet index: LaidFillet} of the corners as the profile's rounding gave them (the
+        #: first laying takes them instead of rounding the corners again)
+        self.known = {index[self.fillet_index[c.vertex]]: LaidFillet.of(c.segments, self.setbacks[c.vertex])
+                      for c in corners}
 
     def _piece(self, edge: int, geometry: list) -> None:
         """Make ``edge`` a defining edge with a piece, unless it is one."""
@@ -237,16 +236,29 @@ class _Plan:
 
 
 def _apply(sketch, plan: _Plan) -> None:
-    """Write the plan: the pieces and curves added in one call, their Block constraints in one
-    call (in the virtual space), the records.  The first laying then trims the pieces and makes
-    the defining edges construction geometry, in one write that keeps every other geometry's
-    construction flag (``sketch_relay.write_laid``)."""
-    if plan.added:
-        sketch.addGeometry([curve for _, _, curve in plan.added], False)
-        count = len(sketch.Constraints)
-        sketch.addConstraint([Sketcher.Constraint("Block", plan.first + k) for k in range(len(plan.added))])
-        sketch.setVirtualSpace(list(range(count, count + len(plan.added))), True)
-    write_records(sketch, plan.records)
+    """Write the plan: the records, the pieces and curves added in one call, their Block
+    constraints in one call (in the virtual space).  The first laying -- the pieces trimmed, the
+    defining edges made construction geometry, in one write that keeps every other geometry's
+    construction flag -- is made by the relay when ``addGeometry`` changes the geometry: inside
+    that Sketcher operation the write is cheap (written from outside one, FreeCAD 1.x sets its
+    solver up again).  It takes the fillets as the profile's rounding gave them."""
+    relay = sketch_relay.RELAY
+    key = sketch_relay._key(sketch)
+    with relay.writing(sketch):
+        write_records(sketch, plan.records)
+    relay.pending[key] = plan.known
+    try:
+        if plan.added:
+            sketch.addGeometry([curve for _, _, curve in plan.added], False)
+    finally:
+        known = relay.pending.pop(key, None)
+    with relay.writing(sketch):
+        if plan.added:
+            count = len(sketch.Constraints)
+            sketch.addConstraint([Sketcher.Constraint("Block", plan.first + k) for k in range(len(plan.added))])
+            sketch.setVirtualSpace(list(range(count, count + len(plan.added))), True)
+    if known is not None:          # nothing added (corners rounded again), or the relay did not run
+        relay.relay(sketch, force=True, known=known)
 
 
 def _snapshot(sketch):
@@ -327,9 +339,7 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
     snapshot = _snapshot(sketch)
     try:
         with transaction(sketch.Document, TRANSACTION):
-            with relay.writing(sketch):
-                _apply(sketch, plan)
-            relay.relay(sketch, force=True, known=plan.known(corner_list))
+            _apply(sketch, plan)
             sketch.recompute()        # solves and builds the shape; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise SketchRejectedError("the sketch solver rejected the fillets", context=object_label(sketch))

@@ -36,7 +36,7 @@ import FreeCAD
 from freecad_euler.app.sketch_records import NAMES, has_records, read_records, write_records
 
 EXTENSION = "Sketcher::SketchGeometryExtension"
-WATCHED = ("Geometry",) + NAMES
+WATCHED = frozenset(("Geometry",) + NAMES)
 #: Callables(sketch) -> bool: whether the sketch is in Sketcher edit mode (the Gui layer adds one).
 IN_EDIT_HOOKS: list = []
 #: Relative tolerance under which a laid curve counts as the one the sketch has.
@@ -127,6 +127,7 @@ class SketchRelay:
         self.before: dict = {}          # sketch -> (geometry count, {index: Sketcher id}) before a change
         self.refused: dict = {}         # sketch -> fillets reported as not laid
         self.corners: dict = {}         # sketch -> {a corner's edges and options: its LaidFillet}, last laid
+        self.pending: dict = {}         # sketch -> fillets to lay at its next geometry change (fillet_sketch)
 
     @staticmethod
     def quiet(sketch) -> bool:
@@ -165,7 +166,7 @@ class SketchRelay:
                                        f"{type(error).__name__}: {error}\n")
 
     def slotDeletedDocument(self, doc) -> None:
-        for store in (self.laid, self.before, self.refused, self.corners):
+        for store in (self.laid, self.before, self.refused, self.corners, self.pending):
             for key in [k for k in store if k[0] == doc.Name]:
                 del store[key]
 
@@ -194,6 +195,9 @@ class SketchRelay:
         A fillet whose two edges and options are those of a fillet of the last laying (to
         KEY_DECIMALS) is taken from it, not rounded again: an edit that moves some edges only
         rounds the corners it moved."""
+        key = _key(sketch)
+        if key in self.pending:         # the first laying of fillet_sketch (see its _apply)
+            known, force = self.pending.pop(key), True
         records = read_records(sketch)
         if not records.fillets:
             return None
@@ -203,7 +207,6 @@ class SketchRelay:
             keys = {g: geometry_key(geometry[g]) for g in edges}
         except (IndexError, AttributeError):        # records that no longer fit: lay() says why
             keys = None
-        key = _key(sketch)
         inputs = None if keys is None else (records.key(), len(geometry), tuple(keys.values()))
         if not force and inputs is not None and self.laid.get(key) == inputs:
             return None

@@ -62,10 +62,16 @@ def test_a_plate_with_holes_rounds_every_wire_and_pads(doc, method):
     pad = pad_in_body(doc, sketch, length=5.0)
     assert "Invalid" not in pad.State
     assert pad.Shape.isValid() and len(pad.Shape.Solids) == 1
-    face = Part.makeFace(sketch.Shape.Wires, "Part::FaceMakerBullseye")
-    assert face.Area < 60 * 40 - 2 * math.pi * 16 - 20 * 12 + 4 * 2.0 * 2.0         # the holes are holes
-    # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
-    assert pad.Shape.Volume == pytest.approx(face.Area * 5.0, rel=1e-4)
+    for height in (12.0, 14.0):            # the pad follows an edit of the padded sketch
+        face = Part.makeFace(sketch.Shape.Wires, "Part::FaceMakerBullseye")
+        assert face.Area < 60 * 40 - 2 * math.pi * 16 - 20 * height + 4 * 2.0 * 2.0         # the holes are holes
+        # GProp integrates faces bounded by multi-span B-splines only to ~1e-4 (the curves are exact)
+        assert pad.Shape.Volume == pytest.approx(face.Area * 5.0, rel=1e-4)
+        if height == 12.0:
+            set_dimension(sketch, dimension(sketch, "DistanceY", 12.0), 14.0)
+            doc.recompute()
+            assert "Invalid" not in pad.State and pad.Shape.isValid()
+    assert fresh_fillet_gap(sketch, method=method, size=2.0)[0] <= 1e-9
 
 
 def test_corners_by_number_name_and_pick(doc):
