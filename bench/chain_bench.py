@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from core_bench import best, row
-from freecad_euler.core.fillets.path import CircularArc, fillet_path
+from freecad_euler.core import CircularArc, fillet_path
 from freecad_euler.core.fillets.curved_corner import curved_corner
 
 
