@@ -215,7 +215,14 @@ def test_addon_manager_installs_from_a_local_clone(tmp_path):
     target = tmp_path / "Mod"
     target.mkdir()
     script.write_text(ADDON_MANAGER_INSTALL % {"args": (f"file://{REPO_ROOT}", branch, str(target), str(result))})
-    proc = subprocess.run([_freecadcmd(), str(script)], cwd="/", capture_output=True, text=True, timeout=300)
+    # A home of its own: the user Mod folder of this machine may hold an installed link to
+    # this checkout, which FreeCAD would load first.
+    home = tmp_path / "home"
+    home.mkdir()
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("XDG_", "FREECAD_USER"))} | {"HOME": str(home)}
+    proc = subprocess.run([_freecadcmd(), str(script)], cwd="/", capture_output=True, text=True,
+                          timeout=300, env=env)
     assert result.is_file(), proc.stdout + proc.stderr
     outcome = json.loads(result.read_text())
     assert outcome["ok"] is True
