@@ -7,14 +7,14 @@ The package is split in layers:
 * ``freecad_euler.gui``  -- commands, task panels and view providers.
 
 The scripting entry points (``make_fillet``, ``make_comb``, ``fillet_sketch``,
-``make_blend``, ``curvature_profile``, ``make_rounded_pad``, ``edge_continuity``) are re-exported here lazily, so that ``import freecad_euler``
+``make_blend``, ``curvature_profile``, ``make_rounded_pad``, ``edge_continuity``, ``make_edge_fillet``) are re-exported here lazily, so that ``import freecad_euler``
 and ``import freecad_euler.core`` keep working without FreeCAD.
 """
 
 __version__ = "0.1.0"
 
 _LAZY_API = ("make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile", "make_rounded_pad",
-             "edge_continuity")
+             "edge_continuity", "make_edge_fillet")
 
 __all__ = ["__version__", *_LAZY_API]
 

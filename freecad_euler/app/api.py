@@ -32,9 +32,10 @@ from freecad_euler.app.polyline_source import split_base
 from freecad_euler.app.sketch_fillet import fillet_sketch
 from freecad_euler.app import continuity as _continuity
 from freecad_euler.app.pad_feature import make_pad
+from freecad_euler.app.edge_fillet_feature import make_edge_fillet as _make_edge_fillet
 
 __all__ = ["make_fillet", "make_comb", "fillet_sketch", "make_blend", "curvature_profile", "make_rounded_pad",
-           "edge_continuity"]
+           "edge_continuity", "make_edge_fillet"]
 
 
 def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=None, corner_sizes=None,
@@ -239,3 +240,61 @@ def edge_continuity(shape, **tolerances):
     ('G1', 0.5)
     """
     return _continuity.edge_continuity(getattr(shape, "Shape", shape), **tolerances)
+
+
+def make_edge_fillet(base, edges, *, size, method="Bezier", container=None, name="EulerEdgeFillet"):
+    """Add a parametric G2 fillet of edges of a solid: each edge rounded with the 2D Euler fillet of
+    its dihedral corner as its cross-section.
+
+    Parameters
+    ----------
+    base : DocumentObject
+        A Part feature with one solid, or the tip of a PartDesign Body.
+    edges : list of str
+        The edges to round, as picked in the 3D view (``["Edge3", "Edge7"]``).  Rounded so far:
+        straight edges between two planar faces, convex or concave, at any angle the 2D corner
+        takes (a turning from 0 to pi - 1e-3 rad), ending on a planar face that is not rounded (its
+        corner is replaced by the round's section on it, also where it is oblique), two rounds
+        mitered at a symmetric corner with a sharp third edge, and three rounds at a box corner
+        (convex, at right angles, one symmetric size) joined by a G2 corner patch.  Anything else
+        is refused, naming the edge or the vertex.
+    size : float or (float, float)
+        The setback of the round on both faces, or a pair (on the first face, on the second face)
+        for an asymmetric round within the range the 2D corner reaches (§2.5); an edge's faces are
+        taken in the order of their numbers (``Face2`` before ``Face5``).
+    method : {"Bezier", "BSpline"}
+        The section: two Euler Bézier halves or one cubic Euler B-spline.
+    container : PartDesign Body, optional
+        The Body of ``base`` (found from ``base`` when not given): the fillet is a PartDesign
+        feature after the Body's tip and becomes the tip, like PartDesign's Fillet.
+    name : str
+        The new object's name.
+
+    Returns
+    -------
+    DocumentObject
+        The ``EulerEdgeFillet`` feature; its recompute checks the solid (``isValid``,
+        ``check(True)``); ``ExactVolume`` is the base's volume changed by the exact integrals of the
+        rounds' sections (and of the corner patches).
+
+    Raises
+    ------
+    EulerFilletError
+        ``InputError`` for bad arguments and edges or vertices that are not rounded yet,
+        ``NoSolutionError`` for a round that does not fit (larger than its faces allow); the
+        document is left as it was.
+
+    Examples
+    --------
+    >>> import FreeCAD, Part, freecad_euler
+    >>> doc = FreeCAD.newDocument()
+    >>> block = doc.addObject("Part::Feature", "Block")
+    >>> block.Shape = Part.makeBox(20, 10, 5)
+    >>> rounded = freecad_euler.make_edge_fillet(block, ["Edge2"], size=2.0)
+    >>> rounded.Shape.isValid(), abs(rounded.Shape.Volume - rounded.ExactVolume) < 1e-3 * rounded.ExactVolume
+    (True, True)
+    >>> [r.continuity for r in freecad_euler.edge_continuity(rounded) if r.continuity != "G0"]
+    ['G2', 'G2']
+    >>> FreeCAD.closeDocument(doc.Name)
+    """
+    return _make_edge_fillet(base, edges, size=size, method=method, container=container, name=name)

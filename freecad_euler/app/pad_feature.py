@@ -161,11 +161,11 @@ def body_of(obj):
 
 
 @contextmanager
-def adding_pad(doc, name, container):
-    """``add(built, **properties)`` for the block: the new pad (``BODY_TYPE`` in a Body, which
-    takes it as its tip, else ``PART_TYPE`` placed in ``container``), recomputed once with the
-    ``built`` result; an invalid one raises.  On any failure the new pad is taken out of its
-    Body and removed: the document is as it was."""
+def adding_pad(doc, name, container, proxy_class=None, body_type=BODY_TYPE):
+    """``add(built, **properties)`` for the block: the new pad (``body_type`` in a Body, which
+    takes it as its tip, else ``PART_TYPE`` placed in ``container``; its proxy a ``proxy_class``,
+    by default ``EulerPad``), recomputed once with the ``built`` result; an invalid one raises.
+    On any failure the new pad is taken out of its Body and removed: the document is as it was."""
     if not isinstance(name, str) or not name:
         raise InputError(f"name must be a non-empty string, got {name!r}", argument="name")
     before = {obj.Name for obj in doc.Objects}
@@ -173,9 +173,9 @@ def adding_pad(doc, name, container):
     added = []
 
     def add(built, **properties):
-        obj = doc.addObject(BODY_TYPE if body is not None else PART_TYPE, name)
+        obj = doc.addObject(body_type if body is not None else PART_TYPE, name)
         added.append(obj)
-        proxy = EulerPad(obj)
+        proxy = (proxy_class or EulerPad)(obj)
         for prop, value in properties.items():
             setattr(obj, prop, value)
         proxy.prebuilt = built

@@ -115,17 +115,18 @@ def cap_face(loops):
     return faces[0]
 
 
-def sew_solid(faces, size):
-    """Sew the faces into one closed shell and make it a solid (outward normals); checked."""
+def sew_solid(faces, size, what="rounded pad"):
+    """Sew the faces into one closed shell and make it a solid (outward normals); checked
+    (``what`` names the solid in messages)."""
     shell = Part.Compound(faces)
     shell.sewShape(SEWING_TOLERANCE * size)
     shells = shell.Shells
     if len(shells) != 1 or not shells[0].isClosed():
-        raise NoSolutionError(f"the faces of the rounded pad do not close up ({len(shells)} shells)")
+        raise NoSolutionError(f"the faces of the {what} do not close up ({len(shells)} shells)")
     solid = Part.Solid(shells[0])
     if not _outward(solid):
         solid = Part.Solid(shells[0].reversed())
-    check_solid(solid)
+    check_solid(solid, what)
     return solid
 
 
@@ -141,14 +142,14 @@ def _outward(solid):
     return solid.Volume > 0.0
 
 
-def check_solid(solid):
+def check_solid(solid, what="rounded pad"):
     """``isValid()`` and ``check(True)``; NoSolutionError with OpenCASCADE's findings otherwise."""
     if not solid.isValid():
-        raise NoSolutionError("the rounded pad is not a valid solid (BRepCheck)")
+        raise NoSolutionError(f"the {what} is not a valid solid (BRepCheck)")
     try:
         solid.check(True)
     except Exception as exc:        # Part.OCCError / ValueError with the analyser's report
-        raise NoSolutionError(f"the rounded pad fails the shape check: {str(exc).strip()}") from None
+        raise NoSolutionError(f"the {what} fails the shape check: {str(exc).strip()}") from None
     return solid
 
 

@@ -38,11 +38,10 @@ from numpy.typing import NDArray
 
 from ..checks import is_real
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
-from ..curves.segments import SegmentKind
 from ..errors import InputError
 from ..fillets.corner import corner_fillet
 from ..methods import MethodLike, method_of
-from .splines import Spline, gauss_legendre, bezier_spline, joined, smooth_joints
+from .splines import Spline, fillet_spline, gauss_legendre, smooth_joints
 
 FloatArray = NDArray[np.float64]
 SizeLike = Union[float, tuple[float, float]]
@@ -102,12 +101,7 @@ def round_section(method: MethodLike, across: float, down: float, *,
     setback = across if across == down else (down, across)
     fillet = corner_fillet((0.0, -1.0), (0.0, 0.0), (1.0, 0.0), method=method, setback=setback,
                            max_polygon_size=max_polygon_size)
-    pieces = fillet.segments
-    if pieces[0].kind == SegmentKind.BSPLINE:
-        (piece,) = pieces
-        curve = Spline(piece.degree, np.asarray(piece.knots, dtype=float), np.array(piece.poles, dtype=float))
-    else:
-        curve = joined([bezier_spline(p.poles) for p in pieces])
+    curve = fillet_spline(fillet.segments)
     _snap_ends(curve.poles, across, down)
     curve = smooth_joints(curve)
     area, moment = section_integrals(curve)

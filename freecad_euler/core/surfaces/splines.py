@@ -171,6 +171,16 @@ def joined(curves: Sequence[Spline]) -> Spline:
     return Spline(degree, np.concatenate(knots), np.vstack(poles))
 
 
+def fillet_spline(pieces: Sequence) -> Spline:
+    """A fillet's pieces (core ``Segment`` records: one cubic B-spline, or Bézier halves) as one
+    clamped B-spline (the halves ``joined``: C0 in the parameter at their joint until
+    ``smooth_joints``)."""
+    if len(pieces) == 1 and pieces[0].knots is not None:
+        (piece,) = pieces
+        return Spline(piece.degree, np.asarray(piece.knots, dtype=float), np.array(piece.poles, dtype=float))
+    return joined([bezier_spline(p.poles) for p in pieces])
+
+
 def smooth_joints(spline: Spline, tolerance: float = 1e-9) -> Spline:
     """The same curve with every interior knot of full multiplicity p (a C0 joint in the
     parameter) where the tangent directions meet within ``tolerance`` rad (a G1 joint) made
