@@ -42,6 +42,7 @@ from freecad_euler.core.checks import is_real
 from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from freecad_euler.core.errors import EulerFilletError, InputError
 from freecad_euler.core.methods import method_of
+from freecad_euler.core.surfaces.corner_patch import CornerPatch, box_corner
 from freecad_euler.core.surfaces.dihedral import DihedralSection, dihedral_section
 from freecad_euler.core.surfaces.edge_round import EndPlane, StraightRound, straight_round, wedge_angle
 
@@ -261,17 +262,42 @@ def build_edge_fillet(shape, edges, *, size, method="Bezier", max_polygon_size=D
     try:
         picked = edge_indices(edges, topo)
         dihedrals, plans, rounds = plan_rounds(topo, picked, size, method, max_polygon_size)
-        corners = [p for p in plans.values() if p.kind == "corner"]
-        if corners:
-            raise InputError("corner patches are not made yet",
-                             argument="edges", corner=vertex_label(corners[0].vertex))
-        split = False
+        corners = corner_patches(topo, plans, rounds)
+        split = bool(corners)
         extent = shape.BoundBox.DiagonalLength
         surgery = surgery_of(topo, dihedrals, plans, rounds, split)
         new_faces, replaced = rebuilt_faces(surgery, extent)
         kept = [face for f, face in enumerate(topo.faces) if f not in replaced]
-        solid = sew_solid(kept + new_faces + round_faces(rounds, split), extent, "rounded solid")
+        patches = [patch_face(quad) for corner in corners for quad in corner.world]
+        solid = sew_solid(kept + new_faces + round_faces(rounds, split) + patches, extent, "rounded solid")
     except EulerFilletError as exc:
         raise (exc.within(label) if label else exc) from None
-    volume = measured_volume(topo.shape) + sum(r.signed_volume() for r in rounds.values())
-    return EdgeFilletBuild(solid, rounds, [], volume, plans)
+    volume = (measured_volume(topo.shape) + sum(r.signed_volume() for r in rounds.values())
+              - sum(corner.patch.removed for corner in corners))
+    return EdgeFilletBuild(solid, rounds, corners, volume, plans)
+
+
+@dataclass
+class PlacedCorner:
+    """A corner patch (``core.surfaces.corner_patch``) at a vertex, its quads in the world."""
+
+    vertex: int
+    patch: CornerPatch
+    world: list
+
+
+def corner_patches(topo: SolidTopology, plans: dict, rounds: dict) -> list[PlacedCorner]:
+    """The corner patch of every "corner" vertex, in the frame of its three edges (once per
+    section: the patch depends on the section only)."""
+    cache: dict = {}
+    placed = []
+    for plan in plans.values():
+        if plan.kind != "corner":
+            continue
+        section = rounds[plan.rounds[0]].section
+        if id(section) not in cache:
+            cache[id(section)] = box_corner(section)
+        patch = cache[id(section)]
+        axes = np.array([_away(topo, e, plan.vertex) for e in plan.rounds])
+        placed.append(PlacedCorner(plan.vertex, patch, patch.placed(topo.point(plan.vertex), axes)))
+    return placed
