@@ -255,9 +255,12 @@ def make_edge_fillet(base, edges, *, size, method="Bezier", container=None, name
         straight edges between two planar faces, convex or concave, at any angle the 2D corner
         takes (a turning from 0 to pi - 1e-3 rad), ending on a planar face that is not rounded (its
         corner is replaced by the round's section on it, also where it is oblique), two rounds
-        mitered at a symmetric corner with a sharp third edge, and three rounds at a box corner
-        (convex, at right angles, one symmetric size) joined by a G2 corner patch.  Anything else
-        is refused, naming the edge or the vertex.
+        mitered at a symmetric corner with a sharp third edge, three rounds at a box corner
+        (convex, at right angles, one symmetric size) joined by a G2 corner patch, and closed
+        tangent chains (a picked edge takes its whole chain): the outline of a planar face whose
+        edges (lines, arcs, curves) meet tangentially, between it and walls normal to it (planes,
+        cylinders, extrusions: the edges of padded profiles), rounded as the rounded pad's top.
+        Anything else is refused, naming the edge or the vertex.
     size : float or (float, float)
         The setback of the round on both faces, or a pair (on the first face, on the second face)
         for an asymmetric round within the range the 2D corner reaches (§2.5); an edge's faces are

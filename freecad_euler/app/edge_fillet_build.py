@@ -16,7 +16,8 @@ edges and three faces):
   are at right angles, convex and rounded alike; each round ends on the plane normal to its edge
   at its setback from the vertex.
 
-Anything else is refused with an ``InputError`` naming the vertex.  The rounds are built and
+Anything else is refused with an ``InputError`` naming the vertex.  Picked edges on closed tangent
+chains are rounded as a rounded pad's top outline (``edge_chains``), on faces of their own.  The rounds are built and
 checked (``straight_round``) before any face is made; the faces are sewn and the solid is checked
 (``isValid``, ``check(True)``).  The exact volume is the base's (``measured_volume``: exact on
 planar faces) plus every round's (E2) and every corner's change (``corner_patch``).
@@ -33,6 +34,7 @@ import numpy as np
 import FreeCAD
 import Part
 
+from freecad_euler.app.edge_chains import chain_faces, find_chains
 from freecad_euler.app.edge_selection import (Dihedral, SolidTopology, dihedral, edge_indices, edge_label,
                                               face_label, face_normal, is_plane, read_topology, vertex_label)
 from freecad_euler.app.face_surgery import Surgery, rebuilt_faces
@@ -82,6 +84,7 @@ class EdgeFilletBuild:
     corners: list
     volume: float
     vertices: dict = field(default_factory=dict)
+    chains: list = field(default_factory=list)
 
     @property
     def polygon_sizes(self) -> list[int]:
@@ -261,20 +264,31 @@ def build_edge_fillet(shape, edges, *, size, method="Bezier", max_polygon_size=D
     topo = read_topology(shape.Solids[0])
     try:
         picked = edge_indices(edges, topo)
-        dihedrals, plans, rounds = plan_rounds(topo, picked, size, method, max_polygon_size)
+        chains, straight = find_chains(topo, picked)
+        dihedrals, plans, rounds = plan_rounds(topo, straight, size, method, max_polygon_size)
         corners = corner_patches(topo, plans, rounds)
         split = bool(corners)
         extent = shape.BoundBox.DiagonalLength
         surgery = surgery_of(topo, dihedrals, plans, rounds, split)
         new_faces, replaced = rebuilt_faces(surgery, extent)
+        changes = []
+        for chain in chains:
+            faces, chain_replaced, change = chain_faces(topo, chain, size, method, max_polygon_size, label or "solid")
+            shared = chain_replaced & (replaced | {f for d in dihedrals.values() for f in d.faces})
+            if shared:
+                raise InputError(f"{edge_label(chain.edges[0])}: the tangent chain shares {face_label(min(shared))} "
+                                 "with other rounded edges: round them in a fillet of their own", argument="edges")
+            new_faces += faces
+            replaced = replaced | chain_replaced
+            changes.append(change)
         kept = [face for f, face in enumerate(topo.faces) if f not in replaced]
         patches = [patch_face(quad) for corner in corners for quad in corner.world]
         solid = sew_solid(kept + new_faces + round_faces(rounds, split) + patches, extent, "rounded solid")
     except EulerFilletError as exc:
         raise (exc.within(label) if label else exc) from None
     volume = (measured_volume(topo.shape) + sum(r.signed_volume() for r in rounds.values())
-              - sum(corner.patch.removed for corner in corners))
-    return EdgeFilletBuild(solid, rounds, corners, volume, plans)
+              - sum(corner.patch.removed for corner in corners) + sum(changes))
+    return EdgeFilletBuild(solid, rounds, corners, volume, plans, chains)
 
 
 @dataclass

@@ -185,3 +185,10 @@ def _polynomial_spline(curve, first, last, name, label):
     knots = np.repeat(bspline.getKnots(), bspline.getMultiplicities())
     poles = np.array([(p.x, p.y) for p in bspline.getPoles()])
     return Spline(bspline.Degree, knots, poles)
+
+
+def wire_outline(wire, shape, label):
+    """The core edges (``OutlineEdge``, in walking order and direction, not yet oriented) of one
+    wire of ``shape``, both in the plane frame (z is not read): what ``read_profile`` reads from
+    each wire, for callers that find the wire themselves (the tangent chains of an edge fillet)."""
+    return _wire_edges(wire, shape, label)

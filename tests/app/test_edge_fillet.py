@@ -130,11 +130,12 @@ def test_a_round_too_large_is_refused_and_the_document_unchanged(doc, in_body):
 
 
 def test_what_is_not_rounded_is_refused_by_name(doc):
-    cylinder = feature(doc, Part.makeCylinder(5, 10), "Cylinder")
+    cone = feature(doc, Part.makeCone(5, 3, 10), "Cone")
     before = document_state(doc)
     with pytest.raises(InputError) as info:
-        freecad_euler.make_edge_fillet(cylinder, ["Edge1"], size=1.0)
-    assert str(info.value).startswith("Cylinder: Edge1 is a Circle")
+        freecad_euler.make_edge_fillet(cone, ["Edge1"], size=1.0)
+    assert str(info.value).startswith("Cone: Face1 beside the tangent chain on Face")
+    assert "is not a wall normal to it" in str(info.value)
     box = feature(doc, Part.makeBox(10, 10, 10), "Box")
     for edges, size, text in ((["Edge13"], 1.0, "no Edge13"), (["Face1"], 1.0, "not an edge name"),
                               ("Edge1", 1.0, "list of edge names"), (["Edge1"], 0.0, "size"),
