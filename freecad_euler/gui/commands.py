@@ -292,6 +292,50 @@ class RoundedPadCommand:
         _open_panel(lambda: PadTaskPanel(profile=profile))
 
 
+def _edge_target():
+    """(object, [edge names]) of the one selected solid with edges picked on it, else None."""
+    targets = [t for t in selection.selected_targets() if not t.in_edit]
+    if len({t.obj.Name for t in targets}) != 1:
+        return None
+    obj = targets[0].obj
+    shape = getattr(obj, "Shape", None)
+    try:
+        if shape is None or shape.isNull() or len(shape.Solids) != 1:
+            return None
+    except Exception:      # a shape that cannot be read is no solid
+        return None
+    edges = [s for t in targets for s in t.subs if s.startswith("Edge")]
+    return (obj, list(dict.fromkeys(edges))) if edges else None
+
+
+class EdgeFilletCommand:
+    """A parametric G2 fillet of the edges picked on a solid, like PartDesign's Fillet."""
+
+    def GetResources(self):
+        return {"Pixmap": icon_path("EulerFillet_EdgeFillet"),
+                "MenuText": QT_TRANSLATE_NOOP("EulerFillet_EdgeFillet", "Edge fillet"),
+                "ToolTip": QT_TRANSLATE_NOOP(
+                    "EulerFillet_EdgeFillet",
+                    "Round the edges picked on a solid with curvature-continuous (G2) Euler rounds: straight "
+                    "edges between planes, box corners, tangent chains of padded profiles. On a PartDesign "
+                    "Body's tip it is the Body's next feature, like PartDesign's Fillet. Opens a task panel "
+                    "with a live preview."),
+                "StatusTip": QT_TRANSLATE_NOOP("EulerFillet_EdgeFillet", "G2 Euler fillet of the picked edges")}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None and not _task_dialog_open() and _edge_target() is not None
+
+    @messages.guarded
+    def Activated(self):
+        target = _edge_target()
+        if target is None:
+            messages.show_error(translate(CONTEXT, "Pick the edges to round on one solid."))
+            return
+        from freecad_euler.gui.task_edge_fillet import EdgeFilletTaskPanel
+
+        _open_panel(lambda: EdgeFilletTaskPanel(base=target[0], edges=target[1]))
+
+
 class ContinuityCommand:
     """The continuity check of the selected solid: its edges coloured by class, with the figures."""
 
@@ -355,6 +399,7 @@ COMMAND_OBJECTS = {
     "EulerFillet_Blend": BlendCommand(),
     "EulerFillet_CurvatureGraph": CurvatureGraphCommand(),
     "EulerFillet_Pad": RoundedPadCommand(),
+    "EulerFillet_EdgeFillet": EdgeFilletCommand(),
     "EulerFillet_Continuity": ContinuityCommand(),
     "EulerFillet_Zebra": ZebraCommand(),
 }

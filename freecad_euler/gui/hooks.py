@@ -9,7 +9,8 @@ if TYPE_CHECKING:
 
 
 def on_new_object(obj: FreeCAD.DocumentObject) -> None:
-    """Give a new EulerFillet / EulerBlend / CurvatureComb / EulerPad its view provider and default look.
+    """Give a new EulerFillet / EulerBlend / CurvatureComb / EulerPad / EulerEdgeFillet its view provider and
+    default look.
 
     A fillet hides the polyline it was made from (it is shown again when the
     fillet is deleted).  A feature bound into a PartDesign Body from objects
@@ -42,6 +43,11 @@ def on_new_object(obj: FreeCAD.DocumentObject) -> None:
 
         ViewProviderEulerPad(vobj)
         hide_profile(obj)
+    elif kind == "EulerEdgeFillet":
+        from freecad_euler.gui.view_edge_fillet import ViewProviderEulerEdgeFillet, hide_base
+
+        ViewProviderEulerEdgeFillet(vobj)
+        hide_base(obj)
     from freecad_euler.app.containers import binders_of
 
     if any(not binder.Relative for binder in binders_of(obj)):

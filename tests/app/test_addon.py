@@ -31,6 +31,7 @@ ICONS = (
     "EulerFillet_InSketch", "EulerFillet_Comb", "EulerFillet_Blend", "EulerFillet_CurvatureGraph",
     "EulerFillet_Feature", "EulerFillet_CombFeature", "EulerFillet_BlendFeature",
     "EulerFillet_Pad", "EulerFillet_PadFeature", "EulerFillet_Zebra", "EulerFillet_Continuity",
+    "EulerFillet_EdgeFillet",
 )
 # An error line that concerns this addon (FreeCAD reports failing Init files
 # as 'During initialization the error ... occurred in <path>').

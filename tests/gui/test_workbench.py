@@ -8,8 +8,8 @@ from freecad_euler.gui.commands import COMMANDS
 from gui_helpers import main_window
 
 EXPECTED = ["EulerFillet_Bezier", "EulerFillet_BSpline", "EulerFillet_InSketch", "EulerFillet_Comb",
-            "EulerFillet_Blend", "EulerFillet_CurvatureGraph", "EulerFillet_Pad", "EulerFillet_Continuity",
-            "EulerFillet_Zebra"]
+            "EulerFillet_Blend", "EulerFillet_CurvatureGraph", "EulerFillet_Pad", "EulerFillet_EdgeFillet",
+            "EulerFillet_Continuity", "EulerFillet_Zebra"]
 
 
 def actions_named(name):

@@ -1,0 +1,58 @@
+"""View provider of the ``EulerEdgeFillet`` feature: icon, edit panel, the base's visibility.
+
+The solid is drawn by Part's (or PartDesign's) own view provider; this proxy adds the tree icon,
+puts a Part feature's base under it in the tree (as Part's fillet does; in a Body the base stays in
+the Body's list, as with PartDesign's fillet), opens the task panel on double click or "Edit", and
+shows the base again when the fillet is deleted.
+"""
+
+from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
+
+
+def base_of(fillet):
+    """The object an EulerEdgeFillet rounds (its ``Base`` link), or None."""
+    base = getattr(fillet, "Base", None)
+    return base[0] if base else None
+
+
+def hide_base(fillet):
+    """Hide the rounded base, as Part's and PartDesign's fillets do."""
+    base = base_of(fillet)
+    if base is not None and getattr(base, "ViewObject", None) is not None:
+        base.ViewObject.Visibility = False
+
+
+class ViewProviderEulerEdgeFillet(TaskPanelEditing, PlainViewProvider):
+    """View proxy of an EulerEdgeFillet; keeps only plain data."""
+
+    def getIcon(self):
+        return icon_path("EulerFillet_EdgeFillet")
+
+    def claimChildren(self):
+        fillet = getattr(self, "Object", None)
+        base = base_of(fillet) if fillet is not None else None
+        if base is None or fillet.isDerivedFrom("PartDesign::Feature"):
+            return []
+        return [base] if base.getParentGeoFeatureGroup() == fillet.getParentGeoFeatureGroup() else []
+
+    def task_panel(self, obj):
+        from freecad_euler.gui.task_edge_fillet import EdgeFilletTaskPanel
+
+        return EdgeFilletTaskPanel(fillet=obj)
+
+    def setupContextMenu(self, vobj, menu):
+        from PySide import QtGui
+
+        from freecad_euler.gui.messages import CONTEXT, translate
+
+        action = QtGui.QAction(QtGui.QIcon(icon_path("EulerFillet_EdgeFillet")),
+                               translate(CONTEXT, "Edit edge fillet"), menu)
+        action.triggered.connect(lambda: self.doubleClicked(vobj))
+        menu.addAction(action)
+
+    def onDelete(self, vobj, subelements):
+        base = base_of(vobj.Object)
+        if base is not None and getattr(base, "ViewObject", None) is not None:
+            base.ViewObject.Visibility = True
+        return True
