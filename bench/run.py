@@ -2,7 +2,8 @@
 
 Suites: bench/core_bench.py (numpy only), bench/app_bench.py (needs FreeCAD),
 bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs),
-bench/solid_bench.py (the rounded pad against PartDesign's Pad + Fillet).  A suite that
+bench/solid_bench.py (the rounded pad against PartDesign's Pad + Fillet), bench/edge_fillet_bench.py
+(the edge fillet against makeFillet / PartDesign Fillet, and a Surface::Filling corner).  A suite that
 cannot run prints why.
 """
 from __future__ import annotations
@@ -18,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 
-SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench", "solid_bench")
+SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench", "solid_bench", "edge_fillet_bench")
 
 
 def fmt_target(row: dict) -> str:
