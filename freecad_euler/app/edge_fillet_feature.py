@@ -9,10 +9,13 @@ whole rounded solid.  Elsewhere it is a ``Part::FeaturePython`` of a Part featur
 base's placement.  Either recomputes when the base changes.
 
 The edges are kept as names of the base's sub-shapes in an ``App::PropertyLinkSub``, the property
-PartDesign's Fillet keeps them in: on FreeCAD 0.20 these are plain indices ("Edge3"), which refer
-to other edges when a change of the base renumbers them (as PartDesign's own fillets do there);
-FreeCAD 1.0 and later keep each name's element-map ("toponaming") name beside it and bring the
-index up to date after the base changes, for this property as for PartDesign's.
+PartDesign's Fillet keeps them in, so the toponaming is PartDesign's on each version (the App tests
+round the same corner with both and renumber the edges): on FreeCAD 0.20 the names are plain indices
+("Edge5"), which refer to another edge once a change of the base renumbers them, for PartDesign's
+Fillet as for this feature; FreeCAD 1.0 and 1.1 keep each name's element-map name beside it and
+bring the index up to date after the base changes ("Edge5" becomes "Edge2", the same corner), for
+both alike.  The rounded solid itself carries no element map of its own: features after this one
+name its edges by index.
 
 Every recompute checks the rounded solid (``isValid`` and ``check(True)``) before it is stored; a
 failure is the feature's error, never a shape written silently.

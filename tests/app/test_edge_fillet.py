@@ -157,3 +157,47 @@ def test_docstring_example_runs():
     for test in doctest.DocTestFinder().find(api.make_edge_fillet, globs={}):
         runner.run(test)
     assert runner.failures == 0 and runner.tries >= 5
+
+
+def test_edge_names_follow_the_base_as_partdesign_fillets_do(doc):
+    """Two Bodies padding the same rectangle, one rounded by PartDesign's Fillet, the other by the
+    EulerEdgeFillet, on the same corner; the sketches then get one more edge, which renumbers the
+    pads' edges.  Both fillets keep rounding the same corner as each other: on FreeCAD 0.20 the
+    index ("Edge5"), now another corner; from 1.0 the element map brings the name up to date."""
+    import Sketcher  # noqa: F401
+
+    def padded(name):
+        body = doc.addObject("PartDesign::Body", name)
+        sketch = body.newObject("Sketcher::SketchObject", name + "Sketch")
+        corners = [V(0, 0, 0), V(20, 0, 0), V(20, 10, 0), V(0, 10, 0)]
+        sketch.addGeometry([Part.LineSegment(corners[i], corners[(i + 1) % 4]) for i in range(4)])
+        pad = body.newObject("PartDesign::Pad", name + "Pad")
+        pad.Profile = sketch
+        pad.Length = 5
+        doc.recompute()
+        return body, sketch, pad
+
+    def corner(shape):
+        """The vertical corner (x, y) of the rectangle that has no sharp edge left."""
+        sharp = {(round(e.BoundBox.XMin, 6), round(e.BoundBox.YMin, 6)) for e in shape.Edges
+                 if e.BoundBox.ZLength > 4 and e.BoundBox.XLength < 1e-9 and e.BoundBox.YLength < 1e-9}
+        return sorted({(0.0, 0.0), (20.0, 0.0), (20.0, 10.0), (0.0, 10.0)} - sharp)
+
+    body, sketch, pad = padded("A")
+    name = vertical_edge_at(pad.Shape, 20, 10)
+    partdesign = body.newObject("PartDesign::Fillet", "Fillet")
+    partdesign.Base = (pad, [name])
+    partdesign.Radius = 2.0
+    _, euler_sketch, euler_pad = padded("B")
+    euler = freecad_euler.make_edge_fillet(euler_pad, [vertical_edge_at(euler_pad.Shape, 20, 10)], size=2.0)
+    doc.recompute()
+    assert corner(partdesign.Shape) == corner(euler.Shape) == [(20.0, 10.0)]
+    for s in (sketch, euler_sketch):
+        s.delGeometry(0)
+        s.addGeometry([Part.LineSegment(V(0, 0, 0), V(10, 0, 0)), Part.LineSegment(V(10, 0, 0), V(20, 0, 0))])
+    doc.recompute()
+    assert "Invalid" not in euler.State and "Invalid" not in partdesign.State
+    assert corner(euler.Shape) == corner(partdesign.Shape)
+    assert list(euler.Base[1]) == list(partdesign.Base[1])
+    follows = int(FreeCAD.Version()[0]) >= 1
+    assert (corner(euler.Shape) == [(20.0, 10.0)]) == follows
