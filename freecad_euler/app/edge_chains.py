@@ -42,11 +42,13 @@ STRIP_TOLERANCE = 1e-9
 
 @dataclass
 class Chain:
-    """A closed tangent chain: the cap face, its wire (index into ``cap.Wires``), the chain's edges."""
+    """A closed tangent chain: the cap face, its wire (index into ``cap.Wires``), the chain's edges
+    and, once rounded, the Euler polygon sizes of its section's halves."""
 
     cap: int
     wire: int
     edges: list
+    polygon_sizes: tuple = ()
 
 
 def _tangent_at(edge, vertex_point) -> np.ndarray:
@@ -176,5 +178,6 @@ def chain_faces(topo: SolidTopology, chain: Chain, size: tuple, method, limit: i
     for face in faces:
         face.Placement = frame.multiply(face.Placement)
     section = side.section
+    chain.polygon_sizes = (section.polygon_size, section.polygon_size_out)
     change = -(section.area * loop.length() - section.moment * loop.turning)
     return faces, {chain.cap, *walls}, change

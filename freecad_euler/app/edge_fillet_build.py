@@ -88,7 +88,9 @@ class EdgeFilletBuild:
 
     @property
     def polygon_sizes(self) -> list[int]:
-        return [n for k in sorted(self.rounds) for n in self.rounds[k].section.polygon_sizes]
+        """The Euler polygon sizes of the sections' halves: per straight edge, then per chain."""
+        return ([n for k in sorted(self.rounds) for n in self.rounds[k].section.polygon_sizes]
+                + [n for chain in self.chains for n in chain.polygon_sizes])
 
 
 def _away(topo: SolidTopology, edge: int, vertex: int) -> np.ndarray:
