@@ -116,18 +116,18 @@ def cap_face(loops):
     return faces[0]
 
 
-def sew_solid(faces, size, thorough=False):
+def sew_solid(faces, size, thorough=False, *, what="rounded pad"):
     """Sew the faces into one closed shell and make it a solid (outward normals); checked
-    (``check_solid``)."""
+    (``check_solid``; ``what`` names the solid in messages)."""
     shell = Part.Compound(faces)
     shell.sewShape(SEWING_TOLERANCE * size)
     shells = shell.Shells
     if len(shells) != 1 or not shells[0].isClosed():
-        raise NoSolutionError(f"the faces of the rounded pad do not close up ({len(shells)} shells)")
+        raise NoSolutionError(f"the faces of the {what} do not close up ({len(shells)} shells)")
     solid = Part.Solid(shells[0])
     if not _outward(solid):
         solid = Part.Solid(shells[0].reversed())
-    check_solid(solid, thorough)
+    check_solid(solid, thorough, what=what)
     return solid
 
 
@@ -143,15 +143,16 @@ def _outward(solid):
     return solid.Volume > 0.0
 
 
-def check_solid(solid, thorough=False):
+def check_solid(solid, thorough=False, *, what="rounded pad"):
     """``isValid()`` and BRepCheck (``check()``), with ``thorough`` the argument analyser too
-    (``check(True)``); NoSolutionError with OpenCASCADE's findings otherwise."""
+    (``check(True)``); NoSolutionError with OpenCASCADE's findings otherwise (``what`` names
+    the solid)."""
     if not solid.isValid():
-        raise NoSolutionError("the rounded pad is not a valid solid (BRepCheck)")
+        raise NoSolutionError(f"the {what} is not a valid solid (BRepCheck)")
     try:
         solid.check(bool(thorough))
     except Exception as exc:        # Part.OCCError / ValueError with the analyser's report
-        raise NoSolutionError(f"the rounded pad fails the shape check: {str(exc).strip()}") from None
+        raise NoSolutionError(f"the {what} fails the shape check: {str(exc).strip()}") from None
     return solid
 
 

@@ -207,8 +207,8 @@ def test_a_thorough_check_runs_the_argument_analyser_at_recompute(doc, monkeypat
 
     calls = []
     real = solid_faces.check_solid
-    monkeypatch.setattr(solid_faces, "check_solid", lambda solid, thorough=False: (calls.append(thorough),
-                                                                                   real(solid, thorough))[1])
+    monkeypatch.setattr(solid_faces, "check_solid", lambda solid, thorough=False, **kw: (
+        calls.append(thorough), real(solid, thorough, **kw))[1])
     pad = freecad_euler.make_rounded_pad(rounded_rectangle(doc), length=10.0, top=2.0)
     assert calls == [False] and not pad.ThoroughCheck
     pad.ThoroughCheck = True
