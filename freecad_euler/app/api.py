@@ -44,9 +44,10 @@ def make_fillet(base, *, method="Bezier", size_mode="Setback", size, corners=Non
         The common size of the corners.
     corners : list of int or str, optional
         The corners to round: numbers (across the wires, as ``RoundedCorners`` reports them)
-        or vertex names (``"Vertex7"``).  Default: every corner (or those picked on ``base``);
-        a corner no fillet of that size fits is then left sharp and reported
-        (``RefusedCorners``), while a corner asked for that cannot be rounded refuses the call.
+        or vertex names (``"Vertex7"``).  Default: every corner (or those picked on ``base``).
+        A corner no fillet of its size fits is left sharp and reported (``RefusedCorners``,
+        ``RefusedReasons``) while the others are rounded; a corner asked for alone that
+        cannot be rounded refuses the call, and so does a call where none can be.
     corner_sizes : list, optional
         One entry per entry of ``corners`` (none listed: per corner picked on ``base``, in
         vertex order): a number or, in the Setback mode, an ``(in, out)`` pair of setbacks on

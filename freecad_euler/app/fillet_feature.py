@@ -42,7 +42,9 @@ OUTPUTS = (
                                            "(1 / MaxCurvature), in mm")),
     ("App::PropertyIntegerList", "SkippedCorners", QT_TRANSLATE_NOOP("App::Property", "Nearly straight vertices and tangent joints left unrounded")),
     ("App::PropertyIntegerList", "RefusedCorners", QT_TRANSLATE_NOOP("App::Property", "Corners no fillet of this size fits, left sharp "
-                                                   "(the report view says why)")),
+                                                   "(RefusedReasons says why)")),
+    ("App::PropertyStringList", "RefusedReasons", QT_TRANSLATE_NOOP("App::Property", "Why each corner of RefusedCorners "
+                                                  "was left sharp, and what would fit")),
 )
 
 #: The version of the feature's properties: 2 reads CornerSizesOut 0 as the common size (1: as the in size).
@@ -118,6 +120,7 @@ class EulerFillet(PlainDataProxy):
         obj.MinRadii = [1.0 / k for k in obj.MaxCurvature]
         obj.SkippedCorners = result.skipped
         obj.RefusedCorners = sorted(result.refused)
+        obj.RefusedReasons = [str(result.refused[c]) for c in obj.RefusedCorners]
 
     def onChanged(self, obj, prop):
         if prop == "SizeMode" and "Size" in obj.PropertiesList:

@@ -37,6 +37,8 @@ from freecad_euler.core.fillets.next_to_curves import is_tangent
 
 #: A point picks the profile vertex nearest to it within this fraction of the profile's size.
 MATCH_TOLERANCE = 1e-6
+#: What a branched base can be made into.
+BRANCH_ADVICE = "make the extra edges construction geometry, or round a copy without them"
 #: Out-of-plane extent (relative to the profile's size) below which a profile is planar.
 PLANE_TOLERANCE = 1e-9
 
@@ -135,7 +137,10 @@ class EdgeIndex:
         self._by_hash: dict[int, list[int]] = {}
         for k, edge in enumerate(self.edges):
             self._by_hash.setdefault(edge.hashCode(), []).append(k)
-        self._keys = np.array([self._key(e) for e in self.edges]).reshape(len(self.edges), 9)
+        keys = [self._key(e) for e in self.edges]
+        self._by_key = {tuple(key): k for k, key in reversed(list(enumerate(keys)))}
+        self._keys = np.array(keys).reshape(len(self.edges), 9)
+        self._copies: dict[int, list] = {}      # edges of other shapes found already
 
     @staticmethod
     def _key(edge: Part.Edge) -> list[float]:
@@ -144,35 +149,53 @@ class EdgeIndex:
         return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
-        for k in self._by_hash.get(edge.hashCode(), ()):
+        code = edge.hashCode()
+        for k in self._by_hash.get(code, ()):
             if self.edges[k].isSame(edge):
                 return k
-        return int(np.argmin(np.abs(self._keys - np.array(self._key(edge))).max(axis=1)))
+        for copy, k in self._copies.get(code, ()):
+            if copy.isSame(edge):
+                return k
+        key = self._key(edge)
+        found = self._by_key.get(tuple(key))
+        if found is None:
+            found = int(np.argmin(np.abs(self._keys - np.array(key)).max(axis=1)))
+        self._copies.setdefault(code, []).append((edge, found))
+        return found
 
 
-def _check_unbranched(edges: Sequence[Part.Edge], label: str) -> None:
-    """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through it)."""
+def _check_unbranched(shape: Part.Shape, edges: Sequence[Part.Edge], label: str) -> None:
+    """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through
+    it), naming it, its edges and what to do."""
     ends = np.array([tuple(v.Point) for e in edges for v in (e.Vertexes[0], e.Vertexes[-1])])
     span = max(float(np.ptp(ends, axis=0).max()), 1.0)
     keys = np.round(ends / (JOIN_TOLERANCE * span)).astype(np.int64)
-    _, counts = np.unique(keys, axis=0, return_counts=True)
-    if counts.max() > 2:
-        raise InputError(f"{label}: a vertex joins more than two edges (the edges are branched); every wire must "
-                         "be one unbranched chain", argument="base")
+    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    inverse = inverse.reshape(-1)
+    if counts.max() <= 2:
+        return
+    branch = np.flatnonzero(inverse == int(np.argmax(counts)))
+    at = ends[int(branch[0])]
+    vertices = np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float)
+    name = f"Vertex{int(np.argmin(np.linalg.norm(vertices - at, axis=1))) + 1}"
+    where = ", ".join(f"{x:.6g}" for x in at)
+    listed = ", ".join(f"Edge{k}" for k in sorted({int(k) // 2 + 1 for k in branch}))
+    raise InputError(f"{label}: {name} at ({where}) joins {len(branch)} edge ends ({listed}): the edges are "
+                     f"branched; every wire must be one unbranched chain ({BRANCH_ADVICE})", argument="base")
 
 
 def _wires(shape: Part.Shape, label: str, index: EdgeIndex) -> list[Part.Wire]:
     """The shape's edges as wires, each an unbranched chain, ordered by their first edge."""
     edges = shape.Edges
-    _check_unbranched(edges, label)
+    _check_unbranched(shape, edges, label)
     wires = list(shape.Wires)
     if sum(len(w.Edges) for w in wires) != len(edges):
         wires = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
     for wire in wires:
         vertices = len(wire.Edges) if wire.isClosed() else len(wire.Edges) + 1
         if len(wire.OrderedEdges) != len(wire.Edges) or len(wire.Vertexes) != vertices:
-            raise InputError(f"{label}: a vertex joins more than two edges; every wire must be one unbranched "
-                             "chain", argument="base")
+            raise InputError(f"{label}: a vertex joins more than two edges of a wire; every wire must be one "
+                             f"unbranched chain ({BRANCH_ADVICE})", argument="base")
     return sorted(wires, key=lambda w: min(index(e) for e in w.Edges))
 
 
@@ -220,11 +243,23 @@ def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.nda
     return curves
 
 
-def _names(shape: Part.Shape, points: np.ndarray, placement: FreeCAD.Placement) -> list[str]:
-    """The base shape's vertex name (``VertexN``) at each local point."""
-    vertices = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
-    vertices = vertices[:, : points.shape[1]]
-    return [f"Vertex{int(np.argmin(np.linalg.norm(vertices - p, axis=1))) + 1}" for p in points]
+class VertexNames:
+    """The base shape's vertex name (``VertexN``) at local points: the vertex at exactly
+    that point, else the nearest one (``vertices``: the shape's vertices, local)."""
+
+    def __init__(self, vertices: np.ndarray) -> None:
+        self.vertices = vertices
+        self._exact = {tuple(row): k for k, row in reversed(list(enumerate(vertices.tolist())))}
+
+    def __call__(self, points: np.ndarray) -> list[str]:
+        names = []
+        for p in points.tolist():
+            k = self._exact.get(tuple(p) + (0.0,) * (3 - len(p)))
+            if k is None:
+                gaps = self.vertices[:, : len(p)] - p
+                k = int(np.argmin(np.einsum("ij,ij->i", gaps, gaps)))
+            names.append(f"Vertex{k + 1}")
+        return names
 
 
 def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
@@ -241,12 +276,13 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     all_points = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
     span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
     planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    names = VertexNames(all_points)
     wires, first = [], 0
     for wire in _wires(shape, label, index):
         if len(wire.Edges) == 1 and wire.isClosed():
             edge = local_edges[index(wire.Edges[0])]
             start = np.array([tuple(edge.Vertexes[0].Point)])[:, : 2 if planar else 3]
-            wires.append(ProfileWire(start, True, {}, _names(shape, start, placement), first, edge))
+            wires.append(ProfileWire(start, True, {}, names(start), first, edge))
             first += 1
             continue
         points, closed = _ordered(wire, index, placement)
@@ -254,7 +290,7 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
             points = points[:, :2]
         straight = all(is_line(e) for e in wire.Edges)
         curves = {} if straight else _curves(wire, local_edges, index, points, closed, label)
-        wires.append(ProfileWire(points, closed, curves, _names(shape, points, placement), first))
+        wires.append(ProfileWire(points, closed, curves, names(points), first))
         first += len(points)
     profile = Profile(wires, placement, [], label)
     profile.picked = _sub_corners(shape, subs, profile)

@@ -2,8 +2,10 @@
 
 Each wire of the profile (``profile.read_profile``) is one call of ``core.fillet_path`` with
 the corners asked for on it.  With no corner listed or picked, every corner of every wire is
-rounded and a corner no fillet fits is left sharp and reported (``skip_refused``); a corner
-asked for by name or number that cannot be rounded refuses the whole fillet, naming it.
+rounded; a corner no fillet fits is left sharp and reported (``skip_refused``), there and
+wherever several corners are asked for, while the others are rounded.  A corner asked for
+alone (the one listed or picked) that cannot be rounded refuses the fillet, naming it, and
+so does a fillet where no corner asked for can be rounded.
 The records of the corners are numbered as the profile numbers them (``ProfileWire.first``
 onward) and errors name a corner by its number and vertex, ``corner 5 (Vertex7)``.
 """
@@ -102,10 +104,22 @@ def corner_numbers(corners: tuple, profile: Profile) -> list[int]:
         if corner not in allowed:
             where = "an end point of an open wire, or on a closed curve" if 0 <= corner < len(names) else \
                 f"out of range 0..{len(names) - 1}"
-            raise InputError(f"cannot be rounded, it is {where}", argument="corners",
+            raise InputError(f"cannot be rounded, it is {where}; leave the corner out of the corners (the "
+                             f"profile's corners are {_ranges(profile.corners)})", argument="corners",
                              corner=profile.corner_name(corner), context=profile.label)
         found.append(corner)
     return found
+
+
+def _ranges(numbers: list[int]) -> str:
+    """Sorted numbers as ranges: ``0-3, 5, 8-9``."""
+    runs: list[list[int]] = []
+    for k in sorted(numbers):
+        if runs and k == runs[-1][1] + 1:
+            runs[-1][1] = k
+        else:
+            runs.append([k, k])
+    return ", ".join(f"{a}" if a == b else f"{a}-{b}" for a, b in runs) or "none"
 
 
 def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
@@ -135,7 +149,7 @@ def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
         try:
             path = fillet_path(wire.points, wire.curves, closed=wire.closed, method=options.method,
                                corners=[c - wire.first for c in wanted], polygon_size=options.polygon_size,
-                               max_polygon_size=options.max_polygon_size, skip_refused=not asked,
+                               max_polygon_size=options.max_polygon_size, skip_refused=len(asked) != 1,
                                **{options.size_kind.value: sizes})
         except EulerFilletError as exc:
             corner = exc.corner

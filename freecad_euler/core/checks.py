@@ -206,7 +206,7 @@ def check_turning(alpha: FloatArray, labels: Sequence[int]) -> None:
     k = first_true(alpha > np.pi - REVERSAL_TOLERANCE)
     if k is not None:
         raise NoSolutionError(f"turning angle {np.degrees(alpha[k]):.6g} deg is too close to a reversal (180 deg) to "
-                              f"be rounded", corner=labels[k])
+                              f"be rounded; leave the corner out", corner=labels[k])
 
 
 def resolution_floor(magnitude: FloatArray) -> FloatArray:

@@ -17,14 +17,15 @@ kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to
    root in beta_1 in (0, alpha) bracketed on a grid and refined by bisection.  The join is
    the fillet's one curvature extremum, as on the bisector of a line-line corner.
 2. End curvature: the halves' end curvatures (n - 1)/n sin(theta_1) / l (§2.3) give
-   theta_1 = asin(kappa l n / (n - 1)) per half; (C1)-(C2) and theta_1 are solved in turn
-   until the edges settle.  Each half is raised to degree d >= 5 (exact degree elevation)
-   and the end curvature's residual removed by moving pole 2 (half 2: pole d - 2) along the
-   end's normal: the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d
+   theta_1 = asin(kappa l n / (n - 1)) per half; theta_1 = G(theta_1), G the theta_1 of the
+   edges that (C1)-(C2) give, is solved by Newton's method (solve_halves).  Each half is
+   raised to degree d >= 5 (exact degree elevation) and the end curvature's residual
+   removed by moving pole 2 (half 2: pole d - 2) along the end's normal: the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d
    of half 1, 0 ... 2 of half 2) are untouched, so the fillet is G2 at both ends and inside.
 3. Fairness: the exact test of Algorithm 1 (monotone.py, §2.4) must prove the curvature
    rising along half 1 and falling along half 2 (one extremum, at the join); otherwise
-   larger n are tried, up to max_polygon_size.
+   larger n are tried, up to max_polygon_size (where no halves join at the first
+   JOIN_TRIES sizes, the corner is refused).
 """
 from __future__ import annotations
 
@@ -49,11 +50,19 @@ FloatArray = NDArray[np.float64]
 
 #: Lowest degree the halves are written at: poles 2 and d - 2 must differ (step 2).
 MIN_DEGREE = 5
-#: Samples locating the largest |curvature| of a B-spline fillet before it is bisected.
+#: Samples locating the largest |curvature| of a B-spline fillet before it is refined.
 PEAK_SAMPLES = 2001
-#: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
-FIXED_POINT_STEPS = 60
+#: Points per step narrowing the bracket of that largest |curvature|.
+REFINE_POINTS = 1025
+#: Polygon sizes tried, from the first, before a corner whose halves join at none of them is
+#: refused: on the real profiles of tests/corpus, every corner rounded next to curves had
+#: halves that join at its first size, and none without them there had them at a larger one.
+JOIN_TRIES = 3
+#: Newton steps at most on the halves' first turning angles, the residual (rad) at which
+#: they stop, and the forward-difference step of their Jacobian.
+NEWTON_STEPS = 12
 SETTLED = 1e-13
+JACOBIAN_STEP = 1e-7
 
 
 @dataclass(slots=True)
@@ -101,19 +110,45 @@ def first_turning(kappa: float, edge: float, n: int) -> float:
 def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
                  n: int) -> Optional[tuple[float, float, float, tuple[float, float]]]:
     """(beta_1, l_1, l_2, (theta_1 of half 1, of half 2)) with the halves' end curvatures
-    kappa_S, kappa_E (canonical frame): theta_1 = first_turning(kappa, l) and (C1)-(C2)
-    solved in turn until the edges l settle (fixed point), or None."""
-    theta = (0.0, 0.0)
-    solved = None
-    for _ in range(FIXED_POINT_STEPS):
-        solved = split_turning(alpha, te, pe, n, BEZIER, theta)
+    kappa_S, kappa_E (canonical frame): theta = G(theta), where G(theta) is
+    first_turning(kappa, l) of the edges l that (C1)-(C2) give for the first turning angles
+    theta, solved by Newton's method on G(theta) - theta with a forward-difference Jacobian
+    (steps JACOBIAN_STEP), from G(0); or None.  (The plain iteration theta <- G(theta)
+    converges where G is a contraction, but next to curves whose curvature the fillet nearly
+    continues the fixed point repels it.)"""
+    def turnings(theta: np.ndarray) -> Optional[tuple[np.ndarray, tuple[float, float, float]]]:
+        solved = split_turning(alpha, te, pe, n, BEZIER, (float(theta[0]), float(theta[1])))
         if solved is None:
             return None
         _, l1, l2 = solved
-        updated = (first_turning(ks, l1, n), first_turning(ke, l2, n))
-        if max(abs(updated[0] - theta[0]), abs(updated[1] - theta[1])) <= SETTLED:
-            return (*solved, updated)
-        theta = updated
+        return np.array([first_turning(ks, l1, n), first_turning(ke, l2, n)]), solved
+
+    start = turnings(np.zeros(2))
+    if start is None:
+        return None
+    theta = start[0]
+    for _ in range(NEWTON_STEPS):
+        here = turnings(theta)
+        if here is None:
+            return None
+        residual = here[0] - theta
+        if np.abs(residual).max() <= SETTLED:
+            return (*here[1], (float(here[0][0]), float(here[0][1])))
+        jacobian = np.empty((2, 2))
+        for j in range(2):
+            moved = theta.copy()
+            moved[j] += JACOBIAN_STEP
+            shifted = turnings(moved)
+            if shifted is None:
+                return None
+            jacobian[:, j] = (shifted[0] - moved - residual) / JACOBIAN_STEP
+        try:
+            step = np.linalg.solve(jacobian, -residual)
+        except np.linalg.LinAlgError:
+            return None
+        theta = theta + step
+        if not np.all(np.isfinite(theta)) or np.abs(theta).max() >= 0.5 * np.pi:
+            return None
     return None
 
 
@@ -165,9 +200,11 @@ def curved_corner(
     start = int(choose_n(np.array([alpha]), [label], BEZIER, polygon_size, max_polygon_size)[0])
     sizes = [start] if polygon_size else range(start, max_polygon_size + 1)
     reached = False
-    for n in sizes:
+    for tried, n in enumerate(sizes, 1):
         solved = solve_halves(alpha, w_te, z_e, sign * ks, sign * ke, n)
         if solved is None:
+            if not reached and tried >= JOIN_TRIES:
+                break
             continue
         reached = True
         beta1, l1, l2, theta = solved
@@ -191,11 +228,11 @@ def curved_corner(
             return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), peak, half1[-1].copy())
     if not reached:
         raise NoSolutionError(
-            "no two Euler halves join G2 between the fillet's ends on the neighbours; the setbacks along the "
-            "tangents differ too much (make the sizes on the two neighbours closer)", corner=label)
+            f"no two Euler halves join G2 between the fillet's ends on the neighbours (turning "
+            f"{np.degrees(sign * alpha):.4g} deg between them, curvature {ks:.4g} and {ke:.4g} there)", corner=label)
     raise NoSolutionError(
         f"the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one curvature extremum) "
-        f"up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size", corner=label)
+        f"up to polygon size {sizes[-1]} (a larger max_polygon_size may round it)", corner=label)
 
 
 def _rising(segment: Segment, t: FloatArray) -> NDArray[np.bool_]:
@@ -211,9 +248,10 @@ def _rising(segment: Segment, t: FloatArray) -> NDArray[np.bool_]:
 
 def curvature_extremum(segment: Segment) -> tuple[float, float]:
     """(t*, |kappa(t*)|) of the largest |curvature| of a one-extremum segment: the best of
-    PEAK_SAMPLES samples, then bisection between its neighbours on where |kappa| stops
-    rising (_rising), down to the float resolution of t (at a knot of a cubic B-spline,
-    where d kappa / dt jumps, the knot itself)."""
+    PEAK_SAMPLES samples, then the bracket between its neighbours narrowed on where |kappa|
+    stops rising (_rising), REFINE_POINTS points of it at a time (a bisection by
+    REFINE_POINTS - 1 parts per step), down to the float resolution of t (at a knot of a
+    cubic B-spline, where d kappa / dt jumps, the knot itself)."""
     lo, hi = segment.domain
     t = np.linspace(lo, hi, PEAK_SAMPLES)
     k = np.abs(segment.curvature(t))
@@ -222,13 +260,13 @@ def curvature_extremum(segment: Segment) -> tuple[float, float]:
     if not (_rising(segment, np.array([a]))[0] and not _rising(segment, np.array([b]))[0]):
         return float(t[i]), float(k[i])          # the largest |curvature| at an end of the domain
     while True:
-        mid = 0.5 * (a + b)
-        if not a < mid < b:
+        inner = np.unique(np.clip(np.linspace(a, b, REFINE_POINTS)[1:-1], a, b))
+        inner = inner[(inner > a) & (inner < b)]
+        if inner.size == 0:
             break
-        if _rising(segment, np.array([mid]))[0]:
-            a = mid
-        else:
-            b = mid
+        rising = _rising(segment, inner)
+        j = int(np.argmin(rising)) if not rising.all() else inner.size   # the first that stops rising
+        a, b = (inner[j - 1] if j > 0 else a), (inner[j] if j < inner.size else b)
     peak = np.abs(segment.curvature(np.array([a, b])))
     best = int(np.argmax(peak))
     return float((a, b)[best]), float(peak[best])

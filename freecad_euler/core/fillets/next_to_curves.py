@@ -13,6 +13,11 @@ curved_corner.corner_next_to_curves).  The size kinds measure it so:
 The last two have no closed form next to curves: the setback is solved for by secant steps
 on log L (numerics: the secant method), starting from the line-line corner's ratio of the
 same turning (§2.1: L_S / L_E and L_S kappa_max of the symmetric corner).
+
+A corner no fillet fits at its size is refused saying what fits (``refusal``): its setbacks
+are halved until a fillet fits (at most FIT_HALVINGS times), then bisected FIT_STEPS times
+between the largest that fits and the smallest that does not, and the largest found is
+named in the size's own measure; where none fits, the refusal says to leave the corner out.
 """
 from __future__ import annotations
 
@@ -36,10 +41,17 @@ from .half import half_shape
 SIZE_TOLERANCE = 1e-12
 SIZE_STEPS = 40
 SETBACK_REACH = 0.999
-#: Turning (rad) below which a corner next to a curved edge counts as tangent: a joint the
-#: Sketcher made tangent is solved to about 1e-10 rad, and imported data (exported splines,
-#: arcs of PCB outlines) carry kinks of 1e-6 ... 1e-3 rad that no one means as a corner.
-TANGENT_TOLERANCE = 1e-6
+#: Turning (rad) below which a corner next to a curved edge counts as a tangent joint, left
+#: as it is: a joint the Sketcher made tangent is solved to about 1e-10 rad, but imported
+#: data carry kinks that no one means as a corner -- exported splines 1.5e-6 ... 3.5e-5 rad,
+#: the arcs of PCB outlines (coordinates rounded to the nanometre) up to 1.04e-3 rad.  Below
+#: 2e-3 rad a fillet of setback L would move the profile by about L * turning / 4 < 5e-4 L
+#: (half a micrometre at L = 1 mm): nothing to round.  Between two lines every turning
+#: above checks.STRAIGHT_TOLERANCE is rounded (that corner has a closed-form fillet).
+TANGENT_TOLERANCE = 2e-3
+#: The search for what fits at a refused corner: halvings of its setbacks, then bisections.
+FIT_HALVINGS = 6
+FIT_STEPS = 3
 
 
 def is_tangent(edges: PathEdges, vertex: int) -> bool:
@@ -87,9 +99,7 @@ def setbacks_at(edges: PathEdges, vertex: int, kind: SizeKind, size: tuple[float
     per_size = float(shape.setback[0] / (shape.deviation[0] if kind is SizeKind.DEVIATION else 1.0 / shape.curvature[0]))
 
     def measure(corner: CurvedCorner) -> float:
-        if kind is SizeKind.DEVIATION:
-            return float(np.linalg.norm(corner.extremum - edges.points[vertex]))
-        return 1.0 / corner.max_curvature
+        return size_of(kind, corner, edges.points[vertex])
 
     longest = SETBACK_REACH * min(lengths)
     guesses = [min(target * per_size, longest)]
@@ -99,8 +109,10 @@ def setbacks_at(edges: PathEdges, vertex: int, kind: SizeKind, size: tuple[float
         try:
             corner = fillet_at(edges, vertex, (guesses[-1], guesses[-1]), method, polygon_size, limit)
         except NoSolutionError as exc:
-            raise NoSolutionError(f"{unreachable}: at setback {guesses[-1]:.6g}, {exc.reason}", corner=vertex,
-                                  attempts=exc.attempts) from None
+            failed = NoSolutionError(f"{unreachable}: at setback {guesses[-1]:.6g}, {exc.reason}", corner=vertex,
+                                     attempts=exc.attempts)
+            raise refusal(failed, edges, vertex, kind, (guesses[-1], guesses[-1]), method, polygon_size,
+                          limit) from None
         values.append(float(np.log(measure(corner) / target)))
         if abs(values[-1]) <= SIZE_TOLERANCE:
             return (guesses[-1], guesses[-1]), corner
@@ -114,3 +126,66 @@ def setbacks_at(edges: PathEdges, vertex: int, kind: SizeKind, size: tuple[float
         guesses.append(min(following, longest))
     raise NoSolutionError(f"{unreachable} (the neighbours are {lengths[0]:.6g} and {lengths[1]:.6g} long; "
                           f"a smaller {kind} fits)", corner=vertex)
+
+
+def size_of(kind: SizeKind, corner: CurvedCorner, point: np.ndarray) -> float:
+    """A fillet's size in the measure of a deviation (the distance from the corner ``point``
+    to its curvature extremum) or a smallest radius (1 / its largest curvature)."""
+    if kind is SizeKind.DEVIATION:
+        return float(np.linalg.norm(corner.extremum - point))
+    return 1.0 / corner.max_curvature
+
+
+def fitting_setbacks(edges: PathEdges, vertex: int, setbacks: tuple[float, float], method: EulerMethod,
+                     polygon_size: Optional[int], limit: int) -> Optional[tuple[float, tuple[float, float], CurvedCorner]]:
+    """(scale, setbacks, fillet) of the largest scale of ``setbacks`` below 1 found to fit at
+    ``vertex`` (the search of the module docstring), or None if none does."""
+    def attempt(scale: float) -> Optional[CurvedCorner]:
+        try:
+            return fillet_at(edges, vertex, (scale * setbacks[0], scale * setbacks[1]), method, polygon_size, limit)
+        except NoSolutionError:
+            return None
+
+    scale, failed, found = 1.0, 1.0, None
+    for _ in range(FIT_HALVINGS):
+        scale *= 0.5
+        corner = attempt(scale)
+        if corner is not None:
+            found = (scale, corner)
+            break
+        failed = scale
+    if found is None:
+        return None
+    for _ in range(FIT_STEPS):
+        middle = 0.5 * (found[0] + failed)
+        corner = attempt(middle)
+        if corner is None:
+            failed = middle
+        else:
+            found = (middle, corner)
+    scale, corner = found
+    return scale, (scale * setbacks[0], scale * setbacks[1]), corner
+
+
+def refusal(error: NoSolutionError, edges: PathEdges, vertex: int, kind: SizeKind, setbacks: tuple[float, float],
+            method: EulerMethod, polygon_size: Optional[int], limit: int) -> NoSolutionError:
+    """The refusal of the corner at ``vertex`` (no fillet at ``setbacks``), saying what fits:
+    the largest smaller size ``fitting_setbacks`` finds, in the measure of ``kind``, or that
+    none does down to 1 / 2**FIT_HALVINGS of it (then the corner is best left out)."""
+    found = fitting_setbacks(edges, vertex, setbacks, method, polygon_size, limit)
+    if found is None:
+        smallest = 0.5 ** FIT_HALVINGS
+        hint = (f"no fillet fits down to {smallest:.3g} of this size either; leave the corner out (or give a larger "
+                f"max_polygon_size)")
+    else:
+        scale, (setback_in, setback_out), corner = found
+        if kind is SizeKind.SETBACK:
+            value = (f"{setback_in:.4g}" if setback_in == setback_out else f"({setback_in:.4g}, {setback_out:.4g})")
+            hint = f"a smaller setback fits: {value}"
+        elif kind is SizeKind.FRACTION:
+            shorter = min(float(edges.lengths[int(k)]) for k in edges.edges_at(np.array(vertex)))
+            hint = f"a smaller fraction fits: {setback_in / shorter:.4g} (setback {setback_in:.4g})"
+        else:
+            hint = (f"a smaller {kind} fits: {size_of(kind, corner, edges.points[vertex]):.4g} (setback "
+                    f"{setback_in:.4g})")
+    return NoSolutionError(f"{error.reason}; {hint}", corner=vertex, attempts=error.attempts)

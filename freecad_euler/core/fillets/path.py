@@ -36,7 +36,7 @@ from ..methods import BEZIER, EulerMethod, MethodLike
 from .curved_corner import CurvedCorner
 from .edges import CurvedEdge, CurveStretch, PathEdges
 from .lines import LineCorners, line_corners
-from .next_to_curves import fillet_at, is_tangent, setbacks_at
+from .next_to_curves import fillet_at, is_tangent, refusal, setbacks_at
 from .request import FilletRequest, fillet_request
 
 FloatArray = NDArray[np.float64]
@@ -438,6 +438,10 @@ class _Rounding:
             try:
                 self.curved[vertex] = fillet_at(self.edges, vertex, self.sizes[vertex], request.method,
                                                 request.polygon_size, request.max_polygon_size)
+            except NoSolutionError as error:
+                self.refuse(refusal(error, self.edges, vertex, request.size_kind, self.sizes[vertex], request.method,
+                                    request.polygon_size, request.max_polygon_size))
+                refused = True
             except EulerFilletError as error:
                 self.refuse(error)
                 refused = True
