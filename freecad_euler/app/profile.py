@@ -19,6 +19,7 @@ edges must lie in that plane.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
 
@@ -53,7 +54,7 @@ class ProfileWire:
     points: np.ndarray
     closed: bool
     curves: dict
-    names: list
+    names: Sequence[str]
     first: int = 0
     loop: Optional[Part.Edge] = None
 
@@ -145,7 +146,7 @@ class EdgeIndex:
     @staticmethod
     def _key(edge: Part.Edge) -> list[float]:
         mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
-        ends = sorted([tuple(edge.Vertexes[0].Point), tuple(edge.Vertexes[-1].Point)])
+        ends = sorted(edge_ends(edge))
         return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
@@ -164,10 +165,16 @@ class EdgeIndex:
         return found
 
 
+def edge_ends(edge: Part.Edge) -> tuple[tuple, tuple]:
+    """The points of an edge's first and last vertex (``firstVertex``: unlike ``Vertexes``,
+    no list of sub-shapes, which FreeCAD 1.x builds slowly)."""
+    return tuple(edge.firstVertex().Point), tuple(edge.lastVertex().Point)
+
+
 def _check_unbranched(shape: Part.Shape, edges: Sequence[Part.Edge], label: str) -> None:
     """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through
     it), naming it, its edges and what to do."""
-    ends = np.array([tuple(v.Point) for e in edges for v in (e.Vertexes[0], e.Vertexes[-1])])
+    ends = np.array([point for e in edges for point in edge_ends(e)])
     span = max(float(np.ptp(ends, axis=0).max()), 1.0)
     keys = np.round(ends / (JOIN_TOLERANCE * span)).astype(np.int64)
     _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
@@ -184,30 +191,46 @@ def _check_unbranched(shape: Part.Shape, edges: Sequence[Part.Edge], label: str)
                      f"branched; every wire must be one unbranched chain ({BRANCH_ADVICE})", argument="base")
 
 
-def _wires(shape: Part.Shape, label: str, index: EdgeIndex) -> list[Part.Wire]:
+@dataclass
+class WireEdges:
+    """A wire of the base shape read once: its edges, their indices in the base shape's
+    edges, its ordered vertices' points (global) and whether it is closed."""
+
+    edges: list
+    indices: list[int]
+    points: np.ndarray
+    closed: bool
+
+
+def _wires(shape: Part.Shape, edges: Sequence[Part.Edge], label: str, index: EdgeIndex) -> list[WireEdges]:
     """The shape's edges as wires, each an unbranched chain, ordered by their first edge."""
-    edges = shape.Edges
     _check_unbranched(shape, edges, label)
     wires = list(shape.Wires)
-    if sum(len(w.Edges) for w in wires) != len(edges):
-        wires = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
-    for wire in wires:
-        vertices = len(wire.Edges) if wire.isClosed() else len(wire.Edges) + 1
-        if len(wire.OrderedEdges) != len(wire.Edges) or len(wire.Vertexes) != vertices:
+    members = [w.Edges for w in wires]
+    if sum(len(m) for m in members) != len(edges):
+        wires = Part.Compound(list(edges)).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
+        members = [w.Edges for w in wires]
+    found = []
+    for wire, wire_edges in zip(wires, members):
+        closed = wire.isClosed()
+        ordered = wire.OrderedVertexes
+        if len(wire.OrderedEdges) != len(wire_edges) or len(ordered) != len(wire_edges) + (0 if closed else 1):
             raise InputError(f"{label}: a vertex joins more than two edges of a wire; every wire must be one "
                              f"unbranched chain ({BRANCH_ADVICE})", argument="base")
-    return sorted(wires, key=lambda w: min(index(e) for e in w.Edges))
+        points = np.array([tuple(v.Point) for v in ordered], dtype=float)
+        found.append(WireEdges(wire_edges, [index(e) for e in wire_edges], points, closed))
+    return sorted(found, key=lambda w: min(w.indices))
 
 
-def _ordered(wire: Part.Wire, index: EdgeIndex, placement: FreeCAD.Placement) -> tuple[np.ndarray, bool]:
+def _ordered(wire: WireEdges, placement: FreeCAD.Placement) -> tuple[np.ndarray, bool]:
     """The wire's vertices (local), walked from the start of its first edge (in the base
     shape's order) along that edge."""
-    closed = wire.isClosed()
-    points = _to_local(np.array([tuple(v.Point) for v in wire.OrderedVertexes], dtype=float), placement)
+    closed = wire.closed
+    points = _to_local(wire.points, placement)
     if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
         points = points[:-1]
-    first = min(wire.Edges, key=index)
-    ends = _to_local(np.array([tuple(first.Vertexes[0].Point), tuple(first.Vertexes[-1].Point)]), placement)
+    first = wire.edges[int(np.argmin(wire.indices))]
+    ends = _to_local(np.array(edge_ends(first), dtype=float), placement)
     start, end = (int(np.argmin(np.linalg.norm(points - e, axis=1))) for e in ends)
     m = len(points)
     forward = end == (start + 1) % m if closed else end == start + 1
@@ -217,17 +240,16 @@ def _ordered(wire: Part.Wire, index: EdgeIndex, placement: FreeCAD.Placement) ->
     return (np.roll(points, -start, axis=0) if closed else points), closed
 
 
-def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.ndarray, closed: bool,
-            label: str) -> dict:
+def _curves(wire: WireEdges, local_edges: list, points: np.ndarray, closed: bool, label: str) -> dict:
     """{edge index: PathCurve} of the wire's curved edges (``local_edges``: the edges of the
     shape's copy without placement, in the shape's order)."""
     count = len(points) if closed else len(points) - 1
     span = max(float(np.ptp(points, axis=0).max()), 1.0)
     curves = {}
-    for edge in wire.Edges:
+    for edge, number in zip(wire.edges, wire.indices):
         if is_line(edge):
             continue
-        local = local_edges[index(edge)]
+        local = local_edges[number]
         samples = np.array([tuple(p) for p in local.discretize(5)])
         if points.shape[1] != 2 or np.abs(samples[:, 2]).max() > PLANE_TOLERANCE * span:
             raise InputError(f"{label}: a curved edge ({type(edge.Curve).__name__}) is not in the plane of the "
@@ -245,21 +267,46 @@ def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.nda
 
 class VertexNames:
     """The base shape's vertex name (``VertexN``) at local points: the vertex at exactly
-    that point, else the nearest one (``vertices``: the shape's vertices, local)."""
+    that point, else the nearest one.  The shape's vertices are read when a name is first
+    asked for (``shape.Vertexes`` is slow on FreeCAD 1.x, and most fillets need no name)."""
 
-    def __init__(self, vertices: np.ndarray) -> None:
-        self.vertices = vertices
-        self._exact = {tuple(row): k for k, row in reversed(list(enumerate(vertices.tolist())))}
+    def __init__(self, shape: Part.Shape, placement: FreeCAD.Placement) -> None:
+        self._shape, self._placement = shape, placement
+        self._vertices: Optional[np.ndarray] = None
+        self._exact: dict = {}
 
     def __call__(self, points: np.ndarray) -> list[str]:
+        if self._vertices is None:
+            self._vertices = _to_local(np.array([tuple(v.Point) for v in self._shape.Vertexes], dtype=float),
+                                       self._placement)
+            self._exact = {tuple(row): k for k, row in reversed(list(enumerate(self._vertices.tolist())))}
         names = []
         for p in points.tolist():
             k = self._exact.get(tuple(p) + (0.0,) * (3 - len(p)))
             if k is None:
-                gaps = self.vertices[:, : len(p)] - p
+                gaps = self._vertices[:, : len(p)] - p
                 k = int(np.argmin(np.einsum("ij,ij->i", gaps, gaps)))
             names.append(f"Vertex{k + 1}")
         return names
+
+
+class LazyNames(SequenceABC):
+    """The vertex names of a wire's points, found when first read (``VertexNames``)."""
+
+    def __init__(self, names: VertexNames, points: np.ndarray) -> None:
+        self._source, self._points = names, points
+        self._names: Optional[list[str]] = None
+
+    def _list(self) -> list[str]:
+        if self._names is None:
+            self._names = self._source(self._points)
+        return self._names
+
+    def __getitem__(self, k):
+        return self._list()[k]
+
+    def __len__(self) -> int:
+        return len(self._points)
 
 
 def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
@@ -273,24 +320,24 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     local_shape.Placement = FreeCAD.Placement()
     index = EdgeIndex(edges)
     local_edges = local_shape.Edges
-    all_points = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
+    all_points = _to_local(np.array([point for e in edges for point in edge_ends(e)], dtype=float), placement)
     span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
     planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
-    names = VertexNames(all_points)
+    vertex_names = VertexNames(shape, placement)
     wires, first = [], 0
-    for wire in _wires(shape, label, index):
-        if len(wire.Edges) == 1 and wire.isClosed():
-            edge = local_edges[index(wire.Edges[0])]
-            start = np.array([tuple(edge.Vertexes[0].Point)])[:, : 2 if planar else 3]
-            wires.append(ProfileWire(start, True, {}, names(start), first, edge))
+    for wire in _wires(shape, edges, label, index):
+        if len(wire.edges) == 1 and wire.closed:
+            edge = local_edges[wire.indices[0]]
+            start = np.array([edge_ends(edge)[0]])[:, : 2 if planar else 3]
+            wires.append(ProfileWire(start, True, {}, LazyNames(vertex_names, start), first, edge))
             first += 1
             continue
-        points, closed = _ordered(wire, index, placement)
+        points, closed = _ordered(wire, placement)
         if planar:
             points = points[:, :2]
-        straight = all(is_line(e) for e in wire.Edges)
-        curves = {} if straight else _curves(wire, local_edges, index, points, closed, label)
-        wires.append(ProfileWire(points, closed, curves, names(points), first))
+        straight = all(is_line(e) for e in wire.edges)
+        curves = {} if straight else _curves(wire, local_edges, points, closed, label)
+        wires.append(ProfileWire(points, closed, curves, LazyNames(vertex_names, points), first))
         first += len(points)
     profile = Profile(wires, placement, [], label)
     profile.picked = _sub_corners(shape, subs, profile)

@@ -89,7 +89,9 @@ def _line(wire: ProfileWire, k: int) -> Part.Edge:
 
 def corner_numbers(corners: tuple, profile: Profile) -> list[int]:
     """Corners listed by profile number or vertex name -> profile numbers, in the order given."""
-    names = {name: k for k, name in enumerate(profile.names)}
+    named = any(isinstance(corner, str) for corner in corners)
+    names = {name: k for k, name in enumerate(profile.names)} if named else {}
+    count = sum(len(wire.points) for wire in profile.wires)
     allowed = set(profile.corners)
     found = []
     for corner in corners:
@@ -102,8 +104,8 @@ def corner_numbers(corners: tuple, profile: Profile) -> list[int]:
                              argument="corners", context=profile.label)
         corner = int(corner)
         if corner not in allowed:
-            where = "an end point of an open wire, or on a closed curve" if 0 <= corner < len(names) else \
-                f"out of range 0..{len(names) - 1}"
+            where = "an end point of an open wire, or on a closed curve" if 0 <= corner < count else \
+                f"out of range 0..{count - 1}"
             raise InputError(f"cannot be rounded, it is {where}; leave the corner out of the corners (the "
                              f"profile's corners are {_ranges(profile.corners)})", argument="corners",
                              corner=profile.corner_name(corner), context=profile.label)

@@ -217,15 +217,18 @@ def resolution_floor(magnitude: FloatArray) -> FloatArray:
 
 def check_resolved(first_edge: FloatArray, magnitude: FloatArray, setback: FloatArray, labels: Sequence[int]) -> None:
     """Refuse fillets whose first pole edge (per corner) floating point cannot resolve: below
-    MIN_LENGTH, or below RESOLUTION times the magnitude of the corner's coordinates."""
+    MIN_LENGTH, or below RESOLUTION times the magnitude of the corner's coordinates (valid
+    data, no fillet at this size there: NoSolutionError, saying the smallest setback that
+    fits, the first pole edge being proportional to the setback)."""
     floor = resolution_floor(magnitude)
     k = first_true(~(first_edge >= floor))
     if k is not None:
-        raise InputError(
+        least = setback[k] * floor[k] / first_edge[k] if first_edge[k] > 0 else float("inf")
+        raise NoSolutionError(
             f"setback {setback[k]:.3g} is too small for coordinates of magnitude "
             f"{magnitude[k]:.3g}: its first pole edge {first_edge[k]:.3g} is below {floor[k]:.3g}, the "
-            f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent", argument="setback",
-            corner=labels[k])
+            f"smallest that floating point resolves to {MAX_TANGENT_ERROR:g} rad of tangent; a setback of at "
+            f"least {least * (1.0 + 1e-6):.4g} fits (or move the profile nearer the origin)", corner=labels[k])
 
 
 
