@@ -2,9 +2,10 @@
 #
 #   make setup     install the Debian packages the workbench and its tests need
 #   make install   link this checkout into FreeCAD's user Mod folder
-#   make test      core, App and GUI suites on FreeCAD 0.20 (this machine), 1.0 and 1.1
+#   make test      core, App, corpus and GUI suites on FreeCAD 0.20 (this machine), 1.0 and 1.1
 #                  (Debian roots built once with debootstrap; see scripts/run_tests.sh)
-#   make test-local the three suites with this machine's FreeCAD only
+#   make test-local the four suites with this machine's FreeCAD only
+#   make test-corpus the real profiles of tests/corpus only (scripts/corpus_table.py: their table)
 #   make test-gui  GUI tests only (real FreeCAD GUI under xvfb-run)
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots
 #   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
@@ -60,7 +61,7 @@ print("USER_MOD_DIR=" + os.path.join(FreeCAD.getUserAppDataDir(), "Mod"))
 endef
 export USER_MOD_DIR_PY
 
-.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-gui demo bench bench-local report report-blend pyclothoids clean
+.PHONY: help setup setup-roots install uninstall test test-local test-core test-app test-corpus test-gui demo bench bench-local report report-blend pyclothoids clean
 
 help:
 	@sed -n 's/^#   make /  make /p' $(lastword $(MAKEFILE_LIST))
@@ -123,6 +124,9 @@ test-core:
 
 test-app: setup install
 	@"$(ROOT)/scripts/run_tests.sh" local app
+
+test-corpus: setup install
+	@"$(ROOT)/scripts/run_tests.sh" local corpus
 
 test-gui: setup install
 	@"$(ROOT)/scripts/run_tests.sh" local gui

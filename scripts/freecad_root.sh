@@ -35,13 +35,36 @@ case "$suite" in sid) PACKAGES+=(qt6-svg-plugins);; trixie) PACKAGES+=(libqt5svg
 # apt inside the root: sid's index here can be past its Valid-Until date.
 APT_OPTS=(-o Acquire::Check-Valid-Until=false -o DPkg::Lock::Timeout=600 -o Acquire::Retries=3)
 
+# The shared real-profile corpus of tests/corpus ($EULER_CORPUS, else
+# shared/realworld-corpus in the checkout's parent or an ancestor of it), if any.
+corpus_folder() {
+  if [ -n "${EULER_CORPUS:-}" ]; then
+    [ -d "$EULER_CORPUS" ] && (cd "$EULER_CORPUS" && pwd)
+    return 0
+  fi
+  local dir
+  dir="$(dirname "$CHECKOUT")"
+  while :; do
+    [ -d "$dir/shared/realworld-corpus" ] && { echo "$dir/shared/realworld-corpus"; return 0; }
+    [ "$dir" = / ] && return 0
+    dir="$(dirname "$dir")"
+  done
+}
+
 # Mounts are made in a private mount namespace (unshare), so they vanish with
-# the command, and runs in several checkouts can share one root.
+# the command, and runs in several checkouts can share one root.  The corpus is
+# bound read-only at its own path, where tests/corpus looks for it.
 mount_all() {
   mount -t proc proc "$root/proc"
   mount --rbind /dev "$root/dev"
   mkdir -p "$root$CHECKOUT"
   mount --bind "$CHECKOUT" "$root$CHECKOUT"
+  local corpus
+  corpus="$(corpus_folder)"
+  if [ -n "$corpus" ]; then
+    mkdir -p "$root$corpus"
+    mount --bind -o ro "$corpus" "$root$corpus"
+  fi
   cp -L /etc/resolv.conf "$root/etc/resolv.conf" 2>/dev/null || true
 }
 
@@ -51,7 +74,7 @@ in_root() {
   local home="/root/homes/$(printf %s "$CHECKOUT" | tr -c 'A-Za-z0-9\n' _)"
   mkdir -p "$root$home"
   local pass=() name
-  for name in CI HYPOTHESIS_PROFILE PYTEST_ARGS EULER_GUI_PYTEST_ARGS; do
+  for name in CI HYPOTHESIS_PROFILE PYTEST_ARGS EULER_GUI_PYTEST_ARGS EULER_CORPUS; do
     [ -n "${!name:-}" ] && pass+=("$name=${!name}")
   done
   chroot "$root" env -i PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \

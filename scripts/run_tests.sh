@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The test suites (core, App, GUI) on every FreeCAD version the project supports.
+# The test suites (core, App, corpus, GUI) on every FreeCAD version the project supports.
 #
 #   scripts/run_tests.sh local [SUITE...]
-#                                core, app and gui (or the ones named) with this
-#                                machine's FreeCAD
+#                                core, app, corpus and gui (or the ones named) with
+#                                this machine's FreeCAD (corpus: the real profiles of
+#                                tests/corpus, run with FreeCAD's App like app; it
+#                                skips where the shared corpus is absent)
 #   scripts/run_tests.sh all     the same on the host (Debian 12: FreeCAD 0.20), then
 #                                inside the Debian roots of $FREECAD_ROOTS (trixie:
 #                                FreeCAD 1.0, sid: FreeCAD 1.1; scripts/freecad_root.sh
@@ -61,18 +63,18 @@ run_suite() {
     "$(freecad_version)" "$name" "$status" "$passed" "$failed" "$skipped" "$errors" "$rc" >>"$results"
 }
 
-# local_suites RESULTS [SUITE...]: core, app, gui (default: all three) here.
+# local_suites RESULTS [SUITE...]: core, app, corpus, gui (default: all four) here.
 local_suites() {
   local results=$1; shift
   local suites=("$@")
-  [ ${#suites[@]} -ne 0 ] || suites=(core app gui)
+  [ ${#suites[@]} -ne 0 ] || suites=(core app corpus gui)
   : >"$results"
   for suite in "${suites[@]}"; do
     case "$suite" in
-      core|app) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
+      core|app|corpus) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
       gui) run_suite gui "$results" timeout --kill-after=20 "$GUI_TIMEOUT" \
              bash -c "$XVFB_RUN \"\$0\" \"\$1\"" "$FREECAD" "$ROOT/tests/gui/run_gui_tests.py" ;;
-      *) echo "unknown suite '$suite' (core, app or gui)" >&2; return 2 ;;
+      *) echo "unknown suite '$suite' (core, app, corpus or gui)" >&2; return 2 ;;
     esac
   done
   cat "$results"
