@@ -113,7 +113,8 @@ def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
     kappa_S, kappa_E (canonical frame): theta = G(theta), where G(theta) is
     first_turning(kappa, l) of the edges l that (C1)-(C2) give for the first turning angles
     theta, solved by Newton's method on G(theta) - theta with a forward-difference Jacobian
-    (steps JACOBIAN_STEP), from G(0); or None.  (The plain iteration theta <- G(theta)
+    (steps JACOBIAN_STEP), from G(0) (where halves of no end curvature do not join: from G of
+    the angles that edges of |P_E - P_S| / 2n give); or None.  (The plain iteration theta <- G(theta)
     converges where G is a contraction, but next to curves whose curvature the fillet nearly
     continues the fixed point repels it.)"""
     def turnings(theta: np.ndarray) -> Optional[tuple[np.ndarray, tuple[float, float, float]]]:
@@ -125,7 +126,12 @@ def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
 
     start = turnings(np.zeros(2))
     if start is None:
-        return None
+        # halves with no end curvature do not join: start from the angles of edges of a
+        # first guess, the chord shared by the 2n edges of both halves
+        guess = abs(pe) / (2 * n)
+        start = turnings(np.array([first_turning(ks, guess, n), first_turning(ke, guess, n)]))
+        if start is None:
+            return None
     theta = start[0]
     for _ in range(NEWTON_STEPS):
         here = turnings(theta)

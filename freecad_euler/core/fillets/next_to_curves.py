@@ -12,16 +12,20 @@ curved_corner.corner_next_to_curves).  The size kinds measure it so:
 
 The last two have no closed form next to curves: the setback is solved for by secant steps
 on log L (numerics: the secant method), starting from the line-line corner's ratio of the
-same turning (§2.1: L_S / L_E and L_S kappa_max of the symmetric corner).
+same turning (§2.1: L_S / L_E and L_S kappa_max of the symmetric corner), safeguarded
+(``_next_setback``): the steps stay inside the bracket of the largest setback found to give
+too small a size and the smallest found to give too large a one or no fillet, bisected in
+log L where the secant leaves it (the size grows with the setback along the setbacks that
+fit from 0 on).
 
-A corner no fillet fits at its size is refused saying what fits (``refusal``): its setbacks
-are halved until a fillet fits (at most FIT_HALVINGS times), then bisected FIT_STEPS times
-between the largest that fits and the smallest that does not, and the largest found is
-named in the size's own measure; where none fits, the refusal says to leave the corner out.
+Where no setback gives the size asked for, ``setbacks_at`` returns a ``SizeMiss`` (what was
+found on the way) instead of the setbacks; fits.py turns it, and any other corner no fillet
+fits, into a refusal that says what fits.
 """
 from __future__ import annotations
 
-from typing import Optional
+from dataclasses import dataclass
+from typing import Optional, Union
 
 import numpy as np
 
@@ -49,9 +53,6 @@ SETBACK_REACH = 0.999
 #: (half a micrometre at L = 1 mm): nothing to round.  Between two lines every turning
 #: above checks.STRAIGHT_TOLERANCE is rounded (that corner has a closed-form fillet).
 TANGENT_TOLERANCE = 2e-3
-#: The search for what fits at a refused corner: halvings of its setbacks, then bisections.
-FIT_HALVINGS = 6
-FIT_STEPS = 3
 
 
 def is_tangent(edges: PathEdges, vertex: int) -> bool:
@@ -83,10 +84,24 @@ def fillet_at(edges: PathEdges, vertex: int, setbacks: tuple[float, float], meth
                               attempts=exc.attempts) from None
 
 
+@dataclass(frozen=True)
+class SizeMiss:
+    """No setback gives the size asked for: why (``reason``, ``attempts``), the largest
+    setback found to give too small a size with that size (``low``, or None), and the
+    smallest found to give too large a one or no fillet (``high``)."""
+
+    reason: str
+    low: Optional[tuple[float, float]]
+    high: float
+    attempts: tuple = ()
+
+
 def setbacks_at(edges: PathEdges, vertex: int, kind: SizeKind, size: tuple[float, float], method: EulerMethod,
-                polygon_size: Optional[int], limit: int) -> tuple[tuple[float, float], Optional[CurvedCorner]]:
+                polygon_size: Optional[int],
+                limit: int) -> Union[tuple[tuple[float, float], Optional[CurvedCorner]], SizeMiss]:
     """The setbacks (L_in, L_out) of the corner at ``vertex`` for its size in the kind's
-    measure (module docstring) and, where finding them needed one, its fillet."""
+    measure (module docstring) and, where finding them needed one, its fillet; a SizeMiss
+    where no setback gives the size."""
     k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
     lengths = (float(edges.lengths[k_in]), float(edges.lengths[k_out]))
     if kind is SizeKind.SETBACK:
@@ -97,35 +112,56 @@ def setbacks_at(edges: PathEdges, vertex: int, kind: SizeKind, size: tuple[float
     turning = max(angle_between(*edges.tangents(vertex)), checks.STRAIGHT_TOLERANCE)
     shape = half_shape(np.array([turning]), FIRST_POLYGON_SIZE, BEZIER)
     per_size = float(shape.setback[0] / (shape.deviation[0] if kind is SizeKind.DEVIATION else 1.0 / shape.curvature[0]))
-
-    def measure(corner: CurvedCorner) -> float:
-        return size_of(kind, corner, edges.points[vertex])
-
-    longest = SETBACK_REACH * min(lengths)
-    guesses = [min(target * per_size, longest)]
-    values: list[float] = []
-    unreachable = f"no setback along the neighbours gives the {kind} {target:.6g}"
+    high = SETBACK_REACH * min(lengths)    # the setback may not reach this, nor a setback too large
+    low: Optional[tuple[float, float]] = None  # (setback, measure) of the largest one found too small
+    guess: Optional[float] = min(target * per_size, high)
+    fitted: list[tuple[float, float]] = []    # (log setback, log(measure / target)) of the fillets found
+    failure: Optional[NoSolutionError] = None
     for _ in range(SIZE_STEPS):
         try:
-            corner = fillet_at(edges, vertex, (guesses[-1], guesses[-1]), method, polygon_size, limit)
+            corner: Optional[CurvedCorner] = fillet_at(edges, vertex, (guess, guess), method, polygon_size, limit)
         except NoSolutionError as exc:
-            failed = NoSolutionError(f"{unreachable}: at setback {guesses[-1]:.6g}, {exc.reason}", corner=vertex,
-                                     attempts=exc.attempts)
-            raise refusal(failed, edges, vertex, kind, (guesses[-1], guesses[-1]), method, polygon_size,
-                          limit) from None
-        values.append(float(np.log(measure(corner) / target)))
-        if abs(values[-1]) <= SIZE_TOLERANCE:
-            return (guesses[-1], guesses[-1]), corner
-        if len(values) == 1 or values[-1] == values[-2]:
-            step = -values[-1]
-        else:
-            step = -values[-1] * (np.log(guesses[-1]) - np.log(guesses[-2])) / (values[-1] - values[-2])
-        following = float(np.exp(np.log(guesses[-1]) + step))
-        if following >= longest and guesses[-1] >= longest:
+            failure = exc
+            high = min(high, guess)
+            corner = None
+        if corner is not None:
+            size_found = size_of(kind, corner, edges.points[vertex])
+            value = float(np.log(size_found / target))
+            if abs(value) <= SIZE_TOLERANCE:
+                return (guess, guess), corner
+            fitted.append((float(np.log(guess)), value))
+            if value < 0.0:
+                low = (guess, size_found) if low is None or guess > low[0] else low
+            else:
+                high = min(high, guess)
+        guess = _next_setback(fitted, low, high, guess)
+        if guess is None:
             break
-        guesses.append(min(following, longest))
-    raise NoSolutionError(f"{unreachable} (the neighbours are {lengths[0]:.6g} and {lengths[1]:.6g} long; "
-                          f"a smaller {kind} fits)", corner=vertex)
+    reason = f"no setback along the neighbours gives the {kind} {target:.6g}"
+    if failure is not None:
+        return SizeMiss(f"{reason}: at setback {high:.6g}, {failure.reason}", low, high, failure.attempts)
+    return SizeMiss(f"{reason} (the neighbours are {lengths[0]:.6g} and {lengths[1]:.6g} long)", low, high)
+
+
+def _next_setback(fitted: list[tuple[float, float]], low: Optional[tuple[float, float]], high: float,
+                  guess: float) -> Optional[float]:
+    """The next setback of the safeguarded secant steps of setbacks_at: the secant of the last
+    two fillets (the first: a step of the measure's log ratio) where it falls inside the
+    bracket (low, high), else the bracket's middle in log L (no low yet: half the setback
+    below high); None once the bracket is closed."""
+    floor = low[0] if low is not None else 0.0
+    if high <= floor * (1.0 + SIZE_TOLERANCE):
+        return None
+    step = None
+    if fitted and fitted[-1][0] == float(np.log(guess)):
+        if len(fitted) == 1 or fitted[-1][1] == fitted[-2][1]:
+            step = -fitted[-1][1]
+        else:
+            step = -fitted[-1][1] * (fitted[-1][0] - fitted[-2][0]) / (fitted[-1][1] - fitted[-2][1])
+    following = float(np.exp(np.log(guess) + step)) if step is not None else None
+    if following is None or not floor < following < high:
+        following = float(np.sqrt(floor * high)) if low is not None else 0.5 * min(guess, high)
+    return following
 
 
 def size_of(kind: SizeKind, corner: CurvedCorner, point: np.ndarray) -> float:
@@ -134,58 +170,3 @@ def size_of(kind: SizeKind, corner: CurvedCorner, point: np.ndarray) -> float:
     if kind is SizeKind.DEVIATION:
         return float(np.linalg.norm(corner.extremum - point))
     return 1.0 / corner.max_curvature
-
-
-def fitting_setbacks(edges: PathEdges, vertex: int, setbacks: tuple[float, float], method: EulerMethod,
-                     polygon_size: Optional[int], limit: int) -> Optional[tuple[float, tuple[float, float], CurvedCorner]]:
-    """(scale, setbacks, fillet) of the largest scale of ``setbacks`` below 1 found to fit at
-    ``vertex`` (the search of the module docstring), or None if none does."""
-    def attempt(scale: float) -> Optional[CurvedCorner]:
-        try:
-            return fillet_at(edges, vertex, (scale * setbacks[0], scale * setbacks[1]), method, polygon_size, limit)
-        except NoSolutionError:
-            return None
-
-    scale, failed, found = 1.0, 1.0, None
-    for _ in range(FIT_HALVINGS):
-        scale *= 0.5
-        corner = attempt(scale)
-        if corner is not None:
-            found = (scale, corner)
-            break
-        failed = scale
-    if found is None:
-        return None
-    for _ in range(FIT_STEPS):
-        middle = 0.5 * (found[0] + failed)
-        corner = attempt(middle)
-        if corner is None:
-            failed = middle
-        else:
-            found = (middle, corner)
-    scale, corner = found
-    return scale, (scale * setbacks[0], scale * setbacks[1]), corner
-
-
-def refusal(error: NoSolutionError, edges: PathEdges, vertex: int, kind: SizeKind, setbacks: tuple[float, float],
-            method: EulerMethod, polygon_size: Optional[int], limit: int) -> NoSolutionError:
-    """The refusal of the corner at ``vertex`` (no fillet at ``setbacks``), saying what fits:
-    the largest smaller size ``fitting_setbacks`` finds, in the measure of ``kind``, or that
-    none does down to 1 / 2**FIT_HALVINGS of it (then the corner is best left out)."""
-    found = fitting_setbacks(edges, vertex, setbacks, method, polygon_size, limit)
-    if found is None:
-        smallest = 0.5 ** FIT_HALVINGS
-        hint = (f"no fillet fits down to {smallest:.3g} of this size either; leave the corner out (or give a larger "
-                f"max_polygon_size)")
-    else:
-        scale, (setback_in, setback_out), corner = found
-        if kind is SizeKind.SETBACK:
-            value = (f"{setback_in:.4g}" if setback_in == setback_out else f"({setback_in:.4g}, {setback_out:.4g})")
-            hint = f"a smaller setback fits: {value}"
-        elif kind is SizeKind.FRACTION:
-            shorter = min(float(edges.lengths[int(k)]) for k in edges.edges_at(np.array(vertex)))
-            hint = f"a smaller fraction fits: {setback_in / shorter:.4g} (setback {setback_in:.4g})"
-        else:
-            hint = (f"a smaller {kind} fits: {size_of(kind, corner, edges.points[vertex]):.4g} (setback "
-                    f"{setback_in:.4g})")
-    return NoSolutionError(f"{error.reason}; {hint}", corner=vertex, attempts=error.attempts)

@@ -36,7 +36,8 @@ from ..methods import BEZIER, EulerMethod, MethodLike
 from .curved_corner import CurvedCorner
 from .edges import CurvedEdge, CurveStretch, PathEdges
 from .lines import LineCorners, line_corners
-from .next_to_curves import fillet_at, is_tangent, refusal, setbacks_at
+from .fits import refusal, size_refusal
+from .next_to_curves import SizeMiss, fillet_at, is_tangent, setbacks_at
 from .request import FilletRequest, fillet_request
 
 FloatArray = NDArray[np.float64]
@@ -417,8 +418,12 @@ class _Rounding:
         request = self.request
         for vertex in vertices:
             try:
-                setbacks, corner = setbacks_at(self.edges, vertex, request.size_kind, self.sizes[vertex],
-                                               request.method, request.polygon_size, request.max_polygon_size)
+                solved = setbacks_at(self.edges, vertex, request.size_kind, self.sizes[vertex], request.method,
+                                     request.polygon_size, request.max_polygon_size)
+                if isinstance(solved, SizeMiss):
+                    raise size_refusal(solved, self.edges, vertex, request.size_kind, request.method,
+                                       request.polygon_size, request.max_polygon_size)
+                setbacks, corner = solved
                 self.check_fits(vertex, setbacks)
             except EulerFilletError as error:
                 self.refuse(error)
