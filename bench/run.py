@@ -1,7 +1,8 @@
 """Run every benchmark and print one table: value, target and whether the target is met.
 
 Suites: bench/core_bench.py (numpy only), bench/app_bench.py (needs FreeCAD),
-bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs).  A suite that
+bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs),
+bench/corpus_bench.py (make_fillet of the real profiles of tests/corpus).  A suite that
 cannot run prints why.
 """
 from __future__ import annotations
@@ -17,7 +18,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 
-SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench")
+SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench", "corpus_bench")
 
 
 def fmt_target(row: dict) -> str:

@@ -13,7 +13,8 @@ at a time (``--edits N``: at most N per sketch; default all).
         table per version
 
 Times are make_fillet's (per profile, without the measuring), in CPU seconds of the
-process (the machine is shared: CPU time is what load changes least) and wall seconds.
+process (the machine is shared: CPU time is what load changes least) and wall seconds,
+after corpus_checks.warm_up (what a process caches on its first fillets, timed apart).
 """
 from __future__ import annotations
 
@@ -41,7 +42,8 @@ def measure(sampled: bool, edits: int | None) -> dict:
     import corpus_reader
 
     profiles = corpus_reader.corpus(sampled=sampled)
-    result = {"version": ".".join(FreeCAD.Version()[:3]), "profiles": len(profiles),
+    warm = corpus_checks.warm_up()
+    result = {"version": ".".join(FreeCAD.Version()[:3]), "profiles": len(profiles), "warm_up": warm,
               "absent": corpus_reader.absent_reason(),
               "kinds": dict(collections.Counter(p.kind for p in profiles)), "methods": {}}
     for method in corpus_checks.METHODS:
@@ -72,7 +74,8 @@ def _plain(outcome) -> dict:
 def table(result: dict) -> str:
     """The table of one version's outcomes (markdown)."""
     lines = [f"### FreeCAD {result['version']}: {result['profiles']} profiles "
-             f"({', '.join(f'{n} {k}' for k, n in sorted(result['kinds'].items()))})", ""]
+             f"({', '.join(f'{n} {k}' for k, n in sorted(result['kinds'].items()))})", "",
+             f"(times after {result.get('warm_up', 0.0):.2f} CPU s once for the critical angles a process caches)", ""]
     if result["absent"]:
         return "\n".join(lines + [result["absent"]])
     lines += ["| method | with corners | rounded whole | corners left sharp | profile refused | raw | problems | "

@@ -194,6 +194,21 @@ def profile_corners(profile: Profile) -> list[Corner]:
     return found
 
 
+def warm_up() -> float:
+    """Compute once what a process caches on its first fillets (the critical angles of the
+    monotone-curvature test per polygon size and method, up to the default limit), so that
+    the times of the profiles are each their own; returns the CPU seconds it took."""
+    from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE
+    from freecad_euler.core.fairness.monotone import critical_angle
+    from freecad_euler.core.methods import BEZIER, BSPLINE
+
+    started = time.process_time()
+    for method in (BEZIER, BSPLINE):
+        for n in range(FIRST_POLYGON_SIZE, DEFAULT_MAX_POLYGON_SIZE + 1):
+            critical_angle(n, method)
+    return time.process_time() - started
+
+
 def base_outcome(profile, method: str) -> Outcome:
     """make_fillet of a corpus profile as stored (a Part::Feature of its shape, labelled as
     its object), in a document of its own."""

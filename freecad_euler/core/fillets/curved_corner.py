@@ -58,8 +58,8 @@ REFINE_POINTS = 1025
 #: refused: on the real profiles of tests/corpus, every corner rounded next to curves had
 #: halves that join at its first size, and none without them there had them at a larger one.
 JOIN_TRIES = 3
-#: Newton steps at most on the halves' first turning angles, the residual (rad) at which
-#: they stop, and the forward-difference step of their Jacobian.
+#: Newton (Broyden) steps at most on the halves' first turning angles, the residual (rad) at
+#: which they stop, and the forward-difference step of their Jacobian.
 NEWTON_STEPS = 12
 SETTLED = 1e-13
 JACOBIAN_STEP = 1e-7
@@ -107,14 +107,15 @@ def first_turning(kappa: float, edge: float, n: int) -> float:
     return float(np.arcsin(np.clip(kappa * edge * n / (n - 1), -1.0, 1.0)))
 
 
-def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
-                 n: int) -> Optional[tuple[float, float, float, tuple[float, float]]]:
+def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float, n: int,
+                 near: Optional[tuple[float, float]] = None) -> Optional[tuple[float, float, float, tuple[float, float]]]:
     """(beta_1, l_1, l_2, (theta_1 of half 1, of half 2)) with the halves' end curvatures
     kappa_S, kappa_E (canonical frame): theta = G(theta), where G(theta) is
     first_turning(kappa, l) of the edges l that (C1)-(C2) give for the first turning angles
-    theta, solved by Newton's method on G(theta) - theta with a forward-difference Jacobian
-    (steps JACOBIAN_STEP), from G(0) (where halves of no end curvature do not join: from G of
-    the angles that edges of |P_E - P_S| / 2n give); or None.  (The plain iteration theta <- G(theta)
+    theta, solved by Newton's method on G(theta) - theta (``_newton``), from ``near`` (the
+    angles of another polygon size's halves, where given and Newton reaches the root from
+    them), else from G(0) (where halves of no end curvature do not join: from G of the angles
+    that edges of |P_E - P_S| / 2n give); or None.  (The plain iteration theta <- G(theta)
     converges where G is a contraction, but next to curves whose curvature the fillet nearly
     continues the fixed point repels it.)"""
     def turnings(theta: np.ndarray) -> Optional[tuple[np.ndarray, tuple[float, float, float]]]:
@@ -124,37 +125,57 @@ def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
         _, l1, l2 = solved
         return np.array([first_turning(ks, l1, n), first_turning(ke, l2, n)]), solved
 
+    if near is not None:
+        found = _newton(turnings, np.array(near, dtype=float))
+        if found is not None:
+            return found
     start = turnings(np.zeros(2))
     if start is None:
-        # halves with no end curvature do not join: start from the angles of edges of a
-        # first guess, the chord shared by the 2n edges of both halves
         guess = abs(pe) / (2 * n)
         start = turnings(np.array([first_turning(ks, guess, n), first_turning(ke, guess, n)]))
         if start is None:
             return None
-    theta = start[0]
+    return _newton(turnings, start[0])
+
+
+def _newton(turnings, theta: np.ndarray) -> Optional[tuple[float, float, float, tuple[float, float]]]:
+    """The root of G(theta) - theta from ``theta``: Newton's method with a forward-difference
+    Jacobian (steps JACOBIAN_STEP), updated by Broyden's rank-one formula after each step and
+    taken afresh where a step does not shrink the residual; None where G is undefined on the
+    way or NEWTON_STEPS do not reach SETTLED."""
+    here = turnings(theta)
+    jacobian = None
     for _ in range(NEWTON_STEPS):
-        here = turnings(theta)
         if here is None:
             return None
         residual = here[0] - theta
         if np.abs(residual).max() <= SETTLED:
             return (*here[1], (float(here[0][0]), float(here[0][1])))
-        jacobian = np.empty((2, 2))
-        for j in range(2):
-            moved = theta.copy()
-            moved[j] += JACOBIAN_STEP
-            shifted = turnings(moved)
-            if shifted is None:
-                return None
-            jacobian[:, j] = (shifted[0] - moved - residual) / JACOBIAN_STEP
+        if jacobian is None:
+            jacobian = np.empty((2, 2))
+            for j in range(2):
+                moved = theta.copy()
+                moved[j] += JACOBIAN_STEP
+                shifted = turnings(moved)
+                if shifted is None:
+                    return None
+                jacobian[:, j] = (shifted[0] - moved - residual) / JACOBIAN_STEP
         try:
             step = np.linalg.solve(jacobian, -residual)
         except np.linalg.LinAlgError:
             return None
-        theta = theta + step
-        if not np.all(np.isfinite(theta)) or np.abs(theta).max() >= 0.5 * np.pi:
+        following = theta + step
+        if not np.all(np.isfinite(following)) or np.abs(following).max() >= 0.5 * np.pi:
             return None
+        there = turnings(following)
+        if there is None:
+            return None
+        change = (there[0] - following) - residual
+        if np.abs(there[0] - following).max() >= np.abs(residual).max():
+            jacobian = None                    # no progress: a fresh Jacobian at the new point
+        else:
+            jacobian = jacobian + np.outer(change - jacobian @ step, step) / float(step @ step)
+        theta, here = following, there
     return None
 
 
@@ -206,14 +227,16 @@ def curved_corner(
     start = int(choose_n(np.array([alpha]), [label], BEZIER, polygon_size, max_polygon_size)[0])
     sizes = [start] if polygon_size else range(start, max_polygon_size + 1)
     reached = False
+    near = None
     for tried, n in enumerate(sizes, 1):
-        solved = solve_halves(alpha, w_te, z_e, sign * ks, sign * ke, n)
+        solved = solve_halves(alpha, w_te, z_e, sign * ks, sign * ke, n, near)
         if solved is None:
             if not reached and tried >= JOIN_TRIES:
                 break
             continue
         reached = True
         beta1, l1, l2, theta = solved
+        near = theta
         if 2.0 * max(beta1, alpha - beta1) > critical_angle(n, BEZIER) and not polygon_size:
             continue
         first = l1 * euler_half(beta1, n, BEZIER, theta[0])[0]
