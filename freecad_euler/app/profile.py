@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Iterator, Optional, Sequence
 
 import numpy as np
 
@@ -376,20 +376,41 @@ def _sub_corners(shape: Part.Shape, subs: Sequence[str], profile: Profile) -> li
     return sorted(picked)
 
 
+@dataclass(frozen=True)
+class CornerEdges:
+    """A corner of a profile and its edges: the wire, its ``PathEdges``, the profile number,
+    the vertex in the wire and the edges into and out of it."""
+
+    wire: ProfileWire
+    edges: PathEdges
+    number: int
+    vertex: int
+    k_in: int
+    k_out: int
+
+    @property
+    def next_to_curve(self) -> bool:
+        return self.k_in in self.wire.curves or self.k_out in self.wire.curves
+
+
+def corner_edges(profile: Profile, curved_only: bool = False) -> Iterator[CornerEdges]:
+    """Every corner of the profile with its edges (``curved_only``: of the wires with curved
+    edges)."""
+    for wire in profile.wires:
+        if wire.loop is not None or not wire.corners or (curved_only and not wire.curves):
+            continue
+        edges = PathEdges(wire.points, wire.curves, wire.closed)
+        for number in wire.corners:
+            vertex = number - wire.first
+            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
+            yield CornerEdges(wire, edges, number, vertex, k_in, k_out)
+
+
 def tangent_corners(profile: Profile) -> list[int]:
     """The corners next to a curved edge where the edges meet tangentially (the core's
     TANGENT_TOLERANCE): joints with no corner to round, such as a slot's."""
-    found = []
-    for wire in profile.wires:
-        if wire.loop is not None or not wire.curves:
-            continue
-        edges = PathEdges(wire.points, wire.curves, wire.closed)
-        for corner in wire.corners:
-            vertex = corner - wire.first
-            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
-            if (k_in in wire.curves or k_out in wire.curves) and is_tangent(edges, vertex):
-                found.append(corner)
-    return found
+    return [c.number for c in corner_edges(profile, curved_only=True)
+            if c.next_to_curve and is_tangent(c.edges, c.vertex)]
 
 
 def read_profile(base: object) -> Profile:

@@ -37,9 +37,8 @@ import numpy as np
 import FreeCAD
 
 import freecad_euler
-from freecad_euler.app.profile import Profile, read_profile
+from freecad_euler.app.profile import Profile, corner_edges, read_profile
 from freecad_euler.core.errors import EulerFilletError
-from freecad_euler.core.fillets.edges import PathEdges
 
 from corpus_measures import Corner, Measures, base_poles, measure_wire
 
@@ -179,18 +178,12 @@ def profile_corners(profile: Profile) -> list[Corner]:
     """Every corner of the profile with its setback (SETBACK_FRACTION of the shorter edge
     next to it)."""
     found = []
-    for wire in profile.wires:
-        if wire.loop is not None or not wire.corners:
-            continue
-        edges = PathEdges(wire.points, wire.curves, wire.closed)
-        for number in wire.corners:
-            vertex = number - wire.first
-            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
-            shorter = min(float(edges.lengths[k_in]), float(edges.lengths[k_out]))
-            t_in, t_out = edges.tangents(vertex)
-            pad = (0, 3 - len(t_in))
-            found.append(Corner(number, np.pad(wire.points[vertex], pad), np.pad(t_in, pad), np.pad(t_out, pad),
-                                SETBACK_FRACTION * shorter, k_in not in wire.curves and k_out not in wire.curves))
+    for c in corner_edges(profile):
+        shorter = min(float(c.edges.lengths[c.k_in]), float(c.edges.lengths[c.k_out]))
+        t_in, t_out = c.edges.tangents(c.vertex)
+        pad = (0, 3 - len(t_in))
+        found.append(Corner(c.number, np.pad(c.wire.points[c.vertex], pad), np.pad(t_in, pad), np.pad(t_out, pad),
+                            SETBACK_FRACTION * shorter, not c.next_to_curve))
     return found
 
 
