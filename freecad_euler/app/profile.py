@@ -14,8 +14,11 @@ corner also has the name of the base shape's vertex it is (``Vertex3``), which t
 the selection use.
 
 Points and curves are in the base's own (local) coordinates, beside its placement, so that
-the fillet is built in the sketch plane and placed where the base is.  A wire with curved
-edges must lie in that plane.
+the fillet is built in the sketch plane and placed where the base is (a polyline may leave
+that plane: its points are 3D then).  A base with curved edges must be planar; where it
+lies in another plane than its local XY one (a Draft object on a vertical working plane, a
+face at a height), it is read in the frame of its plane (``_plane_frame``), which the
+profile's placement then includes.
 """
 from __future__ import annotations
 
@@ -318,11 +321,19 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     placement = shape.Placement
     local_shape = shape.copy()
     local_shape.Placement = FreeCAD.Placement()
-    index = EdgeIndex(edges)
-    local_edges = local_shape.Edges
-    all_points = _to_local(np.array([point for e in edges for point in edge_ends(e)], dtype=float), placement)
+    ends = np.array([point for e in edges for point in edge_ends(e)], dtype=float)
+    all_points = _to_local(ends, placement)
     span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
     planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    curved = not all(is_line(e) for e in edges)
+    frame = _plane_frame(local_shape, span) if curved and not planar else None
+    if frame is not None:             # curves, in another plane than the base's XY: in that plane's frame
+        placement = placement.multiply(frame)
+        local_shape.Placement = frame.inverse()
+        all_points = _to_local(ends, placement)
+        planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    index = EdgeIndex(edges)
+    local_edges = local_shape.Edges
     vertex_names = VertexNames(shape, placement)
     wires, first = [], 0
     for wire in _wires(shape, edges, label, index):
@@ -342,6 +353,16 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     profile = Profile(wires, placement, [], label)
     profile.picked = _sub_corners(shape, subs, profile)
     return profile
+
+
+def _plane_frame(shape: Part.Shape, span: float) -> Optional[FreeCAD.Placement]:
+    """The frame (a placement) whose XY plane is the plane of a shape that lies in one but not
+    in its own XY plane (a Draft wire drawn on a vertical working plane, a face at a height),
+    its Z axis the plane's normal; None if the shape is not planar (or is a straight chain)."""
+    plane = shape.findPlane(PLANE_TOLERANCE * max(span, 1.0))
+    if plane is None:
+        return None
+    return FreeCAD.Placement(plane.Position, FreeCAD.Rotation(FreeCAD.Vector(0, 0, 1), plane.Axis))
 
 
 def corners_at(targets: Sequence, profile: Profile) -> list[Optional[int]]:
@@ -367,7 +388,7 @@ def _sub_corners(shape: Part.Shape, subs: Sequence[str], profile: Profile) -> li
     picked: set[int] = set()
     for name in subs:
         element = sub_element(shape, name, profile.label)
-        local = _to_local(np.array([tuple(v.Point) for v in element.Vertexes]), shape.Placement)
+        local = _to_local(np.array([tuple(v.Point) for v in element.Vertexes]), profile.placement)
         found = corners_at(local, profile)
         if name.startswith("Vertex") and found[0] is None:
             raise InputError(f"{profile.label}: {name} is not a corner (an end point of an open wire, or a point "

@@ -8,7 +8,9 @@
   derivatives);
 * several corners asked for, one of which no fillet fits: it is left sharp and reported, the
   others are rounded; asked for alone, it refuses the fillet;
-* a branched base is refused naming the vertex and its edges.
+* a branched base is refused naming the vertex and its edges;
+* a base with arcs that lies in another plane than its own XY one (a Draft object on a
+  vertical working plane) is rounded in its plane.
 """
 import math
 import re
@@ -40,9 +42,10 @@ def fillet_joints(fillet, base):
     """(point gap, tangent angle, curvature jump) at each joint of the fillet's wire that is
     not a vertex of the base (the joints the fillets made), on the FreeCAD edges."""
     vertices = [v.Point for v in base.Shape.Vertexes]
-    edges = fillet.Shape.Wires[0].OrderedEdges
+    wire = fillet.Shape.Wires[0]
+    edges = wire.OrderedEdges
     found = []
-    for left, right in zip(edges, edges[1:]):
+    for left, right in zip(edges, edges[1:] + (edges[:1] if wire.isClosed() else [])):
         _, (p1, t1, k1) = edge_ends(left)
         (p2, t2, k2), _ = edge_ends(right)
         if min((p1 - v).Length for v in vertices) > 1e-9:
@@ -162,3 +165,19 @@ def test_a_branched_base_is_refused_naming_the_vertex_and_its_edges(doc):
     with pytest.raises(InputError, match=r"Branched: Vertex\d at \(10, 0, 0\) joins 3 edge ends \(Edge1, Edge2, "
                                          r"Edge3\): the edges are branched; .*construction geometry"):
         freecad_euler.make_fillet(base, size=1.0, comb=False)
+
+
+@pytest.mark.parametrize("method", ["Bezier", "BSpline"])
+def test_a_profile_with_arcs_in_a_vertical_plane_is_rounded_in_that_plane(doc, method):
+    """A slot-like profile in the plane y = 3 (its shape's own placement is the identity): a
+    line, an arc and two lines; the corners are rounded G2 and the fillet stays in y = 3."""
+    y = 3.0
+    arc = Part.ArcOfCircle(V(10, y, 0), V(13, y, 3), V(10, y, 6))
+    base = part(doc, [Part.LineSegment(V(0, y, 0), V(10, y, 0)).toShape(), arc.toShape(),
+                      Part.LineSegment(V(10, y, 6), V(0, y, 6)).toShape(),
+                      Part.LineSegment(V(0, y, 6), V(0, y, 0)).toShape()], "Upright")
+    fillet = freecad_euler.make_fillet(base, method=method, size_mode="Setback", size=1.0, comb=False)
+    assert sorted(fillet.RoundedCorners) == [0, 3] and sorted(fillet.SkippedCorners) == [1, 2]
+    assert max(abs(v.Point.y - y) for v in fillet.Shape.Vertexes) < 1e-9
+    assert max(abs(p.y - y) for e in fillet.Shape.Edges for p in e.discretize(9)) < 1e-9
+    assert_g2(fillet, base, 1.0, 6 if method == "Bezier" else 4)
