@@ -136,21 +136,23 @@ class EdgeIndex:
     """The index of an edge in a list of edges: the same edge (``isSame``), or else the one
     whose ends and midpoint coincide with it (wires made by connecting edges hold copies)."""
 
-    def __init__(self, edges: Sequence[Part.Edge]) -> None:
+    def __init__(self, edges: Sequence[Part.Edge], ends: Optional[Sequence[tuple[tuple, tuple]]] = None) -> None:
         self.edges = list(edges)
         self._by_hash: dict[int, list[int]] = {}
         for k, edge in enumerate(self.edges):
             self._by_hash.setdefault(edge.hashCode(), []).append(k)
-        keys = [self._key(e) for e in self.edges]
+        ends = ends if ends is not None else [edge_ends(e) for e in self.edges]
+        keys = [self._key(e, pair) for e, pair in zip(self.edges, ends)]
         self._by_key = {tuple(key): k for k, key in reversed(list(enumerate(keys)))}
         self._keys = np.array(keys).reshape(len(self.edges), 9)
         self._copies: dict[int, list] = {}      # edges of other shapes found already
 
     @staticmethod
-    def _key(edge: Part.Edge) -> list[float]:
+    def _key(edge: Part.Edge, ends: Optional[tuple[tuple, tuple]] = None) -> list[float]:
+        """The edge's ends (its ``edge_ends``, given or read), sorted, and its midpoint."""
         mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
-        ends = sorted(edge_ends(edge))
-        return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
+        low, high = sorted(ends if ends is not None else edge_ends(edge))
+        return [*low, *high, mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
         code = edge.hashCode()
@@ -174,10 +176,10 @@ def edge_ends(edge: Part.Edge) -> tuple[tuple, tuple]:
     return tuple(edge.firstVertex().Point), tuple(edge.lastVertex().Point)
 
 
-def _check_unbranched(shape: Part.Shape, edges: Sequence[Part.Edge], label: str) -> None:
+def _check_unbranched(shape: Part.Shape, ends: np.ndarray, label: str) -> None:
     """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through
-    it), naming it, its edges and what to do."""
-    ends = np.array([point for e in edges for point in edge_ends(e)])
+    it), naming it, its edges and what to do (``ends``: the first and last points of the
+    shape's edges in turn)."""
     span = max(float(np.ptp(ends, axis=0).max()), 1.0)
     keys = np.round(ends / (JOIN_TOLERANCE * span)).astype(np.int64)
     _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
@@ -205,9 +207,11 @@ class WireEdges:
     closed: bool
 
 
-def _wires(shape: Part.Shape, edges: Sequence[Part.Edge], label: str, index: EdgeIndex) -> list[WireEdges]:
-    """The shape's edges as wires, each an unbranched chain, ordered by their first edge."""
-    _check_unbranched(shape, edges, label)
+def _wires(shape: Part.Shape, edges: Sequence[Part.Edge], ends: np.ndarray, label: str,
+           index: EdgeIndex) -> list[WireEdges]:
+    """The shape's edges as wires, each an unbranched chain, ordered by their first edge
+    (``ends``: the edges' end points, as ``_check_unbranched`` takes them)."""
+    _check_unbranched(shape, ends, label)
     wires = list(shape.Wires)
     members = [w.Edges for w in wires]
     if sum(len(m) for m in members) != len(edges):
@@ -321,7 +325,8 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     placement = shape.Placement
     local_shape = shape.copy()
     local_shape.Placement = FreeCAD.Placement()
-    ends = np.array([point for e in edges for point in edge_ends(e)], dtype=float)
+    pairs = [edge_ends(e) for e in edges]
+    ends = np.array([point for pair in pairs for point in pair], dtype=float)
     all_points = _to_local(ends, placement)
     span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
     planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
@@ -332,11 +337,11 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
         local_shape.Placement = frame.inverse()
         all_points = _to_local(ends, placement)
         planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
-    index = EdgeIndex(edges)
+    index = EdgeIndex(edges, pairs)
     local_edges = local_shape.Edges
     vertex_names = VertexNames(shape, placement)
     wires, first = [], 0
-    for wire in _wires(shape, edges, label, index):
+    for wire in _wires(shape, edges, ends, label, index):
         if len(wire.edges) == 1 and wire.closed:
             edge = local_edges[wire.indices[0]]
             start = np.array([edge_ends(edge)[0]])[:, : 2 if planar else 3]

@@ -143,7 +143,8 @@ def round_profile(profile: Profile, options: FilletOptions) -> ProfileFillet:
     paths: list[Optional[RoundedPath]] = []
     records: dict[int, CornerRecord] = {}
     for wire in profile.wires:
-        wanted = [c for c in (asked or wire.corners) if c in set(wire.corners)]
+        own = set(wire.corners)
+        wanted = [c for c in (asked or wire.corners) if c in own]
         if not wanted:
             paths.append(None)
             continue

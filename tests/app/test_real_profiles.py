@@ -114,17 +114,23 @@ def assert_arc_lengths(edge, fractions):
             assert abs(along - expected) <= ARC_TOLERANCE * total, (fraction, along - expected)
 
 
+def per_mille(low, high):
+    """Numbers from low / 1000 to high / 1000 (integers drawn: quick to draw and to shrink)."""
+    return st.integers(low, high).map(lambda k: k / 1000.0)
+
+
+FRACTIONS = st.lists(per_mille(1, 999), min_size=1, max_size=3)
+
+
 @settings(max_examples=12)
-@given(ratio=st.floats(1.0, 100.0), start=st.floats(-math.pi, math.pi), sweep=st.floats(0.1, 6.0),
-       fractions=st.lists(st.floats(0.001, 0.999), min_size=1, max_size=3))
+@given(ratio=per_mille(1000, 100000), start=per_mille(-3141, 3141), sweep=per_mille(100, 6000), fractions=FRACTIONS)
 def test_setbacks_along_an_ellipse_are_met_to_the_stated_precision(ratio, start, sweep, fractions):
     ellipse = Part.Ellipse(V(0, 0, 0), 10.0, 10.0 / ratio)
     assert_arc_lengths(Part.Edge(ellipse, start, start + sweep), fractions)
 
 
 @settings(max_examples=12)
-@given(heights=st.lists(st.floats(-5.0, 5.0), min_size=4, max_size=9), doubled=st.booleans(),
-       fractions=st.lists(st.floats(0.001, 0.999), min_size=1, max_size=3))
+@given(heights=st.lists(per_mille(-5000, 5000), min_size=4, max_size=9), doubled=st.booleans(), fractions=FRACTIONS)
 def test_setbacks_along_a_bspline_are_met_to_the_stated_precision(heights, doubled, fractions):
     poles = [V(2.0 * k, h, 0) for k, h in enumerate(heights)]
     if doubled:                               # an exported spline's doubled first pole
