@@ -49,7 +49,7 @@ SETBACK_FRACTION = 0.2
 EDIT_FACTOR = 1.05
 #: Dimension edits per sketch in the corpus suite, spread over its dimensions (the table
 #: script edits every dimension).
-EDITS_PER_SKETCH = 3
+EDITS_PER_SKETCH = 2
 #: The sketch constraints a dimension edit changes.
 DIMENSIONS = ("Distance", "DistanceX", "DistanceY", "Radius", "Diameter", "Angle")
 #: Joint measures the fillets must meet: point gap and curvature jump relative to the

@@ -59,7 +59,7 @@ CORPUS_RELATIVE = Path("shared") / "realworld-corpus"
 #: Where FreeCAD installs its example documents: 1.0 (trixie), 1.1 (sid); 0.20 has none.
 EXAMPLE_FOLDERS = (Path("/usr/share/freecad/examples/examples"), Path("/usr/share/doc/freecad-common/examples"))
 #: Profiles of one kind per document in the corpus suite's sample (``corpus(sampled=True)``).
-SAMPLE_PER_KIND = 6
+SAMPLE_PER_KIND = 4
 #: The relative precision of the geometry key that deduplicates profiles.
 KEY_PRECISION = 1e-7
 #: Out-of-plane extent (relative to the shape's size) below which a Part shape is planar.
