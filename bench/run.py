@@ -5,7 +5,8 @@ bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs)
 bench/solid_bench.py (the rounded pad against PartDesign's Pad + Fillet), bench/sketch_bench.py
 (fillet_sketch against the Sketcher's arc fillet: creating, editing, large profiles),
 bench/edge_fillet_bench.py (the edge fillet against makeFillet / PartDesign Fillet, and a
-Surface::Filling corner).  A suite that cannot run prints why.
+Surface::Filling corner), bench/corpus_bench.py (make_fillet of the real profiles of
+tests/corpus).  A suite that cannot run prints why.
 """
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 
 SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench", "solid_bench", "sketch_bench",
-          "edge_fillet_bench")
+          "edge_fillet_bench", "corpus_bench")
 
 
 def fmt_target(row: dict) -> str:

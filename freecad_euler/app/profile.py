@@ -14,13 +14,17 @@ corner also has the name of the base shape's vertex it is (``Vertex3``), which t
 the selection use.
 
 Points and curves are in the base's own (local) coordinates, beside its placement, so that
-the fillet is built in the sketch plane and placed where the base is.  A wire with curved
-edges must lie in that plane.
+the fillet is built in the sketch plane and placed where the base is (a polyline may leave
+that plane: its points are 3D then).  A base with curved edges must be planar; where it
+lies in another plane than its local XY one (a Draft object on a vertical working plane, a
+face at a height), it is read in the frame of its plane (``_plane_frame``), which the
+profile's placement then includes.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence as SequenceABC
 from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Iterator, Optional, Sequence
 
 import numpy as np
 
@@ -36,6 +40,8 @@ from freecad_euler.core.fillets.next_to_curves import is_tangent
 
 #: A point picks the profile vertex nearest to it within this fraction of the profile's size.
 MATCH_TOLERANCE = 1e-6
+#: What a branched base can be made into.
+BRANCH_ADVICE = "make the extra edges construction geometry, or round a copy without them"
 #: Out-of-plane extent (relative to the profile's size) below which a profile is planar.
 PLANE_TOLERANCE = 1e-9
 
@@ -50,7 +56,7 @@ class ProfileWire:
     points: np.ndarray
     closed: bool
     curves: dict
-    names: list
+    names: Sequence[str]
     first: int = 0
     loop: Optional[Part.Edge] = None
 
@@ -129,64 +135,108 @@ class EdgeIndex:
     """The index of an edge in a list of edges: the same edge (``isSame``), or else the one
     whose ends and midpoint coincide with it (wires made by connecting edges hold copies)."""
 
-    def __init__(self, edges: Sequence[Part.Edge]) -> None:
+    def __init__(self, edges: Sequence[Part.Edge], ends: Optional[Sequence[tuple[tuple, tuple]]] = None) -> None:
         self.edges = list(edges)
         self._by_hash: dict[int, list[int]] = {}
         for k, edge in enumerate(self.edges):
             self._by_hash.setdefault(edge.hashCode(), []).append(k)
-        self._keys = np.array([self._key(e) for e in self.edges]).reshape(len(self.edges), 9)
+        ends = ends if ends is not None else [edge_ends(e) for e in self.edges]
+        keys = [self._key(e, pair) for e, pair in zip(self.edges, ends)]
+        self._by_key = {tuple(key): k for k, key in reversed(list(enumerate(keys)))}
+        self._keys = np.array(keys).reshape(len(self.edges), 9)
+        self._copies: dict[int, list] = {}      # edges of other shapes found already
 
     @staticmethod
-    def _key(edge: Part.Edge) -> list[float]:
+    def _key(edge: Part.Edge, ends: Optional[tuple[tuple, tuple]] = None) -> list[float]:
+        """The edge's ends (its ``edge_ends``, given or read), sorted, and its midpoint."""
         mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
-        ends = [tuple(edge.Vertexes[0].Point), tuple(edge.Vertexes[-1].Point)]
-        return [*ends[0], *ends[1], mid.x, mid.y, mid.z]
+        low, high = sorted(ends if ends is not None else edge_ends(edge))
+        return [*low, *high, mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
-        for k in self._by_hash.get(edge.hashCode(), ()):
+        code = edge.hashCode()
+        for k in self._by_hash.get(code, ()):
             if self.edges[k].isSame(edge):
                 return k
-        key = np.array(self._key(edge))
-        swapped = key[[3, 4, 5, 0, 1, 2, 6, 7, 8]]      # the copy may run the other way
-        gaps = np.minimum(np.abs(self._keys - key).max(axis=1), np.abs(self._keys - swapped).max(axis=1))
-        return int(np.argmin(gaps))
+        for copy, k in self._copies.get(code, ()):
+            if copy.isSame(edge):
+                return k
+        key = self._key(edge)
+        found = self._by_key.get(tuple(key))
+        if found is None:
+            found = int(np.argmin(np.abs(self._keys - np.array(key)).max(axis=1)))
+        self._copies.setdefault(code, []).append((edge, found))
+        return found
 
 
-def _check_unbranched(edges: Sequence[Part.Edge], label: str) -> None:
-    """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through it)."""
-    ends = np.array([tuple(v.Point) for e in edges for v in (e.Vertexes[0], e.Vertexes[-1])])
+def edge_ends(edge: Part.Edge) -> tuple[tuple, tuple]:
+    """The points of an edge's first and last vertex (``firstVertex``: unlike ``Vertexes``,
+    no list of sub-shapes, which FreeCAD 1.x builds slowly)."""
+    return tuple(edge.firstVertex().Point), tuple(edge.lastVertex().Point)
+
+
+def _check_unbranched(shape: Part.Shape, ends: np.ndarray, label: str) -> None:
+    """Refuse a vertex where more than two edge ends meet (a branch: no wire goes through
+    it), naming it, its edges and what to do (``ends``: the first and last points of the
+    shape's edges in turn)."""
     span = max(float(np.ptp(ends, axis=0).max()), 1.0)
     keys = np.round(ends / (JOIN_TOLERANCE * span)).astype(np.int64)
-    _, counts = np.unique(keys, axis=0, return_counts=True)
-    if counts.max() > 2:
-        raise InputError(f"{label}: a vertex joins more than two edges (the edges are branched); every wire must "
-                         "be one unbranched chain", argument="base")
+    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    inverse = inverse.reshape(-1)
+    if counts.max() <= 2:
+        return
+    branch = np.flatnonzero(inverse == int(np.argmax(counts)))
+    at = ends[int(branch[0])]
+    vertices = np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float)
+    name = f"Vertex{int(np.argmin(np.linalg.norm(vertices - at, axis=1))) + 1}"
+    where = ", ".join(f"{x:.6g}" for x in at)
+    listed = ", ".join(f"Edge{k}" for k in sorted({int(k) // 2 + 1 for k in branch}))
+    raise InputError(f"{label}: {name} at ({where}) joins {len(branch)} edge ends ({listed}): the edges are "
+                     f"branched; every wire must be one unbranched chain ({BRANCH_ADVICE})", argument="base")
 
 
-def _wires(shape: Part.Shape, label: str, index: EdgeIndex) -> list[Part.Wire]:
-    """The shape's edges as wires, each an unbranched chain, ordered by their first edge."""
-    edges = shape.Edges
-    _check_unbranched(edges, label)
+@dataclass
+class WireEdges:
+    """A wire of the base shape read once: its edges, their indices in the base shape's
+    edges, its ordered vertices' points (global) and whether it is closed."""
+
+    edges: list
+    indices: list[int]
+    points: np.ndarray
+    closed: bool
+
+
+def _wires(shape: Part.Shape, edges: Sequence[Part.Edge], ends: np.ndarray, label: str,
+           index: EdgeIndex) -> list[WireEdges]:
+    """The shape's edges as wires, each an unbranched chain, ordered by their first edge
+    (``ends``: the edges' end points, as ``_check_unbranched`` takes them)."""
+    _check_unbranched(shape, ends, label)
     wires = list(shape.Wires)
-    if sum(len(w.Edges) for w in wires) != len(edges):
-        wires = Part.Compound(edges).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
-    for wire in wires:
-        vertices = len(wire.Edges) if wire.isClosed() else len(wire.Edges) + 1
-        if len(wire.OrderedEdges) != len(wire.Edges) or len(wire.Vertexes) != vertices:
-            raise InputError(f"{label}: a vertex joins more than two edges; every wire must be one unbranched "
-                             "chain", argument="base")
-    return sorted(wires, key=lambda w: min(index(e) for e in w.Edges))
+    members = [w.Edges for w in wires]
+    if sum(len(m) for m in members) != len(edges):
+        wires = Part.Compound(list(edges)).connectEdgesToWires(False, JOIN_TOLERANCE).Wires
+        members = [w.Edges for w in wires]
+    found = []
+    for wire, wire_edges in zip(wires, members):
+        closed = wire.isClosed()
+        ordered = wire.OrderedVertexes
+        if len(wire.OrderedEdges) != len(wire_edges) or len(ordered) != len(wire_edges) + (0 if closed else 1):
+            raise InputError(f"{label}: a vertex joins more than two edges of a wire; every wire must be one "
+                             f"unbranched chain ({BRANCH_ADVICE})", argument="base")
+        points = np.array([tuple(v.Point) for v in ordered], dtype=float)
+        found.append(WireEdges(wire_edges, [index(e) for e in wire_edges], points, closed))
+    return sorted(found, key=lambda w: min(w.indices))
 
 
-def _ordered(wire: Part.Wire, index: EdgeIndex, placement: FreeCAD.Placement) -> tuple[np.ndarray, bool]:
+def _ordered(wire: WireEdges, placement: FreeCAD.Placement) -> tuple[np.ndarray, bool]:
     """The wire's vertices (local), walked from the start of its first edge (in the base
     shape's order) along that edge."""
-    closed = wire.isClosed()
-    points = _to_local(np.array([tuple(v.Point) for v in wire.OrderedVertexes], dtype=float), placement)
+    closed = wire.closed
+    points = _to_local(wire.points, placement)
     if closed and len(points) > 1 and np.allclose(points[0], points[-1]):
         points = points[:-1]
-    first = min(wire.Edges, key=index)
-    ends = _to_local(np.array([tuple(first.Vertexes[0].Point), tuple(first.Vertexes[-1].Point)]), placement)
+    first = wire.edges[int(np.argmin(wire.indices))]
+    ends = _to_local(np.array(edge_ends(first), dtype=float), placement)
     start, end = (int(np.argmin(np.linalg.norm(points - e, axis=1))) for e in ends)
     m = len(points)
     forward = end == (start + 1) % m if closed else end == start + 1
@@ -196,17 +246,16 @@ def _ordered(wire: Part.Wire, index: EdgeIndex, placement: FreeCAD.Placement) ->
     return (np.roll(points, -start, axis=0) if closed else points), closed
 
 
-def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.ndarray, closed: bool,
-            label: str) -> dict:
+def _curves(wire: WireEdges, local_edges: list, points: np.ndarray, closed: bool, label: str) -> dict:
     """{edge index: PathCurve} of the wire's curved edges (``local_edges``: the edges of the
     shape's copy without placement, in the shape's order)."""
     count = len(points) if closed else len(points) - 1
     span = max(float(np.ptp(points, axis=0).max()), 1.0)
     curves = {}
-    for edge in wire.Edges:
+    for edge, number in zip(wire.edges, wire.indices):
         if is_line(edge):
             continue
-        local = local_edges[index(edge)]
+        local = local_edges[number]
         samples = np.array([tuple(p) for p in local.discretize(5)])
         if points.shape[1] != 2 or np.abs(samples[:, 2]).max() > PLANE_TOLERANCE * span:
             raise InputError(f"{label}: a curved edge ({type(edge.Curve).__name__}) is not in the plane of the "
@@ -222,11 +271,48 @@ def _curves(wire: Part.Wire, local_edges: list, index: EdgeIndex, points: np.nda
     return curves
 
 
-def _names(shape: Part.Shape, points: np.ndarray, placement: FreeCAD.Placement) -> list[str]:
-    """The base shape's vertex name (``VertexN``) at each local point."""
-    vertices = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
-    vertices = vertices[:, : points.shape[1]]
-    return [f"Vertex{int(np.argmin(np.linalg.norm(vertices - p, axis=1))) + 1}" for p in points]
+class VertexNames:
+    """The base shape's vertex name (``VertexN``) at local points: the vertex at exactly
+    that point, else the nearest one.  The shape's vertices are read when a name is first
+    asked for (``shape.Vertexes`` is slow on FreeCAD 1.x, and most fillets need no name)."""
+
+    def __init__(self, shape: Part.Shape, placement: FreeCAD.Placement) -> None:
+        self._shape, self._placement = shape, placement
+        self._vertices: Optional[np.ndarray] = None
+        self._exact: dict = {}
+
+    def __call__(self, points: np.ndarray) -> list[str]:
+        if self._vertices is None:
+            self._vertices = _to_local(np.array([tuple(v.Point) for v in self._shape.Vertexes], dtype=float),
+                                       self._placement)
+            self._exact = {tuple(row): k for k, row in reversed(list(enumerate(self._vertices.tolist())))}
+        names = []
+        for p in points.tolist():
+            k = self._exact.get(tuple(p) + (0.0,) * (3 - len(p)))
+            if k is None:
+                gaps = self._vertices[:, : len(p)] - p
+                k = int(np.argmin(np.einsum("ij,ij->i", gaps, gaps)))
+            names.append(f"Vertex{k + 1}")
+        return names
+
+
+class LazyNames(SequenceABC):
+    """The vertex names of a wire's points, found when first read (``VertexNames``)."""
+
+    def __init__(self, names: VertexNames, points: np.ndarray) -> None:
+        self._source, self._points = names, points
+        self._names: Optional[list[str]] = None
+
+    def _list(self) -> list[str]:
+        if self._names is None:
+            self._names = self._source(self._points)
+        return self._names
+
+    def __getitem__(self, k):
+        return self._list()[k]
+
+    def __len__(self) -> int:
+        return len(self._points)
 
 
 def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
@@ -238,29 +324,49 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
     placement = shape.Placement
     local_shape = shape.copy()
     local_shape.Placement = FreeCAD.Placement()
-    index = EdgeIndex(edges)
-    local_edges = local_shape.Edges
-    all_points = _to_local(np.array([tuple(v.Point) for v in shape.Vertexes], dtype=float), placement)
+    pairs = [edge_ends(e) for e in edges]
+    ends = np.array([point for pair in pairs for point in pair], dtype=float)
+    all_points = _to_local(ends, placement)
     span = float(np.ptp(all_points, axis=0).max()) if len(all_points) else 0.0
     planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    curved = not all(is_line(e) for e in edges)
+    frame = _plane_frame(local_shape, span) if curved and not planar else None
+    if frame is not None:             # curves, in another plane than the base's XY: in that plane's frame
+        placement = placement.multiply(frame)
+        local_shape.Placement = frame.inverse()
+        all_points = _to_local(ends, placement)
+        planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
+    index = EdgeIndex(edges, pairs)
+    local_edges = local_shape.Edges
+    vertex_names = VertexNames(shape, placement)
     wires, first = [], 0
-    for wire in _wires(shape, label, index):
-        if len(wire.Edges) == 1 and wire.isClosed():
-            edge = local_edges[index(wire.Edges[0])]
-            start = np.array([tuple(edge.Vertexes[0].Point)])[:, : 2 if planar else 3]
-            wires.append(ProfileWire(start, True, {}, _names(shape, start, placement), first, edge))
+    for wire in _wires(shape, edges, ends, label, index):
+        if len(wire.edges) == 1 and wire.closed:
+            edge = local_edges[wire.indices[0]]
+            start = np.array([edge_ends(edge)[0]])[:, : 2 if planar else 3]
+            wires.append(ProfileWire(start, True, {}, LazyNames(vertex_names, start), first, edge))
             first += 1
             continue
-        points, closed = _ordered(wire, index, placement)
+        points, closed = _ordered(wire, placement)
         if planar:
             points = points[:, :2]
-        straight = all(is_line(e) for e in wire.Edges)
-        curves = {} if straight else _curves(wire, local_edges, index, points, closed, label)
-        wires.append(ProfileWire(points, closed, curves, _names(shape, points, placement), first))
+        straight = all(is_line(e) for e in wire.edges)
+        curves = {} if straight else _curves(wire, local_edges, points, closed, label)
+        wires.append(ProfileWire(points, closed, curves, LazyNames(vertex_names, points), first))
         first += len(points)
     profile = Profile(wires, placement, [], label)
     profile.picked = _sub_corners(shape, subs, profile)
     return profile
+
+
+def _plane_frame(shape: Part.Shape, span: float) -> Optional[FreeCAD.Placement]:
+    """The frame (a placement) whose XY plane is the plane of a shape that lies in one but not
+    in its own XY plane (a Draft wire drawn on a vertical working plane, a face at a height),
+    its Z axis the plane's normal; None if the shape is not planar (or is a straight chain)."""
+    plane = shape.findPlane(PLANE_TOLERANCE * max(span, 1.0))
+    if plane is None:
+        return None
+    return FreeCAD.Placement(plane.Position, FreeCAD.Rotation(FreeCAD.Vector(0, 0, 1), plane.Axis))
 
 
 def corners_at(targets: Sequence, profile: Profile) -> list[Optional[int]]:
@@ -286,7 +392,7 @@ def _sub_corners(shape: Part.Shape, subs: Sequence[str], profile: Profile) -> li
     picked: set[int] = set()
     for name in subs:
         element = sub_element(shape, name, profile.label)
-        local = _to_local(np.array([tuple(v.Point) for v in element.Vertexes]), shape.Placement)
+        local = _to_local(np.array([tuple(v.Point) for v in element.Vertexes]), profile.placement)
         found = corners_at(local, profile)
         if name.startswith("Vertex") and found[0] is None:
             raise InputError(f"{profile.label}: {name} is not a corner (an end point of an open wire, or a point "
@@ -295,20 +401,41 @@ def _sub_corners(shape: Part.Shape, subs: Sequence[str], profile: Profile) -> li
     return sorted(picked)
 
 
+@dataclass(frozen=True)
+class CornerEdges:
+    """A corner of a profile and its edges: the wire, its ``PathEdges``, the profile number,
+    the vertex in the wire and the edges into and out of it."""
+
+    wire: ProfileWire
+    edges: PathEdges
+    number: int
+    vertex: int
+    k_in: int
+    k_out: int
+
+    @property
+    def next_to_curve(self) -> bool:
+        return self.k_in in self.wire.curves or self.k_out in self.wire.curves
+
+
+def corner_edges(profile: Profile, curved_only: bool = False) -> Iterator[CornerEdges]:
+    """Every corner of the profile with its edges (``curved_only``: of the wires with curved
+    edges)."""
+    for wire in profile.wires:
+        if wire.loop is not None or not wire.corners or (curved_only and not wire.curves):
+            continue
+        edges = PathEdges(wire.points, wire.curves, wire.closed)
+        for number in wire.corners:
+            vertex = number - wire.first
+            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
+            yield CornerEdges(wire, edges, number, vertex, k_in, k_out)
+
+
 def tangent_corners(profile: Profile) -> list[int]:
     """The corners next to a curved edge where the edges meet tangentially (the core's
     TANGENT_TOLERANCE): joints with no corner to round, such as a slot's."""
-    found = []
-    for wire in profile.wires:
-        if wire.loop is not None or not wire.curves:
-            continue
-        edges = PathEdges(wire.points, wire.curves, wire.closed)
-        for corner in wire.corners:
-            vertex = corner - wire.first
-            k_in, k_out = (int(k) for k in edges.edges_at(np.array(vertex)))
-            if (k_in in wire.curves or k_out in wire.curves) and is_tangent(edges, vertex):
-                found.append(corner)
-    return found
+    return [c.number for c in corner_edges(profile, curved_only=True)
+            if c.next_to_curve and is_tangent(c.edges, c.vertex)]
 
 
 def read_profile(base: object) -> Profile:
