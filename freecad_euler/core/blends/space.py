@@ -27,7 +27,8 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative, sign_changes
+from ..fairness.bernstein import sign_changes
+from ..fairness.extrema import squared_curvature_numerator
 from .splits import HalfSplit, Kind, half_ends, half_polygons_signed
 from ..checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
 from .euler_chain import chain_turnings, half_step
@@ -71,14 +72,6 @@ def middle_plane(ts: FloatArray, te: FloatArray, chord: FloatArray) -> tuple[Flo
     if abs(sine) <= PARALLEL_TOLERANCE:
         return normal, 0.0
     return (normal, float(np.arcsin(sine))) if sine > 0.0 else (-normal, float(np.arcsin(-sine)))
-
-
-def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
-    """Bernstein coefficients of M (module docstring) for Bézier poles (..., n + 1, 3)."""
-    d1, d2, d3 = (bezier_derivative(poles, k) for k in (1, 2, 3))
-    c12 = bernstein_cross(d1, d2)
-    first = bernstein_product(bernstein_dot(c12, bernstein_cross(d1, d3)), bernstein_dot(d1, d1))
-    return 2.0 * first - 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2))
 
 
 def single_extremum(bezier_pieces: FloatArray) -> bool:

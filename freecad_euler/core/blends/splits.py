@@ -57,7 +57,7 @@ from typing import Iterator, Optional, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from ..curves.bezier import sign_changes
+from ..fairness.bernstein import sign_changes
 from .euler_chain import chain_half, chain_half_end, half_last_angle
 from ..curves.halves import join_lengths
 from ..methods import EulerMethod

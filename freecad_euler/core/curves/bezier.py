@@ -7,7 +7,6 @@ B_{i,n}(t) = C(n, i) t^i (1 - t)^(n - i).  Control points are the rows of a
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Iterable, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -84,52 +83,6 @@ def split_bezier(coefs: FloatArray, s: float = 0.5) -> tuple[FloatArray, FloatAr
         left[k] = work[0]
         right[n - k] = work[-1]
     return left, right
-
-
-#: de Casteljau subdivision depth after which a Bernstein sign test gives up (undecided).
-SUBDIVISION_DEPTH = 30
-
-
-def bernstein_signs(coefs: FloatArray, tol: float = 0.0, depth: int = 0) -> Optional[list[int]]:
-    """The sign sequence of a scalar Bernstein polynomial on [0, 1], or None if undecided.
-
-    Coefficients with at most one sign change (those with |c| <= tol skipped) bound the
-    polynomial to at most one root on the piece (Descartes' rule in Bernstein form), so the
-    signs at its two ends are read from them; otherwise the piece is split in halves by
-    de Casteljau, down to SUBDIVISION_DEPTH.  [] for a polynomial within tol of zero.
-    """
-    signs = np.sign(coefs[np.abs(coefs) > tol]).astype(int)
-    if signs.size == 0:
-        return []
-    if np.count_nonzero(signs[1:] != signs[:-1]) <= 1:
-        return [int(signs[0]), int(signs[-1])]
-    if depth >= SUBDIVISION_DEPTH:
-        return None
-    left, right = split_bezier(coefs)
-    a = bernstein_signs(left, tol, depth + 1)
-    b = bernstein_signs(right, tol, depth + 1) if a is not None else None
-    return None if b is None else a + b
-
-
-#: Relative size below which a Bernstein coefficient counts as zero in sign_changes.
-SIGN_TOLERANCE = 1e-12
-
-
-def sign_changes(rows: Iterable[FloatArray], scale: Optional[float] = None) -> Optional[int]:
-    """The sign changes along a piecewise polynomial given as Bernstein coefficient rows,
-    one per piece in order: each piece's end signs from bernstein_signs, coefficients of
-    |c| <= SIGN_TOLERANCE * scale (default: the piece's largest |c|) counted as zero.  Of
-    a curvature derivative's numerator along pieces joined with continuous curvature,
-    these are the interior curvature extrema.  None if a piece is undecided."""
-    sequence: list[int] = []
-    for row in rows:
-        row = np.asarray(row, dtype=float)
-        size = float(np.abs(row).max(initial=0.0)) if scale is None else scale
-        signs = bernstein_signs(row, SIGN_TOLERANCE * size)
-        if signs is None:
-            return None
-        sequence += signs
-    return sum(1 for a, b in zip(sequence, sequence[1:]) if a != b)
 
 
 def bernstein_product(a: FloatArray, b: FloatArray) -> FloatArray:

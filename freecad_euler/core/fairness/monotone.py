@@ -12,23 +12,34 @@ settle within the depth limit counts as a failure.
 
 The half-fillet shape depends only on |alpha| and n, so the critical turning angle of each
 (method, n), the largest |alpha| the test accepts, is found once by bisection on the test
-itself and cached.
+itself.  It is data: the values for every n up to MAX_POLYGON_SIZE are generated once
+(``scripts/critical_angles.py`` writes TABLE, tests/report checks it
+against the code) and read from that committed table, so every machine and every process
+uses the same critical angles without computing them (the bisection, a few seconds for the
+large n, decides on coefficients at rounding level near the boundary, which differ between
+CPUs).
 """
 from __future__ import annotations
 
+import json
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bernstein_signs, bezier_derivative
-from ..methods import EulerMethod, MethodLike, method_of
-from ..curves.polygon import as_xy
+from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative
+from ..curves.polygon import MAX_POLYGON_SIZE, MIN_POLYGON_SIZE, as_xy
+from ..methods import METHODS, EulerMethod, MethodLike, method_of
+from ..numerics.roots import bisection
+from .bernstein import bernstein_signs, sign_sequences
 
 #: Coarse scan step (rad) before bisection for the critical angle.
 SCAN_STEP = np.radians(0.25)
 #: Width (rad) to which the critical angle is bisected; the table keeps the accepted end.
 ANGLE_RESOLUTION = 1e-12
+#: The committed table of critical angles and turnings per method and n.
+TABLE = Path(__file__).with_name("critical_angles.json")
 
 
 def curvature_derivative_numerator(poles: np.ndarray) -> np.ndarray:
@@ -62,8 +73,9 @@ def curvature_is_monotone(poles: ArrayLike) -> np.ndarray:
     passed = np.array(coefs.min(axis=-1) >= 0.0)
     flat_pass = passed.reshape(-1)
     flat_coefs = coefs.reshape(-1, coefs.shape[-1])
-    for k in np.flatnonzero(~flat_pass):
-        flat_pass[k] = proves_nonnegative(flat_coefs[k])
+    doubt = np.flatnonzero(~flat_pass)
+    if doubt.size:      # the others through subdivision, in one batch
+        flat_pass[doubt] = [signs is not None and -1 not in signs for signs in sign_sequences(flat_coefs[doubt])]
     return flat_pass.reshape(passed.shape)
 
 
@@ -89,10 +101,12 @@ def critical_angle(n: int, method: MethodLike) -> float:
     the test: the end of the accepted range that starts at 0.
 
     A scan from 0 in SCAN_STEP steps finds the first rejected angle, then bisection narrows
-    the boundary; the accepted end is returned (cached per n and method).  Returns 0.0 if
-    no angle passes.
+    the boundary; the accepted end is returned (read from TABLE for the n it holds, else
+    computed and cached).  Returns 0.0 if no angle passes.
     """
-    return _critical_angle(int(n), method_of(method), 0.0, np.pi)
+    method = method_of(method)
+    stored = table().get((method.name, int(n)))
+    return stored[0] if stored is not None else _critical_angle(int(n), method, 0.0, np.pi)
 
 
 @lru_cache(maxsize=None)
@@ -100,9 +114,17 @@ def critical_turning(n: int, method: MethodLike) -> float:
     """critical_angle with the accepted range followed on up to 2 pi: the half, turning half
     of it, may turn up to pi.  The halves of an asymmetric corner (§2.5, eq. 23) turn more
     than pi / 2.  Where the range ends below pi this is critical_angle itself; else the scan
-    goes on from pi (cached per n and method)."""
+    goes on from pi (TABLE, else computed and cached)."""
     method = method_of(method)
-    below = critical_angle(n, method)
+    stored = table().get((method.name, int(n)))
+    if stored is not None:
+        return stored[1]
+    return computed_turning(int(n), method)
+
+
+def computed_turning(n: int, method: EulerMethod) -> float:
+    """critical_turning computed from the test (what TABLE holds)."""
+    below = _critical_angle(n, method, 0.0, np.pi)
     if below < np.pi - SCAN_STEP or not half_is_monotone(np.pi, n, method):
         return below
     return _critical_angle(int(n), method, np.pi, 2.0 * np.pi)
@@ -121,10 +143,30 @@ def _critical_angle(n: int, method: EulerMethod, start: float, upper: float) -> 
         accepted, rejected = start, float(grid[0])
     else:
         accepted, rejected = float(grid[failed[0] - 1]), float(grid[failed[0]])
-    while rejected - accepted > ANGLE_RESOLUTION:
-        mid = 0.5 * (accepted + rejected)
-        if half_is_monotone(mid, n, method):
-            accepted = mid
-        else:
-            rejected = mid
-    return accepted
+    # bisection on the test (+1 accepted, -1 rejected) until the bracket is ANGLE_RESOLUTION wide
+    steps = max(int(np.ceil(np.log2((rejected - accepted) / ANGLE_RESOLUTION))), 0)
+    low, _, _ = bisection(lambda a: np.where(half_is_monotone(a, n, method), 1.0, -1.0), accepted, rejected, True,
+                          steps)
+    return float(low)
+
+
+@lru_cache(maxsize=None)
+def table() -> dict[tuple[str, int], tuple[float, float]]:
+    """TABLE as {(method name, n): (critical_angle, critical_turning)}; {} if absent."""
+    if not TABLE.is_file():
+        return {}
+    data = json.loads(TABLE.read_text(encoding="utf-8"))
+    return {(name, int(n)): (float(a), float(b)) for name, rows in data["methods"].items() for n, (a, b) in rows.items()}
+
+
+def computed_table(sizes: range = range(MIN_POLYGON_SIZE, MAX_POLYGON_SIZE + 1)) -> dict:
+    """The contents of TABLE, computed from the test (a few seconds per method)."""
+    return {"angle_resolution": ANGLE_RESOLUTION,
+            "methods": {m.name: {str(n): [_critical_angle(n, m, 0.0, np.pi), computed_turning(n, m)] for n in sizes}
+                        for m in METHODS}}
+
+
+def write_table() -> None:
+    """Write TABLE from the test (scripts/critical_angles.py)."""
+    TABLE.write_text(json.dumps(computed_table(), indent=1) + "\n", encoding="utf-8")
+    table.cache_clear()

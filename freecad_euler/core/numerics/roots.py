@@ -3,8 +3,9 @@
 Every solver of the core that refines a root in a bracket uses one of these:
 
 * ``sign_brackets``: the sign changes of sampled values between neighbouring samples;
-* ``bisect``: bisection to the float resolution of the bracket, for predicates and for
-  functions that may jump (a bracket of a jump ends at the jump);
+* ``bisection`` / ``bisect``: bisection to the float resolution of the bracket (or for a
+  number of halvings), for predicates and for functions that may jump (a bracket of a
+  jump ends at the jump);
 * ``illinois``: regula falsi with the Illinois modification (Dowell & Jarratt 1971), for
   continuous functions: superlinear, never leaves its bracket;
 * ``halley``: Halley's method (second-order Newton, Traub 1964 §8) safeguarded by a
@@ -56,10 +57,11 @@ def sign_brackets(values: ArrayLike, valid: ArrayLike | None = None, axis: int =
     return np.moveaxis(change & ok[..., :-1] & ok[..., 1:], -1, axis)
 
 
-def bisect(fun: Function, lo: ArrayLike, hi: ArrayLike, lo_positive: ArrayLike,
-           steps: int = BISECTION_STEPS) -> FloatArray:
-    """Bisection of the brackets [lo, hi] (fun(lo) > 0 where lo_positive, <= 0 else) until
-    the midpoint rounds to an end; NaN where fun gives NaN on the way."""
+def bisection(fun: Function, lo: ArrayLike, hi: ArrayLike, lo_positive: ArrayLike,
+              steps: int = BISECTION_STEPS) -> tuple[FloatArray, FloatArray, BoolArray]:
+    """Bisection of the brackets [lo, hi] (fun(lo) > 0 where lo_positive, <= 0 else) for
+    `steps` halvings or until the midpoint rounds to an end: the final brackets (lo keeps
+    lo's sign) and where fun gave NaN on the way."""
     lo, hi, lo_positive = (np.array(v) for v in np.broadcast_arrays(np.asarray(lo, dtype=float),
                                                                     np.asarray(hi, dtype=float),
                                                                     np.asarray(lo_positive, dtype=bool)))
@@ -74,6 +76,13 @@ def bisect(fun: Function, lo: ArrayLike, hi: ArrayLike, lo_positive: ArrayLike,
         up = (value > 0.0) == lo_positive
         lo = np.where(active & up, mid, lo)
         hi = np.where(active & ~up, mid, hi)
+    return lo, hi, failed
+
+
+def bisect(fun: Function, lo: ArrayLike, hi: ArrayLike, lo_positive: ArrayLike,
+           steps: int = BISECTION_STEPS) -> FloatArray:
+    """The midpoints of the brackets bisection narrows; NaN where fun gives NaN on the way."""
+    lo, hi, failed = bisection(fun, lo, hi, lo_positive, steps)
     return np.where(failed, np.nan, 0.5 * (lo + hi))
 
 

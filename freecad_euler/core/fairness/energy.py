@@ -1,0 +1,81 @@
+"""The fairness metrics of a curve made of Bézier pieces: its bending energy and its
+largest curvature (docs/method.md §5).
+
+The bending energy E = integral of kappa^2 ds is, on a piece P(t), t in [0, 1],
+
+    E = integral |P' x P''|^2 / |P'|^5 dt,
+
+computed by composite Gauss-Legendre quadrature (Golub & Welsch 1969), QUADRATURE nodes on
+each of SUBINTERVALS equal parts of every piece (the rule of curves.curvature.integrate), on
+the pieces' exact derivatives; the largest curvature kappa_max = max |P' x P''| / |P'|^3 is
+taken at the quadrature nodes and both ends of every piece.  A solver measures its
+candidates in the frame of the unit chord, where E times the chord and kappa_max times the
+chord are free of the data's scale, position and orientation.  The nodes are fixed, so the
+figures are a function of the curve alone.
+
+>>> import numpy as np
+>>> quarter = np.array([[1.0, 0.0], [1.0, 0.5522847498], [0.5522847498, 1.0], [0.0, 1.0]])
+>>> energy, peak = curve_metrics([[quarter]])       # nearly a quarter of the unit circle
+>>> round(float(energy[0]), 4), round(float(peak[0]), 4)
+(1.5706, 1.008)
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..curves.bezier import bernstein_basis, bezier_derivative
+from .extrema import Curve, batched
+
+FloatArray = NDArray[np.float64]
+
+#: Gauss-Legendre nodes per sub-interval, and sub-intervals per piece.
+QUADRATURE = 24
+SUBINTERVALS = 4
+
+
+@lru_cache(maxsize=None)
+def _rule(degree: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Weights on [0, 1] and the Bernstein bases of degrees degree - 1, degree - 2 at the
+    nodes and at both ends (the last two rows)."""
+    x, w = np.polynomial.legendre.leggauss(QUADRATURE)
+    starts = np.arange(SUBINTERVALS) / SUBINTERVALS
+    nodes = (starts[:, None] + 0.5 * (x + 1.0) / SUBINTERVALS).ravel()
+    t = np.concatenate([nodes, [0.0, 1.0]])
+    first = bernstein_basis(degree - 1, t)
+    second = bernstein_basis(degree - 2, t) if degree >= 2 else np.zeros((len(t), 1))
+    weights = np.tile(0.5 * w / SUBINTERVALS, SUBINTERVALS)
+    for array in (weights, first, second):
+        array.setflags(write=False)
+    return weights, first, second, t
+
+
+def piece_metrics(poles: FloatArray) -> FloatArray:
+    """(energy, kappa_max) of each Bézier piece of a stack (K, m + 1, d), as (K, 2)."""
+    degree = poles.shape[-2] - 1
+    weights, first, second, _ = _rule(degree)
+    d1 = np.einsum("tj,kjd->ktd", first, bezier_derivative(poles, 1))
+    d2 = np.einsum("tj,kjd->ktd", second, bezier_derivative(poles, 2)) if degree >= 2 else np.zeros_like(d1)
+    if poles.shape[-1] == 2:
+        cross = np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])
+    else:
+        cross = np.linalg.norm(np.cross(d1, d2), axis=-1)
+    speed = np.linalg.norm(d1, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        kappa = np.where(speed > 0.0, cross / speed ** 3, 0.0)
+        density = np.where(speed > 0.0, kappa * kappa * speed, 0.0)
+    energy = density[:, :-2] @ weights
+    return np.stack([energy, kappa.max(axis=1)], axis=-1)
+
+
+def curve_metrics(curves: Sequence[Curve]) -> tuple[FloatArray, FloatArray]:
+    """Per curve (a sequence of Bézier pieces in path order): the bending energy (summed
+    over its pieces) and kappa_max (the largest of its pieces'); pieces of one shape are
+    measured in one batch."""
+    metrics = batched(curves, piece_metrics)
+    energy = np.array([sum(float(m[0]) for m in curve) for curve in metrics])
+    peak = np.array([max((float(m[1]) for m in curve), default=0.0) for curve in metrics])
+    return energy, peak
