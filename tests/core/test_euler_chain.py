@@ -3,7 +3,9 @@ chain's Hermite equation, G2 joints of the curves, and chain halves."""
 import numpy as np
 import pytest
 
-from freecad_euler.core.blends.splits import chain_extrema, half_ends, joint_errors
+from freecad_euler.core.blends.records import joint_errors
+from freecad_euler.core.blends.splits import half_ends
+from freecad_euler.core.fairness.extrema import count_extrema
 from freecad_euler.core.blends.euler_chain import (
     angle_coefficients,
     chain_directions,
@@ -12,9 +14,8 @@ from freecad_euler.core.blends.euler_chain import (
     chain_polygons,
     chain_turnings,
 )
-from freecad_euler.core.blends.hermite import hermite_terms, solve_terms
+from freecad_euler.core.blends.reduced import hermite_terms, solve_terms
 from freecad_euler.core.methods import METHODS
-from freecad_euler.core.fairness.monotone import curvature_derivative_numerator
 from freecad_euler.core.curves.polygon import as_xy, edge_directions
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -76,7 +77,7 @@ def test_chain_root_meets_the_tangents(method):
     assert np.angle(complex(*d0[0])) == pytest.approx(a_s, abs=1e-10)
     assert np.angle(complex(*d1[0])) == pytest.approx(a_e, abs=1e-10)
     bezier = [piece for polygon in as_xy(polygons) for piece in method.bezier_pieces(polygon)]
-    assert chain_extrema(bezier, curvature_derivative_numerator) <= 1
+    assert count_extrema([bezier])[0] <= 1
 
 
 @pytest.mark.parametrize("method", METHODS)

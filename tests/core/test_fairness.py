@@ -12,7 +12,7 @@ from freecad_euler.core.fairness import monotone
 from freecad_euler.core.fairness.bernstein import bernstein_signs, sign_changes, sign_sequences
 from freecad_euler.core.fairness.energy import curve_metrics
 from freecad_euler.core.fairness.extrema import MARGIN, count_extrema, numerator
-from freecad_euler.core.fairness.order import Attempt, Outcome, fairest, rounded
+from freecad_euler.core.fairness.order import Attempt, Outcome, fairest
 from freecad_euler.core.methods import METHODS
 from freecad_euler.report.measures import bending_energy, max_curvature
 
@@ -96,11 +96,11 @@ def test_energy_and_peak_agree_with_the_report_measures(seed, dim, degree):
 def test_the_fairness_order():
     solved = [Attempt("a", Outcome.SOLVED, 2, 0, 1.0), Attempt("b", Outcome.SOLVED, 1, 1, 9.0),
               Attempt("c", Outcome.SOLVED, 1, 0, 9.0), Attempt("d", Outcome.SOLVED, 1, 0, 8.0),
-              Attempt("e", Outcome.SOLVED, 1, 0, 8.0 * (1 + 1e-12)), Attempt("f", Outcome.UNSOLVED, 0)]
-    assert fairest(solved) == 3                         # stage, extrema, energy; d and e tie: d first
+              Attempt("e", Outcome.SOLVED, 1, 0, 7.995), Attempt("f", Outcome.UNSOLVED, 0)]
+    assert fairest(solved) == 3                 # stage, extrema; d and e agree to 0.1 %: d, the earlier
+    assert fairest(solved, tolerance=1e-6) == 4
     assert fairest(solved[4:]) == 0 and fairest(solved[5:]) is None
     assert fairest(solved[1:3], with_energy=False) == 1
-    assert rounded(1.23456789123) == 1.2345679 and rounded(float("inf")) == float("inf")
     assert str(Attempt("n = 4", Outcome.REFUSED, detail="misses the end tangent")) == \
         "n = 4: refused-by-test (misses the end tangent)"
 

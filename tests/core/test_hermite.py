@@ -1,16 +1,19 @@
-"""Planar G1 Hermite Euler spirals: exact ends, monotone curvature, the principal root."""
+"""Planar G1 Hermite Euler blends (core/blends/hermite.py): exact ends, monotone curvature of a single
+curve, the fairness order among the candidates, the attempts, refusals."""
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from freecad_euler.core import EulerFilletError, hermite_2d, solve_hermite
-from freecad_euler.core.fillets.half import half_shape
-from freecad_euler.core.blends.hermite import hermite_terms, total_turning
-from freecad_euler.core.methods import method_of
+from freecad_euler.core import EulerFilletError, hermite_2d
+from freecad_euler.core.blends.hermite import G1Hermite
+from freecad_euler.core.errors import NoSolutionError
+from freecad_euler.core.fairness.order import Outcome, fairest
 from blend_checks import check_blend, euler_polygon_errors, is_monotone
 
-pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+pytestmark = pytest.mark.filterwarnings("error")
 
 SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
@@ -62,70 +65,6 @@ def test_random_data_give_exact_spirals(data, method):
 
 
 @pytest.mark.parametrize("method", METHODS)
-def test_principal_root_has_the_least_turning(method):
-    """Every root of the chord equation on a fine scan turns at least as much."""
-    n = 8
-    terms = hermite_terms(n, method_of(method))
-    rng = np.random.default_rng(7)
-    for a_s, a_e in rng.uniform(-2.5, 2.5, (40, 2)):
-        theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
-        if not ok:
-            continue
-        turning = np.float64(a_e - a_s)
-        grid = np.linspace(-60, 60, 240001) * terms.step
-        psi = a_s + turning * terms.alpha + grid[:, None] * terms.rho
-        g = np.sin(psi) @ terms.omega
-        along = np.cos(psi) @ terms.omega
-        roots = np.flatnonzero((g[:-1] * g[1:] <= 0) & (along[:-1] > 0))
-        best = total_turning(turning, dtheta, terms)
-        assert best <= total_turning(turning[None], grid[roots], terms).min() + 1e-3  # grid resolution
-
-
-@pytest.mark.parametrize("method", METHODS)
-@pytest.mark.parametrize("n", [4, 6, 11])
-def test_corner_half_is_its_own_hermite_solution(method, n):
-    """A half fillet (theta_1 = 0, eqs. 3, 12) solves its own Hermite data."""
-    alpha = np.radians(70.0)
-    shape = half_shape(alpha, n, method_of(method))
-    chord = shape.apex[0] - shape.start[0]
-    a_s = np.angle(1.0 / chord)
-    a_e = np.angle(np.exp(0.5j * alpha) / chord)
-    theta1, dtheta, ok = solve_hermite(a_s, a_e, n, method)
-    assert ok
-    assert abs(theta1) <= 1e-13
-    assert dtheta == pytest.approx(method_of(method).dtheta(alpha, n), rel=1e-12)
-
-
-@pytest.mark.parametrize("method", METHODS)
-def test_roots_are_exact_for_every_n(method):
-    """The chord equation's residual is at rounding level, also for data whose root lies on
-    the bracketing grid (symmetric data: dtheta = 0)."""
-    rng = np.random.default_rng(11)
-    a = np.concatenate([rng.uniform(-np.pi, np.pi, (2, 400)), [[0.7, -0.7, 0.0], [-0.7, 0.7, 0.0]]], axis=1)
-    for n in range(4, 21):
-        terms = hermite_terms(n, method_of(method))
-        theta1, dtheta, ok = solve_hermite(a[0], a[1], n, method)
-        assert ok[-3:].all() and np.abs(dtheta[-3:]).max() <= 1e-15
-        psi = a[0, ok, None] + (a[1, ok] - a[0, ok])[:, None] * terms.alpha + dtheta[ok, None] * terms.rho
-        assert np.abs(np.sin(psi) @ terms.omega).max() <= 1e-13
-        assert (np.cos(psi) @ terms.omega).min() > 0.0
-        assert np.isnan(dtheta[~ok]).all() and np.isnan(theta1[~ok]).all()
-
-
-@pytest.mark.parametrize("method", METHODS)
-def test_solver_is_vectorised(method):
-    rng = np.random.default_rng(3)
-    a = rng.uniform(-np.pi, np.pi, (2, 50))
-    theta1, dtheta, ok = solve_hermite(a[0], a[1], 7, method)
-    for k in range(0, 50, 7):
-        t1, dt, o = solve_hermite(a[0, k], a[1, k], 7, method)
-        assert o == ok[k]
-        if o:
-            assert t1 == pytest.approx(theta1[k], abs=1e-14) and dt == pytest.approx(dtheta[k], abs=1e-14)
-    assert ok.mean() > 0.8
-
-
-@pytest.mark.parametrize("method", METHODS)
 def test_s_curve_and_straight_line(method):
     blend = hermite_2d([0, 0], direction(0.4), [10, 0], direction(0.4), method=method)
     figures = check_blend(blend, [0, 0], direction(0.4), [10, 0], direction(0.4))
@@ -166,3 +105,78 @@ def test_bad_options_raise_eulerfillet_error():
         hermite_2d([0, 0], [1, 0], [1, 1], [0, 1], method="nurbs")
     with pytest.raises(EulerFilletError, match="max_polygon_size"):
         hermite_2d([0, 0], [1, 0], [1, 1], [0, 1], max_polygon_size=2)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_the_blend_is_the_fairest_of_its_attempts(method):
+    """Every candidate tried is an attempt; the blend is the one the fairness order puts
+    first among the solved ones of the first stage that has one (fewest pieces, then
+    extrema, then energy to 0.1 %, then the plan's position), its metrics its attempt's."""
+    rng = np.random.default_rng(4)
+    stages = set()
+    for _ in range(6):
+        data = (rng.normal(size=2), direction(rng.uniform(-np.pi, np.pi)), rng.normal(size=2),
+                direction(rng.uniform(-np.pi, np.pi)))
+        blend = hermite_2d(*data, method=method)
+        solved = [a for a in blend.attempts if a.outcome is Outcome.SOLVED]
+        stage = min(a.stage for a in solved)
+        assert stage == len(blend.pieces) or blend.kind == "spirals" and stage == 2
+        best = blend.attempts[fairest([a if a.stage == stage else a.__class__(a.what, Outcome.UNSOLVED)
+                                       for a in blend.attempts])]
+        assert (best.extrema, best.energy, best.kappa_max) == (blend.extrema, blend.energy, blend.kappa_max)
+        assert all(a.extrema >= blend.extrema for a in solved if a.stage == stage)
+        assert all(a.energy >= blend.energy / (1 + 1e-3) for a in solved if a.stage == stage and a.extrema == blend.extrema)
+        earlier = [a for a in blend.attempts if a.stage < stage]
+        assert all(a.outcome is not Outcome.SOLVED for a in earlier)
+        stages.add(stage)
+        figures = check_blend(blend, *data)
+        assert figures["signed_extrema"] <= blend.extrema
+    assert len(stages) >= 2
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-np.pi, np.pi), st.floats(-6, 6),
+       st.sampled_from([0.0, 1e3]))
+def test_the_same_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(seed, method, turn, exponent, shift):
+    """The blend is a function of the data's shape: the data rotated, scaled, moved (also
+    1e3 chords away, where the coordinates' rounding is 1e-13 of them) or perturbed by
+    1e-13 give the same configuration and energy."""
+    rng = np.random.default_rng(seed)
+    data = (np.zeros(2), direction(rng.uniform(-np.pi, np.pi)), np.array([1.0, 0.0]), direction(rng.uniform(-np.pi, np.pi)))
+    reference = hermite_2d(*data, method=method)
+    scale = 10.0 ** exponent
+    rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+    offset = rng.normal(size=2) * scale * (1.0 + shift)
+    moved = (offset, rotation @ data[1], offset + scale * (rotation @ data[2]), rotation @ data[3])
+    noisy = tuple(v * (1.0 + 1e-13 * rng.standard_normal(2)) for v in data)
+    for other in (moved, noisy):
+        blend = hermite_2d(*other, method=method)
+        assert (blend.kind, blend.polygon_size, len(blend.pieces)) == (reference.kind, reference.polygon_size,
+                                                                      len(reference.pieces))
+        assert blend.extrema == reference.extrema
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_refusals_say_what_was_tried(method):
+    """A fixed polygon size too small for the data: NoSolutionError with its attempts, each
+    saying what was tried and how it ended; invalid data are refused by the input checks."""
+    with pytest.raises(NoSolutionError, match="with n = 4") as info:
+        G1Hermite(method).solve([0, 0], [-1, 0.0], [1, 0], [-1, 0.02], polygon_size=4)
+    assert info.value.attempts and all(":" in line for line in info.value.attempts)
+    assert any("too-many-extrema" in line or "refused-by-test" in line for line in info.value.attempts)
+    with pytest.raises(EulerFilletError) as bad:      # the input checks' own class (core/checks.py)
+        hermite_2d([0, 0], [1, 0], [0, 0], [1, 0], method=method)
+    assert not isinstance(bad.value, NoSolutionError)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("scale", [1e-300, 1e-200, 1e99])
+def test_tiny_and_huge_chords_print_no_warning(method, scale):
+    """Chords of 1e-300 and 1e99: the same blend scaled, no floating-point warning."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        blend = hermite_2d([0, 0], direction(0.7), [scale, 0.0], direction(-0.4), method=method)
+        reference = hermite_2d([0, 0], direction(0.7), [1.0, 0.0], direction(-0.4), method=method)
+    assert blend.polygon_size == reference.polygon_size and blend.kind == reference.kind
+    assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0.0, atol=1e-12)

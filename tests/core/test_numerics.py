@@ -32,10 +32,10 @@ def test_sign_brackets_count_every_root_once():
 def test_bracketing_finders_reach_the_root_to_rounding(root, scale):
     """A cubic with one real root in the bracket: bisection, regula falsi (Illinois) and
     safeguarded Halley all end within a few ulp of it."""
-    def fun(x):
+    def fun(x, _=None):
         return scale * (x - root) * (1.0 + (x - root) ** 2)
 
-    def derivatives(x):
+    def derivatives(x, _):
         d = x - root
         return scale * d * (1.0 + d * d), scale * (1.0 + 3.0 * d * d), scale * 6.0 * d
 
@@ -50,21 +50,21 @@ def test_bracketing_finders_reach_the_root_to_rounding(root, scale):
 def test_vectorised_finders_solve_each_problem_on_its_own():
     targets = np.array([2.0, 3.0, 10.0, 0.5])
 
-    def fun(x):
-        return x ** 3 - targets
+    def fun(x, k=slice(None)):
+        return x ** 3 - targets[k]
 
     lo, hi = np.zeros(4), np.full(4, 3.0)
     expected = np.cbrt(targets)
     assert np.allclose(illinois(fun, lo, hi), expected, rtol=1e-15)
     assert np.allclose(bisect(fun, lo, hi, fun(lo) > 0), expected, rtol=1e-15)
-    lo, width = multisection(lambda p: p ** 3 - targets[:, None], lo, hi - lo, fun(lo) > 0, 8, 16)
+    lo, width = multisection(lambda p, k: p ** 3 - targets[k, None], lo, hi - lo, fun(lo) > 0, 8, 16)
     assert (lo <= expected).all() and (expected <= lo + width).all() and (width <= 3.0 / 8 ** 16).all()
 
 
 def test_bisection_of_a_jump_ends_at_the_jump_and_of_nan_is_nan():
-    step = bisect(lambda x: np.where(x < 0.3, 1.0, -1.0), np.array([0.0]), np.array([1.0]), np.array([True]))
+    step = bisect(lambda x, _: np.where(x < 0.3, 1.0, -1.0), np.array([0.0]), np.array([1.0]), np.array([True]))
     assert abs(step[0] - 0.3) <= 1e-15
-    nan = bisect(lambda x: np.where(x < 0.6, 1.0, np.nan), np.array([0.0]), np.array([1.0]), np.array([True]))
+    nan = bisect(lambda x, _: np.where(x < 0.6, 1.0, np.nan), np.array([0.0]), np.array([1.0]), np.array([True]))
     assert np.isnan(nan[0])
 
 

@@ -58,7 +58,7 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .splits import chain_extrema
+from ..fairness.extrema import count_extrema
 from ..checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
 from ..errors import EulerFilletError
 from .hermite import search_sizes
@@ -598,8 +598,7 @@ def g2_record(x: FloatArray, datum: FloatArray, terms: G2Terms, method: EulerMet
     exactly, build the segments (joints shared exactly) and count the extrema (None if
     unproved)."""
     unit, g = canonical_polygons(x, datum, terms, method)
-    extrema = chain_extrema([piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))],
-                            curvature_derivative_numerator)
+    (extrema,) = count_extrema([[piece for polygon in unit for piece in method.bezier_pieces(as_xy(polygon))]])
     if extrema is None:
         return None
     start, end = method.curve_ends(unit[0])[0], method.curve_ends(unit[-1])[1]

@@ -1,7 +1,7 @@
-"""G1 blends of two Euler pieces joined G2, for the data no single Euler curve solves.
+"""G1 blends of two Euler halves joined G2, for the data no single Euler curve solves.
 
 Why a single Euler curve fails (measured on random data, scripts/blend_table.py): the chord
-equation of hermite.py has a principal root for almost every datum and some n <= 20; what
+equation of reduced.py has a principal root for almost every datum and some n <= 20; what
 fails is the exact curvature test.  (1) Near-symmetric, arc-like data need an almost
 constant curvature, which a polygon with dtheta != 0 cannot give monotonically; (2) with a
 tangent against the chord (|a_S| or |a_E| > 90 deg) the principal polygon curls at an end
@@ -21,104 +21,48 @@ frame (P_S = 0, P_E = 1, a_S, a_E the tangents' angles from the chord):
       1 - l_2 exp(i a_E) h(-beta_2) = J = l_1 exp(i a_S) h(beta_1),
   two real equations linear in (l_1, l_2) for each beta_1, and the G2 condition
       f(beta_1) = kappa_u(beta_1) / l_1 - kappa_u(beta_2) / l_2 = 0,
-  solved by bracketing and bisection; l_1, l_2 > 0.  This is the (asymmetric) corner
-  fillet at the virtual corner C where the tangent lines meet; with halves of one shape
-  family it exists only for setback ratios near 1 (as for clothoid pairs).
+  the two-halves join of curves/halves.py (split_turnings) in the frame of T_S; l_1, l_2 > 0.
+  This is the (asymmetric) corner fillet at the virtual corner C where the tangent lines
+  meet; with halves of one shape family it exists only for setback ratios near 1.
 * joint (Kind.JOINT): both halves start at J with curvature 0 and tangent angle x:
       1 = exp(i x) (l_2 h(a_E - x) + l_1 h(a_S - x)),
   x is chosen where l_1 = l_2 = l (the sum points along the chord: a root in x), which
   also covers point-symmetric data, where the two terms are parallel.  The curvature is
   monotone (an inflection at J, beta_1 beta_2 < 0) or has its one extremum, 0, at J.  In
-  space (space.space_joint_splits) each half lies in the plane of T_J and its end tangent.
-* spirals (Kind.SPIRALS, hermite.spiral_splits): the principal Euler curves of the
-  sub-problems P_S T_S -> J T_J and J T_J -> P_E T_E, with T_J bisected to equal
+  space (space_splits.space_joint_splits) each half lies in the plane of T_J and its end
+  tangent.
+* spirals (Kind.SPIRALS, spirals.spiral_splits): the principal Euler curves of the
+  sub-problems P_S T_S -> J T_J and J T_J -> P_E T_E, with T_J solved for equal
   curvatures at J.
-* chain (Kind.CHAIN, hermite.chain_splits, euler_chain.py): what is left, measured on
-  the random data of scripts/blend_table.py (22 / 8 of 200 planar Bézier / B-spline data,
-  24 / 2 in space), has both tangents against the chord (|a_S|, |a_E| > 100 deg): the
-  joint split's halves would have to turn 160 ... 200 deg, more than half_limit(20)
-  (155.5 deg Bézier, 176.5 deg B-spline), and the corner split has no virtual corner.  K
-  Euler polygons with one arithmetic sequence of turning angles across the joints solve
-  them, monotone; in space the joint split's halves become chain halves (theta_1 = 0),
-  uniform, rate-stepped (2 of 400 random space data: no joint tangent fits uniform halves)
-  or turning the long way round (tangents both nearly against the chord, out of a plane).
+* chain (Kind.CHAIN, spirals.chain_splits, euler_chain.py): K Euler polygons with one
+  arithmetic sequence of turning angles across the joints; for data with both tangents
+  against the chord (|a_S|, |a_E| > 100 deg), where the joint split's halves would have to
+  turn 160 ... 200 deg, more than half_limit(20), and the corner split has no virtual
+  corner.
 
-Every result is checked as a whole: joints G2 (joint_errors), the chain's curvature with
-at most one interior extremum by the exact Bernstein test (chain_extrema), end contract
-(hermite.meets_ends).
+Every split is solved for all polygon sizes of a search at once; a candidate is judged as
+a whole (candidates.py: its curvature's extrema by the exact Bernstein test, joints G2,
+end contract).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from enum import StrEnum
-from functools import lru_cache
-from typing import Iterator, Optional, Sequence
+from typing import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ..fairness.bernstein import sign_changes
-from .euler_chain import chain_half, chain_half_end, half_last_angle
-from ..curves.halves import join_lengths
+from ..curves.halves import by_size, split_turnings
+from ..fairness.monotone import critical_turning
 from ..methods import EulerMethod
-from ..fairness.monotone import half_is_monotone
-from ..curves.segments import Segment
-from ..numerics.vectors import angle_between
+from ..numerics.roots import illinois, sign_brackets
+from .euler_chain import chain_half, chain_half_end, half_last_angle
+from .records import HalfSplit, Kind
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
-#: Grid of the free parameter (beta_1 or x) per solve.
-SPLIT_GRID = 721
-#: Bisection steps on the free parameter (to rounding).
-BISECTION_STEPS = 80
-#: Step (rad) of the scan for a half's largest monotone turning.
-HALF_STEP = np.radians(0.5)
-#: Largest curvature jump at a joint, times the chord.
-MAX_CURVATURE_GAP = 1e-7
-
-
-class Kind(StrEnum):
-    """How a blend is built: one Euler curve, or two halves with the extremum (or 0) at J."""
-
-    SINGLE = "single"
-    CORNER = "corner"
-    JOINT = "joint"
-    SPIRALS = "spirals"
-    CHAIN = "chain"
-
-
-@dataclass(slots=True)
-class Piece:
-    """One Euler piece of a blend, in path order: its polygon size n, its Euler polygon
-    (world coordinates, (n + 1, d)), edge l, theta_1 and dtheta read in path order."""
-
-    polygon_size: int
-    polygon: FloatArray
-    edge: float
-    theta1: float
-    dtheta: float
-
-
-@dataclass(slots=True)
-class HalfSplit:
-    """A solved split in the chord frame: kind, n, the pieces' signed turnings (beta_1
-    from P_S, ..., beta_K to P_E), their edges (per chord), the (first) joint J (complex in
-    the plane, a 3-vector in space), the pieces' Euler polygons in path order (complex,
-    chord frame; split_polygons for halves) and all K - 1 joints in path order (joints;
-    (J,) for two pieces)."""
-
-    kind: Kind
-    n: int
-    beta: tuple[float, ...]
-    edge: tuple[float, ...]
-    joint: complex
-    polygons: tuple[ComplexArray, ...] = ()
-    joints: tuple = ()
-
-    def __post_init__(self) -> None:
-        if not self.joints:
-            self.joints = (self.joint,)
+#: Grid of the free parameter x of the joint split per solve.
+JOINT_GRID = 721
 
 
 def half_ends(beta: FloatArray, n: int, method: EulerMethod, pieces: int = 1,
@@ -152,53 +96,30 @@ def half_polygons_signed(beta: float, n: int, method: EulerMethod, pieces: int =
     return chain_half(beta, n, pieces, method, rate)
 
 
-def _bisect(fun, lo: float, hi: float, f_lo: float) -> float:
-    """A root of fun in [lo, hi] with fun(lo) of sign f_lo (bisection to rounding)."""
-    for _ in range(BISECTION_STEPS):
-        mid = 0.5 * (lo + hi)
-        if mid in (lo, hi):
-            break
-        value = fun(mid)
-        if np.isnan(value):
-            return np.nan
-        if (value > 0.0) == (f_lo > 0.0):
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+def half_limit(n: int, method: EulerMethod) -> float:
+    """The largest |beta| up to which every half of size n passes the exact monotone test:
+    half the critical turning of the corner half (fairness.monotone, the committed table)."""
+    return 0.5 * critical_turning(n, method)
 
 
-def _corner_lengths(beta1: FloatArray, a_s: float, a_e: float, turning: float, n: int, method: EulerMethod):
-    beta2 = turning - beta1
-    h1, k1 = half_ends(beta1, n, method)
-    h2, k2 = half_ends(-beta2, n, method)
-    l1, l2 = join_lengths(np.exp(1j * a_s) * h1, np.exp(1j * a_e) * h2, 1.0)
-    return l1, l2, k1 / l1 - k2 / l2, h1
-
-
-def corner_split(a_s: float, a_e: float, turning: float, n: int, method: EulerMethod) -> Optional[HalfSplit]:
-    """The CORNER split of turning Theta (module docstring): beta_1 in (0, Theta) with
-    l_1, l_2 > 0 and f(beta_1) = 0, the root nearest the middle; None if there is none."""
+def corner_splits(a_s: float, a_e: float, turning: float, sizes: Sequence[int],
+                  method: EulerMethod) -> list[HalfSplit]:
+    """The CORNER splits of turning Theta (module docstring), one per polygon size that has
+    one: the two-halves join (halves.split_turnings) in the frame of T_S."""
     if turning == 0.0:
-        return None
-    grid = turning * np.linspace(0.0, 1.0, SPLIT_GRID)[1:-1]
-    l1, l2, f, _ = _corner_lengths(grid, a_s, a_e, turning, n, method)
-    ok = (l1 > 0.0) & (l2 > 0.0) & np.isfinite(f)
-    change = np.flatnonzero(ok[:-1] & ok[1:] & (np.sign(f[:-1]) != np.sign(f[1:])))
-    if change.size == 0:
-        return None
-    k = int(change[np.argmin(np.abs(change - SPLIT_GRID / 2))])
-
-    def fun(b: float) -> float:
-        return float(_corner_lengths(np.array([b]), a_s, a_e, turning, n, method)[2][0])
-
-    beta1 = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(f[k]))
-    l1, l2, _, h1 = _corner_lengths(np.array([beta1]), a_s, a_e, turning, n, method)
-    if not (l1[0] > 0.0 and l2[0] > 0.0):
-        return None
-    joint = complex(l1[0] * np.exp(1j * a_s) * h1[0])
-    return with_polygons(HalfSplit(Kind.CORNER, n, (beta1, turning - beta1), (float(l1[0]), float(l2[0])), joint),
-                         a_s, a_e, method)
+        return []
+    sizes = np.asarray(sizes, dtype=int)
+    beta1, l1, l2 = split_turnings(np.full(len(sizes), turning), np.exp(1j * (a_e - a_s)), np.exp(-1j * a_s), sizes,
+                                   method)
+    out = []
+    for k in np.flatnonzero(np.isfinite(beta1)):
+        n = int(sizes[k])
+        h1, _ = half_ends(np.array([beta1[k]]), n, method)
+        joint = complex(l1[k] * np.exp(1j * a_s) * h1[0])
+        split = HalfSplit(Kind.CORNER, n, (float(beta1[k]), float(turning - beta1[k])), (float(l1[k]), float(l2[k])),
+                          joint)
+        out.append(with_polygons(split, a_s, a_e, method))
+    return out
 
 
 def _joint_sum(x: FloatArray, a_s: float, a_e: float, n: int, method: EulerMethod) -> tuple[ComplexArray, ComplexArray]:
@@ -208,31 +129,42 @@ def _joint_sum(x: FloatArray, a_s: float, a_e: float, n: int, method: EulerMetho
     return np.exp(1j * x) * (h1 + h2), h1
 
 
-def joint_split(a_s: float, a_e: float, limit: float, n: int, method: EulerMethod) -> Optional[HalfSplit]:
-    """The JOINT split (module docstring) with equal edges l_1 = l_2 = l: the tangent
-    angle x at J where exp(i x) (h(a_S - x) + h(a_E - x)) points along the chord
-    (g(x) = its angle = 0, bracketed and bisected), both halves turning at most `limit`;
-    l = 1 / |that sum|.  None if there is no such x."""
-    lo, hi = max(a_s, a_e) - limit, min(a_s, a_e) + limit
-    if not lo < hi:
-        return None
-    grid = np.linspace(lo, hi, SPLIT_GRID)
-    total, _ = _joint_sum(grid, a_s, a_e, n, method)
+def joint_splits(a_s: float, a_e: float, sizes: Sequence[int], method: EulerMethod) -> list[HalfSplit]:
+    """The JOINT splits (module docstring) with equal edges l_1 = l_2 = l, one per polygon
+    size that has one: the tangent angle x at J where exp(i x) (h(a_S - x) + h(a_E - x))
+    points along the chord (g(x) = its angle = 0, bracketed on JOINT_GRID, the bracket
+    nearest the middle by grid index, refined by regula falsi), both halves turning at most
+    half_limit(n); l = 1 / |that sum|."""
+    sizes = np.asarray(sizes, dtype=int)
+    limits = np.array([half_limit(int(n), method) for n in sizes])
+    lo, hi = max(a_s, a_e) - limits, min(a_s, a_e) + limits
+    keep = lo < hi
+    sizes, lo, hi = sizes[keep], lo[keep], hi[keep]
+    if not sizes.size:
+        return []
+    grid = lo[:, None] + (hi - lo)[:, None] * np.linspace(0.0, 1.0, JOINT_GRID)
+    total = by_size(sizes, lambda rows, n: _joint_sum(grid[rows], a_s, a_e, n, method)[0])
     g = np.angle(total)
-    change = np.flatnonzero((np.sign(g[:-1]) != np.sign(g[1:])) & (np.abs(g[:-1] - g[1:]) < np.pi)
-                            & (total.real[:-1] > 0.0))
-    if change.size == 0:
-        return None
-    k = int(change[np.argmin(np.abs(change - SPLIT_GRID / 2))])
-
-    def fun(x: float) -> float:
-        return float(np.angle(_joint_sum(np.array([x]), a_s, a_e, n, method)[0][0]))
-
-    x = _bisect(fun, float(grid[k]), float(grid[k + 1]), float(g[k]))
-    total, h1 = _joint_sum(np.array([x]), a_s, a_e, n, method)
-    edge = 1.0 / abs(total[0])
-    joint = complex(edge * np.exp(1j * x) * h1[0])
-    return with_polygons(HalfSplit(Kind.JOINT, n, (x - a_s, a_e - x), (edge, edge), joint), a_s, a_e, method)
+    change = sign_brackets(g, axis=1) & (np.abs(g[:, :-1] - g[:, 1:]) < np.pi) & (total.real[:, :-1] > 0.0)
+    distance = np.where(change, np.abs(np.arange(JOINT_GRID - 1) - 0.5 * (JOINT_GRID - 2)), np.inf)
+    best = np.argmin(distance, axis=1)
+    rows = np.flatnonzero(np.isfinite(distance[np.arange(len(best)), best]))
+    if not rows.size:
+        return []
+    k = best[rows]
+    x = illinois(lambda v, i: by_size(sizes[rows[i]], lambda r, n: np.angle(_joint_sum(v[r], a_s, a_e, n, method)[0])),
+                 grid[rows, k], grid[rows, k + 1], g[rows, k], g[rows, k + 1])
+    out = []
+    for j, row in enumerate(rows):
+        n = int(sizes[row])
+        total, h1 = _joint_sum(np.array([x[j]]), a_s, a_e, n, method)
+        if not (total.real[0] > 0.0 and abs(np.angle(total[0])) < 1e-9):
+            continue
+        edge = 1.0 / abs(total[0])
+        joint = complex(edge * np.exp(1j * x[j]) * h1[0])
+        out.append(with_polygons(HalfSplit(Kind.JOINT, n, (float(x[j] - a_s), float(a_e - x[j])), (edge, edge), joint),
+                                 a_s, a_e, method))
+    return out
 
 
 def split_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod) -> tuple[ComplexArray, ComplexArray]:
@@ -254,71 +186,12 @@ def with_polygons(split: HalfSplit, a_s: float, a_e: float, method: EulerMethod)
     return split
 
 
-def euler_angles(polygon: FloatArray) -> tuple[float, float, float]:
-    """(l, theta_1, dtheta) of an Euler polygon (k, 2|3) read in path order (planar turning
-    angles; unsigned in 3D)."""
-    edges = np.diff(polygon, axis=0)
-    lengths = np.linalg.norm(edges, axis=-1)
-    if polygon.shape[-1] == 2:
-        z = edges[:, 0] + 1j * edges[:, 1]
-        theta = np.angle(z[1:] / z[:-1])
-    else:
-        cos = np.einsum("ij,ij->i", edges[1:], edges[:-1]) / (lengths[1:] * lengths[:-1])
-        theta = np.arccos(np.clip(cos, -1.0, 1.0))
-    return float(lengths.mean()), float(theta[0]), float(theta[1] - theta[0]) if len(theta) > 1 else 0.0
-
-
-def chain_extrema(bezier_pieces: Sequence[FloatArray], numerator) -> Optional[int]:
-    """Sign changes of the curvature derivative's numerator along a chain of Bézier pieces
-    joined G2 (numerator: poles -> Bernstein coefficients, monotone.py / space.py), decided
-    exactly per piece (bezier.sign_changes); None if a piece is undecided."""
-    pieces = [np.asarray(poles, dtype=float) for poles in bezier_pieces]
-    if len({piece.shape for piece in pieces}) == 1:    # one degree: all pieces at once
-        coefficients = list(numerator(np.stack(pieces)))
-    else:
-        coefficients = [numerator(piece) for piece in pieces]
-    return sign_changes(coefficients)
-
-
-def joint_errors(segments: Sequence[Segment]) -> tuple[float, float, float]:
-    """At the joints of consecutive segments: the largest point gap, tangent angle (rad)
-    and curvature jump (|kappa_a - kappa_b|, signed curvature in 2D, the curvature vectors
-    in 3D)."""
-    gap = angle = jump = 0.0
-    for a, b in zip(segments, segments[1:]):
-        _, da1, da2 = (v[0] for v in a.derivatives([a.domain[1]], 2))
-        _, db1, db2 = (v[0] for v in b.derivatives([b.domain[0]], 2))
-        gap = max(gap, float(np.linalg.norm(a.end - b.start)))
-        ua, ub = da1 / np.linalg.norm(da1), db1 / np.linalg.norm(db1)
-        angle = max(angle, angle_between(ua, ub))
-        ka = (da2 - (da2 @ ua) * ua) / (da1 @ da1)
-        kb = (db2 - (db2 @ ub) * ub) / (db1 @ db1)
-        jump = max(jump, float(np.linalg.norm(ka - kb)))
-    return gap, angle, jump
-
-
-@lru_cache(maxsize=None)
-def half_limit(n: int, method: EulerMethod) -> float:
-    """The largest |beta| (to HALF_STEP) up to which every half of size n passes the exact
-    monotone test (half_is_monotone on the corner turning 2 |beta|)."""
-    beta = np.arange(1, int(np.pi / HALF_STEP)) * HALF_STEP
-    failed = np.flatnonzero(~half_is_monotone(2.0 * beta, n, method))
-    if failed.size == 0:
-        return float(beta[-1])
-    return float(beta[failed[0] - 1]) if failed[0] > 0 else 0.0
-
-
-def split_candidates(a_s: float, a_e: float, n: int, method: EulerMethod) -> Iterator[HalfSplit]:
-    """The two-half splits of size n to try, in order: the CORNER split of the principal
-    turning Theta = a_E - a_S, the JOINT split, then both the other way round
+def half_splits(a_s: float, a_e: float, sizes: Sequence[int], method: EulerMethod) -> list[HalfSplit]:
+    """The two-half splits of the polygon sizes, in plan order: the CORNER splits of the
+    principal turning Theta = a_E - a_S, the JOINT splits, then both the other way round
     (Theta -+ 2 pi); only those whose halves turn at most half_limit(n)."""
-    limit = half_limit(n, method)
     turning = a_e - a_s
     other = turning - np.copysign(2.0 * np.pi, turning)
-    for make in (lambda: corner_split(a_s, a_e, turning, n, method),
-                 lambda: joint_split(a_s, a_e, limit, n, method),
-                 lambda: corner_split(a_s, a_e, other, n, method),
-                 lambda: joint_split(a_s, a_s + other, limit, n, method)):
-        split = make()
-        if split is not None and max(abs(split.beta[0]), abs(split.beta[1])) <= limit:
-            yield split
+    splits = (corner_splits(a_s, a_e, turning, sizes, method) + joint_splits(a_s, a_e, sizes, method)
+              + corner_splits(a_s, a_e, other, sizes, method) + joint_splits(a_s, a_s + other, sizes, method))
+    return [s for s in splits if max(abs(s.beta[0]), abs(s.beta[1])) <= half_limit(s.n, method)]

@@ -21,7 +21,8 @@ half 1), and the joint conditions
 are two linear equations for the edges (l_1, l_2) (join_lengths, Cramer's rule); the same
 curvature at J (eq. 21 / (C2)) is K_1 / l_1 = K_2 / l_2.  asymmetric.py (canonical halves
 between two lines), curved_corner.py (halves with end curvature next to curved edges) and
-blend_pieces.py (its corner split, where the target chord is 1) solve the same system.
+blends/splits.py (its corner split, where the target chord is 1) solve the same system
+(split_turnings, vectorised over problems and polygon sizes).
 """
 from __future__ import annotations
 
@@ -32,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..methods import EulerMethod
+from ..numerics.roots import illinois, sign_brackets
 from .polygon import edge_directions, polygon_from_directions
 
 FloatArray = NDArray[np.float64]
@@ -39,8 +41,6 @@ ComplexArray = NDArray[np.complex128]
 
 #: Grid of beta_1 / alpha on which the same-curvature condition is bracketed.
 SPLIT_GRID = np.linspace(0.0, 1.0, 241)[1:-1]
-#: Regula falsi (Illinois) steps at most refining its root.
-REFINE_STEPS = 100
 
 
 @lru_cache(maxsize=None)
@@ -75,68 +75,72 @@ def join_lengths(u: ArrayLike, v: ArrayLike, w: ArrayLike) -> tuple[FloatArray, 
     return (np.conj(w) * v).imag / safe, (np.conj(u) * w).imag / safe
 
 
-def _lengths(beta1: FloatArray, alpha: float, te: complex, pe: complex, n: int, method: EulerMethod,
-             theta: tuple[float, float]):
-    """(l_1, l_2, K_1, K_2) of the joint condition for each beta_1 (the frame of P_S = 0, T_S = 1)."""
-    _, a1, k1 = euler_half(beta1, n, method, theta[0])
-    _, a2, k2 = euler_half(alpha - beta1, n, method, theta[1])
-    l1, l2 = join_lengths(a1, te * np.conj(a2), pe)
+def _lengths(beta1: FloatArray, alpha: FloatArray, te: ComplexArray, pe: ComplexArray, n: int,
+             method: EulerMethod, theta: FloatArray):
+    """(l_1, l_2, K_1, K_2) of the joint condition for each beta_1 (..., G) of the problems
+    (alpha, te, pe (...,), theta (..., 2)), in the frame of P_S = 0, T_S = 1."""
+    _, a1, k1 = euler_half(beta1, n, method, theta[..., 0, None])
+    _, a2, k2 = euler_half(alpha[..., None] - beta1, n, method, theta[..., 1, None])
+    l1, l2 = join_lengths(a1, te[..., None] * np.conj(a2), pe[..., None])
     return l1, l2, k1, k2
+
+
+def by_size(sizes: NDArray[np.int_], fun) -> NDArray:
+    """fun(rows, n) evaluated per distinct n of sizes (rows: the indices with that n),
+    gathered in the order of sizes (along the first axis)."""
+    out = None
+    for n in np.unique(sizes):
+        rows = np.flatnonzero(sizes == n)
+        value = np.asarray(fun(rows, int(n)))
+        if out is None:
+            out = np.empty((len(sizes),) + value.shape[1:], dtype=value.dtype)
+        out[rows] = value
+    return out
+
+
+def split_turnings(alpha: ArrayLike, te: ArrayLike, pe: ArrayLike, sizes: ArrayLike, method: EulerMethod,
+                   theta: ArrayLike = (0.0, 0.0)) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Two halves joined G2 for each of several problems (vectorised over problems, each of
+    its own polygon size): in the frame P_S = 0, T_S = 1, from P_S to ``pe`` (complex)
+    arriving along ``te``, turning alpha in all: half 1 turns beta_1, half 2 alpha - beta_1,
+    with the first turning angles ``theta`` (..., 2).  The root (beta_1, l_1, l_2) of the
+    same-point condition (join_lengths) and the same-curvature condition
+    g(beta_1) = K_1 l_2 - K_2 l_1 = 0 with l_1, l_2 > 0, bracketed on SPLIT_GRID (the
+    bracket nearest the bisector beta_1 = alpha / 2, by grid index) and refined by regula
+    falsi (numerics.roots.illinois); NaN where there is none."""
+    alpha, te, pe, sizes = (np.atleast_1d(np.asarray(v)) for v in np.broadcast_arrays(
+        np.asarray(alpha, dtype=float), np.asarray(te, dtype=complex), np.asarray(pe, dtype=complex),
+        np.asarray(sizes, dtype=int)))
+    theta = np.broadcast_to(np.asarray(theta, dtype=float), alpha.shape + (2,))
+    grid = alpha[:, None] * SPLIT_GRID
+
+    def gap(rows: NDArray[np.int_], n: int, beta: FloatArray) -> FloatArray:
+        l1, l2, k1, k2 = _lengths(beta, alpha[rows], te[rows], pe[rows], n, method, theta[rows])
+        return np.where((l1 > 0.0) & (l2 > 0.0), k1 * l2 - k2 * l1, np.nan)
+
+    with np.errstate(invalid="ignore"):
+        g = by_size(sizes, lambda rows, n: gap(rows, n, grid[rows]))
+    change = sign_brackets(g, axis=1)
+    distance = np.where(change, np.abs(np.arange(change.shape[1]) - 0.5 * (change.shape[1] - 1)), np.inf)
+    best = np.argmin(distance, axis=1)
+    found = np.isfinite(distance[np.arange(len(best)), best])
+    beta1 = np.full(alpha.shape, np.nan)
+    rows = np.flatnonzero(found)
+    if rows.size:
+        k = best[rows]
+        a, b, f_a, f_b = grid[rows, k], grid[rows, k + 1], g[rows, k], g[rows, k + 1]
+        up = a <= b                                   # the grid runs downwards for alpha < 0
+        beta1[rows] = illinois(lambda x, i: by_size(sizes[rows[i]], lambda r, n: gap(rows[i[r]], n, x[r, None])[:, 0]),
+                               np.where(up, a, b), np.where(up, b, a), np.where(up, f_a, f_b), np.where(up, f_b, f_a))
+    with np.errstate(invalid="ignore"):
+        l1, l2 = by_size(sizes, lambda r, n: np.stack(_lengths(beta1[r, None], alpha[r], te[r], pe[r], n, method,
+                                                              theta[r])[:2], axis=-1)[:, 0]).T
+    ok = found & (l1 > 0.0) & (l2 > 0.0)
+    return np.where(ok, beta1, np.nan), np.where(ok, l1, np.nan), np.where(ok, l2, np.nan)
 
 
 def split_turning(alpha: float, te: complex, pe: complex, n: int, method: EulerMethod,
                   theta: tuple[float, float] = (0.0, 0.0)) -> Optional[tuple[float, float, float]]:
-    """Two halves of polygon size n joined G2 in the frame P_S = 0, T_S = 1, from P_S to
-    ``pe`` (complex) arriving along ``te``, turning alpha > 0 in all: half 1 turns beta_1,
-    half 2 alpha - beta_1, with the first turning angles ``theta``.  The root (beta_1, l_1,
-    l_2) of the same-point condition (join_lengths) and the same-curvature condition
-    g(beta_1) = K_1 l_2 - K_2 l_1 = 0 with l_1, l_2 > 0, bracketed on SPLIT_GRID (the root
-    nearest the bisector beta_1 = alpha / 2) and refined by regula falsi; None if there is none.
-    (blend_pieces.corner_split(a_S, a_E, Theta, n, method) is this with alpha = Theta,
-    pe = exp(-i a_S), te = exp(i (a_E - a_S)), theta = (0, 0): its chord frame turned by
-    -a_S; the same beta_1, l_1, l_2.)"""
-    beta = alpha * SPLIT_GRID
-    l1, l2, k1, k2 = _lengths(beta, alpha, te, pe, n, method, theta)
-    valid = (l1 > 0) & (l2 > 0)
-    g = np.where(valid, k1 * l2 - k2 * l1, np.nan)
-    change = np.flatnonzero(valid[:-1] & valid[1:] & (np.sign(g[:-1]) != np.sign(g[1:])))
-    if len(change) == 0:
-        return None
-    best = change[np.argmin(np.abs(beta[change] - 0.5 * alpha))]      # the root nearest the bisector
-    beta1 = _refine(lambda b: _gap(b, alpha, te, pe, n, method, theta), beta[best], beta[best + 1], g[best],
-                    g[best + 1])
-    l1, l2, _, _ = _lengths(np.array([beta1]), alpha, te, pe, n, method, theta)
-    return beta1, float(l1[0]), float(l2[0])
-
-
-def _gap(beta1: float, alpha: float, te: complex, pe: complex, n: int, method: EulerMethod,
-         theta: tuple[float, float]) -> float:
-    """The same-curvature condition's K_1 l_2 - K_2 l_1 at one beta_1."""
-    l1, l2, k1, k2 = _lengths(np.array([beta1]), alpha, te, pe, n, method, theta)
-    return float(k1[0] * l2[0] - k2[0] * l1[0])
-
-
-def _refine(g, lo: float, hi: float, g_lo: float, g_hi: float) -> float:
-    """A root of g in the bracket [lo, hi] (signs of g_lo, g_hi differ): regula falsi with the
-    Illinois step (the kept end's value halved when it is kept twice), until the bracket or
-    the step reaches the float resolution."""
-    side, mid = 0, lo
-    for _ in range(REFINE_STEPS):
-        previous = mid
-        mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-        if not lo < mid < hi:
-            mid = 0.5 * (lo + hi)
-        g_mid = g(mid)
-        if g_mid == 0.0 or hi - lo <= 4.0 * np.finfo(float).eps * hi or mid == previous:
-            return mid
-        if np.sign(g_mid) == np.sign(g_lo):
-            lo, g_lo = mid, g_mid
-            if side == -1:
-                g_hi *= 0.5
-            side = -1
-        else:
-            hi, g_hi = mid, g_mid
-            if side == 1:
-                g_lo *= 0.5
-            side = 1
-    return mid
+    """split_turnings for one problem: (beta_1, l_1, l_2), or None if there is no root."""
+    beta1, l1, l2 = split_turnings(alpha, te, pe, n, method, theta)
+    return None if np.isnan(beta1[0]) else (float(beta1[0]), float(l1[0]), float(l2[0]))

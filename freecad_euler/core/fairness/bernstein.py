@@ -59,9 +59,9 @@ def halving_maps(degree: int) -> tuple[FloatArray, FloatArray]:
 
 def _signs(coefs: FloatArray, tol: FloatArray) -> tuple[NDArray[np.int_], NDArray[np.int_], NDArray[np.int_],
                                                          NDArray[np.bool_]]:
-    """Per row: sign changes among the coefficients that count, their first and last sign
-    (0 if none counts), and whether any counts."""
-    signs = np.where(np.abs(coefs) > tol[:, None], np.sign(coefs), 0.0).astype(int)
+    """Per row: sign changes among the coefficients that count (|c| > tol, per coefficient),
+    their first and last sign (0 if none counts), and whether any counts."""
+    signs = np.where(np.abs(coefs) > tol, np.sign(coefs), 0.0).astype(int)
     counts = signs != 0
     index = np.where(counts, np.arange(signs.shape[1]), 0)
     filled = np.take_along_axis(signs, np.maximum.accumulate(index, axis=1), axis=1)
@@ -73,16 +73,18 @@ def _signs(coefs: FloatArray, tol: FloatArray) -> tuple[NDArray[np.int_], NDArra
 def sign_sequences(coefs: ArrayLike, tol: ArrayLike = 0.0) -> list[Optional[list[int]]]:
     """The sign sequence of each row of Bernstein coefficients (K, d + 1) on [0, 1], or None
     where undecided (module docstring): the end signs of its pieces in order ([] for a row
-    within tol of zero).  tol: per row, or one for all."""
+    within tol of zero).  tol: one for all, per row (K,), or per coefficient (K, d + 1) --
+    then the Bernstein coefficients of a non-negative bound, subdivided with the row."""
     coefs = np.atleast_2d(np.asarray(coefs, dtype=float))
     rows = len(coefs)
-    tol = np.broadcast_to(np.asarray(tol, dtype=float), (rows,))
+    tol = np.asarray(tol, dtype=float)
+    tol = np.array(np.broadcast_to(tol[:, None] if tol.ndim == 1 else tol, coefs.shape))
     left, right = halving_maps(coefs.shape[1] - 1)
     found: list[list[tuple[float, int, int]]] = [[] for _ in range(rows)]
     undecided = np.zeros(rows, dtype=bool)
-    pieces, owner, position = coefs, np.arange(rows), np.zeros(rows)
+    pieces, bounds, owner, position = coefs, tol, np.arange(rows), np.zeros(rows)
     for depth in range(SUBDIVISION_DEPTH + 1):
-        changes, first, last, any_sign = _signs(pieces, tol[owner])
+        changes, first, last, any_sign = _signs(pieces, bounds)
         settled = changes <= 1
         for k in np.flatnonzero(settled & any_sign):
             found[owner[k]].append((float(position[k]), int(first[k]), int(last[k])))
@@ -92,8 +94,9 @@ def sign_sequences(coefs: ArrayLike, tol: ArrayLike = 0.0) -> list[Optional[list
         if depth == SUBDIVISION_DEPTH:
             undecided[owner[split]] = True
             break
-        pieces = pieces[split]
+        pieces, bounds = pieces[split], bounds[split]
         pieces = np.concatenate([pieces @ left.T, pieces @ right.T])
+        bounds = np.concatenate([bounds @ left.T, bounds @ right.T])
         owner = np.concatenate([owner[split], owner[split]])
         step = 0.5 ** (depth + 1)
         position = np.concatenate([position[split], position[split] + step])

@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..curves.bezier import bernstein_basis, bezier_derivative
-from .extrema import Curve, batched
+from .batch import Curve, batched
 
 FloatArray = NDArray[np.float64]
 

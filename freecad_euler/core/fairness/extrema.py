@@ -11,10 +11,10 @@ derivative along a curve of Bézier pieces joined with continuous curvature (doc
 
 Both are built exactly in Bernstein form; their sign changes along the curve
 (bernstein.sign_sequences) are the curvature's interior extrema.  Coefficients below MARGIN
-times the largest |coefficient| along the whole curve count as zero: a stretch where the
-curvature is constant to that margin has no slope, so rounding never adds or removes an
-extremum there, and an extremum count is the same on every machine.  A curve is monotone
-when the count is 0.
+times the magnitudes they are computed from (numerator_bound: their rounding is about eps
+times those) count as zero: a stretch where the curvature changes by less than that margin has no slope,
+so rounding never adds or removes an extremum there, and an extremum count is the same on
+every machine.  A curve is monotone when the count is 0.
 
 >>> import numpy as np
 >>> from freecad_euler.core.methods import BEZIER
@@ -27,20 +27,20 @@ when the count is 0.
 """
 from __future__ import annotations
 
-from typing import Callable, Optional, Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..curves.bezier import bernstein_cross, bernstein_dot, bernstein_product, bezier_derivative
+from .batch import Curve, batched
 from .bernstein import count_changes, sign_sequences
 from .monotone import curvature_derivative_numerator
 
 FloatArray = NDArray[np.float64]
-Curve = Sequence[FloatArray]
 
-#: Coefficients of the numerator below this times its largest |coefficient| along the curve
-#: count as zero (the margin of every extremum count and monotonicity test of the solvers).
+#: Coefficients of the numerator below this times the magnitudes they are computed from count
+#: as zero (the margin of every extremum count and monotonicity test of the solvers).
 MARGIN = 1e-10
 
 
@@ -59,46 +59,40 @@ def numerator(poles: FloatArray) -> FloatArray:
     return curvature_derivative_numerator(poles) if poles.shape[-1] == 2 else squared_curvature_numerator(poles)
 
 
-def batched(curves: Sequence[Curve], fun: Callable[[FloatArray], FloatArray]) -> list[list[FloatArray]]:
-    """fun applied to every piece of every curve, the pieces of one shape stacked into one
-    call: [[fun(piece) for piece in curve] for curve in curves]."""
-    groups: dict[tuple[int, ...], list[tuple[int, int]]] = {}
-    pieces = [[np.asarray(p, dtype=float) for p in curve] for curve in curves]
-    for i, curve in enumerate(pieces):
-        for j, piece in enumerate(curve):
-            groups.setdefault(piece.shape, []).append((i, j))
-    out: list[list] = [[None] * len(curve) for curve in pieces]
-    for members in groups.values():
-        values = fun(np.stack([pieces[i][j] for i, j in members]))
-        for (i, j), value in zip(members, values):
-            out[i][j] = value
-    return out
+def numerator_bound(poles: FloatArray) -> FloatArray:
+    """Bernstein coefficients of a bound of the magnitudes numerator() adds up for Bézier
+    poles (..., m + 1, 2 | 3): the same products taken of absolute values, so that the
+    rounding of numerator()'s coefficient k is about eps times coefficient k of this."""
+    d1, d2, d3 = (np.abs(bezier_derivative(np.asarray(poles, dtype=float), k)) for k in (1, 2, 3))
+
+    def cross(a: FloatArray, b: FloatArray) -> FloatArray:
+        """|a x b| componentwise bound: a_j b_k + a_k b_j of absolute values."""
+        pairs = ((0, 1),) if a.shape[-1] == 2 else ((1, 2), (2, 0), (0, 1))
+        parts = [bernstein_product(a[..., j], b[..., k]) + bernstein_product(a[..., k], b[..., j]) for j, k in pairs]
+        return parts[0] if a.shape[-1] == 2 else np.stack(parts, axis=-1)
+
+    if d1.shape[-1] == 2:
+        return (bernstein_product(cross(d1, d3), bernstein_dot(d1, d1))
+                + 3.0 * bernstein_product(cross(d1, d2), bernstein_dot(d1, d2)))
+    c12, c13 = cross(d1, d2), cross(d1, d3)
+    return (2.0 * bernstein_product(bernstein_dot(c12, c13), bernstein_dot(d1, d1))
+            + 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2)))
 
 
-def piece_signs(curves: Sequence[Curve], margin: float = MARGIN) -> list[Optional[list[Optional[list[int]]]]]:
+def piece_signs(curves: Sequence[Curve], margin: float = MARGIN) -> list[list[Optional[list[int]]]]:
     """Per curve, the sign sequence of the numerator on each of its pieces (None where a
-    piece is undecided), coefficients below margin times the curve's largest counted as 0."""
-    rows = batched(curves, numerator)
-    out = []
-    flat, owners = [], []
-    for i, curve_rows in enumerate(rows):
-        scale = max((float(np.abs(r).max(initial=0.0)) for r in curve_rows), default=0.0)
-        for r in curve_rows:
-            flat.append(r)
-            owners.append(margin * scale)
-    by_length: dict[int, list[int]] = {}
-    for k, r in enumerate(flat):
-        by_length.setdefault(len(r), []).append(k)
-    signs: list[Optional[list[int]]] = [None] * len(flat)
+    piece is undecided), a coefficient below margin times its bound (numerator_bound)
+    counted as 0."""
+    rows = batched(curves, lambda poles: np.stack([numerator(poles), numerator_bound(poles)], axis=1))
+    flat = [(i, j) for i, curve_rows in enumerate(rows) for j in range(len(curve_rows))]
+    by_length: dict[int, list[tuple[int, int]]] = {}
+    for i, j in flat:
+        by_length.setdefault(rows[i][j].shape[-1], []).append((i, j))
+    signs: dict[tuple[int, int], Optional[list[int]]] = {}
     for members in by_length.values():
-        for k, s in zip(members, sign_sequences(np.stack([flat[k] for k in members]),
-                                                np.array([owners[k] for k in members]))):
-            signs[k] = s
-    position = 0
-    for curve_rows in rows:
-        out.append(signs[position:position + len(curve_rows)])
-        position += len(curve_rows)
-    return out
+        block = np.stack([rows[i][j] for i, j in members])
+        signs.update(zip(members, sign_sequences(block[:, 0], margin * block[:, 1])))
+    return [[signs[(i, j)] for j in range(len(curve_rows))] for i, curve_rows in enumerate(rows)]
 
 
 def count_extrema(curves: Sequence[Curve], margin: float = MARGIN) -> list[Optional[int]]:

@@ -145,9 +145,9 @@ def _critical_angle(n: int, method: EulerMethod, start: float, upper: float) -> 
         accepted, rejected = float(grid[failed[0] - 1]), float(grid[failed[0]])
     # bisection on the test (+1 accepted, -1 rejected) until the bracket is ANGLE_RESOLUTION wide
     steps = max(int(np.ceil(np.log2((rejected - accepted) / ANGLE_RESOLUTION))), 0)
-    low, _, _ = bisection(lambda a: np.where(half_is_monotone(a, n, method), 1.0, -1.0), accepted, rejected, True,
+    low, _, _ = bisection(lambda a, _: np.where(half_is_monotone(a, n, method), 1.0, -1.0), accepted, rejected, True,
                           steps)
-    return float(low)
+    return float(low[0])
 
 
 @lru_cache(maxsize=None)

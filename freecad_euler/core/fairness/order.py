@@ -1,25 +1,30 @@
 """The fairness order of the searching solvers and the record of what they tried
 (docs/method.md §5).
 
-A solver's plan lists its candidate configurations in a fixed order (their *position*).
-Every candidate it tries becomes an Attempt: what it was, its outcome and, where it was
-built, its metrics -- the proved number of interior curvature extrema, the bending energy
-times the chord and kappa_max times the chord (fairness.energy, in the unit-chord frame).
-Of the solved ones the solver returns the first by the key
+A solver's plan lists its candidate configurations in a fixed order (their *position*:
+within a stage, the smaller polygon sizes first).  Every candidate it tries becomes an
+Attempt: what it was, its outcome and, where it was built, its metrics -- the proved number
+of interior curvature extrema, the bending energy times the chord and kappa_max times the
+chord (fairness.energy, in the unit-chord frame).  Of the solved ones the solver returns
 
-    (stage, extrema, energy rounded to ENERGY_DIGITS significant digits, position):
+1. those of the fewest Euler pieces (the plan's stage),
+2. of those, the ones with the fewest interior curvature extrema,
+3. of those, the ones whose energy is within ENERGY_TOLERANCE (relative) of the least,
+4. of those, the first in the plan.
 
-fewest Euler pieces (the plan's stage), then fewest interior curvature extrema, then the
-least bending energy, then the earliest in the plan.  Energies that agree to
-ENERGY_DIGITS digits (far below what the solvers' own precision separates, far above the
-rounding of the metric) are a tie, broken by the position, which rounding cannot change.
-Fillets, whose candidates all have one extremum and two halves, use the key with the
-energy left out (their plan's order is Algorithm 1's: the smallest polygon sizes first).
+Step 3 makes energies that agree to 0.1 % a tie, broken by the position, which rounding
+cannot change: the energy of an Euler curve falls by about 1e-4 per unit of n as n grows,
+so without it the least energy would be at the largest polygon size nearly always (degree
+20 for an Euler Bézier blend), for a gain no measure resolves; with it the simplest of the
+fairest is returned.  A candidate's membership in the tie can only change where its energy
+lies within rounding (~1e-13) of the tolerance's edge.  Fillets, whose candidates all have
+one extremum and two halves, leave the energy out (with_energy=False: the plan's order is
+Algorithm 1's, the smallest polygon sizes first).
 
 >>> attempts = [Attempt("n = 4", Outcome.TOO_MANY_EXTREMA, extrema=2),
-...             Attempt("n = 5", Outcome.SOLVED, 1, 0, 12.000000001, 3.1),
+...             Attempt("n = 5", Outcome.SOLVED, 1, 0, 12.01, 3.1),
 ...             Attempt("n = 6", Outcome.SOLVED, 1, 0, 12.0, 3.0)]
->>> fairest(attempts)          # 12.000000001 and 12.0 tie: the earlier one
+>>> fairest(attempts)          # 12.01 and 12.0 agree to 0.1 %: the earlier one
 1
 >>> str(attempts[0])
 'n = 4: too-many-extrema (2 extrema)'
@@ -30,10 +35,8 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Optional, Sequence
 
-import numpy as np
-
-#: Significant digits of the energy in the fairness key.
-ENERGY_DIGITS = 8
+#: Energies within this (relative) of the least count as a tie (module docstring, step 3).
+ENERGY_TOLERANCE = 1e-3
 
 
 class Outcome(StrEnum):
@@ -76,21 +79,18 @@ class Attempt:
         return f"{self.what}: {self.outcome}" + (f" ({', '.join(metrics)})" if metrics else "")
 
 
-def rounded(energy: float, digits: int = ENERGY_DIGITS) -> float:
-    """The energy to `digits` significant digits (the fairness key's grid)."""
-    return float(f"{energy:.{digits - 1}e}") if np.isfinite(energy) else float("inf")
-
-
-def fairness_key(attempt: Attempt, position: int, with_energy: bool = True) -> tuple:
-    """(stage, extrema, rounded energy, position) of a solved attempt (module docstring)."""
-    energy = rounded(attempt.energy) if with_energy and attempt.energy is not None else 0.0
-    return attempt.stage, attempt.extrema if attempt.extrema is not None else 0, energy, position
-
-
-def fairest(attempts: Sequence[Attempt], with_energy: bool = True) -> Optional[int]:
-    """Index of the solved attempt the fairness order puts first, or None."""
-    keys = [(fairness_key(a, k, with_energy), k) for k, a in enumerate(attempts) if a.outcome is Outcome.SOLVED]
-    return min(keys)[1] if keys else None
+def fairest(attempts: Sequence[Attempt], with_energy: bool = True,
+            tolerance: float = ENERGY_TOLERANCE) -> Optional[int]:
+    """Index of the solved attempt the fairness order puts first (module docstring), or None."""
+    solved = [(k, a) for k, a in enumerate(attempts) if a.outcome is Outcome.SOLVED]
+    if not solved:
+        return None
+    best = min((a.stage, a.extrema or 0) for _, a in solved)
+    solved = [(k, a) for k, a in solved if (a.stage, a.extrema or 0) == best]
+    if with_energy:
+        least = min(a.energy for _, a in solved)
+        solved = [(k, a) for k, a in solved if a.energy <= least * (1.0 + tolerance)]
+    return solved[0][0]
 
 
 def summary(attempts: Sequence[Attempt], last: int = 3) -> str:

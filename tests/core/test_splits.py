@@ -1,4 +1,4 @@
-"""G1 blends of one Euler curve or two Euler pieces joined G2 (core/blend_pieces.py): the
+"""G1 blends of one Euler curve or two Euler pieces joined G2 (core/blends/splits.py): the
 contract of every accepted blend, and how many of the valid data are solved."""
 import numpy as np
 import pytest
@@ -6,11 +6,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d
-from freecad_euler.core.blends.splits import Kind, corner_split, half_ends, joint_errors, joint_split
+from freecad_euler.core.blends.records import Kind, joint_errors
+from freecad_euler.core.blends.splits import corner_splits, half_ends, joint_splits
 from freecad_euler.core.methods import METHODS, method_of
 from blend_checks import check_blend, euler_polygon_errors
 
-pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+pytestmark = pytest.mark.filterwarnings("error")
 
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 NAMES = [m.name for m in METHODS]
@@ -151,7 +152,7 @@ def test_corner_split_matches_curvature_at_the_joint(method):
     """f(beta_1) = kappa_u(beta_1)/l_1 - kappa_u(beta_2)/l_2 = 0 at the split found, and
     both halves reach J (the two linear equations)."""
     a_s, a_e = 0.7, -0.8
-    split = corner_split(a_s, a_e, a_e - a_s, 8, method)
+    (split,) = corner_splits(a_s, a_e, a_e - a_s, [8], method)
     (b1, b2), (l1, l2) = split.beta, split.edge
     h1, k1 = half_ends(np.array([b1]), 8, method)
     h2, k2 = half_ends(np.array([-b2]), 8, method)
@@ -165,7 +166,7 @@ def test_corner_split_matches_curvature_at_the_joint(method):
 def test_joint_split_is_an_inflection_for_s_data(method):
     """S data (both tangents on one side of the chord): the halves meet at J with curvature
     0 and turn opposite ways, so the signed curvature is monotone."""
-    split = joint_split(0.5, 0.5, np.pi / 2, 8, method)
+    (split,) = joint_splits(0.5, 0.5, [8], method)
     assert split.beta[0] * split.beta[1] < 0.0
     assert split.edge[0] == pytest.approx(split.edge[1], rel=1e-9)
     data = (np.zeros(2), unit([np.cos(0.5), np.sin(0.5)]), np.array([1.0, 0.0]), unit([np.cos(0.5), np.sin(0.5)]))
