@@ -27,7 +27,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d  # noqa: E402
-from freecad_euler.core.blends.splits import Kind  # noqa: E402
+from freecad_euler.core.blends.records import Kind  # noqa: E402
 
 ELEVATIONS = (0, 10, 20, 30, 45, 60, 75)
 TURNINGS = (15, 30, 60, 90, 120, 150, 180)

@@ -2,7 +2,7 @@
 # The test suites (core, App, GUI) on every FreeCAD version the project supports.
 #
 #   scripts/run_tests.sh local [SUITE...]
-#                                core, app and gui (or the ones named) with this
+#                                core, app, report and gui (or the ones named) with this
 #                                machine's FreeCAD
 #   scripts/run_tests.sh all     the same on the host (Debian 12: FreeCAD 0.20), then
 #                                inside the Debian roots of $FREECAD_ROOTS (trixie:
@@ -61,18 +61,19 @@ run_suite() {
     "$(freecad_version)" "$name" "$status" "$passed" "$failed" "$skipped" "$errors" "$rc" >>"$results"
 }
 
-# local_suites RESULTS [SUITE...]: core, app, gui (default: all three) here.
+# local_suites RESULTS [SUITE...]: core, app, report, gui (default: all four) here; report:
+# the golden tests of the generated docs and data (tests/report).
 local_suites() {
   local results=$1; shift
   local suites=("$@")
-  [ ${#suites[@]} -ne 0 ] || suites=(core app gui)
+  [ ${#suites[@]} -ne 0 ] || suites=(core app report gui)
   : >"$results"
   for suite in "${suites[@]}"; do
     case "$suite" in
-      core|app) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
+      core|app|report) run_suite "$suite" "$results" $PYTEST "tests/$suite" ;;
       gui) run_suite gui "$results" timeout --kill-after=20 "$GUI_TIMEOUT" \
              bash -c "$XVFB_RUN \"\$0\" \"\$1\"" "$FREECAD" "$ROOT/tests/gui/run_gui_tests.py" ;;
-      *) echo "unknown suite '$suite' (core, app or gui)" >&2; return 2 ;;
+      *) echo "unknown suite '$suite' (core, app, report or gui)" >&2; return 2 ;;
     esac
   done
   cat "$results"

@@ -11,13 +11,22 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, corner_fillet, fillet_polyline
-from freecad_euler.core.fillets.asymmetric import pair_order, pair_ratio, reachable_range, split_interval
+from freecad_euler.core.errors import NoSolutionError
+from freecad_euler.core.fairness.order import Outcome
+from freecad_euler.core.fillets.asymmetric import (
+    AsymmetricCorner,
+    pair_order,
+    pair_ranges,
+    pair_ratio,
+    reachable_range,
+    split_interval,
+)
 from freecad_euler.core.curves.bspline import insert_knot
 from freecad_euler.core.methods import METHODS, method_of
 from freecad_euler.core.fairness.monotone import curvature_is_monotone
 from fillet_checks import angle_between, corner_pieces, unit
 
-pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+pytestmark = pytest.mark.filterwarnings("error")
 
 #: Share of the reachable range left out at each end in the random cases: where a limit is
 #: a half shrinking to nothing, ratios closer to it need halves floating point cannot resolve.
@@ -164,7 +173,7 @@ def test_ratios_beyond_the_range_are_refused(method, degrees):
 
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
 def test_ratio_is_monotone_on_every_pair(method):
-    """Eq. 22 falls with gamma_a on every pair's interval (eq. 23): what the bisection relies on."""
+    """Eq. 22 falls with beta_a on every pair's interval (eq. 23): what the regula falsi relies on."""
     m = method_of(method)
     checked = 0
     for degrees in (20, 60, 100, 140, 175):
@@ -288,3 +297,28 @@ def test_ratio_at_the_very_end_of_the_range_is_refused_by_name(method):
         corner_fillet(a, b, c, setback=(1.0, high[0] - 1e-9 * (high[0] - low[0])), method=method)
     fillet = corner_fillet(a, b, c, setback=(1.0, high[0] - 1e-2 * (high[0] - low[0])), method=method)
     assert fillet.setback_out == pytest.approx(high[0] - 1e-2 * (high[0] - low[0]), rel=1e-15)
+
+
+@pytest.mark.parametrize("method", ["bezier", "bspline"])
+def test_the_pair_is_the_first_whose_range_holds_the_ratio_and_rounding_cannot_move_it(method):
+    """AsymmetricCorner.choose takes the first pair of eq. 23 whose range holds the ratio,
+    PAIR_MARGIN away from its ends: ratios within rounding of a pair's end (and either side
+    of it) take the same pair; the attempts list the pairs before it, refused with their
+    ranges; a ratio out of every range is a NoSolutionError naming the corner."""
+    solver = AsymmetricCorner(method)
+    alpha = np.radians(np.array([40.0, 100.0, 160.0]))
+    for k, a in enumerate(alpha):
+        low, high = pair_ranges(alpha[k:k + 1], pair_order(20, None), method_of(method))
+        inner = int(np.nanargmin(high[0]))            # a pair whose range ends inside the reachable one
+        edge = high[0, inner]
+        choices = {tuple(int(v[0]) for v in solver.choose(alpha[k:k + 1], np.array([edge * (1 + s)]), [1], 20))
+                   for s in (-1e-14, 0.0, 1e-14)}
+        assert len(choices) == 1 and choices != {pair_order(20, None)[inner]}
+        ratio = 0.5 * (1.0 + edge)
+        attempts = solver.attempts(float(a), ratio, 20)
+        chosen = tuple(int(v[0]) for v in solver.choose(alpha[k:k + 1], np.array([ratio]), [1], 20))
+        assert attempts[-1].outcome is Outcome.SOLVED and attempts[-1].what.endswith(str(chosen))
+        assert all(x.outcome is not Outcome.SOLVED for x in attempts[:-1])
+    with pytest.raises(NoSolutionError, match="corner 3: setback ratio") as info:
+        solver.choose(np.array([np.radians(90.0)]), np.array([40.0]), [3], 60)
+    assert info.value.attempts

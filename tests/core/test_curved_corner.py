@@ -1,5 +1,7 @@
 """Corners next to arcs: G2 at both ends and at the join, one curvature extremum; chains of
 lines and arcs rounded by fillet_chain."""
+import ast
+
 import numpy as np
 import pytest
 
@@ -210,7 +212,8 @@ def test_bspline_method_next_to_an_arc_is_one_cubic(radius, side):
         assert np.allclose(p, q, atol=1e-12) and np.linalg.norm(t - u) <= 1e-9 and abs(k - c) <= 1e-8
     assert extrema([segment]) == 1
     sampled = np.abs(segment.curvature(segment.parameters(20001))).max()
-    assert corner.max_curvature == pytest.approx(sampled, rel=1e-6) and corner.max_curvature >= sampled
+    # the peak may sit at a knot, where kappa has a kink: 20001 samples miss it by up to ~1e-5
+    assert corner.max_curvature == pytest.approx(sampled, rel=1e-4) and corner.max_curvature >= sampled
     assert curvature_extremum(segment)[1] == corner.max_curvature
 
 
@@ -227,3 +230,40 @@ def test_fillets_next_to_curves_may_meet_exactly():
     fillets = [p for p in result.pieces if isinstance(p, Segment) and p.corner is not None]
     for side in ([10.0, 2.5], [0.0, 2.5]):       # where the fillets meet on the sides
         assert sum(np.allclose(f.poles[0], side) or np.allclose(f.poles[-1], side) for f in fillets) == 2
+
+
+@pytest.mark.parametrize("method", ["bezier", "bspline"])
+def test_the_solver_records_what_it_tried_and_takes_the_first_fair_size(method):
+    """CurvedCornerSolver: every size tried is an attempt; the Bézier halves are the first
+    fair ones in Algorithm 1's order (smallest n first), the B-spline's one cubic the fairest
+    (least energy) of those with exactly one curvature extremum."""
+    from freecad_euler.core.fairness.order import Outcome, fairest
+    from freecad_euler.core.fillets.curved_corner import CurvedCornerSolver
+
+    data = line_then_arc(2.0, 1.0)
+    corner = CurvedCornerSolver(method).solve(*data)
+    solved = [a for a in corner.attempts if a.outcome is Outcome.SOLVED]
+    assert solved and all(a.extrema == 1 for a in solved)
+    if len(corner.segments) == 2:
+        halves = [a for a in corner.attempts if a.stage == 2]
+        assert halves[-1].outcome is Outcome.SOLVED and all(a.outcome is not Outcome.SOLVED for a in halves[:-1])
+        assert halves[-1].what.endswith(f"n = {corner.polygon_size}")
+        assert_g2_corner(corner, *data)
+    else:
+        ones = [a for a in corner.attempts if a.stage == 1]
+        best = ones[fairest(ones)]
+        sizes = ast.literal_eval(best.what.removeprefix("one curve on runs "))
+        assert max(sizes) == corner.polygon_size
+        assert all(a.energy >= best.energy / (1 + 1e-3) for a in ones if a.outcome is Outcome.SOLVED)
+
+
+def test_a_fillet_does_not_depend_on_the_blends():
+    """The corner next to curves shares the one-cubic G2 solve with the G2 blend through
+    curves/ (g2_runs, g2_homotopy), not by importing the blend solver."""
+    from pathlib import Path
+
+    import freecad_euler.core.fillets.curved_corner as module
+
+    tree = ast.parse(Path(module.__file__).read_text(encoding="utf-8"))
+    sources = [node.module or "" for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)]
+    assert sources and not any("blends" in source for source in sources)

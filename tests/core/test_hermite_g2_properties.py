@@ -1,5 +1,7 @@
 """Planar G2 Hermite Euler blends (core.hermite_g2): the contract on every returned blend,
 checked independently of the solver, and the share of the data solved."""
+import warnings
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -9,9 +11,12 @@ from blend_checks import extremum_count, is_monotone
 from fillet_checks import angle_between
 from freecad_euler.core import EulerFilletError, MAX_TANGENT_ERROR, hermite_g2
 from freecad_euler.core.blends.euler_chain import angle_coefficients
-from freecad_euler.core.blends.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, g2_map
+from freecad_euler.core.blends.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, G2Hermite
+from freecad_euler.core.errors import NoSolutionError
+from freecad_euler.core.fairness.order import Outcome, fairest
+from freecad_euler.core.curves.g2_runs import g2_map
 
-pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
+pytestmark = pytest.mark.filterwarnings("error")
 
 SETTINGS = settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 METHODS = ["bezier", "bspline"]
@@ -156,7 +161,8 @@ def test_arc_like_symmetric_data_are_solved(method, turn, off):
     data = (np.zeros(2), direction(-half), k, np.array([1.0, 0.0]), direction(half), k)
     blend = hermite_g2(*data, method=method)
     check_g2(blend, *data)
-    assert blend.turning == pytest.approx(2 * half)
+    # the principal turning, or beyond 180 deg the other winding where it is the fairer one
+    assert blend.turning == pytest.approx(2 * half) or (turn > 180 and blend.turning == pytest.approx(2 * half - 2 * np.pi))
 
 
 @pytest.mark.xfail(strict=True, raises=EulerFilletError,
@@ -261,3 +267,48 @@ def test_a_refusal_near_one_circle_names_the_circle():
     ps, pe = r * np.array([np.cos(-a), np.sin(-a)]), r * np.array([np.cos(a), np.sin(a)])
     with pytest.raises(EulerFilletError, match=r"of one circle \(radius 2\)"):
         hermite_g2(ps, direction(-a + np.pi / 2), 1 / r, pe, direction(a + np.pi / 2), 1 / r)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_the_g2_blend_is_the_fairest_valid_configuration(method):
+    """The returned blend is the fairness order's first among the valid configurations of
+    its stage: fewest extrema, then the least energy to 0.1 %, then the plan's position."""
+    for data in list(seeded_data(3, 4.0, 3)):
+        blend = hermite_g2(*data, method=method)
+        stage = [a for a in blend.attempts if a.stage == blend.attempts[-1].stage]
+        solved = [a for a in stage if a.outcome is Outcome.SOLVED]
+        assert solved and all(a.extrema >= blend.extrema for a in solved)
+        assert all(a.energy >= blend.energy / (1 + 1e-3) for a in solved if a.extrema == blend.extrema)
+        assert blend.attempts[fairest(list(blend.attempts))].energy == blend.energy
+        check_g2(blend, *data)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-np.pi, np.pi), st.floats(-4, 4))
+def test_the_same_g2_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(seed, method, turn, exponent):
+    (data,) = list(seeded_data(1, 4.0, seed))
+    reference = hermite_g2(*data, method=method)
+    ps, ts, ks, pe, te, ke = data
+    scale = 10.0 ** exponent
+    rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+    offset = np.random.default_rng(seed).normal(size=2) * scale
+    rng = np.random.default_rng(seed + 1)
+    moved = (offset, rotation @ ts, ks / scale, offset + scale * (rotation @ pe), rotation @ te, ke / scale)
+    noisy = tuple(np.asarray(v) * (1.0 + 1e-13 * rng.standard_normal(np.shape(v))) for v in data)
+    for other in (moved, noisy):
+        blend = hermite_g2(*other, method=method)
+        assert (blend.sizes, blend.pieces, blend.ratio, blend.joined, blend.extrema) == (
+            reference.sizes, reference.pieces, reference.ratio, reference.joined, reference.extrema)
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-8)
+
+
+def test_an_end_curvature_beyond_reach_is_refused_without_a_warning():
+    """|k| chord = 1e300: refused (NoSolutionError, saying why) before anything overflows."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(NoSolutionError, match="beyond"):
+            hermite_g2([0, 0], [np.cos(.5), np.sin(.5)], 0.3, [1, 0], [np.cos(.4), -np.sin(.4)], -1e300,
+                       method="bspline")
+        with pytest.raises(NoSolutionError) as info:
+            G2Hermite("bezier").solve([0, 0], [1, 0], 1.0, [1, 0.0], [-1, 0.0], 1.0, polygon_size=3)
+    assert info.value.attempts

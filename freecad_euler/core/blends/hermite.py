@@ -28,8 +28,9 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..checks import check_chord, check_max_polygon_size, check_polygon_size, check_reversal, check_tangent
-from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, edge_directions, polygon_from_directions
+from ..checks import check_chord, check_reversal, check_tangent
+from ..curves.g2_runs import search_sizes
+from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
 from ..curves.segments import Segment
 from ..errors import NoSolutionError
 from ..fairness.extrema import MARGIN
@@ -57,13 +58,6 @@ class G1Settings:
     spiral_size_step: int = 4
     chain_pieces: tuple[int, ...] = (2, 3, 4, 5, 6, 7, 8)
     chain_size_step: int = 4
-
-
-def search_sizes(polygon_size: object, max_polygon_size: object) -> range:
-    """The polygon sizes a blend tries: the fixed one, or FIRST_POLYGON_SIZE ... the limit."""
-    limit = check_max_polygon_size(max_polygon_size)
-    fixed = check_polygon_size(polygon_size)
-    return range(fixed, fixed + 1) if fixed is not None else range(FIRST_POLYGON_SIZE, limit + 1)
 
 
 def span(sizes: range) -> str:

@@ -57,8 +57,8 @@ def piece_metrics(poles: FloatArray) -> FloatArray:
     """(energy, kappa_max) of each Bézier piece of a stack (K, m + 1, d), as (K, 2)."""
     degree = poles.shape[-2] - 1
     weights, first, second, _ = _rule(degree)
-    d1 = np.einsum("tj,kjd->ktd", first, bezier_derivative(poles, 1))
-    d2 = np.einsum("tj,kjd->ktd", second, bezier_derivative(poles, 2)) if degree >= 2 else np.zeros_like(d1)
+    d1 = first @ bezier_derivative(poles, 1)
+    d2 = second @ bezier_derivative(poles, 2) if degree >= 2 else np.zeros_like(d1)
     if poles.shape[-1] == 2:
         cross = np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])
     else:

@@ -1,5 +1,4 @@
-"""G2 fillets at corners next to curved edges: two Euler Bézier halves of their own sizes
-(docs/method.md §3.3).
+"""G2 fillets at corners next to curved edges (docs/method.md §3.3): CurvedCornerSolver.
 
 Data (2D): P_S, T_S, kappa_S where the fillet leaves the incoming neighbour and P_E, T_E,
 kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to T_E.
@@ -14,55 +13,81 @@ kappa_E where it reaches the outgoing one; the fillet turns by alpha from T_S to
 
    two linear equations for (l_1, l_2) (halves.join_lengths); the tangents then meet (both turn to
    exp(i beta_1)), and the curvatures meet when K(beta_1) l_2 - K(beta_2) l_1 = 0 (C2), a
-   root in beta_1 in (0, alpha) bracketed on a grid and refined by bisection.  The join is
-   the fillet's one curvature extremum, as on the bisector of a line-line corner.
+   root in beta_1 in (0, alpha) bracketed on a grid and refined by regula falsi
+   (halves.split_turnings).  The join is the fillet's one curvature extremum, as on the
+   bisector of a line-line corner.
 2. End curvature: the halves' end curvatures (n - 1)/n sin(theta_1) / l (§2.3) give
    theta_1 = asin(kappa l n / (n - 1)) per half; (C1)-(C2) and theta_1 are solved in turn
    until the edges settle.  Each half is raised to degree d >= 5 (exact degree elevation)
    and the end curvature's residual removed by moving pole 2 (half 2: pole d - 2) along the
    end's normal: the end points and tangents (poles 0, 1) and the join (poles d - 2 ... d
    of half 1, 0 ... 2 of half 2) are untouched, so the fillet is G2 at both ends and inside.
-3. Fairness: the exact test of Algorithm 1 (monotone.py, §2.4) must prove the curvature
-   rising along half 1 and falling along half 2 (one extremum, at the join); otherwise
-   larger n are tried, up to max_polygon_size.
+3. Fairness: the exact Bernstein test with the solvers' margin (fairness.extrema) must
+   prove the curvature rising along half 1 and falling along half 2 (one extremum, at the
+   join); the polygon sizes are tried in Algorithm 1's order (the smallest first, up to
+   max_polygon_size), the first fair one is the fillet (fairness.order without the energy:
+   every candidate has two halves and one extremum).
+
+A method with a layout of one curve on the whole Euler polygon (EulerMethod.g2_layouts,
+the Euler B-spline's uniform cubic) first takes the one cubic of G2 runs
+(curves/g2_homotopy.py) from (P_S, T_S, kappa_S) to (P_E, T_E, kappa_E) with exactly one
+curvature extremum, the fairest of its plan (fairness.order); where none has one, the two
+Bézier halves.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..curves.bezier import elevate_degree
-from ..checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE
-from ..errors import EulerFilletError
-from .half import choose_n
+from ..checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE, check_max_polygon_size, check_polygon_size
+from ..curves.bezier import bernstein_basis, elevate_degree
+from ..curves.bspline import insert_knot
+from ..curves.g2_homotopy import RunCurves, g2_datum, judge_runs, meets_g2_ends, world_segments
+from ..curves.g2_runs import g2_terms, run_sizes, search_sizes
 from ..curves.halves import euler_half, split_turning
-from ..fairness.monotone import critical_angle, curvature_is_monotone
-from ..blends.hermite_g2 import g2_one_cubic
-from ..methods import BEZIER, BSPLINE, MethodLike, method_of
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment, SegmentKind
+from ..errors import EulerFilletError, NoSolutionError
+from ..fairness.energy import curve_metrics
+from ..fairness.extrema import MARGIN, numerator, piece_signs
+from ..fairness.monotone import critical_angle
+from ..fairness.order import Attempt, Outcome, fairest, summary
+from ..methods import BEZIER, MethodLike, method_of
+from ..numerics.roots import illinois
+from .half import choose_n
 
 FloatArray = NDArray[np.float64]
 
-#: Lowest degree the halves are written at: poles 2 and d - 2 must differ (step 2).
-MIN_DEGREE = 5
-#: Samples locating the largest |curvature| of a B-spline fillet before it is bisected.
-PEAK_SAMPLES = 2001
-#: Fixed-point steps at most, and the change of theta_1 (rad) at which they stop.
-FIXED_POINT_STEPS = 60
-SETTLED = 1e-13
+#: The one cubic's run shares (first, middle, last, edge ratio 1): the G2 blend's shares
+#: that a curve on the whole polygon takes (blends/hermite_g2.RUN_SHARES with ratio 1).
+ONE_CUBIC_SHARES = ((0.25, 1.0, 0.25, 1.0), (0.5, 1.0, 0.5, 1.0), (1.0, 1.0, 1.0, 1.0), (1.0, 0.25, 1.0, 1.0),
+                    (0.0, 1.0, 0.0, 1.0))
+
+
+@dataclass(frozen=True)
+class CurvedCornerSettings:
+    """The solver's settings: the margin of its extremum tests, the lowest degree of the
+    halves (poles 2 and d - 2 must differ), the fixed point's steps at most and the change
+    of theta_1 (rad) at which it stops, the one cubic's run shares and polygon-size step."""
+
+    margin: float = MARGIN
+    min_degree: int = 5
+    fixed_point_steps: int = 60
+    settled: float = 1e-13
+    one_cubic_shares: tuple[tuple[float, ...], ...] = ONE_CUBIC_SHARES
+    size_step: int = 4
 
 
 @dataclass(slots=True)
 class CurvedCorner:
     """A fillet next to curved edges: its pieces in path order (two Bézier halves, or one
-    cubic B-spline from hermite_g2), the Euler polygon size n, the curve degree d, the
-    halves' turnings beta_1 and beta_2 (None for the B-spline), the largest |curvature| and
-    the point where the curvature has it, the fillet's one extremum (the halves' join, or
-    the cubic's point found by curvature_extremum)."""
+    cubic B-spline), the Euler polygon size n, the curve degree d, the halves' turnings
+    beta_1 and beta_2 (None for the B-spline), the largest |curvature| and the point where
+    the curvature has it, the fillet's one extremum (the halves' join, or the cubic's point
+    found by curvature_extremum); attempts: what the solver tried (fairness.order.Attempt)."""
 
     segments: tuple[Segment, ...]
     polygon_size: int
@@ -70,6 +95,7 @@ class CurvedCorner:
     split: Optional[tuple[float, float]]
     max_curvature: float
     extremum: FloatArray
+    attempts: tuple[Attempt, ...] = field(default=())
 
 
 def _cross(a: FloatArray, b: FloatArray) -> float:
@@ -98,42 +124,193 @@ def first_turning(kappa: float, edge: float, n: int) -> float:
     return float(np.arcsin(np.clip(kappa * edge * n / (n - 1), -1.0, 1.0)))
 
 
-def solve_halves(alpha: float, te: complex, pe: complex, ks: float, ke: float,
-                 n: int) -> Optional[tuple[float, float, float, tuple[float, float]]]:
-    """(beta_1, l_1, l_2, (theta_1 of half 1, of half 2)) with the halves' end curvatures
-    kappa_S, kappa_E (canonical frame): theta_1 = first_turning(kappa, l) and (C1)-(C2)
-    solved in turn until the edges l settle (fixed point), or None."""
-    theta = (0.0, 0.0)
-    solved = None
-    for _ in range(FIXED_POINT_STEPS):
-        solved = split_turning(alpha, te, pe, n, BEZIER, theta)
-        if solved is None:
-            return None
-        _, l1, l2 = solved
-        updated = (first_turning(ks, l1, n), first_turning(ke, l2, n))
-        if max(abs(updated[0] - theta[0]), abs(updated[1] - theta[1])) <= SETTLED:
-            return (*solved, updated)
-        theta = updated
-    return None
-
-
-def _as_complex(v: FloatArray) -> complex:
-    return complex(float(v[0]), float(v[1]))
-
-
 def _as_xy(z: NDArray[np.complex128]) -> FloatArray:
     return np.column_stack([z.real, z.imag])
 
 
-def is_fair(segments: tuple[Segment, ...], sign: float) -> bool:
-    """Exact test (monotone.curvature_is_monotone) that the curvature rises along half 1 and
-    falls along half 2, in the frame where the fillet turns left (y mirrored when sign < 0):
-    half 2 is tested reversed and mirrored, which turns falling into rising.  Then the join
-    is the one curvature extremum."""
-    flip = np.array([1.0, sign])
-    first = segments[0].poles * flip
-    second = (segments[1].poles * flip)[::-1] * np.array([1.0, -1.0])
-    return bool(curvature_is_monotone(first) and curvature_is_monotone(second))
+def bezier_spans(segment: Segment) -> FloatArray:
+    """The Bézier spans (k, p + 1, d) of a clamped B-spline segment, by knot insertion (exact)."""
+    poles, knots, p = segment.poles, np.asarray(segment.knots, dtype=float), segment.degree
+    for u in np.unique(knots[p + 1:-p - 1]):
+        while np.count_nonzero(knots == u) < p:
+            poles, knots = insert_knot(poles, knots, p, u)
+    return np.stack([poles[i:i + p + 1] for i in range(0, len(poles) - 1, p)])
+
+
+def curvature_extremum(segment: Segment, spans: Optional[FloatArray] = None) -> tuple[float, float]:
+    """(t*, |kappa(t*)|) of the largest |curvature| of a one-extremum cubic B-spline segment
+    on its Bézier spans (k, 4, 2) (default: bezier_spans; span j on [j, j + 1] of the clamped
+    parameter, the knots of a clamped uniform B-spline): the first point where
+    sign(kappa) N(t) (N: fairness.extrema.numerator, the dkappa/dt numerator, exact in
+    Bernstein form) turns from rising to falling -- inside a span, refined by regula falsi on
+    its Bernstein polynomial (numerics.roots.illinois), or at a knot -- else the end of the
+    domain with the larger |kappa|."""
+    spans = bezier_spans(segment) if spans is None else spans
+    lo, hi = segment.domain
+    sign = 1.0 if float(np.mean(segment.curvature(segment.parameters(9)))) >= 0.0 else -1.0
+    rows = sign * numerator(spans)
+    degree = rows.shape[1] - 1
+    for j, row in enumerate(rows):
+        if row[0] > 0.0 > row[-1]:
+            root = illinois(lambda x, _: bernstein_basis(degree, x) @ row, np.zeros(1), np.ones(1), row[:1], row[-1:])
+            t = float(lo + j + root[0])
+            return t, float(abs(segment.curvature(np.array([t]))[0]))
+        if j + 1 < len(rows) and row[-1] > 0.0 >= rows[j + 1][0]:
+            t = float(lo + j + 1)
+            return t, float(abs(segment.curvature(np.array([t]))[0]))
+    ends = np.abs(segment.curvature(np.array([lo, hi])))
+    best = int(np.argmax(ends))
+    return float((lo, hi)[best]), float(ends[best])
+
+
+class CurvedCornerSolver:
+    """The fillet of a corner next to curved edges in one method's form (module docstring):
+    settings hold the margin, the fixed point's limits and the one cubic's plan; solve()
+    returns the CurvedCorner with its attempts or raises NoSolutionError (what was tried,
+    naming the corner).
+
+    >>> from freecad_euler.core.fillets.path import CircularArc
+    >>> pe, te, ke = CircularArc((-5.0, 0.0), 5.0, 0.0, np.pi / 2).frame(1.0)
+    >>> corner = CurvedCornerSolver("bezier").solve([-1, 0], [1, 0], 0.0, pe, te, ke)
+    >>> len(corner.segments), corner.degree >= 5, corner.attempts[-1].outcome
+    (2, True, <Outcome.SOLVED: 'solved'>)
+    """
+
+    def __init__(self, method: MethodLike = BEZIER, settings: CurvedCornerSettings = CurvedCornerSettings()) -> None:
+        self.method = method_of(method)
+        self.settings = settings
+
+    def solve(self, ps: ArrayLike, ts: ArrayLike, ks: float, pe: ArrayLike, te: ArrayLike, ke: float, *,
+              label: object = "corner", polygon_size: Optional[int] = None,
+              max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE) -> CurvedCorner:
+        attempts: list[Attempt] = []
+        if True in self.method.g2_layouts:         # a layout of one curve on the whole polygon
+            corner = self.one_curve(ps, ts, ks, pe, te, ke, polygon_size, max_polygon_size, attempts)
+            if corner is not None:
+                return corner
+        return self.halves(ps, ts, ks, pe, te, ke, label, polygon_size, max_polygon_size, attempts)
+
+    def one_curve(self, ps, ts, ks, pe, te, ke, polygon_size, max_polygon_size,
+                  attempts: list[Attempt]) -> Optional[CurvedCorner]:
+        """The one curve of G2 runs on the whole polygon with exactly one curvature extremum,
+        the fairest of the plan; None where none has one (its attempts appended)."""
+        method, settings = self.method, self.settings
+        search = search_sizes(polygon_size, max_polygon_size)
+        data = g2_datum(np.asarray(ps, dtype=float)[:2], np.asarray(ts, dtype=float)[:2], ks,
+                        np.asarray(pe, dtype=float)[:2], np.asarray(te, dtype=float)[:2], ke)
+        entries = [e for e in run_sizes(search, method, settings.one_cubic_shares, step=settings.size_step) if e[3]]
+        entries.sort(key=lambda e: max(e[0]))
+        configurations = [(data.datum, g2_terms(sizes, method, ratio, joined, pieces))
+                           for sizes, pieces, ratio, joined in entries]
+        labels = [f"one curve on runs {e[0]}" for e in entries]
+        runs, tried = judge_runs(data.datum, configurations, labels, 1, method, 1, settings.margin)
+        tried = [replace(a, outcome=Outcome.REFUSED, detail="not one curvature extremum")
+                 if a.outcome is Outcome.SOLVED and a.extrema != 1 else a for a in tried]
+        chosen: Optional[RunCurves] = None
+        while chosen is None and (best := fairest(tried)) is not None:
+            segments, world = world_segments(runs[best], data, method)
+            if meets_g2_ends(segments, data):
+                chosen = runs[best]
+            else:
+                tried[best] = replace(tried[best], outcome=Outcome.REFUSED, detail="misses the end conditions")
+        attempts += tried
+        if chosen is None:
+            return None
+        (segment,) = segments
+        t, peak = curvature_extremum(segment, method.bezier_pieces(world[0]))
+        return CurvedCorner((segment,), max(chosen.terms.sizes), method.curve_degree(max(chosen.terms.sizes)), None,
+                            peak, segment.points(np.array([t]))[0], tuple(attempts))
+
+    def halves(self, ps, ts, ks, pe, te, ke, label, polygon_size, max_polygon_size,
+               attempts: list[Attempt]) -> CurvedCorner:
+        """The two Euler Bézier halves (module docstring, steps 1-3)."""
+        settings = self.settings
+        limit = check_max_polygon_size(max_polygon_size)
+        fixed = check_polygon_size(polygon_size)
+        p_s, p_e = np.asarray(ps, dtype=float)[:2], np.asarray(pe, dtype=float)[:2]
+        t_s = np.asarray(ts, dtype=float)[:2] / np.hypot(*np.asarray(ts, dtype=float)[:2])
+        t_e = np.asarray(te, dtype=float)[:2] / np.hypot(*np.asarray(te, dtype=float)[:2])
+        zts = complex(*t_s)
+        rotation = np.conj(zts)
+        alpha = float(np.angle(complex(*t_e) * rotation))
+        sign = 1.0 if alpha >= 0.0 else -1.0
+        alpha = abs(alpha)
+        if not STRAIGHT_TOLERANCE <= alpha <= np.pi - REVERSAL_TOLERANCE:
+            raise EulerFilletError(f"corner {label}: the fillet would turn by {np.degrees(alpha):.6g} deg between "
+                                   "its ends on the neighbours: too close to a reversal or no turn to round")
+
+        def canonical(z: complex) -> complex:
+            w = z * rotation
+            return w if sign > 0 else w.conjugate()
+
+        z_e, w_te = canonical(complex(*(p_e - p_s))), canonical(complex(*t_e))
+        start = int(choose_n(np.array([alpha]), [label], BEZIER, fixed, limit)[0])
+        sizes = [start] if fixed else range(start, limit + 1)
+        chord = float(np.hypot(*(p_e - p_s)))
+        for n in sizes:
+            what = f"two Euler Bézier halves, n = {n}"
+            solved = self.solve_halves(alpha, w_te, z_e, sign * ks, sign * ke, n)
+            if solved is None:
+                attempts.append(Attempt(what, Outcome.UNSOLVED, 2, detail="no G2 join of two halves"))
+                continue
+            beta1, l1, l2, theta = solved
+            if 2.0 * max(beta1, alpha - beta1) > critical_angle(n, BEZIER) and not fixed:
+                attempts.append(Attempt(what, Outcome.REFUSED, 2, detail="a half beyond the critical angle"))
+                continue
+            first = l1 * euler_half(beta1, n, BEZIER, theta[0])[0]
+            second = z_e - l2 * w_te * np.conj(euler_half(alpha - beta1, n, BEZIER, theta[1])[0])[::-1]
+
+            def world(z: NDArray[np.complex128]) -> FloatArray:
+                z = z if sign > 0 else np.conj(z)
+                return p_s + _as_xy(z * zts)
+
+            degree = max(n, settings.min_degree)
+            half1 = set_start_curvature(elevate_degree(world(first), degree), ks)
+            half2 = set_end_curvature(elevate_degree(world(second), degree), ke)
+            half1[0], half2[-1] = p_s, p_e
+            half2[0] = half1[-1]
+            segments = (Segment(SegmentKind.BEZIER, degree, half1), Segment(SegmentKind.BEZIER, degree, half2))
+            energy, peak = curve_metrics([[half1 / chord, half2 / chord]])
+            if not self.is_fair(segments, sign):
+                attempts.append(Attempt(what, Outcome.TOO_MANY_EXTREMA, 2, energy=float(energy[0]),
+                                        kappa_max=float(peak[0]), detail="not rising to the join and falling after"))
+                continue
+            attempts.append(Attempt(what, Outcome.SOLVED, 2, 1, float(energy[0]), float(peak[0])))
+            top = float(np.abs(segments[0].curvature(np.array([1.0])))[0])
+            return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), top, half1[-1].copy(),
+                                tuple(attempts))
+        if not any(a.outcome is not Outcome.UNSOLVED for a in attempts if a.stage == 2):
+            reason = ("no two Euler halves join G2 between the fillet's ends on the neighbours; the setbacks along "
+                      "the tangents differ too much (make the sizes on the two neighbours closer)")
+        else:
+            reason = (f"the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one curvature "
+                      f"extremum) up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size")
+        raise NoSolutionError(f"{reason}; {summary(attempts)}", corner=label, attempts=[str(a) for a in attempts])
+
+    def solve_halves(self, alpha: float, te: complex, pe: complex, ks: float, ke: float,
+                     n: int) -> Optional[tuple[float, float, float, tuple[float, float]]]:
+        """(beta_1, l_1, l_2, (theta_1 of half 1, of half 2)) with the halves' end curvatures
+        kappa_S, kappa_E (canonical frame): theta_1 = first_turning(kappa, l) and (C1)-(C2)
+        solved in turn until the edges l settle (fixed point), or None."""
+        theta = (0.0, 0.0)
+        for _ in range(self.settings.fixed_point_steps):
+            solved = split_turning(alpha, te, pe, n, BEZIER, theta)
+            if solved is None:
+                return None
+            _, l1, l2 = solved
+            updated = (first_turning(ks, l1, n), first_turning(ke, l2, n))
+            if max(abs(updated[0] - theta[0]), abs(updated[1] - theta[1])) <= self.settings.settled:
+                return (*solved, updated)
+            theta = updated
+        return None
+
+    def is_fair(self, segments: tuple[Segment, ...], sign: float) -> bool:
+        """The exact test with the margin (fairness.extrema.piece_signs) that the curvature
+        rises along half 1 and falls along half 2, in the frame where the fillet turns left
+        (y mirrored when sign < 0).  Then the join is the one curvature extremum."""
+        flip = np.array([1.0, sign])
+        (first, second), = piece_signs([[segments[0].poles * flip, segments[1].poles * flip]], self.settings.margin)
+        return first is not None and second is not None and set(first) <= {1} and set(second) <= {-1}
 
 
 def curved_corner(
@@ -141,97 +318,11 @@ def curved_corner(
     label: object = "corner", polygon_size: Optional[int] = None,
     max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> CurvedCorner:
-    """The G2 fillet from (P_S, T_S, kappa_S) to (P_E, T_E, kappa_E) with one curvature
-    extremum (see the module); ``label`` names the corner in errors.  Raises
-    EulerFilletError where no n up to max_polygon_size gives a fair fillet."""
-    p_s, p_e = np.asarray(ps, dtype=float)[:2], np.asarray(pe, dtype=float)[:2]
-    t_s = np.asarray(ts, dtype=float)[:2] / np.hypot(*np.asarray(ts, dtype=float)[:2])
-    t_e = np.asarray(te, dtype=float)[:2] / np.hypot(*np.asarray(te, dtype=float)[:2])
-    zts = _as_complex(t_s)
-    rotation = np.conj(zts)
-    alpha = float(np.angle(_as_complex(t_e) * rotation))
-    sign = 1.0 if alpha >= 0.0 else -1.0
-    alpha = abs(alpha)
-    if not STRAIGHT_TOLERANCE <= alpha <= np.pi - REVERSAL_TOLERANCE:
-        raise EulerFilletError(f"corner {label}: the fillet would turn by {np.degrees(alpha):.6g} deg between "
-                               "its ends on the neighbours: too close to a reversal or no turn to round")
-
-    def canonical(z: complex) -> complex:
-        w = z * rotation
-        return w if sign > 0 else w.conjugate()
-
-    z_e = canonical(_as_complex(p_e - p_s))
-    w_te = canonical(_as_complex(t_e))
-    start = int(choose_n(np.array([alpha]), [label], BEZIER, polygon_size, max_polygon_size)[0])
-    sizes = [start] if polygon_size else range(start, max_polygon_size + 1)
-    reached = False
-    for n in sizes:
-        solved = solve_halves(alpha, w_te, z_e, sign * ks, sign * ke, n)
-        if solved is None:
-            continue
-        reached = True
-        beta1, l1, l2, theta = solved
-        if 2.0 * max(beta1, alpha - beta1) > critical_angle(n, BEZIER) and not polygon_size:
-            continue
-        first = l1 * euler_half(beta1, n, BEZIER, theta[0])[0]
-        second = z_e - l2 * w_te * np.conj(euler_half(alpha - beta1, n, BEZIER, theta[1])[0])[::-1]
-
-        def world(z: NDArray[np.complex128]) -> FloatArray:
-            z = z if sign > 0 else np.conj(z)
-            return p_s + _as_xy(z * zts)
-
-        degree = max(n, MIN_DEGREE)
-        half1 = set_start_curvature(elevate_degree(world(first), degree), ks)
-        half2 = set_end_curvature(elevate_degree(world(second), degree), ke)
-        half1[0], half2[-1] = p_s, p_e
-        half2[0] = half1[-1]
-        segments = (Segment(SegmentKind.BEZIER, degree, half1), Segment(SegmentKind.BEZIER, degree, half2))
-        if is_fair(segments, sign):
-            peak = float(np.abs(segments[0].curvature(np.array([1.0])))[0])
-            return CurvedCorner(segments, n, degree, (sign * beta1, sign * (alpha - beta1)), peak, half1[-1].copy())
-    if not reached:
-        raise EulerFilletError(
-            f"corner {label}: no two Euler halves join G2 between the fillet's ends on the neighbours; the "
-            "setbacks along the tangents differ too much (make the sizes on the two neighbours closer)")
-    raise EulerFilletError(
-        f"corner {label}: the neighbours' curvature (kappa {ks:.6g} and {ke:.6g}) leaves no fair fillet (one "
-        f"curvature extremum) up to polygon size {sizes[-1]}; use a smaller size or a larger max_polygon_size")
-
-
-def _rising(segment: Segment, t: FloatArray) -> NDArray[np.bool_]:
-    """Whether |kappa| rises at t: sign(P' x P'') N(t) > 0, N = (P' x P^(3)) |P'|^2 -
-    3 (P' x P'')(P' . P''), the numerator of d kappa / dt (the polynomial of
-    monotone.curvature_derivative_numerator, §2.4)."""
-    _, d1, d2, d3 = segment.derivatives(t, 3)
-    c12 = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
-    c13 = d1[:, 0] * d3[:, 1] - d1[:, 1] * d3[:, 0]
-    numerator = c13 * np.einsum("ij,ij->i", d1, d1) - 3.0 * c12 * np.einsum("ij,ij->i", d1, d2)
-    return np.sign(c12) * numerator > 0.0
-
-
-def curvature_extremum(segment: Segment) -> tuple[float, float]:
-    """(t*, |kappa(t*)|) of the largest |curvature| of a one-extremum segment: the best of
-    PEAK_SAMPLES samples, then bisection between its neighbours on where |kappa| stops
-    rising (_rising), down to the float resolution of t (at a knot of a cubic B-spline,
-    where d kappa / dt jumps, the knot itself)."""
-    lo, hi = segment.domain
-    t = np.linspace(lo, hi, PEAK_SAMPLES)
-    k = np.abs(segment.curvature(t))
-    i = int(np.argmax(k))
-    a, b = t[max(i - 1, 0)], t[min(i + 1, len(t) - 1)]
-    if not (_rising(segment, np.array([a]))[0] and not _rising(segment, np.array([b]))[0]):
-        return float(t[i]), float(k[i])          # the largest |curvature| at an end of the domain
-    while True:
-        mid = 0.5 * (a + b)
-        if not a < mid < b:
-            break
-        if _rising(segment, np.array([mid]))[0]:
-            a = mid
-        else:
-            b = mid
-    peak = np.abs(segment.curvature(np.array([a, b])))
-    best = int(np.argmax(peak))
-    return float((a, b)[best]), float(peak[best])
+    """The two Euler Bézier halves from (P_S, T_S, kappa_S) to (P_E, T_E, kappa_E) with one
+    curvature extremum (module docstring); ``label`` names the corner in errors.  Raises
+    NoSolutionError where no n up to max_polygon_size gives a fair fillet."""
+    return CurvedCornerSolver(BEZIER).solve(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,
+                                            max_polygon_size=max_polygon_size)
 
 
 def corner_next_to_curves(
@@ -239,20 +330,11 @@ def corner_next_to_curves(
     method: MethodLike = BEZIER, label: object = "corner", polygon_size: Optional[int] = None,
     max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE,
 ) -> CurvedCorner:
-    """The fillet of a corner next to curved edges in the method's form: Euler Bézier, the two
-    halves of curved_corner; Euler B-spline, the one cubic of hermite_g2.g2_one_cubic (G2
-    Hermite on one equal-edge polygon) where it has exactly one curvature extremum (proved
-    there), else the two Bézier halves."""
-    if method_of(method) is BSPLINE:
-        try:
-            blend = g2_one_cubic(ps, ts, ks, pe, te, ke, polygon_size=polygon_size,
-                                 max_polygon_size=max_polygon_size)
-        except EulerFilletError:
-            blend = None
-        if blend is not None and blend.extrema == 1:
-            (segment,) = blend.segments
-            t, peak = curvature_extremum(segment)
-            return CurvedCorner((segment,), blend.polygon_size, blend.degree, None, peak,
-                                segment.points(np.array([t]))[0])
-    return curved_corner(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,
-                         max_polygon_size=max_polygon_size)
+    """The fillet of a corner next to curved edges in the method's form
+    (CurvedCornerSolver(method).solve): Euler Bézier, two halves; Euler B-spline, the one
+    cubic of G2 runs where it has exactly one curvature extremum, else the two Bézier
+    halves."""
+    return CurvedCornerSolver(method).solve(ps, ts, ks, pe, te, ke, label=label, polygon_size=polygon_size,
+                                            max_polygon_size=max_polygon_size)
+
+

@@ -6,8 +6,8 @@ its own data d_k.  ``residual(x, data, rows)`` returns the residuals (K', m) and
 (K', q); solving a subset of the batch is how both functions skip what is done.
 
 * ``newton``: Newton steps x - J^-1 F on all rows at once, a row stopping once
-  max |F| <= tol; rows whose Jacobian is singular or whose values are not finite stop
-  unsolved (Deuflhard, Newton Methods for Nonlinear Problems, 2004, §2.1).
+  max |F| <= tol (later steps work on the others only); rows whose Jacobian is singular
+  or whose values are not finite stop unsolved (Deuflhard, Newton Methods for Nonlinear Problems, 2004, §2.1).
 * ``continuation``: the natural-parameter homotopy d(lambda) = start + lambda (end - start),
   lambda: 0 -> 1, each step corrected by ``newton`` from the previous solution, the step
   doubled after a success and halved after a failure, per row (Allgower & Georg,
@@ -44,27 +44,27 @@ MIN_STEP = 1.0 / 64.0
 
 def newton(residual: Residual, x: FloatArray, data: FloatArray, rows: NDArray[np.int_], iterations: int, tol: float,
            project: Optional[Callable[[FloatArray], FloatArray]] = None) -> tuple[FloatArray, BoolArray]:
-    """Newton steps on the systems rows at once from x (K', m); returns the iterates and
-    where max |F| <= tol."""
+    """Newton steps on the systems rows from x (K', m), each system until max |F| <= tol,
+    its values are not finite or its Jacobian is singular (then it stops unsolved); returns
+    the iterates and where max |F| <= tol."""
     x = np.array(x, dtype=float)
     done = np.zeros(len(x), dtype=bool)
+    active = np.arange(len(x))
     eye = np.eye(x.shape[1])
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for _ in range(iterations):
-            r, jac = residual(x, data, rows)
+            r, jac = residual(x[active], data[active], rows[active])
             size = np.abs(r).max(axis=-1)
-            done = size <= tol
-            bad = ~np.isfinite(size) | ~np.isfinite(jac).all(axis=(1, 2))
-            if (done | bad).all():
+            finished = size <= tol
+            done[active] = finished
+            singular = ~(np.abs(np.linalg.det(np.where(np.isfinite(jac), jac, 0.0))) >= SINGULAR)
+            still = ~finished & np.isfinite(size) & np.isfinite(jac).all(axis=(1, 2)) & ~singular
+            if not still.any():
                 break
-            still = ~(done | bad)
-            jac = np.where(still[:, None, None], jac, eye)
-            singular = ~(np.abs(np.linalg.det(jac)) >= SINGULAR)
-            jac[singular] = eye
-            step = np.linalg.solve(jac, np.where((still & ~singular)[:, None], r, 0.0)[..., None])[..., 0]
-            x = x - step
+            active, r, jac = active[still], r[still], jac[still]
+            x[active] = x[active] - np.linalg.solve(jac, r[..., None])[..., 0]
             if project is not None:
-                x = project(x)
+                x[active] = project(x[active])
     return x, done
 
 

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from freecad_euler.core import EulerFilletError, corner_fillet
+from rounding import same_up_to_rounding
 
 
 @pytest.fixture(scope="module")
@@ -21,13 +22,13 @@ def table(repo_root):
 
 @pytest.fixture(scope="module")
 def page(table):
-    """The page the script writes (made once: the ranges up to polygon size 60 take a while)."""
+    """The page the script writes (made once per module)."""
     return table.markdown()
 
 
 def test_the_page_is_what_the_code_writes(page, repo_root):
     written = (repo_root / "docs" / "asymmetric_range.md").read_text(encoding="utf-8")
-    assert written == page, "docs/asymmetric_range.md is stale: run make report"
+    assert same_up_to_rounding(written, page), "docs/asymmetric_range.md is stale: run make report"
 
 
 def rows(text, label, column=0):

@@ -1,4 +1,10 @@
-"""The comparison report's numbers against the closed forms, and docs/comparison.md against the code."""
+"""The comparison report's numbers against the closed forms, and docs/comparison.md against the code.
+
+The generated text is compared with what the code writes now number by number: printed
+figures may differ in their last digit where the arithmetic differs by rounding between
+machines (numpy's kernels with and without AVX-512), so each number is compared to within
+one unit of its last printed digit, everything else exactly -- a stale record (a changed
+figure, row or word) still fails."""
 import importlib.util
 
 import numpy as np
@@ -7,6 +13,7 @@ import pytest
 from freecad_euler.core import BEZIER, BSPLINE, critical_angle, fresnel, max_curvature_unit
 from freecad_euler.report.measures import compare_corner
 from freecad_euler.report.measures import LARGER_N, REPORT_ANGLES, comparison
+from rounding import same_up_to_rounding
 
 
 @pytest.fixture(scope="module")
@@ -48,10 +55,17 @@ def test_the_polynomial_curves_approach_the_clothoid():
     assert rows[0].measures.kappa_max < min(r.measures.kappa_max for r in rows[1:])
 
 
+def test_the_rounding_tolerant_comparison():
+    assert same_up_to_rounding("a 1.2345 b 7 c", "a 1.2346 b 7 c")
+    assert not same_up_to_rounding("a 1.2345 b", "a 1.2347 b")
+    assert not same_up_to_rounding("a 1.2345 b", "a 1.2345 c")
+    assert same_up_to_rounding("x 1.5e-07 y", "x 1.4e-07 y") and not same_up_to_rounding("x 1.5e-07", "x 1.7e-07")
+
+
 def test_the_committed_report_is_what_the_code_writes(report, repo_root):
     text = report.markdown(comparison(REPORT_ANGLES)) + "\n"
     committed = (repo_root / "docs" / "comparison.md").read_text(encoding="utf-8")
-    assert committed == text, "docs/comparison.md is stale: run `make report`"
+    assert same_up_to_rounding(committed, text), "docs/comparison.md is stale: run `make report`"
     assert f"| circular arc (G1) | — | {report.num(1.0)} | {report.num(np.pi / 2)} |" in text
     for name in (report.CURVATURE_PNG, report.RATIOS_PNG, report.SHAPES_PNG):
         assert f"]({name})" in text and (repo_root / "docs" / name).is_file()
@@ -134,11 +148,15 @@ def test_the_g2_rows_are_there_when_the_core_has_hermite_g2(blends, blend_data):
 
 
 @pytest.mark.parametrize("method", ["bezier", "bspline"])
-def test_the_project_rows_are_what_the_solvers_give_now(blends, blend_data, method):
+@pytest.mark.parametrize("solver_key, data, count", [("hermite_2d", "G1", 12), ("hermite_g2", "G2", 6)])
+def test_the_project_rows_are_what_the_solvers_give_now(blends, blend_data, method, solver_key, data, count):
+    """The first cases of each project row measured again: the same solved share and
+    extremum counts, kappa_max and energy to 1e-6 (a solver's answer differs between
+    machines by rounding only: the fairness order and the margins of its tests)."""
     solvers = {s.key: s for s in blends.project_solvers()[0]}
-    solver = solvers[f"hermite_2d_{method}"]
-    cases = blend_data["cases"]["G1"][:12]
-    stored = blend_data["rows"][solver.key]["cases"][:12]
+    solver = solvers[f"{solver_key}_{method}"]
+    cases = blend_data["cases"][data][:count]
+    stored = blend_data["rows"][solver.key]["cases"][:count]
     for case, record in zip(cases, stored):
         now = blends.measure(solver.solve(case), case)
         assert now["solved"] == record["solved"], "docs/comparison_blend.json is stale: run `make report-blend`"
