@@ -91,7 +91,8 @@ def check_continuity(continuity):
 
 def blend_plane(ps, ts, pe, te, curvatures):
     """(origin P_S, unit chord e_1, e_2, unit normal n) of the plane of planar G2 data;
-    EulerFilletError for space data (tangents or curvature planes off the plane)."""
+    EulerFilletError for space data: the tangents, the curvature planes or the chord off the
+    plane (an end point out of the start's plane, such as arcs in parallel planes)."""
     ps, ts, pe, te = (np.asarray(v, dtype=float) for v in (ps, ts, pe, te))
     chord = pe - ps
     length = np.linalg.norm(chord)
@@ -103,12 +104,12 @@ def blend_plane(ps, ts, pe, te, curvatures):
     if np.linalg.norm(normal) <= PLANAR_TOLERANCE:
         normal = np.cross(e1, np.eye(3)[int(np.argmin(np.abs(e1)))])
     normal = normal / np.linalg.norm(normal)
-    off = max([abs(normal @ ts), abs(normal @ te)]
+    off = max([abs(normal @ ts), abs(normal @ te), abs(normal @ e1)]
               + [np.linalg.norm(np.cross(c, normal)) * length for c in curvatures])
     if off > PLANAR_TOLERANCE:
         raise EulerFilletError(
-            f"continuity G2: the edges' ends are not in one plane (tangent or curvature {off:.3g} off "
-            f"it); G2 blends are planar only, use continuity G1 for space data")
+            f"continuity G2: the edges' ends are not in one plane (a tangent, a curvature plane or the end "
+            f"point {off:.3g} off it); G2 blends are planar only, use continuity G1 for space data")
     return ps, e1, np.cross(normal, e1), normal
 
 

@@ -257,6 +257,21 @@ def test_g2_refuses_space_data_and_bad_values(doc, skew_lines):
     assert len(doc.Objects) == count + 1
 
 
+def test_g2_refuses_arcs_in_parallel_planes(doc):
+    """Arcs in two parallel planes (normal z, 3 apart): their tangents and curvature planes
+    agree, but the end point is off the start's plane; refused, nothing added (a fuzz
+    finding: it used to be built with its end tangents 27-33 deg off)."""
+    first = arc(doc, V(0, 0, 0), 5.0, 0.0, math.degrees(1.2), "Low")
+    circle = Part.Circle(V(8, 0, 3), V(0, 0, 1), 4.0)
+    second = doc.addObject("Part::Feature", "High")
+    second.Shape = Part.ArcOfCircle(circle, 2.0, 3.0).toShape()
+    count = len(doc.Objects)
+    with pytest.raises(EulerFilletError, match="end point"):
+        freecad_euler.make_blend(first, second, continuity="G2")
+    assert len(doc.Objects) == count
+    assert freecad_euler.make_blend(first, second, continuity="G1").Shape.Edges
+
+
 def test_continuity_is_saved_and_old_documents_get_g1(tmp_path):
     doc = FreeCAD.newDocument("BlendG2RoundTrip")
     a = arc(doc, V(0, 0, 0), 10.0, -60.0, 0.0, "ArcA")

@@ -11,8 +11,8 @@ derivative along a curve of Bézier pieces joined with continuous curvature (doc
 
 Both are built exactly in Bernstein form; their sign changes along the curve
 (bernstein.sign_sequences) are the curvature's interior extrema.  Coefficients below MARGIN
-times the magnitudes they are computed from (numerator_bound: their rounding is about eps
-times those) count as zero: a stretch where the curvature changes by less than that margin has no slope,
+times the magnitudes they are computed from, plus ROUNDING times the error the poles'
+rounding leaves in them (numerator_bound, to first order), count as zero: a stretch where the curvature changes by less than that margin has no slope,
 so rounding never adds or removes an extremum there, and an extremum count is the same on
 every machine.  A curve is monotone when the count is 0.
 
@@ -39,9 +39,13 @@ from .monotone import curvature_derivative_numerator
 
 FloatArray = NDArray[np.float64]
 
-#: Coefficients of the numerator below this times the magnitudes they are computed from count
-#: as zero (the margin of every extremum count and monotonicity test of the solvers).
+#: Coefficients of the numerator below this times the magnitudes they are computed from
+#: (plus ROUNDING times their rounding error) count as zero: the margin of every extremum
+#: count and monotonicity test of the solvers.
 MARGIN = 1e-10
+#: Safety factor on the first-order rounding error of a coefficient (numerator_bound).
+ROUNDING = 64.0
+EPS = float(np.finfo(float).eps)
 
 
 def squared_curvature_numerator(poles: FloatArray) -> FloatArray:
@@ -59,31 +63,66 @@ def numerator(poles: FloatArray) -> FloatArray:
     return curvature_derivative_numerator(poles) if poles.shape[-1] == 2 else squared_curvature_numerator(poles)
 
 
-def numerator_bound(poles: FloatArray) -> FloatArray:
-    """Bernstein coefficients of a bound of the magnitudes numerator() adds up for Bézier
-    poles (..., m + 1, 2 | 3): the same products taken of absolute values, so that the
-    rounding of numerator()'s coefficient k is about eps times coefficient k of this."""
-    d1, d2, d3 = (np.abs(bezier_derivative(np.asarray(poles, dtype=float), k)) for k in (1, 2, 3))
+def derivative_bound(poles: FloatArray, order: int) -> FloatArray:
+    """Bounds of the rounding of the order-th derivative's control points: the differences
+    m (P_(i+1) - P_i) taken as sums m (|P_(i+1)| + |P_i|), repeated, times eps (the poles'
+    own rounding is about eps |P|)."""
+    bound = np.abs(np.asarray(poles, dtype=float))
+    for _ in range(order):
+        bound = (bound.shape[-2] - 1) * (bound[..., 1:, :] + bound[..., :-1, :])
+    return EPS * bound
 
-    def cross(a: FloatArray, b: FloatArray) -> FloatArray:
-        """|a x b| componentwise bound: a_j b_k + a_k b_j of absolute values."""
-        pairs = ((0, 1),) if a.shape[-1] == 2 else ((1, 2), (2, 0), (0, 1))
-        parts = [bernstein_product(a[..., j], b[..., k]) + bernstein_product(a[..., k], b[..., j]) for j, k in pairs]
-        return parts[0] if a.shape[-1] == 2 else np.stack(parts, axis=-1)
 
-    if d1.shape[-1] == 2:
-        return (bernstein_product(cross(d1, d3), bernstein_dot(d1, d1))
-                + 3.0 * bernstein_product(cross(d1, d2), bernstein_dot(d1, d2)))
-    c12, c13 = cross(d1, d2), cross(d1, d3)
-    return (2.0 * bernstein_product(bernstein_dot(c12, c13), bernstein_dot(d1, d1))
-            + 6.0 * bernstein_product(bernstein_dot(c12, c12), bernstein_dot(d1, d2)))
+def _product(a: tuple[FloatArray, FloatArray], b: tuple[FloatArray, FloatArray]) -> tuple[FloatArray, FloatArray]:
+    """(magnitude, error) of a product of Bernstein polynomials given as (|value|, error):
+    |a||b| and |a| err(b) + err(a) |b| (first order)."""
+    (ma, ea), (mb, eb) = a, b
+    return bernstein_product(ma, mb), bernstein_product(ma, eb) + bernstein_product(ea, mb)
+
+
+def _sum(*terms: tuple[FloatArray, FloatArray]) -> tuple[FloatArray, FloatArray]:
+    return sum(t[0] for t in terms), sum(t[1] for t in terms)
+
+
+def numerator_bound(poles: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Bernstein coefficients of two bounds of numerator()'s terms for Bézier poles
+    (..., m + 1, 2 | 3): the magnitudes it adds up (the same products of absolute values)
+    and, to first order, the error the poles' rounding leaves in each coefficient (from
+    derivative_bound through every product)."""
+    poles = np.asarray(poles, dtype=float)
+    d = [(np.abs(bezier_derivative(poles, k)), derivative_bound(poles, k)) for k in (1, 2, 3)]
+
+    def part(v: tuple[FloatArray, FloatArray], j: int) -> tuple[FloatArray, FloatArray]:
+        return v[0][..., j], v[1][..., j]
+
+    def cross(a, b, pairs) -> list[tuple[FloatArray, FloatArray]]:
+        return [_sum(_product(part(a, j), part(b, k)), _product(part(a, k), part(b, j))) for j, k in pairs]
+
+    def dot(a, b, dim) -> tuple[FloatArray, FloatArray]:
+        return _sum(*(_product(part(a, j), part(b, j)) for j in range(dim)))
+
+    d1, d2, d3 = d
+    dim = poles.shape[-1]
+    if dim == 2:
+        (c13,), (c12,) = cross(d1, d3, ((0, 1),)), cross(d1, d2, ((0, 1),))
+        first, second = _product(c13, dot(d1, d1, 2)), _product(c12, dot(d1, d2, 2))
+        return first[0] + 3.0 * second[0], first[1] + 3.0 * second[1]
+    pairs = ((1, 2), (2, 0), (0, 1))
+    c12, c13 = cross(d1, d2, pairs), cross(d1, d3, pairs)
+    first = _product(_sum(*(_product(x, y) for x, y in zip(c12, c13))), dot(d1, d1, 3))
+    second = _product(_sum(*(_product(x, x) for x in c12)), dot(d1, d2, 3))
+    return 2.0 * first[0] + 6.0 * second[0], 2.0 * first[1] + 6.0 * second[1]
 
 
 def piece_signs(curves: Sequence[Curve], margin: float = MARGIN) -> list[list[Optional[list[int]]]]:
     """Per curve, the sign sequence of the numerator on each of its pieces (None where a
-    piece is undecided), a coefficient below margin times its bound (numerator_bound)
-    counted as 0."""
-    rows = batched(curves, lambda poles: np.stack([numerator(poles), numerator_bound(poles)], axis=1))
+    piece is undecided), a coefficient below margin times its terms' magnitude plus
+    ROUNDING times its rounding error (numerator_bound) counted as 0."""
+    def rows_of(poles: FloatArray) -> FloatArray:
+        magnitude, error = numerator_bound(poles)
+        return np.stack([numerator(poles), margin * magnitude + ROUNDING * error], axis=1)
+
+    rows = batched(curves, rows_of)
     flat = [(i, j) for i, curve_rows in enumerate(rows) for j in range(len(curve_rows))]
     by_length: dict[int, list[tuple[int, int]]] = {}
     for i, j in flat:
@@ -91,7 +130,7 @@ def piece_signs(curves: Sequence[Curve], margin: float = MARGIN) -> list[list[Op
     signs: dict[tuple[int, int], Optional[list[int]]] = {}
     for members in by_length.values():
         block = np.stack([rows[i][j] for i, j in members])
-        signs.update(zip(members, sign_sequences(block[:, 0], margin * block[:, 1])))
+        signs.update(zip(members, sign_sequences(block[:, 0], block[:, 1])))
     return [[signs[(i, j)] for j in range(len(curve_rows))] for i, curve_rows in enumerate(rows)]
 
 
