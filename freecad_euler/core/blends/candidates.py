@@ -1,22 +1,12 @@
-"""Judging a G1 solver's candidates, all in the frame of the unit chord (docs/method.md §5).
+"""The candidates of the G1 solvers, all in the frame of the unit chord (docs/method.md §5).
 
 A candidate is one configuration of a plan: its Euler polygons in path order and the curve
 points at its joints, in the unit-chord frame (P_S = 0, P_E = e_1; the plane of the chord
 for planar data, the middle plane's frame in space), so everything that decides is free of
-the data's position, orientation and scale.  judge() decides every candidate of a stage at
-once:
-
-1. the interior curvature extrema, proved by the exact Bernstein count with its margin
-   (fairness.extrema, one batch for all pieces of all candidates): a candidate with more
-   than its stage allows is refused (Outcome.TOO_MANY_EXTREMA), an undecided one too;
-2. the metrics of the others: integral kappa^2 ds and kappa_max, times the chord
-   (fairness.energy), one batch.
-
-choose() then walks the survivors in the fairness order (fairness.order) and returns the
-first that passes the tests that need its curve: joints G2 (records.joints_g2) and, placed
-in the world, the end contract (records.meets_ends); a candidate that fails one is marked
-refused.  The answer is the first valid candidate in the fairness order, as if every test
-had been run on every candidate.
+the data's position, orientation and scale.  choose() picks the fairest valid candidate of
+a stage (fairness.judge.select: metrics, sampled and exact extremum counts with the
+margin, the fairness order) whose own tests pass: joints G2 (records.joints_g2) and, placed
+in the world, the end contract (records.meets_ends).
 """
 from __future__ import annotations
 
@@ -28,9 +18,9 @@ from numpy.typing import NDArray
 
 from ..checks import MAX_TANGENT_ERROR
 from ..curves.segments import Segment
-from ..fairness.energy import curve_metrics
-from ..fairness.extrema import MARGIN, count_extrema
-from ..fairness.order import Attempt, Outcome, fairest
+from ..fairness.extrema import MARGIN
+from ..fairness.judge import select
+from ..fairness.order import Attempt
 from ..methods import EulerMethod
 from .records import HalfSplit, Kind, chain_segments, joints_g2
 
@@ -86,47 +76,27 @@ def chord_segments(candidate: Candidate, method: EulerMethod) -> list[Segment]:
     return chain_segments(candidate.polygons, method, (start, *candidate.joints, end))
 
 
-def judge(candidates: Sequence[Candidate], method: EulerMethod, margin: float = MARGIN) -> list[Attempt]:
-    """The attempts of a stage's candidates: extrema counted, metrics of those within their
-    stage's bound (module docstring, steps 1 and 2)."""
-    curves = [[piece for polygon in c.polygons for piece in method.bezier_pieces(polygon)] for c in candidates]
-    counts = count_extrema(curves, margin)
-    attempts = []
-    keep = []
-    for k, (candidate, count) in enumerate(zip(candidates, counts)):
-        if count is None:
-            attempts.append(Attempt(candidate.what, Outcome.REFUSED, candidate.stage,
-                                    detail="curvature extrema undecided"))
-        elif count > candidate.most:
-            attempts.append(Attempt(candidate.what, Outcome.TOO_MANY_EXTREMA, candidate.stage, count))
-        else:
-            attempts.append(Attempt(candidate.what, Outcome.SOLVED, candidate.stage, count))
-            keep.append(k)
-    if keep:
-        energy, peak = curve_metrics([curves[k] for k in keep])
-        for k, e, p in zip(keep, energy, peak):
-            attempts[k] = replace(attempts[k], energy=float(e), kappa_max=float(p))
-    return attempts
+def choose(candidates: Sequence[Candidate], method: EulerMethod,
+           place: Callable[[Candidate, list[Segment]], Optional[object]],
+           margin: float = MARGIN) -> tuple[Optional[int], Optional[object], list[Attempt]]:
+    """The fairest valid candidate of a stage (fairness.judge.select; module docstring):
+    its index, place()'s result and the attempts.  place(candidate, chord-frame segments)
+    returns the placed blend or None where it misses the end contract."""
+    placed: dict[int, object] = {}
 
-
-def choose(candidates: Sequence[Candidate], attempts: list[Attempt], method: EulerMethod,
-           place: Callable[[Candidate, list[Segment]], Optional[object]]) -> Optional[tuple[int, object]]:
-    """The first candidate in the fairness order that passes the curve's own tests (module
-    docstring, steps 3 and 4): (its index, place()'s result); attempts of those that fail
-    are marked refused in place.  place(candidate, chord-frame segments) returns the placed
-    blend or None where it misses the end contract."""
-    while True:
-        best = fairest(attempts)
-        if best is None:
-            return None
-        candidate = candidates[best]
-        segments = chord_segments(candidate, method)
+    def accept(k: int) -> Optional[str]:
+        segments = chord_segments(candidates[k], method)
         if len(segments) > 1 and not joints_g2(segments):
-            attempts[best] = replace(attempts[best], outcome=Outcome.REFUSED, detail="joint not G2")
-            continue
-        placed = place(candidate, segments)
-        if placed is None:
-            attempts[best] = replace(attempts[best], outcome=Outcome.REFUSED,
-                                     detail=f"misses the end tangents by more than {MAX_TANGENT_ERROR:g} rad")
-            continue
-        return best, placed
+            return "joint not G2"
+        result = place(candidates[k], segments)
+        if result is None:
+            return f"misses the end tangents by more than {MAX_TANGENT_ERROR:g} rad"
+        placed[k] = result
+        return None
+
+    if not candidates:
+        return None, None, []
+    curves = [[piece for polygon in c.polygons for piece in method.bezier_pieces(polygon)] for c in candidates]
+    best, attempts = select(curves, [c.what for c in candidates], candidates[0].stage, candidates[0].most, accept,
+                            margin)
+    return best, placed.get(best), attempts

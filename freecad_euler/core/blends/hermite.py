@@ -36,7 +36,7 @@ from ..errors import NoSolutionError
 from ..fairness.extrema import MARGIN
 from ..fairness.order import Attempt, summary
 from ..methods import BEZIER, EulerMethod, MethodLike, method_of
-from .candidates import Candidate, as_real, choose, from_split, judge
+from .candidates import Candidate, as_real, choose, from_split
 from .records import Blend, Kind, Piece, euler_angles, meets_ends
 from .reduced import solve_hermite, solve_roots
 from .spirals import chain_splits, size_stack, spiral_splits
@@ -123,11 +123,9 @@ def solve_plan(stages: Iterator[list[Candidate]], method: EulerMethod, settings:
     attempts: list[Attempt] = []
     for candidates in stages:
         candidates = sorted(candidates, key=lambda c: c.n)      # the plan's positions: smaller n first
-        stage_attempts = judge(candidates, method, settings.margin)
-        chosen = choose(candidates, stage_attempts, method, place)
+        best, placed, stage_attempts = choose(candidates, method, place, settings.margin)
         attempts += stage_attempts
-        if chosen is not None:
-            best, placed = chosen
+        if best is not None:
             return candidates[best], stage_attempts[best], placed, attempts
     raise NoSolutionError(f"{refusal}; {summary(attempts)}", attempts=[str(a) for a in attempts])
 

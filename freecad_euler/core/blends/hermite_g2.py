@@ -23,7 +23,7 @@ blend among the valid ones of the first stage that has one.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Optional
 
 import numpy as np
@@ -34,7 +34,7 @@ from ..curves.g2_homotopy import (
     G2Datum,
     RunCurves,
     g2_datum,
-    judge_runs,
+    choose_runs,
     meets_g2_ends,
     world_segments,
 )
@@ -43,7 +43,7 @@ from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment
 from ..errors import NoSolutionError
 from ..fairness.extrema import MARGIN
-from ..fairness.order import Attempt, Outcome, fairest, summary
+from ..fairness.order import Attempt, summary
 from ..methods import BEZIER, EulerMethod, MethodLike, method_of
 from .hermite import span
 
@@ -155,8 +155,9 @@ def describe(turned: FloatArray, entry: RunEntry) -> str:
             f"outer edges x {ratio:g})")
 
 
-def place(run: RunCurves, turned: FloatArray, data: G2Datum, method: EulerMethod, attempt: Attempt) -> G2Blend:
-    """The G2Blend of a solved configuration (g2_homotopy.world_segments)."""
+def place(run: RunCurves, turned: FloatArray, data: G2Datum, method: EulerMethod) -> G2Blend:
+    """The G2Blend of a solved configuration (g2_homotopy.world_segments; its extrema and
+    metrics are its attempt's, set by the solver)."""
     segments, world = world_segments(run, data, method)
     terms = run.terms
     chord = abs(data.chord)
@@ -164,7 +165,7 @@ def place(run: RunCurves, turned: FloatArray, data: G2Datum, method: EulerMethod
     curvatures = (turned[2] / chord, run.x[1] / edge, run.x[2] / edge, turned[3] / chord)
     return G2Blend(method, terms.sizes, terms.pieces, terms.ratio, terms.joined, segments, np.concatenate(world), edge,
                    tuple(float(v) for v in run.g), tuple(float(v) for v in curvatures), float(turned[1] - turned[0]),
-                   int(attempt.extrema), (), float(attempt.energy), float(attempt.kappa_max))
+                   0)
 
 
 def circle_offset(datum: FloatArray) -> float:
@@ -230,19 +231,23 @@ class G2Hermite:
         attempts: list[Attempt] = []
         for stage, configurations in enumerate(self.plan(datum, search), start=1):
             terms = [g2_terms(sizes, method, ratio, joined, pieces) for _, (sizes, pieces, ratio, joined) in configurations]
-            runs, stage_attempts = judge_runs(datum, [(turned, t) for (turned, _), t in zip(configurations, terms)],
-                                              [describe(turned, entry) for turned, entry in configurations], stage,
-                                              method, settings.most_extrema, settings.margin)
-            chosen = None
-            while chosen is None and (best := fairest(stage_attempts)) is not None:
-                blend = place(runs[best], configurations[best][0], data, method, stage_attempts[best])
-                if meets_g2_ends(blend.segments, data, settings.curvature_tolerance):
-                    chosen = blend
-                else:
-                    stage_attempts[best] = replace(stage_attempts[best], outcome=Outcome.REFUSED,
-                                                   detail="misses the end conditions")
+            blends: dict[int, G2Blend] = {}
+
+            def accept(k: int, run: RunCurves) -> Optional[str]:
+                blend = place(run, configurations[k][0], data, method)
+                if not meets_g2_ends(blend.segments, data, settings.curvature_tolerance):
+                    return "misses the end conditions"
+                blends[k] = blend
+                return None
+
+            best, _, stage_attempts = choose_runs(datum, [(turned, t) for (turned, _), t in zip(configurations, terms)],
+                                                  [describe(turned, entry) for turned, entry in configurations], stage,
+                                                  method, settings.most_extrema, settings.margin, accept)
             attempts += stage_attempts
-            if chosen is not None:
+            if best is not None:
+                chosen = blends[best]
+                attempt = stage_attempts[best]
+                chosen.extrema, chosen.energy, chosen.kappa_max = int(attempt.extrema), attempt.energy, attempt.kappa_max
                 chosen.attempts = tuple(attempts)
                 return chosen
         raise NoSolutionError(f"{words}{circle_note(datum, abs(data.chord))}; {summary(attempts)}",

@@ -68,16 +68,13 @@ JOINT_GRID = 721
 def half_ends(beta: FloatArray, n: int, method: EulerMethod, pieces: int = 1,
               rate: float = 1.0) -> tuple[ComplexArray, FloatArray]:
     """h(beta) (end minus start of the unit-edge half) and kappa_u(beta) (its end curvature
-    times l, unsigned), vectorised over beta; pieces > 1: of the chain half
-    (euler_chain.chain_half, piece k stepping by rate^k dtheta)."""
+    times l, unsigned), vectorised over beta: sum_i omega_i exp(i phi_i) of its edges, whose
+    directions are linear in beta (euler_chain.chain_half_end; one piece is the corner half
+    of eqs. 3, 12 with alpha = 2 beta); pieces > 1: of the chain half (piece k stepping by
+    rate^k dtheta)."""
     beta = np.asarray(beta, dtype=float)
-    if pieces > 1:
-        return (chain_half_end(beta, n, pieces, method, rate),
-                method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n))
-    polygon = method.half_polygon(2.0 * np.abs(beta), n)
-    start, end = method.curve_ends(polygon)
-    h = end - start
-    return np.where(beta < 0.0, np.conj(h), h), method.kappa_max_unit(2.0 * np.abs(beta), n)
+    return (chain_half_end(beta, n, pieces, method, rate),
+            method.end_curvature_unit(half_last_angle(n, pieces, method, rate) * np.abs(beta), n))
 
 
 def half_polygon_signed(beta: float, n: int, method: EulerMethod) -> ComplexArray:

@@ -7,24 +7,23 @@ Every row is one datum (a_S, a_E, k_S chord, k_E chord) with one configuration's
 adaptive steps (numerics.homotopy.continuation), and where that path folds, first to the
 circular arc of the same turning (g2_runs.arc_data), then to the data; then Newton to the
 final residual.  Overflow is detected (non-finite values stop a row), never reported.
-judge_runs() measures the solved curves as every searching solver does (fairness package);
+choose_runs() chooses among the solved curves as every searching solver does (fairness.judge);
 g2_datum, world_segments and meets_g2_ends are the data, the placement and the end contract
 of every G2 curve of runs (the blend of blends/hermite_g2.py, the one cubic of
 fillets/curved_corner.py).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Sequence
+from dataclasses import dataclass
+from typing import Callable, Optional, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..checks import MAX_TANGENT_ERROR, as_vector, check_chord, check_tangent
 
-from ..fairness.energy import curve_metrics
-from ..fairness.extrema import count_extrema
 from ..fairness.order import Attempt, Outcome
+from ..fairness.judge import select
 from ..methods import EulerMethod
 from ..numerics.homotopy import continuation, newton
 from ..numerics.vectors import angle_between
@@ -120,32 +119,24 @@ def solve_configurations(datum: FloatArray, configurations: list[tuple[FloatArra
     return out
 
 
-def judge_runs(datum: FloatArray, configurations: list[tuple[FloatArray, G2Terms]], labels: list[str], stage: int,
-               method: EulerMethod, most: int, margin: float) -> tuple[list[RunCurves | None], list[Attempt]]:
-    """Solve the configurations and judge each (fairness.order.Attempt): unsolved, refused
-    where its extrema are undecided, too-many-extrema above `most`, else solved with its
-    metrics (interior curvature extrema, integral kappa^2 ds and kappa_max, times the chord)."""
+def choose_runs(datum: FloatArray, configurations: list[tuple[FloatArray, G2Terms]], labels: list[str], stage: int,
+                method: EulerMethod, most: int, margin: float,
+                accept: Callable[[int, RunCurves], Optional[str]]) -> tuple[Optional[int], list[RunCurves | None],
+                                                                          list[Attempt]]:
+    """Solve the configurations (in plan order) in one homotopy and choose the fairest
+    valid one as every solver chooses (fairness.judge.select: metrics, sampled and exact
+    extremum counts with the margin, at most `most` extrema, the fairness order, then
+    accept(k, run), None where configuration k's curve passes its own tests); returns its
+    index (or None), the solutions and the attempts (unsolved configurations included)."""
     runs = solve_configurations(datum, configurations, method)
-    curves = [[piece for polygon in run.polygons for piece in method.bezier_pieces(polygon)] if run else []
-              for run in runs]
     built = [k for k, run in enumerate(runs) if run is not None]
-    counts = dict(zip(built, count_extrema([curves[k] for k in built], margin)))
-    attempts: list[Attempt] = []
-    for k, label in enumerate(labels):
-        if k not in counts:
-            attempts.append(Attempt(label, Outcome.UNSOLVED, stage, detail="the G2 equations unsolved"))
-        elif counts[k] is None:
-            attempts.append(Attempt(label, Outcome.REFUSED, stage, detail="curvature extrema undecided"))
-        elif counts[k] > most:
-            attempts.append(Attempt(label, Outcome.TOO_MANY_EXTREMA, stage, counts[k]))
-        else:
-            attempts.append(Attempt(label, Outcome.SOLVED, stage, counts[k]))
-    solved = [k for k, a in enumerate(attempts) if a.outcome is Outcome.SOLVED]
-    if solved:
-        energy, peak = curve_metrics([curves[k] for k in solved])
-        for k, e, p in zip(solved, energy, peak):
-            attempts[k] = replace(attempts[k], energy=float(e), kappa_max=float(p))
-    return runs, attempts
+    curves = [[piece for polygon in runs[k].polygons for piece in method.bezier_pieces(polygon)] for k in built]
+    best, judged = select(curves, [labels[k] for k in built], stage, most, lambda j: accept(built[j], runs[built[j]]),
+                          margin)
+    attempts = dict(zip(built, judged))
+    return (None if best is None else built[best], runs,
+            [attempts.get(k) or Attempt(label, Outcome.UNSOLVED, stage, detail="the G2 equations unsolved")
+             for k, label in enumerate(labels)])
 
 
 #: Largest end-curvature error of a returned G2 curve, relative to |k| + 1 / chord.

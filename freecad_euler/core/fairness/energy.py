@@ -38,44 +38,62 @@ SUBINTERVALS = 4
 
 
 @lru_cache(maxsize=None)
-def _rule(degree: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Weights on [0, 1] and the Bernstein bases of degrees degree - 1, degree - 2 at the
-    nodes and at both ends (the last two rows)."""
+def _rule(degree: int) -> tuple[FloatArray, FloatArray, FloatArray, NDArray[np.bool_]]:
+    """Weights of the quadrature nodes on [0, 1]; the Bernstein bases of degrees degree - 1,
+    degree - 2 at 0, the nodes and 1 (in order); which of those are nodes."""
     x, w = np.polynomial.legendre.leggauss(QUADRATURE)
     starts = np.arange(SUBINTERVALS) / SUBINTERVALS
     nodes = (starts[:, None] + 0.5 * (x + 1.0) / SUBINTERVALS).ravel()
-    t = np.concatenate([nodes, [0.0, 1.0]])
+    t = np.concatenate([[0.0], nodes, [1.0]])
     first = bernstein_basis(degree - 1, t)
     second = bernstein_basis(degree - 2, t) if degree >= 2 else np.zeros((len(t), 1))
     weights = np.tile(0.5 * w / SUBINTERVALS, SUBINTERVALS)
-    for array in (weights, first, second):
+    inner = np.ones(len(t), dtype=bool)
+    inner[[0, -1]] = False
+    for array in (weights, first, second, inner):
         array.setflags(write=False)
-    return weights, first, second, t
+    return weights, first, second, inner
+
+
+def piece_curvature(poles: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Curvature (signed in the plane, unsigned in space) of each Bézier piece of a stack
+    (K, m + 1, d) at 0, the quadrature nodes and 1, in order, and the integrand kappa^2 |P'|."""
+    degree = poles.shape[-2] - 1
+    _, first, second, _ = _rule(degree)
+    d1 = first @ bezier_derivative(poles, 1)
+    d2 = second @ bezier_derivative(poles, 2) if degree >= 2 else np.zeros_like(d1)
+    if poles.shape[-1] == 2:
+        cross = d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0]
+    else:
+        cross = np.linalg.norm(np.cross(d1, d2), axis=-1)
+    speed = np.linalg.norm(d1, axis=-1)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        kappa = np.where(speed > 0.0, cross / speed ** 3, 0.0)
+        density = np.where(speed > 0.0, kappa * kappa * speed, 0.0)
+    return kappa, density
 
 
 def piece_metrics(poles: FloatArray) -> FloatArray:
     """(energy, kappa_max) of each Bézier piece of a stack (K, m + 1, d), as (K, 2)."""
-    degree = poles.shape[-2] - 1
-    weights, first, second, _ = _rule(degree)
-    d1 = first @ bezier_derivative(poles, 1)
-    d2 = second @ bezier_derivative(poles, 2) if degree >= 2 else np.zeros_like(d1)
-    if poles.shape[-1] == 2:
-        cross = np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])
-    else:
-        cross = np.linalg.norm(np.cross(d1, d2), axis=-1)
-    speed = np.linalg.norm(d1, axis=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        kappa = np.where(speed > 0.0, cross / speed ** 3, 0.0)
-        density = np.where(speed > 0.0, kappa * kappa * speed, 0.0)
-    energy = density[:, :-2] @ weights
-    return np.stack([energy, kappa.max(axis=1)], axis=-1)
+    weights, _, _, inner = _rule(poles.shape[-2] - 1)
+    kappa, density = piece_curvature(poles)
+    return np.stack([density[:, inner] @ weights, np.abs(kappa).max(axis=1)], axis=-1)
 
 
-def curve_metrics(curves: Sequence[Curve]) -> tuple[FloatArray, FloatArray]:
+def curve_metrics(curves: Sequence[Curve], samples: bool = False):
     """Per curve (a sequence of Bézier pieces in path order): the bending energy (summed
     over its pieces) and kappa_max (the largest of its pieces'); pieces of one shape are
-    measured in one batch."""
-    metrics = batched(curves, piece_metrics)
+    measured in one batch.  samples: also each curve's curvature at the ends and nodes of
+    its pieces, in path order (a list of arrays)."""
+    def measured(poles: FloatArray) -> FloatArray:
+        weights, _, _, inner = _rule(poles.shape[-2] - 1)
+        kappa, density = piece_curvature(poles)
+        return np.concatenate([(density[:, inner] @ weights)[:, None], np.abs(kappa).max(axis=1)[:, None], kappa],
+                              axis=1)
+
+    metrics = batched(curves, measured)
     energy = np.array([sum(float(m[0]) for m in curve) for curve in metrics])
     peak = np.array([max((float(m[1]) for m in curve), default=0.0) for curve in metrics])
-    return energy, peak
+    if not samples:
+        return energy, peak
+    return energy, peak, [np.concatenate([m[2:] for m in curve]) if len(curve) else np.zeros(0) for curve in metrics]

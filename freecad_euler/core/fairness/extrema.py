@@ -80,37 +80,22 @@ def _product(a: tuple[FloatArray, FloatArray], b: tuple[FloatArray, FloatArray])
     return bernstein_product(ma, mb), bernstein_product(ma, eb) + bernstein_product(ea, mb)
 
 
-def _sum(*terms: tuple[FloatArray, FloatArray]) -> tuple[FloatArray, FloatArray]:
-    return sum(t[0] for t in terms), sum(t[1] for t in terms)
-
-
 def numerator_bound(poles: FloatArray) -> tuple[FloatArray, FloatArray]:
     """Bernstein coefficients of two bounds of numerator()'s terms for Bézier poles
-    (..., m + 1, 2 | 3): the magnitudes it adds up (the same products of absolute values)
-    and, to first order, the error the poles' rounding leaves in each coefficient (from
-    derivative_bound through every product)."""
+    (..., m + 1, 2 | 3): the magnitudes it adds up (|P^(j) x P^(k)| <= |P^(j)| |P^(k)|,
+    |P^(j) . P^(k)| alike, of the derivatives' control points) and, to first order, the
+    error the poles' rounding leaves in each coefficient (from derivative_bound through
+    every product)."""
     poles = np.asarray(poles, dtype=float)
-    d = [(np.abs(bezier_derivative(poles, k)), derivative_bound(poles, k)) for k in (1, 2, 3)]
-
-    def part(v: tuple[FloatArray, FloatArray], j: int) -> tuple[FloatArray, FloatArray]:
-        return v[0][..., j], v[1][..., j]
-
-    def cross(a, b, pairs) -> list[tuple[FloatArray, FloatArray]]:
-        return [_sum(_product(part(a, j), part(b, k)), _product(part(a, k), part(b, j))) for j, k in pairs]
-
-    def dot(a, b, dim) -> tuple[FloatArray, FloatArray]:
-        return _sum(*(_product(part(a, j), part(b, j)) for j in range(dim)))
-
-    d1, d2, d3 = d
-    dim = poles.shape[-1]
-    if dim == 2:
-        (c13,), (c12,) = cross(d1, d3, ((0, 1),)), cross(d1, d2, ((0, 1),))
-        first, second = _product(c13, dot(d1, d1, 2)), _product(c12, dot(d1, d2, 2))
+    d1, d2, d3 = ((np.linalg.norm(bezier_derivative(poles, k), axis=-1),
+                   np.linalg.norm(derivative_bound(poles, k), axis=-1)) for k in (1, 2, 3))
+    d11, d12 = _product(d1, d1), _product(d1, d2)
+    if poles.shape[-1] == 2:
+        first, second = _product(_product(d1, d3), d11), _product(d12, d12)
         return first[0] + 3.0 * second[0], first[1] + 3.0 * second[1]
-    pairs = ((1, 2), (2, 0), (0, 1))
-    c12, c13 = cross(d1, d2, pairs), cross(d1, d3, pairs)
-    first = _product(_sum(*(_product(x, y) for x, y in zip(c12, c13))), dot(d1, d1, 3))
-    second = _product(_sum(*(_product(x, x) for x in c12)), dot(d1, d2, 3))
+    c12 = d12
+    first = _product(_product(c12, _product(d1, d3)), d11)
+    second = _product(_product(c12, c12), d12)
     return 2.0 * first[0] + 6.0 * second[0], 2.0 * first[1] + 6.0 * second[1]
 
 
@@ -145,4 +130,42 @@ def count_extrema(curves: Sequence[Curve], margin: float = MARGIN) -> list[Optio
             out.append(None)
         else:
             out.append(count_changes([sign for s in pieces for sign in s]))
+    return out
+
+
+#: A sampled reversal of the curvature counts only where it moves back by more than this
+#: times max(kappa_max, 1) (in the frame of the unit chord).
+REVERSAL = 1e-6
+
+
+def sampled_reversals(samples: Sequence[FloatArray], scale: Sequence[float]) -> NDArray[np.int_]:
+    """A lower bound of each curve's interior curvature extrema from its curvature samples
+    in path order (fairness.energy.curve_metrics): the reversals of the sampled values by
+    more than REVERSAL times the scale (hysteresis: each is a rise followed by a fall, or
+    the other way, of that much, so there is an extremum between them; rounding, far
+    below it, adds none).  Only the samples where the steps change sign can reverse, so
+    each curve is walked over those alone."""
+    out = np.zeros(len(samples), dtype=int)
+    for k, (values, size) in enumerate(zip(samples, scale)):
+        values = np.asarray(values, dtype=float)
+        if len(values) < 3:
+            continue
+        step = np.sign(np.diff(values))
+        moving = np.flatnonzero(step)
+        turns = moving[1:][step[moving[1:]] != step[moving[:-1]]]
+        points = values[np.concatenate([[0], turns, [len(values) - 1]])].tolist()
+        tol = REVERSAL * max(float(size), 1.0)
+        count, direction, low, high, extreme = 0, 0, points[0], points[0], points[0]
+        for x in points[1:]:
+            if direction == 0:
+                low, high = min(low, x), max(high, x)
+                if x - low > tol:
+                    direction, extreme = 1, x
+                elif high - x > tol:
+                    direction, extreme = -1, x
+            elif direction * (x - extreme) > 0.0:
+                extreme = x
+            elif direction * (extreme - x) > tol:
+                count, direction, extreme = count + 1, -direction, x
+        out[k] = count
     return out

@@ -43,12 +43,15 @@ class Outcome(StrEnum):
     """How an attempt ended: solved (a valid candidate), unsolved (its equations have no
     solution the solver found), refused-by-test (solved, but an acceptance test refused
     it: ends, joints, an undecided sign test, a half too small), too-many-extrema (solved,
-    with more interior curvature extrema than the stage allows)."""
+    with more interior curvature extrema than the stage allows), less-fair (solved, its
+    metrics already put it after the answer, so its extrema were not counted:
+    fairness.judge)."""
 
     SOLVED = "solved"
     UNSOLVED = "unsolved"
     REFUSED = "refused-by-test"
     TOO_MANY_EXTREMA = "too-many-extrema"
+    LESS_FAIR = "less-fair"
 
 
 @dataclass(frozen=True, slots=True)

@@ -36,7 +36,7 @@ Bézier halves.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Optional
 
 import numpy as np
@@ -45,16 +45,16 @@ from numpy.typing import ArrayLike, NDArray
 from ..checks import REVERSAL_TOLERANCE, STRAIGHT_TOLERANCE, check_max_polygon_size, check_polygon_size
 from ..curves.bezier import bernstein_basis, elevate_degree
 from ..curves.bspline import insert_knot
-from ..curves.g2_homotopy import RunCurves, g2_datum, judge_runs, meets_g2_ends, world_segments
+from ..curves.g2_homotopy import RunCurves, choose_runs, g2_datum, meets_g2_ends, world_segments
 from ..curves.g2_runs import g2_terms, run_sizes, search_sizes
 from ..curves.halves import euler_half, split_turning
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..curves.segments import Segment, SegmentKind
 from ..errors import EulerFilletError, NoSolutionError
 from ..fairness.energy import curve_metrics
-from ..fairness.extrema import MARGIN, numerator, piece_signs
+from ..fairness.extrema import MARGIN, count_extrema, numerator, piece_signs
 from ..fairness.monotone import critical_angle
-from ..fairness.order import Attempt, Outcome, fairest, summary
+from ..fairness.order import Attempt, Outcome, summary
 from ..methods import BEZIER, MethodLike, method_of
 from ..numerics.roots import illinois
 from .half import choose_n
@@ -203,20 +203,23 @@ class CurvedCornerSolver:
         configurations = [(data.datum, g2_terms(sizes, method, ratio, joined, pieces))
                            for sizes, pieces, ratio, joined in entries]
         labels = [f"one curve on runs {e[0]}" for e in entries]
-        runs, tried = judge_runs(data.datum, configurations, labels, 1, method, 1, settings.margin)
-        tried = [replace(a, outcome=Outcome.REFUSED, detail="not one curvature extremum")
-                 if a.outcome is Outcome.SOLVED and a.extrema != 1 else a for a in tried]
-        chosen: Optional[RunCurves] = None
-        while chosen is None and (best := fairest(tried)) is not None:
-            segments, world = world_segments(runs[best], data, method)
-            if meets_g2_ends(segments, data):
-                chosen = runs[best]
-            else:
-                tried[best] = replace(tried[best], outcome=Outcome.REFUSED, detail="misses the end conditions")
-        attempts += tried
-        if chosen is None:
+        placed: dict[int, tuple] = {}
+
+        def accept(k: int, run: RunCurves) -> Optional[str]:
+            segments, world = world_segments(run, data, method)
+            if not meets_g2_ends(segments, data):
+                return "misses the end conditions"
+            if count_extrema([list(method.bezier_pieces(run.polygons[0]))], settings.margin)[0] != 1:
+                return "not one curvature extremum"
+            placed[k] = (segments, world)
             return None
-        (segment,) = segments
+
+        best, runs, tried = choose_runs(data.datum, configurations, labels, 1, method, 1, settings.margin, accept)
+        attempts += tried
+        if best is None:
+            return None
+        chosen = runs[best]
+        (segment,), world = placed[best]
         t, peak = curvature_extremum(segment, method.bezier_pieces(world[0]))
         return CurvedCorner((segment,), max(chosen.terms.sizes), method.curve_degree(max(chosen.terms.sizes)), None,
                             peak, segment.points(np.array([t]))[0], tuple(attempts))
