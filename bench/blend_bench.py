@@ -165,7 +165,8 @@ def g2_rows() -> list[dict]:
     """Time per G2 solve: hermite_g2 single calls (run-size search, exact extremum proof) and
     the batched Newton homotopy of the G2 equations at fixed run sizes, with its share solved."""
     from freecad_euler.core import BSPLINE, hermite_g2
-    from freecad_euler.core.blends.hermite_g2 import _path, g2_terms, stack_terms
+    from freecad_euler.core.curves.g2_homotopy import solve
+    from freecad_euler.core.curves.g2_runs import g2_terms, stack_terms
 
     a, b, ks, ke = G2_SINGLE
     args = ([0, 0], [np.cos(a), np.sin(a)], ks, [1, 0], [np.cos(b), np.sin(b)], ke)
@@ -186,7 +187,7 @@ def g2_rows() -> list[dict]:
         out.append({"benchmark": f"blend G2: hermite_g2 {method}, {what} (runs {blend.sizes} x {blend.pieces} "
                                  f"pieces), single call", "value": once * 1e3, "unit": "ms", "target": None, "ok": None})
     solved = []
-    batch = best_of(lambda: solved.append(_path(data, stack, BSPLINE)[1]), 3)
+    batch = best_of(lambda: solved.append(solve(data, stack, BSPLINE)[1]), 3)
     out += [
         {"benchmark": f"blend G2: Newton homotopy, B-spline runs {G2_SIZES} (one cubic), per solve in a batch of {G2_BATCH}",
          "value": batch / G2_BATCH * 1e6, "unit": "us", "target": None, "ok": None},

@@ -1,8 +1,10 @@
 """Run every benchmark and print one table: value, target and whether the target is met.
 
 Suites: bench/core_bench.py (numpy only), bench/app_bench.py (needs FreeCAD),
-bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs).  A suite that
-cannot run prints why.
+bench/blend_bench.py (space curves), bench/chain_bench.py (corners next to arcs),
+bench/solver_bench.py (the searching solvers on families of random data: median and slowest
+call, answers under perturbation, this tree beside the fork point).  A suite that cannot run
+prints why.
 """
 from __future__ import annotations
 
@@ -17,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 
-SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench")
+SUITES = ("core_bench", "blend_bench", "chain_bench", "solver_bench", "app_bench")
 
 
 def fmt_target(row: dict) -> str:

@@ -312,3 +312,18 @@ def test_an_end_curvature_beyond_reach_is_refused_without_a_warning():
         with pytest.raises(NoSolutionError) as info:
             G2Hermite("bezier").solve([0, 0], [1, 0], 1.0, [1, 0.0], [-1, 0.0], 1.0, polygon_size=3)
     assert info.value.attempts
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("scale", [1e-300, 1e100])
+def test_any_chord_gives_the_same_g2_blend_without_a_warning(method, scale):
+    """Chords of 1e-300 and 1e100 (the curvatures scaled alike): the same configuration and
+    energy, end curvatures checked in the frame of the unit chord, no warning."""
+    data = ([0, 0], [1, 0.3], 0.5, [1, 0.2], [0.2, 1], 1.0)
+    reference = hermite_g2(*data, method=method)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        blend = hermite_g2([0, 0], [1, 0.3], 0.5 / scale, [scale, 0.2 * scale], [0.2, 1], 1.0 / scale, method=method)
+    assert (blend.sizes, blend.pieces, blend.ratio) == (reference.sizes, reference.pieces, reference.ratio)
+    assert blend.energy == pytest.approx(reference.energy, rel=1e-9)
+    assert np.allclose(blend.polygon / scale, reference.polygon, rtol=0.0, atol=1e-12)

@@ -217,3 +217,23 @@ def test_nearly_parallel_backwards_tangents_off_the_plane(method, skew):
     blend = blend_3d([0, 0, 0], ts, [1, 0, 0], te, method=method)
     assert blend.elevation > 0.0 and len(blend.pieces) >= 4
     check_blend(blend, [0, 0, 0], ts, [1, 0, 0], te)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-3, 3), st.sampled_from([0.0, 1e3]))
+def test_the_same_space_data_moved_rotated_or_rounded_give_the_same_blend(seed, method, exponent, shift):
+    """A space blend is a function of the data's shape: the data rotated, scaled, moved
+    (1e3 chords away too) or perturbed by 1e-13 give the same configuration and energy."""
+    rng = np.random.default_rng(seed)
+    data = (np.zeros(3), unit(rng.normal(size=3)), np.array([1.0, 0.0, 0.0]), unit(rng.normal(size=3)))
+    reference = blend_3d(*data, method=method)
+    rotation, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    scale = 10.0 ** exponent
+    offset = rng.normal(size=3) * scale * (1.0 + shift)
+    moved = (offset, rotation @ data[1], offset + scale * (rotation @ data[2]), rotation @ data[3])
+    noisy = tuple(v * (1.0 + 1e-13 * rng.standard_normal(3)) for v in data)
+    for other in (moved, noisy):
+        blend = blend_3d(*other, method=method)
+        assert (blend.kind, blend.polygon_size, len(blend.pieces), blend.extrema) == (
+            reference.kind, reference.polygon_size, len(reference.pieces), reference.extrema)
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6)

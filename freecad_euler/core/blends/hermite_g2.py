@@ -11,9 +11,11 @@ the blend that turns the other way round is the fair one).
 
 The plan, by stage: (1) single-polygon runs of every layout of the method
 (EulerMethod.g2_layouts), polygon size n of the search (every n up to 6, then every
-G2Settings.size_step-th and the limit) and the run shares of RUN_SHARES and UNEQUAL_SHARES, both windings; (2) runs
-chained from several Euler polygons of the search's largest n (CHAIN_PIECES, a curve per
-piece; more vertices, each turning less, where single polygons ripple or fall short).  Each
+G2Settings.size_step-th and the limit) and the run shares of RUN_SHARES and
+UNEQUAL_SHARES, both windings; (2 ...) runs chained from several Euler polygons of the
+search's largest n (CHAIN_PIECES, a curve per piece; more vertices, each turning less,
+where single polygons ripple or fall short), a stage per total number of pieces, the
+fewest first.  Each
 stage is solved in one homotopy.  A candidate is valid with at most MAX_EXTREMA interior
 curvature extrema (proved: the sign changes of dk/dt along its Bézier pieces, fairness.
 extrema), end points exact, end tangents within MAX_TANGENT_ERROR and end curvatures within
@@ -209,10 +211,12 @@ class G2Hermite:
         """The stages of configurations (turned datum, run entry) in plan order."""
         method, settings = self.method, self.settings
         single = [e for e in run_sizes(search, method, settings.shares, step=settings.size_step) if e[3] in self.layouts]
-        chained = ([e for e in run_sizes(search, method, settings.shares, settings.chain_pieces) if e[3] in self.layouts]
-                   if settings.chain_pieces else [])
+        groups = [single]
+        for total in sorted({sum(pieces) for pieces in settings.chain_pieces}):     # fewest Euler pieces first
+            pieces = tuple(p for p in settings.chain_pieces if sum(p) == total)
+            groups.append([e for e in run_sizes(search, method, settings.shares, pieces) if e[3] in self.layouts])
         stages = []
-        for entries in (single, chained):
+        for entries in groups:
             stage = [(turned, entry) for turned in windings(datum) for entry in entries]
             stages.append(sorted(stage, key=lambda item: max(item[1][0])))     # smaller n first
         return [s for s in stages if s]
@@ -235,7 +239,7 @@ class G2Hermite:
 
             def accept(k: int, run: RunCurves) -> Optional[str]:
                 blend = place(run, configurations[k][0], data, method)
-                if not meets_g2_ends(blend.segments, data, settings.curvature_tolerance):
+                if not meets_g2_ends(blend.segments, data, settings.curvature_tolerance, run, method):
                     return "misses the end conditions"
                 blends[k] = blend
                 return None

@@ -190,15 +190,26 @@ def world_segments(run: RunCurves, data: G2Datum, method: EulerMethod) -> tuple[
     return segments, world
 
 
-def meets_g2_ends(segments: Sequence[Segment], data: G2Datum, tolerance: float = CURVATURE_TOLERANCE) -> bool:
+def meets_g2_ends(segments: Sequence[Segment], data: G2Datum, tolerance: float = CURVATURE_TOLERANCE,
+                  run: Optional[RunCurves] = None, method: Optional[EulerMethod] = None) -> bool:
     """The contract at the ends: exact end points, end tangents within MAX_TANGENT_ERROR,
-    end curvatures within tolerance (|k| + 1 / chord)."""
+    end curvatures within tolerance (|k| + 1 / chord).  With the configuration's solution
+    (run, method) the curvatures are measured in the frame of the unit chord, as
+    |k chord - kappa chord| <= tolerance (|k chord| + 1), where they are free of the data's
+    scale (a chord of 1e-300 has world curvatures whose powers underflow)."""
     first, last = segments[0], segments[-1]
     if not (np.array_equal(first.poles[0], data.ps) and np.array_equal(last.poles[-1], data.pe)):
         return False
     if max(angle_between(first.poles[1] - first.poles[0], data.ts),
            angle_between(last.poles[-1] - last.poles[-2], data.te)) > MAX_TANGENT_ERROR:
         return False
+    if run is not None and method is not None:
+        ends = [method.segment(*method.clamped(run.polygons[k])) for k in (0, -1)]
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            k0 = float(ends[0].curvature([ends[0].domain[0]])[0])
+            k1 = float(ends[1].curvature([ends[1].domain[1]])[0])
+        return bool(abs(k0 - data.datum[2]) <= tolerance * (abs(data.datum[2]) + 1.0)
+                    and abs(k1 - data.datum[3]) <= tolerance * (abs(data.datum[3]) + 1.0))
     chord = abs(data.chord)
     k0, k1 = float(first.curvature([first.domain[0]])[0]), float(last.curvature([last.domain[1]])[0])
     return (abs(k0 - data.ks) <= tolerance * (abs(data.ks) + 1.0 / chord)

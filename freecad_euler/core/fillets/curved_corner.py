@@ -207,7 +207,7 @@ class CurvedCornerSolver:
 
         def accept(k: int, run: RunCurves) -> Optional[str]:
             segments, world = world_segments(run, data, method)
-            if not meets_g2_ends(segments, data):
+            if not meets_g2_ends(segments, data, run=run, method=method):
                 return "misses the end conditions"
             if count_extrema([list(method.bezier_pieces(run.polygons[0]))], settings.margin)[0] != 1:
                 return "not one curvature extremum"
