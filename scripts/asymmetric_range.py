@@ -6,11 +6,9 @@ one the code allows (MAX_POLYGON_SIZE, 60), from freecad_euler.core.fillets.asym
 (the range the solver accepts at that max_polygon_size; a ratio outside is refused), once over
 all pairs and once over equal sizes n_a = n_b only.
 
-Run: /usr/bin/python3 scripts/asymmetric_range.py  (or `make report`).  It takes about 13 s of
-CPU (measured: 29 s wall on a shared 2-core machine; 3 s for the limit 20 alone), nearly all
-of it the exact monotonicity test's critical turnings of n = 21 ... 60, computed once per
-process (monotone.critical_turning is cached); the 3249 pairs up to 60 then take about 1 s
-per method.
+Run: /usr/bin/python3 scripts/asymmetric_range.py  (or `make report`).  It takes about a second:
+the critical turnings come from the committed table (fairness/critical_angles.json) and every
+pair's range is in closed form (asymmetric.pair_ranges, all pairs at once).
 """
 from __future__ import annotations
 

@@ -53,6 +53,7 @@ for folder in (ROOT, ROOT / "bench"):
 
 from blend_bench import pyclothoids_module  # noqa: E402
 from freecad_euler.core import EulerFilletError, curvature, hermite_2d  # noqa: E402
+from freecad_euler.core.fairness.extrema import reversals  # noqa: E402
 from freecad_euler.report.measures import sampled  # noqa: E402
 
 FloatArray = NDArray[np.float64]
@@ -165,25 +166,8 @@ def clothoid_profile(clothoids: Sequence) -> Profile:
 
 def interior_extrema(kappa: FloatArray, tolerance: float) -> int:
     """Sign changes of dkappa/ds with hysteresis: a reversal of kappa counts once kappa has
-    moved back from its running extreme by more than tolerance."""
-    d = np.sign(np.diff(kappa))
-    moving = np.flatnonzero(d)
-    # only the ends and the samples where the sign of the step changes can be reversals
-    turns = moving[1:][d[moving[1:]] != d[moving[:-1]]]
-    values = kappa[np.concatenate([[0], turns, [len(kappa) - 1]])]
-    count, direction, low, high, extreme = 0, 0, values[0], values[0], values[0]
-    for x in values[1:]:
-        if direction == 0:
-            low, high = min(low, x), max(high, x)
-            if x - low > tolerance:
-                direction, extreme = 1, x
-            elif high - x > tolerance:
-                direction, extreme = -1, x
-        elif direction * (x - extreme) > 0.0:
-            extreme = x
-        elif direction * (extreme - x) > tolerance:
-            count, direction, extreme = count + 1, -direction, x
-    return count
+    moved back from its running extreme by more than tolerance (fairness.extrema.reversals)."""
+    return reversals(kappa, tolerance)
 
 
 def angle(u: FloatArray, v: FloatArray) -> float:

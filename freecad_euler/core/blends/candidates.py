@@ -22,7 +22,7 @@ from ..fairness.extrema import MARGIN
 from ..fairness.judge import select
 from ..fairness.order import Attempt
 from ..methods import EulerMethod
-from .records import HalfSplit, Kind, chain_segments, joints_g2
+from .records import HalfSplit, Kind, chain_segments, joints_g2, meets_ends
 
 FloatArray = NDArray[np.float64]
 
@@ -100,3 +100,18 @@ def choose(candidates: Sequence[Candidate], method: EulerMethod,
     best, attempts = select(curves, [c.what for c in candidates], candidates[0].stage, candidates[0].most, accept,
                             margin)
     return best, placed.get(best), attempts
+
+
+def placer(world: Callable[[FloatArray], FloatArray], ps: FloatArray, ts: FloatArray, pe: FloatArray,
+           te: FloatArray) -> Callable[[Candidate, list[Segment]], Optional[tuple[list[Segment], list[FloatArray]]]]:
+    """place() for choose(): the chord-frame segments mapped to the world (world: points of
+    the unit-chord frame to world points), ends set to P_S and P_E exactly, None where they
+    miss the end contract (records.meets_ends); else the world segments and Euler polygons."""
+    def place(candidate: Candidate, segments: list[Segment]) -> Optional[tuple[list[Segment], list[FloatArray]]]:
+        placed = [Segment(s.kind, s.degree, world(s.poles), s.knots) for s in segments]
+        placed[0].poles[0], placed[-1].poles[-1] = ps, pe
+        if not meets_ends(placed, ps, ts, pe, te):
+            return None
+        return placed, [world(p) for p in candidate.polygons]
+
+    return place

@@ -31,13 +31,12 @@ from numpy.typing import ArrayLike, NDArray
 from ..checks import check_chord, check_reversal, check_tangent
 from ..curves.g2_runs import search_sizes
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
-from ..curves.segments import Segment
 from ..errors import NoSolutionError
 from ..fairness.extrema import MARGIN
 from ..fairness.order import Attempt, summary
 from ..methods import BEZIER, EulerMethod, MethodLike, method_of
-from .candidates import Candidate, as_real, choose, from_split
-from .records import Blend, Kind, Piece, euler_angles, meets_ends
+from .candidates import Candidate, as_real, choose, from_split, placer
+from .records import Blend, Kind, Piece, euler_angles
 from .reduced import solve_hermite, solve_roots
 from .spirals import chain_splits, size_stack, spiral_splits
 from .splits import half_splits
@@ -130,26 +129,36 @@ def solve_plan(stages: Iterator[list[Candidate]], method: EulerMethod, settings:
     raise NoSolutionError(f"{refusal}; {summary(attempts)}", attempts=[str(a) for a in attempts])
 
 
-class G1Hermite:
+class G1Solver:
+    """The G1 solvers' common part: the method and the settings (G1Settings)."""
+
+    def __init__(self, method: MethodLike = BEZIER, settings: G1Settings = G1Settings()) -> None:
+        self.method = method_of(method)
+        self.settings = settings
+
+    @staticmethod
+    def checked(ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, dim: int, polygon_size: object,
+                max_polygon_size: object) -> tuple[range, FloatArray, FloatArray, FloatArray, FloatArray]:
+        """The search's polygon sizes and the checked data P_S, T_S (unit), P_E, T_E (unit)."""
+        sizes = search_sizes(polygon_size, max_polygon_size)
+        p_s, p_e = check_chord(ps, pe, dim)
+        return sizes, p_s, check_tangent(ts, "T_S", dim), p_e, check_tangent(te, "T_E", dim)
+
+
+class G1Hermite(G1Solver):
     """The planar G1 Hermite Euler blend of one method (module docstring): settings hold the
     margin and the plan; solve() returns the Blend with its attempts, or raises
-    NoSolutionError (what was tried) or InputError (invalid data).
+    NoSolutionError (what was tried) or an input error (invalid data).
 
     >>> blend = G1Hermite("bezier").solve([0, 0], [1, 0], [2, 1], [0, 1])
     >>> blend.kind, blend.extrema, blend.polygon_size >= 4
     (<Kind.SINGLE: 'single'>, 0, True)
     """
 
-    def __init__(self, method: MethodLike = BEZIER, settings: G1Settings = G1Settings()) -> None:
-        self.method = method_of(method)
-        self.settings = settings
-
     def solve(self, ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *,
               polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE) -> Blend:
         method = self.method
-        sizes = search_sizes(polygon_size, max_polygon_size)
-        p_s, p_e = check_chord(ps, pe, 2)
-        t_s, t_e = check_tangent(ts, "T_S", 2), check_tangent(te, "T_E", 2)
+        sizes, p_s, t_s, p_e, t_e = self.checked(ps, ts, pe, te, 2, polygon_size, max_polygon_size)
         check_reversal(t_s, t_e, p_e - p_s)
         zs, chord = complex(*p_s), complex(*(p_e - p_s))
         a_s, a_e = float(np.angle(complex(*t_s) / chord)), float(np.angle(complex(*t_e) / chord))
@@ -158,18 +167,12 @@ class G1Hermite:
             z = zs + chord * (points[:, 0] + 1j * points[:, 1])
             return np.stack([z.real, z.imag], axis=-1)
 
-        def place(candidate: Candidate, segments: list[Segment]):
-            placed = [Segment(s.kind, s.degree, world(s.poles), s.knots) for s in segments]
-            placed[0].poles[0], placed[-1].poles[-1] = p_s, p_e
-            if not meets_ends(placed, p_s, t_s, p_e, t_e):
-                return None
-            return placed, [world(p) for p in candidate.polygons]
-
         refusal = (f"no {method.label} curve {span(sizes)} meets the data (a_S = {np.degrees(a_s):.6g} deg, "
                    f"a_E = {np.degrees(a_e):.6g} deg from the chord): no single Euler curve with monotone "
                    f"curvature and no split into Euler pieces joined G2 passes")
         candidate, attempt, (segments, polygons), attempts = solve_plan(
-            planar_stages(a_s, a_e, sizes, method, self.settings), method, self.settings, place, refusal)
+            planar_stages(a_s, a_e, sizes, method, self.settings), method, self.settings,
+            placer(world, p_s, t_s, p_e, t_e), refusal)
         return blend_of(candidate, attempt, segments, polygons, method, abs(chord), attempts)
 
 

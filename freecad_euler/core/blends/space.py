@@ -34,15 +34,14 @@ from typing import Iterator, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..checks import PARALLEL_TOLERANCE, check_chord, check_reversal, check_tangent
+from ..checks import PARALLEL_TOLERANCE, check_reversal
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
-from ..curves.segments import Segment
 from ..fairness.extrema import count_extrema
-from ..methods import BEZIER, MethodLike, method_of
+from ..methods import BEZIER, MethodLike
 from ..numerics.vectors import norm, perpendicular, unit_vector
-from .candidates import Candidate, from_split, in_space
-from .hermite import G1Settings, blend_of, planar_stages, search_sizes, single_curves, solve_plan, span
-from .records import Blend, meets_ends
+from .candidates import Candidate, from_split, in_space, placer
+from .hermite import G1Settings, G1Solver, blend_of, planar_stages, single_curves, solve_plan, span
+from .records import Blend
 from .space_splits import space_joint_splits
 
 FloatArray = NDArray[np.float64]
@@ -122,7 +121,7 @@ def space_stages(a_s: float, a_e: float, t_s: FloatArray, t_e: FloatArray, sizes
         yield candidates
 
 
-class SpaceBlend:
+class SpaceBlend(G1Solver):
     """The G1 space blend through the middle plane of one method (module docstring):
     settings hold the margin and the plan (hermite.G1Settings); solve() returns the Blend
     with its attempts, or raises NoSolutionError (what was tried) or InputError.
@@ -132,16 +131,10 @@ class SpaceBlend:
     (True, True)
     """
 
-    def __init__(self, method: MethodLike = BEZIER, settings: G1Settings = G1Settings()) -> None:
-        self.method = method_of(method)
-        self.settings = settings
-
     def solve(self, ps: ArrayLike, ts: ArrayLike, pe: ArrayLike, te: ArrayLike, *,
               polygon_size: Optional[int] = None, max_polygon_size: int = DEFAULT_MAX_POLYGON_SIZE) -> Blend:
         method = self.method
-        sizes = search_sizes(polygon_size, max_polygon_size)
-        p_s, p_e = check_chord(ps, pe, 3)
-        t_s, t_e = check_tangent(ts, "T_S", 3), check_tangent(te, "T_E", 3)
+        sizes, p_s, t_s, p_e, t_e = self.checked(ps, ts, pe, te, 3, polygon_size, max_polygon_size)
         chord = p_e - p_s
         length = norm(chord)
         e1 = unit_vector(chord)
@@ -156,13 +149,6 @@ class SpaceBlend:
             points = points if points.shape[-1] == 3 else np.column_stack([points, np.zeros(len(points))])
             return p_s + length * (points @ frame)
 
-        def place(candidate: Candidate, segments: list[Segment]):
-            placed = [Segment(s.kind, s.degree, world(s.poles), s.knots) for s in segments]
-            placed[0].poles[0], placed[-1].poles[-1] = p_s, p_e
-            if not meets_ends(placed, p_s, t_s, p_e, t_e):
-                return None
-            return placed, [world(p) for p in candidate.polygons]
-
         if elevation == 0.0:        # the planar plan in the plane, judged on |kappa| as in space
             stages = ([in_space(c, 1) for c in stage] for stage in planar_stages(a_s, a_e, sizes, method, self.settings))
         else:
@@ -170,8 +156,8 @@ class SpaceBlend:
         refusal = (f"no {method.label} space blend {span(sizes)} meets the data (elevation "
                    f"{np.degrees(elevation):.6g} deg): no single curve whose |kappa| has one extremum and no "
                    f"split into Euler pieces joined G2 passes")
-        candidate, attempt, (segments, polygons), attempts = solve_plan(stages, method, self.settings, place,
-                                                                        refusal)
+        candidate, attempt, (segments, polygons), attempts = solve_plan(
+            stages, method, self.settings, placer(world, p_s, t_s, p_e, t_e), refusal)
         return blend_of(candidate, attempt, segments, polygons, method, length, attempts, elevation, normal)
 
 

@@ -138,34 +138,36 @@ def count_extrema(curves: Sequence[Curve], margin: float = MARGIN) -> list[Optio
 REVERSAL = 1e-6
 
 
+def reversals(values: FloatArray, tolerance: float) -> int:
+    """The reversals of a sequence of values by more than tolerance (hysteresis): each is a
+    rise followed by a fall of that much, or the other way, so the sampled function has an
+    extremum between them; reversals smaller than tolerance (rounding) count as none.  Only
+    the samples where the steps change sign can reverse, so the walk is over those alone."""
+    values = np.asarray(values, dtype=float)
+    if len(values) < 3:
+        return 0
+    step = np.sign(np.diff(values))
+    moving = np.flatnonzero(step)
+    turns = moving[1:][step[moving[1:]] != step[moving[:-1]]]
+    points = values[np.concatenate([[0], turns, [len(values) - 1]])].tolist()
+    count, direction, low, high, extreme = 0, 0, points[0], points[0], points[0]
+    for x in points[1:]:
+        if direction == 0:
+            low, high = min(low, x), max(high, x)
+            if x - low > tolerance:
+                direction, extreme = 1, x
+            elif high - x > tolerance:
+                direction, extreme = -1, x
+        elif direction * (x - extreme) > 0.0:
+            extreme = x
+        elif direction * (extreme - x) > tolerance:
+            count, direction, extreme = count + 1, -direction, x
+    return count
+
+
 def sampled_reversals(samples: Sequence[FloatArray], scale: Sequence[float]) -> NDArray[np.int_]:
     """A lower bound of each curve's interior curvature extrema from its curvature samples
-    in path order (fairness.energy.curve_metrics): the reversals of the sampled values by
-    more than REVERSAL times the scale (hysteresis: each is a rise followed by a fall, or
-    the other way, of that much, so there is an extremum between them; rounding, far
-    below it, adds none).  Only the samples where the steps change sign can reverse, so
-    each curve is walked over those alone."""
-    out = np.zeros(len(samples), dtype=int)
-    for k, (values, size) in enumerate(zip(samples, scale)):
-        values = np.asarray(values, dtype=float)
-        if len(values) < 3:
-            continue
-        step = np.sign(np.diff(values))
-        moving = np.flatnonzero(step)
-        turns = moving[1:][step[moving[1:]] != step[moving[:-1]]]
-        points = values[np.concatenate([[0], turns, [len(values) - 1]])].tolist()
-        tol = REVERSAL * max(float(size), 1.0)
-        count, direction, low, high, extreme = 0, 0, points[0], points[0], points[0]
-        for x in points[1:]:
-            if direction == 0:
-                low, high = min(low, x), max(high, x)
-                if x - low > tol:
-                    direction, extreme = 1, x
-                elif high - x > tol:
-                    direction, extreme = -1, x
-            elif direction * (x - extreme) > 0.0:
-                extreme = x
-            elif direction * (extreme - x) > tol:
-                count, direction, extreme = count + 1, -direction, x
-        out[k] = count
-    return out
+    in path order (fairness.energy.curve_metrics): its reversals by more than REVERSAL times
+    max(scale, 1) (reversals: rounding, far below it, adds none)."""
+    return np.array([reversals(values, REVERSAL * max(float(size), 1.0)) for values, size in zip(samples, scale)],
+                    dtype=int)
