@@ -254,7 +254,8 @@ def test_the_solver_records_what_it_tried_and_takes_the_first_fair_size(method):
         best = ones[fairest(ones)]
         sizes = ast.literal_eval(best.what.removeprefix("one curve on runs "))
         assert max(sizes) == corner.polygon_size
-        assert all(a.energy >= best.energy / (1 + 1e-3) for a in ones if a.outcome is Outcome.SOLVED)
+        assert all(a.energy * a.length >= best.energy * best.length / (1 + 1e-3) for a in ones
+                   if a.outcome is Outcome.SOLVED)
 
 
 def test_a_fillet_does_not_depend_on_the_blends():

@@ -84,12 +84,14 @@ def test_energy_and_peak_agree_with_the_report_measures(seed, dim, degree):
     steps = np.random.default_rng(seed).normal(size=(degree + 1, dim))
     steps[:, 0] += 4.0            # a drift forwards: no cusp
     poles = np.cumsum(steps, axis=0)
-    energy, peak = curve_metrics([[poles]])
+    energy, peak, length, _ = curve_metrics([[poles]])
     reference, sampled = segment_metrics(poles)
     assert energy[0] == pytest.approx(reference, rel=1e-12)
     assert 0.99 * sampled <= peak[0] <= sampled * (1 + 1e-4)
     halves = split_bezier(poles)
-    both, top = curve_metrics([list(halves)])
+    both, top, total, _ = curve_metrics([list(halves)])
+    assert length[0] == pytest.approx(Segment("bezier", degree, poles).length(), rel=1e-6)
+    assert total[0] == pytest.approx(length[0], rel=1e-9)
     assert both[0] == pytest.approx(reference, rel=1e-4) and top[0] <= sampled * (1 + 1e-4)
 
 

@@ -111,7 +111,8 @@ def test_bad_options_raise_eulerfillet_error():
 def test_the_blend_is_the_fairest_of_its_attempts(method):
     """Every candidate tried is an attempt; the blend is the one the fairness order puts
     first among the solved ones of the first stage that has one (fewest pieces, then
-    extrema, then energy to 0.1 %, then the plan's position), its metrics its attempt's."""
+    extrema, then integral kappa^2 ds times the length to 0.1 %, then the plan's position),
+    its metrics its attempt's."""
     rng = np.random.default_rng(4)
     stages = set()
     for _ in range(6):
@@ -125,7 +126,8 @@ def test_the_blend_is_the_fairest_of_its_attempts(method):
                                        for a in blend.attempts])]
         assert (best.extrema, best.energy, best.kappa_max) == (blend.extrema, blend.energy, blend.kappa_max)
         assert all(a.extrema >= blend.extrema for a in solved if a.stage == stage)
-        assert all(a.energy >= blend.energy / (1 + 1e-3) for a in solved if a.stage == stage and a.extrema == blend.extrema)
+        assert all(a.energy * a.length >= best.energy * best.length / (1 + 1e-3) for a in solved
+                   if a.stage == stage and a.extrema == blend.extrema)
         earlier = [a for a in blend.attempts if a.stage < stage]
         assert all(a.outcome is not Outcome.SOLVED for a in earlier)
         stages.add(stage)

@@ -272,14 +272,17 @@ def test_a_refusal_near_one_circle_names_the_circle():
 @pytest.mark.parametrize("method", METHODS)
 def test_the_g2_blend_is_the_fairest_valid_configuration(method):
     """The returned blend is the fairness order's first among the valid configurations of
-    its stage: fewest extrema, then the least energy to 0.1 %, then the plan's position."""
+    its stage: fewest extrema, then the least integral kappa^2 ds times the length to 0.1 %,
+    then the plan's position."""
     for data in list(seeded_data(3, 4.0, 3)):
         blend = hermite_g2(*data, method=method)
         stage = [a for a in blend.attempts if a.stage == blend.attempts[-1].stage]
         solved = [a for a in stage if a.outcome is Outcome.SOLVED]
+        best = blend.attempts[fairest(list(blend.attempts))]
+        assert best.energy == blend.energy and best.extrema == blend.extrema
         assert solved and all(a.extrema >= blend.extrema for a in solved)
-        assert all(a.energy >= blend.energy / (1 + 1e-3) for a in solved if a.extrema == blend.extrema)
-        assert blend.attempts[fairest(list(blend.attempts))].energy == blend.energy
+        assert all(a.energy * a.length >= best.energy * best.length / (1 + 1e-3) for a in solved
+                   if a.extrema == blend.extrema)
         check_g2(blend, *data)
 
 

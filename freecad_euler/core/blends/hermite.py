@@ -15,7 +15,7 @@ function of the data's shape alone.  The plan, by stage (the number of Euler pie
 
 Of the valid candidates of the first stage that has one, the fairness order
 (fairness.order: fewest interior curvature extrema, then the least integral kappa^2 ds
-times the chord, ties to ENERGY_DIGITS broken by the position in the plan) picks the
+times the length, within 0.1 % a tie broken by the position in the plan) picks the
 blend; every candidate tried is an Attempt of the returned record.  The acceptance tests
 decide with the margin of fairness.extrema, so that candidates at rounding level of a test
 are judged alike on every machine.

@@ -20,7 +20,7 @@ stage is solved in one homotopy.  A candidate is valid with at most MAX_EXTREMA 
 curvature extrema (proved: the sign changes of dk/dt along its Bézier pieces, fairness.
 extrema), end points exact, end tangents within MAX_TANGENT_ERROR and end curvatures within
 CURVATURE_TOLERANCE; the fairness order (fairness.order: fewest extrema, then the least
-integral kappa^2 ds . chord to 0.1 %, then the plan's position, smaller n first) picks the
+integral kappa^2 ds times the length to 0.1 %, then the plan's position, smaller n first) picks the
 blend among the valid ones of the first stage that has one.
 """
 from __future__ import annotations

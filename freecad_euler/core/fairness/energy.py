@@ -15,14 +15,14 @@ figures are a function of the curve alone.
 
 >>> import numpy as np
 >>> quarter = np.array([[1.0, 0.0], [1.0, 0.5522847498], [0.5522847498, 1.0], [0.0, 1.0]])
->>> energy, peak = curve_metrics([[quarter]])       # nearly a quarter of the unit circle
->>> round(float(energy[0]), 4), round(float(peak[0]), 4)
-(1.5706, 1.008)
+>>> measured = curve_metrics([[quarter]])       # nearly a quarter of the unit circle
+>>> round(float(measured.energy[0]), 4), round(float(measured.kappa_max[0]), 4), round(float(measured.length[0]), 4)
+(1.5706, 1.008, 1.571)
 """
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Sequence
+from typing import NamedTuple, Optional, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -55,9 +55,10 @@ def _rule(degree: int) -> tuple[FloatArray, FloatArray, FloatArray, NDArray[np.b
     return weights, first, second, inner
 
 
-def piece_curvature(poles: FloatArray) -> tuple[FloatArray, FloatArray]:
+def piece_curvature(poles: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Curvature (signed in the plane, unsigned in space) of each Bézier piece of a stack
-    (K, m + 1, d) at 0, the quadrature nodes and 1, in order, and the integrand kappa^2 |P'|."""
+    (K, m + 1, d) at 0, the quadrature nodes and 1, in order; the integrand kappa^2 |P'| and
+    the speed |P'| there."""
     degree = poles.shape[-2] - 1
     _, first, second, _ = _rule(degree)
     d1 = first @ bezier_derivative(poles, 1)
@@ -70,30 +71,35 @@ def piece_curvature(poles: FloatArray) -> tuple[FloatArray, FloatArray]:
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         kappa = np.where(speed > 0.0, cross / speed ** 3, 0.0)
         density = np.where(speed > 0.0, kappa * kappa * speed, 0.0)
-    return kappa, density
+    return kappa, density, speed
 
 
-def piece_metrics(poles: FloatArray) -> FloatArray:
-    """(energy, kappa_max) of each Bézier piece of a stack (K, m + 1, d), as (K, 2)."""
-    weights, _, _, inner = _rule(poles.shape[-2] - 1)
-    kappa, density = piece_curvature(poles)
-    return np.stack([density[:, inner] @ weights, np.abs(kappa).max(axis=1)], axis=-1)
+class CurveMetrics(NamedTuple):
+    """Per curve: the bending energy integral kappa^2 ds, kappa_max, the length and (where
+    asked) the curvature samples in path order."""
+
+    energy: FloatArray
+    kappa_max: FloatArray
+    length: FloatArray
+    samples: Optional[list[FloatArray]] = None
 
 
-def curve_metrics(curves: Sequence[Curve], samples: bool = False):
-    """Per curve (a sequence of Bézier pieces in path order): the bending energy (summed
-    over its pieces) and kappa_max (the largest of its pieces'); pieces of one shape are
-    measured in one batch.  samples: also each curve's curvature at the ends and nodes of
-    its pieces, in path order (a list of arrays)."""
+def curve_metrics(curves: Sequence[Curve], samples: bool = False) -> CurveMetrics:
+    """Per curve (a sequence of Bézier pieces in path order): the bending energy and the
+    length (summed over its pieces), kappa_max (the largest of its pieces'); pieces of one
+    shape are measured in one batch.  samples: also each curve's curvature at the ends and
+    nodes of its pieces, in path order (a list of arrays)."""
     def measured(poles: FloatArray) -> FloatArray:
         weights, _, _, inner = _rule(poles.shape[-2] - 1)
-        kappa, density = piece_curvature(poles)
-        return np.concatenate([(density[:, inner] @ weights)[:, None], np.abs(kappa).max(axis=1)[:, None], kappa],
-                              axis=1)
+        kappa, density, speed = piece_curvature(poles)
+        return np.concatenate([(density[:, inner] @ weights)[:, None], np.abs(kappa).max(axis=1)[:, None],
+                               (speed[:, inner] @ weights)[:, None], kappa], axis=1)
 
     metrics = batched(curves, measured)
     energy = np.array([sum(float(m[0]) for m in curve) for curve in metrics])
     peak = np.array([max((float(m[1]) for m in curve), default=0.0) for curve in metrics])
+    length = np.array([sum(float(m[2]) for m in curve) for curve in metrics])
     if not samples:
-        return energy, peak
-    return energy, peak, [np.concatenate([m[2:] for m in curve]) if len(curve) else np.zeros(0) for curve in metrics]
+        return CurveMetrics(energy, peak, length)
+    return CurveMetrics(energy, peak, length,
+                        [np.concatenate([m[3:] for m in curve]) if len(curve) else np.zeros(0) for curve in metrics])

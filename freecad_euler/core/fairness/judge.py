@@ -6,15 +6,15 @@ the one the fairness order (fairness.order) puts first among the valid ones and 
 candidate's Attempt, deciding no more than that needs:
 
 1. the metrics of every candidate (fairness.energy: integral kappa^2 ds and kappa_max,
-   times the chord, and the curvature at the quadrature nodes), one batch;
+   times the chord, the length over it, the curvature at the quadrature nodes), one batch;
 2. a lower bound of its extrema from those samples (fairness.extrema.sampled_reversals):
    one that already shows more than allowed is refused without the exact test;
 3. the exact count with the margin (fairness.extrema.count_extrema), in batches, in order
-   of energy, only for the candidates that can still be the answer: while the fewest
-   extrema found so far is c with least energy E, a candidate whose lower bound is at least
-   c and whose energy exceeds E (1 + ENERGY_TOLERANCE) cannot be (it has at least as many
-   extrema and is not within the tolerance of the least energy), and stays unjudged
-   (Outcome.LESS_FAIR);
+   of the normalised energy (fairness.order.fairness: integral kappa^2 ds times the length),
+   only for the candidates that can still be the answer: while the fewest extrema found so
+   far is c with least normalised energy E, a candidate whose lower bound is at least c and
+   whose value exceeds E (1 + ENERGY_TOLERANCE) cannot be (it has at least as many extrema
+   and is not within the tolerance of the least), and stays unjudged (Outcome.LESS_FAIR);
 4. the answer's own tests (accept(): joints, the end contract in the world); one that fails
    is marked refused and the choice is made again.
 
@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 
 from .energy import curve_metrics
 from .extrema import MARGIN, count_extrema, sampled_reversals
-from .order import ENERGY_TOLERANCE, Attempt, Outcome
+from .order import ENERGY_TOLERANCE, Attempt, Outcome, fairness
 
 FloatArray = NDArray[np.float64]
 
@@ -44,12 +44,12 @@ def select(curves: Sequence[Sequence[FloatArray]], labels: Sequence[str], stage:
     """(index of the answer or None, the attempts) of a stage's candidates in plan order
     (module docstring).  accept(k) returns None where candidate k passes its own tests, else
     why it fails."""
-    energy, peak, samples = curve_metrics(curves, samples=True)
+    energy, peak, length, samples = curve_metrics(curves, samples=True)
     lower = sampled_reversals(samples, peak)
-    key = energy if with_energy else np.zeros(len(curves))
+    key = fairness(energy, length) if with_energy else np.zeros(len(curves))
     attempts = []
     for k, label in enumerate(labels):
-        metrics = dict(energy=float(energy[k]), kappa_max=float(peak[k]))
+        metrics = dict(energy=float(energy[k]), kappa_max=float(peak[k]), length=float(length[k]))
         if lower[k] > most:
             attempts.append(Attempt(label, Outcome.TOO_MANY_EXTREMA, stage, int(lower[k]),
                                     detail="at least, in its curvature samples", **metrics))

@@ -4,27 +4,34 @@
 A solver's plan lists its candidate configurations in a fixed order (their *position*:
 within a stage, the smaller polygon sizes first).  Every candidate it tries becomes an
 Attempt: what it was, its outcome and, where it was built, its metrics -- the proved number
-of interior curvature extrema, the bending energy times the chord and kappa_max times the
-chord (fairness.energy, in the unit-chord frame).  Of the solved ones the solver returns
+of interior curvature extrema, the bending energy times the chord, kappa_max times the chord
+and the length over the chord (fairness.energy, in the unit-chord frame).  Of the solved
+ones the solver returns
 
 1. those of the fewest Euler pieces (the plan's stage),
 2. of those, the ones with the fewest interior curvature extrema,
-3. of those, the ones whose energy is within ENERGY_TOLERANCE (relative) of the least,
+3. of those, the ones whose normalised bending energy -- integral kappa^2 ds times the
+   length, free of scale -- is within ENERGY_TOLERANCE (relative) of the least,
 4. of those, the first in the plan.
 
-Step 3 makes energies that agree to 0.1 % a tie, broken by the position, which rounding
-cannot change: the energy of an Euler curve falls by about 1e-4 per unit of n as n grows,
-so without it the least energy would be at the largest polygon size nearly always (degree
-20 for an Euler Bézier blend), for a gain no measure resolves; with it the simplest of the
-fairest is returned.  A candidate's membership in the tie can only change where its energy
-lies within rounding (~1e-13) of the tolerance's edge.  Fillets, whose candidates all have
+Step 3 compares integral kappa^2 ds times the length rather than times the chord: by the
+Cauchy-Schwarz inequality it is at least the squared total turning, so a longer detour
+cannot lower it, where the energy times the chord falls for any curve that bends more
+gently over a longer way (measured on the G2 data of docs/comparison.md: half again as
+long, up to 30 chords, against up to 16 chords with the length).  It makes values that
+agree to 0.1 % a tie, broken by the position, which rounding cannot change: the energy of
+an Euler curve falls by about 1e-4 per unit of n as n grows, so without it the least would
+be at the largest polygon size nearly always (degree 20 for an Euler Bézier blend), for a
+gain no measure resolves; with it the simplest of the fairest is returned.  A candidate's
+membership in the tie can only change where its value lies within rounding (~1e-13) of the
+tolerance's edge.  Fillets, whose candidates all have
 one extremum and two halves, leave the energy out (with_energy=False: the plan's order is
 Algorithm 1's, the smallest polygon sizes first).
 
 >>> attempts = [Attempt("n = 4", Outcome.TOO_MANY_EXTREMA, extrema=2),
-...             Attempt("n = 5", Outcome.SOLVED, 1, 0, 12.01, 3.1),
-...             Attempt("n = 6", Outcome.SOLVED, 1, 0, 12.0, 3.0)]
->>> fairest(attempts)          # 12.01 and 12.0 agree to 0.1 %: the earlier one
+...             Attempt("n = 5", Outcome.SOLVED, 1, 0, 12.01, 3.1, length=1.2),
+...             Attempt("n = 6", Outcome.SOLVED, 1, 0, 12.0, 3.0, length=1.2)]
+>>> fairest(attempts)          # 12.01 and 12.0 (times 1.2) agree to 0.1 %: the earlier one
 1
 >>> str(attempts[0])
 'n = 4: too-many-extrema (2 extrema)'
@@ -35,7 +42,10 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Optional, Sequence
 
-#: Energies within this (relative) of the least count as a tie (module docstring, step 3).
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+#: Normalised energies within this (relative) of the least count as a tie (module docstring, step 3).
 ENERGY_TOLERANCE = 1e-3
 
 
@@ -58,8 +68,8 @@ class Outcome(StrEnum):
 class Attempt:
     """One configuration a solver tried: what (in words), outcome, its stage in the plan
     (fewest Euler pieces first), the proved interior curvature extrema, the bending energy
-    times the chord (integral kappa^2 ds . chord), kappa_max times the chord, and why an
-    acceptance test refused it (detail)."""
+    times the chord (integral kappa^2 ds . chord), kappa_max times the chord, why an
+    acceptance test refused it (detail) and its length over the chord."""
 
     what: str
     outcome: Outcome
@@ -68,6 +78,7 @@ class Attempt:
     energy: Optional[float] = None
     kappa_max: Optional[float] = None
     detail: str = ""
+    length: Optional[float] = None
 
     def __str__(self) -> str:
         metrics = []
@@ -77,9 +88,17 @@ class Attempt:
             metrics.append(f"integral kappa^2 ds . chord {self.energy:.6g}")
         if self.kappa_max is not None:
             metrics.append(f"kappa_max . chord {self.kappa_max:.6g}")
+        if self.length is not None:
+            metrics.append(f"length / chord {self.length:.6g}")
         if self.detail:
             metrics.append(self.detail)
         return f"{self.what}: {self.outcome}" + (f" ({', '.join(metrics)})" if metrics else "")
+
+
+def fairness(energy: ArrayLike, length: ArrayLike) -> NDArray[np.float64]:
+    """The energy the order compares: integral kappa^2 ds times the length (module
+    docstring, step 3)."""
+    return np.asarray(energy, dtype=float) * np.asarray(length, dtype=float)
 
 
 def fairest(attempts: Sequence[Attempt], with_energy: bool = True,
@@ -91,8 +110,11 @@ def fairest(attempts: Sequence[Attempt], with_energy: bool = True,
     best = min((a.stage, a.extrema or 0) for _, a in solved)
     solved = [(k, a) for k, a in solved if (a.stage, a.extrema or 0) == best]
     if with_energy:
-        least = min(a.energy for _, a in solved)
-        solved = [(k, a) for k, a in solved if a.energy <= least * (1.0 + tolerance)]
+        def key(a: Attempt) -> float:
+            return float(fairness(a.energy, a.length if a.length is not None else 1.0))
+
+        least = min(key(a) for _, a in solved)
+        solved = [(k, a) for k, a in solved if key(a) <= least * (1.0 + tolerance)]
     return solved[0][0]
 
 

@@ -273,7 +273,7 @@ class CurvedCornerSolver:
             half1[0], half2[-1] = p_s, p_e
             half2[0] = half1[-1]
             segments = (Segment(SegmentKind.BEZIER, degree, half1), Segment(SegmentKind.BEZIER, degree, half2))
-            energy, peak = curve_metrics([[half1 / chord, half2 / chord]])
+            energy, peak, _, _ = curve_metrics([[half1 / chord, half2 / chord]])
             if not self.is_fair(segments, sign):
                 attempts.append(Attempt(what, Outcome.TOO_MANY_EXTREMA, 2, energy=float(energy[0]),
                                         kappa_max=float(peak[0]), detail="not rising to the join and falling after"))
