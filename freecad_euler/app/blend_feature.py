@@ -1,8 +1,10 @@
 """The parametric ``EulerBlend`` feature: an Euler blend from the end of one edge to the
 start of another, as one ``Part.BSplineCurve`` edge.
 
-Continuity "G1": core.blend_3d (middle-plane method; one Euler curve, or two pieces joined
-G2 where no single one passes).  Continuity "G2": core.hermite_g2 in the plane of the data,
+Continuity "G1": core.blend_3d (middle-plane method; one Euler curve, or Euler pieces joined
+G2 where no single one passes; the fairest, docs/method.md §5).  Continuity "G2":
+core.hermite_g2 in the plane of the data (planar data only: the tangents, the curvature
+planes and the end point in the start's plane, else refused),
 with each edge's signed curvature at its end: in the plane of unit normal n,
 k = (P' x P'') . n / |P'|^3 along the edge's parameter (edge_geometry's numpy evaluation of
 lines, arcs, ellipses, B-splines), negated where the blend travels the edge against its

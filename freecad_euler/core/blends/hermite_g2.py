@@ -197,7 +197,7 @@ class G2Hermite:
     raises NoSolutionError (what was tried) or an input error.
 
     >>> blend = G2Hermite("bspline").solve([0, 0], [1, 0], 0.0, [1, 1], [0, 1], 1.0)
-    >>> blend.extrema <= 2, blend.attempts[0].outcome in ("solved", "too-many-extrema", "unsolved")
+    >>> blend.extrema <= 2, any(a.outcome == "solved" and a.energy == blend.energy for a in blend.attempts)
     (True, True)
     """
 

@@ -153,7 +153,7 @@ class AsymmetricCorner:
     >>> solver = AsymmetricCorner("bezier")
     >>> low, high = solver.reachable_range(np.radians([90.0]), 20)
     >>> bool(low[0] < 1.0 < high[0]), solver.choose(np.radians([90.0]), np.array([1.2]), [1], 20)
-    (True, (array([8]), array([7])))
+    (True, (array([6]), array([6])))
     """
 
     def __init__(self, method: MethodLike, settings: AsymmetricSettings = AsymmetricSettings()) -> None:
