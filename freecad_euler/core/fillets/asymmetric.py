@@ -123,6 +123,14 @@ def pair_range(alpha: FloatArray, n_a: int, n_b: int, method: EulerMethod) -> tu
 
 
 
+def union(low: FloatArray, high: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The smallest low and largest high over the pairs (K, P) of pair_ranges, per corner
+    (inf, -inf where no pair reaches the turning)."""
+    reach_low = np.where(np.isnan(low), np.inf, low).min(axis=1)
+    reach_high = np.where(np.isnan(high), -np.inf, high).max(axis=1)
+    return reach_low, reach_high
+
+
 @dataclass(frozen=True)
 class AsymmetricSettings:
     """The asymmetric corners' settings: the relative margin of a pair's range ends."""
@@ -164,12 +172,8 @@ class AsymmetricCorner:
                         polygon_size: Optional[int] = None) -> tuple[FloatArray, FloatArray]:
         """The smallest and largest L_out / L_in over all pairs of eq. 23 (per corner)."""
         alpha = np.asarray(alpha, dtype=float)
-        low, high = pair_ranges(alpha.reshape(-1), pair_order(limit, polygon_size), self.method)
-        with np.errstate(invalid="ignore"):
-            reach_low = np.where(np.isnan(low).all(axis=1), np.inf, np.nanmin(np.where(np.isnan(low), np.inf, low), axis=1))
-            reach_high = np.where(np.isnan(high).all(axis=1), -np.inf,
-                                  np.nanmax(np.where(np.isnan(high), -np.inf, high), axis=1))
-        return reach_low.reshape(alpha.shape), reach_high.reshape(alpha.shape)
+        low, high = union(*pair_ranges(alpha.reshape(-1), pair_order(limit, polygon_size), self.method))
+        return low.reshape(alpha.shape), high.reshape(alpha.shape)
 
     def inside(self, ratio: FloatArray, low: FloatArray, high: FloatArray) -> NDArray[np.bool_]:
         """The ratio lies in the range, PAIR_MARGIN away from both ends (NaN ranges: no)."""
@@ -187,7 +191,7 @@ class AsymmetricCorner:
         missing = first_true(~inside.any(axis=1))
         if missing is not None:
             k = missing
-            reach_low, reach_high = self.reachable_range(alpha[k:k + 1], limit, polygon_size)
+            reach_low, reach_high = union(low[k:k + 1], high[k:k + 1])
             sizes = f"polygon size {polygon_size}" if polygon_size is not None else f"polygon sizes up to {limit}"
             reach = (f"reachable: {reach_low[0]:.4g} to {reach_high[0]:.4g}" if np.isfinite(reach_low[0])
                      else "no pair of halves reaches this turning")
