@@ -37,6 +37,10 @@ PATH_RESIDUAL = 1e-9
 FINAL_RESIDUAL = 1e-14
 #: Newton iterations per homotopy step.
 STEP_ITERATIONS = 8
+#: Smallest homotopy step before a row gives up (four halvings without progress: a fold of
+#: the path; smaller steps rescued no configuration that changed an answer, measured on the
+#: G2 data of docs/comparison.md and |k| chord <= 20).
+MIN_STEP = 1.0 / 16.0
 
 
 def _positive_edge(x: FloatArray) -> FloatArray:
@@ -61,15 +65,15 @@ def solve(data: FloatArray, stack: G2Stack, method: EulerMethod) -> tuple[FloatA
     straight = np.zeros((len(data), 3))
     straight[:, 0] = 1.0 / np.abs(stack.omega.sum(axis=1))
     zero = np.zeros_like(data)
-    x, solved = continuation(equations, straight, zero, data, STEP_ITERATIONS, PATH_RESIDUAL,
+    x, solved = continuation(equations, straight, zero, data, STEP_ITERATIONS, PATH_RESIDUAL, min_step=MIN_STEP,
                              project=_positive_edge)
     retry = np.flatnonzero(~solved)
     if retry.size:
         arc = arc_data(data[retry])
         on_arc, ok = continuation(equations, straight[retry], zero[retry], arc, STEP_ITERATIONS, PATH_RESIDUAL,
-                                  rows=retry, project=_positive_edge)
+                                  rows=retry, min_step=MIN_STEP, project=_positive_edge)
         again, reached = continuation(equations, on_arc[ok], arc[ok], data[retry[ok]], STEP_ITERATIONS,
-                                      PATH_RESIDUAL, rows=retry[ok], project=_positive_edge)
+                                      PATH_RESIDUAL, rows=retry[ok], min_step=MIN_STEP, project=_positive_edge)
         x[retry[ok]] = again
         solved[retry[ok]] = reached
     if solved.any():

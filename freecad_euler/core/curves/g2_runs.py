@@ -174,14 +174,14 @@ def turning_angles(x: FloatArray, data: FloatArray, stack: G2Stack,
     l = x[:, 0]
     n_a, n_b, n_c = stack.sizes.T
     eta = stack.ratio
-    columns = [(data[:, 2] * l * eta, n_a, 0, data[:, 2] * eta), (x[:, 1] * eta, n_a, 1, eta),
-               (x[:, 1], n_b, 1, 1.0), (x[:, 2], n_b, 2, 1.0), (x[:, 2] * eta, n_c, 2, eta),
-               (data[:, 3] * l * eta, n_c, 0, data[:, 3] * eta)]
-    g = np.empty((len(x), 6))
+    one = np.ones(len(x))
+    # the six turning angles' curvatures u, polygon sizes, unknown they depend on, du / dx
+    u = np.stack([data[:, 2] * l * eta, x[:, 1] * eta, x[:, 1], x[:, 2], x[:, 2] * eta, data[:, 3] * l * eta], axis=1)
+    n = np.stack([n_a, n_a, n_b, n_b, n_c, n_c], axis=1)
+    factor = np.stack([data[:, 2] * eta, eta, one, one, eta, data[:, 3] * eta], axis=1)
+    g, slope = method.end_turning(u, n)          # all six at once
     dg = np.zeros((len(x), 6, 3))
-    for j, (u, n, var, factor) in enumerate(columns):
-        g[:, j], slope = method.end_turning(u, n)
-        dg[:, j, var] = slope * factor
+    dg[:, np.arange(6), [0, 1, 1, 2, 2, 0]] = slope * factor
     return g, dg
 
 
