@@ -10,7 +10,7 @@
 #   make demo      per-corner report, gallery documents and pictures, GUI screenshots, into build/
 #   make pictures  regenerate the committed gallery (docs/gallery) and screenshots (docs/screenshots)
 #   make bench     bench/run.py on FreeCAD 0.20 (this machine), 1.0 and 1.1 (the roots)
-#   make report    run scripts/report.py (docs/comparison.md, docs/blend_table.md, README tables)
+#   make report    run scripts/report.py (docs/comparison.md, docs/blend_table.md and the other generated tables)
 #   make report-blend  measure docs/comparison_blend.json again (here and in the 1.0 root), then make report
 #   make pyclothoids  the clothoid reference of the blend comparison and bench (pip --target)
 #

@@ -6,7 +6,9 @@ bench/solid_bench.py (the rounded pad against PartDesign's Pad + Fillet), bench/
 (fillet_sketch against the Sketcher's arc fillet: creating, editing, large profiles),
 bench/edge_fillet_bench.py (the edge fillet against makeFillet / PartDesign Fillet, and a
 Surface::Filling corner), bench/corpus_bench.py (make_fillet of the real profiles of
-tests/corpus).  A suite that cannot run prints why.
+tests/corpus), bench/solver_bench.py (the searching solvers on families of random data:
+median and slowest call, answers under perturbation, this tree beside the fork point).  A
+suite that cannot run prints why.
 """
 from __future__ import annotations
 
@@ -21,7 +23,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, "bench"))
 
-SUITES = ("core_bench", "blend_bench", "chain_bench", "app_bench", "solid_bench", "sketch_bench",
+SUITES = ("core_bench", "blend_bench", "chain_bench", "solver_bench", "app_bench", "solid_bench", "sketch_bench",
           "edge_fillet_bench", "corpus_bench")
 
 

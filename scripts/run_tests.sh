@@ -63,7 +63,8 @@ run_suite() {
     "$(freecad_version)" "$name" "$status" "$passed" "$failed" "$skipped" "$errors" "$rc" >>"$results"
 }
 
-# local_suites RESULTS [SUITE...]: core, app, corpus, gui (default: all four) here.
+# local_suites RESULTS [SUITE...]: core, report, app, corpus, gui (default: all five) here;
+# report: the golden tests of the generated docs and data (tests/report).
 local_suites() {
   local results=$1; shift
   local suites=("$@")

@@ -68,16 +68,36 @@ def test_a_kinked_joint_is_a_corner_and_rounded(method, kink):
     assert path.rounded == [1] and path.corners[1].status is CornerStatus.ROUNDED
 
 
-@pytest.mark.parametrize("method", ["bezier", "bspline"])
 @pytest.mark.parametrize("kink", [2.0 * TANGENT_TOLERANCE, -2.0 * TANGENT_TOLERANCE])
-def test_a_joint_kinked_just_above_the_tolerance_is_a_corner_rounded_where_a_fillet_fits(method, kink):
+def test_a_joint_kinked_just_above_the_tolerance_is_a_corner_rounded_where_a_fillet_fits(kink):
     """Just above the tolerance the joint is a corner; at setback 1 the fillet would mostly
-    follow the arc (it turns 0.2 rad along it, the joint 0.004): no Euler fillet with one
-    curvature extremum joins there, and the refusal names a smaller setback, which rounds."""
+    follow the arc (it turns 0.2 rad along it, the joint 0.004): no two Euler Bézier halves
+    with one curvature extremum join there, and the refusal names a smaller setback, which
+    rounds."""
     points, curves = line_arc(kink)
-    path = fillet_path(points, curves, closed=False, method=method, setback=1.0, skip_refused=True)
+    path = fillet_path(points, curves, closed=False, method="bezier", setback=1.0, skip_refused=True)
     assert path.corners[1].status is CornerStatus.REFUSED
-    assert_says_what_fits(str(path.refused[1]), points, curves, method, 1.0)
+    assert_says_what_fits(str(path.refused[1]), points, curves, "bezier", 1.0)
+
+
+@pytest.mark.parametrize("kink", [2.0 * TANGENT_TOLERANCE, -2.0 * TANGENT_TOLERANCE])
+def test_the_bspline_rounds_that_joint_with_its_one_cubic(kink):
+    """Where the halves do not join, the Euler B-spline's one cubic of G2 runs on the whole
+    polygon does: G2 to the line and to the arc, at most one curvature extremum."""
+    from freecad_euler.core.fillets.curved_corner import CurvedCornerSolver
+    from test_curved_corner import end_state, extrema
+
+    points, curves = line_arc(kink)
+    path = fillet_path(points, curves, closed=False, method="bspline", setback=1.0)
+    assert path.rounded == [1] and path.corners[1].degree == 3
+    pe, te, ke = curves[1].frame(1.0)
+    data = (np.array([-1.0, 0.0]), np.array([1.0, 0.0]), 0.0, pe, te, ke)
+    (segment,) = CurvedCornerSolver("bspline").solve(*data).segments
+    lo, hi = segment.domain
+    for t, (p, tangent, kappa) in ((lo, data[:3]), (hi, data[3:])):
+        q, u, k = end_state(segment, t)
+        assert np.linalg.norm(q - p) <= 1e-12 and np.linalg.norm(u - tangent) <= 1e-9 and abs(k - kappa) <= 1e-8
+    assert extrema([segment]) <= 1
 
 
 def assert_says_what_fits(message, points, curves, method, setback):
