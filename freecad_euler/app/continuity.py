@@ -33,7 +33,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-import FreeCAD
 
 ANGLE_TOLERANCE = 1e-7
 CURVATURE_TOLERANCE = 1e-5

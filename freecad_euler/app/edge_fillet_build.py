@@ -46,7 +46,7 @@ from freecad_euler.core.errors import EulerFilletError, InputError
 from freecad_euler.core.methods import method_of
 from freecad_euler.core.surfaces.corner_patch import CornerPatch, box_corner
 from freecad_euler.core.surfaces.dihedral import DihedralSection, dihedral_section
-from freecad_euler.core.surfaces.edge_round import EndPlane, StraightRound, straight_round, wedge_angle
+from freecad_euler.core.surfaces.edge_round import EndPlane, straight_round, wedge_angle
 
 #: Directions within this (rad) are taken as equal or as at right angles in the corner tests.
 ANGLE_TOLERANCE = 1e-9
@@ -137,7 +137,7 @@ def plan_vertex(topo: SolidTopology, vertex: int, rounded: set, dihedrals: dict,
     right = all(abs(float(units[i] @ units[j])) <= ANGLE_TOLERANCE for i in range(3) for j in range(i + 1, 3))
     same = len({sizes[k] for k in here}) == 1 and sizes[here[0]][0] == sizes[here[0]][1]
     if not (right and same and all(dihedrals[k].convex for k in here)):
-        raise InputError(f"three rounded edges meet there; a corner patch is made where they are convex, "
+        raise InputError("three rounded edges meet there; a corner patch is made where they are convex, "
                          "at right angles to each other and rounded with one symmetric size", argument="edges",
                          corner=label)
     return VertexPlan(vertex, "corner", here, sharp)

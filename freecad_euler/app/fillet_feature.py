@@ -5,7 +5,7 @@ import FreeCAD
 from freecad_euler.app.feature_proxy import QT_TRANSLATE_NOOP, PlainDataProxy, linked
 from freecad_euler.app.fillet_options import FilletOptions, fillet_options, stored_corner_sizes
 from freecad_euler.app.profile import Profile, read_profile
-from freecad_euler.app.profile_fillet import ProfileFillet, round_profile
+from freecad_euler.app.profile_fillet import round_profile
 from freecad_euler.core.curves.polygon import DEFAULT_MAX_POLYGON_SIZE, FIRST_POLYGON_SIZE, MAX_POLYGON_SIZE
 from freecad_euler.core.methods import METHOD_VALUES
 from freecad_euler.core.sizes import SIZE_MODE_VALUES, size_kind_of

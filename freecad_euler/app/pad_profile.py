@@ -19,7 +19,7 @@ import FreeCAD
 import Part
 
 from freecad_euler.core.errors import InputError
-from freecad_euler.core.surfaces.outline import (Loop, OutlineEdge, arc_edges, curve_edges, line_edge, oriented,
+from freecad_euler.core.surfaces.outline import (arc_edges, curve_edges, line_edge, oriented,
                                                  outline_loop)
 from freecad_euler.core.surfaces.splines import Spline
 

@@ -23,7 +23,7 @@ from freecad_euler.app.fillet_options import FilletOptions
 from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
 from freecad_euler.app.profile import Profile, ProfileWire
 from freecad_euler.core import CornerRecord, CornerStatus, CurveStretch, RoundedPath, fillet_path
-from freecad_euler.core.errors import EulerFilletError, InputError, NoSolutionError
+from freecad_euler.core.errors import EulerFilletError, InputError
 
 
 @dataclass

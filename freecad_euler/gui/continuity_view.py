@@ -6,7 +6,7 @@ top of the solid), removed when the panel closes.  Picking a row selects that ed
 """
 
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtGui
 
 from freecad_euler.app.continuity import ANGLE_TOLERANCE, CLASSES, CURVATURE_TOLERANCE, continuity_counts, edge_continuity
 from freecad_euler.gui import coin_draw

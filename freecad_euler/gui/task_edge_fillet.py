@@ -14,7 +14,7 @@ from typing import Any, Optional
 
 import FreeCAD
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtCore
 
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.core.methods import BEZIER

@@ -9,7 +9,6 @@ a field.  OK makes the pad, or changes the edited one, in one undo step through 
 
 import os
 
-import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 

@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..checks import check_chord, check_reversal, check_tangent
+from ..curves.segments import Segment
 from ..curves.g2_runs import search_sizes
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE, edge_directions, polygon_from_directions
 from ..errors import NoSolutionError

@@ -50,7 +50,6 @@ def newton(residual: Residual, x: FloatArray, data: FloatArray, rows: NDArray[np
     x = np.array(x, dtype=float)
     done = np.zeros(len(x), dtype=bool)
     active = np.arange(len(x))
-    eye = np.eye(x.shape[1])
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for _ in range(iterations):
             r, jac = residual(x[active], data[active], rows[active])
