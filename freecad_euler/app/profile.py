@@ -142,16 +142,21 @@ class EdgeIndex:
             self._by_hash.setdefault(edge.hashCode(), []).append(k)
         ends = ends if ends is not None else [edge_ends(e) for e in self.edges]
         keys = [self._key(e, pair) for e, pair in zip(self.edges, ends)]
-        self._by_key = {tuple(key): k for k, key in reversed(list(enumerate(keys)))}
+        self._by_key: dict[tuple, int] = {}
+        for k, key in reversed(list(enumerate(keys))):   # the first edge of a key wins
+            self._by_key[tuple(key)] = k
+            self._by_key[tuple(_swapped(key))] = k
         self._keys = np.array(keys).reshape(len(self.edges), 9)
         self._copies: dict[int, list] = {}      # edges of other shapes found already
 
     @staticmethod
     def _key(edge: Part.Edge, ends: Optional[tuple[tuple, tuple]] = None) -> list[float]:
-        """The edge's ends (its ``edge_ends``, given or read), sorted, and its midpoint."""
+        """The edge's ends (its ``edge_ends``, given or read) and its midpoint.  Not sorted:
+        ends whose coordinates differ in the last bits would sort either way round; a copy
+        running the other way is matched by the swapped key."""
         mid = edge.valueAt(0.5 * (edge.FirstParameter + edge.LastParameter))
-        low, high = sorted(ends if ends is not None else edge_ends(edge))
-        return [*low, *high, mid.x, mid.y, mid.z]
+        first, last = ends if ends is not None else edge_ends(edge)
+        return [*first, *last, mid.x, mid.y, mid.z]
 
     def __call__(self, edge: Part.Edge) -> int:
         code = edge.hashCode()
@@ -164,9 +169,16 @@ class EdgeIndex:
         key = self._key(edge)
         found = self._by_key.get(tuple(key))
         if found is None:
-            found = int(np.argmin(np.abs(self._keys - np.array(key)).max(axis=1)))
+            key = np.array(key)
+            gaps = np.minimum(np.abs(self._keys - key).max(axis=1), np.abs(self._keys - _swapped(key)).max(axis=1))
+            found = int(np.argmin(gaps))
         self._copies.setdefault(code, []).append((edge, found))
         return found
+
+
+def _swapped(key):
+    """An edge key (first end, last end, midpoint) of the edge run the other way."""
+    return [*key[3:6], *key[0:3], *key[6:9]] if isinstance(key, list) else key[[3, 4, 5, 0, 1, 2, 6, 7, 8]]
 
 
 def edge_ends(edge: Part.Edge) -> tuple[tuple, tuple]:
