@@ -34,7 +34,8 @@ from .curves.polygon import (
     euler_polygon,
 )
 from .fillets.edges import CircularArc, CurvedEdge, CurveStretch
-from .fillets.path import CornerRecord, CornerStatus, RoundedPath, fillet_path
+from .fillets.path import fillet_path
+from .fillets.rounded import CornerRecord, CornerStatus, RoundedPath
 from .fillets.polyline import fillet_polyline
 from .curves.segments import Segment, SegmentKind
 from .blends.space import blend_3d, middle_plane

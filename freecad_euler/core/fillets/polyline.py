@@ -12,7 +12,8 @@ from numpy.typing import ArrayLike
 
 from ..curves.polygon import DEFAULT_MAX_POLYGON_SIZE
 from ..methods import BEZIER, MethodLike
-from .path import RoundedPath, fillet_path
+from .path import fillet_path
+from .rounded import RoundedPath
 
 
 def fillet_polyline(
