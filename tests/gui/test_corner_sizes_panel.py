@@ -150,8 +150,10 @@ def test_preview_follows_the_sizes_and_bad_cells_are_shown(doc):
     set_cell(0, OUT, "6 mm")
     assert error_text() == ""
     assert drawn((6.0, 0.0)) and not drawn((4.0, 0.0)) and drawn((0.0, 4.0))
-    set_cell(0, OUT, "60 mm")
-    assert "corner 0" in error_text() and not scene_nodes("EulerFilletPreview")
+    set_cell(0, OUT, "60 mm")     # a ratio of 15: no asymmetric fillet; the corner is left sharp, the others round
+    corner = widget("cornerList", QtGui.QTableWidget).item(0, 0).text()
+    assert error_text() == "" and "left sharp" in corner and "setback ratio" in corner, corner
+    assert drawn((0.0, 0.0)) and not drawn((4.0, 0.0)) and drawn((36.0, 0.0)) and scene_nodes("EulerFilletPreview")
     set_cell(0, OUT, "6 deg")
     assert "corner 0" in error_text() and "not a length" in error_text()
     set_cell(0, OUT, "")

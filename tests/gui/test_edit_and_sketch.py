@@ -198,7 +198,7 @@ def test_edit_of_a_fillet_whose_base_broke_gives_a_message(doc, hexagon):
     process_events()
     assert no_task_form() and FreeCADGui.ActiveDocument.getInEdit() is None
     box = messages.LAST_DIALOG
-    assert box is not None and box.isVisible() and "more than two edges" in box.text()
+    assert box is not None and box.isVisible() and "edges are branched" in box.text()
     assert "Traceback" not in box.text()
     messages.close_last_dialog()
 
