@@ -113,10 +113,10 @@ class EulerFillet(PlainDataProxy):
         obj.Placement = shape.Placement   # a recomputing Part feature imposes its Placement
         obj.Shape = shape
         obj.RoundedCorners = result.rounded
-        obj.Degrees = result.column("degree")
-        obj.PolygonSizes = result.column("polygon_size")
-        obj.PolygonSizesOut = result.column("polygon_size_out")
-        obj.MaxCurvature = result.column("max_curvature")
+        obj.Degrees = list(result.column("degree").values())
+        obj.PolygonSizes = list(result.column("polygon_size").values())
+        obj.PolygonSizesOut = list(result.column("polygon_size_out").values())
+        obj.MaxCurvature = list(result.column("max_curvature").values())
         obj.MinRadii = [1.0 / k for k in obj.MaxCurvature]
         obj.SkippedCorners = result.skipped
         obj.RefusedCorners = sorted(result.refused)

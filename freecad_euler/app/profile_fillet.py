@@ -22,12 +22,13 @@ import Part
 from freecad_euler.app.fillet_options import FilletOptions
 from freecad_euler.app.part_curves import edges_to_wire, segment_curve, segments_to_wire
 from freecad_euler.app.profile import Profile, ProfileWire
-from freecad_euler.core import CornerRecord, CornerStatus, CurveStretch, RoundedPath, fillet_path
+from freecad_euler.core import CornerRecord, CurveStretch, RoundedPath, fillet_path
+from freecad_euler.core.fillets.rounded import CornerStatuses
 from freecad_euler.core.errors import EulerFilletError, InputError
 
 
 @dataclass
-class ProfileFillet:
+class ProfileFillet(CornerStatuses):
     """A rounded profile: per wire its RoundedPath (None where no corner of it was asked for),
     and a CornerRecord per corner asked for, by profile number."""
 
@@ -35,29 +36,6 @@ class ProfileFillet:
     paths: list[Optional[RoundedPath]]
     corners: dict[int, CornerRecord]
     asked: list[int] = dataclasses.field(default_factory=list)   # the corners listed or picked
-
-    def with_status(self, *statuses: CornerStatus) -> list[int]:
-        return [c for c, r in self.corners.items() if r.status in statuses]
-
-    @property
-    def rounded(self) -> list[int]:
-        return self.with_status(CornerStatus.ROUNDED)
-
-    @property
-    def skipped(self) -> list[int]:
-        return self.with_status(CornerStatus.STRAIGHT, CornerStatus.TANGENT)
-
-    @property
-    def tangent(self) -> list[int]:
-        return self.with_status(CornerStatus.TANGENT)
-
-    @property
-    def refused(self) -> dict[int, EulerFilletError]:
-        return {c: r.reason for c, r in self.corners.items() if r.status is CornerStatus.REFUSED}  # type: ignore[misc]
-
-    def column(self, name: str) -> list:
-        """That field of the rounded corners' records, in corner order."""
-        return [getattr(r, name) for r in self.corners.values() if r.status is CornerStatus.ROUNDED]
 
     def shape(self) -> Part.Shape:
         """The rounded wires (one ``Part.Wire``, or a compound of them), placed as the base."""

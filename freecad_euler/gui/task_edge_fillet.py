@@ -14,7 +14,6 @@ from typing import Any, Optional
 
 import FreeCAD
 import FreeCADGui
-from PySide import QtCore
 
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.core.methods import BEZIER
@@ -24,7 +23,6 @@ from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.task_panel import TaskPanel
 
 #: Milliseconds after the last change of a field before the preview is computed again.
-PREVIEW_DELAY = 250
 
 
 def default_size(base: FreeCAD.DocumentObject, edges: list[str]) -> float:
@@ -55,13 +53,7 @@ class EdgeFilletTaskPanel(TaskPanel):
         self.spins = {"size": self._widget("sizeSpin"), "size2": self._widget("size2Spin")}
         self.method = self._widget("methodCombo")
         self._fill(list(edges))
-        self.timer = QtCore.QTimer()
-        self.timer.setSingleShot(True)
-        self.timer.setInterval(PREVIEW_DELAY)
-        self.timer.timeout.connect(self.update_preview)
-        for spin in self.spins.values():
-            QtCore.QObject.connect(spin, QtCore.SIGNAL("valueChanged(double)"), self._changed)
-        self.method.currentIndexChanged.connect(self._changed)
+        self._preview_after_edits(self.spins.values(), [self.method])
         self._widget("addButton").clicked.connect(self.add_selected)
         self._widget("removeButton").clicked.connect(self.remove_highlighted)
         self.edge_list.itemSelectionChanged.connect(self._highlight)
@@ -119,9 +111,6 @@ class EdgeFilletTaskPanel(TaskPanel):
         return dict(size=size if size2 in (0.0, size) else (size, size2), method=self.current_method().value)
 
     # -- preview ------------------------------------------------------------------
-    def _changed(self, *_: Any) -> None:
-        self.timer.start()
-
     def compute(self):
         from freecad_euler.app.edge_fillet_feature import build, check_edge_fillet_options
 
@@ -143,16 +132,6 @@ class EdgeFilletTaskPanel(TaskPanel):
         self.preview.show(solid)
 
     # -- the document change --------------------------------------------------------
-    def accept(self) -> bool:
-        if self.timer.isActive():       # a change not previewed yet: compute it now
-            self.timer.stop()
-            self.update_preview()
-        return super().accept()
-
-    def reject(self) -> bool:
-        self.timer.stop()
-        return super().reject()
-
     def apply(self) -> None:
         """Make the fillet, or change the edited one, as one undo step, through console lines."""
         from freecad_euler.app.edge_fillet_feature import check_edge_fillet_options, option_properties

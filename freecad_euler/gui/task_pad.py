@@ -10,7 +10,7 @@ a field.  OK makes the pad, or changes the edited one, in one undo step through 
 import os
 
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtGui
 
 from freecad_euler.app.feature_proxy import transaction
 from freecad_euler.core.methods import METHODS
@@ -22,7 +22,6 @@ from freecad_euler.gui.task_panel import ERROR_STYLE, TaskPanel
 UI_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                        "resources", "ui", "pad.ui")
 #: Milliseconds after the last change of a field before the preview is computed again.
-PREVIEW_DELAY = 250
 SPINS = {"length": "lengthSpin", "top": "topSpin", "top_down": "topDownSpin", "bottom": "bottomSpin",
          "bottom_down": "bottomDownSpin"}
 
@@ -60,13 +59,7 @@ class PadTaskPanel(TaskPanel):
         self.spins = {key: self.form.findChild(QtGui.QWidget, name) for key, name in SPINS.items()}
         self.method = self.form.findChild(QtGui.QComboBox, "methodCombo")
         self._fill(pad)
-        self.timer = QtCore.QTimer()
-        self.timer.setSingleShot(True)
-        self.timer.setInterval(PREVIEW_DELAY)
-        self.timer.timeout.connect(self.update_preview)
-        for spin in self.spins.values():
-            QtCore.QObject.connect(spin, QtCore.SIGNAL("valueChanged(double)"), self._changed)
-        self.method.currentIndexChanged.connect(self._changed)
+        self._preview_after_edits(self.spins.values(), [self.method])
         if pad is not None:
             self._hide([pad])
         self.update_preview()
@@ -103,9 +96,6 @@ class PadTaskPanel(TaskPanel):
                     method=self.method.itemData(self.method.currentIndex()))
 
     # -- preview ---------------------------------------------------------------
-    def _changed(self, *_):
-        self.timer.start()
-
     def compute(self):
         from freecad_euler.app.pad_feature import build_pad, check_pad_options
 
@@ -127,16 +117,6 @@ class PadTaskPanel(TaskPanel):
         self.preview.show(solid)
 
     # -- the document change ---------------------------------------------------
-    def accept(self):
-        if self.timer.isActive():       # a change not previewed yet: compute it now
-            self.timer.stop()
-            self.update_preview()
-        return super().accept()
-
-    def reject(self):
-        self.timer.stop()
-        return super().reject()
-
     def apply(self):
         """Make the pad, or change the edited one, as one undo step, through console lines."""
         from freecad_euler.app.pad_feature import check_pad_options, option_properties

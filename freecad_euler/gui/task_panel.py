@@ -27,6 +27,8 @@ if TYPE_CHECKING:
     from freecad_euler.core.methods import EulerMethod, MethodLike
 
 ERROR_STYLE = "color: #b00020;"
+#: Milliseconds after the last edit before a panel with costly previews (solids) redraws.
+PREVIEW_DELAY = 250
 #: The Qt Designer files of the task panels.
 UI_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                       "resources", "ui")
@@ -80,6 +82,7 @@ class TaskPanel:
         self._hidden = []
         self.dialog = None      # the FloatingTaskDialog showing the panel, if any
         self.closed_with = None
+        self.timer: Optional[QtCore.QTimer] = None   # the delayed preview's (_preview_after_edits)
 
     # -- the form -----------------------------------------------------------
     def _load_form(self, name: str, title: str, icon: str) -> QtGui.QWidget:
@@ -94,6 +97,19 @@ class TaskPanel:
         self.error_label.setStyleSheet(ERROR_STYLE)
         self.error_label.setVisible(False)
         return form
+
+    def _preview_after_edits(self, spins: Iterable[QtGui.QWidget], combos: Iterable[QtGui.QComboBox]) -> None:
+        """Redraw the preview PREVIEW_DELAY ms after the last change of these quantity spin
+        boxes and combos (``self.timer``, which ``_changed`` restarts), so that typing a value
+        builds one preview, not one per keystroke."""
+        self.timer = QtCore.QTimer()
+        self.timer.setSingleShot(True)
+        self.timer.setInterval(PREVIEW_DELAY)
+        self.timer.timeout.connect(self.update_preview)
+        for spin in spins:
+            QtCore.QObject.connect(spin, QtCore.SIGNAL("valueChanged(double)"), self._changed)
+        for combo in combos:
+            combo.currentIndexChanged.connect(self._changed)
 
     def _widget(self, name: str) -> QtCore.QObject:
         """The widget or layout of the form named ``name`` in its ``.ui`` file."""
@@ -122,8 +138,12 @@ class TaskPanel:
 
     # -- the preview ---------------------------------------------------------
     def _changed(self, *_: Any) -> None:
-        """A field changed: recompute the preview (a slot taking any signal's arguments)."""
-        self.update_preview()
+        """A field changed: recompute the preview (a slot taking any signal's arguments), at
+        once or, in a panel that delays it (``_preview_after_edits``), once the edits pause."""
+        if self.timer is None:
+            self.update_preview()
+        else:
+            self.timer.start()
 
     def update_preview(self) -> bool:
         """Recompute for the current values and redraw the preview; False after a failure."""
@@ -169,7 +189,11 @@ class TaskPanel:
         return QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel   # the flags, never int()
 
     def accept(self) -> bool:
-        """Make the previewed change (``apply``); the preview is current, it is not computed again."""
+        """Make the previewed change (``apply``); the preview is current, it is not computed again
+        (a delayed preview still pending is computed now)."""
+        if self.timer is not None and self.timer.isActive():
+            self.timer.stop()
+            self.update_preview()
         if self.result is None:
             messages.report_error(translate(CONTEXT, "nothing was changed: {}").format(self.error))
             return False
@@ -183,6 +207,8 @@ class TaskPanel:
 
     def reject(self) -> bool:
         """Close the panel; the document stays as it was."""
+        if self.timer is not None:
+            self.timer.stop()
         self._finish("rejected")
         return True
 

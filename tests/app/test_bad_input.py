@@ -306,5 +306,5 @@ def test_no_fair_fillet_next_to_a_tight_arc(doc, entry):
         make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=8)
     assert document_state(doc) == before and sketch_state(sketch) == sketch_before
     done = make(sketch, size_mode="Setback", size=1.0, corners=[1], max_polygon_size=9)
-    polygon_sizes = done.PolygonSizes if entry == "make_fillet" else done.result.column("polygon_size")
+    polygon_sizes = done.PolygonSizes if entry == "make_fillet" else done.result.column("polygon_size").values()
     assert list(polygon_sizes) == [9]

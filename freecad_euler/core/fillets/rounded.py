@@ -86,16 +86,11 @@ class CornerTable(MappingABC):
         return len(self._order)
 
 
-@dataclass(eq=False)
-class RoundedPath:
-    """A rounded path: ``segments`` in path order (fillet and line Segments, CurveStretches
-    of the curved edges; a closed path from corner 0's fillet to the segment back into it) and
-    ``corners``, a CornerRecord per corner asked for."""
+class CornerStatuses:
+    """The queries of a result with ``corners``, {corner: CornerRecord} in corner order
+    (RoundedPath here, the App layer's ProfileFillet)."""
 
-    closed: bool
-    method: EulerMethod
-    segments: Sequence[PathSegment] = field(repr=False)
-    corners: Mapping[int, CornerRecord] = field(repr=False)
+    corners: Mapping[int, CornerRecord]
 
     def with_status(self, *statuses: CornerStatus) -> list[int]:
         """The corners (vertices, in order) whose status is one of these."""
@@ -124,6 +119,18 @@ class RoundedPath:
     def column(self, name: str) -> dict[int, object]:
         """{vertex: that field of its record} over the rounded corners, e.g. column("setback")."""
         return {v: getattr(r, name) for v, r in self.corners.items() if r.status is CornerStatus.ROUNDED}
+
+
+@dataclass(eq=False)
+class RoundedPath(CornerStatuses):
+    """A rounded path: ``segments`` in path order (fillet and line Segments, CurveStretches
+    of the curved edges; a closed path from corner 0's fillet to the segment back into it) and
+    ``corners``, a CornerRecord per corner asked for."""
+
+    closed: bool
+    method: EulerMethod
+    segments: Sequence[PathSegment] = field(repr=False)
+    corners: Mapping[int, CornerRecord] = field(repr=False)
 
 
 class PathSegments(SequenceABC):
