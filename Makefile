@@ -120,7 +120,7 @@ test: setup setup-roots install
 test-local: setup install
 	@"$(ROOT)/scripts/run_tests.sh" local
 
-test-core:
+test-core: setup
 	@"$(ROOT)/scripts/run_tests.sh" local core
 
 test-app: setup install

@@ -235,7 +235,7 @@ def markdown(data: Data, blends: dict | None = None) -> str:
         "",
         "- **circular arc** — radius R = L_S / tan(α/2); tangent-continuous (G1) only; closed form.",
         "- **clothoid** — the exact symmetric pair of Euler spirals, κ(s) = c·s up to the bisector;",
-        "  closed form in Fresnel integrals (`freecad_euler/core/clothoid.py`).",
+        "  closed form in Fresnel integrals (`freecad_euler/core/curves/clothoid.py`).",
         "- **Euler Bézier** — two mirrored Euler Bézier halves, at the smallest degree whose curvature",
         f"  is monotone (Algorithm 1) and at degree {LARGER_N}.",
         "- **Euler B-spline** — one uniform cubic B-spline on the mirrored Euler polygon, at the",

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test suites (core, App, corpus, GUI) on every FreeCAD version the project supports.
+# The test suites (core, report, App, corpus, GUI) on every FreeCAD version the project supports.
 #
 #   scripts/run_tests.sh local [SUITE...]
 #                                core, report, app, corpus and gui (or the ones named)

@@ -1,5 +1,5 @@
-"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``, ``make_blend`` and
-``curvature_profile``.
+"""Scripting API: ``make_fillet``, ``make_comb``, ``fillet_sketch``, ``make_blend``,
+``curvature_profile``, ``make_rounded_pad``, ``make_edge_fillet`` and ``edge_continuity``.
 
 Each ``make_*`` checks all its arguments and computes its result once, before it adds
 anything; the new feature's recompute stores that result.  If adding or recomputing fails

@@ -10,7 +10,7 @@ height (its area is its top edge's length times that height).  In the frame of t
 outward normal, z = 0 at the walls' foot, the cap at z = L) the chain is a pad's outline: the rounds
 are the pad's, exact along lines and arcs and within 1e-7 of the size along curves; the walls are
 the outline extruded from z = 0 to L - down; the cap's rounded outline is the rounds' last rows.  Its
-volume changes by -(A_sec Per - M turning) (the pad's V1 for one side and one loop).
+volume changes by -(A_sec Per - M turning) (the rounded pad's volume, method eq. 42, for one side and one loop).
 
 Refused, naming an edge: open chains (a tangent chain that ends at a sharp corner), chains on a face
 that is not planar, walls that are not such strips, concave chains, faces shared with other rounds,

@@ -19,7 +19,7 @@ edges and three faces):
 Anything else is refused with an ``InputError`` naming the vertex.  Picked edges on closed tangent
 chains are rounded as a rounded pad's top outline (``edge_chains``), on faces of their own.  The rounds are built and
 checked (``straight_round``) before any face is made; the faces are sewn and the solid is checked
-(``isValid``, ``check(True)``).  The exact volume is the base's (``measured_volume``: exact on
+(``isValid`` and ``check()``; ``check(True)`` too with ``thorough``).  The exact volume is the base's (``measured_volume``: exact on
 planar faces) plus every round's (E2) and every corner's change (``corner_patch``).
 """
 

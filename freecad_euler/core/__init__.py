@@ -3,7 +3,7 @@
 No FreeCAD import anywhere below this package.  Equation numbers refer to the method,
 docs/method.md in the project: Definition 1.1 (Euler polygon), eqs. 2-6 (Bézier half),
 7-16 (B-spline half), 17-18 (middle plane of space blends).  What differs between the two
-methods lives in method.py (EulerMethod, chosen once by method_of); input checks in
+methods lives in methods.py (EulerMethod, chosen once by method_of); input checks in
 checks.py.
 """
 from .curves.bezier import bernstein_basis, bezier_derivative, bezier_derivatives, bezier_points

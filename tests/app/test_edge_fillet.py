@@ -31,7 +31,7 @@ def test_prism_edge(doc, method, degrees):
     section = dihedral_section(method, math.radians(degrees), 3.0)
     exact = prism_volume(degrees) - section.area * 15.0
     assert rounded.ExactVolume == pytest.approx(exact, rel=1e-12)
-    assert relative_volume_error(shape, exact) < 1e-6
+    assert relative_volume_error(shape, exact) < 1e-9
     assert continuity_classes(shape) == {"G0": 10, "G2": 2}
     assert list(rounded.PolygonSizes) == list(section.polygon_sizes)
 
@@ -46,7 +46,7 @@ def test_inner_edge_of_an_l_adds_material(doc, method):
 
     section = dihedral_section(method, math.pi / 2, 3.0)
     exact = (30 * 8 + 8 * 17) * 12.0 + section.area * 12.0
-    assert exact > base.Shape.Volume and relative_volume_error(shape, exact) < 1e-6
+    assert exact > base.Shape.Volume and relative_volume_error(shape, exact) < 1e-9
     assert continuity_classes(shape) == {"G0": 19, "G2": 2}
 
 

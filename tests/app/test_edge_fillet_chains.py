@@ -29,7 +29,7 @@ def test_cylinder_top_circle(doc):
     section = round_section("bezier", 2.0, 2.0)
     exact = math.pi * 100 * 8 - (section.area * 2 * math.pi * 10 - section.moment * 2 * math.pi)
     assert rounded.ExactVolume == pytest.approx(exact, rel=1e-9)
-    assert relative_volume_error(rounded.Shape, exact) < 1e-6
+    assert relative_volume_error(rounded.Shape, exact) < 1e-9
     assert continuity_classes(rounded.Shape) == {"G0": 3, "G2": 12}
 
 
@@ -51,7 +51,7 @@ def test_slot_padded_on_a_plate_one_edge_picks_the_chain(doc):
     section = round_section("bspline", 1.5, 1.5)
     perimeter = 2 * 20 + 2 * math.pi * 5
     exact = 40 * 30 * 4 + (20 * 10 + math.pi * 25) * 6 - (section.area * perimeter - section.moment * 2 * math.pi)
-    assert relative_volume_error(shape, exact) < 1e-6
+    assert relative_volume_error(shape, exact) < 1e-9
     counts = continuity_classes(shape)
     # the slot's four line-arc joints stay G1 (a wall seam and two round seams each), all else is
     # G2 along the round or a sharp G0 edge of the plate and the boss's foot
@@ -69,7 +69,7 @@ def test_partdesign_pad_of_a_sketch(doc):
     rounded = freecad_euler.make_edge_fillet(pad, top_edges(pad.Shape, 8)[:2], size=2.0)
     assert body.Tip == rounded
     check_solid(rounded.Shape)
-    assert relative_volume_error(rounded.Shape, rounded.ExactVolume) < 1e-6
+    assert relative_volume_error(rounded.Shape, rounded.ExactVolume) < 1e-9
     assert continuity_classes(rounded.Shape)["G1"] == 8
 
 

@@ -1,6 +1,6 @@
 """The core suite: its test folders mirror the sub-packages of ``freecad_euler.core``
-(``curves/``, ``fairness/``, ``numerics/``, ``fillets/``, ``blends/``, ``surfaces/``), one
-``test_<module>.py`` per module; the tests of the core's public contract, the paper's
+(``curves/``, ``fairness/``, ``numerics/``, ``fillets/``, ``blends/``, ``surfaces/``), test
+files named after the modules they cover; the tests of the core's public contract, the paper's
 figures and the docstring examples sit here.  The shared checks (``fillet_checks``,
 ``blend_checks``) are importable from every folder."""
 import sys

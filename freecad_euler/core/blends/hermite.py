@@ -8,9 +8,9 @@ function of the data's shape alone.  The plan, by stage (the number of Euler pie
    equation nearest dtheta = 0 (reduced.py), accepted where the exact test proves its
    signed curvature monotone (an Euler spiral: no interior extremum);
 2. two Euler pieces joined G2, at most one interior curvature extremum: the corner and
-   joint splits of two halves (splits.py) of every n, the two-spiral splits (spirals.py)
-   of every G1Settings.spiral_size_step-th n, the chains of two Euler polygons of every n;
-3. ... 8: chains of K = 3 ... 8 Euler polygons of every n (spirals.chain_splits), at most
+   joint splits of two halves (splits.py) and the chains of two Euler polygons of every n;
+3. the two-spiral splits (spirals.py) of every G1Settings.spiral_size_step-th n;
+4. ... : chains of K = 3 ... 8 Euler polygons of every n (spirals.chain_splits), at most
    one interior extremum.
 
 Of the valid candidates of the first stage that has one, the fairness order

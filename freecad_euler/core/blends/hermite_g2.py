@@ -1,4 +1,4 @@
-"""Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (method §6): G2Hermite and
+"""Planar G2 Hermite Euler blends: P_S, T_S, k_S to P_E, T_E, k_E (method §3.6, §6): G2Hermite and
 hermite_g2.
 
 The blend is three Euler runs meeting G2 (curves/g2_runs.py: the run equations and the
