@@ -106,11 +106,11 @@ class BlendTaskPanel(TaskPanel):
         if result is None:
             self.result_label.setText("")
             return
-        text = translate(CONTEXT, "Degree {} (Euler polygon n = {}); tangents {}° off the middle plane").format(
-            result.degree, result.polygon_size, f"{math.degrees(abs(result.elevation)):.3g}")
-        if hasattr(result, "extrema"):
-            text = translate(CONTEXT, "G2: degree {} (Euler polygon n = {}), {} interior curvature extrema").format(
-                result.degree, result.polygon_size, result.extrema)
+        continuity = self.continuity.itemData(self.continuity.currentIndex())
+        text = translate(CONTEXT, "{}: Degree {} (Euler polygon n = {}), {} interior curvature extrema; tangents {}° "
+                                  "off the middle plane").format(
+            continuity, result.degree, result.polygon_size, result.extrema,
+            f"{math.degrees(abs(result.elevation)):.3g}")
         self.result_label.setText(text)
 
     def _draw(self, edge: Part.Edge) -> None:

@@ -14,7 +14,7 @@ from freecad_euler.app import fillet_feature
 
 APP = Path(fillet_feature.__file__).parent
 SIZES = APP.parent / "core" / "sizes.py"
-FEATURES = ("fillet_feature.py", "blend_feature.py", "comb_feature.py")
+FEATURES = ("fillet_feature.py", "blend_feature.py", "comb_feature.py", "pad_feature.py", "edge_fillet_feature.py")
 
 
 def property_docs(path):

@@ -28,7 +28,7 @@ def test_blend_command_ok(doc, skew_lines):
     pick(a, b)
     undo_before = doc.UndoCount
     assert run_command("EulerFillet_Blend")
-    assert "Degree" in widget("resultLabel", QtGui.QLabel).text()
+    assert widget("resultLabel", QtGui.QLabel).text().startswith("G1: Degree ")
     assert scene_nodes("EulerFilletPreview")
     set_combo("methodCombo", "BSpline")
     press("OK")
@@ -101,7 +101,7 @@ def test_blend_panel_g2(doc, monkeypatch):
     assert [combo.itemData(i) for i in range(combo.count())] == ["G1", "G2"]
     assert combo.itemData(combo.currentIndex()) == "G1"
     set_combo("continuityCombo", "G2")
-    assert "G2" in widget("resultLabel", QtGui.QLabel).text()
+    assert widget("resultLabel", QtGui.QLabel).text().startswith("G2: Degree ")
     press("OK")
     blend, = euler_objects(doc, "EulerBlend")
     assert blend.Continuity == "G2"
