@@ -5,14 +5,14 @@ constraints) instead of the corner patch.
 
 * A triangular prism's 90 deg edge (setback 3: a circular fillet of r = 3 has that setback) and a
   20 mm box with all twelve edges rounded (s = r = 3): build time (the EulerEdgeFillet's includes
-  sewing and ``check(True)``), validity, and the continuity table (``edge_continuity``: the number of
+  sewing and its checks, ``isValid`` and ``check()``), validity, and the continuity table (``edge_continuity``: the number of
   G2 / G1 edges, the largest normal angle and curvature jump across the rounds' boundaries).
   OpenCASCADE's result is G1 with a jump of 1/r at every boundary; the Euler rounds and the corner
   patches are G2.
 * The box in a PartDesign Body: the EulerEdgeFillet's recompute against PartDesign Fillet's, best of
   ``REPEATS`` interleaved runs.
 * One corner of the Euler box filled by ``Surface::Filling`` bounded by the six half curves of the
-  three rounds with their faces at order G2 (FreeCAD's defaults, and tighter tolerances): the gap,
+  three rounds with their faces at order G2 (FreeCAD's defaults): the gap,
   normal angle and curvature jump it leaves along its boundary, measured from the faces.
 
 ``rows()`` returns one dict per figure: benchmark, value, unit, target, ok.
@@ -42,10 +42,10 @@ from freecad_euler.app.edge_fillet_build import build_edge_fillet  # noqa: E402
 SIZE = 3.0
 BOX = 20.0
 REPEATS = 3
-#: Surface::Filling settings tried: FreeCAD's defaults, and tighter tolerances with more freedom.
-FILLINGS = (("defaults", {}),
-            ("tight", dict(Degree=5, Iterations=5, MaximumDegree=12, MaximumSegments=20, Tolerance3d=1e-6,
-                           TolAngular=1e-4, TolCurvature=1e-3, PointsOnCurve=30)))
+#: Surface::Filling settings tried: FreeCAD's defaults.  (Tighter tolerances with more freedom,
+#: Degree 5, 20 segments, 1e-6 mm, met the constraints no better -- normal angle 1.3-1.4 rad on
+#: 0.20 and 1.0 -- and took 252 s on FreeCAD 1.1: not run by the bench.)
+FILLINGS = (("defaults", {}),)
 
 
 def _row(benchmark, value, unit, target=None, ok=None):
