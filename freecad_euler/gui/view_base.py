@@ -50,8 +50,28 @@ class TaskPanelEditing:
 
     A subclass returns the panel from ``task_panel(obj)``; a panel that
     cannot be made (e.g. the base is no longer a polyline) is reported with
-    the object's label.
+    the object's label.  ``ICON`` names its tree icon (``icons/<ICON>.svg``)
+    and ``EDIT_TEXT`` its entry in the tree's context menu.
     """
+
+    ICON = ""
+    EDIT_TEXT = ""
+
+    def getIcon(self) -> str:
+        """The tree icon's path."""
+        from freecad_euler.gui.icons import icon_path
+
+        return icon_path(self.ICON)
+
+    def setupContextMenu(self, vobj: FreeCAD.ViewObject, menu: Any) -> None:
+        """The edit entry (``EDIT_TEXT``) in the tree's context menu: opens the task panel."""
+        from PySide import QtGui
+
+        from freecad_euler.gui.messages import CONTEXT, translate
+
+        action = QtGui.QAction(QtGui.QIcon(self.getIcon()), translate(CONTEXT, self.EDIT_TEXT), menu)
+        action.triggered.connect(lambda: self.doubleClicked(vobj))
+        menu.addAction(action)
 
     def task_panel(self, obj: FreeCAD.DocumentObject) -> TaskPanel:
         """The task panel editing ``obj``."""

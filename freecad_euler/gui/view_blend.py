@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 if TYPE_CHECKING:
@@ -16,9 +16,8 @@ if TYPE_CHECKING:
 class ViewProviderEulerBlend(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerBlend; keeps only plain data."""
 
-    def getIcon(self) -> str:
-        """The tree icon's path."""
-        return icon_path("EulerFillet_BlendFeature")
+    ICON = "EulerFillet_BlendFeature"
+    EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit Euler blend")
 
     def task_panel(self, obj: FreeCAD.DocumentObject) -> BlendTaskPanel:
         """The blend panel editing ``obj``."""

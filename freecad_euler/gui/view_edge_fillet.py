@@ -6,7 +6,7 @@ the Body's list, as with PartDesign's fillet), opens the task panel on double cl
 shows the base again when the fillet is deleted.
 """
 
-from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 
@@ -26,8 +26,9 @@ def hide_base(fillet):
 class ViewProviderEulerEdgeFillet(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerEdgeFillet; keeps only plain data."""
 
-    def getIcon(self):
-        return icon_path("EulerFillet_EdgeFillet")
+    ICON = "EulerFillet_EdgeFillet"
+    EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit edge fillet")
+
 
     def claimChildren(self):
         fillet = getattr(self, "Object", None)
@@ -41,15 +42,6 @@ class ViewProviderEulerEdgeFillet(TaskPanelEditing, PlainViewProvider):
 
         return EdgeFilletTaskPanel(fillet=obj)
 
-    def setupContextMenu(self, vobj, menu):
-        from PySide import QtGui
-
-        from freecad_euler.gui.messages import CONTEXT, translate
-
-        action = QtGui.QAction(QtGui.QIcon(icon_path("EulerFillet_EdgeFillet")),
-                               translate(CONTEXT, "Edit edge fillet"), menu)
-        action.triggered.connect(lambda: self.doubleClicked(vobj))
-        menu.addAction(action)
 
     def onDelete(self, vobj, subelements):
         base = base_of(vobj.Object)

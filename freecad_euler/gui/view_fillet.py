@@ -10,13 +10,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Optional
 
-from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
 from freecad_euler.gui.selection import is_euler_feature
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 if TYPE_CHECKING:
     import FreeCAD
-    from PySide import QtGui
 
     from freecad_euler.gui.task_fillet import FilletTaskPanel
 
@@ -49,9 +48,9 @@ def other_users(base: FreeCAD.DocumentObject, fillet: FreeCAD.DocumentObject) ->
 class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerFillet; keeps only plain data."""
 
-    def getIcon(self) -> str:
-        """The tree icon's path."""
-        return icon_path("EulerFillet_Feature")
+    ICON = "EulerFillet_Feature"
+    EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit Euler fillet")
+
 
     def claimChildren(self) -> list[FreeCAD.DocumentObject]:
         """The base polyline, shown under the fillet in the tree."""
@@ -64,16 +63,6 @@ class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
 
         return FilletTaskPanel(fillet=obj)
 
-    def setupContextMenu(self, vobj: FreeCAD.ViewObject, menu: QtGui.QMenu) -> None:
-        """An "Edit Euler fillet" entry in the tree's context menu."""
-        from PySide import QtGui
-
-        from freecad_euler.gui.messages import CONTEXT, translate
-
-        action = QtGui.QAction(QtGui.QIcon(icon_path("EulerFillet_Feature")),
-                               translate(CONTEXT, "Edit Euler fillet"), menu)
-        action.triggered.connect(lambda: self.doubleClicked(vobj))
-        menu.addAction(action)
 
     def onDelete(self, vobj: FreeCAD.ViewObject, subelements: list[str]) -> bool:
         """Show the base again when the last fillet made from it is deleted; True: delete."""

@@ -5,7 +5,7 @@ puts the profile under the pad in the tree (as PartDesign puts a pad's sketch), 
 panel on double click or "Edit", and shows the profile again when the pad is deleted.
 """
 
-from freecad_euler.gui.icons import icon_path
+from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
 from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
 
 
@@ -24,8 +24,9 @@ def hide_profile(pad):
 class ViewProviderEulerPad(TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerPad; keeps only plain data."""
 
-    def getIcon(self):
-        return icon_path("EulerFillet_PadFeature")
+    ICON = "EulerFillet_PadFeature"
+    EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit rounded pad")
+
 
     def claimChildren(self):
         pad = getattr(self, "Object", None)
@@ -40,15 +41,6 @@ class ViewProviderEulerPad(TaskPanelEditing, PlainViewProvider):
 
         return PadTaskPanel(pad=obj)
 
-    def setupContextMenu(self, vobj, menu):
-        from PySide import QtGui
-
-        from freecad_euler.gui.messages import CONTEXT, translate
-
-        action = QtGui.QAction(QtGui.QIcon(icon_path("EulerFillet_PadFeature")),
-                               translate(CONTEXT, "Edit rounded pad"), menu)
-        action.triggered.connect(lambda: self.doubleClicked(vobj))
-        menu.addAction(action)
 
     def onDelete(self, vobj, subelements):
         profile = profile_of(vobj.Object)

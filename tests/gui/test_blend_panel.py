@@ -79,6 +79,14 @@ def test_blend_edit_by_double_click(doc, skew_lines):
     press("OK")
     assert blend.Method == "BSpline" and blend.Degree == 3
     assert FreeCADGui.ActiveDocument.getInEdit() is None
+    menu = QtGui.QMenu()               # the tree's context menu edits it too
+    blend.ViewObject.Proxy.setupContextMenu(blend.ViewObject, menu)
+    action, = [a for a in menu.actions() if a.text() == "Edit Euler blend"]
+    action.trigger()
+    process_events()
+    assert task_form() is not None
+    press("Cancel")
+    assert FreeCADGui.ActiveDocument.getInEdit() is None and blend.Method == "BSpline"
 
 
 def arc(doc, centre, radius, start_deg, end_deg, name):
