@@ -11,7 +11,8 @@ from freecad_euler.core import EulerFilletError, hermite_2d
 from freecad_euler.core.blends.hermite import G1Hermite
 from freecad_euler.core.errors import NoSolutionError
 from freecad_euler.core.fairness.order import Outcome, fairest
-from blend_checks import check_blend, euler_polygon_errors, is_monotone
+from blend_checks import STRAIGHT, check_blend, euler_polygon_errors, is_monotone
+from drawn import ANGLES, assume_no_reversal, direction, points, reals, vectors
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -19,21 +20,15 @@ SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[Heal
 METHODS = ["bezier", "bspline"]
 
 
-def direction(angle):
-    return np.array([np.cos(angle), np.sin(angle)])
-
-
 @st.composite
 def hermite_data(draw):
-    """Random G1 data: chord of length 1e-6 ... 1e6 anywhere, tangents at any angle or in
+    """G1 data: chord of length 1e-6 ... 1e6 anywhere, tangents at any angle or in
     special positions (symmetric about the chord's bisector, parallel, along the chord,
-    pointing backwards)."""
-    scale = 10.0 ** draw(st.floats(-6, 6))
-    seed = draw(st.integers(0, 2**32 - 1))
-    rng = np.random.default_rng(seed)
-    ps = rng.uniform(-1, 1, 2) * scale
-    chord = rng.normal(size=2) * scale
-    a, b = rng.uniform(-np.pi, np.pi, 2)
+    pointing backwards); never the invalid T_S = -T_E along the chord."""
+    scale = 10.0 ** draw(reals(-6, 6))
+    ps = draw(points(2)) * scale
+    chord = draw(vectors(2)) * scale
+    a, b = draw(ANGLES), draw(ANGLES)
     c = np.arctan2(chord[1], chord[0])
     special = draw(st.sampled_from(["random", "symmetric", "s-curve", "along", "backwards"]))
     if special == "symmetric":  # arc-like: root dtheta = 0 on the bracketing grid
@@ -44,7 +39,9 @@ def hermite_data(draw):
         a = c
     elif special == "backwards":
         a = c + np.pi
-    return ps, direction(a), ps + chord, direction(b)
+    ts, te = direction(a), direction(b)
+    assume_no_reversal(ts, te, chord)
+    return ps, ts, ps + chord, te
 
 
 @SETTINGS
@@ -54,8 +51,8 @@ def test_random_data_give_exact_spirals(data, method):
     ps, ts, pe, te = data
     blend = hermite_2d(*data, method=method)
     figures = check_blend(blend, ps, ts, pe, te)
-    if blend.kind == "single":
-        assert is_monotone(figures["kappa"])
+    if blend.kind == "single" and np.abs(figures["kappa"]).max() * np.linalg.norm(pe - ps) > STRAIGHT:
+        assert is_monotone(figures["kappa"])  # (a straight blend's curvature is rounding: check_blend)
     else:
         assert figures["signed_extrema"] <= 1
     for piece in blend.pieces:
