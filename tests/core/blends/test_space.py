@@ -2,7 +2,7 @@
 |kappa|, the projected Euler polygon, degenerate data."""
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d, middle_plane
@@ -10,6 +10,7 @@ from freecad_euler.core.blends.space import single_extremum
 from freecad_euler.core.curves.bspline import uniform_bezier_spans
 from blend_checks import check_blend, euler_polygon_errors
 from fillet_checks import unit
+from drawn import assume_no_reversal, points, reals, unit_vectors, vectors
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -22,19 +23,19 @@ KINDS = ["sphere", "forward", "coplanar", "opposite", "mirrored", "near-coplanar
 
 @st.composite
 def space_data(draw):
-    """Random G1 data in space, chord 1e-6 ... 1e6.  Tangents: uniform on the sphere,
+    """G1 data in space, chord 1e-6 ... 1e6, never T_S = -T_E along the chord.  Tangents: uniform on the sphere,
     within ~60 deg of the chord (the useful range), or degenerate: coplanar with the chord,
     T_S = -T_E, T_S + T_E along the chord, 1e-13 off coplanar, T_S along the chord."""
-    scale = 10.0 ** draw(st.floats(-6, 6))
+    scale = 10.0 ** draw(reals(-6, 6))
     kind = draw(st.sampled_from(KINDS))
-    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
-    ps = rng.uniform(-1, 1, 3) * scale
-    chord = rng.normal(size=3) * scale
+    ps = draw(points(3)) * scale
+    chord = draw(vectors(3)) * scale
     c = unit(chord)
-    ts, te = unit(rng.normal(size=3)), unit(rng.normal(size=3))
+    ts, te = draw(unit_vectors(3)), draw(unit_vectors(3))
     if kind == "forward":
         ts, te = unit(c + 0.6 * ts), unit(c + 0.6 * te)
     elif kind in ("coplanar", "near-coplanar"):
+        assume(np.linalg.norm(np.cross(c, ts)) > 1e-6)  # the plane of T_S and the chord is defined
         normal = unit(np.cross(c, ts))
         te = unit(te - (te @ normal) * normal + (1e-13 if kind == "near-coplanar" else 0.0) * normal)
     elif kind == "opposite":
@@ -43,6 +44,7 @@ def space_data(draw):
         te = 2.0 * (ts @ c) * c - ts
     elif kind == "along":
         ts = c
+    assume_no_reversal(ts, te, chord)
     return ps, ts, ps + chord, te
 
 
