@@ -2,7 +2,7 @@
 contract of every accepted blend, and how many of the valid data are solved."""
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, blend_3d, hermite_2d
@@ -10,10 +10,12 @@ from freecad_euler.core.blends.records import Kind, joint_errors
 from freecad_euler.core.blends.splits import corner_splits, half_ends, joint_splits
 from freecad_euler.core.methods import METHODS, method_of
 from blend_checks import check_blend, euler_polygon_errors
+from drawn import points, reals, unit_vectors, vectors
 
 pytestmark = pytest.mark.filterwarnings("error")
 
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=60, deadline=None,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 NAMES = [m.name for m in METHODS]
 KINDS = ["random", "collinear", "opposite", "s-curve", "mirrored", "nearly reversed", "convex", "backwards",
          "reversed on the chord"]
@@ -24,15 +26,18 @@ def unit(v):
     return v / np.linalg.norm(v)
 
 
-def g1_data(rng, dim, kind, scale):
-    """G1 data of a kind (KINDS), chord of length ~scale anywhere."""
-    ps = rng.uniform(-1, 1, dim) * scale
-    chord = rng.normal(size=dim) * scale
+@st.composite
+def g1_data(draw, dim, kind, scale):
+    """G1 data of a kind (KINDS), chord of length ~scale anywhere, tangents uniform on the
+    circle / sphere before the kind shapes them."""
+    ps = draw(points(dim)) * scale
+    chord = draw(vectors(dim)) * scale
     c = unit(chord)
-    ts, te = unit(rng.normal(size=dim)), unit(rng.normal(size=dim))
+    ts, te = draw(unit_vectors(dim)), draw(unit_vectors(dim))
     if kind == "collinear":
         ts = te = c
     elif kind == "opposite":  # T_S = -T_E across the chord: a U-turn
+        assume(np.linalg.norm(ts - (ts @ c) * c) > 1e-6)  # a side of the chord
         side = unit(ts - (ts @ c) * c)
         ts = unit(c + 2.0 * side)
         te = -ts
@@ -41,16 +46,21 @@ def g1_data(rng, dim, kind, scale):
     elif kind == "mirrored":  # mirror images in the chord: arc-like, symmetric about its bisector
         te = 2.0 * (ts @ c) * c - ts
     elif kind == "nearly reversed":
-        te = unit(-ts + 1e-3 * rng.normal(size=dim))
+        te = unit(-ts + 1e-3 * draw(vectors(dim)))
     elif kind == "convex":  # the tangent lines meet ahead of P_S and behind P_E
-        side = unit(rng.normal(size=dim) - (rng.normal(size=dim) @ c) * c) if dim == 3 else np.array([-c[1], c[0]])
-        a, b = rng.uniform(0.05, 1.5, 2)
+        if dim == 3:
+            w = draw(unit_vectors(3))
+            assume(np.linalg.norm(w - (w @ c) * c) > 1e-6)
+            side = unit(w - (w @ c) * c)
+        else:
+            side = np.array([-c[1], c[0]])
+        a, b = draw(reals(0.05, 1.5)), draw(reals(0.05, 1.5))
         ts, te = np.cos(a) * c + np.sin(a) * side, np.cos(b) * c - np.sin(b) * side
     elif kind == "backwards":  # both tangents against the chord
         ts, te = unit(ts - 2.0 * max(ts @ c, 0.0) * c), unit(te - 2.0 * max(te @ c, 0.0) * c)
         ts, te = unit(ts - 0.5 * c), unit(te - 0.5 * c)
     elif kind == "reversed on the chord":  # the invalid datum: T_S = -T_E along the chord
-        ts, te = (c, -c) if rng.random() < 0.5 else (-c, c)
+        ts, te = (c, -c) if draw(st.booleans()) else (-c, c)
     return ps, ts, ps + chord, te
 
 
@@ -86,13 +96,13 @@ def check_pieces(blend, data):
 
 
 @SETTINGS
-@given(st.integers(0, 2**32 - 1), st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES),
-       st.sampled_from([2, 3]))
-def test_blends_meet_the_contract(seed, kind, exponent, method, dim):
+@given(st.sampled_from(KINDS), st.sampled_from([-6.0, 0.0, 6.0]), st.sampled_from(NAMES), st.sampled_from([2, 3]),
+       st.data())
+def test_blends_meet_the_contract(kind, exponent, method, dim, drawn):
     """Planar (hermite_2d) and space (blend_3d) data of every kind, chords 1e-6 ... 1e6:
     every valid datum is solved and the blend meets the contract; the invalid ones
     (T_S = -T_E along the chord) are refused with the reason."""
-    data = g1_data(np.random.default_rng(seed), dim, kind, 10.0**exponent)
+    data = drawn.draw(g1_data(dim, kind, 10.0**exponent))
     solver = hermite_2d if dim == 2 else blend_3d
     if not is_valid(data):
         with pytest.raises(EulerFilletError, match="T_S = -T_E along the chord"):
@@ -101,35 +111,39 @@ def test_blends_meet_the_contract(seed, kind, exponent, method, dim):
     check_pieces(solver(*data, method=method), data)
 
 
-#: Random data (seeded, tangents uniform on the circle / sphere) per dimension and method.
+#: Random data (tangents uniform on the circle / sphere) per dimension and method.
 SHARE_CASES = 16
 
 
 @pytest.mark.parametrize("method", NAMES)
 @pytest.mark.parametrize("dim", [2, 3])
 def test_share_of_random_data_solved(dim, method):
-    """All SHARE_CASES random data are valid and all are solved (the bar of issue 11)."""
-    rng = np.random.default_rng(11)
+    """Every valid random datum is solved (the bar of issue 11: all of them)."""
     solver = hermite_2d if dim == 2 else blend_3d
-    cases = [g1_data(rng, dim, "random", 1.0) for _ in range(SHARE_CASES)]
-    valid = [data for data in cases if is_valid(data)]
-    solved = 0
-    for data in valid:
+
+    @settings(max_examples=SHARE_CASES, deadline=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(g1_data(dim, "random", 1.0))
+    def run(data):
+        assume(is_valid(data))  # T_S = -T_E along the chord has no blend by definition
         check_pieces(solver(*data, method=method), data)
-        solved += 1
-    assert len(valid) == SHARE_CASES and solved == len(valid)
+
+    run()
 
 
 @pytest.mark.parametrize("method", NAMES)
 @pytest.mark.parametrize("kind", ["collinear", "convex", "mirrored", "opposite", "backwards"])
 def test_every_planar_case_of_each_kind_is_solved(kind, method):
-    """Straight, convex (the corner split), arc-like, U-turn and backwards data: all 8 of
-    each kind are valid and solved."""
-    rng = np.random.default_rng(7)
-    cases = [g1_data(rng, 2, kind, 1.0) for _ in range(8)]
-    assert all(is_valid(data) for data in cases)
-    for data in cases:
+    """Straight, convex (the corner split), arc-like, U-turn and backwards data: every one
+    drawn is valid and solved."""
+
+    @settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+    @given(g1_data(2, kind, 1.0))
+    def run(data):
+        assert is_valid(data)
         check_pieces(hermite_2d(*data, method=method), data)
+
+    run()
 
 
 @pytest.mark.parametrize("method", NAMES)
@@ -184,5 +198,5 @@ def test_reversal_on_the_chord_is_refused_with_the_reason(dim):
 
 
 def test_methods_are_objects_or_names():
-    data = g1_data(np.random.default_rng(3), 2, "convex", 1.0)
+    data = (np.zeros(2), unit([np.cos(0.6), np.sin(0.6)]), np.array([1.0, 0.0]), unit([np.cos(0.9), -np.sin(0.9)]))
     assert hermite_2d(*data, method="BSpline").method is method_of("bspline")
