@@ -15,6 +15,7 @@ from freecad_euler.core.fairness.extrema import MARGIN, count_extrema, numerator
 from freecad_euler.core.fairness.order import Attempt, Outcome, fairest
 from freecad_euler.core.methods import METHODS
 from freecad_euler.report.measures import bending_energy, max_curvature
+from drawn import noise
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -79,9 +80,9 @@ def segment_metrics(poles):
 
 
 @settings(max_examples=30, deadline=None)
-@given(st.integers(0, 2**32 - 1), st.sampled_from([2, 3]), st.integers(3, 12))
-def test_energy_and_peak_agree_with_the_report_measures(seed, dim, degree):
-    steps = np.random.default_rng(seed).normal(size=(degree + 1, dim))
+@given(st.sampled_from([2, 3]), st.integers(3, 12), st.data())
+def test_energy_and_peak_agree_with_the_report_measures(dim, degree, drawn):
+    steps = drawn.draw(noise((degree + 1, dim), 2.0))
     steps[:, 0] += 4.0            # a drift forwards: no cusp
     poles = np.cumsum(steps, axis=0)
     energy, peak, length, _ = curve_metrics([[poles]])
