@@ -9,6 +9,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from freecad_euler.core import EulerFilletError, corner_fillet, fillet_polyline
+from drawn import points, reals, unit_vectors
 from fillet_checks import check_fillet, corner_pieces
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -21,18 +22,16 @@ def polylines(draw):
     """A random walk around the origin: m vertices, edges 0.2 ... 1 times the scale."""
     dim = draw(st.sampled_from([2, 3]))
     m = draw(st.integers(3, 7))
-    scale = 10.0 ** draw(st.floats(-6, 6))
-    seed = draw(st.integers(0, 2**32 - 1))
-    rng = np.random.default_rng(seed)
-    lengths = rng.uniform(0.2, 1.0, m) * scale
+    scale = 10.0 ** draw(reals(-6, 6))
+    lengths = np.array(draw(st.lists(reals(0.2, 1.0), min_size=m, max_size=m))) * scale
     if dim == 2:
-        turns = rng.uniform(np.radians(0.5), np.radians(178), m) * rng.choice([-1, 1], m)
+        turns = np.array(draw(st.lists(st.tuples(reals(np.radians(0.5), np.radians(178)), st.sampled_from([-1, 1]))
+                                        .map(lambda t_s: t_s[0] * t_s[1]), min_size=m, max_size=m)))
         heading = np.cumsum(turns)
         steps = np.c_[np.cos(heading), np.sin(heading)]
     else:
-        steps = rng.normal(size=(m, 3))
-        steps /= np.linalg.norm(steps, axis=1, keepdims=True)
-    start = rng.uniform(-1, 1, dim) * scale
+        steps = np.array(draw(st.lists(unit_vectors(3), min_size=m, max_size=m)))
+    start = draw(points(dim)) * scale
     pts = start + np.cumsum(steps * lengths[:, None], axis=0)
     return pts, scale
 
