@@ -52,20 +52,6 @@ def noise(shape, amplitude: float = 3.0) -> st.SearchStrategy:
     return st.tuples(*[reals(-amplitude, amplitude)] * count).map(lambda v: np.reshape(np.array(v), shape))
 
 
-def rotations() -> st.SearchStrategy:
-    """Rotations of space: a unit axis uniform on the sphere and an angle uniform."""
-    def matrix(axis_angle):
-        (x, y, z), t = axis_angle
-        k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-        return np.eye(3) + np.sin(t) * k + (1.0 - np.cos(t)) * (k @ k)
-    return st.tuples(unit_vectors(3), ANGLES).map(matrix)
-
-
-def orthogonal_maps() -> st.SearchStrategy:
-    """Orthogonal maps of space: a rotation (rotations), or its negative (a reflection)."""
-    return st.tuples(rotations(), st.sampled_from([1.0, -1.0])).map(lambda r_s: r_s[1] * r_s[0])
-
-
 def reverses_on_the_chord(ts, te, chord, tolerance: float = 1e-9) -> bool:
     """Unit tangents within `tolerance` of T_S = -T_E along the chord: the one G1 datum with
     no blend (core/checks.py refuses it), and its ill-posed neighbourhood."""
