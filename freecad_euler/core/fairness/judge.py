@@ -13,7 +13,8 @@ candidate's Attempt, deciding no more than that needs:
    of the normalised energy (fairness.order.fairness: integral kappa^2 ds times the length),
    only for the candidates that can still be the answer: while the fewest extrema found so
    far is c with least normalised energy E, a candidate whose lower bound is at least c and
-   whose value exceeds E (1 + ENERGY_TOLERANCE) cannot be (it has at least as many extrema
+   whose value exceeds the tie limit of E (fairness.order.tie_limit: E (1 +
+   ENERGY_TOLERANCE), at least ENERGY_FLOOR) cannot be (it has at least as many extrema
    and is not within the tolerance of the least), and stays unjudged (Outcome.LESS_FAIR);
 4. the answer's own tests (accept(): joints, the end contract in the world); one that fails
    is marked refused and the choice is made again.
@@ -30,7 +31,7 @@ from numpy.typing import NDArray
 
 from .energy import curve_metrics
 from .extrema import MARGIN, count_extrema, sampled_reversals
-from .order import ENERGY_TOLERANCE, Attempt, Outcome, fairness
+from .order import Attempt, Outcome, fairness, tie_limit
 
 FloatArray = NDArray[np.float64]
 
@@ -62,7 +63,7 @@ def select(curves: Sequence[Sequence[FloatArray]], labels: Sequence[str], stage:
         if valid:
             fewest = min(attempts[k].extrema for k in valid)
             least = min(key[k] for k in valid if attempts[k].extrema == fewest)
-            limit = least * (1.0 + ENERGY_TOLERANCE)
+            limit = tie_limit(least)
             needed = [k for k in order if k not in counted and attempts[k].outcome is Outcome.LESS_FAIR
                       and (lower[k] < fewest or key[k] <= limit)]
         else:

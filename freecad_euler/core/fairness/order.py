@@ -11,7 +11,8 @@ ones the solver returns
 1. those of the fewest Euler pieces (the plan's stage),
 2. of those, the ones with the fewest interior curvature extrema,
 3. of those, the ones whose normalised bending energy -- integral kappa^2 ds times the
-   length, free of scale -- is within ENERGY_TOLERANCE (relative) of the least,
+   length, free of scale -- is within ENERGY_TOLERANCE (relative) of the least, or below
+   ENERGY_FLOOR (data that hardly turn: rounding would decide),
 4. of those, the first in the plan.
 
 Step 3 compares integral kappa^2 ds times the length rather than times the chord: by the
@@ -47,6 +48,16 @@ from numpy.typing import ArrayLike, NDArray
 
 #: Normalised energies within this (relative) of the least count as a tie (module docstring, step 3).
 ENERGY_TOLERANCE = 1e-3
+#: Normalised energies below this count as a tie too: (STRAIGHT_TOLERANCE)^2 -- the candidates
+#: of data that turn by less than about 1e-9 rad are all as fair as a straight line, and their
+#: energies (down to 1e-43) are rounding, which moving or rotating the data changes.
+ENERGY_FLOOR = 1e-18
+
+
+def tie_limit(least: float, tolerance: float = ENERGY_TOLERANCE) -> float:
+    """The largest normalised energy that ties with the least (step 3): within ``tolerance``
+    of it, or below ENERGY_FLOOR."""
+    return max(least * (1.0 + tolerance), ENERGY_FLOOR)
 
 
 class Outcome(StrEnum):
@@ -113,8 +124,8 @@ def fairest(attempts: Sequence[Attempt], with_energy: bool = True,
         def key(a: Attempt) -> float:
             return float(fairness(a.energy, a.length if a.length is not None else 1.0))
 
-        least = min(key(a) for _, a in solved)
-        solved = [(k, a) for k, a in solved if key(a) <= least * (1.0 + tolerance)]
+        limit = tie_limit(min(key(a) for _, a in solved), tolerance)
+        solved = [(k, a) for k, a in solved if key(a) <= limit]
     return solved[0][0]
 
 

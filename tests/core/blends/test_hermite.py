@@ -12,7 +12,7 @@ from freecad_euler.core.blends.hermite import G1Hermite
 from freecad_euler.core.errors import NoSolutionError
 from freecad_euler.core.fairness.order import Outcome, fairest
 from blend_checks import STRAIGHT, check_blend, euler_polygon_errors, is_monotone
-from drawn import ANGLES, assume_no_reversal, direction, points, reals, vectors
+from drawn import ANGLES, assume_no_reversal, direction, noise, points, reals, vectors
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -133,27 +133,42 @@ def test_the_blend_is_the_fairest_of_its_attempts(method):
     assert len(stages) >= 2
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-np.pi, np.pi), st.floats(-6, 6),
-       st.sampled_from([0.0, 1e3]))
-def test_the_same_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(seed, method, turn, exponent, shift):
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(ANGLES, ANGLES, st.sampled_from(METHODS), ANGLES, reals(-6, 6), st.sampled_from([0.0, 1e3]), vectors(2),
+       noise((4, 2)))
+def test_the_same_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(a_s, a_e, method, turn, exponent, shift,
+                                                                            offset, wiggle):
     """The blend is a function of the data's shape: the data rotated, scaled, moved (also
     1e3 chords away, where the coordinates' rounding is 1e-13 of them) or perturbed by
-    1e-13 give the same configuration and energy."""
-    rng = np.random.default_rng(seed)
-    data = (np.zeros(2), direction(rng.uniform(-np.pi, np.pi)), np.array([1.0, 0.0]), direction(rng.uniform(-np.pi, np.pi)))
+    1e-13 give the same configuration and energy (data that hardly turn too: their
+    candidates' energies are rounding, and tie, fairness.order.ENERGY_FLOOR)."""
+    data = (np.zeros(2), direction(a_s), np.array([1.0, 0.0]), direction(a_e))
+    assume_no_reversal(data[1], data[3], data[2])
     reference = hermite_2d(*data, method=method)
     scale = 10.0 ** exponent
     rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
-    offset = rng.normal(size=2) * scale * (1.0 + shift)
+    offset = offset * scale * (1.0 + shift)
     moved = (offset, rotation @ data[1], offset + scale * (rotation @ data[2]), rotation @ data[3])
-    noisy = tuple(v * (1.0 + 1e-13 * rng.standard_normal(2)) for v in data)
+    noisy = tuple(v * (1.0 + 1e-13 * w) for v, w in zip(data, wiggle))
     for other in (moved, noisy):
         blend = hermite_2d(*other, method=method)
         assert (blend.kind, blend.polygon_size, len(blend.pieces)) == (reference.kind, reference.polygon_size,
                                                                       len(reference.pieces))
         assert blend.extrema == reference.extrema
-        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6)
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6,
+                                             abs=1e-18)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_data_that_hardly_turn_give_one_blend_however_placed(method):
+    """Tangents 2e-22 rad apart: every candidate's normalised energy is rounding (1.8e-43 here,
+    1e-31 rotated) and they tie, so the plan's first is the blend wherever the data lie."""
+    tangent = direction(2.1176e-22)
+    rotation = np.array([[np.cos(1.0), -np.sin(1.0)], [np.sin(1.0), np.cos(1.0)]])
+    here = hermite_2d((0, 0), (1, 0), (1, 0), tangent, method=method)
+    moved = hermite_2d((1, 0), rotation @ [1, 0], np.array([1, 0]) + rotation @ [1, 0], rotation @ tangent,
+                       method=method)
+    assert (here.kind, here.polygon_size, len(here.pieces)) == (moved.kind, moved.polygon_size, len(moved.pieces))
 
 
 @pytest.mark.parametrize("method", METHODS)

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from blend_checks import extremum_count, is_monotone
 from fillet_checks import angle_between
+from drawn import ANGLES, noise, reals, vectors
 from freecad_euler.core import EulerFilletError, MAX_TANGENT_ERROR, hermite_g2
 from freecad_euler.core.blends.euler_chain import angle_coefficients
 from freecad_euler.core.blends.hermite_g2 import CURVATURE_TOLERANCE, MAX_EXTREMA, G2Hermite
@@ -286,23 +287,36 @@ def test_the_g2_blend_is_the_fairest_valid_configuration(method):
         check_g2(blend, *data)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-np.pi, np.pi), st.floats(-4, 4))
-def test_the_same_g2_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(seed, method, turn, exponent):
-    (data,) = list(seeded_data(1, 4.0, seed))
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(ANGLES, ANGLES, reals(-4.0, 4.0), reals(-4.0, 4.0), st.sampled_from(METHODS), ANGLES, reals(-4, 4),
+       vectors(2), noise((6, 2)))
+def test_the_same_g2_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(a, b, ks, ke, method, turn, exponent,
+                                                                               offset, wiggle):
+    data = (np.zeros(2), direction(a), ks, np.array([1.0, 0.0]), direction(b), ke)
     reference = hermite_g2(*data, method=method)
     ps, ts, ks, pe, te, ke = data
     scale = 10.0 ** exponent
     rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
-    offset = np.random.default_rng(seed).normal(size=2) * scale
-    rng = np.random.default_rng(seed + 1)
+    offset = offset * scale
     moved = (offset, rotation @ ts, ks / scale, offset + scale * (rotation @ pe), rotation @ te, ke / scale)
-    noisy = tuple(np.asarray(v) * (1.0 + 1e-13 * rng.standard_normal(np.shape(v))) for v in data)
+    noisy = tuple(np.asarray(v) * (1.0 + 1e-13 * (w if np.ndim(v) else w[0])) for v, w in zip(data, wiggle))
     for other in (moved, noisy):
         blend = hermite_g2(*other, method=method)
         assert (blend.sizes, blend.pieces, blend.ratio, blend.joined, blend.extrema) == (
             reference.sizes, reference.pieces, reference.ratio, reference.joined, reference.extrema)
-        assert blend.energy == pytest.approx(reference.energy, rel=1e-8)
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-8, abs=1e-18)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_straight_g2_data_give_one_blend_however_placed(method):
+    """A straight datum (tangents along the chord, no curvature): every candidate's energy is
+    rounding, they tie (fairness.order.ENERGY_FLOOR) and the plan's first is the blend, moved
+    and rotated too (it was (3, 4, 3) here and (3, 6, 3) rotated)."""
+    rotation = np.array([[np.cos(1.0), -np.sin(1.0)], [np.sin(1.0), np.cos(1.0)]])
+    here = hermite_g2((0, 0), (1, 0), 0.0, (1, 0), (1, 0), 0.0, method=method)
+    moved = hermite_g2((1, 0), rotation @ [1, 0], 0.0, np.array([1, 0]) + rotation @ [1, 0], rotation @ [1, 0], 0.0,
+                       method=method)
+    assert (here.sizes, here.ratio, here.pieces) == (moved.sizes, moved.ratio, moved.pieces)
 
 
 def test_an_end_curvature_beyond_reach_is_refused_without_a_warning():

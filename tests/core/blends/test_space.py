@@ -221,21 +221,42 @@ def test_nearly_parallel_backwards_tangents_off_the_plane(method, skew):
     check_blend(blend, [0, 0, 0], ts, [1, 0, 0], te)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.integers(0, 2**32 - 1), st.sampled_from(METHODS), st.floats(-3, 3), st.sampled_from([0.0, 1e3]))
-def test_the_same_space_data_moved_rotated_or_rounded_give_the_same_blend(seed, method, exponent, shift):
+def _rotation(axis_angle) -> np.ndarray:
+    """The rotation by ``angle`` about the unit ``axis`` (Rodrigues)."""
+    axis, angle = axis_angle
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(unit_vectors(3), unit_vectors(3), st.sampled_from(METHODS), reals(-3, 3), st.sampled_from([0.0, 1e3]),
+       st.tuples(unit_vectors(3), reals(-np.pi, np.pi)).map(_rotation), vectors(3), st.tuples(*[reals(-3, 3)] * 12))
+def test_the_same_space_data_moved_rotated_or_rounded_give_the_same_blend(ts, te, method, exponent, shift,
+                                                                           rotation, offset, wiggle):
     """A space blend is a function of the data's shape: the data rotated, scaled, moved
     (1e3 chords away too) or perturbed by 1e-13 give the same configuration and energy."""
-    rng = np.random.default_rng(seed)
-    data = (np.zeros(3), unit(rng.normal(size=3)), np.array([1.0, 0.0, 0.0]), unit(rng.normal(size=3)))
+    data = (np.zeros(3), ts, np.array([1.0, 0.0, 0.0]), te)
+    assume_no_reversal(ts, te, data[2])
     reference = blend_3d(*data, method=method)
-    rotation, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     scale = 10.0 ** exponent
-    offset = rng.normal(size=3) * scale * (1.0 + shift)
+    offset = offset * scale * (1.0 + shift)
     moved = (offset, rotation @ data[1], offset + scale * (rotation @ data[2]), rotation @ data[3])
-    noisy = tuple(v * (1.0 + 1e-13 * rng.standard_normal(3)) for v in data)
+    factors = np.reshape(np.array(wiggle), (4, 3))
+    noisy = tuple(v * (1.0 + 1e-13 * w) for v, w in zip(data, factors))
     for other in (moved, noisy):
         blend = blend_3d(*other, method=method)
         assert (blend.kind, blend.polygon_size, len(blend.pieces), blend.extrema) == (
             reference.kind, reference.polygon_size, len(reference.pieces), reference.extrema)
-        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6)
+        assert blend.energy == pytest.approx(reference.energy, rel=1e-9 if shift == 0.0 else 1e-6, abs=1e-18)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_space_data_that_hardly_turn_give_one_blend_however_placed(method):
+    """Tangents 8.5e-22 rad apart: their candidates tie (fairness.order.ENERGY_FLOOR), so the
+    data rotated about the chord give the same blend."""
+    c, s = np.cos(1.0), np.sin(1.0)
+    rotation = np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    end = np.array([1.0, 8.47e-22, 0.0])
+    here = blend_3d((0, 0, 0), (1, 0, 0), (1, 0, 0), end, method=method)
+    turned = blend_3d((0, 0, 0), rotation @ [1, 0, 0], rotation @ [1, 0, 0], rotation @ end, method=method)
+    assert (here.kind, here.polygon_size, len(here.pieces)) == (turned.kind, turned.polygon_size, len(turned.pieces))
