@@ -27,6 +27,8 @@ the same class with one of them set.
 """
 from __future__ import annotations
 
+import numbers
+
 import copy
 from typing import Optional, Sequence
 
@@ -46,7 +48,7 @@ class EulerFilletError(ValueError):
 
     def __init__(self, reason: str, *, corner: object = None, context: Optional[str] = None) -> None:
         self.reason = str(reason)
-        self.corner = corner
+        self.corner = int(corner) if isinstance(corner, numbers.Integral) else corner   # numpy's too
         self.context = context
         super().__init__(self.message)
 

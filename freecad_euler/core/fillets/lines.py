@@ -53,7 +53,7 @@ def setbacks_of(kind: SizeKind, sizes: FloatArray, alpha: FloatArray, lengths: F
     asym = sizes[:, 0] != sizes[:, 1]
     sym = np.flatnonzero(~asym)
     n = np.zeros(len(sizes), dtype=int)
-    n[sym] = choose_n(alpha[sym], [labels[k] for k in sym], method, polygon_size, limit)
+    n[sym] = choose_n(alpha[sym], labels[sym], method, polygon_size, limit)
     groups = shape_groups(alpha[sym], n[sym], method)
     setbacks = sizes.copy()
     if kind is SizeKind.FRACTION:
@@ -69,7 +69,7 @@ def line_corners(previous: FloatArray, corner: FloatArray, following: FloatArray
     """Round the corners previous-corner-following (each (K, d)) at their sizes (K, 2) in the
     kind's measure; lengths (K, 2): the adjacent edges' lengths (for fractions).  Raises
     NoSolutionError at the first corner that cannot be rounded (its ``corner`` is its label)."""
-    labels = list(labels)
+    labels = np.asarray(labels)      # vertex numbers: indexed by rows, they name corners in errors
     t_in, t_out, alpha, sign, e2 = corner_frames(previous, corner, following)
     check_turning(alpha, labels)
     setbacks, n, groups = setbacks_of(kind, sizes, alpha, lengths, method, polygon_size, limit, labels)
@@ -81,13 +81,13 @@ def line_corners(previous: FloatArray, corner: FloatArray, following: FloatArray
     placed = []
     for rows, value, shape in groups:
         poles = build_fillets(corner[rows], t_in[rows], t_out[rows], e2[rows], alpha[rows], shape,
-                              setbacks[rows, 0], value, method, [labels[k] for k in rows])
+                              setbacks[rows, 0], value, method, labels[rows])
         placed.append((rows, poles))
     asym = np.flatnonzero(setbacks[:, 0] != setbacks[:, 1])
     if asym.size:
         for group in asymmetric_fillets(corner[asym], t_in[asym], t_out[asym], e2[asym], alpha[asym],
                                         setbacks[asym, 0], setbacks[asym, 1], method, polygon_size, limit,
-                                        [labels[k] for k in asym]):
+                                        labels[asym]):
             rows = asym[group.rows]
             polygon_sizes[rows] = (group.n_a, group.n_b)
             edges[rows, 1] = group.edge_out

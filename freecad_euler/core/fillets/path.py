@@ -131,6 +131,21 @@ def fillet_path(
     return _Rounding(edges, request).run()
 
 
+class _SizeTable(dict):
+    """{vertex: (size in, size out)}, each entry made from the request's arrays when first
+    read (only the corners next to curves read them, so a long polyline makes none)."""
+
+    def __init__(self, vertices: NDArray[np.int_], sizes: FloatArray) -> None:
+        super().__init__()
+        self._vertices, self._sizes = vertices, sizes
+
+    def __missing__(self, vertex: int) -> tuple[float, float]:
+        k = int(np.searchsorted(self._vertices, vertex))
+        value = (float(self._sizes[k, 0]), float(self._sizes[k, 1]))
+        self[vertex] = value
+        return value
+
+
 class _Rounding:
     """The state of one fillet_path call: the corners' classification, solutions and trims."""
 
@@ -140,7 +155,7 @@ class _Rounding:
         self.others: dict[int, CornerRecord] = {}
         self.curved: dict[int, CurvedCorner] = {}
         self.pending: list[int] = []          # corners next to curves whose setbacks are known
-        self.sizes = dict(zip(request.vertices.tolist(), map(tuple, request.sizes.tolist())))
+        self.sizes = _SizeTable(request.vertices, request.sizes)
 
     def refuse(self, error: EulerFilletError) -> None:
         """Record a corner's refusal (skip_refused), or raise it."""
@@ -210,7 +225,8 @@ class _Rounding:
         once; refusals recorded (skip_refused) and the rest solved again."""
         edges, request = self.edges, self.request
         while True:
-            vertices = np.array([v for v in vertices.tolist() if v not in self.others], dtype=int)
+            if self.others:
+                vertices = vertices[~np.isin(vertices, np.fromiter(self.others, dtype=int, count=len(self.others)))]
             if vertices.size == 0:
                 return None
             m = edges.vertex_count
@@ -225,7 +241,7 @@ class _Rounding:
             try:
                 solved = line_corners(previous, corner, following, request.size_kind, sizes,
                                       np.column_stack([edges.lengths[k_in], edges.lengths[k_out]]), request.method,
-                                      request.polygon_size, request.max_polygon_size, vertices.tolist())
+                                      request.polygon_size, request.max_polygon_size, vertices)
             except EulerFilletError as error:
                 self.refuse(error)
                 continue
