@@ -261,6 +261,21 @@ def _apply(sketch, plan: _Plan) -> None:
         relay.relay(sketch, force=True, known=known)
 
 
+#: What the Sketcher's ``solve()`` returns where it fails (SketchObject::solve).
+SOLVE_CODES = {-1: "the solver does not converge", -2: "redundant constraints", -3: "conflicting constraints",
+               -4: "over-constrained", -5: "malformed constraints"}
+
+
+def _own_solve(sketch, snapshot) -> int:
+    """What ``solve()`` returns for the sketch as it was (``snapshot``), which the solver rejected
+    with the fillets: nonzero where it does not solve on its own (saved unsolved, or needing
+    what it no longer has); the sketch is then restored again (the solve may move it)."""
+    code = sketch.solve()
+    if code != 0 and sketch_state(sketch) != state_of(*snapshot[:2]):
+        _restore(sketch, snapshot)
+    return code
+
+
 def _snapshot(sketch):
     return sketch.GeometryFacadeList, list(sketch.Constraints), {n: list(getattr(sketch, n)) for n in NAMES
                                                                  if hasattr(sketch, n)}
@@ -343,11 +358,17 @@ def fillet_sketch(sketch, *, method="Bezier", size_mode="Setback", size, corners
             sketch.recompute()        # solves and builds the shape; a failure marks the sketch invalid
             if "Invalid" in sketch.State:
                 raise SketchRejectedError("the sketch solver rejected the fillets", context=object_label(sketch))
-    except Exception:
+    except Exception as error:
         with relay.writing(sketch):
             if sketch_state(sketch) != state_of(*snapshot[:2]) or records.key() != read_records(sketch).key():
                 _restore(sketch, snapshot)
+            code = _own_solve(sketch, snapshot) if isinstance(error, SketchRejectedError) else 0
         relay.laid.pop(sketch_relay._key(sketch), None)
+        if code != 0:
+            raise SketchRejectedError(
+                f"the sketch does not solve without the fillets either (solve() returns {code}: "
+                f"{SOLVE_CODES.get(code, 'the solver fails')}); fix its constraints, then round it",
+                context=object_label(sketch)) from error
         raise
     rounded = sorted(plan.fillet_index)
     degrees = [int(result.corners[vertex].degree) for vertex in rounded]

@@ -11,9 +11,11 @@ import Part
 import Sketcher
 
 import freecad_euler
+from freecad_euler.app.errors import SketchRejectedError
 from freecad_euler.app.sketch_fillet import sketch_state
 from helpers import V, console, hexagon_sketch  # noqa: F401
-from sketch_checks import assert_solver_clean, dimension, fillet_extrema, fresh_fillet_gap, joint_bar, set_dimension
+from sketch_checks import (assert_solver_clean, constrained_rectangle, dimension, fillet_extrema, fresh_fillet_gap, joint_bar,
+                           set_dimension)
 
 METHODS = ("Bezier", "BSpline")
 
@@ -180,3 +182,18 @@ def test_a_refused_call_leaves_construction_points_as_they_were(doc, hexagon_ske
     with pytest.raises(ValueError):
         freecad_euler.fillet_sketch(hexagon_sketch, size=9.0)
     assert sketch_state(hexagon_sketch) == before and hexagon_sketch.getConstruction(6)
+
+
+def test_a_sketch_that_does_not_solve_on_its_own_is_refused_saying_so(doc):
+    """A sketch saved unsolved (here a redundant constraint: solve() returns -2) is refused
+    saying that it does not solve without the fillets either, and is left as it was (the
+    corpus's kicadstepup demo__complex-Polyline-footprint sketches; the refusal said "the sketch
+    solver rejected the fillets")."""
+    sketch = constrained_rectangle(doc)
+    sketch.addConstraint(Sketcher.Constraint("Horizontal", 0))
+    assert sketch.solve() == -2
+    before = sketch_state(sketch)
+    with pytest.raises(SketchRejectedError, match=r"does not solve without the fillets either \(solve\(\) returns "
+                                                 r"-2: redundant constraints\); fix its constraints"):
+        freecad_euler.fillet_sketch(sketch, size=1.0)
+    assert sketch_state(sketch) == before
