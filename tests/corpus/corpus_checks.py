@@ -254,11 +254,19 @@ def measure_fillet(fillet, corners: list[Corner], outcome: Outcome) -> None:
     if outcome.refusals and outcome.status == "rounded":
         outcome.status = "partial"
     base = fillet.Base[0]
-    placement = fillet.Shape.Placement
     plane = base.Shape.findPlane()
-    normal = np.array(tuple(plane.Axis if plane is not None else placement.Rotation.multVec(FreeCAD.Vector(0, 0, 1))))
-    rows = np.array(placement.inverse().toMatrix().A, dtype=float).reshape(4, 4)
-    at = [c for c in corners if c.number in set(fillet.RoundedCorners)]
+    rotation = fillet.Shape.Placement.Rotation
+    normal = np.array(tuple(plane.Axis if plane is not None else rotation.multVec(FreeCAD.Vector(0, 0, 1))))
+    rounded = set(fillet.RoundedCorners)
+    measure_shape(fillet.Shape, normal, base_poles(base.Shape), [c for c in corners if c.number in rounded],
+                  outcome.measures)
+
+
+def measure_shape(shape, normal: np.ndarray, poles: dict, at: list[Corner], measures: Measures) -> None:
+    """Measure every wire of a rounded shape into ``measures`` (corpus_measures.measure_wire):
+    ``normal`` its plane's (global), ``poles`` those of the base's own curves (base_poles),
+    ``at`` the rounded corners in the frame of the shape's placement."""
+    rows = np.array(shape.Placement.inverse().toMatrix().A, dtype=float).reshape(4, 4)
     points = np.array([c.point for c in at]).reshape(-1, 3)
     scale = max(float(np.ptp(points, axis=0).max()) if len(points) else 0.0, 1.0)
 
@@ -268,9 +276,8 @@ def measure_fillet(fillet, corners: list[Corner], outcome: Outcome) -> None:
     def nearest(p: np.ndarray) -> Optional[Corner]:
         return at[int(np.argmin(np.linalg.norm(points - p, axis=1)))] if at else None
 
-    poles = base_poles(base.Shape)
-    for wire in fillet.Shape.Wires:
-        measure_wire(wire, normal, poles, scale, to_local, nearest, outcome.measures)
+    for wire in shape.Wires:
+        measure_wire(wire, normal, poles, scale, to_local, nearest, measures)
 
 
 def sketch_copy(doc, profile) -> Optional[object]:

@@ -95,6 +95,8 @@ class EdgeData:
         self.fillet = False
         if isinstance(curve, (Part.Line, Part.LineSegment)):
             a, b = (np.array(tuple(edge.valueAt(u))) for u in (edge.FirstParameter, edge.LastParameter))
+            if reverse:
+                a, b = b, a
             t = _unit(b - a)
             self.start, self.end = (a, t, 0.0), (b, t, 0.0)
             return
@@ -225,7 +227,7 @@ class Fillet:
     def flipped(self, corner: Corner, to_local, normal: np.ndarray) -> bool:
         """Whether the fillet's turning is not the angle between its end tangents (it loops
         or turns around) or, at a corner between two lines, it turns against the corner or
-        bulges out of it (next to a curved edge the fillet may turn either way: the
+        bulges out of it (the corner taken in the direction the wire runs; next to a curved edge the fillet may turn either way: the
         neighbour turns too along the setback)."""
         t_start, t_end = self.edges[0].start[1], self.edges[-1].end[1]
         ends = math.atan2(float(_triple(t_start, t_end, normal)), float(t_start @ t_end))
@@ -233,9 +235,13 @@ class Fillet:
             return True
         if not corner.lines:
             return False
+        t_in, t_out = corner.t_in, corner.t_out
+        along = to_local(t_start, vector=True)
+        if float(along @ t_in) < float(along @ -t_out):      # the wire runs the corner the other way
+            t_in, t_out = -t_out, -t_in
         middle = self.edges[0].end[0] if len(self.edges) > 1 else self.edges[0].middle
-        inward = float(np.dot(to_local(middle) - corner.point, corner.t_out - corner.t_in))
-        turn = float(_cross(corner.t_in, corner.t_out) @ to_local(normal, vector=True))
+        inward = float(np.dot(to_local(middle) - corner.point, t_out - t_in))
+        turn = float(_cross(t_in, t_out) @ to_local(normal, vector=True))
         return self.turning * turn < 0 or inward < 0
 
 
