@@ -113,8 +113,10 @@ class Outcome:
 
 def actionable(message: str) -> bool:
     """A refusal names its corner (``corner 5 (Vertex7)``) and says what would fit; a refusal
-    of the profile itself (no corner, branched or non-planar edges) says what it needs."""
-    if "no corner to round" in message or "every wire must" in message or "must be planar" in message:
+    of the profile itself (no corner, branched or non-planar edges, a sketch that does not solve
+    on its own) says what it needs."""
+    if any(words in message for words in ("no corner to round", "every wire must", "must be planar",
+                                           "does not solve without the fillets")):
         return True
     return bool(CORNER_NAME.search(message)) and any(word in message for word in FIT_WORDS)
 
