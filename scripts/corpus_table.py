@@ -4,7 +4,8 @@ Every profile of tests/corpus (the whole corpus, or ``--sampled``: the corpus su
 is rounded with make_fillet at every corner, a setback of 20 % of the shorter edge next to
 each, by both methods, and measured as the corpus suite measures it (tests/corpus/
 corpus_checks.py); then the dimensions of each constrained sketch are edited by +5 %, one
-at a time (``--edits N``: at most N per sketch; default all).
+at a time (``--edits N``: at most N per sketch; default all); and each sketch is rounded in
+place with fillet_sketch (tests/corpus/corpus_sketch.py).
 
     /usr/bin/python3 scripts/corpus_table.py [--sampled] [--edits N] [--json FILE]
         this machine's FreeCAD
@@ -40,6 +41,7 @@ def measure(sampled: bool, edits: int | None) -> dict:
     import FreeCAD
     import corpus_checks
     import corpus_reader
+    import corpus_sketch
 
     profiles = corpus_reader.corpus(sampled=sampled)
     warm = corpus_checks.warm_up()
@@ -54,8 +56,10 @@ def measure(sampled: bool, edits: int | None) -> dict:
                 found, missed = corpus_checks.edit_outcomes(p, method, edits)
                 edited += found
                 unsolved += missed
+        in_sketch = [corpus_sketch.sketch_outcome(p, method) for p in profiles if p.sketch is not None]
         result["methods"][method] = {"base": [_plain(o) for o in base], "edits": [_plain(o) for o in edited],
-                                     "unsolved": unsolved}
+                                     "unsolved": unsolved,
+                                     "sketch": [dict(_plain(o), arc_rounds=len(o.arc_rounds)) for o in in_sketch]}
     return result
 
 
@@ -110,8 +114,21 @@ def table(result: dict) -> str:
         lines.append(f"| {method} | {len(edits)} | {count['rounded']} | {count['partial']} | {count['refused']} | "
                      f"{count['raw']} | {sum(1 for o in edits if o['problems'])} | {data['unsolved']} | "
                      + (f"{slowest['cpu']:.2f} {slowest['id']} |" if slowest else "- |"))
-    problems = [(m, o["id"], o["problems"]) for m, (_, _, d) in reasons.items() for o in d["base"] + d["edits"]
-                if o["problems"]]
+    lines += ["", "| method | fillet_sketch: sketches | rounded whole | corners left sharp | refused, by reason | "
+              "raw | problems | refused where the arc fillet rounds | slowest (CPU s) |", "|---|---|---|---|---|---|---|---|---|"]
+    for method, (_, _, data) in reasons.items():
+        done = data.get("sketch", [])
+        count = collections.Counter(o["status"] for o in done)
+        refused = collections.Counter(o["error"] for o in done if o["status"] == "refused")
+        slowest = max(done, key=lambda o: o["cpu"]) if done else None
+        lines.append(f"| {method} | {len(done)} | {count['rounded']} | {count['partial']} profiles, "
+                     f"{sum(len(o['refusals']) for o in done)} corners | "
+                     + "<br>".join(f"{n} × {r}" for r, n in refused.most_common())
+                     + f" | {count['raw']} | {sum(1 for o in done if o['problems'])} | "
+                     f"{sum(1 for o in done if o['arc_rounds'])} | "
+                     + (f"{slowest['cpu']:.2f} ({slowest['seconds']:.2f} wall) {slowest['id']} |" if slowest else "- |"))
+    problems = [(m, o["id"], o["problems"]) for m, (_, _, d) in reasons.items()
+                for o in d["base"] + d["edits"] + d.get("sketch", []) if o["problems"]]
     if problems:
         lines += ["", "Problems:"] + [f"- {m} {i}: {p}" for m, i, p in problems]
     return "\n".join(lines)
