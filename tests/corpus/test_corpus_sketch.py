@@ -23,8 +23,8 @@ import corpus_reader
 import corpus_sketch
 
 #: Of the sketch profiles, at least this share is rounded by each method (measured on the
-#: sample of 85 sketches: 59 rounded by each method on 0.20, 1.0 and 1.1 (2 of them with
-#: a corner left sharp by the Bezier method); the others have no corner to round (circles,
+#: sample: 59 of 85 sketches by each method on 0.20, 63 of 91 on 1.0, 65 of 92 on 1.1, a few
+#: with a corner left sharp by the Bezier method; the others have no corner to round (circles,
 #: straight or tangent joints), are branched, or do not solve on their own).
 ROUNDED_SHARE = 0.65
 
