@@ -161,7 +161,8 @@ def padded_sketch() -> Example:
         raise RuntimeError("gallery: the padded sketch did not give a valid solid")
     return Example("padded_sketch", "Sketch rounded in place (Euler B-spline), then padded into a solid",
                    doc, [], [sketch], [comb], solid=pad, method="BSpline",
-                   polygon_sizes=rounded.column("polygon_size"), max_curvature=rounded.column("max_curvature"))
+                   polygon_sizes=list(rounded.column("polygon_size").values()),
+                   max_curvature=list(rounded.column("max_curvature").values()))
 
 
 def mixed_profile() -> Example:
