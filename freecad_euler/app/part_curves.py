@@ -237,7 +237,8 @@ def segments_to_wire(segments: Iterable[Segment], closed: Optional[bool] = None)
         closed = bool(np.array_equal(segments[0].poles[0], segments[-1].poles[-1]))
     shape = Part.Shape()
     shape.importBrepFromString(segments_to_brep(segments, closed))
-    if (shape.ShapeType == "Wire" and len(shape.Edges) == len(segments)
-            and tuple(shape.Vertexes[0].Point)[:2] == tuple(segments[0].poles[0][:2])):
+    # countElement / getElement: no list of every sub-shape (FreeCAD 1.x builds those slowly)
+    if (shape.ShapeType == "Wire" and shape.countElement("Edge") == len(segments)
+            and tuple(shape.getElement("Vertex1").Point)[:2] == tuple(segments[0].poles[0][:2])):
         return shape
     return edges_to_wire(segments_to_edges(segments))

@@ -181,6 +181,18 @@ def _swapped(key):
     return [*key[3:6], *key[0:3], *key[6:9]] if isinstance(key, list) else key[[3, 4, 5, 0, 1, 2, 6, 7, 8]]
 
 
+class SubShapes:
+    """The sub-shapes of one type of a shape by index, each read when asked for
+    (``getElement``): unlike ``shape.Edges``, no list of them all, which FreeCAD 1.x builds
+    slowly (40 ms for 2000 edges)."""
+
+    def __init__(self, shape: Part.Shape, kind: str) -> None:
+        self.shape, self.kind = shape, kind
+
+    def __getitem__(self, k: int) -> Part.Shape:
+        return self.shape.getElement(f"{self.kind}{int(k) + 1}")
+
+
 def edge_ends(edge: Part.Edge) -> tuple[tuple, tuple]:
     """The points of an edge's first and last vertex (``firstVertex``: unlike ``Vertexes``,
     no list of sub-shapes, which FreeCAD 1.x builds slowly)."""
@@ -258,7 +270,7 @@ def _ordered(wire: WireEdges, placement: FreeCAD.Placement) -> tuple[np.ndarray,
     return (np.roll(points, -start, axis=0) if closed else points), closed
 
 
-def _curves(wire: WireEdges, local_edges: list, points: np.ndarray, closed: bool, label: str) -> dict:
+def _curves(wire: WireEdges, local_edges: SubShapes, points: np.ndarray, closed: bool, label: str) -> dict:
     """{edge index: PathCurve} of the wire's curved edges (``local_edges``: the edges of the
     shape's copy without placement, in the shape's order)."""
     count = len(points) if closed else len(points) - 1
@@ -349,7 +361,7 @@ def profile_from_shape(shape: Part.Shape, label: str, subs: Sequence[str] = (),
         all_points = _to_local(ends, placement)
         planar = bool(np.all(np.abs(all_points[:, 2]) <= PLANE_TOLERANCE * max(span, 1.0)))
     index = EdgeIndex(edges, pairs)
-    local_edges = local_shape.Edges
+    local_edges = SubShapes(local_shape, "Edge")
     vertex_names = VertexNames(shape, placement)
     wires, first = [], 0
     for wire in _wires(shape, edges, ends, label, index):
