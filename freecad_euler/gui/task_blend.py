@@ -107,8 +107,8 @@ class BlendTaskPanel(TaskPanel):
             self.result_label.setText("")
             return
         continuity = self.continuity.itemData(self.continuity.currentIndex())
-        text = translate(CONTEXT, "{}: Degree {} (Euler polygon n = {}), {} interior curvature extrema; tangents {}° "
-                                  "off the middle plane").format(
+        text = translate(CONTEXT, "{}: Degree {} (Euler polygon n = {}); interior curvature extrema: {}; "
+                                  "tangents {}° off the middle plane").format(
             continuity, result.degree, result.polygon_size, result.extrema,
             f"{math.degrees(abs(result.elevation)):.3g}")
         self.result_label.setText(text)
