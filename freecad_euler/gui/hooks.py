@@ -14,22 +14,22 @@ def on_new_object(obj: FreeCAD.DocumentObject) -> None:
     """Give a new EulerFillet / EulerBlend / CurvatureComb / EulerPad / EulerEdgeFillet its view provider and
     default look.
 
-    A fillet hides the polyline it was made from (it is shown again when the
-    fillet is deleted).  A feature bound into a PartDesign Body from objects
+    A fillet, pad or edge fillet hides what it was made from (its view's
+    ``source``, shown again when it is deleted: ``view_base.SourceView``).  A feature bound into a PartDesign Body from objects
     in the Body is hidden: its binder shows it (see ``app.containers``).
     """
     vobj = getattr(obj, "ViewObject", None)
     if vobj is None:
         return
+    from freecad_euler.gui.view_base import set_visible
+
     kind = obj.Proxy.Type
     if kind == "EulerFillet":
         from freecad_euler.gui.view_fillet import ViewProviderEulerFillet, base_object, style_new
 
         ViewProviderEulerFillet(vobj)
         style_new(vobj)
-        base = base_object(obj)
-        if base is not None and getattr(base, "ViewObject", None) is not None:
-            base.ViewObject.Visibility = False
+        set_visible(base_object(obj), False)
     elif kind == "EulerBlend":
         from freecad_euler.gui.view_blend import ViewProviderEulerBlend
         from freecad_euler.gui.view_fillet import style_new
@@ -41,15 +41,13 @@ def on_new_object(obj: FreeCAD.DocumentObject) -> None:
 
         ViewProviderCurvatureComb(vobj)
     elif kind == "EulerPad":
-        from freecad_euler.gui.view_pad import ViewProviderEulerPad, hide_profile
+        from freecad_euler.gui.view_pad import ViewProviderEulerPad
 
-        ViewProviderEulerPad(vobj)
-        hide_profile(obj)
+        set_visible(ViewProviderEulerPad(vobj).source(obj), False)
     elif kind == "EulerEdgeFillet":
-        from freecad_euler.gui.view_edge_fillet import ViewProviderEulerEdgeFillet, hide_base
+        from freecad_euler.gui.view_edge_fillet import ViewProviderEulerEdgeFillet
 
-        ViewProviderEulerEdgeFillet(vobj)
-        hide_base(obj)
+        set_visible(ViewProviderEulerEdgeFillet(vobj).source(obj), False)
     from freecad_euler.app.containers import binders_of
 
     if any(not binder.Relative for binder in binders_of(obj)):

@@ -45,6 +45,34 @@ class PlainViewProvider:
         self.loads(state)
 
 
+def set_visible(obj: Optional[FreeCAD.DocumentObject], visible: bool) -> None:
+    """Show or hide ``obj`` in the 3D view (nothing for None or an object without a view)."""
+    if obj is not None and getattr(obj, "ViewObject", None) is not None:
+        obj.ViewObject.Visibility = visible
+
+
+class SourceView:
+    """The view of a feature made from another object, its source (the base or profile it
+    rounds, ``source(obj)``): hidden when the feature is made (``hooks``), shown again when
+    it is deleted, as Part's and PartDesign's features do."""
+
+    @staticmethod
+    def source(obj: FreeCAD.DocumentObject) -> Optional[FreeCAD.DocumentObject]:
+        """The object ``obj`` is made from, or None."""
+        return None
+
+    def shows_source_again(self, obj: FreeCAD.DocumentObject, source: FreeCAD.DocumentObject) -> bool:
+        """Whether deleting ``obj`` shows ``source`` again (yes, unless a subclass says)."""
+        return True
+
+    def onDelete(self, vobj: FreeCAD.ViewObject, subelements: list[str]) -> bool:
+        """Show the source again when the feature is deleted; True: delete."""
+        source = self.source(vobj.Object)
+        if source is not None and self.shows_source_again(vobj.Object, source):
+            set_visible(source, True)
+        return True
+
+
 class TaskPanelEditing:
     """Double click and "Edit" open a task panel on the object (FreeCAD's edit mode 0).
 

@@ -18,7 +18,6 @@ class ViewProviderEulerBlend(TaskPanelEditing, PlainViewProvider):
 
     ICON = "EulerFillet_BlendFeature"
     EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit Euler blend")
-
     def task_panel(self, obj: FreeCAD.DocumentObject) -> BlendTaskPanel:
         """The blend panel editing ``obj``."""
         from freecad_euler.gui.task_blend import BlendTaskPanel

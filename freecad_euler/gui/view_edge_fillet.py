@@ -7,7 +7,7 @@ shows the base again when the fillet is deleted.
 """
 
 from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
-from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
+from freecad_euler.gui.view_base import PlainViewProvider, SourceView, TaskPanelEditing
 
 
 def base_of(fillet):
@@ -16,19 +16,12 @@ def base_of(fillet):
     return base[0] if base else None
 
 
-def hide_base(fillet):
-    """Hide the rounded base, as Part's and PartDesign's fillets do."""
-    base = base_of(fillet)
-    if base is not None and getattr(base, "ViewObject", None) is not None:
-        base.ViewObject.Visibility = False
-
-
-class ViewProviderEulerEdgeFillet(TaskPanelEditing, PlainViewProvider):
+class ViewProviderEulerEdgeFillet(SourceView, TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerEdgeFillet; keeps only plain data."""
 
     ICON = "EulerFillet_EdgeFillet"
     EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit edge fillet")
-
+    source = staticmethod(base_of)
 
     def claimChildren(self):
         fillet = getattr(self, "Object", None)
@@ -42,9 +35,3 @@ class ViewProviderEulerEdgeFillet(TaskPanelEditing, PlainViewProvider):
 
         return EdgeFilletTaskPanel(fillet=obj)
 
-
-    def onDelete(self, vobj, subelements):
-        base = base_of(vobj.Object)
-        if base is not None and getattr(base, "ViewObject", None) is not None:
-            base.ViewObject.Visibility = True
-        return True

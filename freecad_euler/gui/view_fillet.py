@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Optional
 
 from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
 from freecad_euler.gui.selection import is_euler_feature
-from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
+from freecad_euler.gui.view_base import PlainViewProvider, SourceView, TaskPanelEditing
 
 if TYPE_CHECKING:
     import FreeCAD
@@ -45,12 +45,12 @@ def other_users(base: FreeCAD.DocumentObject, fillet: FreeCAD.DocumentObject) ->
             if parent is not fillet and is_euler_feature(parent, "EulerFillet")]
 
 
-class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
+class ViewProviderEulerFillet(SourceView, TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerFillet; keeps only plain data."""
 
     ICON = "EulerFillet_Feature"
     EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit Euler fillet")
-
+    source = staticmethod(base_object)
 
     def claimChildren(self) -> list[FreeCAD.DocumentObject]:
         """The base polyline, shown under the fillet in the tree."""
@@ -64,10 +64,6 @@ class ViewProviderEulerFillet(TaskPanelEditing, PlainViewProvider):
         return FilletTaskPanel(fillet=obj)
 
 
-    def onDelete(self, vobj: FreeCAD.ViewObject, subelements: list[str]) -> bool:
-        """Show the base again when the last fillet made from it is deleted; True: delete."""
-        base = base_object(vobj.Object)
-        if base is not None and getattr(base, "ViewObject", None) is not None \
-                and not other_users(base, vobj.Object):
-            base.ViewObject.Visibility = True
-        return True
+    def shows_source_again(self, obj: FreeCAD.DocumentObject, source: FreeCAD.DocumentObject) -> bool:
+        """The base is shown again when the last fillet made from it is deleted."""
+        return not other_users(source, obj)

@@ -6,7 +6,7 @@ panel on double click or "Edit", and shows the profile again when the pad is del
 """
 
 from freecad_euler.gui.messages import QT_TRANSLATE_NOOP
-from freecad_euler.gui.view_base import PlainViewProvider, TaskPanelEditing
+from freecad_euler.gui.view_base import PlainViewProvider, SourceView, TaskPanelEditing
 
 
 def profile_of(pad):
@@ -14,19 +14,12 @@ def profile_of(pad):
     return getattr(pad, "Profile", None)
 
 
-def hide_profile(pad):
-    """Hide the padded profile, as PartDesign hides a padded sketch."""
-    profile = profile_of(pad)
-    if profile is not None and getattr(profile, "ViewObject", None) is not None:
-        profile.ViewObject.Visibility = False
-
-
-class ViewProviderEulerPad(TaskPanelEditing, PlainViewProvider):
+class ViewProviderEulerPad(SourceView, TaskPanelEditing, PlainViewProvider):
     """View proxy of an EulerPad; keeps only plain data."""
 
     ICON = "EulerFillet_PadFeature"
     EDIT_TEXT = QT_TRANSLATE_NOOP("EulerFillet", "Edit rounded pad")
-
+    source = staticmethod(profile_of)
 
     def claimChildren(self):
         pad = getattr(self, "Object", None)
@@ -41,9 +34,3 @@ class ViewProviderEulerPad(TaskPanelEditing, PlainViewProvider):
 
         return PadTaskPanel(pad=obj)
 
-
-    def onDelete(self, vobj, subelements):
-        profile = profile_of(vobj.Object)
-        if profile is not None and getattr(profile, "ViewObject", None) is not None:
-            profile.ViewObject.Visibility = True
-        return True

@@ -134,3 +134,17 @@ def test_continuity_and_zebra_on_the_result(doc):
     FreeCADGui.Selection.addSelection(partdesign)
     run_command("EulerFillet_Zebra")
     assert not scene_nodes("EulerFillet_Zebra")
+
+
+def test_deleting_the_fillet_shows_its_base_again(doc):
+    """Like Part's fillet: the base is hidden by the edge fillet and shown again when the
+    fillet is deleted (Std_Delete, as a user deletes it)."""
+    base = box(doc)
+    fillet = freecad_euler.make_edge_fillet(base, ["Edge1"], size=2.0)
+    doc.recompute()
+    assert not base.ViewObject.Visibility
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(fillet)
+    FreeCADGui.runCommand("Std_Delete")
+    process_events()
+    assert not euler_objects(doc, "EulerEdgeFillet") and base.ViewObject.Visibility

@@ -118,3 +118,19 @@ def test_pad_in_the_active_body(doc, monkeypatch):
     pad, = euler_objects(doc, "EulerPad")
     assert pad.TypeId == "PartDesign::FeatureAdditivePython" and body.Tip == pad
     assert any("container=App.ActiveDocument.getObject(\"Body\")" in line for line in lines)
+
+
+def test_deleting_the_pad_shows_its_profile_again(doc):
+    """The profile is hidden by the rounded pad (as PartDesign hides a padded sketch) and
+    shown again when the pad is deleted (Std_Delete)."""
+    import freecad_euler
+
+    outline = rounded_rectangle(doc)
+    pad = freecad_euler.make_rounded_pad(outline, length=10.0, top=2.0)
+    doc.recompute()
+    assert not outline.ViewObject.Visibility
+    FreeCADGui.Selection.clearSelection()
+    FreeCADGui.Selection.addSelection(pad)
+    FreeCADGui.runCommand("Std_Delete")
+    process_events()
+    assert not euler_objects(doc, "EulerPad") and outline.ViewObject.Visibility
