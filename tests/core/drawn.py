@@ -64,3 +64,17 @@ def reverses_on_the_chord(ts, te, chord, tolerance: float = 1e-9) -> bool:
 def assume_no_reversal(ts, te, chord) -> None:
     """Leave out the data of reverses_on_the_chord (invalid by definition)."""
     assume(not reverses_on_the_chord(ts, te, chord))
+
+
+def along_the_chord_backwards(ts, te, chord, tolerance: float = 1e-9) -> bool:
+    """A unit tangent within ``tolerance`` of pointing back along the chord: its angle to
+    the chord is +pi or -pi, and the last bit decides which -- the blend turning one way
+    round or the mirror image turning the other, equally fair.  Data there have two
+    answers, which rotating the data may swap."""
+    c = np.asarray(chord, dtype=float) / np.linalg.norm(chord)
+    return any(float(np.linalg.norm(np.asarray(t) + c)) <= tolerance for t in (ts, te))
+
+
+def assume_one_answer(ts, te, chord) -> None:
+    """Leave out the data of along_the_chord_backwards (two mirror-image answers)."""
+    assume(not along_the_chord_backwards(ts, te, chord))

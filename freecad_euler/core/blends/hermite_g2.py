@@ -31,6 +31,7 @@ from typing import Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..checks import STRAIGHT_TOLERANCE
 from ..curves.g2_homotopy import (
     CURVATURE_TOLERANCE,
     G2Datum,
@@ -140,9 +141,12 @@ def windings(datum: FloatArray) -> tuple[FloatArray, ...]:
     """The datum with the principal turning Theta = a_E - a_S (|Theta| < 2 pi), then with the
     other winding Theta' = Theta - 2 pi sign(Theta), which joins the same tangents turning
     the other way round, where that turns less (|Theta| > pi) or an end curvature turns that
-    way (k Theta < 0 at an end: the fair blend is then often the other winding's)."""
+    way (k Theta < 0 at an end: the fair blend is then often the other winding's).  A turning
+    below STRAIGHT_TOLERANCE has no other winding: its sign is rounding (tangents along the
+    chord turned by -3e-17 rad would otherwise be joined by a loop of 360 deg, and the same
+    data rotated, turning 0, by a straight blend)."""
     turn = datum[1] - datum[0]
-    if turn == 0.0 or (abs(turn) <= np.pi and min(datum[2] * turn, datum[3] * turn) >= 0.0):
+    if abs(turn) <= STRAIGHT_TOLERANCE or (abs(turn) <= np.pi and min(datum[2] * turn, datum[3] * turn) >= 0.0):
         return (datum,)
     other = datum.copy()
     other[1] -= 2.0 * np.pi * np.sign(turn)

@@ -12,7 +12,7 @@ from freecad_euler.core.blends.hermite import G1Hermite
 from freecad_euler.core.errors import NoSolutionError
 from freecad_euler.core.fairness.order import Outcome, fairest
 from blend_checks import STRAIGHT, check_blend, euler_polygon_errors, is_monotone
-from drawn import ANGLES, assume_no_reversal, direction, noise, points, reals, vectors
+from drawn import assume_one_answer, ANGLES, assume_no_reversal, direction, noise, points, reals, vectors
 
 pytestmark = pytest.mark.filterwarnings("error")
 
@@ -144,6 +144,7 @@ def test_the_same_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(a_s
     candidates' energies are rounding, and tie, fairness.order.ENERGY_FLOOR)."""
     data = (np.zeros(2), direction(a_s), np.array([1.0, 0.0]), direction(a_e))
     assume_no_reversal(data[1], data[3], data[2])
+    assume_one_answer(data[1], data[3], data[2])
     reference = hermite_2d(*data, method=method)
     scale = 10.0 ** exponent
     rotation = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])

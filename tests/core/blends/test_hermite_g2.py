@@ -308,6 +308,19 @@ def test_the_same_g2_shape_moved_rotated_scaled_or_rounded_gives_the_same_blend(
 
 
 @pytest.mark.parametrize("method", METHODS)
+def test_tangents_along_the_chord_are_not_joined_by_a_loop(method):
+    """Tangents along the chord, one end curvature -1: a turning of -2.8e-17 rad (rounding) has
+    no other winding, so the blend is the one of the same data rotated (turning 0), never a
+    360 deg loop."""
+    rotation = np.array([[np.cos(1.0), -np.sin(1.0)], [np.sin(1.0), np.cos(1.0)]])
+    here = hermite_g2((0, 0), direction(-2.7755575615628914e-17), 0.0, (1, 0), (1, 0), -1.0, method=method)
+    moved = hermite_g2((1, 0), rotation @ [1, 0], 0.0, np.array([1, 0]) + rotation @ [1, 0], rotation @ [1, 0], -1.0,
+                       method=method)
+    assert (here.sizes, here.ratio, here.pieces, here.extrema) == (moved.sizes, moved.ratio, moved.pieces, moved.extrema)
+    assert abs(here.turning) < 1e-6
+
+
+@pytest.mark.parametrize("method", METHODS)
 def test_straight_g2_data_give_one_blend_however_placed(method):
     """A straight datum (tangents along the chord, no curvature): every candidate's energy is
     rounding, they tie (fairness.order.ENERGY_FLOOR) and the plan's first is the blend, moved

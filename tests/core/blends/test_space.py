@@ -10,7 +10,7 @@ from freecad_euler.core.blends.space import single_extremum
 from freecad_euler.core.curves.bspline import uniform_bezier_spans
 from blend_checks import check_blend, euler_polygon_errors
 from fillet_checks import unit
-from drawn import assume_no_reversal, points, reals, unit_vectors, vectors
+from drawn import assume_one_answer, assume_no_reversal, points, reals, unit_vectors, vectors
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
 
@@ -234,9 +234,12 @@ def _rotation(axis_angle) -> np.ndarray:
 def test_the_same_space_data_moved_rotated_or_rounded_give_the_same_blend(ts, te, method, exponent, shift,
                                                                            rotation, offset, wiggle):
     """A space blend is a function of the data's shape: the data rotated, scaled, moved
-    (1e3 chords away too) or perturbed by 1e-13 give the same configuration and energy."""
+    (1e3 chords away too) or perturbed by 1e-13 give the same configuration and energy
+    (except where a tangent points back along the chord: two mirror-image blends, drawn.
+    along_the_chord_backwards)."""
     data = (np.zeros(3), ts, np.array([1.0, 0.0, 0.0]), te)
     assume_no_reversal(ts, te, data[2])
+    assume_one_answer(ts, te, data[2])
     reference = blend_3d(*data, method=method)
     scale = 10.0 ** exponent
     offset = offset * scale * (1.0 + shift)
