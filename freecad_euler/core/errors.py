@@ -27,9 +27,8 @@ the same class with one of them set.
 """
 from __future__ import annotations
 
-import numbers
-
 import copy
+import numbers
 from typing import Optional, Sequence
 
 
