@@ -9,6 +9,7 @@ floating window while another workbench's task dialog is open.
 
 from __future__ import annotations
 
+import gc
 import os
 from typing import TYPE_CHECKING, Any, Iterable, Optional
 
@@ -52,6 +53,11 @@ def load_form(name: str) -> QtGui.QWidget:
     hand-made forms were: when it is deleted, PySide marks the wrappers of every widget in it
     deleted.  The widgets are found by object name (``findChild``), not as the attributes the
     loader adds to its form (it sets them only where the form's wrapper has none yet)."""
+    # Wrappers of an earlier panel's widgets that only reference cycles keep alive (a closed
+    # panel, its signal slots) go first: PySide hands such a wrapper, already marked deleted,
+    # out again for a new widget made at the same address ("Internal C++ object already
+    # deleted" while the panel is built, seen once in a run of the GUI suite).
+    gc.collect()
     frame = QtGui.QWidget()
     frame.setObjectName(FORM_NAME)
     layout = QtGui.QVBoxLayout(frame)
